@@ -1,0 +1,366 @@
+// Polynomials in Bernstein form on a parameter interval, and certified real-root isolation.
+//
+// Everything the exact intersectors prove rests on two facts about the Bernstein basis:
+//  * the graph of f on [a, b] lies in the convex hull of its control points (i/N, c_i), so
+//    min_i c_i <= f <= max_i c_i there (a whole interval is proven empty by its coefficients);
+//  * Descartes' rule for the basis: the number of roots in (a, b) is at most the number of sign
+//    variations V of c_0..c_N (zeros skipped) and has its parity, so V == 0 means no root and
+//    V == 1 exactly one.
+// Roots are isolated by de Casteljau subdivision until V <= 1, then refined by Newton steps kept
+// inside the sign bracket (bisection whenever Newton would leave it or stall).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace hairline {
+
+namespace knobs {
+// Newton-bisection: bisection alone reaches the 2^-53 resolution of [0, 1] in 53 halvings; Newton
+// usually needs 4-6 steps. 64 bounds the loop for any input, NaN included.
+inline constexpr int kMaxRootIterations = 64;
+// Stop refining a simple root once the step is below this (global u). Half a dozen ulps of 1:
+// below that the evaluation noise of the polynomial dominates and further steps only wander.
+inline constexpr double kRootTolerance = 1e-15;
+// A subinterval whose coefficients are all below noise_floor in magnitude is indistinguishable
+// from zero and is reported as a cluster. The floor is this many ulps of the polynomial's largest
+// coefficient (its construction by products and sums rounds each term to ~1 ulp; 64 leaves room
+// for the sums of up to a few dozen such terms).
+inline constexpr double kNoiseUlps = 64.0;
+// Work bound for one isolation: at most this many subdivisions. Real polynomials of degree <= 10
+// need a few dozen even near multiple roots; the bound only stops pathological noise from
+// growing the search tree exponentially. What remains when it is hit is reported as clusters.
+inline constexpr int kMaxSubdivisions = 256;
+}  // namespace knobs
+
+namespace detail {
+constexpr double binomial_slow(int n, int k) {
+    if (k < 0 || k > n) return 0.0;
+    double r = 1.0;
+    for (int i = 1; i <= k; ++i) r = r * double(n - k + i) / double(i);
+    return r;
+}
+inline constexpr int kMaxDegree = 20;
+// Pascal's triangle up to the largest product degree used (10 + 10); exact in double.
+inline constexpr auto kBinomial = [] {
+    std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> t{};
+    for (int n = 0; n <= kMaxDegree; ++n)
+        for (int k = 0; k <= n; ++k) t[n][k] = binomial_slow(n, k);
+    return t;
+}();
+}  // namespace detail
+
+constexpr double binomial(int n, int k) {
+    return (k < 0 || k > n || n > detail::kMaxDegree) ? detail::binomial_slow(n, k) : detail::kBinomial[n][k];
+}
+
+template <int N>
+struct Bernstein {
+    static_assert(N >= 0 && N <= detail::kMaxDegree, "degree out of the supported range");
+    static constexpr int degree = N;
+    std::array<double, N + 1> c{};
+
+    // O(N) evaluation: f(u) = (1-u)^N * sum C(N,i) c_i s^i with s = u/(1-u) for u <= 1/2, and the
+    // mirrored form for u > 1/2, so that |s| <= 1 and Horner's rule is stable.
+    double operator()(double u) const {
+        if constexpr (N == 0) {
+            return c[0];
+        } else if (u <= 0.5) {
+            const double v = 1.0 - u, s = u / v;
+            double acc = c[N];
+            double vn = v;
+            for (int i = N - 1; i >= 0; --i) {
+                acc = acc * s + binomial(N, i) * c[i];
+                if (i > 0) vn *= v;
+            }
+            return acc * vn;
+        } else {
+            const double v = 1.0 - u, s = v / u;
+            double acc = c[0];
+            double un = u;
+            for (int i = 1; i <= N; ++i) {
+                acc = acc * s + binomial(N, i) * c[i];
+                if (i < N) un *= u;
+            }
+            return acc * un;
+        }
+    }
+
+    double min_coeff() const { return *std::min_element(c.begin(), c.end()); }
+    double max_coeff() const { return *std::max_element(c.begin(), c.end()); }
+    double max_abs_coeff() const {
+        double m = 0.0;
+        for (double x : c) m = std::max(m, std::fabs(x));
+        return m;
+    }
+
+    // Sign variations with zeros skipped (Descartes' rule for the Bernstein basis).
+    int sign_variations() const {
+        int v = 0;
+        int last = 0;
+        for (double x : c) {
+            const int s = (x > 0) - (x < 0);
+            if (s != 0) {
+                if (last != 0 && s != last) ++v;
+                last = s;
+            }
+        }
+        return v;
+    }
+
+    // de Casteljau subdivision at local parameter t: the two halves, each on its own [0, 1].
+    void split(double t, Bernstein& left, Bernstein& right) const {
+        std::array<double, N + 1> w = c;
+        left.c[0] = w[0];
+        right.c[N] = w[N];
+        for (int k = 1; k <= N; ++k) {
+            for (int i = 0; i <= N - k; ++i) w[i] = w[i] + t * (w[i + 1] - w[i]);
+            left.c[k] = w[0];
+            right.c[N - k] = w[N - k];
+        }
+    }
+
+    // The same polynomial re-expressed on the sub-interval [a, b] of the current interval.
+    Bernstein restrict(double a, double b) const {
+        if (a <= 0.0 && b >= 1.0) return *this;
+        Bernstein left, right, out;
+        if (b >= 1.0) {
+            split(a, left, out);
+            return out;
+        }
+        split(b, left, right);
+        if (a <= 0.0) return left;
+        left.split(a / b, right, out);
+        return out;
+    }
+
+    Bernstein<(N > 0 ? N - 1 : 0)> derivative() const {
+        Bernstein<(N > 0 ? N - 1 : 0)> d;
+        if constexpr (N > 0)
+            for (int i = 0; i < N; ++i) d.c[i] = N * (c[i + 1] - c[i]);
+        return d;
+    }
+
+    // Exact degree elevation to M >= N (the same polynomial in a larger basis).
+    template <int M>
+    Bernstein<M> elevate() const {
+        static_assert(M >= N);
+        Bernstein<M> out;
+        for (int k = 0; k <= M; ++k) {
+            double s = 0.0;
+            for (int i = std::max(0, k - (M - N)); i <= std::min(N, k); ++i)
+                s += binomial(N, i) * binomial(M - N, k - i) / binomial(M, k) * c[i];
+            out.c[k] = s;
+        }
+        return out;
+    }
+};
+
+template <int N, int M>
+Bernstein<N + M> operator*(const Bernstein<N>& a, const Bernstein<M>& b) {
+    // Product rule of the basis: B_i^N B_j^M = C(N,i) C(M,j) / C(N+M,i+j) B_{i+j}^{N+M}.
+    Bernstein<N + M> out;
+    for (int i = 0; i <= N; ++i) {
+        const double ai = a.c[i] * binomial(N, i);
+        for (int j = 0; j <= M; ++j) out.c[i + j] += ai * binomial(M, j) * b.c[j];
+    }
+    for (int k = 0; k <= N + M; ++k) out.c[k] /= binomial(N + M, k);
+    return out;
+}
+
+template <int N>
+Bernstein<N> operator+(Bernstein<N> a, const Bernstein<N>& b) {
+    for (int i = 0; i <= N; ++i) a.c[i] += b.c[i];
+    return a;
+}
+template <int N>
+Bernstein<N> operator-(Bernstein<N> a, const Bernstein<N>& b) {
+    for (int i = 0; i <= N; ++i) a.c[i] -= b.c[i];
+    return a;
+}
+template <int N>
+Bernstein<N> operator*(double s, Bernstein<N> a) {
+    for (double& x : a.c) x *= s;
+    return a;
+}
+
+// What root isolation reports, in increasing order of u: a simple root (lo == hi), or a cluster
+// [lo, hi] narrower than the cluster width (or at the noise floor) that may hold several close
+// roots, a multiple root, or none. Callers treat a cluster as "anything may happen in here".
+struct RootSpan {
+    double lo, hi;
+    bool cluster;
+};
+
+template <class T, int Cap>
+struct SmallVec {
+    std::array<T, Cap> items;
+    int count = 0;
+    static constexpr int capacity = Cap;
+    bool full() const { return count >= Cap; }
+    void push_back(const T& x) {
+        if (count < Cap) items[count++] = x;
+    }
+    void clear() { count = 0; }
+    int size() const { return count; }
+    bool empty() const { return count == 0; }
+    T& operator[](int i) { return items[i]; }
+    const T& operator[](int i) const { return items[i]; }
+    T& back() { return items[count - 1]; }
+    const T* begin() const { return items.data(); }
+    const T* end() const { return items.data() + count; }
+    T* begin() { return items.data(); }
+    T* end() { return items.data() + count; }
+};
+
+template <int Cap>
+struct RootList : SmallVec<RootSpan, Cap> {
+    // Appends in order; when full, the last entry grows into a cluster covering the new one, so
+    // that no root is ever dropped (only its position becomes less precise).
+    void add(const RootSpan& r) {
+        if (this->count > 0) {
+            RootSpan& last = this->back();
+            if (r.lo <= last.hi) {  // the same root reported by both neighbours of a split point
+                last.hi = std::max(last.hi, r.hi);
+                last.cluster = last.cluster || r.cluster || last.lo != last.hi;
+                return;
+            }
+        }
+        if (this->full()) {
+            RootSpan& last = this->back();
+            last.hi = r.hi;
+            last.cluster = true;
+            return;
+        }
+        this->push_back(r);
+    }
+};
+
+namespace detail {
+
+// Refines the single root of f in (0, 1) (local coordinates), given the signs of f just inside
+// both ends (sa = -sb). Newton from the control polygon's chord root, kept inside the bracket.
+template <int N>
+double refine_simple_root(const Bernstein<N>& f, int sa, double tol_local) {
+    const Bernstein<(N > 0 ? N - 1 : 0)> df = f.derivative();
+    double lo = 0.0, hi = 1.0;
+    const double c0 = f.c[0], cn = f.c[N];
+    double x = (c0 != 0.0 && cn != 0.0) ? c0 / (c0 - cn) : 0.5;
+    if (!(x > 0.0 && x < 1.0)) x = 0.5;  // also rejects NaN
+    for (int it = 0; it < knobs::kMaxRootIterations; ++it) {
+        const double fx = f(x);
+        if (fx == 0.0) return x;
+        const int s = (fx > 0) - (fx < 0);
+        if (s == sa)
+            lo = x;
+        else
+            hi = x;
+        const double dfx = df(x);
+        double xn = x - fx / dfx;
+        // Newton leaves the bracket (or divides by ~0, giving inf/NaN): bisect instead. The
+        // negated comparison also catches NaN.
+        if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+        if (std::fabs(xn - x) <= tol_local || hi - lo <= tol_local) return xn;
+        x = xn;
+    }
+    return x;
+}
+
+}  // namespace detail
+
+// Isolates the real roots of f (given in Bernstein form on the global interval [a, b]) and appends
+// them to out in increasing order. noise_floor: coefficients below it in magnitude count as zero
+// (pass 0 for none). cluster_width: a subinterval narrower than this that still shows V >= 2 is
+// reported as a cluster.
+template <int N, int Cap>
+void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, double cluster_width,
+                RootList<Cap>& out) {
+    struct Item {
+        Bernstein<N> p;
+        double lo, hi;
+    };
+    // Depth-first, left half first, so roots come out sorted. The stack holds at most one pending
+    // right half per level; 64 levels exceed any cluster width a double can express.
+    Item stack[66];
+    int top = 0;
+    if (!(b > a)) return;  // also rejects NaN ends
+    if (f.c[0] == 0.0) out.add({a, a, false});
+    stack[top++] = {f, a, b};
+    int subdivisions = 0;
+    while (top > 0) {
+        const Item it = stack[--top];
+        const Bernstein<N>& p = it.p;
+        if (p.max_abs_coeff() <= noise_floor) {
+            out.add({it.lo, it.hi, true});
+            continue;
+        }
+        const int v = p.sign_variations();
+        if (v == 1) {
+            int sa = 0;
+            for (double x : p.c)
+                if (x != 0.0) {
+                    sa = (x > 0) - (x < 0);
+                    break;
+                }
+            const double w = it.hi - it.lo;
+            const double t = detail::refine_simple_root(p, sa, knobs::kRootTolerance / w);
+            const double u = it.lo + w * t;
+            out.add({u, u, false});
+        } else if (v >= 2) {
+            const double w = it.hi - it.lo;
+            if (w <= cluster_width || top >= 64 || subdivisions >= knobs::kMaxSubdivisions) {
+                out.add({it.lo, it.hi, true});
+            } else {
+                ++subdivisions;
+                const double mid = it.lo + 0.5 * w;
+                Item left{{}, it.lo, mid}, right{{}, mid, it.hi};
+                p.split(0.5, left.p, right.p);
+                stack[top++] = right;
+                stack[top++] = left;
+                continue;  // the end root at hi is reported by the right half
+            }
+        }
+        if (p.c[N] == 0.0) out.add({it.hi, it.hi, false});
+    }
+}
+
+// Spans of [a, b] on which f >= 0, from its roots: the gaps between consecutive roots (and the
+// interiors of clusters) are classified by the sign of f at their midpoints, and neighbouring
+// non-negative gaps are joined. f is in Bernstein form on [a, b].
+struct Span {
+    double lo, hi;
+};
+
+template <int N, int RootCap, int SpanCap>
+void nonnegative_spans(const Bernstein<N>& f, const RootList<RootCap>& roots,
+                       SmallVec<Span, SpanCap>& out) {
+    // Breakpoints are in local coordinates [0, 1] of f.
+    double prev = 0.0;
+    bool open = false;
+    double open_lo = 0.0;
+    auto visit_gap = [&](double lo, double hi) {
+        if (hi < lo) return;
+        const bool nonneg = f(0.5 * (lo + hi)) >= 0.0;
+        if (nonneg) {
+            if (!open) {
+                open = true;
+                open_lo = lo;
+            }
+        } else if (open) {
+            out.push_back({open_lo, lo});
+            open = false;
+        }
+    };
+    for (const RootSpan& r : roots) {
+        if (r.lo > prev) visit_gap(prev, r.lo);
+        if (r.cluster) visit_gap(r.lo, r.hi);
+        prev = std::max(prev, r.hi);
+    }
+    if (prev < 1.0) visit_gap(prev, 1.0);
+    if (open) out.push_back({open_lo, prev < 1.0 ? 1.0 : prev});
+}
+
+}  // namespace hairline

@@ -1,0 +1,165 @@
+// The round solid: the union of the balls |x - p(u)| <= r(u), u in [0, 1] (SOLIDS.md).
+//
+// In the ray frame (ray = z axis) ball u meets the ray line iff D(u) = r^2 - x^2 - y^2 >= 0, in the
+// chord [z - sqrt(D), z + sqrt(D)] =: [lo(u), hi(u)]. On each piece K of {D >= 0} the chords sweep
+// the single interval [min_K lo, max_K hi]. lo' = z' - D'/(2 sqrt D) and hi' = z' + D'/(2 sqrt D)
+// vanish only where 4 z'^2 D = D'^2, so the extrema are at the ends of K or at roots of
+// E = 4 z'^2 D - D'^2 (degree 10). Roots of D and E are isolated with certified bounds
+// (bernstein.hpp); nothing is sampled.
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <optional>
+
+#include "hairline/bernstein.hpp"
+#include "hairline/intervals.hpp"
+#include "hairline/ray_frame.hpp"
+#include "hairline/segment.hpp"
+
+namespace hairline::round {
+
+namespace knobs {
+// A near-double root of D narrower than this (in u) is accepted as a touching point. The t error
+// it can cause is |z'| * width: for 2^-40 that is 1e-12 of the segment's length, below 1e-5 of
+// the radius for any radius down to 1e-7 of the length.
+inline constexpr double kPieceClusterWidth = 0x1p-40;
+// Roots of E only place the extrema of lo and hi, where lo and hi are stationary: an error w in u
+// costs O(w^2) in t, so a coarser cluster (6e-8 in u) keeps t within 1e-5 r for r >= 1e-5 L.
+inline constexpr double kExtremumClusterWidth = 0x1p-24;
+}  // namespace knobs
+
+using Intervals = IntervalList<12>;
+
+// The polynomials of one ray-segment pair, built once and shared by the queries.
+struct Polys {
+    Bernstein<6> D;
+    double noise_D = 0.0;
+};
+
+inline Polys make_polys(const LocalSegment& l) {
+    Polys p;
+    const Bernstein<6> rr = l.r * l.r, xx = l.x * l.x, yy = l.y * l.y;
+    p.D = rr - (xx + yy);
+    p.noise_D = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff());
+    return p;
+}
+
+// The unmerged intervals (local s) in which the ray line is inside the solid. Not clipped to
+// [smin, smax]: callers clip, so that the same intervals serve every query.
+inline Intervals intervals(const LocalSegment& l, const Polys& p) {
+    Intervals out;
+    if (p.D.max_coeff() < 0.0) return out;  // every ball misses the line
+    RootList<24> roots;
+    find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth, roots);
+    SmallVec<Span, 12> pieces;
+    nonnegative_spans(p.D, roots, pieces);
+    if (pieces.empty()) return out;
+
+    const Bernstein<2> zp = l.z.derivative();
+    const Bernstein<5> Dp = p.D.derivative();
+    const Bernstein<4> zp2 = zp * zp;
+    const Bernstein<10> E = 4.0 * (zp2 * p.D) - Dp * Dp;
+    const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+                           (4.0 * zp2.max_abs_coeff() * p.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + p.noise_D);
+
+    for (const Span& k : pieces) {
+        Boundary lo{kInfinity, k.lo, BoundaryKind::ball}, hi{-kInfinity, k.lo, BoundaryKind::ball};
+        auto consider = [&](double u) {
+            const double d = p.D(u);
+            const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
+            const double z = l.z(u);
+            if (z - sq < lo.s) lo = {z - sq, u, BoundaryKind::ball};
+            if (z + sq > hi.s) hi = {z + sq, u, BoundaryKind::ball};
+        };
+        consider(k.lo);
+        consider(k.hi);
+        if (k.hi > k.lo) {
+            RootList<24> ext;
+            find_roots(E.restrict(k.lo, k.hi), k.lo, k.hi, noise_E, knobs::kExtremumClusterWidth, ext);
+            for (const RootSpan& r : ext) {
+                consider(r.lo);
+                if (r.cluster) {
+                    consider(0.5 * (r.lo + r.hi));
+                    consider(r.hi);
+                }
+            }
+        }
+        out.push_back({lo, hi});
+    }
+    return out;
+}
+
+inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b, bool entering) {
+    Hit h;
+    h.t = f.t_of(b.s);
+    h.u = b.u;
+    h.entering = entering;
+    const Vec3 q = l.point(b.u);
+    const Vec3 w{-q.x, -q.y, b.s - q.z};  // hit point minus ball centre, local
+    const double wl = length(w);
+    // A zero-radius tip has no sphere to take the normal from: face the ray.
+    const Vec3 n = wl > 0.0 ? w / wl : Vec3{0, 0, entering ? -1.0 : 1.0};
+    h.normal = f.to_world(n);
+    h.v = angle_around(w, unit_tangent(l, b.u));
+    return h;
+}
+
+namespace detail {
+struct Prepared {
+    RayFrame f;
+    LocalSegment l;
+    bool missed;
+};
+inline Prepared prepare(const Segment& seg, const Ray& ray) {
+    Prepared p;
+    p.f = make_frame(ray);
+    p.l = to_local(seg, ray, p.f);
+    p.missed = hull_misses(p.l, p.f);
+    return p;
+}
+}  // namespace detail
+
+// The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
+inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return std::nullopt;
+    Intervals iv = intervals(p.l, make_polys(p.l));
+    merge_intervals(iv);
+    const auto b = first_boundary(iv, p.f.smin, p.f.smax);
+    if (!b) return std::nullopt;
+    return make_hit(p.l, p.f, b->first, b->second);
+}
+
+// Every crossing in [tmin, tmax], in increasing t.
+inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return {};
+    Intervals iv = intervals(p.l, make_polys(p.l));
+    merge_intervals(iv);
+    return collect_crossings(iv, p.f.smin, p.f.smax,
+                             [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
+}
+
+// Whether some point x(t), t in [tmin, tmax], is inside the solid: the slides' "min G(u, t) < 0",
+// decided by bounds and a witness instead of a sampled minimum.
+inline bool any_hit(const Segment& seg, const Ray& ray) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return false;
+    const Polys polys = make_polys(p.l);
+    if (polys.D.max_coeff() < 0.0) return false;
+    // A witness ends the search: if D(u) >= 0 the chord of ball u is centred at z(u), so z(u) in
+    // [smin, smax] puts a point of the range inside ball u. Try the control abscissae first,
+    // where the coefficients say D is largest.
+    for (int k = 0; k <= 6; ++k) {
+        if (polys.D.c[k] < 0.0) continue;
+        const double u = k / 6.0;
+        const double z = p.l.z(u);
+        if (z >= p.f.smin && z <= p.f.smax && polys.D(u) >= 0.0) return true;
+    }
+    Intervals iv = intervals(p.l, polys);
+    merge_intervals(iv);
+    return blocks(iv, p.f.smin, p.f.smax, true);
+}
+
+}  // namespace hairline::round

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+
+file(GLOB HAIRLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(hairline_tests ${HAIRLINE_TEST_SOURCES})
+target_link_libraries(hairline_tests PRIVATE hairline GTest::gtest GTest::gtest_main)
+target_compile_options(hairline_tests PRIVATE -Wall -Wextra -Wpedantic)
+if(HAIRLINE_SANITIZE)
+  target_compile_options(hairline_tests PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(hairline_tests PRIVATE -fsanitize=address,undefined)
+endif()
+include(GoogleTest)
+gtest_discover_tests(hairline_tests)
