@@ -1,0 +1,260 @@
+// The disc solid: the union of the normal-plane discs (x - p(u)).p'(u) = 0, |x - p(u)| <= r(u),
+// closed at the strand ends by flat discs or left open (SOLIDS.md). Its surface is the one that
+// Embree's round curves render and that the slides' sampling method probes.
+//
+// In the ray frame (ray = z axis) write W = x x' + y y'. The ray meets the plane of disc u at
+// s(u) = z + W / z' and is inside the disc iff N(u) = W^2 - z'^2 D <= 0 (D = r^2 - x^2 - y^2;
+// this is SOLIDS.md's N with P = W + z z', Q = z', free of the large z). On each piece of
+// {N <= 0} the t-interval is [min s, max s]; s' = 0 where S = z'^3 + W' z' - W z'' = 0 (degree 6).
+// Where z' and W vanish together the ray lies in the normal plane of u and meets that disc in the
+// chord [z - sqrt D, z + sqrt D].
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <optional>
+
+#include "hairline/bernstein.hpp"
+#include "hairline/intervals.hpp"
+#include "hairline/ray_frame.hpp"
+#include "hairline/segment.hpp"
+
+namespace hairline::disc {
+
+namespace knobs {
+// A near-double root of N narrower than this (in u) is accepted as a touching point; the t error
+// is |s'| * width, as for the round solid's D (see round.hpp).
+inline constexpr double kPieceClusterWidth = 0x1p-40;
+// Roots of S place stationary points of s(u): an error w in u costs O(w^2) in t.
+inline constexpr double kExtremumClusterWidth = 0x1p-24;
+}  // namespace knobs
+
+using Intervals = IntervalList<12>;
+
+struct Polys {
+    Bernstein<2> zp;   // z'
+    Bernstein<5> W;    // x x' + y y'
+    Bernstein<6> D;    // r^2 - x^2 - y^2
+    Bernstein<10> N;   // W^2 - z'^2 D
+    double noise_zp = 0.0, noise_W = 0.0, noise_D = 0.0, noise_N = 0.0;
+};
+
+inline Polys make_polys(const LocalSegment& l) {
+    constexpr double ulp = ::hairline::knobs::kNoiseUlps * DBL_EPSILON;
+    Polys p;
+    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative();
+    p.zp = l.z.derivative();
+    const Bernstein<5> xxp = l.x * xp, yyp = l.y * yp;
+    p.W = xxp + yyp;
+    const Bernstein<6> rr = l.r * l.r, xx = l.x * l.x, yy = l.y * l.y;
+    p.D = rr - (xx + yy);
+    const Bernstein<4> zp2 = p.zp * p.zp;
+    const Bernstein<10> W2 = p.W * p.W, zp2D = zp2 * p.D;
+    p.N = W2 - zp2D;
+    // Noise floors from the magnitudes of the terms that were summed (their rounding errors).
+    const double scale_len = std::max(std::max(xp.max_abs_coeff(), yp.max_abs_coeff()), p.zp.max_abs_coeff());
+    p.noise_zp = ulp * scale_len;
+    p.noise_W = ulp * (xxp.max_abs_coeff() + yyp.max_abs_coeff());
+    p.noise_D = ulp * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff());
+    p.noise_N = ulp * (W2.max_abs_coeff() + zp2.max_abs_coeff() * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff()));
+    return p;
+}
+
+namespace detail {
+
+// s(u) = z + W/z', kept inside the ball chord [z - sqrt D, z + sqrt D] that contains disc u's
+// chord (it is exact there; the clamp only absorbs rounding where z' is tiny).
+inline double s_at(const LocalSegment& l, const Polys& p, double u) {
+    const double z = l.z(u), zp = p.zp(u), w = p.W(u), d = p.D(u);
+    const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
+    const double off = w / zp;
+    // Negated comparison: a NaN (0/0 where the ray lies in the plane) becomes the centre.
+    if (!(std::fabs(off) <= sq)) return z + (off > sq ? sq : (off < -sq ? -sq : 0.0));
+    return z + off;
+}
+
+// Adds the chord of disc u0 when the ray lies in its plane (z' = W = 0 there) and meets it.
+inline void add_chord(const LocalSegment& l, const Polys& p, double u0, Intervals& out) {
+    if (!(std::fabs(p.W(u0)) <= p.noise_W)) return;
+    const double d = p.D(u0);
+    if (!(d >= 0.0)) return;
+    const double z = l.z(u0), sq = std::sqrt(d);
+    out.push_back({{z - sq, u0, BoundaryKind::rim}, {z + sq, u0, BoundaryKind::rim}});
+}
+
+}  // namespace detail
+
+// The unmerged intervals (local s) of the ray line inside the solid; ends that lie on an open cap
+// are marked not reportable. Not clipped to [smin, smax].
+inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
+    Intervals out;
+    if (p.D.max_coeff() < 0.0) return out;  // the discs lie inside the balls: nothing to meet
+
+    if (p.zp.max_abs_coeff() <= p.noise_zp) {
+        // z' == 0: every normal plane contains the ray direction, so the ray meets a disc only by
+        // lying in its plane, where W = 0.
+        RootList<8> wr;
+        find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth, wr);
+        for (const RootSpan& r : wr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), out);
+        return out;
+    }
+
+    if (p.N.min_coeff() <= 0.0) {
+        RootList<24> roots;
+        find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth, roots);
+        SmallVec<Span, 12> pieces;
+        nonnegative_spans(-1.0 * p.N, roots, pieces);
+        if (!pieces.empty()) {
+            const Bernstein<1> zpp = p.zp.derivative();
+            const Bernstein<4> Wp = p.W.derivative();
+            const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
+            const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+                                   (std::pow(p.zp.max_abs_coeff(), 3) + Wp.max_abs_coeff() * p.zp.max_abs_coeff() +
+                                    p.W.max_abs_coeff() * zpp.max_abs_coeff());
+            for (const Span& k : pieces) {
+                Boundary lo{kInfinity, k.lo, BoundaryKind::rim}, hi{-kInfinity, k.lo, BoundaryKind::rim};
+                auto consider = [&](double u, BoundaryKind kind) {
+                    const double s = detail::s_at(l, p, u);
+                    if (s < lo.s) lo = {s, u, kind};
+                    if (s > hi.s) hi = {s, u, kind};
+                };
+                // A piece that reaches an end of the segment with N < 0 there crosses the end disc.
+                auto end_kind = [&](double u) {
+                    if (u == 0.0 && p.N.c[0] < 0.0) return BoundaryKind::cap0;
+                    if (u == 1.0 && p.N.c[10] < 0.0) return BoundaryKind::cap1;
+                    return BoundaryKind::rim;
+                };
+                consider(k.lo, end_kind(k.lo));
+                consider(k.hi, end_kind(k.hi));
+                if (k.hi > k.lo) {
+                    RootList<16> ext;
+                    find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth, ext);
+                    for (const RootSpan& r : ext) {
+                        consider(r.lo, BoundaryKind::fold);
+                        if (r.cluster) {
+                            consider(0.5 * (r.lo + r.hi), BoundaryKind::fold);
+                            consider(r.hi, BoundaryKind::fold);
+                        }
+                    }
+                }
+                lo.reportable = !(lo.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
+                                !(lo.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
+                hi.reportable = !(hi.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
+                                !(hi.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
+                out.push_back({lo, hi});
+            }
+        }
+    }
+
+    // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.
+    RootList<4> zr;
+    find_roots(p.zp, 0.0, 1.0, p.noise_zp, knobs::kPieceClusterWidth, zr);
+    for (const RootSpan& r : zr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), out);
+    return out;
+}
+
+inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b, bool entering) {
+    Hit h;
+    h.t = f.t_of(b.s);
+    h.u = b.u;
+    h.entering = entering;
+    const Vec3 q = l.point(b.u);
+    const Vec3 w{-q.x, -q.y, b.s - q.z};  // hit point minus disc centre, local
+    const Vec3 T = l.tangent(b.u);
+    const double tl = length(T);
+    const Vec3 th = unit_tangent(l, b.u);
+    Vec3 n;
+    bool orient = true;
+    if (b.kind == BoundaryKind::cap0) {
+        n = -th;
+        orient = false;
+    } else if (b.kind == BoundaryKind::cap1) {
+        n = th;
+        orient = false;
+    } else if (b.kind == BoundaryKind::fold || !(tl > 0.0)) {
+        // A fold is where the disc planes envelope: the surface is tangent to disc u's plane. A
+        // disc with no tangent (p' = 0) is a whole ball, whose normal is radial.
+        n = b.kind == BoundaryKind::fold ? th : w;
+    } else {
+        // Swept circle S(u, v) = p + r (cos v n1 + sin v n2) with a rotation-minimising frame:
+        // S_u x S_v is parallel to alpha w^ - r' t^, alpha = |p'| - r (w^ . p'') / |p'|.
+        const Vec3 wp = w - dot(w, th) * th;
+        const double wl = length(wp);
+        const Vec3 wh = wl > 0.0 ? wp / wl : Vec3{0, 0, entering ? -1.0 : 1.0};
+        const Bernstein<1> xx = l.x.derivative().derivative(), yy = l.y.derivative().derivative(),
+                           zz = l.z.derivative().derivative();
+        const Vec3 pp{xx(b.u), yy(b.u), zz(b.u)};
+        const double alpha = tl - l.r(b.u) * dot(wh, pp) / tl;
+        n = alpha * wh - l.r.derivative()(b.u) * th;
+        orient = !(alpha > 0.0);  // only a folded rim can face inwards
+    }
+    const double nl = length(n);
+    n = nl > 0.0 ? n / nl : Vec3{0, 0, entering ? -1.0 : 1.0};
+    // Outward means against the ray where it enters, along it where it leaves.
+    if (orient && ((entering && n.z > 0.0) || (!entering && n.z < 0.0))) n = -n;
+    h.normal = f.to_world(n);
+    h.v = angle_around(w, th);
+    return h;
+}
+
+namespace detail {
+struct Prepared {
+    RayFrame f;
+    LocalSegment l;
+    bool missed;
+};
+inline Prepared prepare(const Segment& seg, const Ray& ray) {
+    Prepared p;
+    p.f = make_frame(ray);
+    p.l = to_local(seg, ray, p.f);
+    p.missed = hull_misses(p.l, p.f);
+    return p;
+}
+}  // namespace detail
+
+// The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
+// With open caps a crossing of an end face is not a crossing: the ray goes on into the tube.
+inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return std::nullopt;
+    Intervals iv = intervals(p.l, make_polys(p.l), caps);
+    merge_intervals(iv);
+    const auto b = first_boundary(iv, p.f.smin, p.f.smax);
+    if (!b) return std::nullopt;
+    return make_hit(p.l, p.f, b->first, b->second);
+}
+
+// Every crossing in [tmin, tmax], in increasing t.
+inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return {};
+    Intervals iv = intervals(p.l, make_polys(p.l), caps);
+    merge_intervals(iv);
+    return collect_crossings(iv, p.f.smin, p.f.smax,
+                             [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
+}
+
+// Closed caps: whether some x(t), t in [tmin, tmax], is inside the solid. Open caps: whether the
+// surface is crossed in [tmin, tmax] (what first_hit would find).
+inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return false;
+    const Polys polys = make_polys(p.l);
+    if (polys.D.max_coeff() < 0.0) return false;
+    if (caps == Caps::closed) {
+        // A witness: N(u) <= 0 with s(u) in range puts a point of the range inside disc u.
+        for (int k = 0; k <= 10; ++k) {
+            if (polys.N.c[k] > 0.0) continue;
+            const double u = k / 10.0;
+            if (polys.N(u) <= 0.0 && std::fabs(polys.zp(u)) > polys.noise_zp) {
+                const double s = detail::s_at(p.l, polys, u);
+                if (s >= p.f.smin && s <= p.f.smax) return true;
+            }
+        }
+    }
+    Intervals iv = intervals(p.l, polys, caps);
+    merge_intervals(iv);
+    return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
+}
+
+}  // namespace hairline::disc

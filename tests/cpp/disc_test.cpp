@@ -1,0 +1,62 @@
+#include "hairline/disc.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hairline/sampling.hpp"
+
+using namespace hairline;
+
+namespace {
+Segment straight(double r) {
+    return {{Vec3{-1, 0, 0}, Vec3{-1.0 / 3, 0, 0}, Vec3{1.0 / 3, 0, 0}, Vec3{1, 0, 0}}, {r, r, r, r}};
+}
+}  // namespace
+
+TEST(Disc, ObliqueHitOnStraightSegment) {
+    const Segment s = straight(0.1);
+    // 45 degrees in the x-z plane through the axis at x = 0.2: enters the tube at z = 0.1.
+    const Ray ray{{0.2 - 5, 0, 5}, {1, 0, -1}};
+    const auto h = disc::first_hit(s, ray);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 4.9, 1e-12);
+    EXPECT_NEAR(h->normal.z, 1.0, 1e-9);
+    EXPECT_TRUE(h->entering);
+    const Crossings all = disc::all_crossings(s, ray);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[1].t, 5.1, 1e-12);
+}
+
+TEST(Disc, PerpendicularRayLiesInANormalPlane) {
+    const Segment s = straight(0.1);
+    const Ray ray{{0.2, 0, 5}, {0, 0, -1}};
+    const auto h = disc::first_hit(s, ray);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 4.9, 1e-12);
+    EXPECT_NEAR(h->u, 0.6, 1e-12);
+}
+
+TEST(Disc, OpenCapsLetTheRayIntoTheTube) {
+    const Segment s = straight(0.1);
+    // Through the cap at u = 0 (t = 4), then across the wall where 0.05^2 + z^2 = 0.1^2.
+    const Ray along{{-5, 0.05, -0.4}, {1, 0, 0.1}};
+    const auto closed = disc::first_hit(s, along, Caps::closed);
+    ASSERT_TRUE(closed);
+    EXPECT_NEAR(closed->t, 4.0, 1e-9);
+    const auto open = disc::first_hit(s, along, Caps::open);
+    ASSERT_TRUE(open);
+    EXPECT_NEAR(open->t, 4.0 + std::sqrt(0.1 * 0.1 - 0.05 * 0.05) / 0.1, 1e-9);
+    EXPECT_FALSE(open->entering);
+    // Along the axis through both open ends: no wall is crossed.
+    EXPECT_FALSE(disc::first_hit(s, Ray{{-5, 0.01, 0}, {1, 0, 0}}, Caps::open));
+    EXPECT_TRUE(disc::first_hit(s, Ray{{-5, 0.01, 0}, {1, 0, 0}}, Caps::closed));
+}
+
+TEST(Sampling, FindsTheTransversalHit) {
+    const Segment s = straight(0.1);
+    const Ray ray{{0.2 - 5, 0, 5}, {1, 0, -1}};
+    const auto h = sampling::first_hit(s, ray);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 4.9, 1e-6);
+}
