@@ -283,8 +283,6 @@ def load_hair(path, basis="catmull_rom") -> Strands:
             f"truncated: header says hair_count={hc}, point_count={pc} ({present}) = {expected} bytes, "
             f"file has {n}",
         )
-    if n > expected:
-        raise _fail(path, f"{n - expected} unexpected bytes after the arrays the header describes ({expected} bytes)")
     pos = 128
     if flags & _HAIR_SEGMENTS:
         segs = np.frombuffer(data, "<u2", hc, pos).astype(np.int64)
@@ -301,6 +299,9 @@ def load_hair(path, basis="catmull_rom") -> Strands:
                 f"but point_count is {pc}",
             )
         segs = np.full(hc, ds, dtype=np.int64)
+    # After the count checks: a wrong point_count is the likelier cause of extra bytes.
+    if n > expected:
+        raise _fail(path, f"{n - expected} unexpected bytes after the arrays the header describes ({expected} bytes)")
     offsets = np.zeros(hc + 1, dtype=np.int64)
     np.cumsum(segs + 1, out=offsets[1:])
     pts = np.frombuffer(data, "<f4", 3 * pc, pos).reshape(pc, 3).astype(np.float64)
@@ -438,7 +439,11 @@ def _ply_header(path, data):
             if fmt is not None:
                 raise _fail(path, f"bad PLY header line {ln}: second 'format' line")
             if len(tok) != 3 or tok[1] not in _PLY_FORMATS or tok[2] != "1.0":
-                raise _fail(path, f"bad PLY header line {ln}: {raw.strip()!r} (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')")
+                raise _fail(
+                    path,
+                    f"bad PLY header line {ln}: {raw.strip()!r} "
+                    "(expected 'format ascii|binary_little_endian|binary_big_endian 1.0')",
+                )
             fmt = tok[1]
         elif kw == "element":
             if len(tok) != 3 or not re.fullmatch(r"\d+", tok[2]):
@@ -485,6 +490,14 @@ def _ply_binary_list_element(path, data, pos, el, end):
     def need(p, k):
         if p + k > len(data):
             raise _fail(path, f"truncated: element {el.name!r} runs past the end of the file (at byte {p})")
+
+    # Every row holds at least its scalars and list counts: reject absurd counts before allocating.
+    min_row = sum(int((cnt or code)[1]) for _, code, cnt in el.props)
+    if pos + el.count * min_row > len(data):
+        raise _fail(
+            path, f"truncated: element {el.name!r} needs at least {el.count * min_row} bytes at offset {pos}, "
+            f"only {len(data) - pos} remain"
+        )
 
     # First row to learn its list lengths.
     p = pos
@@ -551,56 +564,53 @@ def _ply_binary_list_element(path, data, pos, el, end):
     return p
 
 
-def _ply_ascii_locate(path, body, tok_index, first_line):
+def _ply_ascii_locate(body, tok_index, first_line):
     """Error path only: the file line holding token number tok_index."""
-    per_line = [len(l.split()) for l in body.split(b"\n")]
-    cum = np.cumsum(per_line)
+    cum = np.cumsum([len(line.split()) for line in body.split(b"\n")])
     return int(np.searchsorted(cum, tok_index, side="right")) + first_line
 
 
-def _ply_ascii_numbers(path, toks, start, stop, body, first_line, what):
+def _ply_ascii_values(path, toks, idx, code, what, body, first_line):
+    """Convert the tokens toks[idx] (idx: range or index array) to numbers of PLY type code."""
+    sel = toks[idx.start : idx.stop : idx.step] if isinstance(idx, range) else [toks[k] for k in idx]
     try:
-        return np.array(toks[start:stop], dtype=np.float64)
+        vals = np.array(sel, dtype=np.float64)
     except ValueError:
-        for k in range(start, stop):  # error path: find the culprit
-            try:
-                float(toks[k])
-            except ValueError:
-                ln = _ply_ascii_locate(path, body, k, first_line)
-                raise _fail(path, f"line {ln}: unparsable number {toks[k].decode('latin-1')!r} in {what}") from None
+        for j, tok in enumerate(sel):  # error path: find the culprit
+            if not _is_float(tok):
+                ln = _ply_ascii_locate(body, idx[j], first_line)
+                raise _fail(path, f"line {ln}: unparsable number {tok.decode('latin-1')!r} in {what}") from None
         raise
-
-
-def _ply_ascii_cast(path, vals, code, what, body, first_line, tok0, stride=1):
     if code[0] == "f":
         return vals
     info = np.iinfo(code)
-    bad = np.flatnonzero((vals != np.floor(vals)) | (vals < info.min) | (vals > info.max) | ~np.isfinite(vals))
+    ok = np.isfinite(vals) & (vals == np.floor(vals)) & (vals >= info.min) & (vals <= info.max)
+    bad = np.flatnonzero(~ok)
     if bad.size:
-        k = int(bad[0])
-        ln = _ply_ascii_locate(path, body, tok0 + k * stride, first_line)
-        raise _fail(path, f"line {ln}: {vals[k]!r} is not a valid {code} integer in {what}")
+        j = int(bad[0])
+        ln = _ply_ascii_locate(body, idx[j], first_line)
+        raise _fail(path, f"line {ln}: {sel[j].decode('latin-1')!r} is not a valid {code} integer in {what}")
     return vals.astype(np.int64)
 
 
 def _ply_ascii_body(path, data, pos, elements, first_line):
+    """Tokenise the whole body; rows are read in order (line breaks are not checked)."""
     body = data[pos:]
     toks = body.split()
     t = 0
     nt = len(toks)
     for el in elements:
         what = f"element {el.name!r}"
+        w = len(el.props)
+        if el.count * w > nt - t:
+            raise _fail(path, f"truncated: {what} needs at least {el.count * w} values, only {nt - t} remain")
         if not el.has_lists:
-            w = len(el.props)
             n = el.count * w
-            if t + n > nt:
-                raise _fail(path, f"truncated: {what} needs {n} values, only {nt - t} remain")
-            vals = _ply_ascii_numbers(path, toks, t, t + n, body, first_line, what).reshape(el.count, w)
             for j, (name, code, _) in enumerate(el.props):
-                el.data[name] = _ply_ascii_cast(path, vals[:, j].copy(), code, what, body, first_line, t + j, w)
+                el.data[name] = _ply_ascii_values(path, toks, range(t + j, t + n, w), code, what, body, first_line)
             t += n
             continue
-        # Lists: walk rows to find the list lengths (cheap: strand/edge-sized elements).
+        # Lists: walk the rows to find the list lengths (strand/edge-sized elements only).
         idx = {p[0]: [] for p in el.props}
         cnts = {p[0]: np.empty(el.count, np.int64) for p in el.props if p[2] is not None}
         for r in range(el.count):
@@ -610,40 +620,22 @@ def _ply_ascii_body(path, data, pos, elements, first_line):
                 if cnt is None:
                     idx[name].append(t)
                     t += 1
-                else:
-                    try:
-                        c = int(toks[t])
-                    except ValueError:
-                        ln = _ply_ascii_locate(path, body, t, first_line)
-                        raise _fail(path, f"line {ln}: bad list length {toks[t].decode('latin-1')!r} in {what}") from None
-                    if c < 0 or t + 1 + c > nt:
-                        raise _fail(path, f"{what} row {r}: list length {c} is negative or runs past the end")
-                    cnts[name][r] = c
-                    idx[name].extend(range(t + 1, t + 1 + c))
-                    t += 1 + c
+                    continue
+                try:
+                    c = int(toks[t])
+                except ValueError:
+                    ln = _ply_ascii_locate(body, t, first_line)
+                    raise _fail(path, f"line {ln}: bad list length {toks[t].decode('latin-1')!r} in {what}") from None
+                if c < 0 or t + 1 + c > nt:
+                    raise _fail(path, f"{what} row {r}: list length {c} is negative or runs past the end")
+                cnts[name][r] = c
+                idx[name].extend(range(t + 1, t + 1 + c))
+                t += 1 + c
         for name, code, cnt in el.props:
-            ii = idx[name]
-            sel = [toks[k] for k in ii]
-            try:
-                vals = np.array(sel, dtype=np.float64)
-            except ValueError:
-                for k in ii:
-                    try:
-                        float(toks[k])
-                    except ValueError:
-                        ln = _ply_ascii_locate(path, body, k, first_line)
-                        raise _fail(path, f"line {ln}: unparsable number {toks[k].decode('latin-1')!r} in {what}") from None
-                raise
-            if code[0] != "f":
-                info = np.iinfo(code)
-                bad = np.flatnonzero((vals != np.floor(vals)) | (vals < info.min) | (vals > info.max) | ~np.isfinite(vals))
-                if bad.size:
-                    ln = _ply_ascii_locate(path, body, ii[int(bad[0])], first_line)
-                    raise _fail(path, f"line {ln}: {vals[bad[0]]!r} is not a valid {code} integer in {what}")
-                vals = vals.astype(np.int64)
+            vals = _ply_ascii_values(path, toks, idx[name], code, what, body, first_line)
             el.data[name] = _Ragged(cnts[name], vals) if cnt is not None else vals
     if t != nt:
-        ln = _ply_ascii_locate(path, body, t, first_line)
+        ln = _ply_ascii_locate(body, t, first_line)
         raise _fail(path, f"line {ln}: {nt - t} unexpected values after the last element")
 
 
@@ -842,8 +834,8 @@ def load_ply(path, basis="catmull_rom", default_radius=0.5) -> Strands:
             got = np.sort(got_key)
             if not np.array_equal(exp, got):
                 k = int(np.flatnonzero(exp != got)[0])
-                raise _fail(path, f"edge element disagrees with the strand element (sorted edge {k}: "
-                                  f"{divmod(int(got[k]), max(nv, 1))} vs {divmod(int(exp[k]), max(nv, 1))})")  # fmt: skip
+                gk, ek = divmod(int(got[k]), max(nv, 1)), divmod(int(exp[k]), max(nv, 1))
+                raise _fail(path, f"edge element disagrees with the strand element (sorted edge {k}: {gk} vs {ek})")
 
     pts = xyz[sel]
     _first_nonfinite(path, pts, "strand point", offsets)
@@ -893,13 +885,15 @@ def load_pbrt(path) -> Strands:
         raise _fail(path, f"not a UTF-8 text file ({e})") from None
     # Drop comments but not '#' inside strings; newlines stay, so do line numbers.
     text = _PBRT_STRIP.sub(lambda m: m.group(0) if m.group(0)[0] == '"' else "", text)
-    matches = None
+    cache = {}
 
     def line_of(k):
-        nonlocal matches
-        if matches is None:  # error path: token positions
-            matches = [m.start() for m in _PBRT_TOKEN.finditer(text)]
-        return text.count("\n", 0, matches[min(k, len(matches) - 1)]) + 1 if matches else 1
+        """1-based line of token k (error path: positions are found on first use)."""
+        if not cache:
+            cache["pos"] = np.array([m.start() for m in _PBRT_TOKEN.finditer(text)] or [0])
+            cache["nl"] = np.array([m.start() for m in re.finditer("\n", text)], dtype=np.int64)
+        pos = cache["pos"][min(k, cache["pos"].size - 1)]
+        return int(np.searchsorted(cache["nl"], pos)) + 1
 
     toks = _PBRT_TOKEN.findall(text)
     if '"' in toks:
@@ -970,7 +964,8 @@ def load_pbrt(path) -> Strands:
 
 
 def _pbrt_curve(path, params, start, line_of):
-    where = f"line {line_of(start)}: Shape \"curve\""
+    def where():  # only error messages need the line number
+        return f'line {line_of(start)}: Shape "curve"'
 
     def get(name, types, default=None):
         if name not in params:
@@ -1002,36 +997,36 @@ def _pbrt_curve(path, params, start, line_of):
 
     P = numbers("P", ("point3", "point"))
     if P is None:
-        raise _fail(path, f"{where} has no \"point3 P\"")
+        raise _fail(path, f"{where()} has no \"point3 P\"")
     if P.size % 3:
-        raise _fail(path, f"{where}: P has {P.size} numbers, not a multiple of 3")
+        raise _fail(path, f"{where()}: P has {P.size} numbers, not a multiple of 3")
     P = P.reshape(-1, 3)
     if not np.isfinite(P).all():
         k = int(np.flatnonzero(~np.isfinite(P).all(axis=1))[0])
-        raise _fail(path, f"{where}: control point {k} is not finite: {P[k].tolist()}")
+        raise _fail(path, f"{where()}: control point {k} is not finite: {P[k].tolist()}")
     basis = string("basis", "bezier")
     if basis not in ("bezier", "bspline"):
-        raise _fail(path, f"{where}: unsupported basis {basis!r} (bezier or bspline)")
+        raise _fail(path, f"{where()}: unsupported basis {basis!r} (bezier or bspline)")
     deg = numbers("degree", ("integer",))
     if deg is not None:
         if deg.size != 1 or deg[0] not in (2, 3):
-            raise _fail(path, f"{where}: degree must be 2 or 3, got {deg.tolist()}")
+            raise _fail(path, f"{where()}: degree must be 2 or 3, got {deg.tolist()}")
         if deg[0] == 2:
-            raise _fail(path, f"{where}: degree 2 (quadratic) curves are not supported; hairline segments are cubic")
+            raise _fail(path, f"{where()}: degree 2 (quadratic) curves are not supported; hairline segments are cubic")
     ctype = string("type", "flat")
     if ctype not in ("flat", "cylinder", "ribbon"):
-        raise _fail(path, f"{where}: unknown curve type {ctype!r}")
+        raise _fail(path, f"{where()}: unknown curve type {ctype!r}")
     n = P.shape[0]
     if basis == "bezier" and (n < 4 or (n - 1) % 3):
-        raise _fail(path, f"{where}: bezier curve has {n} control points, needs 3k+1 (k >= 1)")
+        raise _fail(path, f"{where()}: bezier curve has {n} control points, needs 3k+1 (k >= 1)")
     if basis == "bspline" and n < 4:
-        raise _fail(path, f"{where}: bspline curve has {n} control points, needs >= 4")
+        raise _fail(path, f"{where()}: bspline curve has {n} control points, needs >= 4")
     ws = {}
     for name in ("width", "width0", "width1"):
         w = numbers(name, ("float",))
         if w is not None:
             if w.size != 1 or not (np.isfinite(w[0]) and w[0] >= 0):
-                raise _fail(path, f"{where}: {name} must be one finite number >= 0, got {w.tolist()}")
+                raise _fail(path, f"{where()}: {name} must be one finite number >= 0, got {w.tolist()}")
             ws[name] = float(w[0])
     w = ws.get("width", 1.0)
     w0, w1 = ws.get("width0", w), ws.get("width1", w)
