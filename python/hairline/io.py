@@ -1060,9 +1060,9 @@ def load_mitsuba(path, basis="bspline") -> Strands:
     except UnicodeDecodeError as e:
         raise _fail(path, f"not a UTF-8 text file ({e})") from None
     lines = np.array(text.splitlines() or [""], dtype=np.str_)
-    s = np.strings.strip(lines)
-    blank = np.strings.str_len(s) == 0
-    comment = np.strings.startswith(s, "#")
+    s = np.char.strip(lines)  # np.char works on numpy 1.x and 2.x alike
+    blank = s == ""
+    comment = np.char.startswith(s, "#")
     isdata = ~blank & ~comment
     di = np.flatnonzero(isdata)  # 0-based line index of each point
     if di.size == 0:
