@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
 project(hairline VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 # Header-first core: the intersectors are an INTERFACE library that a renderer can take through
 # add_subdirectory() or find_package(hairline).
@@ -7,11 +8,25 @@ add_library(hairline INTERFACE)
 add_library(hairline::hairline ALIAS hairline)
 target_include_directories(hairline INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hairline INTERFACE cxx_std_20)
 
-option(HAIRLINE_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
+# scikit-build-core defines SKBUILD while it builds the wheel: then only the module is wanted.
+if(DEFINED SKBUILD)
+  set(HAIRLINE_WHEEL ON)
+else()
+  set(HAIRLINE_WHEEL OFF)
+endif()
+
+set(HAIRLINE_TESTS_DEFAULT OFF)
+if(PROJECT_IS_TOP_LEVEL AND NOT HAIRLINE_WHEEL)
+  set(HAIRLINE_TESTS_DEFAULT ON)
+endif()
+option(HAIRLINE_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" ${HAIRLINE_TESTS_DEFAULT})
 option(HAIRLINE_SANITIZE "Build the tests with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HAIRLINE_BUILD_PYTHON "Build the nanobind module hairline._core" ${HAIRLINE_WHEEL})
+option(HAIRLINE_INSTALL "Install the headers and a CMake package config for find_package(hairline)"
+       ${PROJECT_IS_TOP_LEVEL})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
@@ -20,4 +35,38 @@ endif()
 if(HAIRLINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+if(HAIRLINE_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  # Under scikit-build-core nanobind's config is on the prefix path; a plain CMake run asks the
+  # interpreter where nanobind lives.
+  find_package(nanobind CONFIG QUIET)
+  if(NOT nanobind_FOUND)
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
+                    OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE HAIRLINE_NANOBIND_DIR)
+    find_package(nanobind CONFIG REQUIRED PATHS "${HAIRLINE_NANOBIND_DIR}" NO_DEFAULT_PATH)
+  endif()
+  # NOMINSIZE: nanobind would otherwise compile for size (-Os); the solvers want speed.
+  nanobind_add_module(_core NOMINSIZE src/python/module.cpp)
+  target_link_libraries(_core PRIVATE hairline)
+  # -O3 but never -ffast-math: the root finders rely on IEEE semantics, NaN and inf included.
+  target_compile_options(_core PRIVATE -O3 -fno-fast-math -Wall -Wextra)
+  install(TARGETS _core LIBRARY DESTINATION hairline)
+endif()
+
+if(HAIRLINE_INSTALL AND NOT HAIRLINE_WHEEL)
+  include(CMakePackageConfigHelpers)
+  set(HAIRLINE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hairline)
+  install(TARGETS hairline EXPORT hairlineTargets)
+  install(DIRECTORY include/hairline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+  install(EXPORT hairlineTargets NAMESPACE hairline:: DESTINATION ${HAIRLINE_CMAKE_DIR})
+  configure_package_config_file(cmake/hairlineConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/hairlineConfig.cmake INSTALL_DESTINATION ${HAIRLINE_CMAKE_DIR})
+  # Header-only: the package fits any architecture.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hairlineConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hairlineConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/hairlineConfigVersion.cmake
+          DESTINATION ${HAIRLINE_CMAKE_DIR})
 endif()

@@ -1,0 +1,342 @@
+"""hairline: exact ray vs hair-segment intersection.
+
+A hair segment is a cubic Bezier centre curve p(u) with a radius r(u), both in the Bernstein
+basis, u in [0, 1]. Arrays used throughout:
+
+curves  (N, 4, 4) float64: ``curves[i, k] = (x, y, z, r)``, control point k of segment i.
+        r is a RADIUS. HAIR thickness, pbrt ``width`` and USD ``widths`` are DIAMETERS: halve
+        them. (Mitsuba curve files and Embree float4 vertices hold radii.) A control radius may
+        be negative as long as r(u) >= 0 on [0, 1]; r(u) < 0 anywhere is an error.
+rays    (N, 8) float64: ``(ox, oy, oz, tmin, dx, dy, dz, tmax)``; the ray is x(t) = o + t d for
+        t in [tmin, tmax]. d need not be unit length: t is in units of |d|. tmax may be inf.
+
+Ray i is intersected with segment i ("pairs"). A miss has t = inf (and u, v, normal NaN,
+entering False). Two solids: "round" (union of balls, always closed) and "disc" (union of
+normal-plane discs; caps "closed" or "open" at the segment ends). See SOLIDS.md.
+
+Inputs may be lists or any numeric dtype (float32 is converted to float64). Invalid input raises
+ValueError naming the argument and, for bad values, the first bad row.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+
+__all__ = [
+    "Hits",
+    "FirstHits",
+    "AllCrossings",
+    "StrandSegments",
+    "intersect_pairs",
+    "sampling_pairs",
+    "time_pairs",
+    "strands_to_segments",
+    "slides_width_to_radii",
+    "check_segments",
+    "check_rays",
+    "BASES",
+    "SOLIDS",
+]
+
+__version__ = "0.1.0"
+
+BASES = ("bezier", "bspline", "catmull_rom", "linear")
+SOLIDS = ("round", "disc")
+
+try:  # hairline.io is optional: it is written separately and may not be there yet.
+    from . import io  # noqa: F401
+except ImportError as _e:  # pragma: no cover - depends on the checkout
+    if getattr(_e, "name", None) != __name__ + ".io":
+        raise
+
+
+# --------------------------------------------------------------------------- #
+# results
+# --------------------------------------------------------------------------- #
+
+
+@dataclass(frozen=True, eq=False)  # element-wise array equality makes a generated __eq__ useless
+class Hits:
+    """Hits, one per entry.
+
+    t         (K,)   ray parameter in units of |d|; inf on a miss
+    u         (K,)   curve parameter of the crossed piece; NaN on a miss
+    v         (K,)   angle in (-pi, pi] around the tangent, 0 facing the ray; NaN on a miss
+    normal    (K, 3) outward unit normal; NaN on a miss
+    entering  (K,)   bool: the ray goes from outside to inside here
+    """
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    normal: np.ndarray
+    entering: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.t.shape[0])
+
+    @property
+    def hit(self) -> np.ndarray:
+        """(K,) bool: whether entry k is a hit (t finite)."""
+        return np.isfinite(self.t)
+
+
+@dataclass(frozen=True, eq=False)
+class FirstHits(Hits):
+    """The first crossing of ray i with segment i at or after tmin (the exit when the ray starts
+    inside), one entry per pair; t = inf where there is none in [tmin, tmax]."""
+
+
+@dataclass(frozen=True, eq=False)
+class AllCrossings:
+    """Every crossing of ray i with segment i in [tmin, tmax], in increasing t.
+
+    offsets   (N+1,) int64: the crossings of pair i are entries offsets[i]:offsets[i+1]
+    t, u, v, normal, entering: flat arrays over all crossings, as in Hits
+    """
+
+    offsets: np.ndarray
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    normal: np.ndarray
+    entering: np.ndarray
+
+    def __len__(self) -> int:
+        """The number of pairs (not of crossings)."""
+        return int(self.offsets.shape[0]) - 1
+
+    @property
+    def counts(self) -> np.ndarray:
+        """(N,) int64: crossings per pair."""
+        return np.diff(self.offsets)
+
+    def crossings_of(self, i: int) -> Hits:
+        """The crossings of pair i, in increasing t."""
+        n = len(self)
+        i = int(i)
+        if i < 0:
+            i += n
+        if not 0 <= i < n:
+            raise IndexError(f"pair index out of range for {n} pairs")
+        a, b = int(self.offsets[i]), int(self.offsets[i + 1])
+        return Hits(self.t[a:b], self.u[a:b], self.v[a:b], self.normal[a:b], self.entering[a:b])
+
+
+class StrandSegments(NamedTuple):
+    """Bezier segments converted from strands (unpacks as a 3-tuple).
+
+    segments                (M, 4, 4) float64 curves rows (x, y, z, r), r a radius
+    strand_of_segment       (M,) int64: the strand each segment comes from
+    segment_index_in_strand (M,) int64: its index within that strand
+    """
+
+    segments: np.ndarray
+    strand_of_segment: np.ndarray
+    segment_index_in_strand: np.ndarray
+
+
+# --------------------------------------------------------------------------- #
+# argument conversion
+# --------------------------------------------------------------------------- #
+
+
+def _as_array(x, name: str, dtype=np.float64) -> np.ndarray:
+    """x as a C-contiguous array of dtype, refusing what is not numbers (strings, objects,
+    complex) instead of letting numpy coerce or truncate it."""
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{name} must be an array of numbers ({e})") from None
+    kinds = "iu" if np.dtype(dtype).kind in "iu" else "fiu"
+    if a.dtype.kind not in kinds and not (a.dtype.kind == "b" and kinds == "fiu"):
+        want = "integers" if kinds == "iu" else "real numbers"
+        raise ValueError(f"{name} must be an array of {want}, got dtype {a.dtype}")
+    return np.ascontiguousarray(a, dtype=dtype)
+
+
+def _shape_str(shape) -> str:
+    return "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+
+
+def _check_shape(a: np.ndarray, name: str, tail: tuple, expected: str) -> None:
+    if a.ndim != 1 + len(tail) or a.shape[1:] != tail:
+        raise ValueError(f"{name} must have shape {expected}, got {_shape_str(a.shape)}")
+
+
+def _curves(curves) -> np.ndarray:
+    c = _as_array(curves, "curves")
+    _check_shape(c, "curves", (4, 4), "(N, 4, 4)")
+    return c
+
+
+def _rays(rays) -> np.ndarray:
+    r = _as_array(rays, "rays")
+    _check_shape(r, "rays", (8,), "(N, 8)")
+    return r
+
+
+def _pairs(curves, rays):
+    c, r = _curves(curves), _rays(rays)
+    if c.shape[0] != r.shape[0]:
+        raise ValueError(
+            f"curves has {c.shape[0]} rows but rays has {r.shape[0]}; ray i is intersected with segment i"
+        )
+    return c, r
+
+
+def _check_choice(value, name: str, choices) -> str:
+    if not isinstance(value, str) or value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {value!r}")
+    return value
+
+
+def _wrap(query: str, out):
+    if query == "any":
+        return out
+    if query == "first":
+        return FirstHits(*out)
+    return AllCrossings(*out)
+
+
+# --------------------------------------------------------------------------- #
+# API
+# --------------------------------------------------------------------------- #
+
+
+def intersect_pairs(curves, rays, solid: str = "round", caps: str = "closed", query: str = "first"):
+    """Intersect ray i with segment i, exactly.
+
+    curves: (N, 4, 4) rows (x, y, z, r) per control point, r a RADIUS (halve HAIR thickness,
+        pbrt width, USD widths: those are diameters).
+    rays: (N, 8) rows (ox, oy, oz, tmin, dx, dy, dz, tmax); t is in units of |d|.
+    solid: "round" (union of balls) or "disc" (union of normal-plane discs).
+    caps: "closed" or "open" end discs, for the disc solid ("start"/"end" close one end only);
+        the round solid is always closed and takes only "closed".
+    query: "first" -> FirstHits (t = inf on a miss); "any" -> (N,) bool, whether the ray meets
+        the solid in [tmin, tmax] (open caps: whether it crosses the surface there);
+        "all" -> AllCrossings.
+
+    Raises ValueError naming the first invalid row, e.g.
+    "curves[12]: the radius r(u) is negative somewhere on [0, 1]".
+    """
+    c, r = _pairs(curves, rays)
+    _check_choice(solid, "solid", SOLIDS)
+    _check_choice(caps, "caps", ("closed", "open", "start", "end"))
+    _check_choice(query, "query", ("first", "any", "all"))
+    return _wrap(query, _core.intersect_pairs(c, r, solid, caps, query))
+
+
+def _int_arg(value, name: str) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if not -(2**31) <= int(value) < 2**31:
+        raise ValueError(f"{name} is out of range, got {value!r}")
+    return int(value)
+
+
+def _sampling_args(n, n1, levels, eps):
+    n, n1, levels = _int_arg(n, "n"), _int_arg(n1, "n1"), _int_arg(levels, "levels")
+    try:
+        eps = float(eps)
+    except (TypeError, ValueError):
+        raise ValueError(f"eps must be a number, got {eps!r}") from None
+    return n, n1, levels, eps
+
+
+def sampling_pairs(curves, rays, n: int = 32, n1: int = 8, levels: int = 4, eps: float = 0.0, query: str = "first"):
+    """The slides' sampling method (the baseline the exact solvers are compared with): ray i
+    against the disc solid of segment i, probed at n samples, each bracket re-sampled with n1
+    points for `levels` levels; eps > 0 also re-samples near-misses 0 < g < eps. It can miss hits.
+
+    n >= 1, n1 >= 2, 0 <= levels <= 12, eps >= 0 finite (ValueError naming the argument).
+    query: "first" -> FirstHits, "any" -> (N,) bool, "all" -> AllCrossings. Layouts as in
+    intersect_pairs (r a RADIUS; t in units of |d|, inf on a miss).
+    """
+    c, r = _pairs(curves, rays)
+    _check_choice(query, "query", ("first", "any", "all"))
+    n, n1, levels, eps = _sampling_args(n, n1, levels, eps)
+    return _wrap(query, _core.sampling_pairs(c, r, n, n1, levels, eps, query))
+
+
+def time_pairs(
+    curves,
+    rays,
+    solid: str = "round",
+    caps: str = "closed",
+    query: str = "first",
+    repeats: int = 5,
+    n: int = 32,
+    n1: int = 8,
+    levels: int = 4,
+    eps: float = 0.0,
+) -> float:
+    """Best of `repeats` runs of all pairs on one thread, in nanoseconds per query.
+
+    solid: "round", "disc" or "sampling" (then n, n1, levels, eps are its parameters).
+    """
+    c, r = _pairs(curves, rays)
+    _check_choice(solid, "solid", SOLIDS + ("sampling",))
+    _check_choice(caps, "caps", ("closed", "open", "start", "end"))
+    _check_choice(query, "query", ("first", "any", "all"))
+    repeats = _int_arg(repeats, "repeats")
+    n, n1, levels, eps = _sampling_args(n, n1, levels, eps)
+    return float(_core.time_pairs(c, r, solid, caps, query, repeats, n, n1, levels, eps))
+
+
+def strands_to_segments(points, radii=None, offsets=None, basis: str | None = None) -> StrandSegments:
+    """Convert strands to Bezier segments, exactly (radii with the same matrix as the points).
+
+    points (P, 3), radii (P,) RADII (halve diameters), offsets (S+1,) int: strand s is
+    points[offsets[s]:offsets[s+1]]; basis "bezier" (3k+1 vertices, shared ends), "bspline"
+    (uniform, >= 4 vertices), "catmull_rom" (uniform, through every vertex, >= 2) or "linear".
+    An object with .points, .radii, .offsets and .basis (hairline.io.Strands) may be passed
+    alone. A converted segment whose r(u) < 0 somewhere is an error naming strand and segment.
+
+    Returns StrandSegments(segments (M, 4, 4), strand_of_segment (M,), segment_index_in_strand (M,)).
+    """
+    if radii is None and offsets is None and hasattr(points, "offsets"):
+        s = points
+        points, radii, offsets = s.points, s.radii, s.offsets
+        basis = getattr(s, "basis", None) if basis is None else basis
+    if radii is None or offsets is None:
+        raise ValueError("strands_to_segments needs points, radii and offsets (or one Strands object)")
+    if basis is None:
+        basis = "catmull_rom"
+    _check_choice(basis, "basis", BASES)
+    p = _as_array(points, "points")
+    _check_shape(p, "points", (3,), "(P, 3)")
+    rad = _as_array(radii, "radii")
+    if rad.shape != (p.shape[0],):
+        raise ValueError(f"radii must have shape ({p.shape[0]},) to match points, got {_shape_str(rad.shape)}")
+    off = _as_array(offsets, "offsets", dtype=np.int64)
+    if off.ndim != 1 or off.shape[0] < 1:
+        raise ValueError(f"offsets must have shape (S+1,), got {_shape_str(off.shape)}")
+    return StrandSegments(*_core.strands_to_segments(p, rad, off, basis))
+
+
+def slides_width_to_radii(w) -> np.ndarray:
+    """The slides' width polynomial w3 u^3 + w2 u^2(1-u) + w1 u(1-u)^2 + w0 (1-u)^3 (no binomial
+    3s) as Bernstein radii (w0, w1/3, w2/3, w3). w has shape (..., 4); so has the result.
+    If the slides' w is a width (diameter) rather than a radius, halve the result as well."""
+    a = _as_array(w, "w")
+    if a.ndim < 1 or a.shape[-1] != 4:
+        raise ValueError(f"w must have shape (..., 4), got {_shape_str(a.shape)}")
+    flat = np.ascontiguousarray(a.reshape(-1, 4))
+    return _core.slides_width_to_radii(flat).reshape(a.shape)
+
+
+def check_segments(curves) -> None:
+    """Raise ValueError naming the first invalid segment (non-finite value, or r(u) < 0 somewhere)."""
+    _core.check_segments(_curves(curves))
+
+
+def check_rays(rays) -> None:
+    """Raise ValueError naming the first invalid ray (non-finite origin, zero/NaN/inf direction,
+    tmin not finite or tmin > tmax, tmax NaN)."""
+    _core.check_rays(_rays(rays))
