@@ -22,9 +22,12 @@ namespace knobs {
 // Newton-bisection: bisection alone reaches the 2^-53 resolution of [0, 1] in 53 halvings; Newton
 // usually needs 4-6 steps. 64 bounds the loop for any input, NaN included.
 inline constexpr int kMaxRootIterations = 64;
-// Stop refining a simple root once the step is below this (global u). Half a dozen ulps of 1:
-// below that the evaluation noise of the polynomial dominates and further steps only wander.
-inline constexpr double kRootTolerance = 1e-15;
+// Stop refining a root of a piece boundary once the step is below this (global u): the t error is
+// |dt/du| times it, 1e-13 of the segment's length, far inside 1e-4 r for r down to 1e-8 L, and
+// still a few hundred ulps above the noise where the steps would only wander.
+inline constexpr double kRootTolerance = 1e-13;
+// Extrema of t(u) are stationary: an error e in u costs O(e^2) in t, so 1e-9 is ample.
+inline constexpr double kExtremumTolerance = 1e-9;
 // A subinterval whose coefficients are all below noise_floor in magnitude is indistinguishable
 // from zero and is reported as a cluster. The floor is this many ulps of the polynomial's largest
 // coefficient (its construction by products and sums rounds each term to ~1 ulp; 64 leaves room
@@ -34,6 +37,10 @@ inline constexpr double kNoiseUlps = 64.0;
 // need a few dozen even near multiple roots; the bound only stops pathological noise from
 // growing the search tree exponentially. What remains when it is hit is reported as clusters.
 inline constexpr int kMaxSubdivisions = 256;
+// Bezier clipping replaces an interval by the part where the control polygon's hull crosses zero
+// when that part is at most this fraction of it; otherwise the interval is halved. 1/2 keeps
+// every step at least as good as bisection.
+inline constexpr double kClipShrink = 0.5;
 }  // namespace knobs
 
 namespace detail {
@@ -239,45 +246,109 @@ struct RootList : SmallVec<RootSpan, Cap> {
     }
 };
 
-namespace detail {
-
-// Refines the single root of f in (0, 1) (local coordinates), given the signs of f just inside
-// both ends (sa = -sb). Newton from the control polygon's chord root, kept inside the bracket.
-template <int N>
-double refine_simple_root(const Bernstein<N>& f, int sa, double tol_local) {
-    const Bernstein<(N > 0 ? N - 1 : 0)> df = f.derivative();
-    double lo = 0.0, hi = 1.0;
-    const double c0 = f.c[0], cn = f.c[N];
-    double x = (c0 != 0.0 && cn != 0.0) ? c0 / (c0 - cn) : 0.5;
-    if (!(x > 0.0 && x < 1.0)) x = 0.5;  // also rejects NaN
+// Refines the single root of a function in the bracket (lo, hi), given the sign of the function
+// just inside lo (the sign just inside hi is the opposite). fn(x) returns {f(x), f'(x)}. Newton
+// steps from x0, bisection whenever a step would leave the bracket (or f' is 0 or NaN).
+template <class Fn>
+double refine_bracketed(Fn&& fn, double lo, double hi, int sign_lo, double x0, double tol) {
+    double x = (x0 > lo && x0 < hi) ? x0 : 0.5 * (lo + hi);  // also rejects a NaN start
+    double last_step = hi - lo, older_step = hi - lo;
     for (int it = 0; it < knobs::kMaxRootIterations; ++it) {
-        const double fx = f(x);
+        const auto [fx, dfx] = fn(x);
         if (fx == 0.0) return x;
         const int s = (fx > 0) - (fx < 0);
-        if (s == sa)
+        if (s == sign_lo)
             lo = x;
         else
             hi = x;
-        const double dfx = df(x);
-        double xn = x - fx / dfx;
-        // Newton leaves the bracket (or divides by ~0, giving inf/NaN): bisect instead. The
-        // negated comparison also catches NaN.
-        if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-        if (std::fabs(xn - x) <= tol_local || hi - lo <= tol_local) return xn;
+        const double step = fx / dfx;
+        // Converged: checked before the bracket test, since x - step may round back onto x (= a
+        // bracket end) and must not be taken for a step out of the bracket.
+        if (std::fabs(step) <= tol) return x - step;
+        double xn = x - step;
+        // Bisect where Newton would leave the bracket (or divides by 0: inf/NaN, caught by the
+        // negated comparison), or stops converging (a step not under half the one before the
+        // last, as in Numerical Recipes' rtsafe).
+        if (!(xn > lo && xn < hi) || std::fabs(step) > 0.5 * older_step) xn = 0.5 * (lo + hi);
+        older_step = last_step;
+        last_step = std::fabs(xn - x);
+        if (last_step <= tol || hi - lo <= tol) return xn;
         x = xn;
     }
     return x;
 }
 
+namespace detail {
+
+// The single root of f in (0, 1) (local coordinates) given the sign sa of f just inside 0.
+// Newton from the root of the chord of the control polygon's ends.
+template <int N>
+double refine_simple_root(const Bernstein<N>& f, int sa, double tol_local) {
+    const Bernstein<(N > 0 ? N - 1 : 0)> df = f.derivative();
+    const double c0 = f.c[0], cn = f.c[N];
+    const double x0 = (c0 != 0.0 && cn != 0.0) ? c0 / (c0 - cn) : 0.5;
+    return refine_bracketed([&](double x) { return std::pair{f(x), df(x)}; }, 0.0, 1.0, sa, x0, tol_local);
+}
+
+// The smallest t at which the control polygon's convex hull reaches v >= 0, for control values
+// v_0..v_N at t_i = i/N (2.0 if it never does). The hull's upper boundary leaves point i along the
+// steepest edge to a later point; walking those edges until one ends at v >= 0 finds where the
+// boundary crosses zero. Usually one step of O(N).
+template <int N>
+double leftmost_nonnegative(const std::array<double, N + 1>& v) {
+    if (v[0] >= 0.0) return 0.0;
+    int i = 0;
+    while (i < N) {
+        int best = -1;
+        double slope = -std::numeric_limits<double>::infinity();
+        for (int j = i + 1; j <= N; ++j) {
+            const double sj = (v[j] - v[i]) / double(j - i);
+            if (sj >= slope) {  // ties: the farther point, so the walk never stalls on a collinear run
+                slope = sj;
+                best = j;
+            }
+        }
+        if (best < 0 || !(slope > 0.0)) return 2.0;  // the upper hull only descends: never reaches 0
+        if (v[best] >= 0.0) return (double(i) + (-v[i]) / slope) / N;
+        i = best;
+    }
+    return 2.0;
+}
+
 }  // namespace detail
+
+// The t-range (local, within [0, 1]) outside which f provably stays outside [lo_level, hi_level]:
+// the hull of the control polygon meets the band only there. Empty (first > second) when it does
+// nowhere. Bezier clipping (Sederberg and Nishita 1990).
+template <int N>
+std::pair<double, double> band_range(const Bernstein<N>& f, double lo_level, double hi_level) {
+    if constexpr (N == 0) {
+        return (f.c[0] >= lo_level && f.c[0] <= hi_level) ? std::pair{0.0, 1.0} : std::pair{1.0, 0.0};
+    } else {
+        // Four walks: {f >= lo} and {f <= hi}, each from the left and (mirrored) from the right.
+        std::array<double, N + 1> above, below, above_r, below_r;
+        for (int i = 0; i <= N; ++i) {
+            above[i] = f.c[i] - lo_level;
+            below[i] = hi_level - f.c[i];
+            above_r[N - i] = above[i];
+            below_r[N - i] = below[i];
+        }
+        const double l0 = detail::leftmost_nonnegative<N>(above), l1 = detail::leftmost_nonnegative<N>(below);
+        const double r0 = detail::leftmost_nonnegative<N>(above_r), r1 = detail::leftmost_nonnegative<N>(below_r);
+        const double lo = std::max(l0, l1), hi = 1.0 - std::max(r0, r1);
+        // Negated: NaN anywhere gives an empty range.
+        if (!(lo <= 1.0 && hi >= 0.0)) return {1.0, 0.0};
+        return {lo, hi};
+    }
+}
 
 // Isolates the real roots of f (given in Bernstein form on the global interval [a, b]) and appends
 // them to out in increasing order. noise_floor: coefficients below it in magnitude count as zero
 // (pass 0 for none). cluster_width: a subinterval narrower than this that still shows V >= 2 is
-// reported as a cluster.
+// reported as a cluster. tolerance: refinement stops at this step size (in the units of a, b).
 template <int N, int Cap>
 void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, double cluster_width,
-                RootList<Cap>& out) {
+                RootList<Cap>& out, double tolerance = knobs::kRootTolerance) {
     struct Item {
         Bernstein<N> p;
         double lo, hi;
@@ -306,7 +377,7 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
                     break;
                 }
             const double w = it.hi - it.lo;
-            const double t = detail::refine_simple_root(p, sa, knobs::kRootTolerance / w);
+            const double t = detail::refine_simple_root(p, sa, tolerance / w);
             const double u = it.lo + w * t;
             out.add({u, u, false});
         } else if (v >= 2) {
@@ -315,6 +386,15 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
                 out.add({it.lo, it.hi, true});
             } else {
                 ++subdivisions;
+                // Bezier clipping: the roots lie where the hull crosses zero. When that range is
+                // small, continue on it alone; otherwise halve.
+                const auto [t0, t1] = band_range(p, 0.0, 0.0);
+                if (t1 - t0 <= knobs::kClipShrink) {
+                    if (t1 < t0) continue;  // the hull misses zero: no roots (unreachable when V >= 2)
+                    Item sub{p.restrict(t0, t1), it.lo + w * t0, t1 >= 1.0 ? it.hi : it.lo + w * t1};
+                    stack[top++] = sub;
+                    continue;
+                }
                 const double mid = it.lo + 0.5 * w;
                 Item left{{}, it.lo, mid}, right{{}, mid, it.hi};
                 p.split(0.5, left.p, right.p);

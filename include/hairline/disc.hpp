@@ -74,8 +74,9 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u) {
 }
 
 // Adds the chord of disc u0 when the ray lies in its plane (z' = W = 0 there) and meets it.
-inline void add_chord(const LocalSegment& l, const Polys& p, double u0, Intervals& out) {
-    if (!(std::fabs(p.W(u0)) <= p.noise_W)) return;
+// w_tol: how far from 0 W(u0) may be and still count as 0 (u0 is a computed root).
+inline void add_chord(const LocalSegment& l, const Polys& p, double u0, double w_tol, Intervals& out) {
+    if (!(std::fabs(p.W(u0)) <= w_tol)) return;
     const double d = p.D(u0);
     if (!(d >= 0.0)) return;
     const double z = l.z(u0), sq = std::sqrt(d);
@@ -95,7 +96,7 @@ inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
         // lying in its plane, where W = 0.
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth, wr);
-        for (const RootSpan& r : wr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), out);
+        for (const RootSpan& r : wr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), kInfinity, out);
         return out;
     }
 
@@ -128,7 +129,7 @@ inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
                 consider(k.hi, end_kind(k.hi));
                 if (k.hi > k.lo) {
                     RootList<16> ext;
-                    find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth, ext);
+                    find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth, ext, ::hairline::knobs::kExtremumTolerance);
                     for (const RootSpan& r : ext) {
                         consider(r.lo, BoundaryKind::fold);
                         if (r.cluster) {
@@ -149,7 +150,9 @@ inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
     // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.
     RootList<4> zr;
     find_roots(p.zp, 0.0, 1.0, p.noise_zp, knobs::kPieceClusterWidth, zr);
-    for (const RootSpan& r : zr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), out);
+    // u0 is within the root tolerance of z''s root, so W(u0) is within that times |W'| of W there.
+    const double w_tol = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
+    for (const RootSpan& r : zr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), w_tol, out);
     return out;
 }
 

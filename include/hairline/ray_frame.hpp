@@ -86,6 +86,103 @@ inline bool hull_misses(const LocalSegment& l, const RayFrame& f) {
     return false;
 }
 
+namespace knobs {
+// Range clipping stops once a pass removes less than this fraction of the remaining u-range;
+// the range is then split (if the hull still pokes out of the band) or handed to the solver.
+inline constexpr double kRangeClipProgress = 0.3;
+// At most this many halvings of the u-range before the solver takes what is left; each level
+// can separate two passes of the ray near the curve (a U-shaped segment seen end-on).
+inline constexpr int kMaxRangeSplits = 3;
+// Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
+inline constexpr int kMaxClipPasses = 8;
+}  // namespace knobs
+
+// A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
+// u = a + (b - a) t).
+struct SubRange {
+    LocalSegment l;
+    double a = 0.0, b = 1.0;
+    double u_of(double t) const { return t >= 1.0 ? b : a + (b - a) * t; }
+};
+
+inline LocalSegment restrict(const LocalSegment& l, double t0, double t1) {
+    LocalSegment o;
+    o.x = l.x.restrict(t0, t1);
+    o.y = l.y.restrict(t0, t1);
+    o.z = l.z.restrict(t0, t1);
+    o.r = l.r.restrict(t0, t1);
+    o.rmax = o.r.max_coeff();
+    return o;
+}
+
+// The parts of [0, 1] where the ray can come within r(u) of p(u) for s in [smin, smax]: u-ranges
+// outside which |x|, |y| > max r or z is farther than max r from the range are cut away by
+// Bezier clipping on the cubics, which is cheap and conservative (a solid point needs
+// |x(u)|, |y(u)| <= r(u) and z(u) within r(u) of the ray point). Both solids lie in the balls.
+template <int Cap>
+void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<SubRange, Cap>& out) {
+    struct Item {
+        SubRange r;
+        int depth;
+    };
+    Item stack[knobs::kMaxRangeSplits + 2];
+    int top = 0;
+    stack[top++] = {{whole, 0.0, 1.0}, 0};
+    while (top > 0) {
+        Item it = stack[--top];
+        SubRange& r = it.r;
+        bool empty = false, stalled_at_once = false;
+        for (int pass = 0; pass < knobs::kMaxClipPasses; ++pass) {
+            const double rm = r.l.r.max_coeff();
+            if (!(rm >= 0.0)) {  // r < 0 throughout: no solid here (invalid input lands here too)
+                empty = true;
+                break;
+            }
+            auto [t0, t1] = band_range(r.l.x, -rm, rm);
+            const auto [y0, y1] = band_range(r.l.y, -rm, rm);
+            const auto [z0, z1] = band_range(r.l.z, f.smin - rm, f.smax + rm);
+            t0 = std::max(t0, std::max(y0, z0));
+            t1 = std::min(t1, std::min(y1, z1));
+            if (!(t1 >= t0)) {  // negated: NaN coefficients count as empty too
+                empty = true;
+                break;
+            }
+            t0 = std::max(t0, 0.0);
+            t1 = std::min(t1, 1.0);
+            if (t1 - t0 > 1.0 - knobs::kRangeClipProgress) {
+                // No progress. If none was made at all and the hull pokes out of the bands, the ray
+                // may pass the curve at two places (the clip keeps everything between them):
+                // splitting separates them. Otherwise the range is as tight as clipping gets.
+                stalled_at_once = pass == 0 && !(r.l.x.min_coeff() >= -rm && r.l.x.max_coeff() <= rm &&
+                                                 r.l.y.min_coeff() >= -rm && r.l.y.max_coeff() <= rm);
+                break;
+            }
+            const double a = r.a, w = r.b - r.a;
+            r.l = restrict(r.l, t0, t1);
+            r.b = t1 >= 1.0 ? r.b : a + w * t1;
+            r.a = a + w * t0;
+            if (!(r.b > r.a)) break;
+        }
+        if (empty) continue;
+        if (stalled_at_once && it.depth < knobs::kMaxRangeSplits && top + 2 <= knobs::kMaxRangeSplits + 2 && !out.full()) {
+            const double mid = 0.5 * (r.a + r.b);
+            Item L{{restrict(r.l, 0.0, 0.5), r.a, mid}, it.depth + 1};
+            Item R{{restrict(r.l, 0.5, 1.0), mid, r.b}, it.depth + 1};
+            stack[top++] = R;
+            stack[top++] = L;
+            continue;
+        }
+        if (out.full()) {
+            // Cannot happen with Cap >= 2^kMaxRangeSplits; kept so that no range is ever dropped.
+            SubRange& last = out.back();
+            last.l = restrict(whole, last.a, r.b);
+            last.b = r.b;
+            continue;
+        }
+        out.push_back(r);
+    }
+}
+
 // A usable unit tangent at u: p'(u), or where it vanishes (a cusp, or P0 == P1 at an end) p''(u),
 // or as a last resort the chord; (0, 0, 0) only for a segment that is a single point.
 inline Vec3 unit_tangent(const LocalSegment& l, double u) {

@@ -31,7 +31,7 @@ inline constexpr double kExtremumClusterWidth = 0x1p-24;
 
 using Intervals = IntervalList<12>;
 
-// The polynomials of one ray-segment pair, built once and shared by the queries.
+// D on a sub-range, in its local parameter.
 struct Polys {
     Bernstein<6> D;
     double noise_D = 0.0;
@@ -45,48 +45,94 @@ inline Polys make_polys(const LocalSegment& l) {
     return p;
 }
 
-// The unmerged intervals (local s) in which the ray line is inside the solid. Not clipped to
-// [smin, smax]: callers clip, so that the same intervals serve every query.
-inline Intervals intervals(const LocalSegment& l, const Polys& p) {
-    Intervals out;
-    if (p.D.max_coeff() < 0.0) return out;  // every ball misses the line
+namespace detail {
+
+// lo(t) = z - sqrt(D) is smallest, hi(t) = z + sqrt(D) largest, on the piece [k.lo, k.hi] (local t
+// of the sub-range) at its ends or at roots of E. Calls consider(t) for every candidate.
+template <class Consider>
+void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, Consider&& consider) {
+    consider(k.lo);
+    consider(k.hi);
+    if (!(k.hi > k.lo)) return;
+    // E on the piece, built from the cubics restricted to it (tighter than restricting E).
+    const LocalSegment lk = restrict(l, k.lo, k.hi);
+    const Polys pk = make_polys(lk);
+    const Bernstein<2> zp = lk.z.derivative();
+    const Bernstein<5> Dp = pk.D.derivative();
+    const Bernstein<4> zp2 = zp * zp;
+    const Bernstein<10> E = 4.0 * (zp2 * pk.D) - Dp * Dp;
+    const double w = k.hi - k.lo;
+    auto to_range = [&](double t) { return k.lo + w * t; };
+
+    // The usual piece: D = 0 at both ends, rising at the first and falling at the last. There
+    // lo' runs from -inf to +inf and hi' from +inf to -inf, so each has a root; if E (whose roots
+    // are the roots of both) has only 2 sign variations, each has exactly one. Newton on lo' and
+    // hi' themselves then finds them even when they are very close (a ray nearly perpendicular to
+    // the hair), where isolating two close roots of E would take many subdivisions.
+    if (E.sign_variations() == 2 && pk.D.c[0] <= pk.noise_D && pk.D.c[6] <= pk.noise_D && Dp.c[0] > 0.0 &&
+        Dp.c[5] < 0.0) {
+        const Bernstein<4> Dpp = Dp.derivative();
+        const Bernstein<1> zpp = zp.derivative();
+        for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
+            auto fn = [&](double t) {
+                const double d = pk.D(t), dp = Dp(t);
+                if (!(d > 0.0)) return std::pair{side * dp, std::numeric_limits<double>::quiet_NaN()};
+                const double sq = std::sqrt(d);
+                const double f = zp(t) + side * dp / (2.0 * sq);
+                const double df = zpp(t) + side * (Dpp(t) / (2.0 * sq) - dp * dp / (4.0 * d * sq));
+                return std::pair{f, df};
+            };
+            const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, 0.5, ::hairline::knobs::kExtremumTolerance / w);
+            consider(to_range(t));
+        }
+        return;
+    }
+    const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+                           (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + pk.noise_D);
+    RootList<24> ext;
+    find_roots(E, 0.0, 1.0, noise_E, knobs::kExtremumClusterWidth / w, ext, ::hairline::knobs::kExtremumTolerance / w);
+    for (const RootSpan& r : ext) {
+        consider(to_range(r.lo));
+        if (r.cluster) {
+            consider(to_range(0.5 * (r.lo + r.hi)));
+            consider(to_range(r.hi));
+        }
+    }
+}
+
+}  // namespace detail
+
+// Appends the unmerged intervals (local s) in which the ray line is inside the part of the solid
+// over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
+// serve every query.
+template <int Cap>
+void range_intervals(const SubRange& sr, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    const Polys p = make_polys(l);
+    if (p.D.max_coeff() < 0.0) return;  // every ball misses the line
+    const double width = sr.b - sr.a;
     RootList<24> roots;
-    find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth, roots);
+    find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth / width, roots);
     SmallVec<Span, 12> pieces;
     nonnegative_spans(p.D, roots, pieces);
-    if (pieces.empty()) return out;
-
-    const Bernstein<2> zp = l.z.derivative();
-    const Bernstein<5> Dp = p.D.derivative();
-    const Bernstein<4> zp2 = zp * zp;
-    const Bernstein<10> E = 4.0 * (zp2 * p.D) - Dp * Dp;
-    const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                           (4.0 * zp2.max_abs_coeff() * p.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + p.noise_D);
-
     for (const Span& k : pieces) {
-        Boundary lo{kInfinity, k.lo, BoundaryKind::ball}, hi{-kInfinity, k.lo, BoundaryKind::ball};
-        auto consider = [&](double u) {
-            const double d = p.D(u);
+        Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::ball}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::ball};
+        detail::extremum_candidates(l, p, k, [&](double t) {
+            const double d = p.D(t);
             const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
-            const double z = l.z(u);
-            if (z - sq < lo.s) lo = {z - sq, u, BoundaryKind::ball};
-            if (z + sq > hi.s) hi = {z + sq, u, BoundaryKind::ball};
-        };
-        consider(k.lo);
-        consider(k.hi);
-        if (k.hi > k.lo) {
-            RootList<24> ext;
-            find_roots(E.restrict(k.lo, k.hi), k.lo, k.hi, noise_E, knobs::kExtremumClusterWidth, ext);
-            for (const RootSpan& r : ext) {
-                consider(r.lo);
-                if (r.cluster) {
-                    consider(0.5 * (r.lo + r.hi));
-                    consider(r.hi);
-                }
-            }
-        }
+            const double z = l.z(t);
+            if (z - sq < lo.s) lo = {z - sq, sr.u_of(t), BoundaryKind::ball};
+            if (z + sq > hi.s) hi = {z + sq, sr.u_of(t), BoundaryKind::ball};
+        });
         out.push_back({lo, hi});
     }
+}
+
+inline Intervals intervals(const LocalSegment& l, const RayFrame& f) {
+    Intervals out;
+    SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)> ranges;
+    candidate_ranges(l, f, ranges);
+    for (const SubRange& r : ranges) range_intervals(r, out);
     return out;
 }
 
@@ -124,7 +170,7 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return std::nullopt;
-    Intervals iv = intervals(p.l, make_polys(p.l));
+    Intervals iv = intervals(p.l, p.f);
     merge_intervals(iv);
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -135,7 +181,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
 inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return {};
-    Intervals iv = intervals(p.l, make_polys(p.l));
+    Intervals iv = intervals(p.l, p.f);
     merge_intervals(iv);
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -146,18 +192,23 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
 inline bool any_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return false;
-    const Polys polys = make_polys(p.l);
-    if (polys.D.max_coeff() < 0.0) return false;
-    // A witness ends the search: if D(u) >= 0 the chord of ball u is centred at z(u), so z(u) in
-    // [smin, smax] puts a point of the range inside ball u. Try the control abscissae first,
-    // where the coefficients say D is largest.
-    for (int k = 0; k <= 6; ++k) {
-        if (polys.D.c[k] < 0.0) continue;
-        const double u = k / 6.0;
-        const double z = p.l.z(u);
-        if (z >= p.f.smin && z <= p.f.smax && polys.D(u) >= 0.0) return true;
+    SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)> ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    Intervals iv;
+    for (const SubRange& r : ranges) {
+        // A witness ends the search: if D(t) >= 0 the chord of ball t is centred at z(t), so z(t)
+        // in [smin, smax] puts a point of the range inside ball t. Try the control abscissae,
+        // where the coefficients say D is largest, before solving.
+        const Polys polys = make_polys(r.l);
+        if (polys.D.max_coeff() < 0.0) continue;
+        for (int k = 0; k <= 6; ++k) {
+            if (polys.D.c[k] < 0.0) continue;
+            const double t = k / 6.0;
+            const double z = r.l.z(t);
+            if (z >= p.f.smin && z <= p.f.smax && polys.D(t) >= 0.0) return true;
+        }
+        range_intervals(r, iv);
     }
-    Intervals iv = intervals(p.l, polys);
     merge_intervals(iv);
     return blocks(iv, p.f.smin, p.f.smax, true);
 }
