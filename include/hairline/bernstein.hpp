@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace hairline {
 
@@ -58,6 +59,13 @@ inline constexpr auto kBinomial = [] {
         for (int k = 0; k <= n; ++k) t[n][k] = binomial_slow(n, k);
     return t;
 }();
+// Multiplying by these is cheaper than dividing by the binomials (1/C is rounded once).
+inline constexpr auto kInverseBinomial = [] {
+    std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> t{};
+    for (int n = 0; n <= kMaxDegree; ++n)
+        for (int k = 0; k <= n; ++k) t[n][k] = 1.0 / binomial_slow(n, k);
+    return t;
+}();
 }  // namespace detail
 
 constexpr double binomial(int n, int k) {
@@ -68,7 +76,9 @@ template <int N>
 struct Bernstein {
     static_assert(N >= 0 && N <= detail::kMaxDegree, "degree out of the supported range");
     static constexpr int degree = N;
-    std::array<double, N + 1> c{};
+    // Left uninitialised on purpose: solvers keep stacks of these, and zeroing them dominated the
+    // cost of a root search. Every constructor path below writes all coefficients.
+    std::array<double, N + 1> c;
 
     // O(N) evaluation: f(u) = (1-u)^N * sum C(N,i) c_i s^i with s = u/(1-u) for u <= 1/2, and the
     // mirrored form for u > 1/2, so that |s| <= 1 and Horner's rule is stable.
@@ -130,17 +140,21 @@ struct Bernstein {
         }
     }
 
+    // In-place one-sided de Casteljau: keep only the part on [0, t], or only the part on [t, 1].
+    void keep_left(double t) {
+        for (int k = 1; k <= N; ++k)
+            for (int i = N; i >= k; --i) c[i] = c[i - 1] + t * (c[i] - c[i - 1]);
+    }
+    void keep_right(double t) {
+        for (int k = 1; k <= N; ++k)
+            for (int i = 0; i <= N - k; ++i) c[i] = c[i] + t * (c[i + 1] - c[i]);
+    }
+
     // The same polynomial re-expressed on the sub-interval [a, b] of the current interval.
     Bernstein restrict(double a, double b) const {
-        if (a <= 0.0 && b >= 1.0) return *this;
-        Bernstein left, right, out;
-        if (b >= 1.0) {
-            split(a, left, out);
-            return out;
-        }
-        split(b, left, right);
-        if (a <= 0.0) return left;
-        left.split(a / b, right, out);
+        Bernstein out = *this;
+        if (a > 0.0) out.keep_right(a);
+        if (b < 1.0) out.keep_left(a > 0.0 ? (b - a) / (1.0 - a) : b);
         return out;
     }
 
@@ -148,6 +162,8 @@ struct Bernstein {
         Bernstein<(N > 0 ? N - 1 : 0)> d;
         if constexpr (N > 0)
             for (int i = 0; i < N; ++i) d.c[i] = N * (c[i + 1] - c[i]);
+        else
+            d.c[0] = 0.0;
         return d;
     }
 
@@ -170,11 +186,12 @@ template <int N, int M>
 Bernstein<N + M> operator*(const Bernstein<N>& a, const Bernstein<M>& b) {
     // Product rule of the basis: B_i^N B_j^M = C(N,i) C(M,j) / C(N+M,i+j) B_{i+j}^{N+M}.
     Bernstein<N + M> out;
+    out.c.fill(0.0);
     for (int i = 0; i <= N; ++i) {
         const double ai = a.c[i] * binomial(N, i);
         for (int j = 0; j <= M; ++j) out.c[i + j] += ai * binomial(M, j) * b.c[j];
     }
-    for (int k = 0; k <= N + M; ++k) out.c[k] /= binomial(N + M, k);
+    for (int k = 0; k <= N + M; ++k) out.c[k] *= detail::kInverseBinomial[N + M][k];
     return out;
 }
 
@@ -202,10 +219,16 @@ struct RootSpan {
     bool cluster;
 };
 
+// A fixed-capacity vector that does not construct its unused slots (the solvers create several
+// per query; initialising every slot cost more than the work).
 template <class T, int Cap>
 struct SmallVec {
-    std::array<T, Cap> items;
+    static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+    union {
+        T items[Cap];
+    };
     int count = 0;
+    SmallVec() {}
     static constexpr int capacity = Cap;
     bool full() const { return count >= Cap; }
     void push_back(const T& x) {
@@ -217,10 +240,10 @@ struct SmallVec {
     T& operator[](int i) { return items[i]; }
     const T& operator[](int i) const { return items[i]; }
     T& back() { return items[count - 1]; }
-    const T* begin() const { return items.data(); }
-    const T* end() const { return items.data() + count; }
-    T* begin() { return items.data(); }
-    T* end() { return items.data() + count; }
+    const T* begin() const { return items; }
+    const T* end() const { return items + count; }
+    T* begin() { return items; }
+    T* end() { return items + count; }
 };
 
 template <int Cap>
@@ -315,6 +338,31 @@ double leftmost_nonnegative(const std::array<double, N + 1>& v) {
     return 2.0;
 }
 
+// V == 2 with both end coefficients of one sign: if p has the other sign at the abscissa k/N of
+// its most opposite coefficient, each side of it holds a sign change, and with at most 2 roots
+// in all (Descartes) exactly one root each: both are refined at once, without subdividing. This
+// is the usual shape of D and N on a clipped range (the ray enters and leaves one piece).
+template <int N, class Out>
+bool split_at_peak(const Bernstein<N>& p, double a, double b, double tolerance, Out& out) {
+    const double c0 = p.c[0], cn = p.c[N];
+    if (!((c0 > 0 && cn > 0) || (c0 < 0 && cn < 0))) return false;
+    const int se = c0 > 0 ? 1 : -1;
+    int k = 1;
+    for (int i = 2; i < N; ++i)
+        if (se * p.c[i] < se * p.c[k]) k = i;
+    const double tk = double(k) / N;
+    const double fk = p(tk);
+    if (!(se * fk < 0.0)) return false;
+    const Bernstein<(N > 0 ? N - 1 : 0)> dp = p.derivative();
+    auto fn = [&](double x) { return std::pair{p(x), dp(x)}; };
+    const double w = b - a, tol = tolerance / w;
+    const double t1 = refine_bracketed(fn, 0.0, tk, se, tk * c0 / (c0 - fk), tol);
+    const double t2 = refine_bracketed(fn, tk, 1.0, -se, tk + (1.0 - tk) * fk / (fk - cn), tol);
+    out.add({a + w * t1, a + w * t1, false});
+    out.add({a + w * t2, a + w * t2, false});
+    return true;
+}
+
 }  // namespace detail
 
 // The t-range (local, within [0, 1]) outside which f provably stays outside [lo_level, hi_level]:
@@ -380,6 +428,8 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
             const double t = detail::refine_simple_root(p, sa, tolerance / w);
             const double u = it.lo + w * t;
             out.add({u, u, false});
+        } else if (v == 2 && detail::split_at_peak(p, it.lo, it.hi, tolerance, out)) {
+            // two simple roots, one each side of a control abscissa where p has the other sign
         } else if (v >= 2) {
             const double w = it.hi - it.lo;
             if (w <= cluster_width || top >= 64 || subdivisions >= knobs::kMaxSubdivisions) {

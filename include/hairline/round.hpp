@@ -49,15 +49,16 @@ namespace detail {
 
 // lo(t) = z - sqrt(D) is smallest, hi(t) = z + sqrt(D) largest, on the piece [k.lo, k.hi] (local t
 // of the sub-range) at its ends or at roots of E. Calls consider(t) for every candidate.
+// need_hi = false skips the root of hi' where it is solved for on its own: the interval's hi is
+// then only a lower bound (first_hit uses that when every interval starts after smin).
 template <class Consider>
-void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, Consider&& consider) {
+void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, bool need_hi, Consider&& consider) {
     consider(k.lo);
     consider(k.hi);
     if (!(k.hi > k.lo)) return;
-    // E on the piece, built from the cubics restricted to it (tighter than restricting E).
-    const LocalSegment lk = restrict(l, k.lo, k.hi);
-    const Polys pk = make_polys(lk);
-    const Bernstein<2> zp = lk.z.derivative();
+    // E on the piece, from D and z restricted to it (tighter than restricting E itself).
+    const Polys pk{p.D.restrict(k.lo, k.hi), p.noise_D};
+    const Bernstein<2> zp = l.z.restrict(k.lo, k.hi).derivative();
     const Bernstein<5> Dp = pk.D.derivative();
     const Bernstein<4> zp2 = zp * zp;
     const Bernstein<10> E = 4.0 * (zp2 * pk.D) - Dp * Dp;
@@ -74,6 +75,7 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, C
         const Bernstein<4> Dpp = Dp.derivative();
         const Bernstein<1> zpp = zp.derivative();
         for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
+            if (side > 0 && !need_hi) break;
             auto fn = [&](double t) {
                 const double d = pk.D(t), dp = Dp(t);
                 if (!(d > 0.0)) return std::pair{side * dp, std::numeric_limits<double>::quiet_NaN()};
@@ -106,7 +108,7 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, C
 // over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
 // serve every query.
 template <int Cap>
-void range_intervals(const SubRange& sr, IntervalList<Cap>& out) {
+void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = true) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
     if (p.D.max_coeff() < 0.0) return;  // every ball misses the line
@@ -117,7 +119,7 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out) {
     nonnegative_spans(p.D, roots, pieces);
     for (const Span& k : pieces) {
         Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::ball}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::ball};
-        detail::extremum_candidates(l, p, k, [&](double t) {
+        detail::extremum_candidates(l, p, k, need_hi, [&](double t) {
             const double d = p.D(t);
             const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
             const double z = l.z(t);
@@ -128,11 +130,11 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out) {
     }
 }
 
-inline Intervals intervals(const LocalSegment& l, const RayFrame& f) {
+using Ranges = SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)>;
+
+inline Intervals intervals(const Ranges& ranges, bool need_hi = true) {
     Intervals out;
-    SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)> ranges;
-    candidate_ranges(l, f, ranges);
-    for (const SubRange& r : ranges) range_intervals(r, out);
+    for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
     return out;
 }
 
@@ -170,7 +172,20 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return std::nullopt;
-    Intervals iv = intervals(p.l, p.f);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    // Where every interval starts at or after smin (the ray starts outside: primary and shadow
+    // rays), the first crossing is the smallest entry and no exit needs solving for.
+    const Intervals entries = intervals(ranges, false);
+    if (entries.empty()) return std::nullopt;
+    const Interval* first = &entries[0];
+    for (const Interval& iv : entries)
+        if (iv.lo.s < first->lo.s) first = &iv;
+    if (first->lo.s >= p.f.smin) {
+        if (!(first->lo.s <= p.f.smax)) return std::nullopt;
+        return make_hit(p.l, p.f, first->lo, true);
+    }
+    Intervals iv = intervals(ranges);
     merge_intervals(iv);
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -181,7 +196,9 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
 inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return {};
-    Intervals iv = intervals(p.l, p.f);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    Intervals iv = intervals(ranges);
     merge_intervals(iv);
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -192,7 +209,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
 inline bool any_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return false;
-    SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)> ranges;
+    Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv;
     for (const SubRange& r : ranges) {
