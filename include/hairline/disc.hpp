@@ -73,36 +73,42 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u) {
     return z + off;
 }
 
-// Adds the chord of disc u0 when the ray lies in its plane (z' = W = 0 there) and meets it.
-// w_tol: how far from 0 W(u0) may be and still count as 0 (u0 is a computed root).
-inline void add_chord(const LocalSegment& l, const Polys& p, double u0, double w_tol, Intervals& out) {
-    if (!(std::fabs(p.W(u0)) <= w_tol)) return;
-    const double d = p.D(u0);
+// Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0
+// there) and meets it. w_tol: how far from 0 W(t0) may be and still count as 0 (t0 is a computed
+// root).
+template <int Cap>
+void add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, IntervalList<Cap>& out) {
+    if (!(std::fabs(p.W(t0)) <= w_tol)) return;
+    const double d = p.D(t0);
     if (!(d >= 0.0)) return;
-    const double z = l.z(u0), sq = std::sqrt(d);
-    out.push_back({{z - sq, u0, BoundaryKind::rim}, {z + sq, u0, BoundaryKind::rim}});
+    const double z = sr.l.z(t0), sq = std::sqrt(d);
+    out.push_back({{z - sq, sr.u_of(t0), BoundaryKind::rim}, {z + sq, sr.u_of(t0), BoundaryKind::rim}});
 }
 
 }  // namespace detail
 
-// The unmerged intervals (local s) of the ray line inside the solid; ends that lie on an open cap
-// are marked not reportable. Not clipped to [smin, smax].
-inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
-    Intervals out;
-    if (p.D.max_coeff() < 0.0) return out;  // the discs lie inside the balls: nothing to meet
+// Appends the unmerged intervals (local s) of the ray line inside the part of the solid over one
+// sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
+// Polynomials are in the sub-range's local t; boundaries carry the segment's u.
+template <int Cap>
+void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    const Polys p = make_polys(l);
+    if (p.D.max_coeff() < 0.0) return;  // the discs lie inside the balls: nothing to meet
+    const double width = sr.b - sr.a;
 
     if (p.zp.max_abs_coeff() <= p.noise_zp) {
         // z' == 0: every normal plane contains the ray direction, so the ray meets a disc only by
         // lying in its plane, where W = 0.
         RootList<8> wr;
-        find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth, wr);
-        for (const RootSpan& r : wr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), kInfinity, out);
-        return out;
+        find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth / width, wr);
+        for (const RootSpan& r : wr) detail::add_chord(sr, p, 0.5 * (r.lo + r.hi), kInfinity, out);
+        return;
     }
 
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
-        find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth, roots);
+        find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
         SmallVec<Span, 12> pieces;
         nonnegative_spans(-1.0 * p.N, roots, pieces);
         if (!pieces.empty()) {
@@ -113,23 +119,24 @@ inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
                                    (std::pow(p.zp.max_abs_coeff(), 3) + Wp.max_abs_coeff() * p.zp.max_abs_coeff() +
                                     p.W.max_abs_coeff() * zpp.max_abs_coeff());
             for (const Span& k : pieces) {
-                Boundary lo{kInfinity, k.lo, BoundaryKind::rim}, hi{-kInfinity, k.lo, BoundaryKind::rim};
-                auto consider = [&](double u, BoundaryKind kind) {
-                    const double s = detail::s_at(l, p, u);
-                    if (s < lo.s) lo = {s, u, kind};
-                    if (s > hi.s) hi = {s, u, kind};
+                Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
+                auto consider = [&](double t, BoundaryKind kind) {
+                    const double s = detail::s_at(l, p, t);
+                    if (s < lo.s) lo = {s, sr.u_of(t), kind};
+                    if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
                 // A piece that reaches an end of the segment with N < 0 there crosses the end disc.
-                auto end_kind = [&](double u) {
-                    if (u == 0.0 && p.N.c[0] < 0.0) return BoundaryKind::cap0;
-                    if (u == 1.0 && p.N.c[10] < 0.0) return BoundaryKind::cap1;
+                auto end_kind = [&](double t) {
+                    if (t == 0.0 && sr.a == 0.0 && p.N.c[0] < 0.0) return BoundaryKind::cap0;
+                    if (t == 1.0 && sr.b == 1.0 && p.N.c[10] < 0.0) return BoundaryKind::cap1;
                     return BoundaryKind::rim;
                 };
                 consider(k.lo, end_kind(k.lo));
                 consider(k.hi, end_kind(k.hi));
                 if (k.hi > k.lo) {
                     RootList<16> ext;
-                    find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth, ext, ::hairline::knobs::kExtremumTolerance);
+                    find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,
+                               ::hairline::knobs::kExtremumTolerance / width);
                     for (const RootSpan& r : ext) {
                         consider(r.lo, BoundaryKind::fold);
                         if (r.cluster) {
@@ -149,10 +156,17 @@ inline Intervals intervals(const LocalSegment& l, const Polys& p, Caps caps) {
 
     // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.
     RootList<4> zr;
-    find_roots(p.zp, 0.0, 1.0, p.noise_zp, knobs::kPieceClusterWidth, zr);
+    find_roots(p.zp, 0.0, 1.0, p.noise_zp, knobs::kPieceClusterWidth / width, zr);
     // u0 is within the root tolerance of z''s root, so W(u0) is within that times |W'| of W there.
     const double w_tol = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
-    for (const RootSpan& r : zr) detail::add_chord(l, p, 0.5 * (r.lo + r.hi), w_tol, out);
+    for (const RootSpan& r : zr) detail::add_chord(sr, p, 0.5 * (r.lo + r.hi), w_tol, out);
+}
+
+using Ranges = SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)>;
+
+inline Intervals intervals(const Ranges& ranges, Caps caps) {
+    Intervals out;
+    for (const SubRange& r : ranges) range_intervals(r, caps, out);
     return out;
 }
 
@@ -220,7 +234,9 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return std::nullopt;
-    Intervals iv = intervals(p.l, make_polys(p.l), caps);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    Intervals iv = intervals(ranges, caps);
     merge_intervals(iv);
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -231,7 +247,9 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
 inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return {};
-    Intervals iv = intervals(p.l, make_polys(p.l), caps);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    Intervals iv = intervals(ranges, caps);
     merge_intervals(iv);
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -242,20 +260,26 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
 inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return false;
-    const Polys polys = make_polys(p.l);
-    if (polys.D.max_coeff() < 0.0) return false;
-    if (caps == Caps::closed) {
-        // A witness: N(u) <= 0 with s(u) in range puts a point of the range inside disc u.
-        for (int k = 0; k <= 10; ++k) {
-            if (polys.N.c[k] > 0.0) continue;
-            const double u = k / 10.0;
-            if (polys.N(u) <= 0.0 && std::fabs(polys.zp(u)) > polys.noise_zp) {
-                const double s = detail::s_at(p.l, polys, u);
-                if (s >= p.f.smin && s <= p.f.smax) return true;
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    Intervals iv;
+    for (const SubRange& r : ranges) {
+        if (caps == Caps::closed) {
+            // A witness ends the search: N(t) <= 0 with s(t) in range puts a point of the range
+            // inside disc t. Try the control abscissae where N's coefficients are <= 0.
+            const Polys polys = make_polys(r.l);
+            if (polys.D.max_coeff() < 0.0) continue;
+            for (int k = 0; k <= 10; ++k) {
+                if (polys.N.c[k] > 0.0) continue;
+                const double t = k / 10.0;
+                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp) {
+                    const double s = detail::s_at(r.l, polys, t);
+                    if (s >= p.f.smin && s <= p.f.smax) return true;
+                }
             }
         }
+        range_intervals(r, caps, iv);
     }
-    Intervals iv = intervals(p.l, polys, caps);
     merge_intervals(iv);
     return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
 }
