@@ -128,6 +128,26 @@ struct Bernstein {
         return v;
     }
 
+    // The most sign variations the coefficients could have if each one within `noise` of zero
+    // (rounding can hide its true sign) took whichever sign (or zero) makes the most. Root
+    // counts certified by Descartes' rule use this, so that a double root whose control
+    // polygon only grazes zero is not declared absent on the strength of a rounding error.
+    int max_sign_variations(double noise) const {
+        constexpr int kNone = -1000;
+        int none = 0, pos = kNone, neg = kNone;  // best count so far, by the last nonzero sign
+        for (double x : c) {
+            const bool may_pos = x > -noise, may_neg = x < noise, may_zero = !(std::fabs(x) > noise);
+            const int from_pos = std::max(none, std::max(pos, neg + 1));
+            const int from_neg = std::max(none, std::max(neg, pos + 1));
+            const int np = may_pos ? from_pos : (may_zero ? pos : kNone);
+            const int nn = may_neg ? from_neg : (may_zero ? neg : kNone);
+            pos = may_zero ? std::max(np, pos) : np;
+            neg = may_zero ? std::max(nn, neg) : nn;
+            if (!may_zero) none = kNone;
+        }
+        return std::max(0, std::max(none, std::max(pos, neg)));
+    }
+
     // de Casteljau subdivision at local parameter t: the two halves, each on its own [0, 1].
     void split(double t, Bernstein& left, Bernstein& right) const {
         std::array<double, N + 1> w = c;
@@ -416,7 +436,8 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
             out.add({it.lo, it.hi, true});
             continue;
         }
-        const int v = p.sign_variations();
+        // Decide on the conservative count: a near-zero coefficient might hide two roots.
+        const int v = p.max_sign_variations(noise_floor);
         if (v == 1) {
             int sa = 0;
             for (double x : p.c)

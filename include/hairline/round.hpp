@@ -64,13 +64,15 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
     const Bernstein<10> E = 4.0 * (zp2 * pk.D) - Dp * Dp;
     const double w = k.hi - k.lo;
     auto to_range = [&](double t) { return k.lo + w * t; };
+    const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+                           (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + pk.noise_D);
 
     // The usual piece: D = 0 at both ends, rising at the first and falling at the last. There
     // lo' runs from -inf to +inf and hi' from +inf to -inf, so each has a root; if E (whose roots
     // are the roots of both) has only 2 sign variations, each has exactly one. Newton on lo' and
     // hi' themselves then finds them even when they are very close (a ray nearly perpendicular to
     // the hair), where isolating two close roots of E would take many subdivisions.
-    if (E.sign_variations() == 2 && pk.D.c[0] <= pk.noise_D && pk.D.c[6] <= pk.noise_D && Dp.c[0] > 0.0 &&
+    if (E.max_sign_variations(noise_E) == 2 && pk.D.c[0] <= pk.noise_D && pk.D.c[6] <= pk.noise_D && Dp.c[0] > 0.0 &&
         Dp.c[5] < 0.0) {
         const Bernstein<4> Dpp = Dp.derivative();
         const Bernstein<1> zpp = zp.derivative();
@@ -89,8 +91,6 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
         }
         return;
     }
-    const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                           (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + pk.noise_D);
     RootList<24> ext;
     find_roots(E, 0.0, 1.0, noise_E, knobs::kExtremumClusterWidth / w, ext, ::hairline::knobs::kExtremumTolerance / w);
     for (const RootSpan& r : ext) {

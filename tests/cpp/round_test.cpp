@@ -16,7 +16,7 @@ TEST(Round, PerpendicularHitOnStraightSegment) {
     const auto h = round::first_hit(s, ray);
     ASSERT_TRUE(h);
     EXPECT_NEAR(h->t, 4.9, 1e-12);
-    EXPECT_NEAR(h->u, 0.6, 1e-7);
+    EXPECT_NEAR(h->u, 0.6, 1e-9);
     EXPECT_TRUE(h->entering);
     EXPECT_NEAR(h->normal.z, 1.0, 1e-9);
     const Crossings all = round::all_crossings(s, ray);
