@@ -229,6 +229,32 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 }
 }  // namespace detail
 
+// For strands and scenes: appends the segment's unmerged intervals of the ray line, in ray t
+// (not clipped to [tmin, tmax], except that parts wholly outside it may be left out), tagged with
+// `tag`. caps: which ends of this segment are strand ends closed by a cap; an end that is open
+// there (or an inner joint) gives non-reportable crossings, and merging with the neighbouring
+// segment's intervals removes joint crossings.
+template <int Cap>
+void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_t tag, IntervalList<Cap>& out) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return;
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    const int from = out.count;
+    for (const SubRange& r : ranges) range_intervals(r, caps, out);
+    to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
+}
+
+// The Hit at an interval end b of append_intervals (b.s in ray t) on this segment.
+inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    Boundary local = b;
+    local.s = b.s * p.f.dlen - p.f.s0;
+    Hit h = make_hit(p.l, p.f, local, entering);
+    h.t = b.s;
+    return h;
+}
+
 // The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
 // With open caps a crossing of an end face is not a crossing: the ray goes on into the tube.
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {

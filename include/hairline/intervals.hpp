@@ -24,10 +24,11 @@ enum class BoundaryKind : std::uint8_t {
 };
 
 struct Boundary {
-    double s;  // local ray coordinate (RayFrame)
+    double s;  // ray coordinate: local s of a RayFrame inside a solver; ray t in append_intervals
     double u;
     BoundaryKind kind;
     bool reportable = true;  // false for a crossing of an open cap: it bounds the interval but is no surface
+    std::int32_t tag = 0;    // which segment (the caller's index) it came from
 };
 
 struct Interval {
@@ -37,6 +38,16 @@ struct Interval {
 // 4 intervals for round, 6 + 2 chords for disc; a strand merges several segments' worth.
 template <int Cap>
 using IntervalList = SmallVec<Interval, Cap>;
+
+// Converts the local s of intervals appended since `from` to ray t, and tags them.
+template <int Cap>
+void to_ray_t(IntervalList<Cap>& v, int from, double s0, double dlen, std::int32_t tag) {
+    for (int i = from; i < v.count; ++i)
+        for (Boundary* b : {&v[i].lo, &v[i].hi}) {
+            b->s = (b->s + s0) / dlen;
+            b->tag = tag;
+        }
+}
 
 // Sorts by entry and joins overlapping or touching intervals, in place.
 template <int Cap>

@@ -168,6 +168,30 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 }
 }  // namespace detail
 
+// For strands and scenes: appends the segment's unmerged intervals of the ray line, in ray t
+// (not clipped to [tmin, tmax], except that parts wholly outside it may be left out), tagged
+// with `tag`. Intervals of several segments of one strand merge into the strand's (merge_intervals).
+template <int Cap>
+void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    if (p.missed) return;
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    const int from = out.count;
+    for (const SubRange& r : ranges) range_intervals(r, out);
+    to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
+}
+
+// The Hit at an interval end b of append_intervals (b.s in ray t) on this segment.
+inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
+    const detail::Prepared p = detail::prepare(seg, ray);
+    Boundary local = b;
+    local.s = b.s * p.f.dlen - p.f.s0;
+    Hit h = make_hit(p.l, p.f, local, entering);
+    h.t = b.s;  // exactly the t that was merged and compared
+    return h;
+}
+
 // The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
