@@ -108,10 +108,15 @@ struct Bernstein {
 
     double min_coeff() const { return *std::min_element(c.begin(), c.end()); }
     double max_coeff() const { return *std::max_element(c.begin(), c.end()); }
+    // NaN if any coefficient is NaN, so that a NaN polynomial is never taken for a small one.
     double max_abs_coeff() const {
         double m = 0.0;
-        for (double x : c) m = std::max(m, std::fabs(x));
-        return m;
+        bool nan = false;
+        for (double x : c) {
+            m = std::max(m, std::fabs(x));
+            nan = nan || std::isnan(x);
+        }
+        return nan ? std::numeric_limits<double>::quiet_NaN() : m;
     }
 
     // Sign variations with zeros skipped (Descartes' rule for the Bernstein basis).

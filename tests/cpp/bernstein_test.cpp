@@ -1,0 +1,236 @@
+// The maths helpers on their own: Bernstein arithmetic, bounds, clipping and root isolation,
+// checked against power-basis evaluation and polynomials with known roots.
+#include "hairline/bernstein.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace hairline;
+
+namespace {
+
+// Power-basis coefficients -> Bernstein coefficients on [0, 1]:
+// c_k = sum_{i<=k} C(k,i)/C(N,i) a_i (independent of the library's own conversions).
+template <int N>
+Bernstein<N> from_power(const std::array<double, N + 1>& a) {
+    Bernstein<N> b;
+    for (int k = 0; k <= N; ++k) {
+        double s = 0.0;
+        for (int i = 0; i <= k; ++i) s += binomial(k, i) / binomial(N, i) * a[i];
+        b.c[k] = s;
+    }
+    return b;
+}
+
+template <int N>
+double eval_power(const std::array<double, N + 1>& a, double u) {
+    double s = 0.0;
+    for (int i = N; i >= 0; --i) s = s * u + a[i];
+    return s;
+}
+
+// prod (u - r_i) in power form.
+template <int N>
+std::array<double, N + 1> from_roots(const std::array<double, N>& r, double scale = 1.0) {
+    std::array<double, N + 1> a{};
+    a[0] = scale;
+    int deg = 0;
+    for (double ri : r) {
+        for (int i = deg + 1; i >= 1; --i) a[i] = a[i - 1] - ri * a[i];
+        a[0] = -ri * a[0];
+        ++deg;
+    }
+    return a;
+}
+
+template <int Cap>
+std::vector<double> simple_roots(const RootList<Cap>& l) {
+    std::vector<double> v;
+    for (const RootSpan& r : l) v.push_back(0.5 * (r.lo + r.hi));
+    return v;
+}
+
+}  // namespace
+
+TEST(Bernstein, EvaluationMatchesPowerBasis) {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> U(-2, 2);
+    for (int rep = 0; rep < 100; ++rep) {
+        std::array<double, 7> a;
+        for (double& x : a) x = U(rng);
+        const Bernstein<6> b = from_power<6>(a);
+        for (double u : {0.0, 0.1, 0.37, 0.5, 0.81, 1.0}) EXPECT_NEAR(b(u), eval_power<6>(a, u), 1e-12);
+    }
+}
+
+TEST(Bernstein, ProductDerivativeElevate) {
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> U(-1, 1);
+    const Bernstein<3> p{{U(rng), U(rng), U(rng), U(rng)}};
+    const Bernstein<2> q{{U(rng), U(rng), U(rng)}};
+    const Bernstein<5> pq = p * q;
+    const Bernstein<2> dp = p.derivative();
+    const Bernstein<7> e = p.elevate<7>();
+    for (double u = 0.0; u <= 1.0; u += 0.125) {
+        EXPECT_NEAR(pq(u), p(u) * q(u), 1e-14);
+        EXPECT_NEAR(e(u), p(u), 1e-14);
+        if (u > 0.0 && u < 1.0) {
+            const double h = 1e-5;  // central difference: error O(h^2)
+            EXPECT_NEAR(dp(u), (p(u + h) - p(u - h)) / (2 * h), 1e-8);
+        }
+    }
+}
+
+TEST(Bernstein, SplitAndRestrictReparametrise) {
+    const Bernstein<4> p{{0.3, -1.2, 2.0, 0.4, -0.7}};
+    Bernstein<4> l, r;
+    p.split(0.3, l, r);
+    const Bernstein<4> m = p.restrict(0.2, 0.65);
+    for (double t = 0.0; t <= 1.0; t += 0.1) {
+        EXPECT_NEAR(l(t), p(0.3 * t), 1e-14);
+        EXPECT_NEAR(r(t), p(0.3 + 0.7 * t), 1e-14);
+        EXPECT_NEAR(m(t), p(0.2 + 0.45 * t), 1e-14);
+    }
+    // The convex hull bounds the polynomial.
+    for (double u = 0.0; u <= 1.0; u += 0.01) {
+        EXPECT_LE(p(u), p.max_coeff() + 1e-15);
+        EXPECT_GE(p(u), p.min_coeff() - 1e-15);
+    }
+}
+
+TEST(Bernstein, SignVariations) {
+    EXPECT_EQ((Bernstein<4>{{1, -1, 0, -2, 3}}.sign_variations()), 2);
+    EXPECT_EQ((Bernstein<3>{{0, 0, 1, 2}}.sign_variations()), 0);
+    // A coefficient within the noise may take either sign: up to 2 more variations.
+    EXPECT_EQ((Bernstein<4>{{-1, -1, 1e-18, -1, -1}}.sign_variations()), 2);
+    EXPECT_EQ((Bernstein<4>{{-1, -1, -1e-18, -1, -1}}.sign_variations()), 0);
+    EXPECT_EQ((Bernstein<4>{{-1, -1, -1e-18, -1, -1}}.max_sign_variations(1e-15)), 2);
+    EXPECT_EQ((Bernstein<4>{{-1, -1, -1e-18, -1, -1}}.max_sign_variations(0.0)), 0);
+    EXPECT_EQ((Bernstein<2>{{1e-20, 1, 1e-20}}.max_sign_variations(1e-15)), 2);
+}
+
+TEST(Bernstein, BandRangeIsConservative) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (int rep = 0; rep < 2000; ++rep) {
+        const Bernstein<3> p{{U(rng), U(rng), U(rng), U(rng)}};
+        const double lo = U(rng) * 0.5, hi = lo + std::fabs(U(rng)) * 0.5;
+        const auto [t0, t1] = band_range(p, lo, hi);
+        for (int i = 0; i <= 400; ++i) {
+            const double u = i / 400.0, v = p(u);
+            if (v >= lo && v <= hi) {
+                // Every u where p is in the band lies in the range.
+                ASSERT_GE(u, t0 - 1e-12) << rep;
+                ASSERT_LE(u, t1 + 1e-12) << rep;
+            }
+        }
+    }
+}
+
+TEST(Bernstein, BandRangeClipsToTheCrossing) {
+    // A line from -1 to 1 meets [-0.1, 0.1] on [0.45, 0.55] exactly.
+    const Bernstein<3> p{{-1, -1.0 / 3, 1.0 / 3, 1}};
+    const auto [t0, t1] = band_range(p, -0.1, 0.1);
+    EXPECT_NEAR(t0, 0.45, 1e-14);
+    EXPECT_NEAR(t1, 0.55, 1e-14);
+    const auto [e0, e1] = band_range(p, 2.0, 3.0);
+    EXPECT_GT(e0, e1);  // empty
+}
+
+TEST(FindRoots, KnownSimpleRoots) {
+    std::mt19937_64 rng(6);
+    std::uniform_real_distribution<double> U(0.02, 0.98);
+    for (int rep = 0; rep < 20000; ++rep) {
+        std::array<double, 6> r;
+        for (double& x : r) x = U(rng);
+        std::sort(r.begin(), r.end());
+        // Well separated, so that the rounding of the test's own power-to-Bernstein conversion
+        // moves the roots by well under the tolerance (closer roots are tested below).
+        bool separated = true;
+        for (int i = 1; i < 6; ++i) separated = separated && r[i] - r[i - 1] > 0.05;
+        if (!separated) continue;
+        const Bernstein<6> p = from_power<6>(from_roots<6>(r, 10.0));
+        RootList<16> out;
+        find_roots(p, 0.0, 1.0, 0.0, 0x1p-40, out);
+        const auto found = simple_roots(out);
+        ASSERT_EQ(found.size(), 6u) << rep;
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(found[i], r[i], 1e-10) << rep;
+    }
+}
+
+TEST(FindRoots, RootsOutsideAreNotReported) {
+    const Bernstein<3> p = from_power<3>(from_roots<3>({-0.5, 1.5, 2.0}));
+    RootList<8> out;
+    find_roots(p, 0.0, 1.0, 0.0, 0x1p-40, out);
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(FindRoots, CloseRootsAreSeparatedAndDoubleRootsClustered) {
+    // Two roots 1e-5 apart (as close as double coefficients can pin them to 1e-10): isolated
+    // and each reported.
+    {
+        const Bernstein<4> p = from_power<4>(from_roots<4>({0.3, 0.6, 0.6 + 1e-5, 0.9}));
+        RootList<8> out;
+        find_roots(p, 0.0, 1.0, 0.0, 0x1p-40, out);
+        ASSERT_EQ(out.size(), 4);
+        EXPECT_FALSE(out[1].cluster);
+        EXPECT_NEAR(out[1].lo, 0.6, 1e-9);
+        EXPECT_NEAR(out[2].lo, 0.6 + 1e-5, 1e-9);
+    }
+    // A double root (tangency): no sign change, but it must not be declared absent.
+    {
+        const Bernstein<4> p = from_power<4>(from_roots<4>({0.2, 0.55, 0.55, 0.8}));
+        RootList<8> out;
+        find_roots(p, 0.0, 1.0, 64 * 2.2e-16, 0x1p-30, out);
+        bool near = false;
+        for (const RootSpan& r : out) near = near || (r.lo <= 0.55 + 1e-8 && r.hi >= 0.55 - 1e-8);
+        EXPECT_TRUE(near);
+    }
+}
+
+TEST(FindRoots, TerminatesOnNoiseAndNaN) {
+    Bernstein<10> noise;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> U(-1e-30, 1e-30);
+    for (double& c : noise.c) c = U(rng);
+    RootList<24> out;
+    find_roots(noise, 0.0, 1.0, 1e-20, 0x1p-40, out);  // below the floor: one cluster
+    ASSERT_EQ(out.size(), 1);
+    EXPECT_TRUE(out[0].cluster);
+    out.clear();
+    find_roots(noise, 0.0, 1.0, 0.0, 0x1p-40, out);  // no floor: bounded work, terminates
+    SUCCEED();
+    Bernstein<6> nan;
+    nan.c.fill(std::numeric_limits<double>::quiet_NaN());
+    RootList<8> none;
+    find_roots(nan, 0.0, 1.0, 0.0, 0x1p-40, none);
+    EXPECT_TRUE(none.empty());
+}
+
+TEST(FindRoots, NonNegativeSpans) {
+    // -(u - 0.2)(u - 0.4)(u - 0.7)(u - 0.9) >= 0 on [0.2, 0.4] and [0.7, 0.9].
+    const Bernstein<4> p = from_power<4>(from_roots<4>({0.2, 0.4, 0.7, 0.9}, -1.0));
+    RootList<8> roots;
+    find_roots(p, 0.0, 1.0, 0.0, 0x1p-40, roots);
+    SmallVec<Span, 8> spans;
+    nonnegative_spans(p, roots, spans);
+    ASSERT_EQ(spans.size(), 2);
+    EXPECT_NEAR(spans[0].lo, 0.2, 1e-12);
+    EXPECT_NEAR(spans[0].hi, 0.4, 1e-12);
+    EXPECT_NEAR(spans[1].lo, 0.7, 1e-12);
+    EXPECT_NEAR(spans[1].hi, 0.9, 1e-12);
+}
+
+TEST(RefineBracketed, ConvergesAndStaysInBracket) {
+    auto f = [](double x) { return std::pair{std::cos(x) - x, -std::sin(x) - 1.0}; };
+    const double r = refine_bracketed(f, 0.0, 1.0, 1, 0.5, 1e-15);
+    EXPECT_NEAR(r, 0.7390851332151607, 1e-14);
+    // A zero derivative start falls back to bisection and still converges.
+    auto g = [](double x) { return std::pair{x * x * x - 0.001, 0.0 * x}; };
+    const double s = refine_bracketed(g, 0.0, 1.0, -1, 0.5, 1e-13);
+    EXPECT_NEAR(s, 0.1, 1e-12);
+}
