@@ -59,18 +59,30 @@ inline constexpr auto kBinomial = [] {
         for (int k = 0; k <= n; ++k) t[n][k] = binomial_slow(n, k);
     return t;
 }();
-// Multiplying by these is cheaper than dividing by the binomials (1/C is rounded once).
-inline constexpr auto kInverseBinomial = [] {
-    std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> t{};
-    for (int n = 0; n <= kMaxDegree; ++n)
-        for (int k = 0; k <= n; ++k) t[n][k] = 1.0 / binomial_slow(n, k);
-    return t;
-}();
 }  // namespace detail
 
 constexpr double binomial(int n, int k) {
     return (k < 0 || k > n || n > detail::kMaxDegree) ? detail::binomial_slow(n, k) : detail::kBinomial[n][k];
 }
+
+namespace detail {
+// Row N of Pascal's triangle as its own constant, so that loops over a fixed degree use
+// compile-time values (the hot loops of the solvers are all of fixed degree).
+template <int N>
+inline constexpr auto kRow = [] {
+    std::array<double, N + 1> r{};
+    for (int k = 0; k <= N; ++k) r[k] = binomial_slow(N, k);
+    return r;
+}();
+// Weights of the product rule B_i^N B_j^M = w_ij B_{i+j}^{N+M}, w_ij = C(N,i) C(M,j) / C(N+M,i+j).
+template <int N, int M>
+inline constexpr auto kProductWeights = [] {
+    std::array<std::array<double, M + 1>, N + 1> w{};
+    for (int i = 0; i <= N; ++i)
+        for (int j = 0; j <= M; ++j) w[i][j] = binomial_slow(N, i) * binomial_slow(M, j) / binomial_slow(N + M, i + j);
+    return w;
+}();
+}  // namespace detail
 
 template <int N>
 struct Bernstein {
@@ -90,7 +102,7 @@ struct Bernstein {
             double acc = c[N];
             double vn = v;
             for (int i = N - 1; i >= 0; --i) {
-                acc = acc * s + binomial(N, i) * c[i];
+                acc = acc * s + detail::kRow<N>[i] * c[i];
                 if (i > 0) vn *= v;
             }
             return acc * vn;
@@ -99,7 +111,7 @@ struct Bernstein {
             double acc = c[0];
             double un = u;
             for (int i = 1; i <= N; ++i) {
-                acc = acc * s + binomial(N, i) * c[i];
+                acc = acc * s + detail::kRow<N>[i] * c[i];
                 if (i < N) un *= u;
             }
             return acc * un;
@@ -210,13 +222,11 @@ struct Bernstein {
 template <int N, int M>
 Bernstein<N + M> operator*(const Bernstein<N>& a, const Bernstein<M>& b) {
     // Product rule of the basis: B_i^N B_j^M = C(N,i) C(M,j) / C(N+M,i+j) B_{i+j}^{N+M}.
+    constexpr auto& w = detail::kProductWeights<N, M>;
     Bernstein<N + M> out;
     out.c.fill(0.0);
-    for (int i = 0; i <= N; ++i) {
-        const double ai = a.c[i] * binomial(N, i);
-        for (int j = 0; j <= M; ++j) out.c[i + j] += ai * binomial(M, j) * b.c[j];
-    }
-    for (int k = 0; k <= N + M; ++k) out.c[k] *= detail::kInverseBinomial[N + M][k];
+    for (int i = 0; i <= N; ++i)
+        for (int j = 0; j <= M; ++j) out.c[i + j] += w[i][j] * a.c[i] * b.c[j];
     return out;
 }
 

@@ -57,6 +57,17 @@ inline RayFrame make_frame(const Ray& ray) {
 // Transforms the segment into the frame and re-centres s on the segment's control points; sets
 // the frame's local [smin, smax].
 inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
+    // Turn the frame about the ray so that e1 follows the segment's chord as seen along the ray:
+    // then y is the distance across the hair, whose control values span only the bend, so the
+    // clipping band on y rejects a near miss at once and the band on x cuts u down to where the
+    // hair passes the ray. (Any e1 perpendicular to e3 is valid; this one makes the bounds tight.)
+    const Vec3 chord = seg.p[3] - seg.p[0];
+    const Vec3 across = chord - dot(chord, f.e3) * f.e3;
+    const double al = length(across);
+    if (al > 1e-9 * length(chord)) {  // not seen end-on (nor a single point)
+        f.e1 = across / al;
+        f.e2 = cross(f.e3, f.e1);
+    }
     LocalSegment l;
     double zsum = 0.0;
     for (int i = 0; i < 4; ++i) {
