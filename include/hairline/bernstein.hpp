@@ -408,16 +408,22 @@ std::pair<double, double> band_range(const Bernstein<N>& f, double lo_level, dou
     if constexpr (N == 0) {
         return (f.c[0] >= lo_level && f.c[0] <= hi_level) ? std::pair{0.0, 1.0} : std::pair{1.0, 0.0};
     } else {
-        // Four walks: {f >= lo} and {f <= hi}, each from the left and (mirrored) from the right.
-        std::array<double, N + 1> above, below, above_r, below_r;
-        for (int i = 0; i <= N; ++i) {
-            above[i] = f.c[i] - lo_level;
-            below[i] = hi_level - f.c[i];
-            above_r[N - i] = above[i];
-            below_r[N - i] = below[i];
+        // Four walks: {f >= lo} and {f <= hi}, each from the left and (mirrored) from the right;
+        // a side that every coefficient satisfies needs none (the usual case for most bands).
+        const double cmin = f.min_coeff(), cmax = f.max_coeff();
+        double l0 = 0.0, l1 = 0.0, r0 = 0.0, r1 = 0.0;
+        if (!(cmin >= lo_level)) {  // negated: NaN coefficients take the walks, which reject them
+            std::array<double, N + 1> above, above_r;
+            for (int i = 0; i <= N; ++i) above_r[N - i] = above[i] = f.c[i] - lo_level;
+            l0 = detail::leftmost_nonnegative<N>(above);
+            r0 = detail::leftmost_nonnegative<N>(above_r);
         }
-        const double l0 = detail::leftmost_nonnegative<N>(above), l1 = detail::leftmost_nonnegative<N>(below);
-        const double r0 = detail::leftmost_nonnegative<N>(above_r), r1 = detail::leftmost_nonnegative<N>(below_r);
+        if (!(cmax <= hi_level)) {
+            std::array<double, N + 1> below, below_r;
+            for (int i = 0; i <= N; ++i) below_r[N - i] = below[i] = hi_level - f.c[i];
+            l1 = detail::leftmost_nonnegative<N>(below);
+            r1 = detail::leftmost_nonnegative<N>(below_r);
+        }
         const double lo = std::max(l0, l1), hi = 1.0 - std::max(r0, r1);
         // Negated: NaN anywhere gives an empty range.
         if (!(lo <= 1.0 && hi >= 0.0)) return {1.0, 0.0};
