@@ -17,6 +17,7 @@
 #include "hairline/bernstein.hpp"
 #include "hairline/intervals.hpp"
 #include "hairline/ray_frame.hpp"
+#include "hairline/round.hpp"
 #include "hairline/segment.hpp"
 
 namespace hairline::disc {
@@ -102,7 +103,17 @@ void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
         // lying in its plane, where W = 0.
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth / width, wr);
-        for (const RootSpan& r : wr) detail::add_chord(sr, p, 0.5 * (r.lo + r.hi), kInfinity, out);
+        for (const RootSpan& r : wr) {
+            if (!r.cluster) {
+                detail::add_chord(sr, p, r.lo, kInfinity, out);
+                continue;
+            }
+            // W = 0 over a whole u-range (a segment that is a single point, or an arc about the
+            // ray): the ray lies in every normal plane there and meets each disc in its ball's
+            // chord, so that part of the solid is the round solid over the range.
+            const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+            round::range_intervals(part, out);
+        }
         return;
     }
 
