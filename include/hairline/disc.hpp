@@ -297,6 +297,18 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
 inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return false;
+    if (caps == Caps::closed) {
+        // A witness near the closest approach ends the search before any polynomial is built:
+        // N(u) <= 0 puts the ray point s(u) = z + W/z' inside disc u.
+        const double u = closest_approach_guess(p.l);
+        const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
+        const double xp = p.l.x.derivative()(u), yp = p.l.y.derivative()(u), zp = p.l.z.derivative()(u);
+        const double w = x * xp + y * yp, d = r * r - x * x - y * y;
+        if (zp != 0.0 && w * w - zp * zp * d <= 0.0) {
+            const double s = z + w / zp;
+            if (s >= p.f.smin && s <= p.f.smax) return true;
+        }
+    }
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv;

@@ -106,6 +106,10 @@ inline constexpr double kRangeClipProgress = 0.3;
 inline constexpr int kMaxRangeSplits = 3;
 // Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
 inline constexpr int kMaxClipPasses = 8;
+// Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
+// a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
+// the full solve they might save.
+inline constexpr int kWitnessSteps = 2;
 }  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
@@ -192,6 +196,26 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
         }
         out.push_back(r);
     }
+}
+
+// A guess at the u where the hair passes closest to the ray as seen along it: where x (the
+// offset along the chord) crosses 0, then Newton steps on W = x x' + y y' = 0 (the projected
+// distance is stationary there). Only a guess: the solvers use it to look for a witness of a
+// hit (a point proven inside), never to prove a miss.
+inline double closest_approach_guess(const LocalSegment& l) {
+    const double x0 = l.x.c[0], x3 = l.x.c[3];
+    double u = (x0 != x3) ? x0 / (x0 - x3) : 0.5;
+    if (!(u >= 0.0 && u <= 1.0)) u = std::clamp(u, 0.0, 1.0);  // negated: NaN becomes 0
+    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative();
+    const Bernstein<1> xpp = xp.derivative(), ypp = yp.derivative();
+    for (int it = 0; it < knobs::kWitnessSteps; ++it) {
+        const double x = l.x(u), y = l.y(u), dx = xp(u), dy = yp(u);
+        const double w = x * dx + y * dy, dw = dx * dx + dy * dy + x * xpp(u) + y * ypp(u);
+        const double un = u - w / dw;
+        if (!(un >= 0.0 && un <= 1.0)) break;  // also NaN (dw = 0)
+        u = un;
+    }
+    return u;
 }
 
 // A usable unit tangent at u: p'(u), or where it vanishes (a cusp, or P0 == P1 at an end) p''(u),

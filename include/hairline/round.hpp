@@ -233,6 +233,13 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
 inline bool any_hit(const Segment& seg, const Ray& ray) {
     const detail::Prepared p = detail::prepare(seg, ray);
     if (p.missed) return false;
+    {
+        // A witness near the closest approach ends the search before any polynomial is built:
+        // D(u) >= 0 puts the ray point s = z(u) inside ball u.
+        const double u = closest_approach_guess(p.l);
+        const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
+        if (r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
+    }
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv;

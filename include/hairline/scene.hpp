@@ -1,0 +1,651 @@
+// A hair scene: strands of Bezier segments in a BVH, and the three ray queries on the union of the
+// strands' solids, single rays and multi-threaded batches.
+//
+// A strand is a run of consecutive segments; its solid is the union of its segments' solids
+// (SOLIDS.md). For the disc solid the caps apply at strand ends only: an inner joint is handed to
+// the per-segment solver as closed (a kinked strand has real flat faces in the wedge between two
+// end discs), and merging the neighbours' intervals removes the crossings where the two sides of
+// a smooth joint meet. Those two sides are computed in different ray frames, so they meet only up
+// to rounding: intervals closer than a tiny gap (scene_knobs) merge.
+//
+// Every reported crossing is an end of a strand's merged intervals, exactly as if every segment of
+// the strand had been solved and merged (the *_reference queries do that, without the BVH); the
+// BVH only skips segments whose conservative bounds the ray misses. Per-segment solves take the
+// ray as given (never a shortened tmax), so the intervals and hence every t are bit-identical to
+// the reference, in any traversal order and for any number of threads.
+//
+// A ray that starts on a surface (a secondary ray from a hit point, tmin = 0) must not find the
+// crossing it starts on again, which rounding puts a hair before or after tmin: for each strand,
+// crossings less than gap(tmin) (scene_knobs) after tmin count as at the origin and are skipped,
+// and the ray is inside there if the strand's merged intervals say so. So such a ray sent into
+// the strand reports the strand's exit, and one sent away from it reports nothing of it (and is
+// not occluded by it).
+//
+// Storage: the segments in double as given (128 bytes each; the solvers work in double, and
+// rounding control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its
+// radius, the whole exactness budget), a float "reach" per segment for a quick reject, the strand
+// index per segment, 40 bytes per strand, and the BVH (32-byte nodes, a 4-byte reference per
+// segment).
+#pragma once
+
+#include <algorithm>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include "hairline/bvh.hpp"
+#include "hairline/disc.hpp"
+#include "hairline/intervals.hpp"
+#include "hairline/parallel.hpp"
+#include "hairline/ray_frame.hpp"
+#include "hairline/round.hpp"
+#include "hairline/segment.hpp"
+
+namespace hairline {
+
+namespace scene_knobs {
+// Two intervals of one strand closer than gap(t) = max(kJointGapRadius * rmax / |d|,
+// kJointGapUlps * DBL_EPSILON * |t|) merge (rmax: the strand's largest control radius), and the
+// strand's crossings in [tmin, tmin + gap(tmin)) count as at the ray origin. The two
+// sides of a joint are solved in frames re-centred on different segments; each side's t carries
+// a few ulps of |t| plus a few ulps of the segment's size over |d|, far below either term. A real
+// gap of 1e-9 r between two pieces of one strand is invisible at any resolution a renderer uses.
+inline constexpr double kJointGapRadius = 1e-9;
+inline constexpr double kJointGapUlps = 64.0;
+// Strands remembered per first-hit ray (whether each needs the full merge or not). A primary ray
+// meets a handful before its first hit; an overflow only costs a repeated classification.
+inline constexpr int kStrandCache = 16;
+// Rays per parallel task: a few tens of microseconds of work, well above the task overhead, and
+// small enough for the work stealing to balance a picture whose cost is uneven.
+inline constexpr std::size_t kRayGrain = 64;
+// Segments per parallel task while computing bounds at build time.
+inline constexpr std::size_t kBuildGrain = 4096;
+}  // namespace scene_knobs
+
+enum class Solid : std::uint8_t { round, disc };
+
+// One crossing of a ray with a strand's surface. On a miss (first_hits): t = inf, segment =
+// strand = -1, u = v = normal = NaN, entering = false.
+struct SceneHit {
+    double t = kInfinity;
+    std::int32_t segment = -1;  // index into the segments the scene was built from
+    std::int32_t strand = -1;   // the strand id given for that segment
+    double u = std::numeric_limits<double>::quiet_NaN();
+    double v = std::numeric_limits<double>::quiet_NaN();
+    Vec3 normal{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                std::numeric_limits<double>::quiet_NaN()};
+    bool entering = false;
+};
+
+class Scene {
+public:
+    // segments: cubic Bezier segments (r a RADIUS); strand_of_segment: the strand id of each
+    // (the segments of one strand consecutive and in order along it; empty = every segment its
+    // own strand). caps: for the disc solid, which strand ends are closed; the round solid is
+    // always closed and requires Caps::closed. threads: for the build (0 = all).
+    // Throws std::invalid_argument naming the first bad segment or strand id.
+    Scene(std::vector<Segment> segments, std::vector<std::int32_t> strand_of_segment, Solid solid, Caps caps,
+          int threads = 0)
+        : segs_(std::move(segments)), solid_(solid), caps_(caps) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::size_t n = segs_.size();
+        if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+            throw std::invalid_argument("a scene holds at most 2^31 - 1 segments");
+        if (solid_ == Solid::round && caps_ != Caps::closed)
+            throw std::invalid_argument("the round solid is closed by its end balls: caps must be closed");
+        if (!strand_of_segment.empty() && strand_of_segment.size() != n)
+            throw std::invalid_argument("strand_of_segment has " + std::to_string(strand_of_segment.size()) +
+                                        " entries but there are " + std::to_string(n) + " segments");
+        for (std::size_t i = 0; i < n; ++i)
+            if (const InputError e = check_segment(segs_[i]); e != InputError::none)
+                throw std::invalid_argument("segment " + std::to_string(i) + ": " + describe(e));
+        make_strands(strand_of_segment);
+
+        std::vector<Box3f> boxes(n);
+        reach_.resize(n);
+        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i) {
+                boxes[i] = segment_box(segs_[i]);
+                reach_[i] = reach_of(segs_[i]);
+            }
+        });
+        parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t s = a; s < b; ++s) {
+                Strand& st = strands_[s];
+                double rmax = 0.0;
+                for (std::uint32_t i = st.begin; i < st.end; ++i) {
+                    st.box.grow(boxes[i]);
+                    rmax = std::max(rmax, segs_[i].max_radius());
+                }
+                st.rmax = rmax;
+            }
+        });
+        bvh_.build(boxes, threads);
+        build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    // ---- single rays ------------------------------------------------------------------------
+
+    // The closest crossing at or after tmin (the exit of the strand when the ray starts inside
+    // one, e.g. a secondary ray leaving a surface with tmin = 0), if any in [tmin, tmax].
+    std::optional<SceneHit> first_hit(const Ray& ray) const {
+        const Best b = first_impl(ray, scratch(), false);
+        if (!b.found) return std::nullopt;
+        return make_hit(ray, b.boundary, b.entering);
+    }
+
+    // Closed solids: whether some point x(t), t in [tmin, tmax], is inside a strand (a shadow
+    // ray's occlusion). With an open cap: whether first_hit would find a crossing.
+    bool any_hit(const Ray& ray) const {
+        if (!all_closed()) return first_impl(ray, scratch(), true).found;
+        const Ctx c(ray);
+        bool found = false;
+        bvh_.traverse(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t i) {
+            if (!may_hit(i, c)) return true;
+            found = segment_any_hit(i, ray, c.inv_dlen);
+            return !found;
+        });
+        return found;
+    }
+
+    // Every crossing in [tmin, tmax]: per strand, the ends of its merged intervals (a ray running
+    // along a strand sees one entry and one exit, not one per segment); all strands' crossings
+    // sorted by t (equal t: in strand order). Replaces the contents of out.
+    void all_crossings(const Ray& ray, std::vector<SceneHit>& out) const {
+        Scratch& s = scratch();
+        s.ids.clear();
+        const Ctx c(ray);
+        bvh_.traverse(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t i) {
+            if (may_hit(i, c)) s.ids.push_back(i);
+            return true;
+        });
+        std::sort(s.ids.begin(), s.ids.end());
+        crossings_of_ids(ray, s, out);
+    }
+
+    // ---- the same answers without the BVH: every segment of every strand is solved ----------
+
+    std::optional<SceneHit> first_hit_reference(const Ray& ray) const {
+        Scratch& s = scratch();
+        Best best;
+        for (std::uint32_t st = 0; st < strands_.size(); ++st) {
+            gather_all(st, ray, s);
+            const double r_over_d = strands_[st].rmax / scaled_length(ray.d);
+            merge_with_gap(s.iv, r_over_d);
+            if (const auto b = first_boundary_of(s.iv, start_of(ray, r_over_d), ray.tmax)) consider(best, b->first, b->second);
+        }
+        if (!best.found) return std::nullopt;
+        return make_hit(ray, best.boundary, best.entering);
+    }
+
+    bool any_hit_reference(const Ray& ray) const {
+        if (!all_closed()) return first_hit_reference(ray).has_value();
+        const double inv_dlen = 1.0 / scaled_length(ray.d);
+        for (std::uint32_t i = 0; i < segs_.size(); ++i)
+            if (segment_any_hit(i, ray, inv_dlen)) return true;
+        return false;
+    }
+
+    void all_crossings_reference(const Ray& ray, std::vector<SceneHit>& out) const {
+        Scratch& s = scratch();
+        s.ids.resize(segs_.size());
+        for (std::uint32_t i = 0; i < segs_.size(); ++i) s.ids[i] = i;
+        crossings_of_ids(ray, s, out);
+    }
+
+    // ---- batches over all cores (threads = 0) or `threads` threads ---------------------------
+    // Rays are not validated here (check_ray is the caller's job); an invalid ray gets no hit.
+    // The results do not depend on the number of threads.
+
+    void first_hits(const Ray* rays, std::size_t n, SceneHit* out, int threads) const {
+        first_hits(rays, n, out, threads, false);
+    }
+    void first_hits(const Ray* rays, std::size_t n, SceneHit* out, int threads, bool reference) const {
+        parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i) {
+                const std::optional<SceneHit> h = reference ? first_hit_reference(rays[i]) : first_hit(rays[i]);
+                out[i] = h ? *h : SceneHit{};
+            }
+        });
+    }
+
+    void any_hits(const Ray* rays, std::size_t n, bool* out, int threads) const { any_hits(rays, n, out, threads, false); }
+    void any_hits(const Ray* rays, std::size_t n, bool* out, int threads, bool reference) const {
+        parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i) out[i] = reference ? any_hit_reference(rays[i]) : any_hit(rays[i]);
+        });
+    }
+
+    // out[i] = the crossings of ray i (resized to n); returns the total number of crossings.
+    std::size_t all_crossings(const Ray* rays, std::size_t n, std::vector<std::vector<SceneHit>>& out, int threads) const {
+        return all_crossings(rays, n, out, threads, false);
+    }
+    std::size_t all_crossings(const Ray* rays, std::size_t n, std::vector<std::vector<SceneHit>>& out, int threads,
+                              bool reference) const {
+        out.resize(n);
+        parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i) {
+                if (reference) all_crossings_reference(rays[i], out[i]);
+                else all_crossings(rays[i], out[i]);
+            }
+        });
+        std::size_t total = 0;
+        for (const auto& v : out) total += v.size();
+        return total;
+    }
+
+    // ---- properties --------------------------------------------------------------------------
+
+    std::size_t n_segments() const { return segs_.size(); }
+    std::size_t n_strands() const { return strands_.size(); }
+    Solid solid() const { return solid_; }
+    Caps caps() const { return caps_; }
+    double build_ms() const { return build_ms_; }
+    const std::vector<Segment>& segments() const { return segs_; }
+    std::int32_t strand_id(std::size_t segment) const { return strands_[strand_of_[segment]].id; }
+    // World bounds of everything (float, rounded outward); empty for an empty scene.
+    Box3f bounds() const { return bvh_.bounds(); }
+    const Bvh& bvh() const { return bvh_; }
+    // Bytes held: segments, per-segment reach and strand index, strands, BVH nodes and references.
+    std::size_t memory_bytes() const {
+        return segs_.size() * sizeof(Segment) + reach_.size() * sizeof(float) + strand_of_.size() * sizeof(std::uint32_t) +
+               strands_.size() * sizeof(Strand) + bvh_.memory_bytes();
+    }
+
+private:
+    struct Strand {
+        std::uint32_t begin = 0, end = 0;  // its segments [begin, end)
+        std::int32_t id = 0;               // as given
+        double rmax = 0.0;                 // largest control radius (for the merge gap)
+        Box3f box;                         // union of its segments' boxes
+    };
+
+    using SegIntervals = IntervalList<24>;  // one segment: round gives <= 12, disc <= 12 (see the solvers)
+
+    // Per-thread buffers, reused from ray to ray (no allocation once warm).
+    struct Scratch {
+        std::vector<Interval> iv;
+        std::vector<std::uint32_t> ids;
+        std::vector<std::pair<std::uint32_t, SegIntervals>> computed;  // classify's solves, reused by resolve
+    };
+    static Scratch& scratch() {
+        static thread_local Scratch s;
+        return s;
+    }
+
+    struct Ctx {
+        RayBox rb;
+        Vec3 o, e;           // origin, unit direction
+        double inv_dlen;     // 1 / |d|
+        explicit Ctx(const Ray& r) : rb(r), o(r.o) {
+            const double dl = scaled_length(r.d);
+            const double m = std::max(std::fabs(r.d.x), std::max(std::fabs(r.d.y), std::fabs(r.d.z)));
+            e = normalize(r.d / m);
+            inv_dlen = 1.0 / dl;
+        }
+    };
+
+    struct Best {
+        bool found = false;
+        Boundary boundary{kInfinity, 0.0, BoundaryKind::ball};
+        bool entering = false;
+    };
+
+    // Smaller t wins; at equal t the lower segment index, so the answer does not depend on the
+    // order in which the segments were met.
+    static bool consider(Best& best, const Boundary& b, bool entering) {
+        if (best.found && !(b.s < best.boundary.s || (b.s == best.boundary.s && b.tag < best.boundary.tag))) return false;
+        best.found = true;
+        best.boundary = b;
+        best.entering = entering;
+        return true;
+    }
+
+    void make_strands(const std::vector<std::int32_t>& ids) {
+        const std::size_t n = segs_.size();
+        strand_of_.resize(n);
+        std::unordered_set<std::int32_t> ended;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::int32_t id = ids.empty() ? static_cast<std::int32_t>(i) : ids[i];
+            if (strands_.empty() || strands_.back().id != id) {
+                if (!ids.empty()) {
+                    if (!strands_.empty()) ended.insert(strands_.back().id);
+                    if (ended.count(id))
+                        throw std::invalid_argument("strand_of_segment[" + std::to_string(i) + "] = " + std::to_string(id) +
+                                                    ": that strand's segments are not consecutive (it ended before)");
+                }
+                Strand s;
+                s.begin = static_cast<std::uint32_t>(i);
+                s.id = id;
+                strands_.push_back(s);
+            }
+            strands_.back().end = static_cast<std::uint32_t>(i + 1);
+            strand_of_[i] = static_cast<std::uint32_t>(strands_.size() - 1);
+        }
+        strands_.shrink_to_fit();
+    }
+
+    // Radius of a capsule around the chord P0 P3 that holds both solids: the farther of P1, P2
+    // from the chord plus the largest radius (the hull of the control points lies in the capsule
+    // through all four), rounded up to float with room for the rounding of its computation.
+    static float reach_of(const Segment& s) {
+        const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
+        const double l2 = dot(ab, ab);
+        auto dist = [&](const Vec3& p) {
+            const double u = l2 > 0.0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+            return length(p - (a + u * ab));
+        };
+        double mag = 0.0;
+        for (const Vec3& p : s.p) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+        const double r = std::max(dist(s.p[1]), dist(s.p[2])) + std::max(0.0, s.max_radius());
+        return float_up(r * (1.0 + 16.0 * DBL_EPSILON) + 16.0 * DBL_EPSILON * mag);
+    }
+
+    // Quick reject: the ray's line stays farther than the reach from the chord. In the plane
+    // normal to the ray the line is a point and the chord a segment; the distance is exact up to
+    // a few ulps of |P - o|, which the slack covers.
+    bool may_hit(std::uint32_t i, const Ctx& c) const {
+        const Segment& s = segs_[i];
+        const Vec3 a = s.p[0] - c.o, b = s.p[3] - c.o;
+        const Vec3 ap = a - dot(a, c.e) * c.e, bp = b - dot(b, c.e) * c.e;
+        const Vec3 ab = bp - ap;
+        const double l2 = dot(ab, ab);
+        const double u = l2 > 0.0 ? std::clamp(-dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
+        const Vec3 q = ap + u * ab;
+        const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(b.x), std::fabs(b.y),
+                                     std::fabs(b.z)});
+        const double lim = static_cast<double>(reach_[i]) + 16.0 * DBL_EPSILON * mag;
+        // Negated: a NaN (invalid ray) does not reject, the solver then finds nothing.
+        return !(dot(q, q) > lim * lim);
+    }
+
+    bool box_meets(std::uint32_t i, const Ctx& c, double t0, double t1) const {
+        double tn;
+        return slab_hit(segment_box(segs_[i]), c.rb, t0, t1, tn);
+    }
+
+    bool all_closed() const { return solid_ == Solid::round || caps_ == Caps::closed; }
+
+    // The solver's caps for segment i: the strand's caps at strand ends, closed at inner joints.
+    Caps segment_caps(std::uint32_t i) const {
+        const Strand& st = strands_[strand_of_[i]];
+        const bool start = i == st.begin ? has_cap(caps_, 0) : true;
+        const bool end = i + 1 == st.end ? has_cap(caps_, 1) : true;
+        return static_cast<Caps>((start ? 1u : 0u) | (end ? 2u : 0u));
+    }
+
+    void seg_intervals(std::uint32_t i, const Ray& ray, SegIntervals& out) const {
+        out.clear();
+        if (solid_ == Solid::round) round::append_intervals(segs_[i], ray, static_cast<std::int32_t>(i), out);
+        else disc::append_intervals(segs_[i], ray, segment_caps(i), static_cast<std::int32_t>(i), out);
+    }
+
+    // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
+    // of [start, tmax] is inside segment i, start skipping the strand's surface at the origin.
+    bool segment_any_hit(std::uint32_t i, Ray ray, double inv_dlen) const {
+        ray.tmin = start_of(ray, strands_[strand_of_[i]].rmax * inv_dlen);
+        if (!(ray.tmin <= ray.tmax)) return false;
+        return solid_ == Solid::round ? round::any_hit(segs_[i], ray) : disc::any_hit(segs_[i], ray, Caps::closed);
+    }
+
+    static double gap(double t, double r_over_d) {
+        const double g = scene_knobs::kJointGapRadius * r_over_d;
+        return std::isfinite(t) ? std::max(g, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t)) : g;
+    }
+
+    // Where a strand's crossings start to count: a gap after tmin (crossings before it are the
+    // surface the ray starts on).
+    static double start_of(const Ray& ray, double r_over_d) { return ray.tmin + gap(ray.tmin, r_over_d); }
+
+    // Stable sort by entry, then join intervals that overlap or are less than gap apart. Stable:
+    // with the segments appended in index order, equal entries resolve as in the reference.
+    static void merge_with_gap(std::vector<Interval>& v, double r_over_d) {
+        const std::size_t n = v.size();
+        if (n > 48) {
+            std::stable_sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo.s < b.lo.s; });
+        } else {
+            for (std::size_t i = 1; i < n; ++i) {
+                const Interval x = v[i];
+                std::size_t j = i;
+                while (j > 0 && v[j - 1].lo.s > x.lo.s) {
+                    v[j] = v[j - 1];
+                    --j;
+                }
+                v[j] = x;
+            }
+        }
+        std::size_t out = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (out > 0 && v[i].lo.s <= v[out - 1].hi.s + gap(v[out - 1].hi.s, r_over_d)) {
+                if (v[i].hi.s > v[out - 1].hi.s) v[out - 1].hi = v[i].hi;
+            } else {
+                v[out++] = v[i];
+            }
+        }
+        v.resize(out);
+    }
+
+    // As intervals.hpp's first_boundary, on a vector.
+    static std::optional<std::pair<Boundary, bool>> first_boundary_of(const std::vector<Interval>& merged, double smin,
+                                                                      double smax) {
+        for (const Interval& iv : merged) {
+            if (iv.lo.s > smax) break;
+            if (iv.lo.s >= smin && iv.lo.reportable) return std::pair{iv.lo, true};
+            if (iv.hi.s >= smin && iv.hi.s <= smax && iv.hi.reportable) return std::pair{iv.hi, false};
+        }
+        return std::nullopt;
+    }
+
+    // All segments of a strand, solved and appended in index order (the reference's way).
+    void gather_all(std::uint32_t strand, const Ray& ray, Scratch& s) const {
+        s.iv.clear();
+        SegIntervals sv;
+        for (std::uint32_t j = strands_[strand].begin; j < strands_[strand].end; ++j) {
+            seg_intervals(j, ray, sv);
+            s.iv.insert(s.iv.end(), sv.begin(), sv.end());
+        }
+    }
+
+    SceneHit make_hit(const Ray& ray, const Boundary& b, bool entering) const {
+        const std::uint32_t i = static_cast<std::uint32_t>(b.tag);
+        const Hit h = solid_ == Solid::round ? round::hit_at(segs_[i], ray, b, entering) : disc::hit_at(segs_[i], ray, b, entering);
+        SceneHit out;
+        out.t = h.t;
+        out.segment = b.tag;
+        out.strand = strands_[strand_of_[i]].id;
+        out.u = h.u;
+        out.v = h.v;
+        out.normal = h.normal;
+        out.entering = h.entering;
+        return out;
+    }
+
+    // Crossings of the strands of the sorted segment ids (every segment of those strands that the
+    // ray can meet must be among them).
+    void crossings_of_ids(const Ray& ray, Scratch& s, std::vector<SceneHit>& out) const {
+        out.clear();
+        SegIntervals sv;
+        std::size_t k = 0;
+        while (k < s.ids.size()) {
+            const std::uint32_t st = strand_of_[s.ids[k]];
+            s.iv.clear();
+            for (; k < s.ids.size() && strand_of_[s.ids[k]] == st; ++k) {
+                seg_intervals(s.ids[k], ray, sv);
+                s.iv.insert(s.iv.end(), sv.begin(), sv.end());
+            }
+            if (s.iv.empty()) continue;
+            const double r_over_d = strands_[st].rmax / scaled_length(ray.d);
+            merge_with_gap(s.iv, r_over_d);
+            const double t0 = start_of(ray, r_over_d);
+            for (const Interval& iv : s.iv) {
+                if (iv.lo.s > ray.tmax) break;
+                if (iv.lo.s >= t0 && iv.lo.reportable) out.push_back(make_hit(ray, iv.lo, true));
+                if (iv.hi.s >= t0 && iv.hi.s <= ray.tmax && iv.hi.reportable) out.push_back(make_hit(ray, iv.hi, false));
+            }
+        }
+        std::stable_sort(out.begin(), out.end(), [](const SceneHit& a, const SceneHit& b) { return a.t < b.t; });
+    }
+
+    // ---- first hit ---------------------------------------------------------------------------
+    //
+    // Let t0 = start_of(ray) for a strand S. S needs no merge when the ray is not inside S at t0
+    // (no interval of S comes within a few gaps of t0) and every crossing in range is reportable
+    // (closed caps, or the ray misses S's open end segments): then S's first crossing is the
+    // smallest entry >= t0 over its segments, which no other interval of S can cover (a covering
+    // interval would enter earlier, at or after t0, or hold t0). Such a strand contributes each
+    // segment's entries as they are met. Any other strand is merged in full the first time it is
+    // met ("resolved"), over the segments whose boxes the ray meets in range.
+
+    enum class StrandState : std::uint8_t { simple, resolved };
+
+    struct StrandCache {
+        std::uint32_t strand[scene_knobs::kStrandCache];
+        StrandState state[scene_knobs::kStrandCache];
+        int count = 0, next = 0;
+        StrandState* find(std::uint32_t s) {
+            for (int k = 0; k < count; ++k)
+                if (strand[k] == s) return &state[k];
+            return nullptr;
+        }
+        StrandState* insert(std::uint32_t s, StrandState st) {
+            const int k = count < scene_knobs::kStrandCache ? count++ : (next++ % scene_knobs::kStrandCache);
+            strand[k] = s;
+            state[k] = st;
+            return &state[k];
+        }
+    };
+
+    // Per strand and ray: where crossings start to count, and how close to it an interval must
+    // come to make the strand need a merge (4 gaps: the merge measures its gap at an interval's
+    // end, a hair away from t0, and start_of added one).
+    struct StartWindow {
+        double t0, w;
+    };
+    StartWindow start_window(std::uint32_t st, const Ray& ray, const Ctx& c) const {
+        const double r_over_d = strands_[st].rmax * c.inv_dlen;
+        return {start_of(ray, r_over_d), 4.0 * gap(ray.tmin, r_over_d)};
+    }
+
+    const SegIntervals* computed_of(const Scratch& s, std::uint32_t j) const {
+        for (const auto& [id, sv] : s.computed)
+            if (id == j) return &sv;
+        return nullptr;
+    }
+
+    StrandState classify(std::uint32_t st, std::uint32_t i, const SegIntervals& sv, const Ray& ray, const Ctx& c,
+                         double tmax, Scratch& s) const {
+        const Strand& S = strands_[st];
+        const StartWindow sw = start_window(st, ray, c);
+        if (!all_closed()) {
+            const double t1 = tmax + 4.0 * gap(tmax, S.rmax * c.inv_dlen);
+            for (int end = 0; end < 2; ++end) {
+                if (has_cap(caps_, end)) continue;
+                const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
+                if (j == i || (may_hit(j, c) && box_meets(j, c, sw.t0 - sw.w, t1))) return StrandState::resolved;
+            }
+        }
+        for (const Interval& iv : sv)
+            if (!iv.lo.reportable) return StrandState::resolved;
+        const double a = sw.t0 - sw.w, b = sw.t0 + sw.w;
+        double tn;
+        if (!slab_hit(S.box, c.rb, a, b, tn)) return StrandState::simple;
+        auto holds_start = [&](const SegIntervals& v) {
+            for (const Interval& iv : v)
+                if (iv.lo.s <= b && iv.hi.s >= a) return true;
+            return false;
+        };
+        s.computed.clear();
+        for (std::uint32_t j = S.begin; j < S.end; ++j) {
+            if (j == i) {
+                if (holds_start(sv)) return StrandState::resolved;
+                continue;
+            }
+            if (!may_hit(j, c) || !box_meets(j, c, a, b)) continue;
+            s.computed.emplace_back(j, SegIntervals{});
+            seg_intervals(j, ray, s.computed.back().second);
+            if (holds_start(s.computed.back().second)) return StrandState::resolved;
+        }
+        return StrandState::simple;
+    }
+
+    // The strand's first crossing in [t0, tmax] from its merged intervals.
+    std::optional<std::pair<Boundary, bool>> resolve(std::uint32_t st, std::uint32_t i, const SegIntervals& sv,
+                                                     const Ray& ray, const Ctx& c, double tmax, Scratch& s) const {
+        const Strand& S = strands_[st];
+        const double r_over_d = S.rmax * c.inv_dlen;
+        const StartWindow sw = start_window(st, ray, c);
+        const double t0 = sw.t0 - sw.w, t1 = tmax + 4.0 * gap(tmax, r_over_d);
+        s.iv.clear();
+        SegIntervals tmp;
+        for (std::uint32_t j = S.begin; j < S.end; ++j) {
+            const SegIntervals* v = nullptr;
+            if (j == i) {
+                v = &sv;
+            } else if (const SegIntervals* done = computed_of(s, j)) {
+                v = done;
+            } else {
+                if (!may_hit(j, c) || !box_meets(j, c, t0, t1)) continue;
+                seg_intervals(j, ray, tmp);
+                v = &tmp;
+            }
+            s.iv.insert(s.iv.end(), v->begin(), v->end());
+        }
+        merge_with_gap(s.iv, r_over_d);
+        return first_boundary_of(s.iv, sw.t0, tmax);
+    }
+
+    // stop_at_any: return as soon as any crossing in range is known (any_hit with open caps).
+    Best first_impl(const Ray& ray, Scratch& s, bool stop_at_any) const {
+        Best best;
+        double tmax = ray.tmax;
+        const Ctx c(ray);
+        StrandCache cache;
+        SegIntervals sv;
+        bvh_.traverse(c.rb, ray.tmin, tmax, [&](std::uint32_t i) {
+            const std::uint32_t st = strand_of_[i];
+            StrandState* state = cache.find(st);
+            if (state && *state == StrandState::resolved) return true;
+            if (!may_hit(i, c)) return true;
+            seg_intervals(i, ray, sv);
+            const StartWindow sw = start_window(st, ray, c);
+            bool relevant = false;
+            for (const Interval& iv : sv) relevant = relevant || (iv.hi.s >= sw.t0 - sw.w && iv.lo.s <= tmax);
+            if (!relevant) return true;
+            if (!state) state = cache.insert(st, classify(st, i, sv, ray, c, tmax, s));
+            bool simple = *state == StrandState::simple;
+            // Guard: an entry through an open cap (not expected once classified simple) needs the merge.
+            for (const Interval& iv : sv) simple = simple && iv.lo.reportable;
+            if (simple) {
+                for (const Interval& iv : sv)
+                    if (iv.lo.s >= sw.t0 && iv.lo.s <= tmax && consider(best, iv.lo, true)) tmax = iv.lo.s;
+            } else {
+                if (*state == StrandState::simple) s.computed.clear();
+                const auto b = resolve(st, i, sv, ray, c, tmax, s);
+                if (b && consider(best, b->first, b->second)) tmax = b->first.s;
+                *state = StrandState::resolved;
+            }
+            return !(stop_at_any && best.found);
+        });
+        return best;
+    }
+
+    std::vector<Segment> segs_;
+    std::vector<float> reach_;
+    std::vector<std::uint32_t> strand_of_;
+    std::vector<Strand> strands_;
+    Bvh bvh_;
+    Solid solid_;
+    Caps caps_;
+    double build_ms_ = 0.0;
+};
+
+}  // namespace hairline
