@@ -10,7 +10,7 @@ curves  (N, 4, 4) float64: ``curves[i, k] = (x, y, z, r)``, control point k of s
 rays    (N, 8) float64: ``(ox, oy, oz, tmin, dx, dy, dz, tmax)``; the ray is x(t) = o + t d for
         t in [tmin, tmax]. d need not be unit length: t is in units of |d|. tmax may be inf.
 
-Ray i is intersected with segment i ("pairs"). A miss has t = inf (and u, v, normal NaN,
+Ray i is intersected with segment i ("pairs"); a Scene traces every ray against every strand. A miss has t = inf (and u, v, normal NaN,
 entering False). Two solids: "round" (union of balls, always closed) and "disc" (union of
 normal-plane discs; caps "closed" or "open" at the segment ends). See SOLIDS.md.
 
@@ -28,6 +28,9 @@ import numpy as np
 from . import _core
 
 __all__ = [
+    "Scene",
+    "SceneHits",
+    "SceneCrossings",
     "Hits",
     "FirstHits",
     "AllCrossings",
@@ -37,6 +40,7 @@ __all__ = [
     "time_pairs",
     "strands_to_segments",
     "slides_width_to_radii",
+    "diameters_to_radii",
     "check_segments",
     "check_rays",
     "BASES",
@@ -331,6 +335,17 @@ def slides_width_to_radii(w) -> np.ndarray:
     return _core.slides_width_to_radii(flat).reshape(a.shape)
 
 
+def diameters_to_radii(widths) -> np.ndarray:
+    """HAIR thickness, pbrt ``width`` and USD ``widths`` are diameters; hairline takes radii.
+    Returns widths / 2 as float64 (any shape); negative or non-finite widths are an error."""
+    a = _as_array(widths, "widths")
+    bad = ~(np.isfinite(a) & (a >= 0))
+    if bad.any():
+        first = tuple(int(i) for i in np.unravel_index(np.argmax(bad), a.shape)) if a.ndim else ()
+        raise ValueError(f"widths{list(first)}: a width must be finite and >= 0, got {float(a[first])!r}")
+    return a * 0.5
+
+
 def check_segments(curves) -> None:
     """Raise ValueError naming the first invalid segment (non-finite value, or r(u) < 0 somewhere)."""
     _core.check_segments(_curves(curves))
@@ -340,3 +355,214 @@ def check_rays(rays) -> None:
     """Raise ValueError naming the first invalid ray (non-finite origin, zero/NaN/inf direction,
     tmin not finite or tmin > tmax, tmax NaN)."""
     _core.check_rays(_rays(rays))
+
+
+# --------------------------------------------------------------------------- #
+# scenes
+# --------------------------------------------------------------------------- #
+
+
+@dataclass(frozen=True, eq=False)
+class SceneHits(Hits):
+    """Hits of rays against a Scene, one per ray (or per crossing in SceneCrossings.crossings_of).
+
+    t, u, v, normal, entering as in Hits (t = inf, u = v = normal = NaN, entering False on a miss)
+    segment   (K,) int32: the segment's row in the scene's curves; -1 on a miss
+    strand    (K,) int32: its strand id (as given to the Scene); -1 on a miss
+    """
+
+    segment: np.ndarray
+    strand: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class SceneCrossings:
+    """Every crossing of ray i with the scene's strands in [tmin, tmax], in increasing t.
+
+    Per strand the intervals of all its segments are merged first: a ray that runs along a strand
+    sees one entry and one exit, not one pair per segment.
+
+    offsets   (M+1,) int64: the crossings of ray i are entries offsets[i]:offsets[i+1]
+    t, segment, strand, u, v, normal, entering: flat arrays over all crossings, as in SceneHits
+    """
+
+    offsets: np.ndarray
+    t: np.ndarray
+    segment: np.ndarray
+    strand: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    normal: np.ndarray
+    entering: np.ndarray
+
+    def __len__(self) -> int:
+        """The number of rays (not of crossings)."""
+        return int(self.offsets.shape[0]) - 1
+
+    @property
+    def counts(self) -> np.ndarray:
+        """(M,) int64: crossings per ray."""
+        return np.diff(self.offsets)
+
+    def crossings_of(self, i: int) -> SceneHits:
+        """The crossings of ray i, in increasing t."""
+        n = len(self)
+        i = int(i)
+        if i < 0:
+            i += n
+        if not 0 <= i < n:
+            raise IndexError(f"ray index out of range for {n} rays")
+        a, b = int(self.offsets[i]), int(self.offsets[i + 1])
+        return SceneHits(
+            self.t[a:b], self.u[a:b], self.v[a:b], self.normal[a:b], self.entering[a:b], self.segment[a:b], self.strand[a:b]
+        )
+
+
+def _threads_arg(threads) -> int:
+    if threads is None:
+        return 0
+    t = _int_arg(threads, "threads")
+    if t < 0:
+        raise ValueError(f"threads must be >= 0 (0 or None = all cores), got {threads!r}")
+    return t
+
+
+class Scene:
+    """Hair strands in a BVH: every ray against every strand, on all cores.
+
+    curves: (N, 4, 4) Bezier segments, rows (x, y, z, r) per control point, r a RADIUS.
+    solid: "round" (union of balls) or "disc" (union of normal-plane discs).
+    caps: "closed" or "open" ("start"/"end" close one end only): the disc solid's caps at STRAND
+        ends (inner joints are joined); the round solid is always closed and takes only "closed".
+    strand: (N,) int strand id of each segment; the segments of one strand must be consecutive
+        rows, in order along it. Default: every segment is its own strand.
+    threads: threads for the build (None or 0 = all cores).
+
+    A strand's solid is the union of its segments' solids; its crossings are the ends of the
+    union's t-intervals, so a ray that runs along a strand sees one entry and one exit. A ray
+    that starts on a surface (tmin = 0 at a hit point) does not find that surface again:
+    crossings within ~1e-9 of the strand's radius after tmin count as at the origin, so a ray
+    sent into the strand gets its exit, and one sent away from it gets nothing of it.
+
+    Queries (rays (M, 8) as in intersect_pairs; invalid rays raise ValueError naming the row):
+    intersect -> SceneHits (first crossing at or after tmin), occluded -> (M,) bool,
+    intersect_all -> SceneCrossings. Results do not depend on `threads`. reference=True answers
+    the same queries by solving every segment (no BVH): slow, for tests and checks.
+    """
+
+    def __init__(self, curves, solid: str = "round", caps: str = "closed", strand=None, threads=None):
+        c = _curves(curves)
+        _check_choice(solid, "solid", SOLIDS)
+        _check_choice(caps, "caps", ("closed", "open", "start", "end"))
+        if solid == "round" and caps != "closed":
+            raise ValueError(f"caps={caps!r} applies to the disc solid only; the round solid is closed by its end balls")
+        ids = None
+        if strand is not None:
+            a = _as_array(strand, "strand", dtype=np.int64)
+            if a.shape != (c.shape[0],):
+                raise ValueError(f"strand must have shape ({c.shape[0]},) to match curves, got {_shape_str(a.shape)}")
+            if a.size and (a.min() < -(2**31) or a.max() >= 2**31):
+                raise ValueError("strand ids must fit in int32")
+            ids = np.ascontiguousarray(a, dtype=np.int32)
+        self._curves = c
+        self._core = _core.Scene(c, solid, caps, ids, _threads_arg(threads))
+
+    @classmethod
+    def from_strands(cls, points, radii=None, offsets=None, basis: str | None = None, solid: str = "round",
+                     caps: str = "closed", threads=None) -> "Scene":
+        """A scene from strands: points (P, 3), radii (P,) RADII, offsets (S+1,), basis (see
+        strands_to_segments; a hairline.io.Strands may be passed alone). Strand ids are the strand
+        indices 0..S-1."""
+        seg = strands_to_segments(points, radii, offsets, basis)
+        return cls(seg.segments, solid=solid, caps=caps, strand=seg.strand_of_segment, threads=threads)
+
+    @classmethod
+    def load(cls, path, solid: str = "round", caps: str = "closed", basis: str | None = None, threads=None) -> "Scene":
+        """A scene from a hair file (.hair .ply .pbrt .txt/.mitsuba .npy .npz; see hairline.io.load).
+        basis overrides the file's default basis for the formats that do not fix it (HAIR, PLY,
+        Mitsuba); formats that store their own basis (pbrt, npy, npz) refuse it."""
+        strands = _load_strands(path, basis)
+        return cls.from_strands(strands, solid=solid, caps=caps, threads=threads)
+
+    # queries ------------------------------------------------------------------------------
+
+    def intersect(self, rays, threads=None, reference: bool = False) -> SceneHits:
+        """First crossing of each ray at or after tmin (the exit when it starts inside a strand)."""
+        t, seg, st, u, v, n, e = self._core.intersect(_rays(rays), _threads_arg(threads), bool(reference))
+        return SceneHits(t, u, v, n, e, seg, st)
+
+    def occluded(self, rays, threads=None, reference: bool = False) -> np.ndarray:
+        """(M,) bool. Closed solids: whether some point of [tmin, tmax] is inside a strand. With an
+        open cap: whether intersect would find a crossing there."""
+        return self._core.occluded(_rays(rays), _threads_arg(threads), bool(reference))
+
+    def intersect_all(self, rays, threads=None, reference: bool = False) -> SceneCrossings:
+        """Every crossing in [tmin, tmax], strand intervals merged, sorted by t per ray."""
+        return SceneCrossings(*self._core.intersect_all(_rays(rays), _threads_arg(threads), bool(reference)))
+
+    # properties ---------------------------------------------------------------------------
+
+    @property
+    def curves(self) -> np.ndarray:
+        """(N, 4, 4) the segments the scene was built from (read-only view)."""
+        v = self._curves.view()
+        v.flags.writeable = False
+        return v
+
+    @property
+    def n_segments(self) -> int:
+        return int(self._core.n_segments)
+
+    @property
+    def n_strands(self) -> int:
+        return int(self._core.n_strands)
+
+    @property
+    def memory_bytes(self) -> int:
+        """Bytes the scene holds: segments, per-segment data, strands, BVH nodes and references."""
+        return int(self._core.memory_bytes)
+
+    @property
+    def bytes_per_segment(self) -> float:
+        return self.memory_bytes / max(1, self.n_segments)
+
+    @property
+    def build_ms(self) -> float:
+        """Milliseconds the build took (validation, bounds and BVH)."""
+        return float(self._core.build_ms)
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) float64: lower and upper corner of a box holding every solid (NaN when empty)."""
+        return self._core.bounds
+
+    @property
+    def solid(self) -> str:
+        return self._core.solid
+
+    @property
+    def caps(self) -> str:
+        return self._core.caps
+
+    def __repr__(self) -> str:
+        return (
+            f"Scene({self.n_segments} segments, {self.n_strands} strands, solid={self.solid!r}, caps={self.caps!r}, "
+            f"{self.bytes_per_segment:.0f} bytes/segment, built in {self.build_ms:.1f} ms)"
+        )
+
+
+def _load_strands(path, basis):
+    """hairline.io.load(path), passing basis to the loaders that take one."""
+    import inspect
+    import os
+
+    from . import io as _io
+
+    if basis is None:
+        return _io.load(path)
+    _check_choice(basis, "basis", BASES)
+    ext = os.path.splitext(os.fspath(path))[1].lower()
+    loader = _io._LOADERS.get(ext)
+    if loader is not None and "basis" not in inspect.signature(loader).parameters:
+        raise ValueError(f"{os.fspath(path)}: the {ext} format stores its own basis; basis={basis!r} cannot override it")
+    return _io.load(path, basis=basis)
