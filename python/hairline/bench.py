@@ -144,8 +144,18 @@ def _print_table(rows, n, out=sys.stdout):
 
 
 def main_segment(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="hairline bench", description=__doc__.split("\n\n")[0])
-    ap.add_argument("what", choices=["segment"], help="what to benchmark")
+    # `hairline bench scene ...` has options of its own (hairline.bench_scene): hand it over
+    # before parsing, so that `segment` keeps exactly its arguments.
+    which = [a for a in argv if a in ("segment", "scene")]
+    if which[:1] == ["scene"]:
+        from . import bench_scene
+
+        rest = list(argv)
+        rest.remove("scene")
+        return bench_scene.main(rest)
+    ap = argparse.ArgumentParser(prog="hairline bench", description=__doc__.split("\n\n")[0],
+                                 epilog="hairline bench scene --help: the whole-scene comparison with Embree 3")
+    ap.add_argument("what", choices=["segment", "scene"], help="what to benchmark")
     ap.add_argument("--rays", type=int, default=20000, help="ray-segment pairs in the mix (default 20000)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--repeats", type=int, default=5, help="best of this many timed runs (default 5)")
