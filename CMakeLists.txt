@@ -25,6 +25,7 @@ endif()
 option(HAIRLINE_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" ${HAIRLINE_TESTS_DEFAULT})
 option(HAIRLINE_SANITIZE "Build the tests with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HAIRLINE_BUILD_PYTHON "Build the nanobind module hairline._core" ${HAIRLINE_WHEEL})
+option(HAIRLINE_BUILD_BENCH "Build bench/ (hairline_bench_scene, compared with Embree 3 when found)" OFF)
 option(HAIRLINE_INSTALL "Install the headers and a CMake package config for find_package(hairline)"
        ${PROJECT_IS_TOP_LEVEL})
 
@@ -35,6 +36,10 @@ endif()
 if(HAIRLINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+if(HAIRLINE_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 if(HAIRLINE_BUILD_PYTHON)
