@@ -782,6 +782,7 @@ struct Verdict {
     double te = kInfinity, tg = kInfinity, ts = kInfinity;  // exact, grown, shrunk first crossings
     double slack = 0;  // absolute radius slack added to the grown/shrunk solids (and to t's tolerance)
     bool inside_e = false, inside_g = false, inside_s = false;  // tmin inside a strand
+    bool joint_e = false;  // te is on the flat face of an inner joint (a kink's wedge: see strand_first)
     std::int32_t seg = -1;                                  // the segment of te
 };
 
@@ -851,15 +852,15 @@ class Judge {
             const double add = which == 0 ? 0.0 : which == 1 ? slack : -slack;
             double best = kInfinity;
             std::int32_t best_seg = -1;
-            bool inside = false;
+            bool inside = false, joint = false;
             for (const auto& g : groups) {
                 if (g[0] > best) break;
                 const auto a = static_cast<std::size_t>(g[1]), b = static_cast<std::size_t>(g[2]);
-                strand_first(ray, solid, scale, add, dlen, cand.data() + a, b - a, best, best_seg, inside);
+                strand_first(ray, solid, scale, add, dlen, cand.data() + a, b - a, best, best_seg, inside, joint);
             }
             (which == 0 ? v.te : which == 1 ? v.tg : v.ts) = best;
             (which == 0 ? v.inside_e : which == 1 ? v.inside_g : v.inside_s) = inside;
-            if (which == 0) v.seg = best_seg;
+            if (which == 0) v.seg = best_seg, v.joint_e = joint;
         }
         return v;
     }
@@ -868,13 +869,14 @@ class Judge {
     struct Iv {
         double lo, hi;
         std::int32_t seg_lo, seg_hi;
+        bool joint_lo, joint_hi;
     };
 
     // The first crossing at or after tmin of one strand (its candidate segments seg[0..n), in
     // index order), folded into best; inside is set where tmin lies inside the strand (a closed
     // solid's any hit without a crossing).
     void strand_first(const Ray& ray, Solid solid, double scale, double add, double dlen, const std::uint32_t* seg, std::size_t n,
-                      double& best, std::int32_t& best_seg, bool& inside) const {
+                      double& best, std::int32_t& best_seg, bool& inside, bool& joint) const {
         thread_local std::vector<Iv> ivs;
         ivs.clear();
         double rmax = 0;
@@ -888,17 +890,23 @@ class Judge {
             const auto caps = static_cast<Caps>((prev ? 1 : 0) | (next ? 2 : 0));
             const hairline::Crossings cr =
                 solid == Solid::disc ? hairline::disc::all_crossings(x, ray, caps) : hairline::round::all_crossings(x, ray);
+            // A crossing of an inner joint's face (u at the end that has a neighbour): where the
+            // strand kinks (float32 control points make every smooth joint kink by ~1e-6 rad)
+            // the two end discs leave a thin wedge outside both segments, and its faces are
+            // real crossings of the union.
+            auto at_joint = [&](const hairline::Hit& h) { return (prev && h.u <= 1e-12) || (next && h.u >= 1 - 1e-12); };
             double lo = -kInfinity;
-            bool open = false;
+            bool open = false, lo_joint = false;
             for (const auto& h : cr) {
                 if (h.entering) {
-                    lo = h.t, open = true;
+                    lo = h.t, open = true, lo_joint = at_joint(h);
                 } else {
-                    ivs.push_back({open ? lo : -kInfinity, h.t, open ? std::int32_t(k) : -1, std::int32_t(k)});
+                    ivs.push_back({open ? lo : -kInfinity, h.t, open ? std::int32_t(k) : -1, std::int32_t(k),
+                                   open && lo_joint, at_joint(h)});
                     open = false;
                 }
             }
-            if (open) ivs.push_back({lo, kInfinity, std::int32_t(k), -1});
+            if (open) ivs.push_back({lo, kInfinity, std::int32_t(k), -1, lo_joint, false});
         }
         if (ivs.empty()) return;
         std::sort(ivs.begin(), ivs.end(), [](const Iv& p, const Iv& q) { return p.lo < q.lo; });
@@ -908,16 +916,17 @@ class Judge {
         std::vector<Iv> merged;
         for (const Iv& iv : ivs) {
             if (!merged.empty() && iv.lo <= merged.back().hi + gap) {
-                if (iv.hi > merged.back().hi) merged.back().hi = iv.hi, merged.back().seg_hi = iv.seg_hi;
+                if (iv.hi > merged.back().hi)
+                    merged.back().hi = iv.hi, merged.back().seg_hi = iv.seg_hi, merged.back().joint_hi = iv.joint_hi;
             } else {
                 merged.push_back(iv);
             }
         }
         for (const Iv& iv : merged) {
             if (iv.lo == -kInfinity) inside = true;
-            if (std::isfinite(iv.lo) && iv.lo >= ray.tmin && iv.lo < best) best = iv.lo, best_seg = iv.seg_lo;
+            if (std::isfinite(iv.lo) && iv.lo >= ray.tmin && iv.lo < best) best = iv.lo, best_seg = iv.seg_lo, joint = iv.joint_lo;
             if (std::isfinite(iv.hi) && iv.hi >= ray.tmin && iv.hi <= ray.tmax && iv.hi < best)
-                best = iv.hi, best_seg = iv.seg_hi;
+                best = iv.hi, best_seg = iv.seg_hi, joint = iv.joint_hi;
         }
     }
 
@@ -1029,20 +1038,22 @@ Diff first_diff(const First& a, const First& b, double dlen, const Judge& j) {
 struct Tally {
     std::size_t rays = 0, checked = 0, hl_wrong = 0, em_wrong = 0, both = 0, neither = 0;
     std::size_t em_beyond_float = 0;  // of em_wrong + both: still wrong with the float slack
+    std::size_t em_joint = 0;         // of em_wrong + both: the exact crossing is a joint face
     std::string cell() const {
         char buf[160];
         if (rays == 0) return "0";
         std::string chk = checked < rays ? " [" + std::to_string(checked) + " checked]" : "";
-        std::snprintf(buf, sizeof buf, "%zu%s (hl %zu, em %zu, both %zu, neither %zu; em beyond float %zu)", rays,
-                      chk.c_str(), hl_wrong, em_wrong, both, neither, em_beyond_float);
+        std::snprintf(buf, sizeof buf, "%zu%s (hl %zu, em %zu, both %zu, neither %zu; em beyond float %zu, at joints %zu)",
+                      rays, chk.c_str(), hl_wrong, em_wrong, both, neither, em_beyond_float, em_joint);
         return buf;
     }
     std::string json() const {
         char buf[200];
         std::snprintf(buf, sizeof buf,
                       "{\"rays\": %zu, \"checked\": %zu, \"hairline_wrong\": %zu, \"embree_wrong\": %zu, "
-                      "\"both_wrong\": %zu, \"neither_wrong\": %zu, \"embree_wrong_beyond_float\": %zu}",
-                      rays, checked, hl_wrong, em_wrong, both, neither, em_beyond_float);
+                      "\"both_wrong\": %zu, \"neither_wrong\": %zu, \"embree_wrong_beyond_float\": %zu, "
+                      "\"embree_wrong_at_joint\": %zu}",
+                      rays, checked, hl_wrong, em_wrong, both, neither, em_beyond_float, em_joint);
         return buf;
     }
 };
@@ -1051,6 +1062,10 @@ struct Comparison {
     Tally first_hit_miss, first_t, any, spot;
     std::size_t crossing_count_diff = 0;
     double t_err_median = 0, t_err_p99 = 0, t_err_max = 0;  // |t_hl - t_em| |d| / R on rays both hit alike
+    // Hit points' distance off the disc surface / r(u), measured without any solver, on a sample
+    // of rays both hit (disc comparison only); hits on a segment's end plane are left out.
+    std::size_t resid_n = 0, resid_ends = 0;
+    double resid_hl_max = 0, resid_em_median = 0, resid_em_max = 0;
 };
 
 // Classifies the rays in `idx` (a sample of at most max_classify of them), judging the hairline
@@ -1079,11 +1094,13 @@ std::vector<std::pair<std::size_t, int>> classify(const std::vector<std::size_t>
             verdict[k] = static_cast<std::uint8_t>((ok_hl(i, vh) ? 0 : 1) | (ok_em(i, ve) ? 0 : 2));
             // Embree stores and computes in float: is it wrong beyond what that allows?
             if ((verdict[k] & 2) && !ok_em(i, judge.judge(r, Solid::disc, cand, judge.max_slack()))) verdict[k] |= 4;
+            if ((verdict[k] & 2) && ve.joint_e) verdict[k] |= 8;
         }
     });
     std::vector<std::pair<std::size_t, int>> wrong;
     for (std::size_t k = 0; k < pick.size(); ++k) {
         tally.em_beyond_float += (verdict[k] & 4) != 0;
+        tally.em_joint += (verdict[k] & 8) != 0;
         const auto v = verdict[k] & 3;
         if (v == 0) ++tally.neither;
         else if (v == 1) ++tally.hl_wrong;
@@ -1133,6 +1150,33 @@ Comparison compare(const Answers& hl, const Answers& em, Solid hl_solid, const J
                                 [&](std::size_t i, const Verdict& v) { return accept_any(v, em.any[i], false); });
     // A random sample of the rays on which they agree: agreement alone proves nothing.
     const auto w_spot = classify(agree, opt.spot_checks, c.spot, hl_solid, judge, rs, th, ok_first_hl, ok_first_em);
+    if (hl_solid == Solid::disc) {
+        std::vector<std::size_t> both;
+        for (std::size_t i = 0; i < n; ++i)
+            if (std::isfinite(hl.first[i].t) && std::isfinite(em.first[i].t)) both.push_back(i);
+        const std::size_t want = std::min(both.size(), opt.spot_checks);
+        std::vector<double> em_res;
+        for (std::size_t k = 0; k < want; ++k) {
+            const std::size_t i = both[k * both.size() / want];
+            const Ray& r = rs.rays[i];
+            double uh = 0.5, ue = 0.5;
+            const double rh = surface_residual(judge.segment(hl.first[i].segment), r.o + hl.first[i].t * r.d, &uh);
+            const double re = surface_residual(judge.segment(em.first[i].segment), r.o + em.first[i].t * r.d, &ue);
+            auto at_end = [](double res, double u) { return !std::isfinite(res) || u < 1e-9 || u > 1 - 1e-9; };
+            if (at_end(rh, uh) || at_end(re, ue)) {
+                ++c.resid_ends;
+                continue;
+            }
+            ++c.resid_n;
+            c.resid_hl_max = std::max(c.resid_hl_max, std::abs(rh));
+            em_res.push_back(std::abs(re));
+        }
+        if (!em_res.empty()) {
+            std::sort(em_res.begin(), em_res.end());
+            c.resid_em_median = em_res[em_res.size() / 2];
+            c.resid_em_max = em_res.back();
+        }
+    }
     if (opt.dump) {
         // The wrong answers in detail, with the hit points' distance to the surface measured
         // independently of every solver.
@@ -1150,7 +1194,7 @@ Comparison compare(const Answers& hl, const Answers& em, Solid hl_solid, const J
                              "  exact(%s) t=%.12g seg=%d grown %.12g shrunk %.12g | exact(disc) t=%.12g seg=%d "
                              "grown %.12g shrunk %.12g | R=%.6g\n",
                              rs.label.c_str(), kind, who == 1 ? "hairline" : who == 2 ? "embree" : "both",
-                             (wrong[k].second & 4) ? " (embree beyond float slack)" : "", i, r.o.x,
+                             (wrong[k].second & 4) ? " (embree beyond float slack)" : (wrong[k].second & 8) ? " (joint face)" : "", i, r.o.x,
                              r.o.y, r.o.z, r.d.x, r.d.y, r.d.z, r.tmin, r.tmax, hl.first[i].t, hl.first[i].segment,
                              hl.any[i], em.first[i].t, em.first[i].segment, em.any[i],
                              hl_solid == Solid::disc ? "disc" : "round", v.te, v.seg, v.tg, v.ts, vd.te, vd.seg, vd.tg,
@@ -1455,6 +1499,12 @@ int run(int argc, char** argv) {
                             fmt(cd.t_err_median, 6) + ", " + fmt(cd.t_err_p99, 4) + ", " + fmt(cd.t_err_max, 3), "", "",
                             have_round ? fmt(cr.t_err_median, 6) + ", " + fmt(cr.t_err_p99, 4) + ", " + fmt(cr.t_err_max, 3) : "-",
                             ""});
+            {
+                char b[200];
+                std::snprintf(b, sizeof b, "hl max %.1e; em median %.1e, max %.1e (%zu hits, %zu at segment ends skipped)",
+                              cd.resid_hl_max, cd.resid_em_median, cd.resid_em_max, cd.resid_n, cd.resid_ends);
+                rows.push_back({L + "hit points off the disc surface / r(u)", b, "", "", "", ""});
+            }
             rows.push_back({L + "rays with different crossing counts", std::to_string(cd.crossing_count_diff), "", "",
                             have_round ? std::to_string(cr.crossing_count_diff) : "-", ""});
 #if HAIRLINE_BENCH_EMBREE
@@ -1471,6 +1521,9 @@ int run(int argc, char** argv) {
             return "{\"first_hit_miss\": " + c.first_hit_miss.json() + ", \"first_t\": " + c.first_t.json() +
                    ", \"any\": " + c.any.json() + ", \"spot_check\": " + c.spot.json() +
                    ", \"crossing_count_diff\": " + std::to_string(c.crossing_count_diff) +
+                   ", \"surface_residual\": {\"hits\": " + std::to_string(c.resid_n) + ", \"hairline_max\": " +
+                   fmt(c.resid_hl_max, 17) + ", \"embree_median\": " + fmt(c.resid_em_median, 17) +
+                   ", \"embree_max\": " + fmt(c.resid_em_max, 17) + "}" +
                    ", \"t_err_over_r\": [" + fmt(c.t_err_median, 9) + ", " + fmt(c.t_err_p99, 9) + ", " + fmt(c.t_err_max, 9) +
                    "]}";
         };

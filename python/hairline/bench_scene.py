@@ -180,7 +180,10 @@ def scene_segments(name: str, hair: str | None = None, src: Path | None = None):
     """(segments (N,4,4) float64 float32-representable, strand ids (N,) int32, description)."""
     if name == "straight":
         path = find_hair_file("straight.hair", hair, src)
-        strands = hio.load(path)  # HAIR thickness is a diameter: the loader halves it
+        try:
+            strands = hio.load(path)  # HAIR thickness is a diameter: the loader halves it
+        except (OSError, ValueError) as e:
+            raise BenchError(str(e)) from None
         desc = f"{path.name} (Cem Yuksel), catmull_rom"
     elif name == "furball":
         strands = hio.generate_furball()
@@ -296,8 +299,8 @@ def run_scene(exe: Path, name: str, width: int, threads: str, tmp: Path, args, o
         hits = np.load(hits_p)
         centre, radius = _bounds(segments)
         light = centre + 4.0 * radius * _unit(light_dir)
-        # tmin relative to the scene size (1e-5 of its bounding radius), not to a hair.
-        sh = shadow_rays(rays, hits[:, 0], light, eps=1e-5 * radius)
+        # tmin relative to the scene size (--shadow-eps of its bounding radius), not to a hair.
+        sh = shadow_rays(rays, hits[:, 0], light, eps=args.shadow_eps * radius)
         if sh.shape[0]:
             sh_p = tmp / f"{name}_shadow.npy"
             np.save(sh_p, sh)
@@ -305,7 +308,7 @@ def run_scene(exe: Path, name: str, width: int, threads: str, tmp: Path, args, o
     json_p = tmp / f"{name}.json"
     cmd = [str(exe), "--name", name, "--segments", str(seg_p), "--strands", str(str_p), "--threads", threads,
            "--json", str(json_p), "--min-time", str(args.min_time), "--max-passes", str(args.max_passes),
-           "--max-classify", str(args.max_classify)]
+           "--max-classify", str(args.max_classify), "--all-rays", str(args.all_rays), "--dump", str(args.dump)]
     for label, p in sets:
         cmd += ["--rays", f"{label}={p}"]
     if args.embree_robust:
@@ -323,6 +326,18 @@ def run_scene(exe: Path, name: str, width: int, threads: str, tmp: Path, args, o
     return result
 
 
+_LEGEND = """\
+ratio = hairline/Embree (Mrays/s: above 1 = hairline faster; build ms, bytes: above 1 = hairline slower, larger).
+Disagreements (hit vs miss, or first t further apart than 1e-4 r): N (hl a, em b, both c, neither d; em beyond
+float e, at joints j): on a, b, c rays hairline, Embree or both are wrong, on d both are acceptable, judged by a
+brute-force exact answer (every segment near the ray, hairline's per-segment solvers, strands merged) for the
+radius scaled by 1 and 1 +- 1e-4 (SOLIDS.md); hairline round is judged against the round solid, Embree against
+the disc. e: Embree still wrong with the radius band widened by 8 float ulps of the scene's largest coordinate;
+j: Embree wrong where the exact first crossing is the face of an inner joint (float32 control points kink every
+smooth joint by ~1e-6 rad, leaving a thin wedge between the two end discs that Embree does not report).
+"[k checked]": a random sample of k was judged. Hit points off the surface: measured without any solver."""
+
+
 def _parser():
     ap = argparse.ArgumentParser(prog="hairline bench scene", description=__doc__.split("\n\n")[0],
                                  epilog="ratios are hairline/Embree: above 1 means hairline is faster for Mrays/s and "
@@ -335,6 +350,12 @@ def _parser():
     ap.add_argument("--max-passes", type=int, default=3, help="at most this many timed passes; the best counts (default 3)")
     ap.add_argument("--max-classify", type=int, default=4000,
                     help="judge at most this many disagreeing rays per kind by brute force (a random sample beyond)")
+    ap.add_argument("--all-rays", type=int, default=65536,
+                    help="all crossings trace an evenly spread subset of about this many rays per set (default 65536)")
+    ap.add_argument("--shadow-eps", type=float, default=1e-5,
+                    help="shadow rays' tmin, relative to the scene's bounding radius (default 1e-5)")
+    ap.add_argument("--dump", type=int, default=0, metavar="N",
+                    help="print up to N wrongly answered rays of each kind on stderr, in detail")
     ap.add_argument("--embree-robust", action="store_true", help="build Embree scenes with RTC_SCENE_FLAG_ROBUST")
     ap.add_argument("--embree-quality", choices=("low", "medium", "high"), default=None,
                     help="Embree build quality (default Embree's medium)")
@@ -356,8 +377,9 @@ def main(argv: list[str]) -> int:
         print(f"hairline bench scene: error: --threads wants positive integers like 1,2, got {args.threads!r}",
               file=sys.stderr)
         return 2
-    if args.width < 1 or args.max_passes < 1 or args.min_time < 0:
-        print("hairline bench scene: error: --width and --max-passes must be >= 1, --min-time >= 0", file=sys.stderr)
+    if args.width < 1 or args.max_passes < 1 or args.min_time < 0 or args.all_rays < 1 or not args.shadow_eps > 0:
+        print("hairline bench scene: error: --width, --max-passes and --all-rays must be >= 1, --min-time >= 0, "
+              "--shadow-eps > 0", file=sys.stderr)
         return 2
     try:
         src = find_source_dir(args.source_dir) if not os.environ.get("HAIRLINE_BENCH_BINARY") else None
@@ -376,9 +398,8 @@ def main(argv: list[str]) -> int:
             print("Embree is the system's prebuilt library (its own runtime ISA dispatch); the solids compared: "
                   "hairline disc open = Embree's surface; hairline round is a different solid, shown against the "
                   "same Embree numbers.", flush=True)
-        print("ratio = hairline/Embree. Disagreements: N (hl a, em b, both c, neither d) = rays where hairline is "
-              "wrong, Embree is wrong, both, or both acceptable, against a brute-force exact answer within 1e-4 r "
-              "(hairline round judged against the round solid, Embree against the disc).\n", flush=True)
+            print(_LEGEND, flush=True)
+        print(flush=True)
         results = []
         with tempfile.TemporaryDirectory(prefix="hairline-bench-") as tmp:
             for name in names:
@@ -417,17 +438,17 @@ def parse_tables(text: str) -> dict:
 
 
 def parse_tally(cell: str) -> dict:
-    """'12 [5 checked] (hl 1, em 3, both 0, neither 1; em beyond float 2)' or '0' -> dict of ints
-    (rays, checked, hl, em, both, neither, em_beyond_float)."""
+    """'12 [5 checked] (hl 1, em 3, both 0, neither 1; em beyond float 2, at joints 1)' or '0' ->
+    dict of ints (rays, checked, hl, em, both, neither, em_beyond_float, em_at_joints)."""
     import re
 
     if cell.strip() == "0":
-        return dict(rays=0, checked=0, hl=0, em=0, both=0, neither=0, em_beyond_float=0)
+        return dict(rays=0, checked=0, hl=0, em=0, both=0, neither=0, em_beyond_float=0, em_at_joints=0)
     m = re.fullmatch(r"(\d+)(?: \[(\d+) checked\])? \(hl (\d+), em (\d+), both (\d+), neither (\d+); "
-                     r"em beyond float (\d+)\)", cell.strip())
+                     r"em beyond float (\d+), at joints (\d+)\)", cell.strip())
     if not m:
         raise ValueError(f"not a disagreement cell: {cell!r}")
     rays = int(m.group(1))
     checked = int(m.group(2)) if m.group(2) else rays
     return dict(rays=rays, checked=checked, hl=int(m.group(3)), em=int(m.group(4)), both=int(m.group(5)),
-                neither=int(m.group(6)), em_beyond_float=int(m.group(7)))
+                neither=int(m.group(6)), em_beyond_float=int(m.group(7)), em_at_joints=int(m.group(8)))
