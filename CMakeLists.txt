@@ -11,6 +11,23 @@ target_include_directories(hairline INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hairline INTERFACE cxx_std_20)
 
+# Scenes (scene.hpp, bvh.hpp) run batches and the BVH build in parallel: on oneTBB when it is
+# there (Debian: libtbb-dev), else on std::thread with a serial build (parallel.hpp).
+option(HAIRLINE_USE_TBB "Use oneTBB for the scene's parallel build and batch queries" ON)
+set(HAIRLINE_HAS_TBB OFF)
+if(HAIRLINE_USE_TBB)
+  find_package(TBB CONFIG QUIET)
+  if(TBB_FOUND)
+    set(HAIRLINE_HAS_TBB ON)
+    target_link_libraries(hairline INTERFACE TBB::tbb)
+    target_compile_definitions(hairline INTERFACE HAIRLINE_HAS_TBB=1)
+  else()
+    message(STATUS "hairline: oneTBB not found; scenes use std::thread and a serial BVH build")
+  endif()
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(hairline INTERFACE Threads::Threads)
+
 # scikit-build-core defines SKBUILD while it builds the wheel: then only the module is wanted.
 if(DEFINED SKBUILD)
   set(HAIRLINE_WHEEL ON)

@@ -22,6 +22,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -35,11 +36,12 @@ namespace bvh_knobs {
 // Centroid bins per axis for the SAH sweep. 16 is where binned SAH is known to lose only a few
 // percent against a full sweep; more bins cost build time for little traversal gain.
 inline constexpr int kBins = 16;
-// SAH cost of visiting an inner node, and of testing one primitive, in the same unit. An exact
-// hair-segment test (ray frame, hull test, Bezier clipping, root isolation) costs tens of node
-// tests even when it rejects, so the SAH keeps leaves small.
+// SAH cost of visiting an inner node, and of testing one primitive, in the same unit. The scene
+// tests a primitive first with a capsule that costs about two node tests and rejects most; on
+// straight.hair costs from 1 to 12 trace at the same speed (within 2% of instructions), and 2
+// keeps the tree (and the memory) a third smaller than 12.
 inline constexpr float kTraversalCost = 1.0f;
-inline constexpr float kPrimitiveCost = 12.0f;
+inline constexpr float kPrimitiveCost = 2.0f;
 // A leaf never holds more than this many primitives (except at the depth limit): bounds the work
 // wasted in a leaf that the ray only grazes.
 inline constexpr int kMaxLeafSize = 4;
@@ -171,7 +173,14 @@ struct RayBox {
 // Whether the ray meets box [lo, hi] for some t in [tmin, tmax]; tnear is where it enters (or
 // tmin). NaN-safe: a NaN entry or exit (origin on a slab plane with that direction component 0)
 // leaves the range as it is, which is right, since the ray then lies in the closed slab.
-inline bool slab_hit(const float* lo, const float* hi, const RayBox& r, double tmin, double tmax, double& tnear) {
+#if defined(__GNUC__)
+#define HAIRLINE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define HAIRLINE_ALWAYS_INLINE inline
+#endif
+
+HAIRLINE_ALWAYS_INLINE bool slab_hit(const float* lo, const float* hi, const RayBox& r, double tmin, double tmax,
+                                     double& tnear) {
     double t0 = tmin, t1 = tmax;
     for (int k = 0; k < 3; ++k) {
         const double a = (static_cast<double>(lo[k]) - r.o[k]) * r.inv[k];
@@ -244,7 +253,9 @@ public:
 
     bool empty() const { return nodes_.empty(); }
     std::size_t node_count() const { return nodes_.size(); }
-    std::size_t memory_bytes() const { return nodes_.size() * sizeof(BvhNode) + refs_.size() * sizeof(std::uint32_t); }
+    std::size_t memory_bytes() const { return nodes_.size() * sizeof(BvhNode) + refs_.capacity() * sizeof(std::uint32_t); }
+    // Frees the references, for an owner that keeps its own per-slot copy (traverse_slots only).
+    void drop_refs() { std::vector<std::uint32_t>().swap(refs_); }
     Box3f bounds() const {
         Box3f b;
         if (!nodes_.empty()) {
@@ -261,6 +272,13 @@ public:
     // culls what is left behind it.
     template <class Visit>
     void traverse(const RayBox& rb, double tmin, const double& tmax, Visit&& visit) const {
+        traverse_slots(rb, tmin, tmax, [&](std::uint32_t slot) { return visit(refs_[slot]); });
+    }
+
+    // As traverse, but visit gets the slot k of the reference (primitive refs()[k]): an owner that
+    // keeps its own per-slot data, in leaf order, reads it contiguously.
+    template <class Visit>
+    void traverse_slots(const RayBox& rb, double tmin, const double& tmax, Visit&& visit) const {
         if (nodes_.empty()) return;
         double tn;
         if (!slab_hit(nodes_[0].lo, nodes_[0].hi, rb, tmin, tmax, tn)) return;
@@ -275,7 +293,7 @@ public:
             const BvhNode& nd = nodes_[cur];
             if (nd.count > 0) {
                 for (std::uint32_t k = nd.index, e = nd.index + nd.count; k < e; ++k)
-                    if (!visit(refs_[k])) return;
+                    if (!visit(k)) return;
             } else {
                 const BvhNode& a = nodes_[nd.index];
                 const BvhNode& b = nodes_[nd.index + 1];
@@ -304,21 +322,37 @@ public:
     }
 
 private:
+    // A bin: raw floats (no default member initialisers), so that the bins can be left
+    // uninitialised and only those in use reset: clearing all of them for every node costs more
+    // than binning the small nodes.
     struct Bin {
-        Box3f box;
+        float lo[3], hi[3];
         std::uint32_t count;
+        void clear() {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::numeric_limits<float>::infinity();
+                hi[k] = -std::numeric_limits<float>::infinity();
+            }
+            count = 0;
+        }
+        void grow(const float* blo, const float* bhi) {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = blo[k] < lo[k] ? blo[k] : lo[k];
+                hi[k] = bhi[k] > hi[k] ? bhi[k] : hi[k];
+            }
+        }
+        float half_area() const {
+            if (!(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2])) return 0.0f;
+            const float x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+            return x * y + y * z + z * x;
+        }
     };
-    // Bins of the three axes. Left uninitialised and only the bins in use reset: clearing all of
-    // them for every node costs more than binning the small nodes.
+    static_assert(std::is_trivially_default_constructible_v<Bin>);
     struct Bins {
         Bin b[3][kMaxBins];
-        Bins() {}  // no initialisation (Box3f's defaults would run for every bin)
         void reset(int used) {
             for (auto& axis : b)
-                for (int i = 0; i < used; ++i) {
-                    axis[i].box = Box3f{};
-                    axis[i].count = 0;
-                }
+                for (int i = 0; i < used; ++i) axis[i].clear();
         }
         Bin* operator[](int k) { return b[k]; }
         const Bin* operator[](int k) const { return b[k]; }
@@ -362,7 +396,7 @@ private:
                 const float* c = p.c;
                 for (int k = 0; k < 3; ++k) {
                     Bin& b = bins[k][bin_of(c[k], cbox.lo[k], scale[k], nb)];
-                    b.box.grow(p.box);
+                    b.grow(p.box.lo, p.box.hi);
                     ++b.count;
                 }
             }
@@ -376,7 +410,7 @@ private:
                 return;
             }
             // A small node has few primitives to separate: fewer bins, less to reset and sweep.
-            const int nb = static_cast<int>(std::min<std::uint32_t>(static_cast<std::uint32_t>(opt.bins), 4 + 2 * n));
+            const int nb = static_cast<int>(std::min<std::uint32_t>(static_cast<std::uint32_t>(opt.bins), std::max<std::uint32_t>(n, 2)));
             float scale[3];
             bool any_axis = false;
             for (int k = 0; k < 3; ++k) {
@@ -404,7 +438,7 @@ private:
                     for (const Bins& pb : part)
                         for (int k = 0; k < 3; ++k)
                             for (int i = 0; i < nb; ++i) {
-                                bins[k][i].box.grow(pb[k][i].box);
+                                bins[k][i].grow(pb[k][i].lo, pb[k][i].hi);
                                 bins[k][i].count += pb[k][i].count;
                             }
                 } else {
@@ -415,17 +449,18 @@ private:
                     if (scale[k] == 0.0f) continue;
                     // Right-to-left sweep stores the right side's cost of each split.
                     float right_cost[kMaxBins];
-                    Box3f acc;
+                    Bin acc;
+                    acc.clear();
                     std::uint32_t cnt = 0;
                     for (int i = nb - 1; i > 0; --i) {
-                        acc.grow(bins[k][i].box);
+                        acc.grow(bins[k][i].lo, bins[k][i].hi);
                         cnt += bins[k][i].count;
                         right_cost[i] = acc.half_area() * static_cast<float>(cnt);
                     }
-                    acc = Box3f{};
+                    acc.clear();
                     cnt = 0;
                     for (int i = 0; i < nb - 1; ++i) {
-                        acc.grow(bins[k][i].box);
+                        acc.grow(bins[k][i].lo, bins[k][i].hi);
                         cnt += bins[k][i].count;
                         if (cnt == 0 || cnt == n) continue;
                         const float cost = opt.traversal_cost +
@@ -456,7 +491,14 @@ private:
                     return left;
                 });
                 mid = static_cast<std::uint32_t>(m - first) + begin;
-                for (int i = 0; i < nb; ++i) (i <= best_split ? lbox : rbox).grow(bins[k][i].box);
+                Bin l, r;
+                l.clear();
+                r.clear();
+                for (int i = 0; i < nb; ++i) (i <= best_split ? l : r).grow(bins[k][i].lo, bins[k][i].hi);
+                for (int a = 0; a < 3; ++a) {
+                    lbox.lo[a] = l.lo[a], lbox.hi[a] = l.hi[a];
+                    rbox.lo[a] = r.lo[a], rbox.hi[a] = r.hi[a];
+                }
             } else {
                 // Every centroid in one bin (identical or coincident primitives): halve by order.
                 mid = begin + n / 2;

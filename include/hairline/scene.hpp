@@ -111,12 +111,8 @@ public:
         make_strands(strand_of_segment);
 
         std::vector<Box3f> boxes(n);
-        reach_.resize(n);
         parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t i = a; i < b; ++i) {
-                boxes[i] = segment_box(segs_[i]);
-                reach_[i] = reach_of(segs_[i]);
-            }
+            for (std::size_t i = a; i < b; ++i) boxes[i] = segment_box(segs_[i]);
         });
         parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t s = a; s < b; ++s) {
@@ -130,6 +126,17 @@ public:
             }
         });
         bvh_.build(boxes, threads);
+        // The quick-reject capsules in leaf order; they replace the BVH's references.
+        slots_.resize(n);
+        slot_of_.resize(n);
+        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t k = a; k < b; ++k) {
+                const std::uint32_t i = bvh_.refs()[k];
+                slots_[k] = capsule_of(segs_[i], i);
+                slot_of_[i] = static_cast<std::uint32_t>(k);
+            }
+        });
+        bvh_.drop_refs();
         build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
 
@@ -149,9 +156,9 @@ public:
         if (!all_closed()) return first_impl(ray, scratch(), true).found;
         const Ctx c(ray);
         bool found = false;
-        bvh_.traverse(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t i) {
-            if (!may_hit(i, c)) return true;
-            found = segment_any_hit(i, ray, c.inv_dlen);
+        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
+            if (!slot_may_hit(k, c, ray.tmin, ray.tmax)) return true;
+            found = segment_any_hit(slots_[k].segment, ray, c.inv_dlen);
             return !found;
         });
         return found;
@@ -164,8 +171,8 @@ public:
         Scratch& s = scratch();
         s.ids.clear();
         const Ctx c(ray);
-        bvh_.traverse(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t i) {
-            if (may_hit(i, c)) s.ids.push_back(i);
+        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
+            if (slot_may_hit(k, c, ray.tmin, ray.tmax)) s.ids.push_back(slots_[k].segment);
             return true;
         });
         std::sort(s.ids.begin(), s.ids.end());
@@ -255,10 +262,12 @@ public:
     // World bounds of everything (float, rounded outward); empty for an empty scene.
     Box3f bounds() const { return bvh_.bounds(); }
     const Bvh& bvh() const { return bvh_; }
-    // Bytes held: segments, per-segment reach and strand index, strands, BVH nodes and references.
+    // Bytes held: segments, capsules (in leaf order, with the segment index: the BVH's
+    // references), per-segment strand and slot, strands, BVH nodes.
     std::size_t memory_bytes() const {
-        return segs_.size() * sizeof(Segment) + reach_.size() * sizeof(float) + strand_of_.size() * sizeof(std::uint32_t) +
-               strands_.size() * sizeof(Strand) + bvh_.memory_bytes();
+        return segs_.capacity() * sizeof(Segment) + slots_.capacity() * sizeof(Capsule) +
+               (strand_of_.capacity() + slot_of_.capacity()) * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
+               bvh_.memory_bytes();
     }
 
 private:
@@ -268,6 +277,16 @@ private:
         double rmax = 0.0;                 // largest control radius (for the merge gap)
         Box3f box;                         // union of its segments' boxes
     };
+
+    // A segment's quick-reject capsule: the chord P0 P3 in float and a reach that holds both
+    // solids around it (reach_of, grown by the float rounding of the ends).
+    struct Capsule {
+        float p0[3];
+        float reach;
+        float p3[3];
+        std::uint32_t segment;
+    };
+    static_assert(sizeof(Capsule) == 32);
 
     using SegIntervals = IntervalList<24>;  // one segment: round gives <= 12, disc <= 12 (see the solvers)
 
@@ -285,12 +304,13 @@ private:
     struct Ctx {
         RayBox rb;
         Vec3 o, e;           // origin, unit direction
+        double dlen;         // |d|
         double inv_dlen;     // 1 / |d|
         explicit Ctx(const Ray& r) : rb(r), o(r.o) {
-            const double dl = scaled_length(r.d);
+            dlen = scaled_length(r.d);
             const double m = std::max(std::fabs(r.d.x), std::max(std::fabs(r.d.y), std::fabs(r.d.z)));
             e = normalize(r.d / m);
-            inv_dlen = 1.0 / dl;
+            inv_dlen = 1.0 / dlen;
         }
     };
 
@@ -334,10 +354,34 @@ private:
         strands_.shrink_to_fit();
     }
 
-    // Radius of a capsule around the chord P0 P3 that holds both solids: the farther of P1, P2
-    // from the chord plus the largest radius (the hull of the control points lies in the capsule
-    // through all four), rounded up to float with room for the rounding of its computation.
-    static float reach_of(const Segment& s) {
+    // A capsule around the chord P0 P3 that holds both solids. With P1', P2' the points of the
+    // chord nearest to P1, P2 (at distances d1, d2), c(u) = B0 P0 + B1 P1' + B2 P2' + B3 P3 lies on
+    // the chord and |p(u) - c(u)| <= B1(u) d1 + B2(u) d2 =: g(u) (Bernstein weights B_i), so the
+    // curve stays within max g (between 4/9 and 3/4 of max(d1, d2)) of the chord and each solid
+    // within that plus the largest control radius. The ends are stored rounded to float: every
+    // point of the true chord is within the rounding (sqrt(3) 2^-24 of the largest coordinate)
+    // of the stored one, so that is added, and the whole rounded up with room for the rounding
+    // of its computation.
+    static double bulge(double d1, double d2) {
+        // g(u)/3 = d1 u + (d2 - 2 d1) u^2 + (d1 - d2) u^3; its maximum on [0, 1] is at a root of g'.
+        auto g = [&](double u) { return 3.0 * u * (1.0 - u) * ((1.0 - u) * d1 + u * d2); };
+        const double A = 3.0 * (d1 - d2), B = 2.0 * (d2 - 2.0 * d1), C = d1;
+        double m = 0.0;
+        auto consider = [&](double u) {
+            if (u >= 0.0 && u <= 1.0) m = std::max(m, g(u));
+        };
+        if (A == 0.0) {
+            if (B != 0.0) consider(-C / B);
+        } else if (const double disc = B * B - 4.0 * A * C; disc >= 0.0) {
+            consider((-B + std::sqrt(disc)) / (2.0 * A));
+            consider((-B - std::sqrt(disc)) / (2.0 * A));
+        }
+        // Rounding of the roots only moves u a little where g is flat; never below 3/4 max when
+        // the roots are lost altogether (cannot happen for d1, d2 >= 0, kept as a fallback).
+        return m > 0.0 ? m * (1.0 + 1e-9) : 0.75 * std::max(d1, d2);
+    }
+
+    static Capsule capsule_of(const Segment& s, std::uint32_t index) {
         const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
         const double l2 = dot(ab, ab);
         auto dist = [&](const Vec3& p) {
@@ -346,26 +390,38 @@ private:
         };
         double mag = 0.0;
         for (const Vec3& p : s.p) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-        const double r = std::max(dist(s.p[1]), dist(s.p[2])) + std::max(0.0, s.max_radius());
-        return float_up(r * (1.0 + 16.0 * DBL_EPSILON) + 16.0 * DBL_EPSILON * mag);
+        const double r = bulge(dist(s.p[1]), dist(s.p[2])) + std::max(0.0, s.max_radius());
+        Capsule c;
+        for (int k = 0; k < 3; ++k) {
+            c.p0[k] = static_cast<float>(s.p[0][k]);
+            c.p3[k] = static_cast<float>(s.p[3][k]);
+        }
+        c.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON) * mag);
+        c.segment = index;
+        return c;
     }
 
-    // Quick reject: the ray's line stays farther than the reach from the chord. In the plane
-    // normal to the ray the line is a point and the chord a segment; the distance is exact up to
-    // a few ulps of |P - o|, which the slack covers.
-    bool may_hit(std::uint32_t i, const Ctx& c) const {
-        const Segment& s = segs_[i];
-        const Vec3 a = s.p[0] - c.o, b = s.p[3] - c.o;
-        const Vec3 ap = a - dot(a, c.e) * c.e, bp = b - dot(b, c.e) * c.e;
+    // Quick reject: the ray's line stays farther than the reach from the chord, or the capsule
+    // lies wholly before t0 or after t1 along the ray. In the plane normal to the ray the line is
+    // a point and the chord a segment; the distance is exact up to a few ulps of |P - o|, which
+    // the slack covers.
+    bool may_hit(std::uint32_t i, const Ctx& c) const { return slot_may_hit(slot_of_[i], c, -kInfinity, kInfinity); }
+    bool slot_may_hit(std::uint32_t k, const Ctx& c, double t0, double t1) const {
+        const Capsule& s = slots_[k];
+        const Vec3 a = Vec3{s.p0[0], s.p0[1], s.p0[2]} - c.o, b = Vec3{s.p3[0], s.p3[1], s.p3[2]} - c.o;
+        const double ae = dot(a, c.e), be = dot(b, c.e);
+        const Vec3 ap = a - ae * c.e, bp = b - be * c.e;
         const Vec3 ab = bp - ap;
         const double l2 = dot(ab, ab);
         const double u = l2 > 0.0 ? std::clamp(-dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
         const Vec3 q = ap + u * ab;
         const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(b.x), std::fabs(b.y),
                                      std::fabs(b.z)});
-        const double lim = static_cast<double>(reach_[i]) + 16.0 * DBL_EPSILON * mag;
+        const double lim = static_cast<double>(s.reach) + 16.0 * DBL_EPSILON * mag;
+        const double s0 = t0 * c.dlen, s1 = t1 * c.dlen;
         // Negated: a NaN (invalid ray) does not reject, the solver then finds nothing.
-        return !(dot(q, q) > lim * lim);
+        return !(dot(q, q) > lim * lim) && !(std::max(ae, be) + lim < s0 - 4.0 * DBL_EPSILON * std::fabs(s0)) &&
+               !(std::min(ae, be) - lim > s1 + 4.0 * DBL_EPSILON * std::fabs(s1));
     }
 
     bool box_meets(std::uint32_t i, const Ctx& c, double t0, double t1) const {
@@ -545,6 +601,7 @@ private:
                          double tmax, Scratch& s) const {
         const Strand& S = strands_[st];
         const StartWindow sw = start_window(st, ray, c);
+        s.computed.clear();  // what resolve may reuse: this strand's solves for this ray only
         if (!all_closed()) {
             const double t1 = tmax + 4.0 * gap(tmax, S.rmax * c.inv_dlen);
             for (int end = 0; end < 2; ++end) {
@@ -563,7 +620,6 @@ private:
                 if (iv.lo.s <= b && iv.hi.s >= a) return true;
             return false;
         };
-        s.computed.clear();
         for (std::uint32_t j = S.begin; j < S.end; ++j) {
             if (j == i) {
                 if (holds_start(sv)) return StrandState::resolved;
@@ -610,11 +666,13 @@ private:
         const Ctx c(ray);
         StrandCache cache;
         SegIntervals sv;
-        bvh_.traverse(c.rb, ray.tmin, tmax, [&](std::uint32_t i) {
+        bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
+            const std::uint32_t i = slots_[k].segment;
             const std::uint32_t st = strand_of_[i];
             StrandState* state = cache.find(st);
             if (state && *state == StrandState::resolved) return true;
-            if (!may_hit(i, c)) return true;
+            // The window reaches back from tmin by the start window (see classify).
+            if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap(ray.tmin, strands_[st].rmax * c.inv_dlen), tmax)) return true;
             seg_intervals(i, ray, sv);
             const StartWindow sw = start_window(st, ray, c);
             bool relevant = false;
@@ -639,7 +697,8 @@ private:
     }
 
     std::vector<Segment> segs_;
-    std::vector<float> reach_;
+    std::vector<Capsule> slots_;           // in BVH leaf order
+    std::vector<std::uint32_t> slot_of_;   // segment -> its slot
     std::vector<std::uint32_t> strand_of_;
     std::vector<Strand> strands_;
     Bvh bvh_;

@@ -1,4 +1,4 @@
-// hairline._core: numpy bindings of the segment-level intersectors.
+// hairline._core: numpy bindings of the segment-level intersectors and of scenes.
 //
 // Every batch is validated row by row before any solver runs (the solvers themselves do not
 // check), and the loops run without the GIL. The Python package (python/hairline/__init__.py)
@@ -9,6 +9,7 @@
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include "hairline/disc.hpp"
 #include "hairline/round.hpp"
 #include "hairline/sampling.hpp"
+#include "hairline/scene.hpp"
 #include "hairline/segment.hpp"
 
 namespace nb = nanobind;
@@ -45,6 +47,7 @@ using Points3In = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::
 using VecIn = nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
 using OffsetsIn = nb::ndarray<const std::int64_t, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
 using Rows4In = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
+using StrandIdsIn = nb::ndarray<const std::int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -440,6 +443,154 @@ nb::ndarray<nb::numpy, double> slides_width_to_radii(const Rows4In& w) {
 void check_segments(const CurvesIn& curves) { validate(curves.data(), nullptr, curves.shape(0)); }
 void check_rays(const RaysIn& rays) { validate(nullptr, rays.data(), rays.shape(0)); }
 
+// --------------------------------------------------------------------------------------------
+// Scenes
+// --------------------------------------------------------------------------------------------
+
+hairline::Solid parse_scene_solid(const std::string& s) {
+    if (s == "round") return hairline::Solid::round;
+    if (s == "disc") return hairline::Solid::disc;
+    throw nb::value_error(("solid must be 'round' or 'disc', got '" + s + "'").c_str());
+}
+
+int check_threads(int threads) {
+    if (threads < 0) throw nb::value_error(("threads must be >= 0 (0 = all cores), got " + std::to_string(threads)).c_str());
+    return threads;
+}
+
+std::vector<Ray> rays_of(const RaysIn& rays) {
+    const std::size_t n = rays.shape(0);
+    validate(nullptr, rays.data(), n);
+    std::vector<Ray> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = ray_at(rays.data(), i);
+    return out;
+}
+
+// Scene hit columns: HitColumns plus segment and strand.
+struct SceneColumns {
+    HitColumns hits;
+    Buffer<std::int32_t> segment, strand;
+    explicit SceneColumns(std::size_t n) : hits(n), segment(n), strand(n) {}
+    void set(std::size_t i, const hairline::SceneHit& h) {
+        hits.t[i] = h.t;
+        hits.u[i] = h.u;
+        hits.v[i] = h.v;
+        hits.normal[3 * i] = h.normal.x;
+        hits.normal[3 * i + 1] = h.normal.y;
+        hits.normal[3 * i + 2] = h.normal.z;
+        hits.entering[i] = h.entering;
+        segment[i] = h.segment;
+        strand[i] = h.strand;
+    }
+    // (t, segment, strand, u, v, normal, entering)
+    nb::tuple release(std::size_t n) {
+        nb::tuple h = hits.release(n);
+        return nb::make_tuple(h[0], segment.release({n}), strand.release({n}), h[1], h[2], h[3], h[4]);
+    }
+};
+
+void scene_init(hairline::Scene* self, const CurvesIn& curves, const std::string& solid_name,
+                const std::string& caps_name, std::optional<StrandIdsIn> strand, int threads) {
+    const hairline::Solid solid = parse_scene_solid(solid_name);
+    const Caps caps = parse_caps(caps_name, solid == hairline::Solid::round ? Solid::round : Solid::disc);
+    check_threads(threads);
+    const std::size_t n = curves.shape(0);
+    if (strand && strand->shape(0) != n)
+        throw nb::value_error(("strand has " + std::to_string(strand->shape(0)) + " entries but curves has " +
+                               std::to_string(n) + " rows")
+                                  .c_str());
+    validate(curves.data(), nullptr, n);
+    std::vector<Segment> segs(n);
+    std::vector<std::int32_t> ids;
+    for (std::size_t i = 0; i < n; ++i) segs[i] = segment_at(curves.data(), i);
+    if (strand) ids.assign(strand->data(), strand->data() + n);
+    std::string error;
+    {
+        nb::gil_scoped_release release;
+        try {
+            new (self) hairline::Scene(std::move(segs), std::move(ids), solid, caps, threads);
+        } catch (const std::invalid_argument& e) {
+            error = e.what();
+        }
+    }
+    if (!error.empty()) {
+        // "strand_of_segment[i]" is the C++ name; the Python argument is called strand.
+        if (error.rfind("strand_of_segment", 0) == 0) error = "strand" + error.substr(17);
+        throw nb::value_error(error.c_str());
+    }
+}
+
+nb::object scene_intersect(const hairline::Scene& sc, const RaysIn& rays, int threads, bool reference) {
+    check_threads(threads);
+    const std::vector<Ray> rs = rays_of(rays);
+    const std::size_t n = rs.size();
+    SceneColumns cols(n);
+    {
+        nb::gil_scoped_release release;
+        std::vector<hairline::SceneHit> hits(n);
+        sc.first_hits(rs.data(), n, hits.data(), threads, reference);
+        for (std::size_t i = 0; i < n; ++i) cols.set(i, hits[i]);
+    }
+    return cols.release(n);
+}
+
+nb::object scene_occluded(const hairline::Scene& sc, const RaysIn& rays, int threads, bool reference) {
+    check_threads(threads);
+    const std::vector<Ray> rs = rays_of(rays);
+    const std::size_t n = rs.size();
+    Buffer<bool> out(n);
+    {
+        nb::gil_scoped_release release;
+        sc.any_hits(rs.data(), n, out.get(), threads, reference);
+    }
+    return nb::cast(out.release({n}));
+}
+
+nb::object scene_intersect_all(const hairline::Scene& sc, const RaysIn& rays, int threads, bool reference) {
+    check_threads(threads);
+    const std::vector<Ray> rs = rays_of(rays);
+    const std::size_t n = rs.size();
+    std::vector<std::vector<hairline::SceneHit>> per_ray;
+    std::size_t total = 0;
+    Buffer<std::int64_t> offsets(n + 1);
+    {
+        nb::gil_scoped_release release;
+        total = sc.all_crossings(rs.data(), n, per_ray, threads, reference);
+    }
+    SceneColumns cols(total);
+    {
+        nb::gil_scoped_release release;
+        std::size_t k = 0;
+        offsets[0] = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            for (const hairline::SceneHit& h : per_ray[i]) cols.set(k++, h);
+            offsets[i + 1] = static_cast<std::int64_t>(k);
+        }
+    }
+    nb::tuple flat = cols.release(total);
+    return nb::make_tuple(offsets.release({n + 1}), flat[0], flat[1], flat[2], flat[3], flat[4], flat[5], flat[6]);
+}
+
+nb::object scene_bounds(const hairline::Scene& sc) {
+    const hairline::Box3f b = sc.bounds();
+    Buffer<double> out(6);
+    for (int k = 0; k < 3; ++k) {
+        out[k] = b.empty() ? kNaN : static_cast<double>(b.lo[k]);
+        out[3 + k] = b.empty() ? kNaN : static_cast<double>(b.hi[k]);
+    }
+    return nb::cast(out.release({2, 3}));
+}
+
+std::string caps_name(Caps c) {
+    switch (c) {
+        case Caps::open: return "open";
+        case Caps::start: return "start";
+        case Caps::end: return "end";
+        case Caps::closed: return "closed";
+    }
+    return "closed";
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -460,4 +611,24 @@ NB_MODULE(_core, m) {
           "The slides' width coefficients (M,4) -> Bernstein radii (w0, w1/3, w2/3, w3).");
     m.def("check_segments", &check_segments, "curves"_a, "Raise ValueError naming the first invalid segment.");
     m.def("check_rays", &check_rays, "rays"_a, "Raise ValueError naming the first invalid ray.");
+
+    nb::class_<hairline::Scene>(m, "Scene",
+                                "Strands of segments in a BVH; use hairline.Scene, which converts and checks arguments.")
+        .def("__init__", &scene_init, "curves"_a, "solid"_a = "round", "caps"_a = "closed", "strand"_a = nb::none(),
+             "threads"_a = 0)
+        .def("intersect", &scene_intersect, "rays"_a, "threads"_a = 0, "reference"_a = false,
+             "First crossings -> (t, segment, strand, u, v, normal, entering).")
+        .def("occluded", &scene_occluded, "rays"_a, "threads"_a = 0, "reference"_a = false, "Occlusion -> bool (M,).")
+        .def("intersect_all", &scene_intersect_all, "rays"_a, "threads"_a = 0, "reference"_a = false,
+             "All crossings -> (offsets, t, segment, strand, u, v, normal, entering).")
+        .def_prop_ro("n_segments", &hairline::Scene::n_segments)
+        .def_prop_ro("n_strands", &hairline::Scene::n_strands)
+        .def_prop_ro("memory_bytes", &hairline::Scene::memory_bytes)
+        .def_prop_ro("build_ms", &hairline::Scene::build_ms)
+        .def_prop_ro("node_count", [](const hairline::Scene& sc) { return sc.bvh().node_count(); })
+        .def_prop_ro("bounds", &scene_bounds)
+        .def_prop_ro("solid", [](const hairline::Scene& sc) {
+            return std::string(sc.solid() == hairline::Solid::round ? "round" : "disc");
+        })
+        .def_prop_ro("caps", [](const hairline::Scene& sc) { return caps_name(sc.caps()); });
 }

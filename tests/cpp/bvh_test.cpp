@@ -1,0 +1,677 @@
+// Scenes and their BVH, against brute force over every segment.
+//
+// The brute force here is written from the definitions (SOLIDS.md and scene.hpp's header): per
+// strand, every segment's intervals (inner joints closed, the strand's caps at its ends) merged
+// with the joint gap, crossings counted from tmin + gap(tmin); it shares no code with the scene
+// beyond the per-segment solvers and the two gap constants.
+#include "hairline/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hairline/basis.hpp"
+
+using namespace hairline;
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kScale = 4;  // the sanitizer build is ~10x slower: fewer rays, same coverage
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kScale = 4;
+#else
+constexpr int kScale = 1;
+#endif
+#else
+constexpr int kScale = 1;
+#endif
+
+struct Strands {
+    std::vector<Segment> segs;
+    std::vector<std::int32_t> ids;
+};
+
+// Random-walk strands converted to Bezier segments in the given basis. Radii taper linearly
+// (a linear radius converts exactly, so r(u) stays >= 0).
+Strands random_strands(std::mt19937_64& rng, int n_strands, Basis basis, double spread = 2.0) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::normal_distribution<double> N(0.0, 1.0);
+    Strands out;
+    for (int s = 0; s < n_strands; ++s) {
+        const int nv = basis == Basis::bezier ? 3 * (2 + static_cast<int>(rng() % 3)) + 1 : 4 + static_cast<int>(rng() % 6);
+        std::vector<Vec3> v(nv);
+        std::vector<double> r(nv);
+        Vec3 p{spread * U(rng), spread * U(rng), spread * U(rng)};
+        Vec3 dir = normalize(Vec3{N(rng), N(rng), N(rng)});
+        const double r0 = 0.03 + 0.07 * (0.5 + 0.5 * U(rng));
+        for (int k = 0; k < nv; ++k) {
+            v[k] = p;
+            r[k] = r0 * (1.0 - 0.6 * k / (nv - 1));
+            dir = normalize(dir + 0.5 * Vec3{N(rng), N(rng), N(rng)});
+            p += (0.3 + 0.2 * (0.5 + 0.5 * U(rng))) * dir;
+        }
+        const int cnt = segment_count(basis, nv);
+        for (int k = 0; k < cnt; ++k) {
+            out.segs.push_back(strand_segment(basis, v.data(), r.data(), nv, k));
+            out.ids.push_back(1000 + 7 * s);  // ids as given are reported, not strand indices
+        }
+    }
+    return out;
+}
+
+// A minimal HAIR reader (format in /work/shared/data/README.md): strands of float points,
+// thickness (a diameter) per point or the header default.
+bool load_hair(const std::string& path, std::vector<std::vector<Vec3>>& pts, std::vector<std::vector<double>>& rad) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) return false;
+    std::vector<char> d((std::istreambuf_iterator<char>(f)), {});
+    if (d.size() < 128 || std::memcmp(d.data(), "HAIR", 4) != 0) return false;
+    auto u32 = [&](std::size_t off) {
+        std::uint32_t x;
+        std::memcpy(&x, d.data() + off, 4);
+        return x;
+    };
+    auto f32 = [&](std::size_t off) {
+        float x;
+        std::memcpy(&x, d.data() + off, 4);
+        return x;
+    };
+    const std::uint32_t hc = u32(4), pc = u32(8), flags = u32(12), dseg = u32(16);
+    const float dthick = f32(20);
+    std::size_t off = 128;
+    std::vector<std::uint32_t> segs(hc, dseg);
+    if (flags & 1) {
+        for (std::uint32_t i = 0; i < hc; ++i) {
+            std::uint16_t s;
+            std::memcpy(&s, d.data() + off + 2 * i, 2);
+            segs[i] = s;
+        }
+        off += 2 * hc;
+    }
+    if (!(flags & 2)) return false;
+    const std::size_t p_off = off;
+    off += 12 * static_cast<std::size_t>(pc);
+    const bool has_thick = flags & 4;
+    std::size_t k = 0;
+    for (std::uint32_t i = 0; i < hc; ++i) {
+        pts.emplace_back();
+        rad.emplace_back();
+        for (std::uint32_t j = 0; j <= segs[i]; ++j, ++k) {
+            pts.back().push_back({f32(p_off + 12 * k), f32(p_off + 12 * k + 4), f32(p_off + 12 * k + 8)});
+            rad.back().push_back(0.5 * (has_thick ? f32(off + 4 * k) : dthick));
+        }
+    }
+    return k == pc;
+}
+
+// ---- brute force from the definitions ------------------------------------------------------
+
+struct Brute {
+    const Strands& st;
+    Solid solid;
+    Caps caps;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) per strand
+
+    Brute(const Strands& s, Solid so, Caps c) : st(s), solid(so), caps(c) {
+        for (std::size_t i = 0; i < s.segs.size(); ++i) {
+            if (runs.empty() || (s.ids.empty() ? true : s.ids[i] != s.ids[runs.back().first])) runs.push_back({i, i});
+            runs.back().second = i + 1;
+        }
+    }
+
+    double rmax(std::size_t run) const {
+        double m = 0.0;
+        for (std::size_t j = runs[run].first; j < runs[run].second; ++j) m = std::max(m, st.segs[j].max_radius());
+        return m;
+    }
+    static double gap(double t, double r_over_d) {
+        const double g = scene_knobs::kJointGapRadius * r_over_d;
+        return std::isfinite(t) ? std::max(g, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t)) : g;
+    }
+    Caps seg_caps(std::size_t run, std::size_t j) const {
+        const bool start = j == runs[run].first ? has_cap(caps, 0) : true;
+        const bool end = j + 1 == runs[run].second ? has_cap(caps, 1) : true;
+        return static_cast<Caps>((start ? 1 : 0) | (end ? 2 : 0));
+    }
+    // The strand's merged intervals, in ray t.
+    std::vector<Interval> merged(std::size_t run, const Ray& ray) const {
+        std::vector<Interval> v;
+        for (std::size_t j = runs[run].first; j < runs[run].second; ++j) {
+            IntervalList<32> l;
+            if (solid == Solid::round) round::append_intervals(st.segs[j], ray, static_cast<std::int32_t>(j), l);
+            else disc::append_intervals(st.segs[j], ray, seg_caps(run, j), static_cast<std::int32_t>(j), l);
+            v.insert(v.end(), l.begin(), l.end());
+        }
+        std::stable_sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo.s < b.lo.s; });
+        const double rd = rmax(run) / scaled_length(ray.d);
+        std::vector<Interval> out;
+        for (const Interval& iv : v) {
+            if (!out.empty() && iv.lo.s <= out.back().hi.s + gap(out.back().hi.s, rd)) {
+                if (iv.hi.s > out.back().hi.s) out.back().hi = iv.hi;
+            } else {
+                out.push_back(iv);
+            }
+        }
+        return out;
+    }
+    double start(std::size_t run, const Ray& ray) const { return ray.tmin + gap(ray.tmin, rmax(run) / scaled_length(ray.d)); }
+
+    // Every crossing in range, per strand: (t, segment, entering).
+    struct X {
+        double t;
+        std::int32_t seg;
+        bool entering;
+    };
+    std::vector<X> crossings(std::size_t run, const Ray& ray) const {
+        std::vector<X> out;
+        const double t0 = start(run, ray);
+        for (const Interval& iv : merged(run, ray)) {
+            if (iv.lo.reportable && iv.lo.s >= t0 && iv.lo.s <= ray.tmax) out.push_back({iv.lo.s, iv.lo.tag, true});
+            if (iv.hi.reportable && iv.hi.s >= t0 && iv.hi.s <= ray.tmax) out.push_back({iv.hi.s, iv.hi.tag, false});
+        }
+        return out;
+    }
+    // First crossing of each strand that has one.
+    std::vector<X> firsts(const Ray& ray) const {
+        std::vector<X> out;
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const auto c = crossings(r, ray);
+            if (!c.empty()) out.push_back(c.front());
+        }
+        return out;
+    }
+    bool any(const Ray& ray) const {
+        const bool closed = solid == Solid::round || caps == Caps::closed;
+        if (!closed) return !firsts(ray).empty();
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            Ray rr = ray;
+            rr.tmin = start(r, ray);
+            if (!(rr.tmin <= rr.tmax)) continue;
+            for (std::size_t j = runs[r].first; j < runs[r].second; ++j)
+                if (solid == Solid::round ? round::any_hit(st.segs[j], rr) : disc::any_hit(st.segs[j], rr, Caps::closed))
+                    return true;
+        }
+        return false;
+    }
+    std::vector<X> all(const Ray& ray) const {
+        std::vector<X> out;
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const auto c = crossings(r, ray);
+            out.insert(out.end(), c.begin(), c.end());
+        }
+        std::stable_sort(out.begin(), out.end(), [](const X& a, const X& b) { return a.t < b.t; });
+        return out;
+    }
+};
+
+bool close_t(double a, double b) { return a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
+
+// ---- rays ---------------------------------------------------------------------------------
+
+Vec3 random_dir(std::mt19937_64& rng, bool axis_snap) {
+    std::normal_distribution<double> N(0.0, 1.0);
+    if (axis_snap) {
+        Vec3 d{};
+        const int k = static_cast<int>(rng() % 3);
+        (k == 0 ? d.x : k == 1 ? d.y : d.z) = (rng() & 1) ? 1.0 : -1.0;
+        if (rng() & 1) (k == 0 ? d.y : d.x) = 0.3;  // two zero components or one
+        return d;
+    }
+    return normalize(Vec3{N(rng), N(rng), N(rng)});
+}
+
+// A mix: aimed at the solids (hits and near misses), random, from inside a strand, secondary
+// rays from hit points (into the strand and away from it), and clipped [tmin, tmax].
+std::vector<Ray> ray_mix(std::mt19937_64& rng, const Strands& s, const Scene& sc, int n) {
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const Box3f b = sc.bounds();
+    const Vec3 lo{b.lo[0], b.lo[1], b.lo[2]}, hi{b.hi[0], b.hi[1], b.hi[2]};
+    const double diag = length(hi - lo);
+    std::vector<Ray> rays;
+    auto aimed = [&](double spread) {
+        const Segment& g = s.segs[rng() % s.segs.size()];
+        const double u = U(rng);
+        const Vec3 target = g.point(u) + spread * g.radius(u) * random_dir(rng, false) * U(rng);
+        const Vec3 d = random_dir(rng, U(rng) < 0.1) * (0.5 + 2.0 * U(rng));  // |d| != 1 too
+        return Ray{target - (diag / length(d)) * d, d};
+    };
+    while (static_cast<int>(rays.size()) < n) {
+        const double k = U(rng);
+        if (k < 0.35) {
+            rays.push_back(aimed(1.5));
+        } else if (k < 0.5) {
+            const Vec3 o = lo + Vec3{U(rng) * (hi.x - lo.x), U(rng) * (hi.y - lo.y), U(rng) * (hi.z - lo.z)};
+            rays.push_back({o, random_dir(rng, U(rng) < 0.2)});
+        } else if (k < 0.65) {
+            const Segment& g = s.segs[rng() % s.segs.size()];
+            const double u = U(rng);
+            rays.push_back({g.point(u) + 0.5 * g.radius(u) * U(rng) * random_dir(rng, false), random_dir(rng, false)});
+        } else if (k < 0.85) {
+            const Ray a = aimed(0.9);
+            const auto h = sc.first_hit(a);
+            if (!h) continue;
+            const Vec3 p = a.o + h->t * a.d;
+            // Into the strand (on along the ray) or away from it (mirrored about the normal).
+            const Vec3 d = (rng() & 1) ? a.d : a.d - 2.0 * dot(a.d, h->normal) * h->normal;
+            rays.push_back({p, d, 0.0});
+        } else {
+            Ray a = aimed(1.2);
+            const double t_mid = diag / length(a.d);
+            a.tmin = t_mid * (0.5 + U(rng));
+            a.tmax = a.tmin + t_mid * U(rng);
+            rays.push_back(a);
+        }
+    }
+    return rays;
+}
+
+struct Config {
+    Solid solid;
+    Caps caps;
+    const char* name;
+};
+const Config kConfigs[] = {{Solid::round, Caps::closed, "round"},
+                           {Solid::disc, Caps::closed, "disc closed"},
+                           {Solid::disc, Caps::open, "disc open"}};
+
+// Every query of the scene against the brute force, on n rays. Returns the number of first hits.
+int compare_all(const Strands& s, const Config& cfg, int n, std::uint64_t seed) {
+    SCOPED_TRACE(cfg.name);
+    std::mt19937_64 rng(seed);
+    const Scene sc(s.segs, s.ids, cfg.solid, cfg.caps, 0);
+    const Brute br(s, cfg.solid, cfg.caps);
+    const std::vector<Ray> rays = ray_mix(rng, s, sc, n);
+    int hits = 0, bad_first = 0, bad_any = 0, bad_all = 0;
+    std::vector<SceneHit> all;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Ray& r = rays[i];
+        // first
+        const auto h = sc.first_hit(r);
+        const auto f = br.firsts(r);
+        double best = kInfinity;
+        for (const auto& x : f) best = std::min(best, x.t);
+        if (h) {
+            ++hits;
+            bool ok = !f.empty() && close_t(h->t, best);
+            // The reported segment must give a first crossing of its strand at that t (ties).
+            bool seg_ok = false;
+            for (const auto& x : f) seg_ok = seg_ok || (x.seg == h->segment && close_t(x.t, h->t));
+            ok = ok && seg_ok && h->strand == s.ids[h->segment];
+            if (!ok && ++bad_first <= 5)
+                ADD_FAILURE() << "first_hit ray " << i << ": scene t " << h->t << " seg " << h->segment << ", brute t "
+                              << best;
+        } else if (!f.empty() && ++bad_first <= 5) {
+            ADD_FAILURE() << "first_hit ray " << i << ": scene misses, brute t " << best;
+        }
+        // any
+        const bool a = sc.any_hit(r);
+        if (a != br.any(r) && ++bad_any <= 5) ADD_FAILURE() << "any_hit ray " << i << ": scene " << a;
+        // A first hit implies occlusion.
+        if (h && !a && ++bad_any <= 5) ADD_FAILURE() << "ray " << i << " has a first hit but any_hit is false";
+        // all
+        sc.all_crossings(r, all);
+        const auto x = br.all(r);
+        bool same = all.size() == x.size();
+        for (std::size_t k = 0; same && k < x.size(); ++k)
+            same = close_t(all[k].t, x[k].t) && all[k].entering == x[k].entering &&
+                   (all[k].segment == x[k].seg || (k + 1 < x.size() && close_t(x[k].t, x[k + 1].t)) ||
+                    (k > 0 && close_t(x[k].t, x[k - 1].t)));
+        if (!same && ++bad_all <= 5)
+            ADD_FAILURE() << "all_crossings ray " << i << ": scene " << all.size() << " crossings, brute " << x.size();
+        // The first of all crossings is the first hit.
+        if (h && (all.empty() || all[0].t != h->t) && ++bad_all <= 5)
+            ADD_FAILURE() << "ray " << i << ": all_crossings does not start at first_hit";
+        // The scene's own reference (no BVH) agrees exactly.
+        const auto ref = sc.first_hit_reference(r);
+        if (h.has_value() != ref.has_value() || (h && (h->t != ref->t || h->segment != ref->segment))) {
+            if (++bad_first <= 5) ADD_FAILURE() << "ray " << i << ": first_hit differs from first_hit_reference";
+        }
+    }
+    EXPECT_EQ(bad_first, 0);
+    EXPECT_EQ(bad_any, 0);
+    EXPECT_EQ(bad_all, 0);
+    return hits;
+}
+
+Segment straight_piece(double x0, double x1, double r) {
+    return {{Vec3{x0, 0, 0}, Vec3{x0 + (x1 - x0) / 3, 0, 0}, Vec3{x0 + 2 * (x1 - x0) / 3, 0, 0}, Vec3{x1, 0, 0}}, {r, r, r, r}};
+}
+
+}  // namespace
+
+// ---- BVH ----------------------------------------------------------------------------------
+
+TEST(Bvh, OutwardRoundingContainsTheDoubleBox) {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> U(-1e4, 1e4);
+    for (int i = 0; i < 10000; ++i) {
+        const double x = U(rng) * std::pow(10.0, static_cast<int>(rng() % 12) - 6);
+        EXPECT_LE(static_cast<double>(float_down(x)), x);
+        EXPECT_GE(static_cast<double>(float_up(x)), x);
+    }
+    EXPECT_EQ(float_up(1e300), std::numeric_limits<float>::infinity());
+    EXPECT_EQ(float_down(-1e300), -std::numeric_limits<float>::infinity());
+}
+
+TEST(Bvh, SlabTestHandlesZeroDirectionsAndOriginsOnPlanes) {
+    Box3f b;
+    for (int k = 0; k < 3; ++k) b.lo[k] = 0.0f, b.hi[k] = 1.0f;
+    double tn;
+    // Ray in the plane x = 0 (a face), d.x = 0: 0 * inf = NaN must not cull it.
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{0, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, tn));
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{1, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, tn));    // plane x = 1
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{1, 1, -1}, {-0.0, 0, 1}}), 0.0, kInfinity, tn));   // an edge, -0
+    EXPECT_FALSE(slab_hit(b, RayBox(Ray{{1.0001, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, tn));
+    EXPECT_FALSE(slab_hit(b, RayBox(Ray{{0.5, 0.5, -1}, {0, 0, -1}}), 0.0, kInfinity, tn));  // points away
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{0.5, 0.5, 0.5}, {0, 0, -1}}), 0.0, kInfinity, tn));  // starts inside
+    EXPECT_FALSE(slab_hit(b, RayBox(Ray{{0.5, 0.5, -1}, {0, 0, 1}}), 0.0, 0.99, tn));         // tmax short
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{0.5, 0.5, -1}, {0, 0, 1}}), 0.0, 1.0, tn));           // touches at tmax
+    // Grazing along a face diagonal: the entry and exit coincide.
+    EXPECT_TRUE(slab_hit(b, RayBox(Ray{{-1, 2, 0.5}, {1, -1, 0}}), 0.0, kInfinity, tn));
+}
+
+TEST(Bvh, TraversalFindsEveryBoxTheRayMeets) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(3000);
+    for (Box3f& b : boxes) {
+        const Vec3 c{10 * U(rng), 10 * U(rng), 10 * U(rng)};
+        const Vec3 e{0.5 + U(rng) * 0.5, 0.5 + U(rng) * 0.5, std::fabs(U(rng)) * 0.1};
+        b = outward_box(c - e, c + e);
+    }
+    boxes[7] = boxes[8];  // duplicates and a flat box
+    boxes[9].hi[2] = boxes[9].lo[2];
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    for (int i = 0; i < 500 * 4 / kScale; ++i) {
+        Ray r{{12 * U(rng), 12 * U(rng), 12 * U(rng)}, random_dir(rng, i % 5 == 0)};
+        r.tmax = i % 3 == 0 ? 5.0 : kInfinity;
+        const RayBox rb(r);
+        std::vector<std::uint32_t> seen;
+        bvh.traverse(rb, r.tmin, r.tmax, [&](std::uint32_t p) {
+            seen.push_back(p);
+            return true;
+        });
+        std::sort(seen.begin(), seen.end());
+        EXPECT_TRUE(std::adjacent_find(seen.begin(), seen.end()) == seen.end()) << "a primitive visited twice";
+        for (std::uint32_t p = 0; p < boxes.size(); ++p) {
+            double tn;
+            if (slab_hit(boxes[p], rb, r.tmin, r.tmax, tn))
+                EXPECT_TRUE(std::binary_search(seen.begin(), seen.end(), p)) << "ray " << i << " missed box " << p;
+        }
+    }
+}
+
+TEST(Bvh, ShapeDoesNotDependOnThreads) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(70000);  // above the parallel binning threshold
+    for (Box3f& b : boxes) {
+        const Vec3 c{100 * U(rng), 100 * U(rng), U(rng)};
+        b = outward_box(c - Vec3{0.1, 0.1, 0.1}, c + Vec3{0.1, 0.2, 0.3});
+    }
+    Bvh a, b, c;
+    a.build(boxes, 1);
+    b.build(boxes, 0);
+    c.build(boxes, 3);
+    ASSERT_EQ(a.node_count(), b.node_count());
+    ASSERT_EQ(a.node_count(), c.node_count());
+    EXPECT_EQ(std::memcmp(&a.node(0), &b.node(0), a.node_count() * sizeof(BvhNode)), 0);
+    EXPECT_EQ(std::memcmp(&a.node(0), &c.node(0), a.node_count() * sizeof(BvhNode)), 0);
+    EXPECT_EQ(a.refs(), b.refs());
+    EXPECT_EQ(a.refs(), c.refs());
+}
+
+TEST(Bvh, DegenerateInputs) {
+    Bvh empty;
+    empty.build({}, 0);
+    int visits = 0;
+    empty.traverse(RayBox(Ray{{0, 0, 0}, {1, 0, 0}}), 0.0, kInfinity, [&](std::uint32_t) { return ++visits, true; });
+    EXPECT_EQ(visits, 0);
+    // Identical boxes cannot be binned apart: they are halved by order, with small leaves.
+    std::vector<Box3f> same(1000, outward_box({0, 0, 0}, {1, 1, 1}));
+    Bvh b;
+    b.build(same, 0);
+    std::vector<int> count(1000);
+    b.traverse(RayBox(Ray{{0.5, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, [&](std::uint32_t p) { return ++count[p], true; });
+    for (int c : count) EXPECT_EQ(c, 1);
+    for (std::size_t i = 0; i < b.node_count(); ++i) EXPECT_LE(b.node(i).count, static_cast<std::uint32_t>(bvh_knobs::kMaxLeafSize));
+}
+
+// ---- scenes against brute force -----------------------------------------------------------
+
+TEST(Scene, RandomCatmullRomScenesAgreeWithBruteForce) {
+    std::mt19937_64 rng(20240611);
+    const Strands s = random_strands(rng, 45, Basis::catmull_rom);
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 1500 / kScale, 7), 200 / kScale);
+}
+
+TEST(Scene, RandomKinkedAndBezierScenesAgreeWithBruteForce) {
+    // Linear strands are kinked at every joint (real end faces between the discs) and Bezier
+    // strands need not be smooth.
+    std::mt19937_64 rng(99);
+    Strands s = random_strands(rng, 25, Basis::linear);
+    const Strands z = random_strands(rng, 15, Basis::bezier);
+    s.segs.insert(s.segs.end(), z.segs.begin(), z.segs.end());
+    for (std::int32_t id : z.ids) s.ids.push_back(id + 1);  // distinct from the linear strands' ids
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 1000 / kScale, 8), 100 / kScale);
+}
+
+TEST(Scene, EverySegmentItsOwnStrandByDefault) {
+    std::mt19937_64 rng(4);
+    Strands s = random_strands(rng, 12, Basis::bspline);
+    const Scene sc(s.segs, {}, Solid::round, Caps::closed);
+    EXPECT_EQ(sc.n_strands(), s.segs.size());
+    for (std::size_t i = 0; i < s.segs.size(); ++i) s.ids[i] = static_cast<std::int32_t>(i);
+    compare_all(s, kConfigs[0], 300 / kScale, 9);
+}
+
+TEST(Scene, RealHairFileAgreesWithBruteForce) {
+    std::vector<std::vector<Vec3>> pts;
+    std::vector<std::vector<double>> rad;
+    if (!load_hair("/work/shared/data/bangs_100.hair", pts, rad)) GTEST_SKIP() << "bangs_100.hair not available";
+    Strands s;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const int nv = static_cast<int>(pts[i].size());
+        for (int k = 0; k < segment_count(Basis::catmull_rom, nv); ++k) {
+            s.segs.push_back(strand_segment(Basis::catmull_rom, pts[i].data(), rad[i].data(), nv, k));
+            s.ids.push_back(static_cast<std::int32_t>(i));
+        }
+    }
+    ASSERT_EQ(s.segs.size(), 1065u);
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 800 / kScale, 10), 100 / kScale);
+}
+
+// ---- known answers ------------------------------------------------------------------------
+
+TEST(Scene, RayAlongAStraightStrandHasOneEntryAndOneExit) {
+    std::vector<Segment> segs;
+    for (int k = 0; k < 6; ++k) segs.push_back(straight_piece(k, k + 1, 0.1));
+    for (const Config& cfg : kConfigs) {
+        SCOPED_TRACE(cfg.name);
+        const Scene sc(segs, std::vector<std::int32_t>(6, 3), cfg.solid, cfg.caps);
+        for (const double y : {0.0, 0.03, -0.07}) {
+            std::vector<SceneHit> all;
+            sc.all_crossings(Ray{{-2, y, 0}, {1, 0, 0}}, all);
+            if (cfg.caps == Caps::open) {
+                // Along the axis of an open tube: it never crosses the wall.
+                EXPECT_TRUE(all.empty());
+                EXPECT_FALSE(sc.first_hit(Ray{{-2, y, 0}, {1, 0, 0}}));
+                EXPECT_FALSE(sc.any_hit(Ray{{-2, y, 0}, {1, 0, 0}}));
+                continue;
+            }
+            ASSERT_EQ(all.size(), 2u) << "y = " << y;
+            EXPECT_TRUE(all[0].entering);
+            EXPECT_FALSE(all[1].entering);
+            EXPECT_EQ(all[0].strand, 3);
+            EXPECT_EQ(all[0].segment, 0);
+            EXPECT_EQ(all[1].segment, 5);
+            const double cap = cfg.solid == Solid::round ? std::sqrt(0.01 - y * y) : 0.0;
+            EXPECT_NEAR(all[0].t, 2.0 - cap, 1e-9);
+            EXPECT_NEAR(all[1].t, 8.0 + cap, 1e-9);
+        }
+        // Across the strand at every joint and between: one entry and one exit each.
+        for (double x = 0.5; x < 6; x += 0.5) {
+            std::vector<SceneHit> all;
+            sc.all_crossings(Ray{{x, 0.02, 5}, {0, 0, -1}}, all);
+            ASSERT_EQ(all.size(), 2u) << "x = " << x;
+            EXPECT_NEAR(all[0].t, 5 - std::sqrt(0.01 - 0.0004), 1e-9);
+        }
+    }
+}
+
+TEST(Scene, SecondaryRayFromTheSurfaceGetsTheExit) {
+    std::vector<Segment> segs;
+    for (int k = 0; k < 4; ++k) segs.push_back(straight_piece(k, k + 1, 0.1));
+    for (const Config& cfg : kConfigs) {
+        SCOPED_TRACE(cfg.name);
+        const Scene sc(segs, std::vector<std::int32_t>(4, 0), cfg.solid, cfg.caps);
+        for (const double x : {0.4, 1.0, 2.0, 2.75}) {  // 1.0, 2.0: at joints
+            const Ray primary{{x, 0.05, 3}, {0.1, -0.02, -1}};
+            const auto h = sc.first_hit(primary);
+            ASSERT_TRUE(h);
+            EXPECT_TRUE(h->entering);
+            const Vec3 p = primary.o + h->t * primary.d;
+            // On into the strand: the exit, on the far side.
+            const auto e = sc.first_hit(Ray{p, primary.d, 0.0});
+            ASSERT_TRUE(e) << "x = " << x;
+            EXPECT_FALSE(e->entering);
+            const auto all = [&] {
+                std::vector<SceneHit> v;
+                sc.all_crossings(primary, v);
+                return v;
+            }();
+            ASSERT_EQ(all.size(), 2u);
+            EXPECT_NEAR(e->t, all[1].t - h->t, 1e-9);
+            // Away from it (mirrored): nothing, and no self-occlusion.
+            const Vec3 m = primary.d - 2.0 * dot(primary.d, h->normal) * h->normal;
+            EXPECT_FALSE(sc.first_hit(Ray{p, m, 0.0})) << "x = " << x;
+            EXPECT_FALSE(sc.any_hit(Ray{p, m, 0.0})) << "x = " << x;
+            // From the exit point onwards: nothing either.
+            const Vec3 q = primary.o + all[1].t * primary.d;
+            EXPECT_FALSE(sc.first_hit(Ray{q, primary.d, 0.0}));
+        }
+    }
+}
+
+TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
+    std::mt19937_64 rng(77);
+    const Strands s = random_strands(rng, 60, Basis::catmull_rom);
+    for (const Config& cfg : kConfigs) {
+        SCOPED_TRACE(cfg.name);
+        const Scene sc(s.segs, s.ids, cfg.solid, cfg.caps, 2);
+        const std::vector<Ray> rays = ray_mix(rng, s, sc, 3000 / kScale);
+        std::vector<SceneHit> a(rays.size()), b(rays.size()), c(rays.size());
+        sc.first_hits(rays.data(), rays.size(), a.data(), 1);
+        sc.first_hits(rays.data(), rays.size(), b.data(), 0);
+        sc.first_hits(rays.data(), rays.size(), c.data(), 3);
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+            const auto h = sc.first_hit(rays[i]);
+            ASSERT_EQ(h.has_value(), std::isfinite(a[i].t));
+            for (const auto* x : {&b[i], &c[i]}) {
+                EXPECT_TRUE(x->t == a[i].t || (std::isinf(x->t) && std::isinf(a[i].t)));
+                EXPECT_EQ(x->segment, a[i].segment);
+                EXPECT_EQ(x->strand, a[i].strand);
+                EXPECT_EQ(x->entering, a[i].entering);
+                EXPECT_TRUE(x->u == a[i].u || (std::isnan(x->u) && std::isnan(a[i].u)));
+            }
+            if (h) {
+                EXPECT_EQ(h->t, a[i].t);
+            }
+        }
+        std::unique_ptr<bool[]> o1(new bool[rays.size()]), o2(new bool[rays.size()]);
+        sc.any_hits(rays.data(), rays.size(), o1.get(), 1);
+        sc.any_hits(rays.data(), rays.size(), o2.get(), 0);
+        EXPECT_TRUE(std::equal(o1.get(), o1.get() + rays.size(), o2.get()));
+        std::vector<std::vector<SceneHit>> x1, x2;
+        const std::size_t n1 = sc.all_crossings(rays.data(), rays.size(), x1, 1);
+        const std::size_t n2 = sc.all_crossings(rays.data(), rays.size(), x2, 0);
+        EXPECT_EQ(n1, n2);
+        ASSERT_EQ(x1.size(), rays.size());
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+            ASSERT_EQ(x1[i].size(), x2[i].size());
+            for (std::size_t k = 0; k < x1[i].size(); ++k) {
+                EXPECT_EQ(x1[i][k].t, x2[i][k].t);
+                EXPECT_EQ(x1[i][k].segment, x2[i][k].segment);
+            }
+        }
+        // A miss is reported as documented.
+        std::vector<SceneHit> miss(1);
+        const Ray away{{100, 100, 100}, {1, 0, 0}};
+        sc.first_hits(&away, 1, miss.data(), 0);
+        EXPECT_TRUE(std::isinf(miss[0].t));
+        EXPECT_EQ(miss[0].segment, -1);
+        EXPECT_EQ(miss[0].strand, -1);
+    }
+}
+
+TEST(Scene, OpenCapsLetTheRayIntoTheTube) {
+    std::vector<Segment> segs{straight_piece(0, 1, 0.1), straight_piece(1, 2, 0.1)};
+    const Scene open(segs, {0, 0}, Solid::disc, Caps::open);
+    const Scene closed(segs, {0, 0}, Solid::disc, Caps::closed);
+    // Slanted into the open end: the first crossing is the wall, from inside.
+    const Ray r{{-1, 0, 0}, {1, 0.04, 0}};
+    const auto h = open.first_hit(r);
+    ASSERT_TRUE(h);
+    EXPECT_FALSE(h->entering);
+    EXPECT_NEAR(h->t, 0.1 / 0.04, 1e-9);
+    EXPECT_EQ(h->segment, 1);
+    const auto c = closed.first_hit(r);
+    ASSERT_TRUE(c);
+    EXPECT_TRUE(c->entering);
+    EXPECT_NEAR(c->t, 1.0, 1e-9);
+    // A closed solid blocks a shadow ray that ends inside; an open one only at a crossing.
+    const Ray shadow{{-1, 0, 0}, {1, 0.04, 0}, 0.0, 1.5};
+    EXPECT_TRUE(closed.any_hit(shadow));
+    EXPECT_FALSE(open.any_hit(shadow));
+}
+
+TEST(Scene, ConstructorRejectsBadInput) {
+    std::vector<Segment> segs{straight_piece(0, 1, 0.1), straight_piece(1, 2, 0.1), straight_piece(2, 3, 0.1)};
+    EXPECT_THROW(Scene(segs, {0, 1, 0}, Solid::round, Caps::closed), std::invalid_argument);  // not consecutive
+    EXPECT_THROW(Scene(segs, {0, 1}, Solid::round, Caps::closed), std::invalid_argument);     // wrong length
+    EXPECT_THROW(Scene(segs, {}, Solid::round, Caps::open), std::invalid_argument);           // round is closed
+    segs[1].r[2] = -1.0;
+    try {
+        Scene(segs, {}, Solid::round, Caps::closed);
+        FAIL() << "negative radius accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("segment 1"), std::string::npos) << e.what();
+    }
+    segs[1].r[2] = 0.1;
+    segs[2].p[1].y = std::nan("");
+    EXPECT_THROW(Scene(segs, {}, Solid::disc, Caps::closed), std::invalid_argument);
+}
+
+TEST(Scene, PropertiesAndEmptyScene) {
+    std::mt19937_64 rng(1);
+    const Strands s = random_strands(rng, 10, Basis::catmull_rom);
+    const Scene sc(s.segs, s.ids, Solid::disc, Caps::open);
+    EXPECT_EQ(sc.n_segments(), s.segs.size());
+    EXPECT_EQ(sc.n_strands(), 10u);
+    EXPECT_GT(sc.memory_bytes(), s.segs.size() * sizeof(Segment));
+    EXPECT_GE(sc.build_ms(), 0.0);
+    const Box3f b = sc.bounds();
+    for (const Segment& g : s.segs)
+        for (const Vec3& p : g.p)
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_LE(b.lo[k], p[k]);
+                EXPECT_GE(b.hi[k], p[k]);
+            }
+    const Scene empty({}, {}, Solid::round, Caps::closed);
+    EXPECT_EQ(empty.n_segments(), 0u);
+    EXPECT_FALSE(empty.first_hit(Ray{{0, 0, 0}, {1, 0, 0}}));
+    EXPECT_FALSE(empty.any_hit(Ray{{0, 0, 0}, {1, 0, 0}}));
+    std::vector<SceneHit> all(3);
+    empty.all_crossings(Ray{{0, 0, 0}, {1, 0, 0}}, all);
+    EXPECT_TRUE(all.empty());
+}
