@@ -1,0 +1,462 @@
+"""Property tests: the library against the exact reference (reference.py).
+
+How a library answer is judged (SOLIDS.md, "What exact is judged by")
+---------------------------------------------------------------------
+For one segment and ray let I_e, I_s, I_g be the exact t-sets (unions of
+closed intervals) of the solid with the radius scaled by 1, 1-1e-4 (shrunk)
+and 1+1e-4 (grown), tol = 1e-4 * max(control radius) in space and
+tol_t = tol / |d| in t.  A library may round its way to the answer of any
+solid S_k with a radius scale k in [1-1e-4, 1+1e-4]; the checks below never
+fail such a library, and they are as tight as that allows:
+
+* The *shell* is I_g minus the interior of I_s.  Every crossing of every S_k
+  lies in it (a crossing of S_k is in I_k ⊆ I_g and not inside I_s ⊆ I_k).
+  So every reported t must lie within tol_t of the shell.
+* A shell component C is *forced* when one side of it is outside I_g and the
+  other inside I_s: each S_k then has a crossing in C (its t-set goes from
+  out to in across C).  With open caps C must also be free of the end-plane
+  t-values (an end-face crossing of S_k is removed, and it always sits at the
+  end plane's t).  A forced component inside [tmin + tol_t, tmax - tol_t]:
+    - "all" must report a crossing within tol_t of C, with the right
+      `entering` when it reports exactly one there;
+    - "first" must report a hit, no later than C's end + tol_t for the first
+      such C (the first crossing of every S_k is at or before it);
+    - "any" must be True.
+* Well-conditioned crossings: if an exact crossing c lies in a forced,
+  in-range component C with both ends of C within tol of c (so every S_k's
+  crossing there is within tol of c), the library must give |t - c| * |d|
+  <= tol: "all" must report such a t; "first" must when C is the first shell
+  component at or after tmin.  This is the strict t rule of SOLIDS.md.
+* "any": True if I_s meets [tmin + tol_t, tmax - tol_t] (closed caps; with
+  open caps "any" may mean "a crossing" or "a point inside", so only the
+  forced-component rule applies); False if I_g does not meet
+  [tmin - tol_t, tmax + tol_t] (no false hit).
+* "first" with closed caps: `entering` must be True if tmin is outside I_g
+  and False if tmin is strictly inside I_s.  u must be in [0, 1] and the
+  normal of unit length for every reported hit.
+
+The tmin/tmax margins of tol_t are the same tolerance as the radius margin,
+applied to the ends of the ray: a crossing within tol_t of tmin may or may not
+be counted.
+
+Degenerate tangents: where p'(u) = 0 inside the segment, the disc solid is
+judged against both readings of SOLIDS.md (limit plane or whole ball, see
+reference.py) and passes if it matches either.
+
+The number of examples per strategy is HAIRLINE_EXAMPLES (default 40).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import mpmath
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+import reference as R
+import strategies as S
+
+hairline = pytest.importorskip("hairline")
+
+INF = math.inf
+SHRINK = "0.9999"
+GROW = "1.0001"
+MODES = [("round", "closed"), ("disc", "closed"), ("disc", "open")]
+EXAMPLES = int(os.environ.get("HAIRLINE_EXAMPLES", "40"))
+SETTINGS = dict(
+    max_examples=EXAMPLES,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                           HealthCheck.filter_too_much],
+)
+
+
+def literal(seg, ray):
+    """The case as Python literals, exact (repr of float64 round-trips)."""
+    def f(x):
+        x = float(x)
+        if math.isinf(x):
+            return "math.inf" if x > 0 else "-math.inf"
+        return repr(x)
+    s = ",\n       ".join("[" + ", ".join(f(x) for x in row) + "]" for row in np.asarray(seg))
+    return f"seg = [{s}]\nray = [{', '.join(f(x) for x in ray)}]"
+
+
+# ---------------------------------------------------------------------------
+# The judge.
+# ---------------------------------------------------------------------------
+
+class Comp:
+    """A shell component [lo, hi]; each side is 'out' (outside I_g) or 'in' (inside I_s)."""
+    __slots__ = ("lo", "hi", "left", "right")
+
+    def __init__(self, lo, hi, left, right):
+        self.lo, self.hi, self.left, self.right = lo, hi, left, right
+
+    @property
+    def forced(self):
+        return self.left != self.right
+
+    @property
+    def entering(self):
+        return self.left == "out"
+
+    def __repr__(self):
+        return f"[{float(self.lo)!r}, {float(self.hi)!r}]({self.left}->{self.right})"
+
+
+def shell(grown, shrunk):
+    comps = []
+    for a, b in grown:
+        cur, left = a, "out"
+        for c, d in shrunk:
+            if d <= c or d < a or c > b:      # point intervals have no interior
+                continue
+            comps.append(Comp(cur, max(cur, c), left, "in"))
+            cur, left = max(cur, d), "in"
+        comps.append(Comp(cur, max(cur, b), left, "out"))
+    return comps
+
+
+class Judge:
+    def __init__(self, seg, ray, solid, caps, variant="limit"):
+        self.caps = caps
+        self.e = R.analyze(seg, ray, solid, 1, variant)
+        self.s = R.analyze(seg, ray, solid, SHRINK, variant)
+        self.g = R.analyze(seg, ray, solid, GROW, variant)
+        self.tmin, self.tmax, self.dn = self.e.tmin, self.e.tmax, self.e.dnorm
+        self.tol = mpmath.mpf("1e-4") * self.e.max_radius
+        self.tol_t = self.tol / self.dn
+        self.comps = shell(self.g.intervals, self.s.intervals)
+        self.cap_t = self.e.cap_t if caps == "open" else []
+        self.forced = [c for c in self.comps if c.forced and self.in_range(c) and self.cap_free(c)]
+
+    def in_range(self, c):
+        return c.lo >= self.tmin + self.tol_t and c.hi <= self.tmax - self.tol_t
+
+    def cap_free(self, c):
+        return not any(c.lo - self.tol_t <= t <= c.hi + self.tol_t for t in self.cap_t)
+
+    def near(self, t):
+        return [c for c in self.comps if c.lo - self.tol_t <= t <= c.hi + self.tol_t]
+
+    def describe(self):
+        return (f"exact={R_str(self.e.intervals)} shrunk={R_str(self.s.intervals)} "
+                f"grown={R_str(self.g.intervals)} shell={self.comps} forced={self.forced} "
+                f"tol_t={float(self.tol_t):.3g} tmin={float(self.tmin)!r} tmax={float(self.tmax)!r}")
+
+    # -- per-hit checks -----------------------------------------------------
+    def _hit_basics(self, t, u, n, what):
+        errs = []
+        if not (self.tmin - self.tol_t <= t <= self.tmax + self.tol_t):
+            errs.append(f"{what}: t={t!r} outside [tmin, tmax]")
+        if not self.near(t):
+            errs.append(f"{what}: t={t!r} is not near a crossing of any solid between shrunk and grown")
+        if not (0.0 <= u <= 1.0):
+            errs.append(f"{what}: u={u!r} outside [0, 1]")
+        nl = float(np.linalg.norm(n))
+        if not (abs(nl - 1.0) <= 1e-6):
+            errs.append(f"{what}: |normal|={nl!r}")
+        return errs
+
+    def check_first(self, t, u, n, entering):
+        errs = []
+        cstar = self.forced[0] if self.forced else None
+        if not math.isfinite(t):
+            if cstar is not None:
+                errs.append(f"first: miss, but every solid between shrunk and grown crosses in {cstar}")
+            return errs
+        errs += self._hit_basics(t, u, n, "first")
+        if cstar is not None and t > cstar.hi + self.tol_t:
+            errs.append(f"first: t={t!r} is after {cstar}, which every solid crosses")
+        if self.caps == "closed":
+            if not self.g.inside(self.tmin) and not entering:
+                errs.append(f"first: entering=False though tmin is outside the grown solid")
+            if self.s.inside(self.tmin, strict=True) and entering:
+                errs.append(f"first: entering=True though tmin is inside the shrunk solid")
+        near = self.near(t)
+        if len(near) == 1 and near[0] in self.forced and bool(entering) != near[0].entering:
+            errs.append(f"first: entering={bool(entering)} but {near[0]} is crossed the other way")
+        ce = self.e.first(self.caps)
+        if ce is not None and cstar is not None and cstar.lo <= ce.t <= cstar.hi:
+            before = [c for c in self.comps
+                      if c is not cstar and c.hi >= self.tmin - self.tol_t and c.lo < cstar.lo]
+            spread = max(ce.t - cstar.lo, cstar.hi - ce.t) * self.dn
+            if not before and spread <= self.tol and abs(t - ce.t) * self.dn > self.tol:
+                errs.append(f"first: t={t!r} but the well-conditioned exact first crossing is "
+                            f"{float(ce.t)!r} (|dt|*|d|={float(abs(t - ce.t) * self.dn):.3g} > tol)")
+        return errs
+
+    def check_any(self, hit):
+        errs = []
+        lo, hi = self.tmin + self.tol_t, self.tmax - self.tol_t
+        if self.caps == "closed":
+            must = any(b >= lo and a <= hi for a, b in self.s.intervals) if lo <= hi else False
+        else:
+            must = bool(self.forced)
+        lo, hi = self.tmin - self.tol_t, self.tmax + self.tol_t
+        may = any(b >= lo and a <= hi for a, b in self.g.intervals)
+        if must and not hit:
+            errs.append("any: False, but the shrunk solid meets [tmin, tmax]")
+        if hit and not may:
+            errs.append("any: True, but the grown solid does not meet [tmin, tmax]")
+        return errs
+
+    def check_all(self, ts, us, ns, ents):
+        errs = []
+        if any(ts[i] > ts[i + 1] for i in range(len(ts) - 1)):
+            errs.append(f"all: not sorted: {list(ts)}")
+        for k, t in enumerate(ts):
+            if not math.isfinite(t):
+                errs.append(f"all: non-finite t={t!r}")
+                continue
+            errs += self._hit_basics(t, us[k], ns[k], f"all[{k}]")
+        for c in self.forced:
+            idx = [k for k, t in enumerate(ts) if c.lo - self.tol_t <= t <= c.hi + self.tol_t]
+            if not idx:
+                errs.append(f"all: no crossing reported in {c}, which every solid crosses")
+            elif len(idx) == 1 and self.near(ts[idx[0]]) == [c] and bool(ents[idx[0]]) != c.entering:
+                errs.append(f"all: t={ts[idx[0]]!r} entering={bool(ents[idx[0]])}, but {c} is crossed the other way")
+        for ce in self.e.all(self.caps):
+            for c in self.forced:
+                if c.lo <= ce.t <= c.hi and max(ce.t - c.lo, c.hi - ce.t) * self.dn <= self.tol:
+                    if not any(abs(t - ce.t) * self.dn <= self.tol for t in ts):
+                        errs.append(f"all: well-conditioned exact crossing {float(ce.t)!r} not reported within tol")
+        return errs
+
+
+def R_str(iv):
+    return "[" + ", ".join(f"({float(a)!r}, {float(b)!r})" for a, b in iv) + "]"
+
+
+def variants(seg, solid):
+    if solid == "disc":
+        z = R.tangent_zeros(seg)
+        if z:            # None (p' == 0 everywhere) gives the balls either way
+            return ["limit", "ball"]
+    return ["limit"]
+
+
+def run_library(seg, ray, solid, caps):
+    curves = np.asarray(seg, float)[None]
+    rays = np.asarray(ray, float)[None]
+    first = hairline.intersect_pairs(curves, rays, solid=solid, caps=caps, query="first")
+    anyh = hairline.intersect_pairs(curves, rays, solid=solid, caps=caps, query="any")
+    allc = hairline.intersect_pairs(curves, rays, solid=solid, caps=caps, query="all")
+    a, b = int(allc.offsets[0]), int(allc.offsets[1])
+    return dict(
+        first=(float(first.t[0]), float(first.u[0]), np.asarray(first.normal[0], float),
+               bool(first.entering[0])),
+        any=bool(np.asarray(anyh)[0]),
+        all=([float(x) for x in allc.t[a:b]], [float(x) for x in allc.u[a:b]],
+             [np.asarray(x, float) for x in allc.normal[a:b]], [bool(x) for x in allc.entering[a:b]]),
+        offsets=list(np.asarray(allc.offsets)),
+    )
+
+
+def judge_case(seg, ray, modes=MODES):
+    """All complaints about the library on this case (empty list: it passes)."""
+    problems = []
+    for solid, caps in modes:
+        try:
+            lib = run_library(seg, ray, solid, caps)
+        except Exception as exc:           # a valid input must not raise
+            problems.append(f"{solid}/{caps}: library raised {exc!r}")
+            continue
+        if len(lib["offsets"]) != 2 or lib["offsets"][0] != 0:
+            problems.append(f"{solid}/{caps}: bad offsets {lib['offsets']}")
+            continue
+        per_variant = []
+        for var in variants(seg, solid):
+            j = Judge(seg, ray, solid, caps, var)
+            errs = j.check_first(*lib["first"]) + j.check_any(lib["any"]) + j.check_all(*lib["all"])
+            per_variant.append((var, errs, j))
+            if not errs:
+                break
+        if per_variant[-1][1]:
+            for var, errs, j in per_variant:
+                problems.append(f"{solid}/{caps} [{var}]: " + "; ".join(errs)
+                                + f"\n    library: first={lib['first'][:2]} entering={lib['first'][3]} "
+                                  f"any={lib['any']} all={lib['all'][0]} entering={lib['all'][3]}"
+                                  f"\n    {j.describe()}")
+    return problems
+
+
+def assert_passes(seg, ray, modes=MODES):
+    problems = judge_case(seg, ray, modes)
+    assert not problems, "\n" + literal(seg, ray) + "\n" + "\n".join(problems)
+
+
+# ---------------------------------------------------------------------------
+# Property tests, one per strategy.
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", list(S.STRATEGIES))
+def test_library_matches_reference(name):
+    @settings(**SETTINGS)
+    @given(S.STRATEGIES[name])
+    def check(case):
+        seg, ray = case
+        assert_passes(seg, ray)
+
+    check()
+
+
+# ---------------------------------------------------------------------------
+# Fixed cases (edge cases that random search finds rarely).
+# ---------------------------------------------------------------------------
+
+ARCH = [[-1.0, 0.0, 0.0, 0.2], [-0.5, 1.0, 0.0, 0.2], [0.5, 1.0, 0.0, 0.2], [1.0, 0.0, 0.0, 0.2]]
+LINE = [[0.0, 0.0, 0.0, 0.5], [1.0, 0.0, 0.0, 0.5], [2.0, 0.0, 0.0, 0.5], [3.0, 0.0, 0.0, 0.5]]
+FIXED = {
+    "cylinder_perpendicular": (LINE, [1.5, 5.0, 0.0, 0.0, 0.0, -1.0, 0.0, INF]),
+    "along_axis_caps": (LINE, [-2.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "along_axis_from_inside": (LINE, [1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "inside_no_crossing": (LINE, [1.5, 5.0, 0.0, 4.8, 0.0, -1.0, 0.0, 5.2]),
+    # ray in the normal plane of u = 1/2 only: the disc solid is that chord
+    "normal_plane_chord": (ARCH, [0.0, 5.0, 0.1, 0.0, 0.0, -1.0, 0.0, INF]),
+    "ball": ([[0.5, -0.2, 0.3, 0.4]] * 4, [0.0, 0.0, 0.0, 0.0, 1.0, -0.4, 0.6, INF]),
+    "cusp": ([[0.0, 0.0, 0.0, 0.1], [1.0, 1.0, 0.0, 0.1], [0.0, 1.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.1]],
+             [0.5, 0.75, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    "zero_end_tangent": ([[0.0, 0.0, 0.0, 0.2], [0.0, 0.0, 0.0, 0.2], [1.0, 1.0, 0.0, 0.2],
+                          [2.0, 0.0, 0.0, 0.2]], [-2.0, 0.05, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "folded_line_axis": ([[0.0, 0.0, 0.0, 0.3], [4.0, 0.0, 0.0, 0.3], [-3.0, 0.0, 0.0, 0.3],
+                          [1.0, 0.0, 0.0, 0.3]], [-5.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "zero_radius_tip_through": ([[0.0, 0.0, 0.0, 0.2], [1.0, 0.0, 0.0, 0.1], [2.0, 0.0, 0.0, 0.05],
+                                 [3.0, 0.0, 0.0, 0.0]], [3.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    "far_thin": ([[1e4 + 0.0, 2e3, -5e3, 1e-3], [1e4 + 0.3, 2e3 + 0.1, -5e3, 1e-3],
+                  [1e4 + 0.6, 2e3 - 0.1, -5e3, 1e-3], [1e4 + 1.0, 2e3, -5e3, 1e-3]],
+                 [0.0, 0.0, 0.0, 0.0, 1e4 + 0.5, 2e3, -5e3, INF]),
+}
+
+
+@pytest.mark.parametrize("name", list(FIXED))
+def test_fixed_cases(name):
+    seg, ray = FIXED[name]
+    assert_passes(np.array(seg, float), np.array(ray, float))
+
+
+def test_batch_matches_single():
+    """N pairs in one call give the same answers as one pair per call."""
+    names = list(FIXED)
+    curves = np.array([FIXED[n][0] for n in names], float)
+    rays = np.array([FIXED[n][1] for n in names], float)
+    for solid, caps in MODES:
+        fb = hairline.intersect_pairs(curves, rays, solid=solid, caps=caps, query="first")
+        ab = hairline.intersect_pairs(curves, rays, solid=solid, caps=caps, query="all")
+        assert ab.offsets[0] == 0 and len(ab.offsets) == len(names) + 1
+        for i in range(len(names)):
+            one = run_library(curves[i], rays[i], solid, caps)
+            assert (fb.t[i] == one["first"][0]) or (math.isinf(fb.t[i]) and math.isinf(one["first"][0]))
+            assert list(ab.t[ab.offsets[i]:ab.offsets[i + 1]]) == one["all"][0]
+
+
+def test_bad_input_raises():
+    seg = np.array([LINE], float)
+    ray = np.array([[1.5, 5.0, 0.0, 0.0, 0.0, -1.0, 0.0, INF]])
+    with pytest.raises(ValueError):
+        hairline.intersect_pairs(seg, ray, solid="cone")
+    with pytest.raises(ValueError):
+        hairline.intersect_pairs(seg, ray, query="some")
+    with pytest.raises(ValueError):
+        hairline.intersect_pairs(seg, ray, caps="half")
+    with pytest.raises(ValueError):
+        hairline.intersect_pairs(seg[:, :3], ray)
+    with pytest.raises(ValueError):
+        hairline.intersect_pairs(seg, ray[:, :7])
+
+
+# ---------------------------------------------------------------------------
+# The slides' sampling method.
+# ---------------------------------------------------------------------------
+
+def _t_of_u(seg, ray, u):
+    """t(u) = P/Q of the disc solid, in float64 (for the window check)."""
+    seg = np.asarray(seg, float)
+    o, d = ray[:3], ray[4:7]
+    p = np.array([S.bez(seg[:, :3], x) for x in u])
+    dp = np.array([S.bez_d(seg[:, :3], x) for x in u])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.einsum("ij,ij->i", p - o, dp) / (dp @ d)
+
+
+def sampling_complaints(seg, ray, t, n=32):
+    """A sampled hit must be t(u) for some u within 1/n of a rim crossing.
+
+    The method brackets a sign change of N between samples; whatever it
+    refines and reports, it is t(u) (or between two such) for u in a bracket
+    of width <= 1/n around a root of N, a point where the ray crosses a disc
+    rim.  Rims of the shrunk and grown solids count too, for near-tangent
+    sign changes that float rounding may create."""
+    if not math.isfinite(t):
+        return []
+    ray = np.asarray(ray, float)
+    js = [R.analyze(seg, ray, "disc", k) for k in (1, SHRINK, GROW)]
+    tol_t = float(js[0].max_radius * mpmath.mpf("1e-4") / js[0].dnorm)
+    if not (ray[3] - tol_t <= t <= ray[7] + tol_t):
+        return [f"sampling: t={t!r} outside [tmin, tmax]"]
+    h = 1.0 / n
+    for a in js:
+        for ustar, tstar in a.rim:
+            us = np.clip(np.linspace(float(ustar) - h, float(ustar) + h, 257), 0.0, 1.0)
+            tt = _t_of_u(seg, ray, us)
+            tt = np.concatenate([tt[np.isfinite(tt)], [float(tstar)]])
+            if tt.min() - tol_t <= t <= tt.max() + tol_t:
+                return []
+        if any(abs(t - float(c)) <= tol_t for c in a.cap_t):
+            return []
+    return [f"sampling: t={t!r} is not t(u) for any u near a disc-rim crossing "
+            f"(rims: {[(float(u), float(x)) for u, x in js[0].rim]})"]
+
+
+@pytest.mark.parametrize("name", ["random", "thick", "u_shaped", "curly", "thin"])
+def test_sampling_reports_only_disc_crossings(name):
+    @settings(**dict(SETTINGS, max_examples=max(EXAMPLES // 2, 5)))
+    @given(S.STRATEGIES[name])
+    def check(case):
+        seg, ray = case
+        res = hairline.sampling_pairs(np.asarray(seg, float)[None], np.asarray(ray, float)[None])
+        t = float(res.t[0])
+        errs = sampling_complaints(seg, ray, t)
+        if math.isfinite(t):
+            u = float(res.u[0])
+            if not 0.0 <= u <= 1.0:
+                errs.append(f"sampling: u={u!r} outside [0, 1]")
+        assert not errs, "\n" + literal(seg, ray) + "\n" + "\n".join(errs)
+
+    check()
+
+
+def grazing_between_samples():
+    """Straight tube along x (u = x/3), radius 0.1; a steep ray passes inside
+    it only for |u - 10.5/32| < 0.0015, between the samples i/32 (and i/31)."""
+    u0 = 10.5 / 32
+    x0 = 3.0 * u0
+    seg = np.array([[0.0, 0.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.1], [2.0, 0.0, 0.0, 0.1],
+                    [3.0, 0.0, 0.0, 0.1]])
+    ray = np.array([x0 - 0.1, 0.05, 2.0, 0.0, 0.05, 0.0, -1.0, INF])   # z = 0 at t = 2, x = x0
+    return seg, ray
+
+
+def test_sampling_misses_grazing_case_exact_hits():
+    seg, ray = grazing_between_samples()
+    # the hit is robust: even the shrunk solid has it
+    for k in (1, SHRINK):
+        c = R.first_crossing(seg, ray, "disc", radius_scale=k)
+        assert c is not None and c.entering
+    t_exact = float(R.first_crossing(seg, ray, "disc").t)
+    assert t_exact == pytest.approx(2.0 - math.sqrt(0.1 ** 2 - 0.05 ** 2), rel=1e-12)
+    # the slides' method with 32 samples sees no sign change
+    res = hairline.sampling_pairs(seg[None], ray[None], n=32)
+    assert math.isinf(res.t[0])
+    # the exact method hits, at the right place
+    for solid in ("disc", "round"):
+        hit = hairline.intersect_pairs(seg[None], ray[None], solid=solid, query="first")
+        assert abs(hit.t[0] - t_exact) * np.linalg.norm(ray[4:7]) <= 1e-4 * 0.1
+    assert_passes(seg, ray)
+    # with enough samples the slides' method finds it too
+    dense = hairline.sampling_pairs(seg[None], ray[None], n=1024)
+    assert math.isfinite(dense.t[0]) and not sampling_complaints(seg, ray, float(dense.t[0]), n=1024)
