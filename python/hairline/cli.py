@@ -3,7 +3,8 @@
     hairline intersect CURVES.npy RAYS.npy -o HITS.npy --paired [--solid S] [--caps C] [--query Q]
     hairline bench ...     (hairline.bench.main_segment)
     hairline demo ...      (hairline.demo.main)
-    hairline trace ...     (hairline.trace.main, needs scenes)
+    hairline trace SCENE RAYS.npy -o HITS.npy [--solid S] [--caps C] [--query Q] [--threads N] [--basis B]
+                           (hairline.trace.main: every ray against every strand of a hair file)
     hairline render ...    (hairline.render.main, needs scenes)
 
 Errors print one line on stderr naming the file, argument or row, and exit with status 2. An
@@ -28,7 +29,7 @@ EXIT_ERROR = 2
 _DELEGATED = {
     "bench": ("hairline.bench", "main_segment", "timings of the exact solvers against the sampling method"),
     "demo": ("hairline.demo", "main", "render a small demonstration picture"),
-    "trace": ("hairline.trace", "main", "trace rays against a hair scene (unpaired)"),
+    "trace": ("hairline.trace", "main", "trace rays against every strand of a hair file (a scene)"),
     "render": ("hairline.render", "main", "render a hair file"),
 }
 
@@ -150,8 +151,8 @@ def _intersect(args) -> int:
 
     if not args.paired:
         raise CliError(
-            "unpaired tracing (every ray against every segment) needs a scene, which is not yet available; "
-            "pass --paired to intersect ray i with segment i"
+            "unpaired tracing (every ray against every segment) needs a scene: use "
+            "'hairline trace SCENE RAYS.npy -o HITS.npy'; pass --paired to intersect ray i with segment i"
         )
     if args.solid == "round" and args.caps != "closed":
         raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")

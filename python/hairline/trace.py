@@ -1,0 +1,136 @@
+"""``hairline trace``: every ray against every strand of a hair file (a Scene), on all cores.
+
+    hairline trace SCENE RAYS.npy -o HITS.npy [--solid round|disc] [--caps closed|open]
+                   [--query first|any|all] [--threads N] [--basis B]
+
+Errors print one line naming the file, argument or row, and exit with status 2; the output is
+written to a temporary file beside it and renamed into place, so a failed run leaves nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from .cli import EXIT_ERROR, CliError, _atomic_write, _load_npy, _Parser
+
+_EPILOG = """\
+SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
+.npy ((N, 4, 4) Bezier segments, each its own strand) or .npz (hairline.io.save_npz). --basis
+overrides the file's default curve basis for HAIR, PLY and Mitsuba files (default: catmull_rom for
+HAIR and PLY, bspline for Mitsuba).
+
+RAYS.npy  (M, 8) float64: (ox, oy, oz, tmin, dx, dy, dz, tmax); t is in units of |d|, tmax may be
+          inf. Every ray is traced against every strand.
+
+A strand's solid is the union of its segments' solids, so a ray along a strand crosses it once in
+and once out. Crossings within ~1e-9 of the strand's radius after tmin count as at the origin: a
+ray started on a surface (tmin = 0 at a hit point) does not hit it again.
+
+Output, by --query:
+  first  HITS.npy (M, 5) float64, columns t, u, segment, strand, hit: the first crossing of ray i
+         at or after tmin (the exit when it starts inside a strand). segment is the row of the
+         segment in the file's segment list (strands in order, segments in order along each),
+         strand the strand's index. On a miss t = inf, u = nan, segment = strand = -1, hit = 0.
+  any    HITS.npy (M,) bool: closed solids: whether some point of [tmin, tmax] is inside a
+         strand; --caps open: whether a crossing lies in [tmin, tmax].
+  all    an .npz archive (written to the -o path as given) with
+           offsets (M+1,) int64  the crossings of ray i are entries offsets[i]:offsets[i+1]
+           t, u, v (K,) float64, segment, strand (K,) int32, normal (K, 3), entering (K,) bool
+         in increasing t for each ray.
+
+Exit status 0 on success, 2 on any error (nothing is written then).
+"""
+
+
+def _parser() -> argparse.ArgumentParser:
+    from . import BASES
+
+    p = _Parser(
+        prog="hairline trace",
+        description="Trace rays against a hair scene: every ray against every strand, exactly.",
+        epilog=_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz)")
+    p.add_argument("rays", metavar="RAYS.npy", help="rays, (M, 8) float64")
+    p.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
+    p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
+    p.add_argument(
+        "--caps",
+        choices=("closed", "open"),
+        default="closed",
+        help="strand-end caps of the disc solid (default closed); the round solid is always closed",
+    )
+    p.add_argument("--query", choices=("first", "any", "all"), default="first", help="what to report (default first)")
+    p.add_argument("--threads", type=int, default=0, metavar="N", help="threads (default 0: all cores)")
+    p.add_argument("--basis", choices=BASES, default=None, help="curve basis of the file's strands (default: the file's)")
+    return p
+
+
+def _name_file(msg: str, path: str) -> str:
+    return msg if path in msg else f"{path}: {msg}"
+
+
+def main(argv: list[str]) -> int:
+    from . import Scene
+
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as e:  # --help and usage errors: return the status instead
+        return 0 if e.code is None else int(e.code)
+    if args.solid == "round" and args.caps != "closed":
+        raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")
+    if args.threads < 0:
+        raise CliError(f"--threads must be >= 0 (0 = all cores), got {args.threads}")
+
+    try:
+        scene = Scene.load(args.scene, solid=args.solid, caps=args.caps, basis=args.basis, threads=args.threads)
+    except FileNotFoundError:
+        raise CliError(f"{args.scene}: no such file (scene)") from None
+    except IsADirectoryError:
+        raise CliError(f"{args.scene}: is a directory, expected a hair file (scene)") from None
+    except OSError as e:
+        raise CliError(f"{args.scene}: cannot read the scene: {e.strerror or e}") from None
+    except ValueError as e:
+        raise CliError(_name_file(str(e), args.scene)) from None
+
+    rays = _load_npy(args.rays, "rays")
+    try:
+        if args.query == "first":
+            res = scene.intersect(rays, threads=args.threads)
+        elif args.query == "any":
+            res = scene.occluded(rays, threads=args.threads)
+        else:
+            res = scene.intersect_all(rays, threads=args.threads)
+    except ValueError as e:  # shapes, dtypes and the first bad row ("rays[12]: ...")
+        raise CliError(_name_file(str(e), args.rays)) from None
+
+    if args.query == "first":
+        out = np.empty((len(res), 5), dtype=np.float64)
+        out[:, 0] = res.t
+        out[:, 1] = res.u
+        out[:, 2] = res.segment
+        out[:, 3] = res.strand
+        out[:, 4] = np.isfinite(res.t)
+        _atomic_write(args.output, lambda f: np.save(f, out))
+    elif args.query == "any":
+        out = np.asarray(res, dtype=bool)
+        _atomic_write(args.output, lambda f: np.save(f, out))
+    else:
+        arrays = dict(
+            offsets=res.offsets,
+            t=res.t,
+            u=res.u,
+            v=res.v,
+            segment=res.segment,
+            strand=res.strand,
+            normal=res.normal,
+            entering=res.entering,
+        )
+        _atomic_write(args.output, lambda f: np.savez(f, **arrays))
+    return 0
+
+
+__all__ = ["main", "EXIT_ERROR"]
