@@ -153,6 +153,9 @@ struct Bernstein {
         constexpr int kNone = -1000;
         int none = 0, pos = kNone, neg = kNone;  // best count so far, by the last nonzero sign
         for (double x : c) {
+            // An exact 0 is a true zero (an exact root at an end, or structure such as P0 == P1),
+            // skipped as in the strict count; only non-zero values within the noise are in doubt.
+            if (x == 0.0) continue;
             const bool may_pos = x > -noise, may_neg = x < noise, may_zero = !(std::fabs(x) > noise);
             const int from_pos = std::max(none, std::max(pos, neg + 1));
             const int from_neg = std::max(none, std::max(neg, pos + 1));
@@ -457,32 +460,36 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
             out.add({it.lo, it.hi, true});
             continue;
         }
-        // Decide on the conservative count: a near-zero coefficient might hide two roots.
+        // Decide on the conservative count: a near-zero coefficient might hide two roots. Root
+        // counts also need firm ends: the first and last non-zero coefficients (the signs just
+        // inside the ends) clear of the noise, or a root at an end could be on either side.
         const int v = p.max_sign_variations(noise_floor);
-        if (v == 1) {
-            int sa = 0;
-            for (double x : p.c)
-                if (x != 0.0) {
-                    sa = (x > 0) - (x < 0);
-                    break;
-                }
+        int first = 0, last = N;
+        while (first < N && p.c[first] == 0.0) ++first;
+        while (last > 0 && p.c[last] == 0.0) --last;
+        const bool firm = std::fabs(p.c[first]) > noise_floor && std::fabs(p.c[last]) > noise_floor;
+        const int sa = (p.c[first] > 0) - (p.c[first] < 0), sb = (p.c[last] > 0) - (p.c[last] < 0);
+        if (v == 0) {
+            // no root inside
+        } else if (v == 1 && firm && sa == -sb) {
             const double w = it.hi - it.lo;
             const double t = detail::refine_simple_root(p, sa, tolerance / w);
             const double u = it.lo + w * t;
             out.add({u, u, false});
-        } else if (v == 2 && detail::split_at_peak(p, it.lo, it.hi, tolerance, out)) {
+        } else if (v == 2 && firm && p.c[0] != 0.0 && p.c[N] != 0.0 &&
+                   detail::split_at_peak(p, it.lo, it.hi, tolerance, out)) {
             // two simple roots, one each side of a control abscissa where p has the other sign
-        } else if (v >= 2) {
+        } else {
             const double w = it.hi - it.lo;
             if (w <= cluster_width || top >= 64 || subdivisions >= knobs::kMaxSubdivisions) {
                 out.add({it.lo, it.hi, true});
             } else {
                 ++subdivisions;
-                // Bezier clipping: the roots lie where the hull crosses zero. When that range is
-                // small, continue on it alone; otherwise halve.
-                const auto [t0, t1] = band_range(p, 0.0, 0.0);
+                // Bezier clipping: the roots lie where the hull comes within the noise of zero.
+                // When that range is small, continue on it alone; otherwise halve.
+                const auto [t0, t1] = band_range(p, -noise_floor, noise_floor);
                 if (t1 - t0 <= knobs::kClipShrink) {
-                    if (t1 < t0) continue;  // the hull misses zero: no roots (unreachable when V >= 2)
+                    if (t1 < t0) continue;  // the hull stays clear of zero: no roots
                     Item sub{p.restrict(t0, t1), it.lo + w * t0, t1 >= 1.0 ? it.hi : it.lo + w * t1};
                     stack[top++] = sub;
                     continue;

@@ -274,7 +274,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges, caps);
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
     return make_hit(p.l, p.f, b->first, b->second);
@@ -287,7 +287,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges, caps);
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
 }
@@ -329,7 +329,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
         }
         range_intervals(r, caps, iv);
     }
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
 }
 

@@ -49,9 +49,11 @@ void to_ray_t(IntervalList<Cap>& v, int from, double s0, double dlen, std::int32
         }
 }
 
-// Sorts by entry and joins overlapping or touching intervals, in place.
+// Sorts by entry and joins overlapping or touching intervals, in place. Intervals closer than
+// `gap` are joined too: the two sides of a seam (a split point of the u-range, a strand joint) are
+// the same point computed twice, and may differ by rounding.
 template <int Cap>
-void merge_intervals(IntervalList<Cap>& v) {
+void merge_intervals(IntervalList<Cap>& v, double gap = 0.0) {
     // Insertion sort: a handful of entries, usually already in order.
     for (int i = 1; i < v.count; ++i) {
         const Interval x = v[i];
@@ -64,7 +66,7 @@ void merge_intervals(IntervalList<Cap>& v) {
     }
     int out = 0;
     for (int i = 0; i < v.count; ++i) {
-        if (out > 0 && v[i].lo.s <= v[out - 1].hi.s) {
+        if (out > 0 && v[i].lo.s <= v[out - 1].hi.s + gap) {
             if (v[i].hi.s > v[out - 1].hi.s) v[out - 1].hi = v[i].hi;
         } else {
             v[out++] = v[i];

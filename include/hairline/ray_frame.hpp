@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hairline/bernstein.hpp"
 #include "hairline/segment.hpp"
@@ -110,6 +111,11 @@ inline constexpr int kMaxClipPasses = 8;
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.
 inline constexpr int kWitnessSteps = 2;
+// seam_gap in ulps of the frame's extent: the s of a seam is computed from two restrictions of the
+// cubics (a handful of roundings each) and a root refined to ~1e-13 in u, which moves s by far
+// less than 1e-13 of the extent unless the chord is nearly tangent there; 1024 ulps (2e-13 of
+// the extent) covers that and stays 1e9 times below the 1e-4 r tolerance for r >= 1e-5 extent.
+inline constexpr double kSeamUlps = 1024.0;
 }  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
@@ -196,6 +202,14 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
         }
         out.push_back(r);
     }
+}
+
+// How far apart (in local s) two interval ends of one segment may lie and still be the same
+// point computed twice (on both sides of a split of the u-range): a few dozen ulps of the frame's
+// coordinates, which bound every s the solvers compute.
+inline double seam_gap(const LocalSegment& l) {
+    const double extent = std::max(std::fabs(l.z.min_coeff()), std::fabs(l.z.max_coeff())) + std::fabs(l.rmax);
+    return knobs::kSeamUlps * std::numeric_limits<double>::epsilon() * extent;
 }
 
 // A guess at the u where the hair passes closest to the ray as seen along it: where x (the

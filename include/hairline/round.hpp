@@ -210,7 +210,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
         return make_hit(p.l, p.f, first->lo, true);
     }
     Intervals iv = intervals(ranges);
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
     return make_hit(p.l, p.f, b->first, b->second);
@@ -223,7 +223,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges);
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
 }
@@ -257,7 +257,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
         }
         range_intervals(r, iv);
     }
-    merge_intervals(iv);
+    merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, true);
 }
 

@@ -69,6 +69,13 @@ inline constexpr int kStrandCache = 16;
 inline constexpr std::size_t kRayGrain = 64;
 // Segments per parallel task while computing bounds at build time.
 inline constexpr std::size_t kBuildGrain = 4096;
+// A segment gets two BVH references (its halves) when their boxes' areas add up to less than this
+// fraction of its own box's: a long diagonal segment's box is mostly empty, and the halves cut
+// the boxes (and capsules) a ray wrongly enters. 0 never splits, above 1 always.
+inline constexpr float kSplitAreaRatio = 0.7f;
+// Segments remembered per ray so that both references of one are solved once: the two halves'
+// leaves are usually met close together.
+inline constexpr int kRecentSegments = 16;
 }  // namespace scene_knobs
 
 enum class Solid : std::uint8_t { round, disc };
@@ -110,9 +117,37 @@ public:
                 throw std::invalid_argument("segment " + std::to_string(i) + ": " + describe(e));
         make_strands(strand_of_segment);
 
+        // BVH references: a segment whose two halves (u in [0, 1/2], [1/2, 1]) have much smaller
+        // boxes than itself (long, diagonal or curved) gets one reference per half; the solver
+        // still runs on the whole segment, once per ray.
         std::vector<Box3f> boxes(n);
+        std::vector<std::uint32_t> first_ref(n + 1, 0);
         parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t i = a; i < b; ++i) boxes[i] = segment_box(segs_[i]);
+            for (std::size_t i = a; i < b; ++i) {
+                boxes[i] = segment_box(segs_[i]);
+                const auto [h0, h1] = halves(segs_[i]);
+                const float whole = boxes[i].half_area(), parts = segment_box(h0).half_area() + segment_box(h1).half_area();
+                first_ref[i + 1] = parts < scene_knobs::kSplitAreaRatio * whole ? 2 : 1;
+            }
+        });
+        for (std::size_t i = 0; i < n; ++i) first_ref[i + 1] += first_ref[i];
+        const std::size_t n_refs = first_ref[n];
+        std::vector<Box3f> ref_boxes(n_refs);
+        std::vector<Capsule> ref_caps(n_refs);
+        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i) {
+                const std::uint32_t k = first_ref[i], seg = static_cast<std::uint32_t>(i);
+                if (first_ref[i + 1] - k == 1) {
+                    ref_boxes[k] = boxes[i];
+                    ref_caps[k] = capsule_of(segs_[i], seg);
+                } else {
+                    const auto [h0, h1] = halves(segs_[i]);
+                    ref_boxes[k] = segment_box(h0);
+                    ref_boxes[k + 1] = segment_box(h1);
+                    ref_caps[k] = capsule_of(h0, seg);
+                    ref_caps[k + 1] = capsule_of(h1, seg);
+                }
+            }
         });
         parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t s = a; s < b; ++s) {
@@ -125,16 +160,11 @@ public:
                 st.rmax = rmax;
             }
         });
-        bvh_.build(boxes, threads);
+        bvh_.build(ref_boxes, threads);
         // The quick-reject capsules in leaf order; they replace the BVH's references.
-        slots_.resize(n);
-        slot_of_.resize(n);
-        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t k = a; k < b; ++k) {
-                const std::uint32_t i = bvh_.refs()[k];
-                slots_[k] = capsule_of(segs_[i], i);
-                slot_of_[i] = static_cast<std::uint32_t>(k);
-            }
+        slots_.resize(n_refs);
+        parallel::for_chunks(n_refs, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t k = a; k < b; ++k) slots_[k] = ref_caps[bvh_.refs()[k]];
         });
         bvh_.drop_refs();
         build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -156,8 +186,9 @@ public:
         if (!all_closed()) return first_impl(ray, scratch(), true).found;
         const Ctx c(ray);
         bool found = false;
+        RecentSegments seen;
         bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
-            if (!slot_may_hit(k, c, ray.tmin, ray.tmax)) return true;
+            if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
             found = segment_any_hit(slots_[k].segment, ray, c.inv_dlen);
             return !found;
         });
@@ -176,6 +207,7 @@ public:
             return true;
         });
         std::sort(s.ids.begin(), s.ids.end());
+        s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());  // both halves of a segment
         crossings_of_ids(ray, s, out);
     }
 
@@ -263,10 +295,10 @@ public:
     Box3f bounds() const { return bvh_.bounds(); }
     const Bvh& bvh() const { return bvh_; }
     // Bytes held: segments, capsules (in leaf order, with the segment index: the BVH's
-    // references), per-segment strand and slot, strands, BVH nodes.
+    // references), per-segment strand index, strands, BVH nodes.
     std::size_t memory_bytes() const {
         return segs_.capacity() * sizeof(Segment) + slots_.capacity() * sizeof(Capsule) +
-               (strand_of_.capacity() + slot_of_.capacity()) * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
+               strand_of_.capacity() * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
                bvh_.memory_bytes();
     }
 
@@ -381,6 +413,21 @@ private:
         return m > 0.0 ? m * (1.0 + 1e-9) : 0.75 * std::max(d1, d2);
     }
 
+    // The two halves of a segment (de Casteljau at u = 1/2), points and radii.
+    static std::pair<Segment, Segment> halves(const Segment& s) {
+        Segment a, b;
+        auto split = [](const auto& q, auto& lo, auto& hi) {
+            const auto q01 = 0.5 * (q[0] + q[1]), q12 = 0.5 * (q[1] + q[2]), q23 = 0.5 * (q[2] + q[3]);
+            const auto q012 = 0.5 * (q01 + q12), q123 = 0.5 * (q12 + q23);
+            const auto m = 0.5 * (q012 + q123);
+            lo = {q[0], q01, q012, m};
+            hi = {m, q123, q23, q[3]};
+        };
+        split(s.p, a.p, b.p);
+        split(s.r, a.r, b.r);
+        return {a, b};
+    }
+
     static Capsule capsule_of(const Segment& s, std::uint32_t index) {
         const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
         const double l2 = dot(ab, ab);
@@ -405,9 +452,13 @@ private:
     // lies wholly before t0 or after t1 along the ray. In the plane normal to the ray the line is
     // a point and the chord a segment; the distance is exact up to a few ulps of |P - o|, which
     // the slack covers.
-    bool may_hit(std::uint32_t i, const Ctx& c) const { return slot_may_hit(slot_of_[i], c, -kInfinity, kInfinity); }
+    bool may_hit(std::uint32_t i, const Ctx& c) const {
+        return capsule_may_hit(capsule_of(segs_[i], i), c, -kInfinity, kInfinity);
+    }
     bool slot_may_hit(std::uint32_t k, const Ctx& c, double t0, double t1) const {
-        const Capsule& s = slots_[k];
+        return capsule_may_hit(slots_[k], c, t0, t1);
+    }
+    static bool capsule_may_hit(const Capsule& s, const Ctx& c, double t0, double t1) {
         const Vec3 a = Vec3{s.p0[0], s.p0[1], s.p0[2]} - c.o, b = Vec3{s.p3[0], s.p3[1], s.p3[2]} - c.o;
         const double ae = dot(a, c.e), be = dot(b, c.e);
         const Vec3 ap = a - ae * c.e, bp = b - be * c.e;
@@ -563,6 +614,19 @@ private:
 
     enum class StrandState : std::uint8_t { simple, resolved };
 
+    // The segments solved lately for this ray, so that a segment met through both of its
+    // references is solved once. Forgetting one only costs a second (identical) solve.
+    struct RecentSegments {
+        std::uint32_t id[scene_knobs::kRecentSegments];
+        int count = 0, next = 0;
+        bool insert(std::uint32_t s) {  // false if s is there already
+            for (int k = 0; k < count; ++k)
+                if (id[k] == s) return false;
+            id[count < scene_knobs::kRecentSegments ? count++ : (next++ % scene_knobs::kRecentSegments)] = s;
+            return true;
+        }
+    };
+
     struct StrandCache {
         std::uint32_t strand[scene_knobs::kStrandCache];
         StrandState state[scene_knobs::kStrandCache];
@@ -665,6 +729,7 @@ private:
         double tmax = ray.tmax;
         const Ctx c(ray);
         StrandCache cache;
+        RecentSegments seen;
         SegIntervals sv;
         bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
             const std::uint32_t i = slots_[k].segment;
@@ -673,6 +738,7 @@ private:
             if (state && *state == StrandState::resolved) return true;
             // The window reaches back from tmin by the start window (see classify).
             if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap(ray.tmin, strands_[st].rmax * c.inv_dlen), tmax)) return true;
+            if (!seen.insert(i)) return true;  // solved already through its other half
             seg_intervals(i, ray, sv);
             const StartWindow sw = start_window(st, ray, c);
             bool relevant = false;
@@ -697,8 +763,7 @@ private:
     }
 
     std::vector<Segment> segs_;
-    std::vector<Capsule> slots_;           // in BVH leaf order
-    std::vector<std::uint32_t> slot_of_;   // segment -> its slot
+    std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
     std::vector<std::uint32_t> strand_of_;
     std::vector<Strand> strands_;
     Bvh bvh_;
