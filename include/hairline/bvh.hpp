@@ -37,14 +37,14 @@ namespace bvh_knobs {
 // percent against a full sweep; more bins cost build time for little traversal gain.
 inline constexpr int kBins = 16;
 // SAH cost of visiting an inner node, and of testing one primitive, in the same unit. The scene
-// tests a primitive first with a capsule that costs about two node tests and rejects most; on
-// straight.hair costs from 1 to 12 trace at the same speed (within 2% of instructions), and 2
-// keeps the tree (and the memory) a third smaller than 12.
+// tests a primitive first with a capsule that costs about as much as a node test and rejects
+// most; on straight.hair primitive costs from 1 to 12 trace within 2% of the same instructions,
+// and 1 (with leaves of up to 8) keeps the tree less than half the size it is at 12.
 inline constexpr float kTraversalCost = 1.0f;
-inline constexpr float kPrimitiveCost = 2.0f;
+inline constexpr float kPrimitiveCost = 1.0f;
 // A leaf never holds more than this many primitives (except at the depth limit): bounds the work
 // wasted in a leaf that the ray only grazes.
-inline constexpr int kMaxLeafSize = 4;
+inline constexpr int kMaxLeafSize = 8;
 // Deepest tree the traversal stack supports. A balanced tree over 2^32 primitives is 32 deep; the
 // SAH can go deeper on clustered data, and a node at this depth becomes a leaf whatever its size.
 inline constexpr int kMaxDepth = 64;

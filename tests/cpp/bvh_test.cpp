@@ -405,8 +405,9 @@ TEST(Bvh, TraversalFindsEveryBoxTheRayMeets) {
         EXPECT_TRUE(std::adjacent_find(seen.begin(), seen.end()) == seen.end()) << "a primitive visited twice";
         for (std::uint32_t p = 0; p < boxes.size(); ++p) {
             double tn;
-            if (slab_hit(boxes[p], rb, r.tmin, r.tmax, tn))
+            if (slab_hit(boxes[p], rb, r.tmin, r.tmax, tn)) {
                 EXPECT_TRUE(std::binary_search(seen.begin(), seen.end(), p)) << "ray " << i << " missed box " << p;
+            }
         }
     }
 }
@@ -452,7 +453,7 @@ TEST(Bvh, DegenerateInputs) {
 TEST(Scene, RandomCatmullRomScenesAgreeWithBruteForce) {
     std::mt19937_64 rng(20240611);
     const Strands s = random_strands(rng, 45, Basis::catmull_rom);
-    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 1500 / kScale, 7), 200 / kScale);
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 4000 / kScale, 7), 600 / kScale);
 }
 
 TEST(Scene, RandomKinkedAndBezierScenesAgreeWithBruteForce) {
@@ -463,7 +464,7 @@ TEST(Scene, RandomKinkedAndBezierScenesAgreeWithBruteForce) {
     const Strands z = random_strands(rng, 15, Basis::bezier);
     s.segs.insert(s.segs.end(), z.segs.begin(), z.segs.end());
     for (std::int32_t id : z.ids) s.ids.push_back(id + 1);  // distinct from the linear strands' ids
-    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 1000 / kScale, 8), 100 / kScale);
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 2500 / kScale, 8), 300 / kScale);
 }
 
 TEST(Scene, EverySegmentItsOwnStrandByDefault) {
@@ -488,7 +489,7 @@ TEST(Scene, RealHairFileAgreesWithBruteForce) {
         }
     }
     ASSERT_EQ(s.segs.size(), 1065u);
-    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 800 / kScale, 10), 100 / kScale);
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 2500 / kScale, 10), 300 / kScale);
 }
 
 // ---- known answers ------------------------------------------------------------------------
