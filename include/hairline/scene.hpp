@@ -54,11 +54,13 @@ namespace hairline {
 
 namespace scene_knobs {
 // Two intervals of one strand closer than gap(t) = max(kJointGapRadius * rmax / |d|,
-// kJointGapUlps * DBL_EPSILON * |t|) merge (rmax: the strand's largest control radius), and the
-// strand's crossings in [tmin, tmin + gap(tmin)) count as at the ray origin. The two
-// sides of a joint are solved in frames re-centred on different segments; each side's t carries
-// a few ulps of |t| plus a few ulps of the segment's size over |d|, far below either term. A real
-// gap of 1e-9 r between two pieces of one strand is invisible at any resolution a renderer uses.
+// kJointGapUlps * DBL_EPSILON * (|t| + |o|max / |d|)) merge (rmax: the strand's largest control
+// radius, |o|max the largest origin coordinate), and the strand's crossings in
+// [tmin, tmin + gap(tmin)) count as at the ray origin. The two sides of a joint are solved in
+// frames re-centred on different segments; each side's t carries a few ulps of the coordinates
+// (P - o rounds to ulps of max(|P|, |o|) <= |o| + |t d|) over |d|, far below the second term; a
+// hit point used as a new origin carries the same. A real gap of 1e-9 r between two pieces of one
+// strand is invisible at any resolution a renderer uses.
 inline constexpr double kJointGapRadius = 1e-9;
 inline constexpr double kJointGapUlps = 64.0;
 // Strands remembered per first-hit ray (whether each needs the full merge or not). A primary ray
@@ -189,7 +191,7 @@ public:
         RecentSegments seen;
         bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
             if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
-            found = segment_any_hit(slots_[k].segment, ray, c.inv_dlen);
+            found = segment_any_hit(slots_[k].segment, ray, c);
             return !found;
         });
         return found;
@@ -218,9 +220,9 @@ public:
         Best best;
         for (std::uint32_t st = 0; st < strands_.size(); ++st) {
             gather_all(st, ray, s);
-            const double r_over_d = strands_[st].rmax / scaled_length(ray.d);
-            merge_with_gap(s.iv, r_over_d);
-            if (const auto b = first_boundary_of(s.iv, start_of(ray, r_over_d), ray.tmax)) consider(best, b->first, b->second);
+            const Gap g = gap_of(st, ray);
+            merge_with_gap(s.iv, g);
+            if (const auto b = first_boundary_of(s.iv, start_of(ray, g), ray.tmax)) consider(best, b->first, b->second);
         }
         if (!best.found) return std::nullopt;
         return make_hit(ray, best.boundary, best.entering);
@@ -228,9 +230,9 @@ public:
 
     bool any_hit_reference(const Ray& ray) const {
         if (!all_closed()) return first_hit_reference(ray).has_value();
-        const double inv_dlen = 1.0 / scaled_length(ray.d);
+        const Ctx c(ray);
         for (std::uint32_t i = 0; i < segs_.size(); ++i)
-            if (segment_any_hit(i, ray, inv_dlen)) return true;
+            if (segment_any_hit(i, ray, c)) return true;
         return false;
     }
 
@@ -338,11 +340,14 @@ private:
         Vec3 o, e;           // origin, unit direction
         double dlen;         // |d|
         double inv_dlen;     // 1 / |d|
+        double gap_origin;   // the origin's term of the joint gap (Gap::origin)
         explicit Ctx(const Ray& r) : rb(r), o(r.o) {
             dlen = scaled_length(r.d);
             const double m = std::max(std::fabs(r.d.x), std::max(std::fabs(r.d.y), std::fabs(r.d.z)));
             e = normalize(r.d / m);
             inv_dlen = 1.0 / dlen;
+            const double omax = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
+            gap_origin = scene_knobs::kJointGapUlps * DBL_EPSILON * omax * inv_dlen;
         }
     };
 
@@ -498,24 +503,33 @@ private:
 
     // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
     // of [start, tmax] is inside segment i, start skipping the strand's surface at the origin.
-    bool segment_any_hit(std::uint32_t i, Ray ray, double inv_dlen) const {
-        ray.tmin = start_of(ray, strands_[strand_of_[i]].rmax * inv_dlen);
+    bool segment_any_hit(std::uint32_t i, Ray ray, const Ctx& c) const {
+        ray.tmin = start_of(ray, gap_of(strand_of_[i], c));
         if (!(ray.tmin <= ray.tmax)) return false;
         return solid_ == Solid::round ? round::any_hit(segs_[i], ray) : disc::any_hit(segs_[i], ray, Caps::closed);
     }
 
-    static double gap(double t, double r_over_d) {
-        const double g = scene_knobs::kJointGapRadius * r_over_d;
-        return std::isfinite(t) ? std::max(g, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t)) : g;
+    // gap(t) of scene_knobs for one strand and ray.
+    struct Gap {
+        double base;    // kJointGapRadius * rmax / |d|
+        double origin;  // kJointGapUlps * DBL_EPSILON * |o|max / |d|
+        double operator()(double t) const {
+            if (!std::isfinite(t)) return base;
+            return std::max(base, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t) + origin);
+        }
+    };
+    Gap gap_of(std::uint32_t strand, const Ctx& c) const {
+        return {scene_knobs::kJointGapRadius * strands_[strand].rmax * c.inv_dlen, c.gap_origin};
     }
+    Gap gap_of(std::uint32_t strand, const Ray& ray) const { return gap_of(strand, Ctx(ray)); }
 
     // Where a strand's crossings start to count: a gap after tmin (crossings before it are the
     // surface the ray starts on).
-    static double start_of(const Ray& ray, double r_over_d) { return ray.tmin + gap(ray.tmin, r_over_d); }
+    static double start_of(const Ray& ray, const Gap& gap) { return ray.tmin + gap(ray.tmin); }
 
     // Stable sort by entry, then join intervals that overlap or are less than gap apart. Stable:
     // with the segments appended in index order, equal entries resolve as in the reference.
-    static void merge_with_gap(std::vector<Interval>& v, double r_over_d) {
+    static void merge_with_gap(std::vector<Interval>& v, const Gap& gap) {
         const std::size_t n = v.size();
         if (n > 48) {
             std::stable_sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo.s < b.lo.s; });
@@ -532,7 +546,7 @@ private:
         }
         std::size_t out = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            if (out > 0 && v[i].lo.s <= v[out - 1].hi.s + gap(v[out - 1].hi.s, r_over_d)) {
+            if (out > 0 && v[i].lo.s <= v[out - 1].hi.s + gap(v[out - 1].hi.s)) {
                 if (v[i].hi.s > v[out - 1].hi.s) v[out - 1].hi = v[i].hi;
             } else {
                 v[out++] = v[i];
@@ -590,9 +604,9 @@ private:
                 s.iv.insert(s.iv.end(), sv.begin(), sv.end());
             }
             if (s.iv.empty()) continue;
-            const double r_over_d = strands_[st].rmax / scaled_length(ray.d);
-            merge_with_gap(s.iv, r_over_d);
-            const double t0 = start_of(ray, r_over_d);
+            const Gap g = gap_of(st, ray);
+            merge_with_gap(s.iv, g);
+            const double t0 = start_of(ray, g);
             for (const Interval& iv : s.iv) {
                 if (iv.lo.s > ray.tmax) break;
                 if (iv.lo.s >= t0 && iv.lo.reportable) out.push_back(make_hit(ray, iv.lo, true));
@@ -651,8 +665,8 @@ private:
         double t0, w;
     };
     StartWindow start_window(std::uint32_t st, const Ray& ray, const Ctx& c) const {
-        const double r_over_d = strands_[st].rmax * c.inv_dlen;
-        return {start_of(ray, r_over_d), 4.0 * gap(ray.tmin, r_over_d)};
+        const Gap g = gap_of(st, c);
+        return {start_of(ray, g), 4.0 * g(ray.tmin)};
     }
 
     const SegIntervals* computed_of(const Scratch& s, std::uint32_t j) const {
@@ -667,7 +681,7 @@ private:
         const StartWindow sw = start_window(st, ray, c);
         s.computed.clear();  // what resolve may reuse: this strand's solves for this ray only
         if (!all_closed()) {
-            const double t1 = tmax + 4.0 * gap(tmax, S.rmax * c.inv_dlen);
+            const double t1 = tmax + 4.0 * gap_of(st, c)(tmax);
             for (int end = 0; end < 2; ++end) {
                 if (has_cap(caps_, end)) continue;
                 const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
@@ -701,9 +715,9 @@ private:
     std::optional<std::pair<Boundary, bool>> resolve(std::uint32_t st, std::uint32_t i, const SegIntervals& sv,
                                                      const Ray& ray, const Ctx& c, double tmax, Scratch& s) const {
         const Strand& S = strands_[st];
-        const double r_over_d = S.rmax * c.inv_dlen;
+        const Gap g = gap_of(st, c);
         const StartWindow sw = start_window(st, ray, c);
-        const double t0 = sw.t0 - sw.w, t1 = tmax + 4.0 * gap(tmax, r_over_d);
+        const double t0 = sw.t0 - sw.w, t1 = tmax + 4.0 * g(tmax);
         s.iv.clear();
         SegIntervals tmp;
         for (std::uint32_t j = S.begin; j < S.end; ++j) {
@@ -719,7 +733,7 @@ private:
             }
             s.iv.insert(s.iv.end(), v->begin(), v->end());
         }
-        merge_with_gap(s.iv, r_over_d);
+        merge_with_gap(s.iv, g);
         return first_boundary_of(s.iv, sw.t0, tmax);
     }
 
@@ -737,7 +751,7 @@ private:
             StrandState* state = cache.find(st);
             if (state && *state == StrandState::resolved) return true;
             // The window reaches back from tmin by the start window (see classify).
-            if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap(ray.tmin, strands_[st].rmax * c.inv_dlen), tmax)) return true;
+            if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap_of(st, c)(ray.tmin), tmax)) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
             seg_intervals(i, ray, sv);
             const StartWindow sw = start_window(st, ray, c);

@@ -441,8 +441,9 @@ class Scene:
     A strand's solid is the union of its segments' solids; its crossings are the ends of the
     union's t-intervals, so a ray that runs along a strand sees one entry and one exit. A ray
     that starts on a surface (tmin = 0 at a hit point) does not find that surface again:
-    crossings within ~1e-9 of the strand's radius after tmin count as at the origin, so a ray
-    sent into the strand gets its exit, and one sent away from it gets nothing of it.
+    crossings within ~1e-9 of the strand's radius (or a few dozen ulps of the coordinates, if
+    larger) after tmin count as at the origin, so a ray sent into the strand gets its exit, and
+    one sent away from it gets nothing of it.
 
     Queries (rays (M, 8) as in intersect_pairs; invalid rays raise ValueError naming the row):
     intersect -> SceneHits (first crossing at or after tmin), occluded -> (M,) bool,

@@ -25,8 +25,9 @@ RAYS.npy  (M, 8) float64: (ox, oy, oz, tmin, dx, dy, dz, tmax); t is in units of
           inf. Every ray is traced against every strand.
 
 A strand's solid is the union of its segments' solids, so a ray along a strand crosses it once in
-and once out. Crossings within ~1e-9 of the strand's radius after tmin count as at the origin: a
-ray started on a surface (tmin = 0 at a hit point) does not hit it again.
+and once out. Crossings within ~1e-9 of the strand's radius (or a few dozen ulps of the
+coordinates) after tmin count as at the origin: a ray started on a surface (tmin = 0 at a hit
+point) does not hit it again.
 
 Output, by --query:
   first  HITS.npy (M, 5) float64, columns t, u, segment, strand, hit: the first crossing of ray i

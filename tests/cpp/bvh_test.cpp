@@ -133,9 +133,12 @@ struct Brute {
         for (std::size_t j = runs[run].first; j < runs[run].second; ++j) m = std::max(m, st.segs[j].max_radius());
         return m;
     }
-    static double gap(double t, double r_over_d) {
-        const double g = scene_knobs::kJointGapRadius * r_over_d;
-        return std::isfinite(t) ? std::max(g, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t)) : g;
+    // max(kJointGapRadius rmax / |d|, kJointGapUlps eps (|t| + |o|max / |d|)), as documented.
+    double gap(std::size_t run, const Ray& ray, double t) const {
+        const double dl = scaled_length(ray.d);
+        const double g = scene_knobs::kJointGapRadius * rmax(run) / dl;
+        const double omax = std::max({std::fabs(ray.o.x), std::fabs(ray.o.y), std::fabs(ray.o.z)});
+        return std::isfinite(t) ? std::max(g, scene_knobs::kJointGapUlps * DBL_EPSILON * (std::fabs(t) + omax / dl)) : g;
     }
     Caps seg_caps(std::size_t run, std::size_t j) const {
         const bool start = j == runs[run].first ? has_cap(caps, 0) : true;
@@ -152,10 +155,9 @@ struct Brute {
             v.insert(v.end(), l.begin(), l.end());
         }
         std::stable_sort(v.begin(), v.end(), [](const Interval& a, const Interval& b) { return a.lo.s < b.lo.s; });
-        const double rd = rmax(run) / scaled_length(ray.d);
         std::vector<Interval> out;
         for (const Interval& iv : v) {
-            if (!out.empty() && iv.lo.s <= out.back().hi.s + gap(out.back().hi.s, rd)) {
+            if (!out.empty() && iv.lo.s <= out.back().hi.s + gap(run, ray, out.back().hi.s)) {
                 if (iv.hi.s > out.back().hi.s) out.back().hi = iv.hi;
             } else {
                 out.push_back(iv);
@@ -163,7 +165,7 @@ struct Brute {
         }
         return out;
     }
-    double start(std::size_t run, const Ray& ray) const { return ray.tmin + gap(ray.tmin, rmax(run) / scaled_length(ray.d)); }
+    double start(std::size_t run, const Ray& ray) const { return ray.tmin + gap(run, ray, ray.tmin); }
 
     // Every crossing in range, per strand: (t, segment, entering).
     struct X {
@@ -467,6 +469,19 @@ TEST(Scene, RandomKinkedAndBezierScenesAgreeWithBruteForce) {
     for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 2500 / kScale, 8), 300 / kScale);
 }
 
+TEST(Scene, FarFromTheOriginWithThinHair) {
+    // SOLIDS.md: exact at any distance from the origin. 10^4 away with radii of ~1e-3: float boxes
+    // and capsules are then ~1e-3 loose, the joint gap is set by the coordinates' ulps.
+    std::mt19937_64 rng(31);
+    Strands s = random_strands(rng, 30, Basis::catmull_rom);
+    const Vec3 far{1.0e4, -2.5e4, 7.0e3};
+    for (Segment& g : s.segs) {
+        for (Vec3& p : g.p) p = far + p;
+        for (double& r : g.r) r *= 0.03;
+    }
+    for (const Config& cfg : kConfigs) EXPECT_GT(compare_all(s, cfg, 2000 / kScale, 12), 150 / kScale);
+}
+
 TEST(Scene, EverySegmentItsOwnStrandByDefault) {
     std::mt19937_64 rng(4);
     Strands s = random_strands(rng, 12, Basis::bspline);
@@ -560,6 +575,37 @@ TEST(Scene, SecondaryRayFromTheSurfaceGetsTheExit) {
             // From the exit point onwards: nothing either.
             const Vec3 q = primary.o + all[1].t * primary.d;
             EXPECT_FALSE(sc.first_hit(Ray{q, primary.d, 0.0}));
+        }
+    }
+}
+
+TEST(Scene, SecondaryRayFarFromTheOrigin) {
+    std::vector<Segment> segs;
+    const Vec3 far{3.0e4, 1.0e4, -2.0e4};
+    for (int k = 0; k < 4; ++k) {
+        Segment g = straight_piece(k, k + 1, 1e-3);
+        for (Vec3& p : g.p) p = far + p;
+        segs.push_back(g);
+    }
+    for (const Config& cfg : kConfigs) {
+        SCOPED_TRACE(cfg.name);
+        const Scene sc(segs, std::vector<std::int32_t>(4, 0), cfg.solid, cfg.caps);
+        for (const double x : {0.3, 1.0, 2.0, 3.1}) {
+            const Ray primary{far + Vec3{x, 0.0005, 3}, {0.001, -0.0002, -1}};
+            const auto h = sc.first_hit(primary);
+            ASSERT_TRUE(h);
+            const Vec3 p = primary.o + h->t * primary.d;
+            const auto e = sc.first_hit(Ray{p, primary.d, 0.0});
+            ASSERT_TRUE(e) << "x = " << x;
+            EXPECT_FALSE(e->entering);
+            std::vector<SceneHit> all;
+            sc.all_crossings(primary, all);
+            ASSERT_EQ(all.size(), 2u);
+            EXPECT_NEAR(e->t, all[1].t - h->t, 1e-9);
+            EXPECT_GT(e->t, 1e-3);  // the far side of a strand of radius 1e-3
+            const Vec3 m = primary.d - 2.0 * dot(primary.d, h->normal) * h->normal;
+            EXPECT_FALSE(sc.first_hit(Ray{p, m, 0.0}));
+            EXPECT_FALSE(sc.any_hit(Ray{p, m, 0.0}));
         }
     }
 }

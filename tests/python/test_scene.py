@@ -190,7 +190,12 @@ def independent_crossings(curves, strand, rays, solid):
         xs = []
         for a, b in zip(runs[:-1], runs[1:]):
             rd = curves[a:b, :, 3].max() / dlen[i]
-            gap = lambda t: max(GAP_RADIUS * rd, GAP_ULPS * np.finfo(float).eps * abs(t)) if np.isfinite(t) else GAP_RADIUS * rd
+            od = np.abs(rays[i, :3]).max() / dlen[i]
+            eps = np.finfo(float).eps
+
+            def gap(t, rd=rd, od=od):
+                return max(GAP_RADIUS * rd, GAP_ULPS * eps * (abs(t) + od)) if np.isfinite(t) else GAP_RADIUS * rd
+
             iv = []
             for j in range(a, b):
                 h = res.crossings_of(i * n + j)
@@ -214,10 +219,13 @@ def independent_crossings(curves, strand, rays, solid):
     return out
 
 
-@pytest.mark.parametrize("solid", ["round", "disc"])
-def test_closed_scene_matches_independent_brute_force(solid):
+@pytest.mark.parametrize("solid,far", [("round", False), ("disc", False), ("round", True), ("disc", True)])
+def test_closed_scene_matches_independent_brute_force(solid, far):
     rng = np.random.default_rng(11)
     pts, rad, off = random_strands(rng, 12, spread=1.0)
+    if far:  # thin hair 10^4 from the origin: exact there too (SOLIDS.md)
+        pts = pts + np.array([1.0e4, -3.0e4, 2.0e4])
+        rad = rad * 0.02
     sc = hairline.Scene.from_strands(pts, rad, off, "catmull_rom", solid=solid)
     seg = hairline.strands_to_segments(pts, rad, off, "catmull_rom")
     rays = ray_mix(rng, sc, 600)
