@@ -132,6 +132,11 @@ void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
             for (const Span& k : pieces) {
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
                 auto consider = [&](double t, BoundaryKind kind) {
+                    // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
+                    // candidate with D clearly negative is an artefact of a cluster where N is
+                    // near 0 only because z' and W both are (the ray near a normal plane that
+                    // it does not meet): it bounds nothing.
+                    if (p.D(t) < -p.noise_D) return;
                     const double s = detail::s_at(l, p, t);
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
@@ -156,6 +161,7 @@ void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
                         }
                     }
                 }
+                if (!(lo.s <= hi.s)) continue;  // no candidate survived: not a piece of the solid
                 lo.reportable = !(lo.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
                                 !(lo.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
                 hi.reportable = !(hi.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
