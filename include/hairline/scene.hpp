@@ -11,8 +11,9 @@
 // Every reported crossing is an end of a strand's merged intervals, exactly as if every segment of
 // the strand had been solved and merged (the *_reference queries do that, without the BVH); the
 // BVH only skips segments whose conservative bounds the ray misses. Per-segment solves take the
-// ray as given (never a shortened tmax), so the intervals and hence every t are bit-identical to
-// the reference, in any traversal order and for any number of threads.
+// ray as given (never a shortened tmax), so a segment's intervals do not depend on when it is
+// met, and the answers match the reference bit for bit (up to intervals a gap away from the
+// range's ends), in any traversal order and for any number of threads.
 //
 // A ray that starts on a surface (a secondary ray from a hit point, tmin = 0) must not find the
 // crossing it starts on again, which rounding puts a hair before or after tmin: for each strand,
@@ -23,9 +24,10 @@
 //
 // Storage: the segments in double as given (128 bytes each; the solvers work in double, and
 // rounding control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its
-// radius, the whole exactness budget), a float "reach" per segment for a quick reject, the strand
-// index per segment, 40 bytes per strand, and the BVH (32-byte nodes, a 4-byte reference per
-// segment).
+// radius, the whole exactness budget), the strand index per segment, 48 bytes per strand, and the
+// BVH: 32-byte nodes over one or two references per segment (its halves, when that tightens the
+// boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment index)
+// that rejects most segments before the solver. straight.hair: 261 bytes per segment.
 #pragma once
 
 #include <algorithm>
@@ -73,7 +75,9 @@ inline constexpr std::size_t kRayGrain = 64;
 inline constexpr std::size_t kBuildGrain = 4096;
 // A segment gets two BVH references (its halves) when their boxes' areas add up to less than this
 // fraction of its own box's: a long diagonal segment's box is mostly empty, and the halves cut
-// the boxes (and capsules) a ray wrongly enters. 0 never splits, above 1 always.
+// the boxes (and capsules) a ray wrongly enters. 0 never splits, above 1 always. On straight.hair
+// 0.7 splits most segments and saves a fifth of the instructions of a first-hit picture, for 50
+// more bytes per segment; 0.85 and always splitting gain nothing more.
 inline constexpr float kSplitAreaRatio = 0.7f;
 // Segments remembered per ray so that both references of one are solved once: the two halves'
 // leaves are usually met close together.

@@ -465,7 +465,6 @@ class Scene:
             if a.size and (a.min() < -(2**31) or a.max() >= 2**31):
                 raise ValueError("strand ids must fit in int32")
             ids = np.ascontiguousarray(a, dtype=np.int32)
-        self._curves = c
         self._core = _core.Scene(c, solid, caps, ids, _threads_arg(threads))
 
     @classmethod
@@ -505,10 +504,9 @@ class Scene:
 
     @property
     def curves(self) -> np.ndarray:
-        """(N, 4, 4) the segments the scene was built from (read-only view)."""
-        v = self._curves.view()
-        v.flags.writeable = False
-        return v
+        """(N, 4, 4) the segments the scene was built from (a new copy on every access; the scene
+        keeps only its own compact copy)."""
+        return self._core.curves()
 
     @property
     def n_segments(self) -> int:

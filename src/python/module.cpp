@@ -581,6 +581,22 @@ nb::object scene_bounds(const hairline::Scene& sc) {
     return nb::cast(out.release({2, 3}));
 }
 
+// The segments as (N, 4, 4) rows (x, y, z, r): a copy of what the scene holds.
+nb::object scene_curves(const hairline::Scene& sc) {
+    const std::vector<Segment>& segs = sc.segments();
+    const std::size_t n = segs.size();
+    Buffer<double> out(16 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 4; ++k) {
+            double* q = out.get() + 16 * i + 4 * k;
+            q[0] = segs[i].p[k].x;
+            q[1] = segs[i].p[k].y;
+            q[2] = segs[i].p[k].z;
+            q[3] = segs[i].r[k];
+        }
+    return nb::cast(out.release({n, 4, 4}));
+}
+
 std::string caps_name(Caps c) {
     switch (c) {
         case Caps::open: return "open";
@@ -627,6 +643,7 @@ NB_MODULE(_core, m) {
         .def_prop_ro("build_ms", &hairline::Scene::build_ms)
         .def_prop_ro("node_count", [](const hairline::Scene& sc) { return sc.bvh().node_count(); })
         .def_prop_ro("bounds", &scene_bounds)
+        .def("curves", &scene_curves, "The segments, (N, 4, 4) rows (x, y, z, r) (a copy).")
         .def_prop_ro("solid", [](const hairline::Scene& sc) {
             return std::string(sc.solid() == hairline::Solid::round ? "round" : "disc");
         })
