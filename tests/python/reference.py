@@ -317,6 +317,10 @@ def _roots01(p):
         # bisection on the original polynomial with exact signs
         lo, hi = c, c + 1
         slo = _sign_at(q, lo, k)
+        if slo == 0:
+            # lo is an exact root found as an earlier midpoint; the sign just
+            # right of a simple root is the sign of the derivative there
+            slo = _sign_at(_deriv(q), lo, k)
         while k < ROOT_BITS:
             lo, hi, k = 2 * lo, 2 * hi, k + 1
             mid = lo + 1

@@ -67,6 +67,11 @@ def _perp(t, v):
     return _unit(w)
 
 
+def _dyadic(x, bits=6):
+    """Round to a multiple of 2**-bits, so that sums and halvings stay exact."""
+    return np.round(np.asarray(x, float) * 2 ** bits) / 2 ** bits
+
+
 def _seg(P, R):
     seg = np.zeros((4, 4))
     seg[:, :3] = np.asarray(P, float)
@@ -147,7 +152,12 @@ def grazing_case(draw):
     c = bez(seg[:, :3], u0)
     tng = bez_d(seg[:, :3], u0)
     n = _perp(tng, draw(_direction()))
-    d = _unit(np.cross(_unit(tng, (1.0, 0.0, 0.0)), n), (0.0, 1.0, 0.0))
+    t_hat = _unit(tng, (1.0, 0.0, 0.0))
+    d = _unit(np.cross(t_hat, n), (0.0, 1.0, 0.0))
+    # tilt toward the tangent: still tangent to a tube, but no longer (nearly)
+    # inside the normal plane of u0, a separate and harder disc case (tilt 0)
+    tilt = draw(st.sampled_from([0.0, 0.0, 1e-3, 0.1, 0.5, 1.0]))
+    d = _unit(d + tilt * t_hat, d)
     k = draw(_f(3.0, 6.0))
     eps = draw(st.sampled_from([1.0, -1.0])) * 10.0 ** (-k)
     p = c + radius_at(seg, u0) * (1.0 + eps) * n
@@ -176,9 +186,20 @@ def far_case(draw):
     if draw(st.booleans()):
         ray[:3] += T                         # origin travels with the scene
     else:
-        target = ray[:3] + ray[4:7] * 3.0 + T  # origin stays at 0, aimed at the same spot
+        # origin stays at 0, aimed at a point of the original ray: the middle
+        # of its first interval (so it still hits) or its closest approach
+        import reference
+        seg0 = seg.copy()
+        seg0[:, :3] -= T
+        iv = reference.crossings(seg0, ray, "round")
+        if iv:
+            t = float((iv[0][0] + iv[0][1]) / 2)
+        else:
+            c = bez(seg0[:, :3], 0.5)
+            t = float(np.dot(c - ray[:3], ray[4:7]) / np.dot(ray[4:7], ray[4:7]))
+        target = ray[:3] + ray[4:7] * t + T
         ray[:3] = 0.0
-        ray[4:7] = target - 0.0
+        ray[4:7] = target
     return seg, ray
 
 
@@ -261,15 +282,22 @@ def degenerate_case(draw):
         P = np.array([c] * 4)
         R = draw(_radii(0.1, 0.5))
     elif kind == "collinear":
-        a, e = np.array(draw(_vec)), _unit(draw(_vec), (1.0, 0.0, 0.0))
-        s = sorted(draw(_f(-1, 2)) for _ in range(4)) if draw(st.booleans()) \
-            else [draw(_f(-1, 2)) for _ in range(4)]
+        # exactly collinear (dyadic values, so no rounding): a segment that is
+        # only nearly straight and folds back has p' ~ 1e-17 at the fold, where
+        # its normal discs fan out into a ball, a different (and absurdly
+        # ill-conditioned) case
+        a = _dyadic(np.array(draw(_vec)))
+        e = np.array(draw(st.sampled_from([(1, 0, 0), (0, 1, 0), (0.5, -0.25, 0.75), (0.75, 0.5, 0.5)])), float)
+        s = [float(_dyadic(draw(_f(-1, 2)))) for _ in range(4)]
+        if draw(st.booleans()):
+            s = sorted(s)
         P = np.array([a + e * x for x in s])
         R = draw(_radii(0.05, 0.3))
     elif kind == "cusp":
-        A, C = np.array(draw(_vec)), np.array(draw(_vec))
+        # exact cusp (dyadic values): p'(1/2) = 0 exactly, see "collinear"
+        A, C = _dyadic(np.array(draw(_vec))), _dyadic(np.array(draw(_vec)))
         B = -(A + C) / 2.0                       # p'(1/2) = 0
-        P0 = np.array(draw(_vec))
+        P0 = _dyadic(np.array(draw(_vec)))
         P = np.array([P0, P0 + A, P0 + A + B, P0 + A + B + C])
         R = draw(_radii(0.02, 0.2))
     elif kind in ("p0p1", "p2p3"):

@@ -43,18 +43,20 @@ Degenerate tangents: where p'(u) = 0 inside the segment, the disc solid is
 judged against both readings of SOLIDS.md (limit plane or whole ball, see
 reference.py) and passes if it matches either.
 
-The number of examples per strategy is HAIRLINE_EXAMPLES (default 40).
+The number of examples per strategy is HAIRLINE_EXAMPLES (default 40);
+HAIRLINE_NO_SHRINK=1 skips hypothesis' shrinking of failures (minutes each).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 
 import reference as R
 import strategies as S
@@ -72,6 +74,9 @@ SETTINGS = dict(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                            HealthCheck.filter_too_much],
 )
+if os.environ.get("HAIRLINE_NO_SHRINK"):
+    # shrinking a failure takes minutes per strategy; skip it for a quick verdict
+    SETTINGS["phases"] = [Phase.explicit, Phase.reuse, Phase.generate]
 
 
 def literal(seg, ray):
@@ -121,12 +126,22 @@ def shell(grown, shrunk):
     return comps
 
 
+@functools.lru_cache(maxsize=64)
+def _analyze(seg, ray, solid, scale, variant):
+    # disc closed and disc open share the analysis (caps only filter crossings)
+    return R.analyze(seg, ray, solid, scale, variant)
+
+
+def analyses(seg, ray, solid, variant):
+    key = (tuple(map(float, np.ravel(seg))), tuple(map(float, ray)))
+    seg_t = tuple(key[0][i:i + 4] for i in range(0, 16, 4))
+    return [_analyze(seg_t, key[1], solid, k, variant) for k in ("1", SHRINK, GROW)]
+
+
 class Judge:
     def __init__(self, seg, ray, solid, caps, variant="limit"):
         self.caps = caps
-        self.e = R.analyze(seg, ray, solid, 1, variant)
-        self.s = R.analyze(seg, ray, solid, SHRINK, variant)
-        self.g = R.analyze(seg, ray, solid, GROW, variant)
+        self.e, self.s, self.g = analyses(seg, ray, solid, variant)
         self.tmin, self.tmax, self.dn = self.e.tmin, self.e.tmax, self.e.dnorm
         self.tol = mpmath.mpf("1e-4") * self.e.max_radius
         self.tol_t = self.tol / self.dn
@@ -327,6 +342,15 @@ FIXED = {
                           [1.0, 0.0, 0.0, 0.3]], [-5.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
     "zero_radius_tip_through": ([[0.0, 0.0, 0.0, 0.2], [1.0, 0.0, 0.0, 0.1], [2.0, 0.0, 0.0, 0.05],
                                  [3.0, 0.0, 0.0, 0.0]], [3.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # shrunk hypothesis failures kept as regression cases
+    "disc_one_interval": ([[0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.447265625, 0.25], [0.0, 0.0, 0.0, 0.25],
+                           [0.0, 0.328125, 0.0, 0.25]], [0.0, 0.0, -0.447265625, 0.0, 0.0, 0.0, 1.0, INF]),
+    "end_plane_chord": ([[0.0, 0.0, 0.0, 1.5], [0.0, 0.0, 0.5, 1.5], [0.0, 0.0, 0.0, 1.5],
+                         [0.5, 0.0, 0.0, 1.5]], [-3.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "ball_tapered_radius": ([[0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0],
+                             [0.0, 0.0, 0.0, 0.0]], [-0.9, 1.5, -2.4, 0.0, 0.3, -0.5, 0.8, INF]),
+    "ball_origin_inside": ([[0.0, 0.0, 0.0, 0.5], [0.0, 0.0, 0.0, 0.5], [0.0, 0.0, 0.0, 0.5],
+                            [0.0, 0.0, 0.0, 0.25]], [-0.15, 0.25, -0.4, 0.0, 0.3, -0.5, 0.8, INF]),
     "far_thin": ([[1e4 + 0.0, 2e3, -5e3, 1e-3], [1e4 + 0.3, 2e3 + 0.1, -5e3, 1e-3],
                   [1e4 + 0.6, 2e3 - 0.1, -5e3, 1e-3], [1e4 + 1.0, 2e3, -5e3, 1e-3]],
                  [0.0, 0.0, 0.0, 0.0, 1e4 + 0.5, 2e3, -5e3, INF]),

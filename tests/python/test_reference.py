@@ -198,6 +198,21 @@ def test_bad_input():
         R.crossings(seg[:3], [0, 0, 0, 0, 1, 0, 0, INF], "round")
 
 
+def test_root_isolation_dyadic_roots():
+    from fractions import Fraction as F
+    # exact roots at bisection midpoints, next to roots in the brackets they bound
+    for rs in ([F(1, 2), F(7, 8) - F(1, 100)], [F(1, 4), F(1, 2), F(3, 10), F(9, 10)],
+               [F(1, 2), F(1, 2) + F(1, 2 ** 60)], [F(3, 4), F(3, 4) - F(1, 10 ** 9), F(1, 8)]):
+        p = [F(1)]
+        for r in rs:
+            p = R._mul(p, [-r, 1])
+        p = R._mul(p, [-F(1, 2), 1])          # and a double root at 1/2
+        got = [r.u for r in R._roots01(p)]
+        want = sorted(set(rs) | {F(1, 2)})
+        assert len(got) == len(want), (got, want)
+        assert all(abs(a - b) < F(1, 2 ** 100) for a, b in zip(got, want))
+
+
 def test_root_isolation_clusters():
     from fractions import Fraction as F
     # close simple roots and a double root: the squarefree step and bisection
