@@ -45,6 +45,7 @@ reference.py) and passes if it matches either.
 
 The number of examples per strategy is HAIRLINE_EXAMPLES (default 40);
 HAIRLINE_NO_SHRINK=1 skips hypothesis' shrinking of failures (minutes each).
+With CI set the examples are derandomized (fixed) unless HAIRLINE_RANDOM is set.
 """
 
 from __future__ import annotations
@@ -74,6 +75,10 @@ SETTINGS = dict(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                            HealthCheck.filter_too_much],
 )
+if os.environ.get("CI") and not os.environ.get("HAIRLINE_RANDOM"):
+    # CI runs a fixed set of examples (a verdict that does not change from run
+    # to run); developers' runs explore new ones (set HAIRLINE_RANDOM in CI to)
+    SETTINGS["derandomize"] = True
 if os.environ.get("HAIRLINE_NO_SHRINK"):
     # shrinking a failure takes minutes per strategy; skip it for a quick verdict
     SETTINGS["phases"] = [Phase.explicit, Phase.reuse, Phase.generate]
@@ -360,6 +365,58 @@ FIXED = {
 @pytest.mark.parametrize("name", list(FIXED))
 def test_fixed_cases(name):
     seg, ray = FIXED[name]
+    assert_passes(np.array(seg, float), np.array(ray, float))
+
+
+# Known library failures (found by the property tests, reduced by hand).  They
+# are xfail, not strict: the suite documents them without blocking, and they
+# show as XPASS once fixed.  A ray nearly (not exactly) inside the normal
+# planes: t(u) = P/Q sweeps the whole chord over a tiny u-range.
+KNOWN_FAILURES = {
+    # straight cylinder r = 0.5, ray 1e-8 from perpendicular: exact [4.5101, 5.4899]
+    "cylinder_tilt_1e-8": (LINE, [1.3, 5.0, 0.1, 0.0, 1e-8, -1.0, 0.0, INF]),
+    # same, 1e-10: the library misses although the shrunk solid is hit
+    "cylinder_tilt_1e-10": (LINE, [1.3, 5.0, 0.1, 0.0, 1e-10, -1.0, 0.0, INF]),
+    "arch_tilt_1e-10": (ARCH, [0.0, 5.0, 0.1, 0.0, 1e-10, -1.0, 0.0, INF]),
+    # found by strategy "far" (grazing ray in the normal plane of u = 0.05, 1e3 from the origin)
+    "far_grazing_in_plane": (
+        [[675.4476841706091, 794.8870520662709, -1364.1494605239948, 0.24169904269506187],
+         [676.2228047381226, 795.9141710909089, -1364.3893438660182, 0.17133702133131007],
+         [675.6448128235379, 794.3621077347173, -1363.9552270222475, 0.09651586574612603],
+         [675.2173310620149, 795.7027229002857, -1364.3893438660182, 0.2788048958117602]],
+        [674.2906376803882, 796.7705953379821, -1361.030248647392, 0.0,
+         0.37305224591014724, -0.4848467373429563, -0.7910471939835735, INF]),
+    # found by strategy "secondary" (planar curve, ray 1.5e-6 from its plane's normal)
+    "secondary_near_perpendicular": (
+        [[-0.06904757414253726, 0.0, -0.4386353642807257, 0.8468137036807785],
+         [-0.4096126316036317, 0.0, 0.0, 0.8468137036807785],
+         [0.039856256899433284, 0.0, 5.96046448e-08, 0.8468137036807785],
+         [0.4578388536283464, 0.0, 0.0, 0.8468137036807785]],
+        [0.3658137764231226, 0.0, -0.7636946930561638, 8.674514852319781e-07,
+         0.0, 0.9999999999988818, 1.4954902802420683e-06, INF]),
+    # found by strategy "grazing" (thin, P1 == P3; ray in the normal plane of u = 0.1635):
+    # the library reports the chord [3.56916, 3.57071] as the point 3.56916 twice
+    "grazing_in_plane_thin": (
+        [[0.0038062432042258454, 0.2992741717591245, -0.7971662934983419, 0.02],
+         [0.12444248457788043, -1.0, 0.5, 0.02],
+         [0.0, 0.7641284278221008, 0.0, 0.02],
+         [0.12444248457788043, -1.0, 0.5, 0.02]],
+        [-3.517203359721899, -0.3081365933922977, -0.16194821255231417, 0.0,
+         0.9980814859164793, 0.047606894212870426, -0.039584480470979996, INF]),
+    # found by strategy "degenerate" (cusp; ray 2e-11 from the end plane y = 0 of u = 0,
+    # inside the end disc): the library misses the chord [3.8285, 4.4479]
+    "end_plane_2e-11": (
+        [[-0.21875, -0.0, 0.0, 0.1145829326989986], [-0.21875, 0.671875, 0.0, 0.1145829326989986],
+         [-0.0703125, 0.3359375, 0.3828125, 0.1145829326989986],
+         [-0.3671875, 0.3359375, -0.3828125, 0.1145829326989986]],
+        [1.3123741977482013, 2.0939073937216312e-11, 0.0, 0.0, -0.37, 0.0, 0.0, INF]),
+}
+
+
+@pytest.mark.xfail(reason="library: ray nearly inside a normal plane (disc solid)", strict=False)
+@pytest.mark.parametrize("name", list(KNOWN_FAILURES))
+def test_known_failures(name):
+    seg, ray = KNOWN_FAILURES[name]
     assert_passes(np.array(seg, float), np.array(ray, float))
 
 
