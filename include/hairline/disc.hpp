@@ -28,6 +28,10 @@ namespace knobs {
 inline constexpr double kPieceClusterWidth = 0x1p-40;
 // Roots of S place stationary points of s(u): an error w in u costs O(w^2) in t.
 inline constexpr double kExtremumClusterWidth = 0x1p-24;
+// Clip the u-range by the disc planes (range_intervals) when the ray's slope along the hair,
+// |z'|, is below this fraction of the hair's sideways |x'|, |y'|: about 14 degrees from the
+// normal planes. Steeper rays gain nothing from it (their pieces are as wide as the ball's).
+inline constexpr double kPlaneClipSlope = 0.25;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -92,7 +96,7 @@ void add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, Inte
 // sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
 // Polynomials are in the sub-range's local t; boundaries carry the segment's u.
 template <int Cap>
-void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
+void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
     if (p.D.max_coeff() < 0.0) return;  // the discs lie inside the balls: nothing to meet
@@ -177,6 +181,39 @@ void range_intervals(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
     // u0 is within the root tolerance of z''s root, so W(u0) is within that times |W'| of W there.
     const double w_tol = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
     for (const RootSpan& r : zr) detail::add_chord(sr, p, 0.5 * (r.lo + r.hi), w_tol, out);
+}
+
+// The same, after clipping the range to where the ray can lie in a disc's plane within the disc:
+// N <= 0 needs W^2 <= z'^2 D <= (max |z'| max r)^2. For a ray nearly in the normal planes (z'
+// small: a ray almost perpendicular to the hair) N's pieces are far narrower than the ball's,
+// around the roots of W, and N on the wide range is a small difference of large terms whose
+// rounding would swamp them; on the clipped range every term is small and N is accurate.
+template <int Cap>
+void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
+    SubRange sr = whole;
+    for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {
+        const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
+        const double zmax = zp.max_abs_coeff();
+        const double across = std::max(xp.max_abs_coeff(), yp.max_abs_coeff());
+        // Worth it only where the ray is close to the normal planes; elsewhere the ball's clip
+        // already bounds N's pieces.
+        if (!(zmax < knobs::kPlaneClipSlope * across)) break;
+        const Bernstein<5> xxp = sr.l.x * xp, yyp = sr.l.y * yp;
+        const Bernstein<5> W = xxp + yyp;
+        const double noise = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (xxp.max_abs_coeff() + yyp.max_abs_coeff());
+        const double bound = zmax * std::max(sr.l.r.max_coeff(), 0.0) + noise;
+        auto [t0, t1] = band_range(W, -bound, bound);
+        if (!(t1 >= t0)) return;  // no disc plane through the ray within its disc
+        t0 = std::max(t0, 0.0);
+        t1 = std::min(t1, 1.0);
+        if (t1 - t0 > 1.0 - ::hairline::knobs::kRangeClipProgress) break;
+        const double a = sr.a, b = sr.b;
+        sr.l = restrict(sr.l, t0, t1);
+        sr.a = t0 > 0.0 ? a + (b - a) * t0 : a;
+        sr.b = t1 < 1.0 ? a + (b - a) * t1 : b;
+        if (!(sr.b > sr.a)) break;
+    }
+    range_intervals_clipped(sr, caps, out);
 }
 
 using Ranges = SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)>;
