@@ -197,7 +197,10 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         const double across = std::max(xp.max_abs_coeff(), yp.max_abs_coeff());
         // Worth it only where the ray is close to the normal planes; elsewhere the ball's clip
         // already bounds N's pieces.
-        if (!(zmax < knobs::kPlaneClipSlope * across)) break;
+        // Worth it only where the ray is close to the normal planes (elsewhere the ball's clip
+        // already bounds N's pieces), and not where it is in them (z' = 0: the roots of W are
+        // found directly, and clipping to them would only shrink the range to nothing).
+        if (!(zmax < knobs::kPlaneClipSlope * across) || zmax <= ::hairline::knobs::kNoiseUlps * DBL_EPSILON * across) break;
         const Bernstein<5> xxp = sr.l.x * xp, yyp = sr.l.y * yp;
         const Bernstein<5> W = xxp + yyp;
         const double noise = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (xxp.max_abs_coeff() + yyp.max_abs_coeff());
@@ -207,6 +210,7 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         t0 = std::max(t0, 0.0);
         t1 = std::min(t1, 1.0);
         if (t1 - t0 > 1.0 - ::hairline::knobs::kRangeClipProgress) break;
+        if ((sr.b - sr.a) * (t1 - t0) < knobs::kPieceClusterWidth) break;  // as narrow as a root gets
         const double a = sr.a, b = sr.b;
         sr.l = restrict(sr.l, t0, t1);
         sr.a = t0 > 0.0 ? a + (b - a) * t0 : a;
