@@ -107,6 +107,9 @@ inline constexpr double kRangeClipProgress = 0.3;
 inline constexpr int kMaxRangeSplits = 3;
 // Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
 inline constexpr int kMaxClipPasses = 8;
+// The narrowest u-range handed to a solver (see candidate_ranges): 2^-36 keeps p'(u) to a dozen
+// digits after restriction and is still far below any piece that matters (t error |dt/du| 2^-36).
+inline constexpr double kMinRangeWidth = 0x1p-36;
 // Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.
@@ -185,6 +188,14 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
             if (!(r.b > r.a)) break;
         }
         if (empty) continue;
+        if (r.b - r.a < knobs::kMinRangeWidth) {
+            // A range clipped to (almost) a point keeps a little width around it: restricted to a
+            // point the cubics lose their derivatives, which the solvers need (the disc of u is
+            // oriented by p'(u)). Growing a range is always safe.
+            const double c = 0.5 * (r.a + r.b);
+            const double a = std::max(0.0, c - 0.5 * knobs::kMinRangeWidth), b = std::min(1.0, c + 0.5 * knobs::kMinRangeWidth);
+            r = {restrict(whole, a, b), a, b};
+        }
         if (stalled_at_once && it.depth < knobs::kMaxRangeSplits && top + 2 <= knobs::kMaxRangeSplits + 2 && !out.full()) {
             const double mid = 0.5 * (r.a + r.b);
             Item L{{restrict(r.l, 0.0, 0.5), r.a, mid}, it.depth + 1};
