@@ -182,6 +182,16 @@ class Judge:
             errs.append(f"{what}: |normal|={nl!r}")
         return errs
 
+    @staticmethod
+    def _within(an, t, tol):
+        """Some point of the t-set within tol of t."""
+        return any(a <= t + tol and b >= t - tol for a, b in an.intervals)
+
+    @staticmethod
+    def _inside_by(an, t, tol):
+        """t inside the t-set with a margin of tol on both sides."""
+        return any(a < t - tol and t + tol < b for a, b in an.intervals)
+
     def check_first(self, t, u, n, entering):
         errs = []
         cstar = self.forced[0] if self.forced else None
@@ -193,9 +203,12 @@ class Judge:
         if cstar is not None and t > cstar.hi + self.tol_t:
             errs.append(f"first: t={t!r} is after {cstar}, which every solid crosses")
         if self.caps == "closed":
-            if not self.g.inside(self.tmin) and not entering:
+            # As for the ends of the ray everywhere here, a crossing within tol_t of tmin may or
+            # may not be counted (double rounding cannot place the origin on a flat cap to better),
+            # so tmin must be clear of the solids by tol_t for `entering` to be determined.
+            if not self._within(self.g, self.tmin, self.tol_t) and not entering:
                 errs.append(f"first: entering=False though tmin is outside the grown solid")
-            if self.s.inside(self.tmin, strict=True) and entering:
+            if self._inside_by(self.s, self.tmin, self.tol_t) and entering:
                 errs.append(f"first: entering=True though tmin is inside the shrunk solid")
         near = self.near(t)
         if len(near) == 1 and near[0] in self.forced and bool(entering) != near[0].entering:
