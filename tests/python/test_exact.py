@@ -385,7 +385,8 @@ def test_fixed_cases(name):
 # are xfail, not strict: the suite documents them without blocking, and they
 # show as XPASS once fixed.  A ray nearly (not exactly) inside the normal
 # planes: t(u) = P/Q sweeps the whole chord over a tiny u-range.
-KNOWN_FAILURES = {
+# Failures found by the strategies, fixed since: kept as strict regression cases.
+REGRESSIONS = {
     # straight cylinder r = 0.5, ray 1e-8 from perpendicular: exact [4.5101, 5.4899]
     "cylinder_tilt_1e-8": (LINE, [1.3, 5.0, 0.1, 0.0, 1e-8, -1.0, 0.0, INF]),
     # same, 1e-10: the library misses although the shrunk solid is hit
@@ -407,15 +408,6 @@ KNOWN_FAILURES = {
          [0.4578388536283464, 0.0, 0.0, 0.8468137036807785]],
         [0.3658137764231226, 0.0, -0.7636946930561638, 8.674514852319781e-07,
          0.0, 0.9999999999988818, 1.4954902802420683e-06, INF]),
-    # found by strategy "grazing" (thin, P1 == P3; ray in the normal plane of u = 0.1635):
-    # the library reports the chord [3.56916, 3.57071] as the point 3.56916 twice
-    "grazing_in_plane_thin": (
-        [[0.0038062432042258454, 0.2992741717591245, -0.7971662934983419, 0.02],
-         [0.12444248457788043, -1.0, 0.5, 0.02],
-         [0.0, 0.7641284278221008, 0.0, 0.02],
-         [0.12444248457788043, -1.0, 0.5, 0.02]],
-        [-3.517203359721899, -0.3081365933922977, -0.16194821255231417, 0.0,
-         0.9980814859164793, 0.047606894212870426, -0.039584480470979996, INF]),
     # found by strategy "degenerate" (cusp; ray 2e-11 from the end plane y = 0 of u = 0,
     # inside the end disc): the library misses the chord [3.8285, 4.4479]
     "end_plane_2e-11": (
@@ -426,7 +418,50 @@ KNOWN_FAILURES = {
 }
 
 
-@pytest.mark.xfail(reason="library: ray nearly inside a normal plane (disc solid)", strict=False)
+
+
+# Failures still open (found by random exploration of the strategies; with CI set the examples are
+# fixed and do not reach them). Each is a disc-solid ray near a degenerate normal-plane
+# configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
+# REGRESSIONS.
+KNOWN_FAILURES = {
+    # found by strategy "grazing" (thin, P1 == P3; ray in the normal plane of u = 0.1635):
+    # the library reports the chord [3.56916, 3.57071] as the point 3.56916 twice
+    "grazing_in_plane_thin": (
+        [[0.0038062432042258454, 0.2992741717591245, -0.7971662934983419, 0.02],
+         [0.12444248457788043, -1.0, 0.5, 0.02],
+         [0.0, 0.7641284278221008, 0.0, 0.02],
+         [0.12444248457788043, -1.0, 0.5, 0.02]],
+        [-3.517203359721899, -0.3081365933922977, -0.16194821255231417, 0.0,
+         0.9980814859164793, 0.047606894212870426, -0.039584480470979996, INF]),
+    # found by strategy "grazing" (near-cusp: p'(u) is tiny around u = 0.4, so the discs fan
+    # through every orientation over a tiny u-range): the library misses [3.07626, 3.09689]
+    "grazing_near_cusp": (
+        [[0.0, -0.39250723161414036, 0.9043608408681867, 0.2722531577602524],
+         [-0.6058828354498401, 0.0, 1.192092896e-07, 0.232936025968488],
+         [-0.5, -6.103515625e-05, 0.540249413009319, 0.29400727549535516],
+         [0.0, 0.0, 0.0, 0.11688547390705271]],
+        [1.3279332687433987, -1.8543830032552162, -1.5537841662600558, 0.0,
+         -0.5617424530526607, 0.4613894198211423, 0.68670606500561, INF]),
+    # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
+    # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
+    "thick_fanned_end": (
+        [[0.0, 3.0517578125e-05, 0.0, 1.2374477183176797],
+         [0.0, 0.0003586075324353084, 0.0, 0.6242426303382674],
+         [-0.3554986912065108, 0.0, 0.0, 1.359826822578189],
+         [0.36823184674828613, 0.0, -0.3680560071457353, 0.9612520333021557]],
+        [-4.498781120947559, 3.6253823812958504e-05, -0.15314079681098292, 0.0,
+         0.001, 0.0, 0.0, INF]),
+}
+
+
+@pytest.mark.parametrize("name", list(REGRESSIONS))
+def test_regressions(name):
+    seg, ray = REGRESSIONS[name]
+    assert_passes(np.array(seg, float), np.array(ray, float))
+
+
+@pytest.mark.xfail(reason="library: disc solid near a degenerate normal-plane configuration", strict=False)
 @pytest.mark.parametrize("name", list(KNOWN_FAILURES))
 def test_known_failures(name):
     seg, ray = KNOWN_FAILURES[name]
