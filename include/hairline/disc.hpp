@@ -220,8 +220,6 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
     range_intervals_clipped(sr, caps, out);
 }
 
-using Ranges = SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)>;
-
 inline Intervals intervals(const Ranges& ranges, Caps caps) {
     Intervals out;
     for (const SubRange& r : ranges) range_intervals(r, caps, out);
@@ -272,20 +270,6 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
     return h;
 }
 
-namespace detail {
-struct Prepared {
-    RayFrame f;
-    LocalSegment l;
-    bool missed;
-};
-inline Prepared prepare(const Segment& seg, const Ray& ray) {
-    Prepared p;
-    p.f = make_frame(ray);
-    p.l = to_local(seg, ray, p.f);
-    p.missed = hull_misses(p.l, p.f);
-    return p;
-}
-}  // namespace detail
 
 // For strands and scenes: appends the segment's unmerged intervals of the ray line, in ray t
 // (not clipped to [tmin, tmax], except that parts wholly outside it may be left out), tagged with
@@ -294,7 +278,7 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
 // segment's intervals removes joint crossings.
 template <int Cap>
 void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_t tag, IntervalList<Cap>& out) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -305,18 +289,15 @@ void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_
 
 // The Hit at an interval end b of append_intervals (b.s in ray t) on this segment.
 inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
-    const detail::Prepared p = detail::prepare(seg, ray);
-    Boundary local = b;
-    local.s = b.s * p.f.dlen - p.f.s0;
-    Hit h = make_hit(p.l, p.f, local, entering);
-    h.t = b.s;
-    return h;
+    return hit_in_ray_t(seg, ray, b, entering, [](const LocalSegment& l, const RayFrame& f, const Boundary& lb, bool e) {
+        return make_hit(l, f, lb, e);
+    });
 }
 
 // The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
 // With open caps a crossing of an end face is not a crossing: the ray goes on into the tube.
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return std::nullopt;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -329,7 +310,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
 
 // Every crossing in [tmin, tmax], in increasing t.
 inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return {};
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -342,7 +323,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
 // Closed caps: whether some x(t), t in [tmin, tmax], is inside the solid. Open caps: whether the
 // surface is crossed in [tmin, tmax] (what first_hit would find).
 inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return false;
     if (caps == Caps::closed) {
         // A witness near the closest approach ends the search before any polynomial is built:

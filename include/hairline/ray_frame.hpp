@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "hairline/bernstein.hpp"
+#include "hairline/intervals.hpp"
 #include "hairline/segment.hpp"
 #include "hairline/vec.hpp"
 
@@ -213,6 +214,35 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
         }
         out.push_back(r);
     }
+}
+
+// The u-ranges a solver works on (candidate_ranges): at most one per leaf of the splits.
+using Ranges = SmallVec<SubRange, (1 << knobs::kMaxRangeSplits)>;
+
+// One ray-segment pair made ready for a solver: the frame, the segment in it, the quick hull test.
+struct Prepared {
+    RayFrame f;
+    LocalSegment l;
+    bool missed;
+};
+inline Prepared prepare(const Segment& seg, const Ray& ray) {
+    Prepared p;
+    p.f = make_frame(ray);
+    p.l = to_local(seg, ray, p.f);
+    p.missed = hull_misses(p.l, p.f);
+    return p;
+}
+
+// The Hit at an interval end b (b.s in ray t, as append_intervals gives it) on this segment, made
+// by the solid's make_hit in the segment's own frame.
+template <class MakeHit>
+Hit hit_in_ray_t(const Segment& seg, const Ray& ray, Boundary b, bool entering, MakeHit&& make_hit) {
+    const Prepared p = prepare(seg, ray);
+    const double t = b.s;
+    b.s = t * p.f.dlen - p.f.s0;
+    Hit h = make_hit(p.l, p.f, b, entering);
+    h.t = t;  // exactly the t that was merged and compared
+    return h;
 }
 
 // How far apart (in local s) two interval ends of one segment may lie and still be the same

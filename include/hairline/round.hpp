@@ -130,8 +130,6 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
     }
 }
 
-using Ranges = SmallVec<SubRange, (1 << ::hairline::knobs::kMaxRangeSplits)>;
-
 inline Intervals intervals(const Ranges& ranges, bool need_hi = true) {
     Intervals out;
     for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
@@ -153,27 +151,13 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
     return h;
 }
 
-namespace detail {
-struct Prepared {
-    RayFrame f;
-    LocalSegment l;
-    bool missed;
-};
-inline Prepared prepare(const Segment& seg, const Ray& ray) {
-    Prepared p;
-    p.f = make_frame(ray);
-    p.l = to_local(seg, ray, p.f);
-    p.missed = hull_misses(p.l, p.f);
-    return p;
-}
-}  // namespace detail
 
 // For strands and scenes: appends the segment's unmerged intervals of the ray line, in ray t
 // (not clipped to [tmin, tmax], except that parts wholly outside it may be left out), tagged
 // with `tag`. Intervals of several segments of one strand merge into the strand's (merge_intervals).
 template <int Cap>
 void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -184,17 +168,14 @@ void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, Inte
 
 // The Hit at an interval end b of append_intervals (b.s in ray t) on this segment.
 inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
-    const detail::Prepared p = detail::prepare(seg, ray);
-    Boundary local = b;
-    local.s = b.s * p.f.dlen - p.f.s0;
-    Hit h = make_hit(p.l, p.f, local, entering);
-    h.t = b.s;  // exactly the t that was merged and compared
-    return h;
+    return hit_in_ray_t(seg, ray, b, entering, [](const LocalSegment& l, const RayFrame& f, const Boundary& lb, bool e) {
+        return make_hit(l, f, lb, e);
+    });
 }
 
 // The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].
 inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return std::nullopt;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -218,7 +199,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
 
 // Every crossing in [tmin, tmax], in increasing t.
 inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return {};
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -231,7 +212,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
 // Whether some point x(t), t in [tmin, tmax], is inside the solid: the slides' "min G(u, t) < 0",
 // decided by bounds and a witness instead of a sampled minimum.
 inline bool any_hit(const Segment& seg, const Ray& ray) {
-    const detail::Prepared p = detail::prepare(seg, ray);
+    const Prepared p = prepare(seg, ray);
     if (p.missed) return false;
     {
         // A witness near the closest approach ends the search before any polynomial is built:
