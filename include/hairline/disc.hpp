@@ -32,6 +32,10 @@ inline constexpr double kExtremumClusterWidth = 0x1p-24;
 // |z'|, is below this fraction of the hair's sideways |x'|, |y'|: about 14 degrees from the
 // normal planes. Steeper rays gain nothing from it (their pieces are as wide as the ball's).
 inline constexpr double kPlaneClipSlope = 0.25;
+// A ray parallel to a normal plane (z' = 0 at u0) and this close to it, relative to r(u0), is taken
+// to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
+// while N there is too small to resolve those narrow pieces from rounding.
+inline constexpr double kChordPlaneOffset = 1e-7;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -179,8 +183,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     RootList<4> zr;
     find_roots(p.zp, 0.0, 1.0, p.noise_zp, knobs::kPieceClusterWidth / width, zr);
     // u0 is within the root tolerance of z''s root, so W(u0) is within that times |W'| of W there.
-    const double w_tol = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
-    for (const RootSpan& r : zr) detail::add_chord(sr, p, 0.5 * (r.lo + r.hi), w_tol, out);
+    // Also accepted: a ray parallel to the plane of disc u0 within kChordPlaneOffset of it, whose
+    // neighbouring discs sweep (to that accuracy) the same chord; P = W there, and the distance
+    // to the plane is |P| / |p'(u0)|.
+    const double w_tol0 = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
+    for (const RootSpan& r : zr) {
+        const double t0 = 0.5 * (r.lo + r.hi);
+        const Vec3 tg = l.tangent(t0);
+        const double w_tol = std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg));
+        detail::add_chord(sr, p, t0, w_tol, out);
+    }
 }
 
 // The same, after clipping the range to where the ray can lie in a disc's plane within the disc:
@@ -191,6 +203,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
 template <int Cap>
 void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
     SubRange sr = whole;
+    bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {
         const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
         const double zmax = zp.max_abs_coeff();
@@ -215,9 +228,16 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         sr.l = restrict(sr.l, t0, t1);
         sr.a = t0 > 0.0 ? a + (b - a) * t0 : a;
         sr.b = t1 < 1.0 ? a + (b - a) * t1 : b;
+        clipped = true;
         if (!(sr.b > sr.a)) break;
     }
     range_intervals_clipped(sr, caps, out);
+    // Clipped to a very narrow range, the restricted cubics can lose the digits that place a root
+    // of W or z' (a ray exactly in a normal plane through the axis's side); the unclipped range
+    // keeps them but resolves thin near-plane pieces poorly. Both are conservative in different
+    // regimes, so near the normal planes the solid is taken as the union of the two answers.
+    // (Known to be imperfect: see the disc cases in tests/python/test_exact.py KNOWN_FAILURES.)
+    if (clipped) range_intervals_clipped(whole, caps, out);
 }
 
 inline Intervals intervals(const Ranges& ranges, Caps caps) {

@@ -415,16 +415,6 @@ REGRESSIONS = {
          [-0.0703125, 0.3359375, 0.3828125, 0.1145829326989986],
          [-0.3671875, 0.3359375, -0.3828125, 0.1145829326989986]],
         [1.3123741977482013, 2.0939073937216312e-11, 0.0, 0.0, -0.37, 0.0, 0.0, INF]),
-}
-
-
-
-
-# Failures still open (found by random exploration of the strategies; with CI set the examples are
-# fixed and do not reach them). Each is a disc-solid ray near a degenerate normal-plane
-# configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
-# REGRESSIONS.
-KNOWN_FAILURES = {
     # found by strategy "grazing" (thin, P1 == P3; ray in the normal plane of u = 0.1635):
     # the library reports the chord [3.56916, 3.57071] as the point 3.56916 twice
     "grazing_in_plane_thin": (
@@ -443,6 +433,16 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.11688547390705271]],
         [1.3279332687433987, -1.8543830032552162, -1.5537841662600558, 0.0,
          -0.5617424530526607, 0.4613894198211423, 0.68670606500561, INF]),
+}
+
+
+
+
+# Failures still open (found by random exploration of the strategies; with CI set the examples are
+# fixed and do not reach them). Each is a disc-solid ray near a degenerate normal-plane
+# configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
+# REGRESSIONS.
+KNOWN_FAILURES = {
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
