@@ -79,6 +79,25 @@ def find_source_dir(explicit: str | os.PathLike | None = None) -> Path:
     )
 
 
+def ensure_embree(log) -> None:
+    """Installs Debian's Embree 3 (libembree-dev) for the comparison if it is missing and this
+    process may (root with apt-get, and HAIRLINE_NO_INSTALL unset); says so either way. The library
+    itself never depends on Embree: only this benchmark links it."""
+    if any(Path(d, "embree3", "rtcore.h").is_file() for d in ("/usr/include", "/usr/local/include")):
+        return
+    apt = shutil.which("apt-get")
+    if os.environ.get("HAIRLINE_NO_INSTALL") or apt is None or os.geteuid() != 0:
+        print("hairline bench scene: Embree 3 is not installed (apt-get install libembree-dev); "
+              "measuring hairline alone", file=log)
+        return
+    print("hairline bench scene: installing Embree 3 for the comparison (apt-get install libembree-dev)", file=log)
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    ok = subprocess.run([apt, "update", "-qq"], env=env).returncode == 0 and subprocess.run(
+        [apt, "install", "-y", "-qq", "--no-install-recommends", "libembree-dev"], env=env).returncode == 0
+    if not ok:
+        print("hairline bench scene: installing Embree failed; measuring hairline alone", file=log)
+
+
 def build_binary(src: Path, build_dir: str | os.PathLike | None = None, jobs: int = 2, log=None) -> Path:
     """Configure (once) and build bench/ with CMake into build_dir (default SRC/build-bench), in
     Release (-O3, -march=native unless configured otherwise), and return the program's path.
@@ -95,6 +114,7 @@ def build_binary(src: Path, build_dir: str | os.PathLike | None = None, jobs: in
     cmake = shutil.which("cmake")
     if cmake is None:
         raise BenchError("cmake is not on PATH: it is needed to build the scene benchmark")
+    ensure_embree(log)
     bdir = Path(build_dir or os.environ.get("HAIRLINE_BENCH_BUILD_DIR") or src / "build-bench").resolve()
 
     def run(cmd, what):
