@@ -96,8 +96,30 @@ class FirstHits(Hits):
     inside), one entry per pair; t = inf where there is none in [tmin, tmax]."""
 
 
+class _Ragged:
+    """Flat arrays of crossings with offsets: entries offsets[i]:offsets[i+1] belong to ray i."""
+
+    def __len__(self) -> int:
+        """The number of rays (not of crossings)."""
+        return int(self.offsets.shape[0]) - 1
+
+    @property
+    def counts(self) -> np.ndarray:
+        """(N,) int64: crossings per ray."""
+        return np.diff(self.offsets)
+
+    def _span(self, i: int) -> slice:
+        n = len(self)
+        i = int(i)
+        if i < 0:
+            i += n
+        if not 0 <= i < n:
+            raise IndexError(f"ray index out of range for {n} rays")
+        return slice(int(self.offsets[i]), int(self.offsets[i + 1]))
+
+
 @dataclass(frozen=True, eq=False)
-class AllCrossings:
+class AllCrossings(_Ragged):
     """Every crossing of ray i with segment i in [tmin, tmax], in increasing t.
 
     offsets   (N+1,) int64: the crossings of pair i are entries offsets[i]:offsets[i+1]
@@ -111,25 +133,10 @@ class AllCrossings:
     normal: np.ndarray
     entering: np.ndarray
 
-    def __len__(self) -> int:
-        """The number of pairs (not of crossings)."""
-        return int(self.offsets.shape[0]) - 1
-
-    @property
-    def counts(self) -> np.ndarray:
-        """(N,) int64: crossings per pair."""
-        return np.diff(self.offsets)
-
     def crossings_of(self, i: int) -> Hits:
         """The crossings of pair i, in increasing t."""
-        n = len(self)
-        i = int(i)
-        if i < 0:
-            i += n
-        if not 0 <= i < n:
-            raise IndexError(f"pair index out of range for {n} pairs")
-        a, b = int(self.offsets[i]), int(self.offsets[i + 1])
-        return Hits(self.t[a:b], self.u[a:b], self.v[a:b], self.normal[a:b], self.entering[a:b])
+        k = self._span(i)
+        return Hits(self.t[k], self.u[k], self.v[k], self.normal[k], self.entering[k])
 
 
 class StrandSegments(NamedTuple):
@@ -376,7 +383,7 @@ class SceneHits(Hits):
 
 
 @dataclass(frozen=True, eq=False)
-class SceneCrossings:
+class SceneCrossings(_Ragged):
     """Every crossing of ray i with the scene's strands in [tmin, tmax], in increasing t.
 
     Per strand the intervals of all its segments are merged first: a ray that runs along a strand
@@ -395,27 +402,10 @@ class SceneCrossings:
     normal: np.ndarray
     entering: np.ndarray
 
-    def __len__(self) -> int:
-        """The number of rays (not of crossings)."""
-        return int(self.offsets.shape[0]) - 1
-
-    @property
-    def counts(self) -> np.ndarray:
-        """(M,) int64: crossings per ray."""
-        return np.diff(self.offsets)
-
     def crossings_of(self, i: int) -> SceneHits:
         """The crossings of ray i, in increasing t."""
-        n = len(self)
-        i = int(i)
-        if i < 0:
-            i += n
-        if not 0 <= i < n:
-            raise IndexError(f"ray index out of range for {n} rays")
-        a, b = int(self.offsets[i]), int(self.offsets[i + 1])
-        return SceneHits(
-            self.t[a:b], self.u[a:b], self.v[a:b], self.normal[a:b], self.entering[a:b], self.segment[a:b], self.strand[a:b]
-        )
+        k = self._span(i)
+        return SceneHits(self.t[k], self.u[k], self.v[k], self.normal[k], self.entering[k], self.segment[k], self.strand[k])
 
 
 def _threads_arg(threads) -> int:
