@@ -63,6 +63,20 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_ERROR, f"{self.prog}: error: {message}\n")
 
 
+def add_query_options(p: argparse.ArgumentParser, rays_shape: str, caps_of: str) -> None:
+    """The arguments `intersect` and `trace` share: rays, output, solid, caps, query."""
+    p.add_argument("rays", metavar="RAYS.npy", help=f"rays, {rays_shape} float64")
+    p.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
+    p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
+    p.add_argument(
+        "--caps",
+        choices=("closed", "open"),
+        default="closed",
+        help=f"{caps_of} of the disc solid (default closed); the round solid is always closed",
+    )
+    p.add_argument("--query", choices=("first", "any", "all"), default="first", help="what to report (default first)")
+
+
 def _build_parser() -> argparse.ArgumentParser:
     from . import __version__
 
@@ -78,21 +92,12 @@ def _build_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     it.add_argument("curves", metavar="CURVES.npy", help="segments, (N, 4, 4) float64")
-    it.add_argument("rays", metavar="RAYS.npy", help="rays, (N, 8) float64")
-    it.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
     it.add_argument(
         "--paired",
         action="store_true",
         help="ray i against segment i only (required: tracing every ray against every segment needs a scene)",
     )
-    it.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
-    it.add_argument(
-        "--caps",
-        choices=("closed", "open"),
-        default="closed",
-        help="end caps of the disc solid (default closed); the round solid is always closed",
-    )
-    it.add_argument("--query", choices=("first", "any", "all"), default="first", help="what to report (default first)")
+    add_query_options(it, rays_shape="(N, 8)", caps_of="end caps")
 
     for name, (_mod, _fn, text) in _DELEGATED.items():
         # Listed for --help only: these are dispatched before parsing, with their own arguments.

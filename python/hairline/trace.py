@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from .cli import EXIT_ERROR, CliError, _atomic_write, _load_npy, _Parser
+from .cli import EXIT_ERROR, CliError, _atomic_write, _load_npy, _Parser, add_query_options
 
 _EPILOG = """\
 SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
@@ -55,16 +55,7 @@ def _parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz)")
-    p.add_argument("rays", metavar="RAYS.npy", help="rays, (M, 8) float64")
-    p.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
-    p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
-    p.add_argument(
-        "--caps",
-        choices=("closed", "open"),
-        default="closed",
-        help="strand-end caps of the disc solid (default closed); the round solid is always closed",
-    )
-    p.add_argument("--query", choices=("first", "any", "all"), default="first", help="what to report (default first)")
+    add_query_options(p, rays_shape="(M, 8)", caps_of="strand-end caps")
     p.add_argument("--threads", type=int, default=0, metavar="N", help="threads (default 0: all cores)")
     p.add_argument("--basis", choices=BASES, default=None, help="curve basis of the file's strands (default: the file's)")
     return p
