@@ -443,6 +443,12 @@ REGRESSIONS = {
 # configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "random" (P2 == P3: zero end tangent at u = 1, the end discs fan): the
+    # library exits at t = 1.24248, 6e-5 before the exact exit (tolerance 3e-5)
+    "random_fanned_end_exit": (
+        [[0.0, 6.103515625e-05, 0.0, 0.296875], [0.0, 0.0, 1.0, 0.1875],
+         [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
+        [-0.3, 0.5000149011611938, -0.36054687500000004, 0.0, 0.3, -0.5, 0.8, INF]),
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
