@@ -36,6 +36,12 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// A plane-clipped range narrower than this (in u) is also solved unclipped: restricted to it the
+// cubics keep only -log2 of it fewer digits of their derivatives (2^-24: half of them).
+inline constexpr double kUnclippedBelowWidth = 0x1p-24;
+// ... and so is one where |z'| comes within this fraction of the hair's |p'| of zero: the ray is
+// within about 0.06 degrees of a normal plane there, where the clipped solve may miss a chord.
+inline constexpr double kUnclippedSlopeMargin = 1e-3;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -134,8 +140,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const Bernstein<1> zpp = p.zp.derivative();
             const Bernstein<4> Wp = p.W.derivative();
             const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
+            const double zpm = p.zp.max_abs_coeff();
             const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                                   (std::pow(p.zp.max_abs_coeff(), 3) + Wp.max_abs_coeff() * p.zp.max_abs_coeff() +
+                                   (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm +
                                     p.W.max_abs_coeff() * zpp.max_abs_coeff());
             for (const Span& k : pieces) {
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
@@ -195,6 +202,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     }
 }
 
+// Whether a plane-clipped range needs the unclipped answer as well (range_intervals): only where
+// the clipped cubics may have lost what places a root of W or z', that is where the range is
+// narrow or z' may vanish in it (the ray parallel to a normal plane there). Elsewhere z' is clear
+// of 0 throughout, s = z + W/z' is smooth, and the clipped solve alone is exact.
+inline bool needs_unclipped(const SubRange& sr) {
+    if (sr.b - sr.a < knobs::kUnclippedBelowWidth) return true;
+    const Bernstein<2> zp = sr.l.z.derivative();
+    const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative();
+    const double scale = std::max(std::max(xp.max_abs_coeff(), yp.max_abs_coeff()), zp.max_abs_coeff());
+    const double margin = knobs::kUnclippedSlopeMargin * scale;
+    return !(zp.min_coeff() > margin || zp.max_coeff() < -margin);  // negated: NaN takes the union
+}
+
 // The same, after clipping the range to where the ray can lie in a disc's plane within the disc:
 // N <= 0 needs W^2 <= z'^2 D <= (max |z'| max r)^2. For a ray nearly in the normal planes (z'
 // small: a ray almost perpendicular to the hair) N's pieces are far narrower than the ball's,
@@ -208,8 +228,6 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
         const double zmax = zp.max_abs_coeff();
         const double across = std::max(xp.max_abs_coeff(), yp.max_abs_coeff());
-        // Worth it only where the ray is close to the normal planes; elsewhere the ball's clip
-        // already bounds N's pieces.
         // Worth it only where the ray is close to the normal planes (elsewhere the ball's clip
         // already bounds N's pieces), and not where it is in them (z' = 0: the roots of W are
         // found directly, and clipping to them would only shrink the range to nothing).
@@ -237,7 +255,7 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
     // keeps them but resolves thin near-plane pieces poorly. Both are conservative in different
     // regimes, so near the normal planes the solid is taken as the union of the two answers.
     // (Known to be imperfect: see the disc cases in tests/python/test_exact.py KNOWN_FAILURES.)
-    if (clipped) range_intervals_clipped(whole, caps, out);
+    if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out);
 }
 
 inline Intervals intervals(const Ranges& ranges, Caps caps) {

@@ -37,6 +37,24 @@ TEST(Disc, PerpendicularRayLiesInANormalPlane) {
     EXPECT_NEAR(h->u, 0.6, 1e-12);
 }
 
+// Rays tilted by a from the normal planes of a straight tube, through the axis at x = 0.2: the
+// plane clip applies below 14 degrees, the extra unclipped solve only within 0.06 degrees
+// (needs_unclipped); the entry and exit are exact either way.
+TEST(Disc, NearPerpendicularRaysWithAndWithoutTheUnclippedSolve) {
+    const Segment s = straight(0.1);
+    for (const double a : {0.0, 1e-9, 1e-6, 1e-4, 1e-3, 0.01, 0.1, 0.2, 0.5}) {
+        const Vec3 d{std::sin(a), 0, -std::cos(a)};
+        const Ray ray{Vec3{0.2, 0, 0} - 5.0 * d, d};
+        const Crossings all = disc::all_crossings(s, ray);
+        ASSERT_EQ(all.size(), 2) << "a=" << a;
+        EXPECT_NEAR(all[0].t, 5.0 - 0.1 / std::cos(a), 1e-9) << "a=" << a;
+        EXPECT_NEAR(all[1].t, 5.0 + 0.1 / std::cos(a), 1e-9) << "a=" << a;
+        const Prepared p = prepare(s, ray);
+        const bool near_plane = std::tan(a) < disc::knobs::kUnclippedSlopeMargin;
+        EXPECT_EQ(disc::needs_unclipped(SubRange{p.l, 0.0, 1.0}), near_plane) << "a=" << a;
+    }
+}
+
 TEST(Disc, OpenCapsLetTheRayIntoTheTube) {
     const Segment s = straight(0.1);
     // Through the cap at u = 0 (t = 4), then across the wall where 0.05^2 + z^2 = 0.1^2.
