@@ -150,6 +150,10 @@ struct Bernstein {
     // counts certified by Descartes' rule use this, so that a double root whose control
     // polygon only grazes zero is not declared absent on the strength of a rounding error.
     int max_sign_variations(double noise) const {
+        // Usually no coefficient is in doubt, and the count is the strict one.
+        bool clear = true;
+        for (double x : c) clear = clear && std::fabs(x) > noise;
+        if (clear) return sign_variations();
         constexpr int kNone = -1000;
         int none = 0, pos = kNone, neg = kNone;  // best count so far, by the last nonzero sign
         for (double x : c) {
@@ -450,6 +454,9 @@ void find_roots(const Bernstein<N>& f, double a, double b, double noise_floor, d
     Item stack[66];
     int top = 0;
     if (!(b > a)) return;  // also rejects NaN ends
+    // The usual case for the solvers' side polynomials: every coefficient clear of the noise on
+    // one side of 0, so f has no root on [a, b] (and none at its ends).
+    if (f.min_coeff() > noise_floor || f.max_coeff() < -noise_floor) return;
     if (f.c[0] == 0.0) out.add({a, a, false});
     stack[top++] = {f, a, b};
     int subdivisions = 0;

@@ -111,6 +111,12 @@ TEST(Bernstein, SignVariations) {
     EXPECT_EQ((Bernstein<4>{{-1, -1, -1e-18, -1, -1}}.max_sign_variations(1e-15)), 2);
     EXPECT_EQ((Bernstein<4>{{-1, -1, -1e-18, -1, -1}}.max_sign_variations(0.0)), 0);
     EXPECT_EQ((Bernstein<2>{{1e-20, 1, 1e-20}}.max_sign_variations(1e-15)), 2);
+    // Every coefficient clear of the noise: the strict count (the fast path), exact zeros and NaN
+    // noise falling back to the full rule.
+    EXPECT_EQ((Bernstein<4>{{1, -1, 2, -2, 3}}.max_sign_variations(1e-3)), 4);
+    EXPECT_EQ((Bernstein<4>{{1, 1, 2, 2, 3}}.max_sign_variations(1e-3)), 0);
+    EXPECT_EQ((Bernstein<4>{{1, 0, 1, 2, 3}}.max_sign_variations(1e-3)), 0);
+    EXPECT_EQ((Bernstein<3>{{1, 1, 1, 1}}.max_sign_variations(std::nan(""))), 0);
 }
 
 TEST(Bernstein, BandRangeIsConservative) {
