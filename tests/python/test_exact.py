@@ -443,6 +443,13 @@ REGRESSIONS = {
 # configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
+    # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
+    # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
+    # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
+    "touch_zero_radius_tip": (
+        [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.25]],
+        [0.0, -2.1213203435596424, -2.1213203435596424, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
     # found by strategy "random" (P2 == P3: zero end tangent at u = 1, the end discs fan): the
     # library exits at t = 1.24248, 6e-5 before the exact exit (tolerance 3e-5)
     "random_fanned_end_exit": (
