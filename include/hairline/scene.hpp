@@ -22,12 +22,13 @@
 // the strand reports the strand's exit, and one sent away from it reports nothing of it (and is
 // not occluded by it).
 //
-// Storage: the segments in double as given (128 bytes each; the solvers work in double, and
-// rounding control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its
-// radius, the whole exactness budget), the strand index per segment, 48 bytes per strand, and the
+// Storage: the segments exactly as given: in float (64 bytes each) when every value is a float
+// exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
+// control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
+// the whole exactness budget), the strand index per segment, 48 bytes per strand, and the
 // BVH: 32-byte nodes over one or two references per segment (its halves, when that tightens the
 // boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment index)
-// that rejects most segments before the solver. straight.hair: 261 bytes per segment.
+// that rejects most segments before the solver. straight.hair: 197 bytes per segment (binary BVH).
 #pragma once
 
 #include <algorithm>
@@ -97,6 +98,66 @@ struct SceneHit {
     Vec3 normal{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                 std::numeric_limits<double>::quiet_NaN()};
     bool entering = false;
+};
+
+// The segments as the scene keeps them: in float when every coordinate and radius given is a
+// float exactly (hair files store float32, and so do most renderers: then nothing is lost and the
+// segments take 64 bytes instead of 128), otherwise in double as given. The solvers always get
+// the double values back, exactly.
+class SegmentStore {
+public:
+    SegmentStore() = default;
+    explicit SegmentStore(std::vector<Segment> segs) {
+        bool all_float = true;
+        for (const Segment& s : segs) {
+            for (int k = 0; k < 4 && all_float; ++k)
+                all_float = fits(s.p[k].x) && fits(s.p[k].y) && fits(s.p[k].z) && fits(s.r[k]);
+            if (!all_float) break;
+        }
+        if (!all_float) {
+            d_ = std::move(segs);
+            return;
+        }
+        f_.resize(segs.size());
+        for (std::size_t i = 0; i < segs.size(); ++i)
+            for (int k = 0; k < 4; ++k) {
+                f_[i].v[k][0] = static_cast<float>(segs[i].p[k].x);
+                f_[i].v[k][1] = static_cast<float>(segs[i].p[k].y);
+                f_[i].v[k][2] = static_cast<float>(segs[i].p[k].z);
+                f_[i].v[k][3] = static_cast<float>(segs[i].r[k]);
+            }
+    }
+    // Whether v is 0 or a normal float exactly: at most 24 significant bits, exponent in range.
+    // Decided by frexp instead of comparing v with (double)(float)v, a round trip that GCC 12's
+    // SLP vectoriser was seen to fold away at -O2 (which would make the check always pass).
+    static bool fits(double v) {
+        if (v == 0.0) return true;
+        if (!(std::fabs(v) >= FLT_MIN && std::fabs(v) <= FLT_MAX)) return false;  // negated: NaN too
+        int e = 0;
+        const double m = std::ldexp(std::frexp(v, &e), 24);  // |m| in [2^23, 2^24)
+        return m == std::trunc(m);
+    }
+
+    std::size_t size() const { return d_.empty() ? f_.size() : d_.size(); }
+    bool is_float() const { return d_.empty(); }
+    Segment operator[](std::size_t i) const {
+        if (!d_.empty()) return d_[i];
+        Segment s;
+        const FloatSegment& f = f_[i];
+        for (int k = 0; k < 4; ++k) {
+            s.p[k] = {f.v[k][0], f.v[k][1], f.v[k][2]};
+            s.r[k] = f.v[k][3];
+        }
+        return s;
+    }
+    std::size_t memory_bytes() const { return d_.capacity() * sizeof(Segment) + f_.capacity() * sizeof(FloatSegment); }
+
+private:
+    struct FloatSegment {
+        float v[4][4];  // control point k: x, y, z, r
+    };
+    std::vector<Segment> d_;
+    std::vector<FloatSegment> f_;
 };
 
 class Scene {
@@ -295,7 +356,10 @@ public:
     Solid solid() const { return solid_; }
     Caps caps() const { return caps_; }
     double build_ms() const { return build_ms_; }
-    const std::vector<Segment>& segments() const { return segs_; }
+    // Segment i as given (exactly: the scene may store it in float only when that loses nothing).
+    Segment segment(std::size_t i) const { return segs_[i]; }
+    // Whether the segments are held in float (every value given was a float exactly).
+    bool segments_in_float() const { return segs_.is_float(); }
     std::int32_t strand_id(std::size_t segment) const { return strands_[strand_of_[segment]].id; }
     // World bounds of everything (float, rounded outward); empty for an empty scene.
     Box3f bounds() const { return bvh_.bounds(); }
@@ -303,7 +367,7 @@ public:
     // Bytes held: segments, capsules (in leaf order, with the segment index: the BVH's
     // references), per-segment strand index, strands, BVH nodes.
     std::size_t memory_bytes() const {
-        return segs_.capacity() * sizeof(Segment) + slots_.capacity() * sizeof(Capsule) +
+        return segs_.memory_bytes() + slots_.capacity() * sizeof(Capsule) +
                strand_of_.capacity() * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
                bvh_.memory_bytes();
     }
@@ -780,7 +844,7 @@ private:
         return best;
     }
 
-    std::vector<Segment> segs_;
+    SegmentStore segs_;
     std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
     std::vector<std::uint32_t> strand_of_;
     std::vector<Strand> strands_;

@@ -583,17 +583,18 @@ nb::object scene_bounds(const hairline::Scene& sc) {
 
 // The segments as (N, 4, 4) rows (x, y, z, r): a copy of what the scene holds.
 nb::object scene_curves(const hairline::Scene& sc) {
-    const std::vector<Segment>& segs = sc.segments();
-    const std::size_t n = segs.size();
+    const std::size_t n = sc.n_segments();
     Buffer<double> out(16 * n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Segment seg = sc.segment(i);
         for (int k = 0; k < 4; ++k) {
             double* q = out.get() + 16 * i + 4 * k;
-            q[0] = segs[i].p[k].x;
-            q[1] = segs[i].p[k].y;
-            q[2] = segs[i].p[k].z;
-            q[3] = segs[i].r[k];
+            q[0] = seg.p[k].x;
+            q[1] = seg.p[k].y;
+            q[2] = seg.p[k].z;
+            q[3] = seg.r[k];
         }
+    }
     return nb::cast(out.release({n, 4, 4}));
 }
 

@@ -1,0 +1,112 @@
+// Scene storage: segments whose values are all floats are held in float, losslessly; anything
+// else stays in double. (Traversal against brute force is tested in bvh_test.cpp.)
+#include "hairline/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace hairline;
+
+namespace {
+
+// Curly tapered strands of 4 segments each, every value rounded to float (as a hair file gives
+// them), side by side along x.
+std::vector<Segment> float_strands(std::mt19937_64& rng, int n_strands, std::vector<std::int32_t>& ids) {
+    std::uniform_real_distribution<double> U(-1, 1);
+    // Multiples of 2^-18 below 32 in magnitude: 23 significant bits at most, so floats exactly
+    // (built without a float cast, which GCC 12 -O2 was seen to drop in this loop).
+    auto f = [](double v) { return std::ldexp(std::round(std::ldexp(v, 18)), -18); };
+    std::vector<Segment> segs;
+    for (int s = 0; s < n_strands; ++s) {
+        Vec3 p{0.3 * s + 0.1 * U(rng), 0.1 * U(rng), 0.1 * U(rng)};
+        for (int k = 0; k < 4; ++k) {
+            Segment g;
+            for (int i = 0; i < 4; ++i) {
+                g.p[i] = {f(p.x + 0.1 * U(rng)), f(p.y + 0.1 * U(rng)), f(p.z + 0.25 * i)};
+                g.r[i] = f(0.02 * (1.0 - 0.05 * (4 * k + i)));
+            }
+            if (!segs.empty() && ids.back() == s) {  // joined to the previous segment
+                g.p[0] = segs.back().p[3];
+                g.r[0] = segs.back().r[3];
+            }
+            p.z += 1.0;
+            segs.push_back(g);
+            ids.push_back(s);
+        }
+    }
+    return segs;
+}
+
+}  // namespace
+
+TEST(SceneStorage, FloatValuesAreKeptInFloatExactly) {
+    std::mt19937_64 rng(7);
+    std::vector<std::int32_t> ids;
+    const std::vector<Segment> segs = float_strands(rng, 20, ids);
+    const Scene sc(segs, ids, Solid::disc, Caps::open);
+    EXPECT_TRUE(sc.segments_in_float());
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+        const Segment g = sc.segment(i);
+        for (int k = 0; k < 4; ++k) {
+            EXPECT_EQ(g.p[k].x, segs[i].p[k].x);
+            EXPECT_EQ(g.p[k].y, segs[i].p[k].y);
+            EXPECT_EQ(g.p[k].z, segs[i].p[k].z);
+            EXPECT_EQ(g.r[k], segs[i].r[k]);
+        }
+    }
+    // One value that is not a float keeps the whole scene in double, and costs 64 bytes more per
+    // segment; the answers are the same either way.
+    std::vector<Segment> nudged = segs;
+    nudged[5].p[2].x += 1e-12;
+    const Scene sd(nudged, ids, Solid::disc, Caps::open);
+    EXPECT_FALSE(sd.segments_in_float());
+    EXPECT_EQ(sd.segment(5).p[2].x, nudged[5].p[2].x);
+    EXPECT_EQ(sd.memory_bytes() - sc.memory_bytes(), segs.size() * (sizeof(Segment) - 64));
+
+    std::uniform_real_distribution<double> U(-1, 1);
+    int hits = 0;
+    for (int r = 0; r < 400; ++r) {
+        const Vec3 target{0.3 * 20 * 0.5 * (U(rng) + 1), 0.1 * U(rng), 2.0 + 2.0 * U(rng)};
+        const Vec3 o{target.x + 0.2 * U(rng), 5.0, target.z + 0.2 * U(rng)};
+        const Ray ray{o, target - o};
+        const auto a = sc.first_hit(ray), b = sc.first_hit_reference(ray);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << r;
+        if (a) {
+            ++hits;
+            EXPECT_EQ(a->t, b->t);
+            EXPECT_EQ(a->segment, b->segment);
+        }
+        EXPECT_EQ(sc.any_hit(ray), a.has_value());
+    }
+    EXPECT_GT(hits, 20);
+}
+
+TEST(SceneStorage, WhatCountsAsAFloat) {
+    EXPECT_TRUE(SegmentStore::fits(0.0));
+    EXPECT_TRUE(SegmentStore::fits(-0.0));
+    EXPECT_TRUE(SegmentStore::fits(1.0));
+    EXPECT_TRUE(SegmentStore::fits(static_cast<double>(0.1f)));
+    EXPECT_TRUE(SegmentStore::fits(FLT_MAX));
+    EXPECT_TRUE(SegmentStore::fits(-FLT_MIN));
+    EXPECT_TRUE(SegmentStore::fits(16777215.0));    // 2^24 - 1: 24 bits
+    EXPECT_FALSE(SegmentStore::fits(16777217.0));   // 2^24 + 1: 25 bits
+    EXPECT_FALSE(SegmentStore::fits(0.1));
+    EXPECT_FALSE(SegmentStore::fits(1.0 + 0x1p-30));
+    EXPECT_FALSE(SegmentStore::fits(1e39));
+    EXPECT_FALSE(SegmentStore::fits(1e-39));  // a float subnormal: kept in double (lossless too)
+    EXPECT_FALSE(SegmentStore::fits(std::numeric_limits<double>::infinity()));
+    EXPECT_FALSE(SegmentStore::fits(std::nan("")));
+}
+
+TEST(SceneStorage, NonFiniteValuesAreStillRejected) {
+    std::mt19937_64 rng(8);
+    std::vector<std::int32_t> ids;
+    std::vector<Segment> segs = float_strands(rng, 2, ids);
+    segs[3].r[1] = std::numeric_limits<double>::infinity();  // a float too: must not slip through
+    EXPECT_THROW(Scene(segs, ids, Solid::round, Caps::closed), std::invalid_argument);
+}
