@@ -155,14 +155,17 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // For strands and scenes: appends the segment's unmerged intervals of the ray line, in ray t
 // (not clipped to [tmin, tmax], except that parts wholly outside it may be left out), tagged
 // with `tag`. Intervals of several segments of one strand merge into the strand's (merge_intervals).
+// need_hi = false leaves the exits unsolved: each interval's hi is then only a lower bound of
+// the true exit (at least its lo), which is all a first hit from outside the strand needs.
 template <int Cap>
-void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out) {
+void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out,
+                      bool need_hi = true) {
     const Prepared p = prepare(seg, ray);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.count;
-    for (const SubRange& r : ranges) range_intervals(r, out);
+    for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 

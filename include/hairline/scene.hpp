@@ -563,9 +563,11 @@ private:
         return static_cast<Caps>((start ? 1u : 0u) | (end ? 2u : 0u));
     }
 
-    void seg_intervals(std::uint32_t i, const Ray& ray, SegIntervals& out) const {
+    // need_hi = false (round solid only; the disc solid finds both ends together): the exits are
+    // left unsolved, each interval's hi only a lower bound (>= its lo).
+    void seg_intervals(std::uint32_t i, const Ray& ray, SegIntervals& out, bool need_hi = true) const {
         out.clear();
-        if (solid_ == Solid::round) round::append_intervals(segs_[i], ray, static_cast<std::int32_t>(i), out);
+        if (solid_ == Solid::round) round::append_intervals(segs_[i], ray, static_cast<std::int32_t>(i), out, need_hi);
         else disc::append_intervals(segs_[i], ray, segment_caps(i), static_cast<std::int32_t>(i), out);
     }
 
@@ -821,8 +823,22 @@ private:
             // The window reaches back from tmin by the start window (see classify).
             if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap_of(st, c)(ray.tmin), tmax)) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
-            seg_intervals(i, ray, sv);
+            // Entries first: where every interval starts after the start window (a ray from
+            // outside the strand), the exits decide nothing here, and the round solid need not
+            // solve for them; otherwise, and before any merge, the segment is solved in full.
+            seg_intervals(i, ray, sv, false);
             const StartWindow sw = start_window(st, ray, c);
+            bool exact_hi = solid_ != Solid::round;
+            auto full = [&] {
+                if (exact_hi) return;
+                seg_intervals(i, ray, sv);
+                exact_hi = true;
+            };
+            for (const Interval& iv : sv)
+                if (!(iv.lo.s >= sw.t0 - sw.w)) {  // negated: NaN takes the full solve
+                    full();
+                    break;
+                }
             bool relevant = false;
             for (const Interval& iv : sv) relevant = relevant || (iv.hi.s >= sw.t0 - sw.w && iv.lo.s <= tmax);
             if (!relevant) return true;
@@ -835,6 +851,7 @@ private:
                     if (iv.lo.s >= sw.t0 && iv.lo.s <= tmax && consider(best, iv.lo, true)) tmax = iv.lo.s;
             } else {
                 if (*state == StrandState::simple) s.computed.clear();
+                full();  // the merge needs the exits
                 const auto b = resolve(st, i, sv, ray, c, tmax, s);
                 if (b && consider(best, b->first, b->second)) tmax = b->first.s;
                 *state = StrandState::resolved;
