@@ -447,7 +447,257 @@ TEST(Bvh, DegenerateInputs) {
     std::vector<int> count(1000);
     b.traverse(RayBox(Ray{{0.5, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, [&](std::uint32_t p) { return ++count[p], true; });
     for (int c : count) EXPECT_EQ(c, 1);
-    for (std::size_t i = 0; i < b.node_count(); ++i) EXPECT_LE(b.node(i).count, static_cast<std::uint32_t>(bvh_knobs::kMaxLeafSize));
+    for (std::size_t i = 0; i < b.node_count(); ++i)
+        for (int j = 0; j < BvhNode::kWidth; ++j) EXPECT_LE(b.node(i).count[j], static_cast<std::uint32_t>(bvh_knobs::kMaxLeafSize));
+    // Fewer boxes than one leaf holds: the root is a leaf, the wide root has one lane.
+    Bvh small;
+    small.build(std::vector<Box3f>(3, outward_box({0, 0, 0}, {1, 1, 1})), 0);
+    EXPECT_EQ(small.node_count(), 1u);
+    std::vector<int> small_count(3);
+    small.traverse(RayBox(Ray{{0.5, 0.5, -1}, {0, 0, 1}}), 0.0, kInfinity, [&](std::uint32_t p) { return ++small_count[p], true; });
+    for (int c : small_count) EXPECT_EQ(c, 1);
+    small.traverse(RayBox(Ray{{0.5, 0.5, -1}, {0, 0, -1}}), 0.0, kInfinity, [&](std::uint32_t) { return ++visits, true; });
+    EXPECT_EQ(visits, 0);
+}
+
+namespace {
+
+// A box that, per axis, is a random float interval near c of size up to ext, some of them flat.
+Box3f random_box(std::mt19937_64& rng, const Vec3& c, double ext) {
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    Vec3 lo = c, hi = c;
+    for (int k = 0; k < 3; ++k) {
+        const double a = ext * U(rng), b = U(rng) < 0.05 ? 0.0 : ext * U(rng);
+        (k == 0 ? lo.x : k == 1 ? lo.y : lo.z) -= a;
+        (k == 0 ? hi.x : k == 1 ? hi.y : hi.z) += b;
+    }
+    return outward_box(lo, hi);
+}
+
+double box_coord(const Box3f& b, int k, bool hi) { return static_cast<double>(hi ? b.hi[k] : b.lo[k]); }
+
+// Rays that stress the slab test around the boxes: aimed at a box's corner or a point on a face
+// (grazing hits), with 0 direction components and the origin exactly on one of the box's planes,
+// starting inside a box, with tmin > 0 and finite tmax.
+Ray stress_ray(std::mt19937_64& rng, const std::vector<Box3f>& boxes, double reach) {
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const Box3f& b = boxes[rng() % boxes.size()];
+    double target[3];
+    const int kind = static_cast<int>(rng() % 4);
+    for (int k = 0; k < 3; ++k) {
+        const double lo = box_coord(b, k, false), hi = box_coord(b, k, true);
+        // 0: a corner; 1: a point on a face; 2: inside; 3: just outside (a near miss)
+        const bool side = rng() & 1;
+        if (kind == 0 || (kind == 1 && k == 0))
+            target[k] = side ? hi : lo;
+        else if (kind == 3 && k == 0)
+            target[k] = side ? std::nextafter(hi, kInfinity) : std::nextafter(lo, -kInfinity);
+        else
+            target[k] = lo + (hi - lo) * U(rng);
+    }
+    Vec3 d = random_dir(rng, U(rng) < 0.3) * (0.25 + 4.0 * U(rng));
+    const double dist = reach * U(rng);
+    Ray r{{target[0] - dist * d.x, target[1] - dist * d.y, target[2] - dist * d.z}, d};
+    // With a 0 component the origin keeps the target's coordinate: often exactly on a plane.
+    if (U(rng) < 0.2) {
+        const int k = static_cast<int>(rng() % 3);
+        (k == 0 ? r.d.x : k == 1 ? r.d.y : r.d.z) = U(rng) < 0.5 ? 0.0 : -0.0;
+        (k == 0 ? r.o.x : k == 1 ? r.o.y : r.o.z) = box_coord(b, k, rng() & 1);
+        if (length(r.d) == 0.0) r.d.x = 1.0;
+    }
+    const double len = dist;  // t of the target
+    switch (rng() % 4) {
+        case 0: break;
+        case 1: r.tmin = len * U(rng); break;                      // tmin > 0, before the target
+        case 2: r.tmax = len * (0.5 + U(rng)); break;               // may end before it
+        default: r.tmin = len * U(rng) * 0.5, r.tmax = len; break;  // ends at it exactly
+    }
+    return r;
+}
+
+// Whether the ray meets the box for some t in [tmin, tmax], in long double without widening: on
+// x86 its 64-bit significand errs far less than the few double ulps the traversal's double test
+// widens by, so it stands for the exact answer. (The double slab_hit cannot be the reference: it
+// widens too, so a box that the ray misses by less than that passes it, and a node's box around
+// that box, rounded differently, may not.)
+bool meets(const Box3f& b, const Ray& r, double tmax) {
+    long double t0 = r.tmin, t1 = tmax;
+    const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+    for (int k = 0; k < 3; ++k) {
+        const long double lo = b.lo[k], hi = b.hi[k];
+        if (d[k] == 0.0) {
+            if (o[k] < lo || o[k] > hi) return false;
+            continue;
+        }
+        long double a = (lo - o[k]) / d[k], c = (hi - o[k]) / d[k];
+        if (d[k] < 0) std::swap(a, c);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, c);
+    }
+    return t0 <= t1;
+}
+
+// The traversal, float (where the ray allows) and double, against the exact per-box test; every
+// visit at most once. Returns how many boxes the ray meets.
+long check_traversal(const Bvh& bvh, const std::vector<Box3f>& boxes, const Ray& r, int ray_id) {
+    const RayBox rb(r);
+    long met = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<std::uint32_t> seen;
+        auto visit = [&](std::uint32_t slot) {
+            seen.push_back(bvh.refs()[slot]);
+            return true;
+        };
+        if (pass == 0)
+            bvh.traverse_slots(rb, r.tmin, r.tmax, visit);
+        else
+            bvh.traverse_slots_double(rb, r.tmin, r.tmax, visit);
+        std::sort(seen.begin(), seen.end());
+        EXPECT_TRUE(std::adjacent_find(seen.begin(), seen.end()) == seen.end()) << "a primitive visited twice";
+        for (std::uint32_t p = 0; p < boxes.size(); ++p) {
+            if (meets(boxes[p], r, r.tmax)) {
+                met += pass == 0;
+                EXPECT_TRUE(std::binary_search(seen.begin(), seen.end(), p))
+                    << (pass ? "double" : "float") << " traversal: ray " << ray_id << " missed box " << p << " o=("
+                    << r.o.x << "," << r.o.y << "," << r.o.z << ") d=(" << r.d.x << "," << r.d.y << "," << r.d.z
+                    << ") t in [" << r.tmin << "," << r.tmax << "]";
+            }
+        }
+    }
+    return met;
+}
+
+}  // namespace
+
+TEST(Bvh, WideTraversalFindsGrazedBoxesZeroDirectionsAndPlaneOrigins) {
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(4000);
+    for (Box3f& b : boxes) b = random_box(rng, Vec3{10 * U(rng), 10 * U(rng), 10 * U(rng)}, 0.5);
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    long met = 0;
+    for (int i = 0; i < 3000 / kScale; ++i) met += check_traversal(bvh, boxes, stress_ray(rng, boxes, 30.0), i);
+    EXPECT_GT(met, 3000 / kScale);  // the rays do meet boxes
+}
+
+TEST(Bvh, WideTraversalFarFromTheOriginWithTinyBoxes) {
+    // Boxes of 1e-4 at 1e4 are a few float ulps (6e-4 there) wide: the origin's rounding to float
+    // moves the ray by as much as the boxes are wide, which the per-ray pad has to absorb.
+    for (const double far : {1e4, -3e4, 2e5}) {
+        std::mt19937_64 rng(23);
+        std::uniform_real_distribution<double> U(-1.0, 1.0);
+        const Vec3 c0{far, -0.7 * far, 0.3 * far};
+        std::vector<Box3f> boxes(3000);
+        for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{0.05 * U(rng), 0.05 * U(rng), 0.05 * U(rng)}, 1e-4);
+        Bvh bvh;
+        bvh.build(boxes, 0);
+        long met = 0;
+        for (int i = 0; i < 2000 / kScale; ++i) met += check_traversal(bvh, boxes, stress_ray(rng, boxes, 0.1), i);
+        EXPECT_GT(met, 500 / kScale);
+    }
+}
+
+TEST(Bvh, WideTraversalOutsideTheFloatRangeFallsBackToDouble) {
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(2000);
+    for (Box3f& b : boxes) b = random_box(rng, Vec3{10 * U(rng), 10 * U(rng), 10 * U(rng)}, 0.5);
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    // Rays the float test cannot bound: a tiny (not 0) direction component (|1/d| > 2^60), a huge
+    // one, an origin beyond 2^60.
+    for (int i = 0; i < 600 / kScale; ++i) {
+        Ray r = stress_ray(rng, boxes, 20.0);
+        const int k = static_cast<int>(rng() % 3);
+        double& dk = k == 0 ? r.d.x : k == 1 ? r.d.y : r.d.z;
+        if (i % 3 == 0) dk = 1e-30 * (dk < 0 ? -1 : 1);
+        if (i % 3 == 1) r.d = r.d * 1e25, r.tmin *= 1e-25, r.tmax *= 1e-25;
+        EXPECT_FALSE(RayBox(r).fits_float && i % 3 != 2);
+        check_traversal(bvh, boxes, r, i);
+    }
+    Ray far{{1e30, 0, 0}, {-1, 0.001, 0}};
+    EXPECT_FALSE(RayBox(far).fits_float);
+    check_traversal(bvh, boxes, far, -1);
+    // A scene beyond it: every ray takes the double test.
+    boxes[5] = outward_box({1e25, 0, 0}, {1e25 + 1e20, 1, 1});
+    Bvh wide;
+    wide.build(boxes, 0);
+    for (int i = 0; i < 300 / kScale; ++i) check_traversal(wide, boxes, stress_ray(rng, boxes, 20.0), i);
+    Ray to_far{{0, 0.5, 0.5}, {1, 0, 0}};
+    check_traversal(wide, boxes, to_far, -2);
+}
+
+TEST(Bvh, WideTraversalWithAShrinkingTmaxVisitsEveryBoxBeforeIt) {
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    std::uniform_real_distribution<double> S(-1.0, 1.0);
+    std::vector<Box3f> boxes(5000);
+    for (Box3f& b : boxes) b = random_box(rng, Vec3{10 * S(rng), 10 * S(rng), 10 * S(rng)}, 0.6);
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    long culled = 0;
+    for (int i = 0; i < 3000 / kScale; ++i) {
+        const Ray r = stress_ray(rng, boxes, 30.0);
+        const RayBox rb(r);
+        double tmax = r.tmax;
+        std::vector<std::uint32_t> seen;
+        bvh.traverse_slots(rb, r.tmin, tmax, [&](std::uint32_t slot) {
+            const std::uint32_t p = bvh.refs()[slot];
+            seen.push_back(p);
+            double tn;
+            // As a first-hit query does: a "hit" inside the box lowers tmax to somewhere in it
+            // (now and then exactly at its entry).
+            if (slab_hit(boxes[p], rb, r.tmin, tmax, tn) && U(rng) < 0.3) {
+                const double t_hit = U(rng) < 0.2 ? tn : tn + (tmax - tn) * U(rng) * 0.1;
+                if (t_hit < tmax && std::isfinite(t_hit)) tmax = std::max(r.tmin, t_hit);
+            }
+            return true;
+        });
+        std::sort(seen.begin(), seen.end());
+        for (std::uint32_t p = 0; p < boxes.size(); ++p) {
+            double tn;
+            const bool before = meets(boxes[p], r, tmax);
+            const bool was_seen = std::binary_search(seen.begin(), seen.end(), p);
+            if (before) {
+                EXPECT_TRUE(was_seen) << "ray " << i << " culled box " << p << " that it meets before tmax " << tmax;
+            }
+            culled += !was_seen && slab_hit(boxes[p], rb, r.tmin, r.tmax, tn);
+        }
+    }
+    EXPECT_GT(culled, 0);  // the lowered tmax did cull
+}
+
+TEST(Bvh, WideTreeAndVisitsDoNotDependOnThreads) {
+    std::mt19937_64 rng(37);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(80000);  // above the parallel build and binning thresholds
+    for (Box3f& b : boxes) b = random_box(rng, Vec3{50 * U(rng), 50 * U(rng), 5 * U(rng)}, 0.3);
+    Bvh a, b, c;
+    a.build(boxes, 1);
+    b.build(boxes, 2);
+    c.build(boxes, 4);
+    ASSERT_EQ(a.node_count(), b.node_count());
+    ASSERT_EQ(a.node_count(), c.node_count());
+    EXPECT_EQ(std::memcmp(&a.node(0), &b.node(0), a.node_count() * sizeof(BvhNode)), 0);
+    EXPECT_EQ(std::memcmp(&a.node(0), &c.node(0), a.node_count() * sizeof(BvhNode)), 0);
+    EXPECT_EQ(a.refs(), c.refs());
+    EXPECT_EQ(a.memory_bytes(), c.memory_bytes());
+    for (int i = 0; i < 200; ++i) {
+        const Ray r = stress_ray(rng, boxes, 60.0);
+        const RayBox rb(r);
+        std::vector<std::uint32_t> va, vc;
+        a.traverse(rb, r.tmin, r.tmax, [&](std::uint32_t p) { return va.push_back(p), true; });
+        c.traverse(rb, r.tmin, r.tmax, [&](std::uint32_t p) { return vc.push_back(p), true; });
+        EXPECT_EQ(va, vc);
+    }
+    // Every slot in exactly one leaf lane, leaves contiguous.
+    std::vector<int> covered(boxes.size());
+    for (std::size_t i = 0; i < a.node_count(); ++i)
+        for (int j = 0; j < BvhNode::kWidth; ++j)
+            if (a.node(i).count[j] > 0)
+                for (std::uint32_t k = a.node(i).child[j]; k < a.node(i).child[j] + a.node(i).count[j]; ++k) ++covered[k];
+    for (int n : covered) EXPECT_EQ(n, 1);
 }
 
 // ---- scenes against brute force -----------------------------------------------------------
