@@ -25,7 +25,7 @@
 // Storage: the segments exactly as given: in float (64 bytes each) when every value is a float
 // exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
 // control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
-// the whole exactness budget), the strand index per segment, 48 bytes per strand, and the
+// the whole exactness budget), the strand index per segment, 112 bytes per strand (with its end segments' capsules), and the
 // BVH: 32-byte nodes over one or two references per segment (its halves, when that tightens the
 // boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment index)
 // that rejects most segments before the solver. straight.hair: 197 bytes per segment (binary BVH).
@@ -225,6 +225,8 @@ public:
                     rmax = std::max(rmax, segs_[i].max_radius());
                 }
                 st.rmax = rmax;
+                st.end_capsule[0] = capsule_of(segs_[st.begin], st.begin);
+                st.end_capsule[1] = capsule_of(segs_[st.end - 1], st.end - 1);
             }
         });
         bvh_.build(ref_boxes, threads);
@@ -373,13 +375,6 @@ public:
     }
 
 private:
-    struct Strand {
-        std::uint32_t begin = 0, end = 0;  // its segments [begin, end)
-        std::int32_t id = 0;               // as given
-        double rmax = 0.0;                 // largest control radius (for the merge gap)
-        Box3f box;                         // union of its segments' boxes
-    };
-
     // A segment's quick-reject capsule: the chord P0 P3 in float and a reach that holds both
     // solids around it (reach_of, grown by the float rounding of the ends).
     struct Capsule {
@@ -389,6 +384,17 @@ private:
         std::uint32_t segment;
     };
     static_assert(sizeof(Capsule) == 32);
+
+    struct Strand {
+        std::uint32_t begin = 0, end = 0;  // its segments [begin, end)
+        std::int32_t id = 0;               // as given
+        double rmax = 0.0;                 // largest control radius (for the merge gap)
+        Box3f box;                         // union of its segments' boxes
+        // The capsules of its first and last segments: whether a ray may meet an end segment
+        // (and so, with open caps, enter through an end) is asked once per strand and ray.
+        Capsule end_capsule[2];
+    };
+
 
     using SegIntervals = IntervalList<24>;  // one segment: round gives <= 12, disc <= 12 (see the solvers)
 
@@ -755,7 +761,7 @@ private:
             for (int end = 0; end < 2; ++end) {
                 if (has_cap(caps_, end)) continue;
                 const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
-                if (j == i || (may_hit(j, c) && box_meets(j, c, sw.t0 - sw.w, t1))) return StrandState::resolved;
+                if (j == i || capsule_may_hit(S.end_capsule[end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
             }
         }
         for (const Interval& iv : sv)
