@@ -37,6 +37,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -127,15 +128,18 @@ public:
                 f_[i].v[k][3] = static_cast<float>(segs[i].r[k]);
             }
     }
-    // Whether v is 0 or a normal float exactly: at most 24 significant bits, exponent in range.
-    // Decided by frexp instead of comparing v with (double)(float)v, a round trip that GCC 12's
-    // SLP vectoriser was seen to fold away at -O2 (which would make the check always pass).
+    // Whether v is 0 or a normal float exactly: biased double exponent within the floats' normal
+    // range and no mantissa bit below the float's 23. Read from the bits, not by comparing v with
+    // (double)(float)v: GCC 12's SLP vectoriser was seen to fold that round trip away at -O2
+    // (the check would always pass), and libm's frexp costs a tenth of the build.
     static bool fits(double v) {
-        if (v == 0.0) return true;
-        if (!(std::fabs(v) >= FLT_MIN && std::fabs(v) <= FLT_MAX)) return false;  // negated: NaN too
-        int e = 0;
-        const double m = std::ldexp(std::frexp(v, &e), 24);  // |m| in [2^23, 2^24)
-        return m == std::trunc(m);
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        const std::uint64_t magnitude = bits & ~(std::uint64_t{1} << 63);
+        if (magnitude == 0) return true;
+        const int exponent = static_cast<int>(magnitude >> 52) - 1023;
+        // NaN and inf have exponent 1024: out of range, so rejected here too.
+        return exponent >= -126 && exponent <= 127 && (magnitude & ((std::uint64_t{1} << 29) - 1)) == 0;
     }
 
     std::size_t size() const { return d_.empty() ? f_.size() : d_.size(); }
@@ -187,13 +191,17 @@ public:
         // BVH references: a segment whose two halves (u in [0, 1/2], [1/2, 1]) have much smaller
         // boxes than itself (long, diagonal or curved) gets one reference per half; the solver
         // still runs on the whole segment, once per ray.
-        std::vector<Box3f> boxes(n);
+        std::vector<Box3f> boxes(n), half_boxes(2 * n);  // the halves' boxes, kept for the references
         std::vector<std::uint32_t> first_ref(n + 1, 0);
         parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t i = a; i < b; ++i) {
-                boxes[i] = segment_box(segs_[i]);
-                const auto [h0, h1] = halves(segs_[i]);
-                const float whole = boxes[i].half_area(), parts = segment_box(h0).half_area() + segment_box(h1).half_area();
+                const Segment seg = segs_[i];
+                boxes[i] = segment_box(seg);
+                const auto [h0, h1] = halves(seg);
+                half_boxes[2 * i] = segment_box(h0);
+                half_boxes[2 * i + 1] = segment_box(h1);
+                const float whole = boxes[i].half_area(),
+                            parts = half_boxes[2 * i].half_area() + half_boxes[2 * i + 1].half_area();
                 first_ref[i + 1] = parts < scene_knobs::kSplitAreaRatio * whole ? 2 : 1;
             }
         });
@@ -209,8 +217,8 @@ public:
                     ref_caps[k] = capsule_of(segs_[i], seg);
                 } else {
                     const auto [h0, h1] = halves(segs_[i]);
-                    ref_boxes[k] = segment_box(h0);
-                    ref_boxes[k + 1] = segment_box(h1);
+                    ref_boxes[k] = half_boxes[2 * i];
+                    ref_boxes[k + 1] = half_boxes[2 * i + 1];
                     ref_caps[k] = capsule_of(h0, seg);
                     ref_caps[k + 1] = capsule_of(h1, seg);
                 }
