@@ -710,7 +710,11 @@ private:
     // segment's entries as they are met. Any other strand is merged in full the first time it is
     // met ("resolved"), over the segments whose boxes the ray meets in range.
 
-    enum class StrandState : std::uint8_t { simple, resolved };
+    // simple: the strand's first crossing is its segments' smallest entry (classify); resolved:
+    // its merged intervals were needed and are done; witness (any hit with open caps): the ray
+    // cannot reach an open end and does not start in the strand, so a point proven inside any
+    // of its segments (closed inner joints) implies a crossing of its surface (witness_safe).
+    enum class StrandState : std::uint8_t { simple, resolved, witness };
 
     // The segments solved lately for this ray, so that a segment met through both of its
     // references is solved once. Forgetting one only costs a second (identical) solve.
@@ -795,6 +799,25 @@ private:
         return StrandState::simple;
     }
 
+    // For an any-hit ray with open caps: whether strand st can be decided by witnesses. The ray
+    // starts outside the strand (its box misses the start window) and cannot come near an open
+    // strand end within [start, tmax] (the end segments' capsules miss it), so it can only get
+    // into the strand through the wall: any point of [start, tmax] inside a segment's solid
+    // (closed at inner joints) was reached by crossing the surface at or after start, and
+    // without such a point no segment of the strand is met at all.
+    bool witness_safe(std::uint32_t st, std::uint32_t i, const Ray& ray, const Ctx& c, double tmax) const {
+        const Strand& S = strands_[st];
+        const StartWindow sw = start_window(st, ray, c);
+        const double t1 = tmax + 4.0 * gap_of(st, c)(tmax);
+        for (int end = 0; end < 2; ++end) {
+            if (has_cap(caps_, end)) continue;
+            const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
+            if (j == i || capsule_may_hit(S.end_capsule[end], c, sw.t0 - sw.w, t1)) return false;
+        }
+        double tn;
+        return !slab_hit(S.box, c.rb, sw.t0 - sw.w, sw.t0 + sw.w, tn);
+    }
+
     // The strand's first crossing in [t0, tmax] from its merged intervals.
     std::optional<std::pair<Boundary, bool>> resolve(std::uint32_t st, std::uint32_t i, const SegIntervals& sv,
                                                      const Ray& ray, const Ctx& c, double tmax, Scratch& s) const {
@@ -837,6 +860,13 @@ private:
             // The window reaches back from tmin by the start window (see classify).
             if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap_of(st, c)(ray.tmin), tmax)) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
+            if (stop_at_any) {
+                if (!state && witness_safe(st, i, ray, c, tmax)) state = cache.insert(st, StrandState::witness);
+                if (state && *state == StrandState::witness) {
+                    best.found = segment_any_hit(i, ray, c);
+                    return !best.found;
+                }
+            }
             // Entries first: where every interval starts after the start window (a ray from
             // outside the strand), the exits decide nothing here, and the round solid need not
             // solve for them; otherwise, and before any merge, the segment is solved in full.
