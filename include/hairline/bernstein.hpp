@@ -398,8 +398,24 @@ bool split_at_peak(const Bernstein<N>& p, double a, double b, double tolerance, 
     const Bernstein<(N > 0 ? N - 1 : 0)> dp = p.derivative();
     auto fn = [&](double x) { return std::pair{p(x), dp(x)}; };
     const double w = b - a, tol = tolerance / w;
-    const double t1 = refine_bracketed(fn, 0.0, tk, se, tk * c0 / (c0 - fk), tol);
-    const double t2 = refine_bracketed(fn, tk, 1.0, -se, tk + (1.0 - tk) * fk / (fk - cn), tol);
+    // Starting points: the roots of the parabola through (0, c0), (tk, fk), (1, cn), which has one
+    // root on each side of tk as p does. On a narrow range p is close to that parabola, so Newton
+    // starts a few digits in; a start outside the bracket falls back to its midpoint.
+    double g1 = tk * c0 / (c0 - fk), g2 = tk + (1.0 - tk) * fk / (fk - cn);  // chords, if no parabola
+    {
+        const double A = (fk - c0 - tk * (cn - c0)) / (tk * (tk - 1.0)), B = cn - c0 - A, C = c0;
+        const double disc = B * B - 4.0 * A * C;
+        if (A != 0.0 && disc > 0.0) {
+            // Stable quadratic formula: q = -(B + sign(B) sqrt(disc)) / 2, roots q / A and C / q.
+            const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+            double r1 = q / A, r2 = C / q;
+            if (r1 > r2) std::swap(r1, r2);
+            if (r1 > 0.0 && r1 < tk) g1 = r1;
+            if (r2 > tk && r2 < 1.0) g2 = r2;
+        }
+    }
+    const double t1 = refine_bracketed(fn, 0.0, tk, se, g1, tol);
+    const double t2 = refine_bracketed(fn, tk, 1.0, -se, g2, tol);
     out.add({a + w * t1, a + w * t1, false});
     out.add({a + w * t2, a + w * t2, false});
     return true;
