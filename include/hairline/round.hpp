@@ -76,6 +76,14 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
         Dp.c[5] < 0.0) {
         const Bernstein<4> Dpp = Dp.derivative();
         const Bernstein<1> zpp = zp.derivative();
+        // Starting points from the model piece D = 4 Dm t (1 - t), z = z0 + z1 t (a straight tube
+        // crossed by the ray): lo' = 0 at 1 - 2t = k / sqrt(4 + k^2), hi' = 0 at 1 - 2t = -k / sqrt(4 +
+        // k^2), k = z1 / sqrt(Dm), with z1 = z(1) - z(0) (the mean of z''s coefficients) and Dm = D(1/2).
+        double x_model = 0.0;
+        if (const double dm = pk.D(0.5); dm > 0.0) {
+            const double k = (zp.c[0] + zp.c[1] + zp.c[2]) / (3.0 * std::sqrt(dm));
+            x_model = k / std::sqrt(4.0 + k * k);  // NaN (inf / inf) is caught below
+        }
         for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
             if (side > 0 && !need_hi) break;
             auto fn = [&](double t) {
@@ -86,7 +94,9 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
                 const double df = zpp(t) + side * (Dpp(t) / (2.0 * sq) - dp * dp / (4.0 * d * sq));
                 return std::pair{f, df};
             };
-            const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, 0.5, ::hairline::knobs::kExtremumTolerance / w);
+            double x0 = 0.5 * (1.0 + side * x_model);  // side -1: (1 - x) / 2, side +1: (1 + x) / 2
+            if (!(x0 > 0.0 && x0 < 1.0)) x0 = 0.5;      // negated: NaN too
+            const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, x0, ::hairline::knobs::kExtremumTolerance / w);
             consider(to_range(t));
         }
         return;
