@@ -79,8 +79,8 @@ namespace detail {
 
 // s(u) = z + W/z', kept inside the ball chord [z - sqrt D, z + sqrt D] that contains disc u's
 // chord (it is exact there; the clamp only absorbs rounding where z' is tiny).
-inline double s_at(const LocalSegment& l, const Polys& p, double u) {
-    const double z = l.z(u), zp = p.zp(u), w = p.W(u), d = p.D(u);
+inline double s_at(const LocalSegment& l, const Polys& p, double u, double d) {  // d = D(u)
+    const double z = l.z(u), zp = p.zp(u), w = p.W(u);
     const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
     const double off = w / zp;
     // Negated comparison: a NaN (0/0 where the ray lies in the plane) becomes the centre.
@@ -151,8 +151,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
                     // it does not meet): it bounds nothing.
-                    if (p.D(t) < -p.noise_D) return;
-                    const double s = detail::s_at(l, p, t);
+                    const double d = p.D(t);
+                    if (d < -p.noise_D) return;
+                    const double s = detail::s_at(l, p, t, d);
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
@@ -388,7 +389,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;
                 if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp) {
-                    const double s = detail::s_at(r.l, polys, t);
+                    const double s = detail::s_at(r.l, polys, t, polys.D(t));
                     if (s >= p.f.smin && s <= p.f.smax) return true;
                 }
             }
