@@ -36,6 +36,14 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// Polishing a rim root (polish_rim_root): Newton steps on N evaluated at the point, each step a
+// quadratic gain (3 reach the rounding from a start within the coefficients' uncertainty), never
+// moving the root farther than this many times that uncertainty, noise_N / |N'|.
+inline constexpr int kRimPolishSteps = 3;
+inline constexpr double kRimPolishReach = 4.0;
+// ... done only for a root whose t-uncertainty (in local s) may exceed this fraction of the
+// range's largest radius: 1% of the 1e-4 r tolerance.
+inline constexpr double kRimPolishAbove = 1e-6;
 // A plane-clipped range narrower than this (in u) is also solved unclipped: restricted to it the
 // cubics keep only -log2 of it fewer digits of their derivatives (2^-24: half of them).
 inline constexpr double kUnclippedBelowWidth = 0x1p-24;
@@ -88,6 +96,68 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u, double d) { 
     return z + off;
 }
 
+// A simple root t0 of N (a rim crossing: the ray touches the rim of disc t0) located on N's
+// Bernstein coefficients is only as good as their rounding, noise_N: up to noise_N / |N'| in t.
+// Where the ray is nearly parallel to the normal planes, s = z + W / z' sweeps fast (|ds/du| up
+// to 1e6 times the hair's length was seen), and that error in u becomes a t error beyond 1e-4 r.
+// N evaluated at the point from the cubics (W = x x' + y y', D = r^2 - x^2 - y^2, N = W^2 - z'^2 D)
+// carries only the rounding of the local values, often orders of magnitude less; Newton steps on
+// it move the root to where that N vanishes, but never farther than the original's uncertainty
+// kRimPolishReach noise_N / |N'| (a step beyond it means the root is not simple at this
+// accuracy, and the original is kept).
+inline double polish_rim_root(const LocalSegment& l, const Polys& p, double t0) {
+    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative(), rp = l.r.derivative();
+    const Bernstein<1> xpp = xp.derivative(), ypp = yp.derivative(), zpp = p.zp.derivative();
+    auto n_at = [&](double t) {
+        const double x = l.x(t), y = l.y(t), r = l.r(t), dx = xp(t), dy = yp(t), dr = rp(t);
+        const double zp = p.zp(t), dzp = zpp(t);
+        const double w = x * dx + y * dy, dw = dx * dx + dy * dy + x * xpp(t) + y * ypp(t);
+        const double d = r * r - x * x - y * y, dd = 2.0 * (r * dr - x * dx - y * dy);
+        return std::pair{w * w - zp * zp * d, 2.0 * w * dw - 2.0 * zp * dzp * d - zp * zp * dd};
+    };
+    const auto [n0, dn0] = n_at(t0);
+    if (!(std::fabs(dn0) > 0.0)) return t0;  // negated: NaN keeps the original
+    const double reach = knobs::kRimPolishReach * p.noise_N / std::fabs(dn0);
+    double t = t0;
+    for (int it = 0; it < knobs::kRimPolishSteps; ++it) {
+        const auto [n, dn] = it == 0 ? std::pair{n0, dn0} : n_at(t);
+        if (n == 0.0) break;
+        const double tn = t - n / dn;
+        if (!(std::fabs(tn - t0) <= reach && tn > 0.0 && tn < 1.0)) return t0;  // negated: NaN too
+        if (tn == t) break;
+        t = tn;
+    }
+    return t;
+}
+
+// Polishes the simple interior roots of N whose t could be off by more than a small fraction of
+// the tolerance: their u-uncertainty noise_N / |N'| times |ds/du| (s' = z' + (W' z' - W z'') / z'^2)
+// above kRimPolishAbove r. Only where |z'| is small can s' be large, so the estimate itself is
+// made only there (below kPlaneClipSlope of the hair's sideways |p'|: the rays near the planes).
+template <int Cap>
+void polish_rim_roots(const LocalSegment& l, const Polys& p, RootList<Cap>& roots) {
+    const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
+    const double limit = knobs::kRimPolishAbove * std::max(l.r.max_coeff(), 0.0);
+    bool have_derivatives = false;
+    Bernstein<9> dN;
+    Bernstein<4> dW;
+    Bernstein<1> dzp;
+    for (RootSpan& r : roots) {
+        if (r.cluster || !(r.lo > 0.0 && r.lo < 1.0)) continue;
+        const double t0 = r.lo, zp = p.zp(t0);
+        if (!(std::fabs(zp) < knobs::kPlaneClipSlope * across)) continue;  // negated: NaN is left alone
+        if (!have_derivatives) {
+            dN = p.N.derivative();
+            dW = p.W.derivative();
+            dzp = p.zp.derivative();
+            have_derivatives = true;
+        }
+        const double ds = std::fabs(zp + (dW(t0) * zp - p.W(t0) * dzp(t0)) / (zp * zp));
+        const double du = knobs::kRimPolishReach * p.noise_N / std::fabs(dN(t0));
+        if (!(du * ds <= limit)) r.lo = r.hi = polish_rim_root(l, p, t0);  // negated: inf and NaN polish
+    }
+}
+
 // Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0
 // there) and meets it. w_tol: how far from 0 W(t0) may be and still count as 0 (t0 is a computed
 // root).
@@ -134,6 +204,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
+        detail::polish_rim_roots(l, p, roots);
         SmallVec<Span, 12> pieces;
         nonnegative_spans(-1.0 * p.N, roots, pieces);
         if (!pieces.empty()) {

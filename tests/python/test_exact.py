@@ -433,6 +433,14 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.11688547390705271]],
         [1.3279332687433987, -1.8543830032552162, -1.5537841662600558, 0.0,
          -0.5617424530526607, 0.4613894198211423, 0.68670606500561, INF]),
+    # found by strategy "random" (P2 == P3, but the trouble is elsewhere): the exit is a rim point at
+    # u = 0.33334 where the ray is nearly parallel to the normal planes and |ds/du| ~ 1e6; N's
+    # rounded coefficients placed that root 8e-11 off in u, 8.5e-5 early in t (tolerance 3e-5).
+    # Fixed by polishing such roots on N evaluated at the point (disc.hpp polish_rim_root).
+    "random_near_plane_rim_exit": (
+        [[0.0, 6.103515625e-05, 0.0, 0.296875], [0.0, 0.0, 1.0, 0.1875],
+         [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
+        [-0.3, 0.5000149011611938, -0.36054687500000004, 0.0, 0.3, -0.5, 0.8, INF]),
 }
 
 
@@ -447,15 +455,19 @@ KNOWN_FAILURES = {
     # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
     # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
     # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
+    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P0, and the ray passes ~1e-17 from
+    # P0 in exact arithmetic): in the ray frame P0 rounds onto the ray, D(0) = 0 exactly, and any
+    # hit reports the touch. The mirror image of the case above: which side of a zero-radius tip
+    # the ray passes is decided by the frame's rounding, with no radius to give slack.
+    "near_zero_radius_tip": (
+        [[0.0, 0.9968835837178536, 0.0, 0.0], [0.3789041794416692, 0.0, -0.9037682135577958, 0.0],
+         [0.0, 0.9968835837178536, -0.32398931278530163, 0.08163928226809576],
+         [-0.9999999999999999, 0.8938946911293675, 0.0, 0.12530692499724552]],
+        [-2.6334429066987193, 0.04913041033347154, 1.0801584973965794, 0.0,
+         0.8778143022329065, 0.31591772446146066, -0.36005283246552644, INF]),
     "touch_zero_radius_tip": (
         [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.25]],
         [0.0, -2.1213203435596424, -2.1213203435596424, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
-    # found by strategy "random" (P2 == P3: zero end tangent at u = 1, the end discs fan): the
-    # library exits at t = 1.24248, 6e-5 before the exact exit (tolerance 3e-5)
-    "random_fanned_end_exit": (
-        [[0.0, 6.103515625e-05, 0.0, 0.296875], [0.0, 0.0, 1.0, 0.1875],
-         [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
-        [-0.3, 0.5000149011611938, -0.36054687500000004, 0.0, 0.3, -0.5, 0.8, INF]),
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
