@@ -446,10 +446,11 @@ REGRESSIONS = {
 
 
 
-# Failures still open (found by random exploration of the strategies; with CI set the examples are
-# fixed and do not reach them). Each is a disc-solid ray near a degenerate normal-plane
-# configuration. xfail without strict: an XPASS means it is fixed, and the case then moves to
-# REGRESSIONS.
+# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
+# do not reach them): two rays that pass (or not) exactly through a zero-radius tip, decided by
+# the frame's rounding, and a thick disc-solid segment whose discs turn through a right angle
+# within 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
+# fixed, and the case then moves to REGRESSIONS.
 KNOWN_FAILURES = {
     # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
     # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
@@ -486,7 +487,7 @@ def test_regressions(name):
     assert_passes(np.array(seg, float), np.array(ray, float))
 
 
-@pytest.mark.xfail(reason="library: disc solid near a degenerate normal-plane configuration", strict=False)
+@pytest.mark.xfail(reason="library: a known open case (KNOWN_FAILURES)", strict=False)
 @pytest.mark.parametrize("name", list(KNOWN_FAILURES))
 def test_known_failures(name):
     seg, ray = KNOWN_FAILURES[name]
