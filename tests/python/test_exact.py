@@ -22,6 +22,10 @@ fail such a library, and they are as tight as that allows:
     - "first" must report a hit, no later than C's end + tol_t for the first
       such C (the first crossing of every S_k is at or before it);
     - "any" must be True.
+  An exit and the next entry that lie within tol_t of each other (a gap of
+  the t-set narrower than the t tolerance, as where a ray passes within 1e-17
+  of a point shared by two end faces) are not forced: merging across such a
+  gap is within the tolerance of every S_k's answer.
 * Well-conditioned crossings: if an exact crossing c lies in a forced,
   in-range component C with both ends of C within tol of c (so every S_k's
   crossing there is within tol of c), the library must give |t - c| * |d|
@@ -152,7 +156,20 @@ class Judge:
         self.tol_t = self.tol / self.dn
         self.comps = shell(self.g.intervals, self.s.intervals)
         self.cap_t = self.e.cap_t if caps == "open" else []
-        self.forced = [c for c in self.comps if c.forced and self.in_range(c) and self.cap_free(c)]
+        gaps = self.sub_tolerance_gaps()
+        self.forced = [c for c in self.comps
+                       if c.forced and self.in_range(c) and self.cap_free(c) and id(c) not in gaps]
+
+    def sub_tolerance_gaps(self):
+        """The components of exit-entry pairs (in->out, then out->in) that span less than tol_t:
+        a gap of the t-set that narrow is within the tolerance of no gap, so a library may report
+        the pair or merge across it (ids of those components)."""
+        out = set()
+        for a, b in zip(self.comps, self.comps[1:]):
+            if a.left == "in" and a.right == "out" and b.left == "out" and b.right == "in" \
+                    and b.hi - a.lo <= self.tol_t:
+                out.update((id(a), id(b)))
+        return out
 
     def in_range(self, c):
         return c.lo >= self.tmin + self.tol_t and c.hi <= self.tmax - self.tol_t
@@ -387,6 +404,14 @@ def test_fixed_cases(name):
 # planes: t(u) = P/Q sweeps the whole chord over a tiny u-range.
 # Failures found by the strategies, fixed since: kept as strict regression cases.
 REGRESSIONS = {
+    # found by strategy "end_on" with HAIRLINE_RANDOM (P0 == P3, closed caps; the ray passes within
+    # 1e-17 of that shared end point, leaving through one end face and entering through the other
+    # 1e-17 later): the library merges the two touching intervals, which the judge now allows.
+    "end_on_shared_end_point": (
+        [[0.0, 0.0, 0.8542699667531797, 0.05], [-0.184801251638951, 0.0, 0.3625544724610432, 0.09538718387229331],
+         [0.7613452882702156, 0.6898729379978992, 0.7148345543085202, 0.15],
+         [0.0, 0.0, 0.8542699667531797, 0.15068093136077576]],
+        [0.3941281292055575, 0.0, 1.902958252941704, 0.0, -0.3518041978750973, 0.0, -0.9360736116126015, INF]),
     # straight cylinder r = 0.5, ray 1e-8 from perpendicular: exact [4.5101, 5.4899]
     "cylinder_tilt_1e-8": (LINE, [1.3, 5.0, 0.1, 0.0, 1e-8, -1.0, 0.0, INF]),
     # same, 1e-10: the library misses although the shrunk solid is hit
