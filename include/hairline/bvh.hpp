@@ -3,8 +3,10 @@
 // of up to kWidth children side by side (structure of arrays), so that one node's slab tests run
 // as one batch of SIMD lanes; a stack-based front-to-back traversal with conservative slab tests.
 //
-// Boxes are stored as float, rounded outward (std::nextafter) from the double bounds they are
-// given, so a stored box always contains the exact one. The wide traversal tests them in float
+// Boxes are rounded outward to float from the double bounds they are given, so a box always
+// contains the exact one; a wide node stores its children's boxes quantised to 8 bits per plane on
+// a grid of its own, rounded outward again and dequantised exactly (BvhNode), so a dequantised box
+// is a float box that contains the child's float box. The wide traversal tests them in float
 // when the error bound of the float test holds for the ray and the scene (RayBox::fits_float; see
 // kFloatRange), and in double otherwise. Either way it treats a 0 direction component (infinite
 // reciprocal) and the NaN that 0 * inf gives for an origin on a slab plane as "no constraint from
@@ -24,6 +26,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <new>
@@ -31,7 +34,7 @@
 #include <utility>
 #include <vector>
 
-#if defined(__AVX__)
+#if defined(__AVX2__)
 #include <immintrin.h>
 #elif defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -53,12 +56,20 @@ inline constexpr int kBins = 16;
 // and 1 (with leaves of up to 8) keeps the tree less than half the size it is at 12.
 inline constexpr float kTraversalCost = 1.0f;
 inline constexpr float kPrimitiveCost = 1.0f;
-// A leaf never holds more than this many primitives (except at the depth limit): bounds the work
-// wasted in a leaf that the ray only grazes.
+// A leaf never holds more than this many primitives: bounds the work wasted in a leaf that the
+// ray only grazes. On straight.hair the SAH makes leaves of ~1.9 on average (8 is rarely reached);
+// raising the node cost instead (kTraversalCost 1.5 / 2 / 3: leaves of ~2.8 / 3.6 / 5) saves
+// nodes (BVH 45 / 35 / 24 bytes per segment before quantisation, against 64) but costs first-hit
+// instructions (+4.7 / +9 / +17%): the primitive tests cost more than the node tests they save.
 inline constexpr int kMaxLeafSize = 8;
+// What a node's count byte holds: the most max_leaf_size may be.
+inline constexpr int kMaxLeafCount = 255;
 // Deepest tree the traversal stack supports. A balanced tree over 2^32 primitives is 32 deep; the
-// SAH can go deeper on clustered data, and a node at this depth becomes a leaf whatever its size.
+// SAH can go deeper on clustered data, so from kMedianDepth on nodes are halved by order instead,
+// which reaches leaves of at most kMaxLeafSize within 32 more levels (n < 2^32): no leaf is ever
+// larger, and no tree deeper than kMaxDepth.
 inline constexpr int kMaxDepth = 64;
+inline constexpr int kMedianDepth = kMaxDepth - 33;
 // Nodes with at least this many primitives build their two subtrees as parallel tasks; below it
 // a task costs more than it saves.
 inline constexpr std::size_t kParallelBuildMin = 4096;
@@ -68,12 +79,12 @@ inline constexpr std::size_t kBinChunk = 16384;
 // Relative widening of a slab test's t-range: (b - o) * (1 / d) has at most three roundings, each
 // a relative error of DBL_EPSILON / 2, so 4 DBL_EPSILON covers them with room to spare.
 inline constexpr double kSlabSlack = 4.0 * DBL_EPSILON;
-// Children per wide node: the binary SAH tree is collapsed until a node holds this many. 4 lanes
-// of float are one SSE register (x86-64's baseline), and a node is 128 bytes, two cache lines.
-// On straight.hair (leaves of up to 8), in oracle-tmax traversal, 4 cuts instructions per ray
-// from ~1830 to ~1000 against the binary tree, with fewer bytes (64 against 65 per segment);
-// 8 (one AVX register) saves only ~12% more, but its half-empty 256-byte nodes take 82 bytes per
-// segment.
+// Children per wide node: the binary SAH tree is collapsed until a node holds this many. A node's
+// 4 children, quantised (8 bits per plane, a float origin and a power-of-two step per axis), take
+// one 64-byte cache line; one axis's 8 planes are one AVX2 register (SSE2: two of 4). With 128-byte
+// float nodes, 4 lanes cut instructions per ray from ~1830 to ~1000 against the binary tree on
+// straight.hair (oracle-tmax traversal); 8 (one AVX register) saved ~12% more but took 82 bytes per
+// segment for its half-empty nodes. The node layout is written for 4.
 inline constexpr int kWidth = 4;
 // Relative widening of a float slab test's t-range: the float t of a plane, (b - o_f) * inv_f,
 // has three roundings of FLT_EPSILON / 2 each (the subtraction, inv rounded to float, the
@@ -83,7 +94,8 @@ inline constexpr int kWidth = 4;
 inline constexpr float kFloatSlack = 0x1p-20f;
 // The float test is used only while the world box, the ray origin and the finite reciprocals of
 // the direction are all within [2^-60, 2^60] in magnitude (0 and +-inf reciprocals allowed): then
-// b - o is below 2^61 and t below 2^121, so nothing overflows the float range (2^128) and the
+// a plane b (a dequantised one lies within a grid step, 1/254 of its node, of the world box) is
+// below 2^60.1, b - o below 2^62 and t below 2^122, so nothing overflows the float range (2^128) and the
 // only underflow (a product below 2^-126) errs absolutely by under FLT_MIN, which the absolute
 // pad covers. Rays or scenes outside it take the double test (same tree, same answers, slower).
 inline constexpr double kFloatRange = 0x1p60;
@@ -117,16 +129,24 @@ struct Box3f {
     }
 };
 
+// The float one step from a finite f towards -inf / +inf, by its bits (the build rounds six
+// planes per box: no libm call). For f != 0 the step moves the magnitude: its bits +-1 (from
+// FLT_MAX up that gives +inf, as nextafter does); from +-0 it is the smallest subnormal.
+inline float float_step(float f, bool up) {
+    if (f == 0.0f) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+    const std::uint32_t b = std::bit_cast<std::uint32_t>(f);
+    return std::bit_cast<float>(up == (f > 0.0f) ? b + 1 : b - 1);
+}
+
 // The nearest float at or below / at or above a double (conservative rounding).
 inline float float_down(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
+    const float f = static_cast<float>(x);
+    // f > x: f is finite (or +inf from x > FLT_MAX, stepped down to FLT_MAX, as nextafter does).
+    return static_cast<double>(f) > x ? float_step(f, false) : f;
 }
 inline float float_up(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    return f;
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? float_step(f, true) : f;
 }
 
 // The float box that contains the double box [lo, hi].
@@ -159,6 +179,27 @@ inline Box3f segment_box(const Segment& s) {
     return outward_box(lo, hi);
 }
 
+// Allocator whose value-less construct default-initialises (leaves a trivial type uninitialised),
+// for arrays that are written in full before they are read: resize then costs no clearing.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    DefaultInitAllocator() = default;
+    template <class U>
+    DefaultInitAllocator(const DefaultInitAllocator<U>&) {}
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... A>
+    void construct(U* p, A&&... a) {
+        ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+};
+
 // Allocator with 64-byte alignment, so that every wide node starts a cache line.
 template <class T>
 struct CacheLineAllocator {
@@ -173,18 +214,152 @@ struct CacheLineAllocator {
     bool operator==(const CacheLineAllocator<U>&) const { return true; }
 };
 
-// A wide node: the boxes of up to kWidth children, plane by plane (box[2k][i] is child i's lower
-// bound on axis k, box[2k + 1][i] its upper bound), so each plane of all children is one run of
-// lanes. Child i is an inner node nodes[child[i]] (count[i] == 0), a leaf with the primitive
-// references refs[child[i] .. child[i] + count[i]) (count[i] > 0), or an unused lane: an empty
-// box (lo = +inf, hi = -inf), which no ray meets (see child_hits), and count 0.
+// A wide node, 64 bytes (one cache line): the boxes of up to kWidth children, quantised to
+// 8 bits per plane on a per-node, per-axis grid origin[k] + j scale(k), j = 0 .. 255
+// (q[k][0][i] and q[k][1][i] are child i's lower and upper bound on axis k in grid steps, so one
+// axis's 8 planes are 8 contiguous bytes: one AVX2 load and convert). Child i is an inner node
+// nodes[child[i]] (count[i] == 0), a leaf with the primitive references
+// refs[child[i] .. child[i] + count[i]) (count[i] > 0), or unused (bit i of lanes clear).
+//
+// The grid (see quantize_grid) is chosen so that every grid point is a float exactly, and each
+// child's planes are rounded outward onto it: the dequantised child box (lane_box) is a float box
+// that contains the child's exact float box, and origin + j * scale evaluates to that float with
+// no rounding at all, in any order, fused or not, in float or double. The traversal's slab test
+// therefore sees float planes exactly as the float nodes before did, and its error argument
+// (RayBox, kFloatSlack) holds unchanged for the dequantised boxes; the boxes are only a little
+// larger (under one grid step, 1/254 of the node's extent, per plane).
+//
+// An axis on which the node's box is not finite (or empty: every child empty) has origin NaN: all
+// its planes dequantise to NaN, which the slab tests read as "no constraint from this axis"
+// (conservative: such a node is entered whenever the other axes allow).
 struct alignas(64) BvhNode {
     static constexpr int kWidth = bvh_knobs::kWidth;
-    float box[6][kWidth];
+    float origin[3];
+    std::uint8_t lanes;       // bit i: lane i is used (read as the low byte of a 32-bit word)
+    std::uint8_t pad_;
+    std::uint16_t step[3];    // the grid step per axis, a power of two: the top 16 bits of its float
+    std::uint8_t count[kWidth];
+    std::uint8_t q[3][2][kWidth];
     std::uint32_t child[kWidth];
-    std::uint32_t count[kWidth];
+
+    float scale(int k) const { return std::bit_cast<float>(static_cast<std::uint32_t>(step[k]) << 16); }
+    bool used(int i) const { return (lanes >> i) & 1u; }
+    // The lanes mask as a 32-bit word whose bits above kWidth are not zero (the bytes after it):
+    // only to be and-ed with a mask that has none there.
+    std::uint32_t lanes_word() const {
+        std::uint32_t w;
+        std::memcpy(&w, &lanes, sizeof w);
+        return w;
+    }
+    // Plane side (0: lo, 1: hi) of child i on axis k, exactly (NaN for a NaN axis).
+    float plane(int k, int side, int i) const { return origin[k] + static_cast<float>(q[k][side][i]) * scale(k); }
+    // Child i's dequantised box; +-inf on a NaN axis (it bounds nothing there).
+    Box3f lane_box(int i) const {
+        Box3f b;
+        for (int k = 0; k < 3; ++k) {
+            const bool nan = std::isnan(origin[k]);
+            b.lo[k] = nan ? -std::numeric_limits<float>::infinity() : plane(k, 0, i);
+            b.hi[k] = nan ? std::numeric_limits<float>::infinity() : plane(k, 1, i);
+        }
+        return b;
+    }
 };
-static_assert(sizeof(BvhNode) % 64 == 0 && sizeof(BvhNode) == 32 * bvh_knobs::kWidth);
+static_assert(sizeof(BvhNode) == 64 && bvh_knobs::kWidth == 4, "the node layout is for 4 lanes in one cache line");
+static_assert(std::is_trivially_copyable_v<BvhNode> && offsetof(BvhNode, q) == 24 && offsetof(BvhNode, child) == 48);
+
+// The grid of one axis of a node whose box is [L, H] there: origin and step 2^e, the finest step
+// for which
+//   - every grid point origin + j step, j = 0 .. 255, is a float exactly (a multiple of the step
+//     below 2^24 steps in magnitude; steps are normal floats, 2^-126 at the least), so that
+//     dequantising rounds nowhere,
+//   - origin <= L (origin = L rounded down to a multiple of the step) and origin + 255 step >= H,
+//   - every grid point is within the float range (finite).
+// False where [L, H] is empty or not finite, or no such grid stays within the float range (the
+// axis then bounds nothing: origin NaN; only for boxes near FLT_MAX).
+inline bool quantize_grid(float L, float H, float& origin, int& e_out) {
+    if (!(L <= H) || !std::isfinite(L) || !std::isfinite(H)) return false;
+    // 2^e and floor(log2 |x|) by the bits (the build quantises every node: no libm calls).
+    const auto pow2 = [](int e) { return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52); };
+    const auto log2_floor = [](double x) {  // x > 0, normal in double (every float is)
+        return static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff) - 1023;
+    };
+    const double lo = L, hi = H;
+    const double m = std::max(std::fabs(lo), std::fabs(hi));
+    int e = -126;
+    if (m > 0.0) e = std::max(e, log2_floor(m) - 23);  // the float spacing at m: exact grid points
+    const double ext = hi - lo;                         // rounds at most by half a double ulp
+    if (ext > 0.0) e = std::max(e, log2_floor(ext * (1.0 / 254.0)));  // a start: the loop checks
+    for (; e <= 127; ++e) {
+        const double s = pow2(e);
+        // floor(lo / s) s, exact: lo / s and back are power-of-two scalings, and |lo / s| <= 2^24
+        // here (e is at least the float spacing at m), so the truncation to an integer is exact.
+        const double ls = lo / s;
+        double fl = static_cast<double>(static_cast<std::int64_t>(ls));
+        if (fl > ls) fl -= 1.0;
+        const double o = fl * s;
+        const double top = o + 255.0 * s;         // exact: both multiples of s, far below 2^53 s
+        const double limit = pow2(e + 24);
+        if (!(top >= hi)) continue;
+        if (!(std::fabs(o) < limit && std::fabs(top) <= limit)) continue;
+        // A coarser step would only move them further out.
+        constexpr double kMax = std::numeric_limits<float>::max();
+        if (!(std::fabs(o) <= kMax && std::fabs(top) <= kMax)) return false;
+        origin = static_cast<float>(o);  // exact (a multiple of s below 2^24 s)
+        e_out = e;
+        return true;
+    }
+    return false;
+}
+
+// The grid steps j_lo <= j_hi (the tightest) whose planes contain [lo, hi], for lo and hi within
+// the node's box [L, H] on this axis, on its grid (origin o, step 2^e); an empty [lo, hi] gives
+// 255, 0 (inverted: conservative, the slab tests may or may not cull it).
+inline void quantize_planes(float lo, float hi, float origin, int e, std::uint8_t& jlo, std::uint8_t& jhi) {
+    if (!(lo <= hi)) {
+        jlo = 255, jhi = 0;
+        return;
+    }
+    const double s = std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52), o = origin;
+    const double inv_s = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);  // 1 / s
+    // o <= L <= lo <= hi <= H <= o + 255 s, and rounding is monotone, so both quotients are in
+    // [0, 255] (truncation is floor). The differences may round (lo and o are floats of different
+    // magnitudes), by far less than a step: one correction each way, against the exact grid
+    // points, makes them exact.
+    const double fa = (static_cast<double>(lo) - o) * inv_s;
+    const double fb = (static_cast<double>(hi) - o) * inv_s;
+    int a = static_cast<int>(fa), b = static_cast<int>(fb);
+    b += static_cast<double>(b) < fb;  // ceil
+    if (a > 0 && o + a * s > lo) --a;
+    if (a < 255 && o + (a + 1) * s <= lo) ++a;
+    if (b < 255 && o + b * s < hi) ++b;
+    if (b > 0 && o + (b - 1) * s >= hi) --b;
+    jlo = static_cast<std::uint8_t>(a), jhi = static_cast<std::uint8_t>(b);
+}
+
+// Fills node's grid and lanes from the children's float boxes (n of them, n <= kWidth).
+inline void quantize_node(BvhNode& nd, const Box3f* box, int n) {
+    Box3f all;
+    for (int i = 0; i < n; ++i) all.grow(box[i]);
+    nd.lanes = static_cast<std::uint8_t>((1u << n) - 1u);
+    nd.pad_ = 0;
+    for (int k = 0; k < 3; ++k) {
+        float o;
+        int e;
+        if (!quantize_grid(all.lo[k], all.hi[k], o, e)) {
+            nd.origin[k] = std::numeric_limits<float>::quiet_NaN();
+            nd.step[k] = static_cast<std::uint16_t>(127u << 7);  // step 1: the planes are NaN anyway
+            for (int i = 0; i < BvhNode::kWidth; ++i) nd.q[k][0][i] = 0, nd.q[k][1][i] = 0;
+            continue;
+        }
+        nd.origin[k] = o, nd.step[k] = static_cast<std::uint16_t>((e + 127) << 7);  // 2^e: e + 127 in 1 .. 254
+        for (int i = 0; i < BvhNode::kWidth; ++i) {
+            if (i < n)
+                quantize_planes(box[i].lo[k], box[i].hi[k], o, e, nd.q[k][0][i], nd.q[k][1][i]);
+            else
+                nd.q[k][0][i] = 255, nd.q[k][1][i] = 0;
+        }
+    }
+}
 
 // Per-ray values of the slab test.
 struct RayBox {
@@ -258,8 +433,8 @@ inline bool slab_hit(const Box3f& b, const RayBox& r, double tmin, double tmax, 
 }
 
 // One ray's slab-test values in the precision T of a wide node's test: the origin, the
-// reciprocal direction, which plane of each axis is entered (near) and left (far), and the
-// widening of t: relative (rel) and absolute (pad).
+// reciprocal direction, which side of each axis is entered (near: 0 for lo, 1 for hi) and left
+// (far), and the widening of t: relative (rel) and absolute (pad).
 template <class T>
 struct SlabLanes {
     T o[3], inv[3];
@@ -271,7 +446,7 @@ inline SlabLanes<float> float_lanes(const RayBox& r) {
     SlabLanes<float> L;
     for (int k = 0; k < 3; ++k) {
         L.o[k] = r.of[k], L.inv[k] = r.invf[k];
-        L.near[k] = 2 * k + (r.neg[k] ? 1 : 0), L.far[k] = 2 * k + (r.neg[k] ? 0 : 1);
+        L.near[k] = r.neg[k] ? 1 : 0, L.far[k] = r.neg[k] ? 0 : 1;
     }
     L.rel = bvh_knobs::kFloatSlack, L.pad = r.pad;
     return L;
@@ -281,7 +456,7 @@ inline SlabLanes<double> double_lanes(const RayBox& r) {
     SlabLanes<double> L;
     for (int k = 0; k < 3; ++k) {
         L.o[k] = r.o[k], L.inv[k] = r.inv[k];
-        L.near[k] = 2 * k + (r.neg[k] ? 1 : 0), L.far[k] = 2 * k + (r.neg[k] ? 0 : 1);
+        L.near[k] = r.neg[k] ? 1 : 0, L.far[k] = r.neg[k] ? 0 : 1;
     }
     // The origin is exact in double; the pad covers a product that underflows (as in float).
     L.rel = bvh_knobs::kSlabSlack, L.pad = std::numeric_limits<double>::min();
@@ -289,25 +464,33 @@ inline SlabLanes<double> double_lanes(const RayBox& r) {
 }
 
 // The slab tests of all children of a node: bit i of the result is set when the ray may meet
-// child i's box for some t in [tmin, tmax], and tnear[i] is then a lower bound of where it
-// enters. In float with SSE / AVX where the compiler targets them (one vector op per plane of
-// all lanes), otherwise, and in double, as plain loops over the lanes.
+// child i's (dequantised) box for some t in [tmin, tmax], and tnear[i] is then a lower bound of
+// where it enters. In float with AVX2 / SSE2 where the compiler targets them, otherwise, and in
+// double, as plain loops over the lanes. Unused lanes are masked out (nd.lanes).
+//
+// The planes are dequantised exactly (see BvhNode), so each test is the float (or double) slab
+// test of a float box, with the same roundings as before quantisation.
 //
 // NaN: with d_k = 0 (inv = +-inf) and the origin on a plane of the axis, (b - o) * inv is
-// 0 * inf = NaN. The running max / min are `x > t0 ? x : t0` (x86's maxps(x, t0) is exactly
-// that), so a NaN x leaves them as they are: no constraint from that axis, right since the ray
-// lies in the closed slab. t0 and t1 start from tmin and tmax and so are never NaN themselves;
-// the widening gives NaN only from inf - inf, i.e. t0 = +inf or t1 = -inf, which is an origin
-// strictly outside a slab with d_k = 0, or an unused lane's empty box: a miss either way, which
-// the final `t0 <= t1` (false for NaN) reports.
+// 0 * inf = NaN, and a NaN axis of the node (origin NaN) gives NaN planes. The running max / min
+// are `x > t0 ? x : t0` (x86's maxps(x, t0) is exactly that), so a NaN x leaves them as they are:
+// no constraint from that axis, right since the ray lies in the closed slab (or the axis bounds
+// nothing). t0 and t1 start from tmin and tmax and so are never NaN themselves; the widening
+// gives NaN only from inf - inf, i.e. t0 = +inf or t1 = -inf, which is an origin strictly outside
+// a slab with d_k = 0: a miss, which the final `t0 <= t1` (false for NaN) reports.
 template <class T>
 HAIRLINE_ALWAYS_INLINE unsigned child_hits_scalar(const BvhNode& nd, const SlabLanes<T>& L, T tmin, T tmax, T* tnear) {
     unsigned mask = 0;
+    T o[3], s[3];
+    for (int k = 0; k < 3; ++k) o[k] = static_cast<T>(nd.origin[k]), s[k] = static_cast<T>(nd.scale(k));
     for (int i = 0; i < BvhNode::kWidth; ++i) {
         T t0 = tmin, t1 = tmax;
         for (int k = 0; k < 3; ++k) {
-            const T a = (static_cast<T>(nd.box[L.near[k]][i]) - L.o[k]) * L.inv[k];
-            const T b = (static_cast<T>(nd.box[L.far[k]][i]) - L.o[k]) * L.inv[k];
+            // Exact in float and in double: grid points are floats (BvhNode).
+            const T pn = o[k] + static_cast<T>(nd.q[k][L.near[k]][i]) * s[k];
+            const T pf = o[k] + static_cast<T>(nd.q[k][L.far[k]][i]) * s[k];
+            const T a = (pn - L.o[k]) * L.inv[k];
+            const T b = (pf - L.o[k]) * L.inv[k];
             t0 = a > t0 ? a : t0;
             t1 = b < t1 ? b : t1;
         }
@@ -316,71 +499,114 @@ HAIRLINE_ALWAYS_INLINE unsigned child_hits_scalar(const BvhNode& nd, const SlabL
         tnear[i] = t0;
         mask |= static_cast<unsigned>(t0 <= t1) << i;
     }
-    return mask;
+    return mask & nd.lanes;
 }
 
 inline unsigned child_hits(const BvhNode& nd, const SlabLanes<double>& L, double tmin, double tmax, double* tnear) {
     return child_hits_scalar(nd, L, tmin, tmax, tnear);
 }
 
-HAIRLINE_ALWAYS_INLINE unsigned child_hits(const BvhNode& nd, const SlabLanes<float>& L, float tmin, float tmax, float* tnear) {
-    constexpr int W = BvhNode::kWidth;
-#if defined(__AVX__)
-    if constexpr (W % 8 == 0) {
-        const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
-        const __m256 rel = _mm256_set1_ps(L.rel), pad = _mm256_set1_ps(L.pad);
-        unsigned mask = 0;
-        for (int g = 0; g < W; g += 8) {
-            __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(tmax);
-            for (int k = 0; k < 3; ++k) {
-                const __m256 o = _mm256_set1_ps(L.o[k]), inv = _mm256_set1_ps(L.inv[k]);
-                const __m256 a = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(nd.box[L.near[k]] + g), o), inv);
-                const __m256 b = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(nd.box[L.far[k]] + g), o), inv);
-                t0 = _mm256_max_ps(a, t0);  // a > t0 ? a : t0 (NaN a: t0)
-                t1 = _mm256_min_ps(b, t1);  // b < t1 ? b : t1 (NaN b: t1)
-            }
-            t0 = _mm256_sub_ps(t0, _mm256_add_ps(_mm256_mul_ps(_mm256_and_ps(t0, abs_mask), rel), pad));
-            t1 = _mm256_add_ps(t1, _mm256_add_ps(_mm256_mul_ps(_mm256_and_ps(t1, abs_mask), rel), pad));
-            _mm256_storeu_ps(tnear + g, t0);
-            // Ordered compare: false for NaN (a miss, see above).
-            mask |= static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ))) << g;
+#if defined(__AVX2__) && defined(__FMA__)
+// The float test's per-ray vectors for AVX2: one axis's 8 planes (lo of lanes 0-3, hi of lanes
+// 0-3) are permuted so that the entered planes come first (perm), and the far half is negated
+// (inv8 = [inv x4, -inv x4]): then max over the axes of (p - o) inv8 gives [t0 | -t1] in one
+// register (max(-x, -y) = -min(x, y) exactly, and a NaN leaves the maximum as it is, as above).
+struct FloatLanes8 {
+    __m256i perm[3];
+    __m256 o[3], inv8[3];
+    __m256 tmin8;
+    __m256 rel, pad;
+    explicit FloatLanes8(const SlabLanes<float>& L, float tmin) {
+        for (int k = 0; k < 3; ++k) {
+            perm[k] = L.near[k] == 0 ? _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7) : _mm256_setr_epi32(4, 5, 6, 7, 0, 1, 2, 3);
+            o[k] = _mm256_set1_ps(L.o[k]);
+            inv8[k] = _mm256_setr_ps(L.inv[k], L.inv[k], L.inv[k], L.inv[k], -L.inv[k], -L.inv[k], -L.inv[k], -L.inv[k]);
         }
-        return mask;
-    } else
-#endif
-#if defined(__SSE2__) || defined(_M_X64)
-    if constexpr (W % 4 == 0) {
-        const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
-        const __m128 rel = _mm_set1_ps(L.rel), pad = _mm_set1_ps(L.pad);
-        unsigned mask = 0;
-        for (int g = 0; g < W; g += 4) {
-            __m128 t0 = _mm_set1_ps(tmin), t1 = _mm_set1_ps(tmax);
-            for (int k = 0; k < 3; ++k) {
-                const __m128 o = _mm_set1_ps(L.o[k]), inv = _mm_set1_ps(L.inv[k]);
-                const __m128 a = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(nd.box[L.near[k]] + g), o), inv);
-                const __m128 b = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(nd.box[L.far[k]] + g), o), inv);
-                t0 = _mm_max_ps(a, t0);  // a > t0 ? a : t0 (NaN a: t0)
-                t1 = _mm_min_ps(b, t1);  // b < t1 ? b : t1 (NaN b: t1)
-            }
-            t0 = _mm_sub_ps(t0, _mm_add_ps(_mm_mul_ps(_mm_and_ps(t0, abs_mask), rel), pad));
-            t1 = _mm_add_ps(t1, _mm_add_ps(_mm_mul_ps(_mm_and_ps(t1, abs_mask), rel), pad));
-            _mm_storeu_ps(tnear + g, t0);
-            // cmple is an ordered compare: false for NaN (a miss, see above).
-            mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, t1))) << g;
-        }
-        return mask;
-    } else
-#endif
-    {
-        return child_hits_scalar(nd, L, tmin, tmax, tnear);
+        tmin8 = _mm256_set1_ps(tmin);
+        rel = _mm256_set1_ps(L.rel), pad = _mm256_set1_ps(L.pad);
     }
+};
+
+HAIRLINE_ALWAYS_INLINE unsigned child_hits8(const BvhNode& nd, const FloatLanes8& L, __m256 start, float* tnear) {
+    __m256 acc = start;  // [t0 | -t1] starts from [tmin | -tmax]
+    for (int k = 0; k < 3; ++k) {
+        // The grid step: its top 16 bits broadcast to both halves of each 32-bit lane, the low
+        // half shifted out.
+        const __m256 s = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_set1_epi16(static_cast<short>(nd.step[k])), 16));
+        const __m256i q = _mm256_permutevar8x32_epi32(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k]))), L.perm[k]);
+        // Exact (a grid point): fused or not, the same float.
+        const __m256 p = _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), s, _mm256_broadcast_ss(nd.origin + k));
+        acc = _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p, L.o[k]), L.inv8[k]), acc);  // NaN: acc
+    }
+    // Widened: t0 - (|t0| rel + pad), and -(t1 + (|t1| rel + pad)) the same way.
+    const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+    acc = _mm256_sub_ps(acc, _mm256_fmadd_ps(_mm256_and_ps(acc, abs_mask), L.rel, L.pad));
+    const __m128 t0 = _mm256_castps256_ps128(acc);
+    const __m128 t1 = _mm_xor_ps(_mm256_extractf128_ps(acc, 1), _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u))));
+    _mm_storeu_ps(tnear, t0);
+    // Ordered compare: false for NaN (a miss, see above).
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, t1))) & nd.lanes_word();
 }
+#endif
+
+HAIRLINE_ALWAYS_INLINE unsigned child_hits(const BvhNode& nd, const SlabLanes<float>& L, float tmin, float tmax, float* tnear) {
+#if defined(__SSE2__) || defined(_M_X64)
+    // Planes of the 4 lanes, dequantised (exactly) 4 at a time, then the slab test as for float
+    // boxes.
+    const __m128i zero = _mm_setzero_si128();
+    const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+    __m128 t0 = _mm_set1_ps(tmin), t1 = _mm_set1_ps(tmax);
+    for (int k = 0; k < 3; ++k) {
+        const __m128i w = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k])), zero);
+        const __m128 qlo = _mm_cvtepi32_ps(_mm_unpacklo_epi16(w, zero)), qhi = _mm_cvtepi32_ps(_mm_unpackhi_epi16(w, zero));
+        const __m128 s = _mm_set1_ps(nd.scale(k)), org = _mm_set1_ps(nd.origin[k]);
+        const __m128 plo = _mm_add_ps(_mm_mul_ps(qlo, s), org), phi = _mm_add_ps(_mm_mul_ps(qhi, s), org);
+        const __m128 o = _mm_set1_ps(L.o[k]), inv = _mm_set1_ps(L.inv[k]);
+        const __m128 a = _mm_mul_ps(_mm_sub_ps(L.near[k] == 0 ? plo : phi, o), inv);
+        const __m128 b = _mm_mul_ps(_mm_sub_ps(L.near[k] == 0 ? phi : plo, o), inv);
+        t0 = _mm_max_ps(a, t0);  // a > t0 ? a : t0 (NaN a: t0)
+        t1 = _mm_min_ps(b, t1);  // b < t1 ? b : t1 (NaN b: t1)
+    }
+    const __m128 rel = _mm_set1_ps(L.rel), pad = _mm_set1_ps(L.pad);
+    t0 = _mm_sub_ps(t0, _mm_add_ps(_mm_mul_ps(_mm_and_ps(t0, abs_mask), rel), pad));
+    t1 = _mm_add_ps(t1, _mm_add_ps(_mm_mul_ps(_mm_and_ps(t1, abs_mask), rel), pad));
+    _mm_storeu_ps(tnear, t0);
+    // cmple is an ordered compare: false for NaN (a miss, see above).
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, t1))) & nd.lanes_word();
+#else
+    return child_hits_scalar(nd, L, tmin, tmax, tnear);
+#endif
+}
+
+// A node's slab tests for one ray, in precision T, with what can be set up once per ray.
+// set_tmax is called whenever tmax may have changed (at the start and after each leaf).
+template <class T>
+struct NodeTest {
+    SlabLanes<T> L;
+    T tmin, tmax = 0;
+    NodeTest(const SlabLanes<T>& l, T t) : L(l), tmin(t) {}
+    void set_tmax(T t) { tmax = t; }
+    HAIRLINE_ALWAYS_INLINE unsigned operator()(const BvhNode& nd, T* tnear) const { return child_hits(nd, L, tmin, tmax, tnear); }
+};
+
+#if defined(__AVX2__) && defined(__FMA__)
+template <>
+struct NodeTest<float> {
+    FloatLanes8 L8;
+    __m256 start;  // [tmin x4 | -tmax x4]
+    NodeTest(const SlabLanes<float>& l, float t) : L8(l, t), start(L8.tmin8) {}
+    void set_tmax(float t) { start = _mm256_blend_ps(L8.tmin8, _mm256_set1_ps(-t), 0xF0); }
+    HAIRLINE_ALWAYS_INLINE unsigned operator()(const BvhNode& nd, float* tnear) const { return child_hits8(nd, L8, start, tnear); }
+};
+#endif
 
 struct BvhOptions {
     int bins = bvh_knobs::kBins;
     float traversal_cost = bvh_knobs::kTraversalCost;
     float primitive_cost = bvh_knobs::kPrimitiveCost;
     int max_leaf_size = bvh_knobs::kMaxLeafSize;
+    // Depth from which nodes are halved by order (at most kMedianDepth; lower only for tests).
+    int median_depth = bvh_knobs::kMedianDepth;
 };
 
 class Bvh {
@@ -398,13 +624,15 @@ public:
         const std::size_t n = boxes.size();
         if (n == 0) return;
         opt.bins = std::clamp(opt.bins, 2, kMaxBins);
-        opt.max_leaf_size = std::max(1, opt.max_leaf_size);
+        opt.max_leaf_size = std::clamp(opt.max_leaf_size, 1, bvh_knobs::kMaxLeafCount);
+        opt.median_depth = std::clamp(opt.median_depth, 0, bvh_knobs::kMedianDepth);
         Builder b{opt};
         b.prims.resize(n);
         parallel::for_chunks(n, 8192, threads, [&](std::size_t i0, std::size_t i1) {
             for (std::size_t i = i0; i < i1; ++i) {
                 Prim& p = b.prims[i];
-                p.box = boxes[i];
+                std::copy(boxes[i].lo, boxes[i].lo + 3, p.lo);
+                std::copy(boxes[i].hi, boxes[i].hi + 3, p.hi);
                 p.id = static_cast<std::uint32_t>(i);
                 for (int k = 0; k < 3; ++k) {
                     // The centre; an empty or infinite box bins at 0 (it has to go somewhere).
@@ -419,7 +647,8 @@ public:
             cbox.grow(b.prims[i].c);
         }
         bounds_ = box;
-        // Every plane a node holds lies in the world box (or is an unused lane's +-inf).
+        // Every plane a node holds lies within a grid step of the world box (kFloatRange), or
+        // is NaN (an axis without a grid).
         float_ok_ = true;
         for (int k = 0; k < 3; ++k)
             float_ok_ = float_ok_ && std::fabs(box.lo[k]) <= bvh_knobs::kFloatRange &&
@@ -484,12 +713,13 @@ private:
         int top = 0;
         std::uint32_t ref = 0, count = 0;  // the root
         // Rounding tmin / tmax to T is covered by the relative widening (see kFloatSlack).
-        const T t_min = static_cast<T>(tmin);
+        NodeTest<T> test(L, static_cast<T>(tmin));
+        test.set_tmax(static_cast<T>(tmax));
         for (;;) {
             if (count == 0) {
                 const BvhNode& nd = nodes_[ref];
                 T tn[W];
-                unsigned m = child_hits(nd, L, t_min, static_cast<T>(tmax), tn);
+                unsigned m = test(nd, tn);
                 if (m != 0) {
                     const int i = std::countr_zero(m);
                     m &= m - 1;
@@ -517,6 +747,7 @@ private:
             } else {
                 for (std::uint32_t k = ref, e = ref + count; k < e; ++k)
                     if (!visit(k)) return;
+                test.set_tmax(static_cast<T>(tmax));  // the visits may have lowered it
             }
             // Next pending subtree that tmax has not culled since it was pushed (tnear is a lower
             // bound of where the ray enters it; never NaN, since its test passed).
@@ -569,11 +800,14 @@ private:
     // The tree while it is built: nodes in allocation order (which depends on task scheduling),
     // laid out depth-first afterwards.
     // A primitive while building: partitioned in place, so each node's primitives are contiguous.
+    // Raw floats (trivially constructible, like BinNode): the build's arrays are left
+    // uninitialised until written, not cleared first.
     struct Prim {
-        Box3f box;
-        float c[3];  // centroid
+        float lo[3], hi[3];  // box
+        float c[3];          // centroid
         std::uint32_t id;
     };
+    static_assert(std::is_trivially_default_constructible_v<Prim>);
 
     // A node of the binary tree: its box, and either two children (count == 0; children at index
     // and index + 1) or a leaf's primitives prims[index .. index + count).
@@ -590,8 +824,8 @@ private:
 
     struct Builder {
         BvhOptions opt;
-        std::vector<Prim> prims;
-        std::vector<BinNode> nodes;
+        std::vector<Prim, DefaultInitAllocator<Prim>> prims;
+        std::vector<BinNode, DefaultInitAllocator<BinNode>> nodes;
         std::atomic<std::uint32_t> next{0};
         int threads = 0;
 
@@ -617,7 +851,7 @@ private:
                 const float* c = p.c;
                 for (int k = 0; k < 3; ++k) {
                     Bin& b = bins[k][bin_of(c[k], cbox.lo[k], scale[k], nb)];
-                    b.grow(p.box.lo, p.box.hi);
+                    b.grow(p.lo, p.hi);
                     ++b.count;
                 }
             }
@@ -626,7 +860,10 @@ private:
         void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box3f& box, const Box3f& cbox,
                    int depth) {
             const std::uint32_t n = end - begin;
-            if (n == 1 || depth >= bvh_knobs::kMaxDepth - 1) {
+            // Deep down (see kMedianDepth) the SAH gives way to halving by order, which ends
+            // within 32 more levels with leaves of at most max_leaf_size.
+            const bool deep = depth >= opt.median_depth;
+            if (n == 1) {
                 make_leaf(node, begin, end, box);
                 return;
             }
@@ -643,7 +880,7 @@ private:
             float best_cost = std::numeric_limits<float>::infinity();
             Bins bins;
             bins.reset(nb);
-            if (any_axis) {
+            if (any_axis && !deep) {
                 if (n >= bvh_knobs::kParallelBinMin) {
                     // Fixed chunks reduced in order: the result does not depend on the threads.
                     const std::size_t chunks = (n + bvh_knobs::kBinChunk - 1) / bvh_knobs::kBinChunk;
@@ -721,10 +958,15 @@ private:
                     rbox.lo[a] = r.lo[a], rbox.hi[a] = r.hi[a];
                 }
             } else {
-                // Every centroid in one bin (identical or coincident primitives): halve by order.
+                // Every centroid in one bin (identical or coincident primitives), or deep: halve
+                // by order.
                 mid = begin + n / 2;
                 for (std::uint32_t i = begin; i < end; ++i) {
-                    (i < mid ? lbox : rbox).grow(prims[i].box);
+                    Box3f& side = i < mid ? lbox : rbox;
+                    for (int a = 0; a < 3; ++a) {
+                        side.lo[a] = std::min(side.lo[a], prims[i].lo[a]);
+                        side.hi[a] = std::max(side.hi[a], prims[i].hi[a]);
+                    }
                     (i < mid ? lc : rc).grow(prims[i].c);
                 }
             }
@@ -743,70 +985,121 @@ private:
     // The wide tree from the binary one. A wide node starts from the two children of a binary
     // inner node and repeatedly opens (replaces by its two children) the inner child with the
     // largest surface area, the one a ray is likeliest to enter, until it has kWidth children or
-    // only leaves; each inner child left becomes a wide node in turn. Depth-first, children in
-    // the binary tree's order (an opened child's two take its place), ties to the first: the
-    // result depends only on the binary tree's shape.
+    // only leaves. Then, while two of its inner children have at most kWidth binary leaves
+    // between them, they are packed into one child (whose wide node holds all those leaves: one
+    // wide node instead of two, most of them otherwise half empty), and the lane that frees is
+    // filled by opening again. Each inner child left becomes a wide node in turn. Depth-first,
+    // children in the binary tree's order (an opened child's two take its place, a pack takes its
+    // first member's), ties to the first: the result depends only on the binary tree's shape.
     void collapse(const Builder& b) {
         constexpr int W = BvhNode::kWidth;
-        static_assert(W >= 2 && W <= 32, "a node's lanes are the bits of an unsigned mask");
-        BvhNode blank;
-        for (int p = 0; p < 6; ++p)
-            for (int i = 0; i < W; ++i) blank.box[p][i] = (p % 2 == 0 ? 1.0f : -1.0f) * std::numeric_limits<float>::infinity();
-        for (int i = 0; i < W; ++i) blank.child[i] = 0, blank.count[i] = 0;
+        static_assert(W >= 2 && W <= 8, "a node's lanes are the bits of a byte");
+        const BvhNode blank{};
+        const std::size_t nb = b.nodes.size();
+        // Binary leaves below each node, up to W + 1 (a child has a larger index than its parent).
+        std::vector<std::uint8_t> leaves(nb);
+        for (std::size_t i = nb; i-- > 0;) {
+            const BinNode& s = b.nodes[i];
+            leaves[i] = s.count > 0 ? 1 : static_cast<std::uint8_t>(std::min(leaves[s.index] + leaves[s.index + 1], W + 1));
+        }
         // Each wide node stands for a distinct binary inner node, of which there are fewer than
         // half the nodes: no reallocation while collapsing (shrunk to fit at the end).
-        nodes_.reserve(b.nodes.size() / 2 + 1);
+        nodes_.reserve(nb / 2 + 1);
         nodes_.assign(1, blank);
-        auto set_lane = [&](std::uint32_t dst, int lane, const BinNode& s) {
-            for (int k = 0; k < 3; ++k) {
-                nodes_[dst].box[2 * k][lane] = s.lo[k];
-                nodes_[dst].box[2 * k + 1][lane] = s.hi[k];
-            }
+        // A child of a wide node: one binary node, or (m > 1) a pack of inner ones.
+        struct Kid {
+            std::uint32_t n[W];
+            int m;
         };
+        auto box_of = [&](const Kid& k) {
+            Box3f bx;
+            for (int j = 0; j < k.m; ++j) {
+                const BinNode& s = b.nodes[k.n[j]];
+                for (int a = 0; a < 3; ++a) bx.lo[a] = std::min(bx.lo[a], s.lo[a]), bx.hi[a] = std::max(bx.hi[a], s.hi[a]);
+            }
+            return bx;
+        };
+        auto leaves_of = [&](const Kid& k) {
+            int n = 0;
+            for (int j = 0; j < k.m; ++j) n += leaves[k.n[j]];
+            return n;
+        };
+        auto is_leaf = [&](const Kid& k) { return k.m == 1 && b.nodes[k.n[0]].count > 0; };
         if (b.nodes[0].count > 0) {  // the root is a leaf: one lane
-            set_lane(0, 0, b.nodes[0]);
-            nodes_[0].child[0] = b.nodes[0].index, nodes_[0].count[0] = b.nodes[0].count;
+            const Box3f bx = box_of(Kid{{0}, 1});
+            quantize_node(nodes_[0], &bx, 1);
+            nodes_[0].child[0] = b.nodes[0].index, nodes_[0].count[0] = static_cast<std::uint8_t>(b.nodes[0].count);
             return;
         }
         struct Item {
-            std::uint32_t src, dst;  // a binary inner node and the wide node it becomes
+            Kid src;            // what the wide node stands for
+            std::uint32_t dst;  // the wide node
         };
         std::vector<Item> stack;
-        stack.push_back({0, 0});
+        stack.push_back({Kid{{0}, 1}, 0});
         while (!stack.empty()) {
             const Item it = stack.back();
             stack.pop_back();
-            std::uint32_t kids[W];
-            int c = 2;
-            kids[0] = b.nodes[it.src].index, kids[1] = b.nodes[it.src].index + 1;
-            while (c < W) {
-                int best = -1;
-                float best_area = -1.0f;
-                for (int j = 0; j < c; ++j) {
-                    const BinNode& s = b.nodes[kids[j]];
-                    const float area = s.half_area();
-                    if (s.count == 0 && area > best_area) best = j, best_area = area;
-                }
-                if (best < 0) break;
-                const std::uint32_t opened = kids[best];
-                for (int j = c; j > best + 1; --j) kids[j] = kids[j - 1];
-                kids[best] = b.nodes[opened].index, kids[best + 1] = b.nodes[opened].index + 1;
-                ++c;
+            Kid kids[W];
+            int c = 0;
+            if (it.src.m == 1) {
+                const std::uint32_t first = b.nodes[it.src.n[0]].index;
+                kids[0] = Kid{{first}, 1}, kids[1] = Kid{{first + 1}, 1};
+                c = 2;
+            } else {
+                for (int j = 0; j < it.src.m; ++j) kids[c++] = Kid{{it.src.n[j]}, 1};
             }
-            std::uint32_t made[W];
+            for (;;) {
+                while (c < W) {
+                    int best = -1;
+                    float best_area = -1.0f;
+                    for (int j = 0; j < c; ++j) {
+                        if (kids[j].m != 1) continue;
+                        const BinNode& s = b.nodes[kids[j].n[0]];
+                        const float area = s.half_area();
+                        if (s.count == 0 && area > best_area) best = j, best_area = area;
+                    }
+                    if (best < 0) break;
+                    const std::uint32_t first = b.nodes[kids[best].n[0]].index;
+                    for (int j = c; j > best + 1; --j) kids[j] = kids[j - 1];
+                    kids[best] = Kid{{first}, 1}, kids[best + 1] = Kid{{first + 1}, 1};
+                    ++c;
+                }
+                if (c < W) break;
+                // Pack the two inner children (with few enough leaves) whose union is smallest.
+                int pi = -1, pj = -1;
+                float best_area = std::numeric_limits<float>::infinity();
+                for (int i = 0; i < c; ++i) {
+                    if (is_leaf(kids[i]) || leaves_of(kids[i]) > W - 2) continue;
+                    for (int j = i + 1; j < c; ++j) {
+                        if (is_leaf(kids[j]) || leaves_of(kids[i]) + leaves_of(kids[j]) > W || kids[i].m + kids[j].m > W) continue;
+                        Box3f u = box_of(kids[i]);
+                        u.grow(box_of(kids[j]));
+                        const float area = u.half_area();
+                        if (area < best_area) best_area = area, pi = i, pj = j;
+                    }
+                }
+                if (pi < 0) break;
+                for (int j = 0; j < kids[pj].m; ++j) kids[pi].n[kids[pi].m++] = kids[pj].n[j];
+                for (int j = pj; j + 1 < c; ++j) kids[j] = kids[j + 1];
+                --c;
+            }
+            int made[W];
             int n_made = 0;
+            Box3f boxes[W];
             for (int j = 0; j < c; ++j) {
-                const BinNode& s = b.nodes[kids[j]];
-                set_lane(it.dst, j, s);
-                if (s.count > 0) {
-                    nodes_[it.dst].child[j] = s.index, nodes_[it.dst].count[j] = s.count;
+                boxes[j] = box_of(kids[j]);
+                if (is_leaf(kids[j])) {
+                    const BinNode& s = b.nodes[kids[j].n[0]];
+                    nodes_[it.dst].child[j] = s.index, nodes_[it.dst].count[j] = static_cast<std::uint8_t>(s.count);
                 } else {
                     const auto idx = static_cast<std::uint32_t>(nodes_.size());
                     nodes_.push_back(blank);
                     nodes_[it.dst].child[j] = idx, nodes_[it.dst].count[j] = 0;
-                    made[n_made++] = static_cast<std::uint32_t>(j);
+                    made[n_made++] = j;
                 }
             }
+            quantize_node(nodes_[it.dst], boxes, c);
             // Pushed last child first, so the first child's subtree is laid out next.
             for (int q = n_made - 1; q >= 0; --q) stack.push_back({kids[made[q]], nodes_[it.dst].child[made[q]]});
         }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -362,6 +363,23 @@ TEST(Bvh, OutwardRoundingContainsTheDoubleBox) {
     }
     EXPECT_EQ(float_up(1e300), std::numeric_limits<float>::infinity());
     EXPECT_EQ(float_down(-1e300), -std::numeric_limits<float>::infinity());
+    // The bit stepping is nextafter's: around 0, subnormals, powers of two, FLT_MAX and beyond.
+    auto ref_down = [](double x) {
+        float f = static_cast<float>(x);
+        return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    };
+    auto ref_up = [](double x) {
+        float f = static_cast<float>(x);
+        return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    };
+    const double fmax = std::numeric_limits<float>::max(), dmin = std::numeric_limits<float>::denorm_min();
+    std::vector<double> xs = {0.0, -0.0, 1e-50, -1e-50, dmin, -dmin, 0.5 * dmin, -1.5 * dmin, 1.0, -1.0, 1.0 + 1e-12,
+                              -(1.0 + 1e-12), 1.0 - 1e-12, fmax, -fmax, fmax * (1 + 1e-12), -fmax * (1 + 1e-12), 1e39, -1e39};
+    for (int i = 0; i < 10000; ++i) xs.push_back(U(rng) * std::pow(2.0, static_cast<int>(rng() % 300) - 160));
+    for (const double x : xs) {
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(float_down(x)), std::bit_cast<std::uint32_t>(ref_down(x))) << x;
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(float_up(x)), std::bit_cast<std::uint32_t>(ref_up(x))) << x;
+    }
 }
 
 TEST(Bvh, SlabTestHandlesZeroDirectionsAndOriginsOnPlanes) {
@@ -698,6 +716,195 @@ TEST(Bvh, WideTreeAndVisitsDoNotDependOnThreads) {
             if (a.node(i).count[j] > 0)
                 for (std::uint32_t k = a.node(i).child[j]; k < a.node(i).child[j] + a.node(i).count[j]; ++k) ++covered[k];
     for (int n : covered) EXPECT_EQ(n, 1);
+}
+
+namespace {
+
+// Every used lane's dequantised box contains every primitive box below it (so the exact child
+// box, their union), and every plane is the float that double arithmetic gives (no rounding).
+void check_lane_boxes(const Bvh& bvh, const std::vector<Box3f>& boxes, std::uint32_t node, std::vector<Box3f>& path) {
+    const BvhNode& nd = bvh.node(node);
+    for (int i = 0; i < BvhNode::kWidth; ++i) {
+        if (!nd.used(i)) continue;
+        const Box3f lb = nd.lane_box(i);
+        for (int k = 0; k < 3; ++k) {
+            if (std::isnan(nd.origin[k])) continue;
+            for (int side = 0; side < 2; ++side) {
+                ASSERT_EQ(static_cast<double>(nd.plane(k, side, i)),
+                          static_cast<double>(nd.origin[k]) + nd.q[k][side][i] * static_cast<double>(nd.scale(k)));
+            }
+        }
+        path.push_back(lb);
+        if (nd.count[i] > 0) {
+            for (std::uint32_t s = nd.child[i]; s < nd.child[i] + nd.count[i]; ++s) {
+                const Box3f& b = boxes[bvh.refs()[s]];
+                if (b.empty()) continue;
+                for (const Box3f& e : path)
+                    for (int k = 0; k < 3; ++k) {
+                        ASSERT_LE(e.lo[k], b.lo[k]) << "node " << node << " lane " << i << " axis " << k;
+                        ASSERT_GE(e.hi[k], b.hi[k]) << "node " << node << " lane " << i << " axis " << k;
+                    }
+            }
+        } else {
+            check_lane_boxes(bvh, boxes, nd.child[i], path);
+        }
+        path.pop_back();
+    }
+}
+
+void check_lane_boxes(const Bvh& bvh, const std::vector<Box3f>& boxes) {
+    std::vector<Box3f> path;
+    if (!bvh.empty()) check_lane_boxes(bvh, boxes, 0, path);
+}
+
+// One quantised node over the given children: each lane contains its box, within one grid step
+// per plane (the grid is as fine as the float spacing allows), and planes are exact floats.
+void check_quantized(const std::vector<Box3f>& kids, bool expect_finite = true) {
+    BvhNode nd{};
+    quantize_node(nd, kids.data(), static_cast<int>(kids.size()));
+    for (int i = 0; i < static_cast<int>(kids.size()); ++i) {
+        ASSERT_TRUE(nd.used(i));
+        const Box3f lb = nd.lane_box(i);
+        for (int k = 0; k < 3; ++k) {
+            if (kids[i].empty()) continue;
+            EXPECT_LE(lb.lo[k], kids[i].lo[k]) << "lane " << i << " axis " << k;
+            EXPECT_GE(lb.hi[k], kids[i].hi[k]) << "lane " << i << " axis " << k;
+            if (std::isnan(nd.origin[k])) {
+                EXPECT_FALSE(expect_finite) << "axis " << k << " has no grid";
+                continue;
+            }
+            const double s = nd.scale(k), lo = nd.plane(k, 0, i), hi = nd.plane(k, 1, i);
+            EXPECT_EQ(lo, static_cast<double>(nd.origin[k]) + nd.q[k][0][i] * s);
+            EXPECT_EQ(hi, static_cast<double>(nd.origin[k]) + nd.q[k][1][i] * s);
+            EXPECT_GT(lo + s, static_cast<double>(kids[i].lo[k])) << "lane " << i << " axis " << k << " not tight";
+            EXPECT_LT(hi - s, static_cast<double>(kids[i].hi[k])) << "lane " << i << " axis " << k << " not tight";
+        }
+    }
+    for (int i = static_cast<int>(kids.size()); i < BvhNode::kWidth; ++i) EXPECT_FALSE(nd.used(i));
+}
+
+Box3f box_of(double x0, double y0, double z0, double x1, double y1, double z1) { return outward_box({x0, y0, z0}, {x1, y1, z1}); }
+
+}  // namespace
+
+TEST(Bvh, QuantisedBoxesContainTheExactBoxes) {
+    const float fmax = std::numeric_limits<float>::max(), tiny = std::numeric_limits<float>::denorm_min();
+    // Ordinary, flat (lo == hi) and point boxes, a box at 0.
+    check_quantized({box_of(0, 0, 0, 1, 1, 1), box_of(0.25, 0.5, 0.5, 0.25, 0.75, 0.5), box_of(-3, 0, 0, -3, 0, 0)});
+    check_quantized({box_of(0, 0, 0, 0, 0, 0)});
+    check_quantized({box_of(0, 0, 0, 0, 0, 0), box_of(0, 0, 0, 0, 0, 0)});
+    // Tiny boxes far from the origin: the grid is as coarse as the float spacing there.
+    check_quantized({box_of(1e4, -3e4, 2e5, 1e4 + 1e-4, -3e4 + 1e-4, 2e5 + 1e-4), box_of(1e4, -3e4, 2e5, 1e4, -3e4, 2e5)});
+    check_quantized({box_of(1e20, 1e20, -1e20, 1e20 * (1 + 1e-7), 1e20, -1e20), box_of(1e20, 1e20, -1e20, 1e20, 1e20, -1e20)});
+    // A tiny box next to 0 inside a big node, subnormals, a child of one float ulp.
+    check_quantized({box_of(-1, -1, -1, 1, 1, 1), box_of(1e-30, 1e-38, -1e-42, 2e-30, 1e-38, 1e-42)});
+    Box3f sub;
+    for (int k = 0; k < 3; ++k) sub.lo[k] = tiny, sub.hi[k] = 3 * tiny;
+    check_quantized({sub, box_of(0, 0, 0, 0, 0, 0)});
+    Box3f ulp = box_of(1, 1, 1, 1, 1, 1);
+    for (int k = 0; k < 3; ++k) ulp.hi[k] = std::nextafter(1.0f, 2.0f);
+    check_quantized({ulp, box_of(1, 1, 1, 1, 1, 1)});
+    // At the float extremes: huge boxes, boxes next to +-FLT_MAX (those may have no grid: the
+    // axis then bounds nothing, which still contains them).
+    check_quantized({box_of(-1e38, -1e38, 0, 1e38, 1e38, 1e38), box_of(3e37, -2e38, 1e30, 3e37, 1e37, 1e30)});
+    Box3f edge;
+    for (int k = 0; k < 3; ++k) edge.lo[k] = -fmax, edge.hi[k] = fmax;
+    check_quantized({edge, box_of(0, 0, 0, 1, 1, 1)}, false);
+    Box3f top;
+    for (int k = 0; k < 3; ++k) top.lo[k] = std::nextafter(fmax, 0.0f), top.hi[k] = fmax;
+    check_quantized({top}, false);
+    // Non-finite and empty children: no grid (NaN axis) or an inverted lane, never a culled box.
+    Box3f inf = box_of(0, 0, 0, 1, 1, 1);
+    inf.hi[1] = std::numeric_limits<float>::infinity();
+    check_quantized({inf, box_of(0, 0, 0, 1, 1, 1)}, false);
+    check_quantized({Box3f{}, box_of(0, 0, 0, 1, 1, 1)});
+    // Random boxes of every scale, position and flatness.
+    std::mt19937_64 rng(41);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    for (int t = 0; t < 20000; ++t) {
+        const double scale = std::pow(10.0, static_cast<int>(rng() % 70) - 35);
+        const double far = std::pow(10.0, static_cast<int>(rng() % 76) - 38) * U(rng);
+        std::vector<Box3f> kids(1 + rng() % 4);
+        for (Box3f& b : kids) {
+            Vec3 lo, hi;
+            for (int k = 0; k < 3; ++k) {
+                const double c = far + scale * U(rng), e = rng() % 4 == 0 ? 0.0 : scale * std::fabs(U(rng)) * 0.1;
+                (k == 0 ? lo.x : k == 1 ? lo.y : lo.z) = c;
+                (k == 0 ? hi.x : k == 1 ? hi.y : hi.z) = c + e;
+            }
+            b = outward_box(lo, hi);
+        }
+        check_quantized(kids);
+        if (::testing::Test::HasFailure()) break;
+    }
+}
+
+TEST(Bvh, TreeLaneBoxesContainEveryPrimitiveBelow) {
+    std::mt19937_64 rng(43);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    for (const double far : {0.0, 1e4, -3e4, 2e5, 1e25}) {
+        for (const double ext : {0.5, 1e-4, 1e-30}) {
+            std::vector<Box3f> boxes(3000);
+            const Vec3 c0{far, -0.7 * far, 0.3 * far};
+            for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{ext * 100 * U(rng), ext * 100 * U(rng), ext * 100 * U(rng)}, ext);
+            boxes[3] = Box3f{};  // an empty one
+            Bvh bvh;
+            bvh.build(boxes, 0);
+            check_lane_boxes(bvh, boxes);
+        }
+    }
+}
+
+TEST(Bvh, DeepTreesKeepSmallLeaves) {
+    // Boxes of size x at x = 16^-i (down into the subnormals): the SAH peels one per level, so
+    // the tree passes kMedianDepth; and a tree halved by order from depth 2 on (median_depth).
+    // Either way no leaf (a count byte) holds more than kMaxLeafSize, and every box is found.
+    std::vector<Box3f> deep;
+    for (int i = 0; i < 37; ++i) {
+        const double x = std::pow(16.0, -i);
+        for (int j = 0; j < 40; ++j) deep.push_back(outward_box({x, x, x}, {x * 1.01, x * 1.01, x * 1.01}));
+    }
+    std::mt19937_64 rng(53);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> many(5000);
+    for (Box3f& b : many) b = random_box(rng, Vec3{10 * U(rng), 10 * U(rng), 10 * U(rng)}, 0.5);
+    for (int pass = 0; pass < 2; ++pass) {
+        const std::vector<Box3f>& boxes = pass == 0 ? deep : many;
+        BvhOptions opt;
+        if (pass == 1) opt.median_depth = 2;
+        Bvh bvh;
+        bvh.build(boxes, 0, opt);
+        check_lane_boxes(bvh, boxes);
+        for (std::size_t i = 0; i < bvh.node_count(); ++i)
+            for (int j = 0; j < BvhNode::kWidth; ++j) EXPECT_LE(bvh.node(i).count[j], bvh_knobs::kMaxLeafSize);
+        std::vector<int> seen(boxes.size());
+        bvh.traverse(RayBox(Ray{{-1e-40, -1e-40, -1e-40}, {1, 1, 1}}), 0.0, kInfinity, [&](std::uint32_t p) { return ++seen[p], true; });
+        if (pass == 0) {
+            for (int c : seen) EXPECT_EQ(c, 1);
+        }
+        for (int i = 0; i < 500 / kScale; ++i) check_traversal(bvh, boxes, stress_ray(rng, boxes, pass == 0 ? 1e-3 : 30.0), i);
+    }
+}
+
+TEST(Bvh, WideTraversalWithSubnormalAndHugeBoxes) {
+    // Boxes a few subnormals wide next to 0 (grid steps of 2^-126, far coarser than the boxes),
+    // tiny ones, and boxes at 1e30 (no float test: the double walk over the same dequantised
+    // planes).
+    for (const double scale : {1e-40, 1e-36, 1e30}) {
+        std::mt19937_64 rng(47);
+        std::uniform_real_distribution<double> U(-1.0, 1.0);
+        std::vector<Box3f> boxes(2000);
+        for (Box3f& b : boxes) b = random_box(rng, Vec3{scale * 10 * U(rng), scale * 10 * U(rng), scale * 10 * U(rng)}, scale);
+        Bvh bvh;
+        bvh.build(boxes, 0);
+        check_lane_boxes(bvh, boxes);
+        long met = 0;
+        for (int i = 0; i < 1500 / kScale; ++i) met += check_traversal(bvh, boxes, stress_ray(rng, boxes, 30.0 * scale), i);
+        EXPECT_GT(met, 300 / kScale);
+        // From far away: the widening of t is then wider than whole nodes, and only the lane
+        // mask keeps the unused lanes (inverted boxes) out.
+        for (int i = 0; i < 300 / kScale; ++i) check_traversal(bvh, boxes, stress_ray(rng, boxes, 1e7 * scale), i);
+    }
 }
 
 // ---- scenes against brute force -----------------------------------------------------------
