@@ -36,14 +36,6 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
-// Polishing a rim root (polish_rim_root): Newton steps on N evaluated at the point, each step a
-// quadratic gain (3 reach the rounding from a start within the coefficients' uncertainty), never
-// moving the root farther than this many times that uncertainty, noise_N / |N'|.
-inline constexpr int kRimPolishSteps = 3;
-inline constexpr double kRimPolishReach = 4.0;
-// ... done only for a root whose t-uncertainty (in local s) may exceed this fraction of the
-// range's largest radius: 1% of the 1e-4 r tolerance.
-inline constexpr double kRimPolishAbove = 1e-6;
 // A plane-clipped range narrower than this (in u) is also solved unclipped: restricted to it the
 // cubics keep only -log2 of it fewer digits of their derivatives (2^-24: half of them).
 inline constexpr double kUnclippedBelowWidth = 0x1p-24;
@@ -96,66 +88,18 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u, double d) { 
     return z + off;
 }
 
-// A simple root t0 of N (a rim crossing: the ray touches the rim of disc t0) located on N's
-// Bernstein coefficients is only as good as their rounding, noise_N: up to noise_N / |N'| in t.
-// Where the ray is nearly parallel to the normal planes, s = z + W / z' sweeps fast (|ds/du| up
-// to 1e6 times the hair's length was seen), and that error in u becomes a t error beyond 1e-4 r.
-// N evaluated at the point from the cubics (W = x x' + y y', D = r^2 - x^2 - y^2, N = W^2 - z'^2 D)
-// carries only the rounding of the local values, often orders of magnitude less; Newton steps on
-// it move the root to where that N vanishes, but never farther than the original's uncertainty
-// kRimPolishReach noise_N / |N'| (a step beyond it means the root is not simple at this
-// accuracy, and the original is kept).
-inline double polish_rim_root(const LocalSegment& l, const Polys& p, double t0) {
-    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative(), rp = l.r.derivative();
-    const Bernstein<1> xpp = xp.derivative(), ypp = yp.derivative(), zpp = p.zp.derivative();
-    auto n_at = [&](double t) {
-        const double x = l.x(t), y = l.y(t), r = l.r(t), dx = xp(t), dy = yp(t), dr = rp(t);
-        const double zp = p.zp(t), dzp = zpp(t);
-        const double w = x * dx + y * dy, dw = dx * dx + dy * dy + x * xpp(t) + y * ypp(t);
-        const double d = r * r - x * x - y * y, dd = 2.0 * (r * dr - x * dx - y * dy);
-        return std::pair{w * w - zp * zp * d, 2.0 * w * dw - 2.0 * zp * dzp * d - zp * zp * dd};
-    };
-    const auto [n0, dn0] = n_at(t0);
-    if (!(std::fabs(dn0) > 0.0)) return t0;  // negated: NaN keeps the original
-    const double reach = knobs::kRimPolishReach * p.noise_N / std::fabs(dn0);
-    double t = t0;
-    for (int it = 0; it < knobs::kRimPolishSteps; ++it) {
-        const auto [n, dn] = it == 0 ? std::pair{n0, dn0} : n_at(t);
-        if (n == 0.0) break;
-        const double tn = t - n / dn;
-        if (!(std::fabs(tn - t0) <= reach && tn > 0.0 && tn < 1.0)) return t0;  // negated: NaN too
-        if (tn == t) break;
-        t = tn;
-    }
-    return t;
-}
-
-// Polishes the simple interior roots of N whose t could be off by more than a small fraction of
-// the tolerance: their u-uncertainty noise_N / |N'| times |ds/du| (s' = z' + (W' z' - W z'') / z'^2)
-// above kRimPolishAbove r. Only where |z'| is small can s' be large, so the estimate itself is
-// made only there (below kPlaneClipSlope of the hair's sideways |p'|: the rays near the planes).
-template <int Cap>
-void polish_rim_roots(const LocalSegment& l, const Polys& p, RootList<Cap>& roots) {
-    const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
-    const double limit = knobs::kRimPolishAbove * std::max(l.r.max_coeff(), 0.0);
-    bool have_derivatives = false;
-    Bernstein<9> dN;
-    Bernstein<4> dW;
-    Bernstein<1> dzp;
-    for (RootSpan& r : roots) {
-        if (r.cluster || !(r.lo > 0.0 && r.lo < 1.0)) continue;
-        const double t0 = r.lo, zp = p.zp(t0);
-        if (!(std::fabs(zp) < knobs::kPlaneClipSlope * across)) continue;  // negated: NaN is left alone
-        if (!have_derivatives) {
-            dN = p.N.derivative();
-            dW = p.W.derivative();
-            dzp = p.zp.derivative();
-            have_derivatives = true;
-        }
-        const double ds = std::fabs(zp + (dW(t0) * zp - p.W(t0) * dzp(t0)) / (zp * zp));
-        const double du = knobs::kRimPolishReach * p.noise_N / std::fabs(dN(t0));
-        if (!(du * ds <= limit)) r.lo = r.hi = polish_rim_root(l, p, t0);  // negated: inf and NaN polish
-    }
+// s at a rim point (a root of N: the ray meets disc u on its rim, |W / z'| = sqrt D): there the
+// disc's point is also the end z +- sqrt D of ball u's chord, on the side of W / z'. Near the
+// normal planes (|z'| below kPlaneClipSlope of the hair's sideways |p'|) W / z' sweeps fast, and a
+// root located to noise_N / |N'| in u gives it badly (and at a near-double root of N, where the
+// ray grazes the rim of discs that turn past it, hopelessly), while the chord end moves only at
+// the hair's own rate: that form is used there.
+inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d, double across) {
+    const double zp = p.zp(u), w = p.W(u);
+    if (!(std::fabs(zp) < knobs::kPlaneClipSlope * across) || zp == 0.0 || w == 0.0 || !(d > 0.0))
+        return s_at(l, p, u, d);  // negated: NaN takes the disc's formula
+    const double sq = std::sqrt(d);
+    return l.z(u) + ((w > 0.0) == (zp > 0.0) ? sq : -sq);
 }
 
 // Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0
@@ -204,7 +148,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
-        detail::polish_rim_roots(l, p, roots);
         SmallVec<Span, 12> pieces;
         nonnegative_spans(-1.0 * p.N, roots, pieces);
         if (!pieces.empty()) {
@@ -215,16 +158,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
                                    (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm +
                                     p.W.max_abs_coeff() * zpp.max_abs_coeff());
+            const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
             for (const Span& k : pieces) {
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
-                auto consider = [&](double t, BoundaryKind kind) {
+                auto consider = [&](double t, BoundaryKind kind, bool rim_root) {
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
                     // it does not meet): it bounds nothing.
                     const double d = p.D(t);
                     if (d < -p.noise_D) return;
-                    const double s = detail::s_at(l, p, t, d);
+                    const double s = rim_root ? detail::s_at_rim(l, p, t, d, across) : detail::s_at(l, p, t, d);
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
@@ -234,17 +178,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     if (t == 1.0 && sr.b == 1.0 && p.N.c[10] < 0.0) return BoundaryKind::cap1;
                     return BoundaryKind::rim;
                 };
-                consider(k.lo, end_kind(k.lo));
-                consider(k.hi, end_kind(k.hi));
+                // Piece ends inside the range are roots of N (or edges of a cluster where N ~ 0):
+                // rim points. At the range's ends the piece may go on: there s is the disc's.
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0);
                 if (k.hi > k.lo) {
                     RootList<16> ext;
                     find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,
                                ::hairline::knobs::kExtremumTolerance / width);
                     for (const RootSpan& r : ext) {
-                        consider(r.lo, BoundaryKind::fold);
+                        consider(r.lo, BoundaryKind::fold, false);
                         if (r.cluster) {
-                            consider(0.5 * (r.lo + r.hi), BoundaryKind::fold);
-                            consider(r.hi, BoundaryKind::fold);
+                            consider(0.5 * (r.lo + r.hi), BoundaryKind::fold, false);
+                            consider(r.hi, BoundaryKind::fold, false);
                         }
                     }
                 }
@@ -255,6 +201,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 !(hi.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
                 out.push_back({lo, hi});
             }
+        }
+        // Clusters of N's roots no piece covers (see round::range_intervals): a disc proven to
+        // hold the ray's point in its plane by N evaluated at the point gives that point.
+        for (const RootSpan& r : roots) {
+            if (!r.cluster) continue;
+            bool covered = false;
+            for (const Span& k : pieces) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
+            if (covered) continue;
+            const double t = closest_approach_in(l, r.lo, r.hi);
+            const double x = l.x(t), y = l.y(t), rr = l.r(t), zp = p.zp(t);
+            const double w = x * l.x.derivative()(t) + y * l.y.derivative()(t), d = rr * rr - x * x - y * y;
+            if (!(rr > 0.0 && d >= 0.0 && zp != 0.0 && w * w - zp * zp * d <= 0.0)) continue;  // negated: NaN too
+            const double s = l.z(t) + w / zp;
+            const Boundary b{s, sr.u_of(t), BoundaryKind::rim};
+            out.push_back({b, b});
         }
     }
 
@@ -394,6 +355,7 @@ void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.count;
     for (const SubRange& r : ranges) range_intervals(r, caps, out);
+    append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 
@@ -412,6 +374,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges, caps);
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -425,6 +388,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges, caps);
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -442,7 +406,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
         const double xp = p.l.x.derivative()(u), yp = p.l.y.derivative()(u), zp = p.l.z.derivative()(u);
         const double w = x * xp + y * yp, d = r * r - x * x - y * y;
-        if (zp != 0.0 && w * w - zp * zp * d <= 0.0) {
+        if (zp != 0.0 && r > 0.0 && w * w - zp * zp * d <= 0.0) {  // r = 0: see round::any_hit
             const double s = z + w / zp;
             if (s >= p.f.smin && s <= p.f.smax) return true;
         }
@@ -459,7 +423,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
             for (int k = 0; k <= 10; ++k) {
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;
-                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp) {
+                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp && r.l.r(t) > 0.0) {
                     const double s = detail::s_at(r.l, polys, t, polys.D(t));
                     if (s >= p.f.smin && s <= p.f.smax) return true;
                 }
@@ -467,6 +431,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
         }
         range_intervals(r, caps, iv);
     }
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
 }

@@ -7,6 +7,7 @@
 #include "hairline/disc.hpp"
 #include "hairline/intervals.hpp"
 #include "hairline/parallel.hpp"
+#include "hairline/predicates.hpp"
 #include "hairline/ray_frame.hpp"
 #include "hairline/round.hpp"
 #include "hairline/sampling.hpp"

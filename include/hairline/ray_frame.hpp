@@ -12,6 +12,7 @@
 
 #include "hairline/bernstein.hpp"
 #include "hairline/intervals.hpp"
+#include "hairline/predicates.hpp"
 #include "hairline/segment.hpp"
 #include "hairline/vec.hpp"
 
@@ -115,6 +116,9 @@ inline constexpr double kMinRangeWidth = 0x1p-36;
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.
 inline constexpr int kWitnessSteps = 2;
+// Newton steps of closest_approach_in inside a cluster (a u-range narrower than 2^-40 of the
+// segment): the distance is nearly quadratic there, so a handful converge to rounding.
+inline constexpr int kClusterWitnessSteps = 6;
 // seam_gap in ulps of the frame's extent: the s of a seam is computed from two restrictions of the
 // cubics (a handful of roundings each) and a root refined to ~1e-13 in u, which moves s by far
 // less than 1e-13 of the extent unless the chord is nearly tangent there; 1024 ulps (2e-13 of
@@ -233,6 +237,21 @@ inline Prepared prepare(const Segment& seg, const Ray& ray) {
     return p;
 }
 
+// Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
+// of radius 0 are that point): appended as point intervals in the frame's local s, decided by the
+// exact predicate, since in the frame the tip is only within rounding of the ray (and a ray that
+// misses it by 1e-17 must not touch it). The solvers' own roots never report such a touch: a
+// zero radius gives D <= 0 around it, with equality at most in the rounding.
+template <int Cap>
+void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, IntervalList<Cap>& out) {
+    for (const int k : {0, 3}) {
+        if (seg.r[k] != 0.0 || !exact::on_ray_line(seg.p[k], ray)) continue;
+        const double s = dot(seg.p[k] - f.o, f.e3) - f.s0;
+        const double u = k == 0 ? 0.0 : 1.0;
+        out.push_back({{s, u, BoundaryKind::ball}, {s, u, BoundaryKind::ball}});
+    }
+}
+
 // The Hit at an interval end b (b.s in ray t, as append_intervals gives it) on this segment, made
 // by the solid's make_hit in the segment's own frame.
 template <class MakeHit>
@@ -268,6 +287,24 @@ inline double closest_approach_guess(const LocalSegment& l) {
         const double w = x * dx + y * dy, dw = dx * dx + dy * dy + x * xpp(u) + y * ypp(u);
         const double un = u - w / dw;
         if (!(un >= 0.0 && un <= 1.0)) break;  // also NaN (dw = 0)
+        u = un;
+    }
+    return u;
+}
+
+// The t in [a, b] (a sub-range's own parameter) where the hair passes nearest the ray as seen along
+// it: Newton steps on W = x x' + y y' from the middle, kept in [a, b]. For witnesses inside a
+// cluster of roots, where the polynomials' coefficients cannot tell the sign (see
+// round::range_intervals): only a guess, its use is checked by a pointwise evaluation.
+inline double closest_approach_in(const LocalSegment& l, double a, double b) {
+    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative();
+    const Bernstein<1> xpp = xp.derivative(), ypp = yp.derivative();
+    double u = 0.5 * (a + b);
+    for (int it = 0; it < knobs::kClusterWitnessSteps; ++it) {
+        const double x = l.x(u), y = l.y(u), dx = xp(u), dy = yp(u);
+        const double w = x * dx + y * dy, dw = dx * dx + dy * dy + x * xpp(u) + y * ypp(u);
+        const double un = std::clamp(u - w / dw, a, b);
+        if (!(un == un) || un == u) break;  // NaN (dw = 0) or converged
         u = un;
     }
     return u;

@@ -138,6 +138,22 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
         });
         out.push_back({lo, hi});
     }
+    // A cluster of D's roots that no piece covers: D within its noise there, of either sign. Where
+    // the radius is below what that noise resolves (next to a zero-radius tip, r ~ 1e-14) the
+    // balls there can still meet the ray; a ball proven to by D evaluated at the point, from the
+    // cubics' values (rounded only as the local coordinates are), gives its chord.
+    for (const RootSpan& r : roots) {
+        if (!r.cluster) continue;
+        bool covered = false;
+        for (const Span& k : pieces) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
+        if (covered) continue;
+        const double t = closest_approach_in(l, r.lo, r.hi);
+        const double x = l.x(t), y = l.y(t), rr = l.r(t);
+        const double d = rr * rr - x * x - y * y;
+        if (!(rr > 0.0 && d >= 0.0)) continue;  // negated: NaN is no witness
+        const double sq = std::sqrt(d), z = l.z(t);
+        out.push_back({{z - sq, sr.u_of(t), BoundaryKind::ball}, {z + sq, sr.u_of(t), BoundaryKind::ball}});
+    }
 }
 
 inline Intervals intervals(const Ranges& ranges, bool need_hi = true) {
@@ -176,6 +192,7 @@ void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, Inte
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.count;
     for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
+    append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 
@@ -194,7 +211,8 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     candidate_ranges(p.l, p.f, ranges);
     // Where every interval starts at or after smin (the ray starts outside: primary and shadow
     // rays), the first crossing is the smallest entry and no exit needs solving for.
-    const Intervals entries = intervals(ranges, false);
+    Intervals entries = intervals(ranges, false);
+    append_tip_touches(seg, ray, p.f, entries);
     if (entries.empty()) return std::nullopt;
     const Interval* first = &entries[0];
     for (const Interval& iv : entries)
@@ -204,6 +222,7 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
         return make_hit(p.l, p.f, first->lo, true);
     }
     Intervals iv = intervals(ranges);
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -217,6 +236,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges);
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -230,9 +250,11 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
     {
         // A witness near the closest approach ends the search before any polynomial is built:
         // D(u) >= 0 puts the ray point s = z(u) inside ball u.
+        // A zero radius is no witness: whether such a point is on the ray is a question of
+        // rounding (append_tip_touches answers it exactly for the end tips).
         const double u = closest_approach_guess(p.l);
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
-        if (r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
+        if (r > 0.0 && r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
     }
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -247,10 +269,11 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
             if (polys.D.c[k] < 0.0) continue;
             const double t = k / 6.0;
             const double z = r.l.z(t);
-            if (z >= p.f.smin && z <= p.f.smax && polys.D(t) >= 0.0) return true;
+            if (z >= p.f.smin && z <= p.f.smax && r.l.r(t) > 0.0 && polys.D(t) >= 0.0) return true;
         }
         range_intervals(r, iv);
     }
+    append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, true);
 }

@@ -56,10 +56,10 @@ TEST(Disc, NearPerpendicularRaysWithAndWithoutTheUnclippedSolve) {
 }
 
 // A ray nearly parallel to the normal planes around u = 0.3333, whose exit is the rim of disc
-// u = 0.33334203435671 where |ds/du| ~ 1e6: N's rounded coefficients alone put that root 8e-11
-// off in u (t 8.5e-5 early); polished on N evaluated at the point it is exact (the value is the
-// exact rational reference's, tests/python/test_exact.py random_near_plane_rim_exit).
-TEST(Disc, RimRootsWhereTheDiscsSweepFastArePolished) {
+// u = 0.33334203435671 where |ds/du| ~ 1e6: N's rounded coefficients put that root 8e-11 off in u,
+// and s = z + W/z' there was 8.5e-5 early; the ball-chord form of the rim point (s_at_rim) is
+// exact (the value is the exact rational reference's, test_exact.py random_near_plane_rim_exit).
+TEST(Disc, RimPointsWhereTheDiscsSweepFastAreExact) {
     const Segment s{{Vec3{0.0, 6.103515625e-05, 0.0}, Vec3{0, 0, 1.0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}},
                     {0.296875, 0.1875, 0.25, 0.25}};
     const Ray ray{{-0.3, 0.5000149011611938, -0.36054687500000004}, {0.3, -0.5, 0.8}};
@@ -67,7 +67,18 @@ TEST(Disc, RimRootsWhereTheDiscsSweepFastArePolished) {
     ASSERT_EQ(all.size(), 2);
     EXPECT_NEAR(all[0].t, 0.4979253076229163, 1e-12);
     EXPECT_NEAR(all[1].t, 1.2425620949147338, 1e-9);
-    EXPECT_NEAR(all[1].u, 0.3333420343567126, 1e-12);
+    EXPECT_NEAR(all[1].u, 0.3333420343567126, 1e-9);
+}
+
+// The ray runs along a segment that lies on it (P0 = P1 and P3 within 1e-5 of the ray): it
+// passes within 1e-5 of the plane of disc 2/3, parallel to it, and N has a near-double root
+// there; the exit is that disc's chord end, t = 1 + 0.44444 + 0.25 (reference: 1.6944444444268862).
+TEST(Disc, RayAlongTheSegmentLeavesAtTheTurningDisc) {
+    const Segment s{{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 0, 1e-5}}, {0.25, 0.25, 0.25, 0.25}};
+    const Ray ray{{-1, 0, 0}, {1, 0, 0}};
+    const Crossings all = disc::all_crossings(s, ray);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[1].t, 1.6944444444268862, 1e-9);
 }
 
 TEST(Disc, OpenCapsLetTheRayIntoTheTube) {

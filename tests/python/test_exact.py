@@ -460,31 +460,16 @@ REGRESSIONS = {
          -0.5617424530526607, 0.4613894198211423, 0.68670606500561, INF]),
     # found by strategy "random" (P2 == P3, but the trouble is elsewhere): the exit is a rim point at
     # u = 0.33334 where the ray is nearly parallel to the normal planes and |ds/du| ~ 1e6; N's
-    # rounded coefficients placed that root 8e-11 off in u, 8.5e-5 early in t (tolerance 3e-5).
-    # Fixed by polishing such roots on N evaluated at the point (disc.hpp polish_rim_root).
+    # rounded coefficients placed that root 8e-11 off in u, and z + W/z' there was 8.5e-5 early in
+    # t (tolerance 3e-5). Fixed by taking rim points as ball-chord ends near the planes (s_at_rim).
     "random_near_plane_rim_exit": (
         [[0.0, 6.103515625e-05, 0.0, 0.296875], [0.0, 0.0, 1.0, 0.1875],
          [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
         [-0.3, 0.5000149011611938, -0.36054687500000004, 0.0, 0.3, -0.5, 0.8, INF]),
-}
-
-
-
-
-# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
-# do not reach them): two rays that pass (or not) exactly through a zero-radius tip, decided by
-# the frame's rounding, and a thick disc-solid segment whose discs turn through a right angle
-# within 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
-# fixed, and the case then moves to REGRESSIONS.
-KNOWN_FAILURES = {
-    # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
-    # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
-    # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
-    # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
-    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P0, and the ray passes ~1e-17 from
-    # P0 in exact arithmetic): in the ray frame P0 rounds onto the ray, D(0) = 0 exactly, and any
-    # hit reports the touch. The mirror image of the case above: which side of a zero-radius tip
-    # the ray passes is decided by the frame's rounding, with no radius to give slack.
+    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P0, and the ray passes ~3e-17 from
+    # P0 in exact arithmetic): in the ray frame P0 rounded onto the ray (D(0) = 0 exactly) and any
+    # hit took that as a witness. Zero-radius points are no witnesses now; the exact predicate
+    # exact::touches_zero_radius_tip decides (predicates.hpp).
     "near_zero_radius_tip": (
         [[0.0, 0.9968835837178536, 0.0, 0.0], [0.3789041794416692, 0.0, -0.9037682135577958, 0.0],
          [0.0, 0.9968835837178536, -0.32398931278530163, 0.08163928226809576],
@@ -494,6 +479,37 @@ KNOWN_FAILURES = {
     "touch_zero_radius_tip": (
         [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.25]],
         [0.0, -2.1213203435596424, -2.1213203435596424, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM: a zero-radius P0 at the origin exactly on
+    # the ray (t = 3), the same touch with a curved, tapered segment.
+    "tapered_tip_on_ray": (
+        [[0.0, 0.0, 0.0, 0.0], [0.35803648947468614, -0.28075466113304415, -0.40406521780133653, 0.0],
+         [0.08458541046531676, -0.30508043640120064, 0.9852932690557576, 0.005519508495370852],
+         [-0.6159852746404847, 0.8421245958155303, 0.0, 0.05]],
+        [1.8040492835078559, 1.5782307706256335, 1.8040492835078559, 0.0,
+         -0.6013497611692853, -0.5260769235418778, -0.6013497611692853, INF]),
+    # found by strategy "degenerate" in the full suite's derandomized run (P0 of radius 0 at
+    # (0, 0, 0.75); P1 = P2 = P3 of radius 0.25: a cone whose apex the ray passes within ~5e-17,
+    # inside it for a t-length of ~5e-17): the shrunk solid meets the ray there, but the ray frame
+    # rounds the apex by 1e-16 and D's coefficients cannot tell its sign; any hit found a witness,
+    # first and all crossings reported nothing. Fixed by witnesses inside uncovered clusters of
+    # roots (round::range_intervals, disc::range_intervals_clipped).
+    "cone_apex_graze": (
+        [[0.0, 0.0, 0.75, 0.0], [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
+        [-0.22499999999999998, 0.375, 0.1499999999999999, 0.0, 0.3, -0.5, 0.8, INF]),
+}
+
+
+
+
+# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
+# do not reach them): a thick disc-solid segment whose discs turn through a right angle within
+# 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
+# fixed, and the case then moves to REGRESSIONS.
+KNOWN_FAILURES = {
+    # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
+    # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
+    # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
+    # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
