@@ -502,14 +502,28 @@ REGRESSIONS = {
 
 
 # Failures still open (found by exploring the strategies; with CI set the examples are fixed and
-# do not reach them): a thick disc-solid segment whose discs turn through a right angle within
-# 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
+# do not reach them): a ray within the coordinates' rounding of a zero-radius tip, and a thick
+# disc-solid segment whose discs turn through a right angle within 1e-8 in u next to a near-zero
+# end tangent. xfail without strict: an XPASS means it is
 # fixed, and the case then moves to REGRESSIONS.
 KNOWN_FAILURES = {
     # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
     # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
     # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
     # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
+    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P3; the ray passes within the
+    # rounding of P3): the witness inside the uncovered cluster of D's roots at u = 1 - 2e-16, where
+    # r(u) ~ 1e-17 is below the rounding of the local coordinates, says the ball there meets the
+    # ray, and every query reports a touch at t = 3 that no solid has. The other side of
+    # cone_apex_graze: near a zero-radius tip, features thinner than the coordinates' rounding
+    # are decided by that rounding, either way.
+    "witness_at_rounding_radius": (
+        [[0.0, 0.55, 0.07261576226521194, 0.21877966208958444],
+         [0.8253982474463295, 0.0, 0.6758032098856082, 0.1881070248021844],
+         [-0.0973001765549435, 0.41474242466237166, 0.5500795939014895, 0.03741341773319536],
+         [-0.23148737539357955, 0.8, 0.3116254605558766, 0.0]],
+        [-0.23148737539357955, 3.599481242042179, -0.7667551658715359, 0.0,
+         0.0, -0.9331604140140597, 0.3594602088091375, INF]),
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
