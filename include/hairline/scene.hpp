@@ -25,10 +25,11 @@
 // Storage: the segments exactly as given: in float (64 bytes each) when every value is a float
 // exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
 // control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
-// the whole exactness budget), the strand index per segment, 112 bytes per strand (with its end segments' capsules), and the
-// BVH: 32-byte nodes over one or two references per segment (its halves, when that tightens the
-// boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment index)
-// that rejects most segments before the solver. straight.hair: 197 bytes per segment (binary BVH).
+// the whole exactness budget), the strand index per segment, 112 bytes per strand (with its end
+// segments' capsules), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised child boxes) over
+// one or two references per segment (its halves, when that tightens the boxes), each reference a
+// 32-byte capsule in leaf order (float chord ends, reach, segment index) that rejects most
+// segments before the solver. straight.hair: 163 bytes per segment.
 #pragma once
 
 #include <algorithm>
