@@ -204,19 +204,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
         // Clusters of N's roots no piece covers (see round::range_intervals): a disc proven to
         // hold the ray's point in its plane by N evaluated at the point gives that point.
-        for (const RootSpan& r : roots) {
-            if (!r.cluster) continue;
-            bool covered = false;
-            for (const Span& k : pieces) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
-            if (covered) continue;
-            const double t = closest_approach_in(l, r.lo, r.hi);
+        at_uncovered_clusters(l, roots, pieces, [&](double t) {
             const double x = l.x(t), y = l.y(t), rr = l.r(t), zp = p.zp(t);
             const double w = x * l.x.derivative()(t) + y * l.y.derivative()(t), d = rr * rr - x * x - y * y;
-            if (!(rr > 0.0 && d >= 0.0 && zp != 0.0 && w * w - zp * zp * d <= 0.0)) continue;  // negated: NaN too
-            const double s = l.z(t) + w / zp;
-            const Boundary b{s, sr.u_of(t), BoundaryKind::rim};
+            if (!(rr > 0.0 && d >= 0.0 && zp != 0.0 && w * w - zp * zp * d <= 0.0)) return;  // negated: NaN too
+            const Boundary b{l.z(t) + w / zp, sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
-        }
+        });
     }
 
     // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.

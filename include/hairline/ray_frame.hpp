@@ -310,6 +310,19 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
     return u;
 }
 
+// Calls witness(t) at the closest approach inside every cluster of roots that none of the spans
+// covers (the solvers' witnesses where coefficients cannot tell the sign; see round.hpp).
+template <int RootCap, int SpanCap, class Witness>
+void at_uncovered_clusters(const LocalSegment& l, const RootList<RootCap>& roots, const SmallVec<Span, SpanCap>& spans,
+                           Witness&& witness) {
+    for (const RootSpan& r : roots) {
+        if (!r.cluster) continue;
+        bool covered = false;
+        for (const Span& k : spans) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
+        if (!covered) witness(closest_approach_in(l, r.lo, r.hi));
+    }
+}
+
 // A usable unit tangent at u: p'(u), or where it vanishes (a cusp, or P0 == P1 at an end) p''(u),
 // or as a last resort the chord; (0, 0, 0) only for a segment that is a single point.
 inline Vec3 unit_tangent(const LocalSegment& l, double u) {

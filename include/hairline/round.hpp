@@ -142,18 +142,13 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
     // the radius is below what that noise resolves (next to a zero-radius tip, r ~ 1e-14) the
     // balls there can still meet the ray; a ball proven to by D evaluated at the point, from the
     // cubics' values (rounded only as the local coordinates are), gives its chord.
-    for (const RootSpan& r : roots) {
-        if (!r.cluster) continue;
-        bool covered = false;
-        for (const Span& k : pieces) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
-        if (covered) continue;
-        const double t = closest_approach_in(l, r.lo, r.hi);
+    at_uncovered_clusters(l, roots, pieces, [&](double t) {
         const double x = l.x(t), y = l.y(t), rr = l.r(t);
         const double d = rr * rr - x * x - y * y;
-        if (!(rr > 0.0 && d >= 0.0)) continue;  // negated: NaN is no witness
+        if (!(rr > 0.0 && d >= 0.0)) return;  // negated: NaN is no witness
         const double sq = std::sqrt(d), z = l.z(t);
         out.push_back({{z - sq, sr.u_of(t), BoundaryKind::ball}, {z + sq, sr.u_of(t), BoundaryKind::ball}});
-    }
+    });
 }
 
 inline Intervals intervals(const Ranges& ranges, bool need_hi = true) {
