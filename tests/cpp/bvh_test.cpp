@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -432,6 +433,26 @@ TEST(Bvh, TraversalFindsEveryBoxTheRayMeets) {
     }
 }
 
+// Builds the tree over boxes once per thread count and expects them identical, byte for byte
+// (nodes, references, memory); returns them in that order.
+static std::vector<Bvh> expect_same_trees(const std::vector<Box3f>& boxes, std::initializer_list<int> threads) {
+    std::vector<Bvh> trees;
+    for (const int t : threads) {
+        trees.emplace_back();
+        trees.back().build(boxes, t);
+    }
+    const Bvh& a = trees.front();
+    for (const Bvh& b : trees) {
+        EXPECT_EQ(a.node_count(), b.node_count());
+        if (a.node_count() == b.node_count()) {
+            EXPECT_EQ(std::memcmp(&a.node(0), &b.node(0), a.node_count() * sizeof(BvhNode)), 0);
+        }
+        EXPECT_EQ(a.refs(), b.refs());
+        EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
+    }
+    return trees;
+}
+
 TEST(Bvh, ShapeDoesNotDependOnThreads) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -440,16 +461,7 @@ TEST(Bvh, ShapeDoesNotDependOnThreads) {
         const Vec3 c{100 * U(rng), 100 * U(rng), U(rng)};
         b = outward_box(c - Vec3{0.1, 0.1, 0.1}, c + Vec3{0.1, 0.2, 0.3});
     }
-    Bvh a, b, c;
-    a.build(boxes, 1);
-    b.build(boxes, 0);
-    c.build(boxes, 3);
-    ASSERT_EQ(a.node_count(), b.node_count());
-    ASSERT_EQ(a.node_count(), c.node_count());
-    EXPECT_EQ(std::memcmp(&a.node(0), &b.node(0), a.node_count() * sizeof(BvhNode)), 0);
-    EXPECT_EQ(std::memcmp(&a.node(0), &c.node(0), a.node_count() * sizeof(BvhNode)), 0);
-    EXPECT_EQ(a.refs(), b.refs());
-    EXPECT_EQ(a.refs(), c.refs());
+    expect_same_trees(boxes, {1, 0, 3});
 }
 
 TEST(Bvh, DegenerateInputs) {
@@ -691,16 +703,8 @@ TEST(Bvh, WideTreeAndVisitsDoNotDependOnThreads) {
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     std::vector<Box3f> boxes(80000);  // above the parallel build and binning thresholds
     for (Box3f& b : boxes) b = random_box(rng, Vec3{50 * U(rng), 50 * U(rng), 5 * U(rng)}, 0.3);
-    Bvh a, b, c;
-    a.build(boxes, 1);
-    b.build(boxes, 2);
-    c.build(boxes, 4);
-    ASSERT_EQ(a.node_count(), b.node_count());
-    ASSERT_EQ(a.node_count(), c.node_count());
-    EXPECT_EQ(std::memcmp(&a.node(0), &b.node(0), a.node_count() * sizeof(BvhNode)), 0);
-    EXPECT_EQ(std::memcmp(&a.node(0), &c.node(0), a.node_count() * sizeof(BvhNode)), 0);
-    EXPECT_EQ(a.refs(), c.refs());
-    EXPECT_EQ(a.memory_bytes(), c.memory_bytes());
+    const std::vector<Bvh> trees = expect_same_trees(boxes, {1, 2, 4});
+    const Bvh &a = trees[0], &c = trees[2];
     for (int i = 0; i < 200; ++i) {
         const Ray r = stress_ray(rng, boxes, 60.0);
         const RayBox rb(r);
