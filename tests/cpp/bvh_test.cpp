@@ -597,13 +597,19 @@ long check_traversal(const Bvh& bvh, const std::vector<Box3f>& boxes, const Ray&
     return met;
 }
 
+// n random boxes of size up to `size` with centres in [-spread, spread]^3.
+std::vector<Box3f> scattered_boxes(std::mt19937_64& rng, std::size_t n, double spread, double size) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(n);
+    for (Box3f& b : boxes) b = random_box(rng, Vec3{spread * U(rng), spread * U(rng), spread * U(rng)}, size);
+    return boxes;
+}
+
 }  // namespace
 
 TEST(Bvh, WideTraversalFindsGrazedBoxesZeroDirectionsAndPlaneOrigins) {
     std::mt19937_64 rng(17);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    std::vector<Box3f> boxes(4000);
-    for (Box3f& b : boxes) b = random_box(rng, Vec3{10 * U(rng), 10 * U(rng), 10 * U(rng)}, 0.5);
+    const std::vector<Box3f> boxes = scattered_boxes(rng, 4000, 10.0, 0.5);
     Bvh bvh;
     bvh.build(boxes, 0);
     long met = 0;
@@ -630,9 +636,7 @@ TEST(Bvh, WideTraversalFarFromTheOriginWithTinyBoxes) {
 
 TEST(Bvh, WideTraversalOutsideTheFloatRangeFallsBackToDouble) {
     std::mt19937_64 rng(29);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    std::vector<Box3f> boxes(2000);
-    for (Box3f& b : boxes) b = random_box(rng, Vec3{10 * U(rng), 10 * U(rng), 10 * U(rng)}, 0.5);
+    std::vector<Box3f> boxes = scattered_boxes(rng, 2000, 10.0, 0.5);
     Bvh bvh;
     bvh.build(boxes, 0);
     // Rays the float test cannot bound: a tiny (not 0) direction component (|1/d| > 2^60), a huge
