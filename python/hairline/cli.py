@@ -151,6 +151,24 @@ def _atomic_write(path: str, write) -> None:
         raise
 
 
+def save_result(path: str, query: str, res, first_columns, all_fields) -> None:
+    """Writes a query's result to path, never half-written: "first" as an (N, k) float64 .npy of
+    first_columns(res) (k columns of length N), "any" as a bool (N,) .npy, "all" as an .npz of the
+    named fields of res. Shared by `hairline intersect` and `hairline trace`."""
+    if query == "first":
+        cols = first_columns(res)
+        out = np.empty((len(res), len(cols)), dtype=np.float64)
+        for k, c in enumerate(cols):
+            out[:, k] = c
+        _atomic_write(path, lambda f: np.save(f, out))
+    elif query == "any":
+        out = np.asarray(res, dtype=bool)
+        _atomic_write(path, lambda f: np.save(f, out))
+    else:
+        arrays = {name: getattr(res, name) for name in all_fields}
+        _atomic_write(path, lambda f: np.savez(f, **arrays))
+
+
 def _intersect(args) -> int:
     from . import intersect_pairs
 
@@ -174,22 +192,9 @@ def _intersect(args) -> int:
             msg = f"{args.rays}: {msg}"
         raise CliError(msg) from None
 
-    if args.query == "first":
-        n = len(res)
-        out = np.empty((n, 4), dtype=np.float64)
-        out[:, 0] = res.t
-        out[:, 1] = res.u
-        out[:, 2] = np.arange(n, dtype=np.float64)
-        out[:, 3] = np.isfinite(res.t)
-        _atomic_write(args.output, lambda f: np.save(f, out))
-    elif args.query == "any":
-        out = np.asarray(res, dtype=bool)
-        _atomic_write(args.output, lambda f: np.save(f, out))
-    else:
-        arrays = dict(
-            offsets=res.offsets, t=res.t, u=res.u, v=res.v, normal=res.normal, entering=res.entering
-        )
-        _atomic_write(args.output, lambda f: np.savez(f, **arrays))
+    save_result(args.output, args.query, res,
+                first_columns=lambda r: [r.t, r.u, np.arange(len(r)), np.isfinite(r.t)],
+                all_fields=("offsets", "t", "u", "v", "normal", "entering"))
     return 0
 
 

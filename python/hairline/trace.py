@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from .cli import EXIT_ERROR, CliError, _atomic_write, _load_npy, _Parser, add_query_options
+from .cli import EXIT_ERROR, CliError, _load_npy, _Parser, add_query_options, save_result
 
 _EPILOG = """\
 SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
@@ -99,29 +99,9 @@ def main(argv: list[str]) -> int:
     except ValueError as e:  # shapes, dtypes and the first bad row ("rays[12]: ...")
         raise CliError(_name_file(str(e), args.rays)) from None
 
-    if args.query == "first":
-        out = np.empty((len(res), 5), dtype=np.float64)
-        out[:, 0] = res.t
-        out[:, 1] = res.u
-        out[:, 2] = res.segment
-        out[:, 3] = res.strand
-        out[:, 4] = np.isfinite(res.t)
-        _atomic_write(args.output, lambda f: np.save(f, out))
-    elif args.query == "any":
-        out = np.asarray(res, dtype=bool)
-        _atomic_write(args.output, lambda f: np.save(f, out))
-    else:
-        arrays = dict(
-            offsets=res.offsets,
-            t=res.t,
-            u=res.u,
-            v=res.v,
-            segment=res.segment,
-            strand=res.strand,
-            normal=res.normal,
-            entering=res.entering,
-        )
-        _atomic_write(args.output, lambda f: np.savez(f, **arrays))
+    save_result(args.output, args.query, res,
+                first_columns=lambda r: [r.t, r.u, r.segment, r.strand, np.isfinite(r.t)],
+                all_fields=("offsets", "t", "u", "v", "segment", "strand", "normal", "entering"))
     return 0
 
 
