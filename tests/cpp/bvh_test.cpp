@@ -350,6 +350,13 @@ Segment straight_piece(double x0, double x1, double r) {
     return {{Vec3{x0, 0, 0}, Vec3{x0 + (x1 - x0) / 3, 0, 0}, Vec3{x0 + 2 * (x1 - x0) / 3, 0, 0}, Vec3{x1, 0, 0}}, {r, r, r, r}};
 }
 
+// A straight strand along x from 0 to n, one unit piece per segment, radius r.
+std::vector<Segment> straight_strand(int n, double r) {
+    std::vector<Segment> segs;
+    for (int k = 0; k < n; ++k) segs.push_back(straight_piece(k, k + 1, r));
+    return segs;
+}
+
 }  // namespace
 
 // ---- BVH ----------------------------------------------------------------------------------
@@ -975,8 +982,7 @@ TEST(Scene, RealHairFileAgreesWithBruteForce) {
 // ---- known answers ------------------------------------------------------------------------
 
 TEST(Scene, RayAlongAStraightStrandHasOneEntryAndOneExit) {
-    std::vector<Segment> segs;
-    for (int k = 0; k < 6; ++k) segs.push_back(straight_piece(k, k + 1, 0.1));
+    const std::vector<Segment> segs = straight_strand(6, 0.1);
     for (const Config& cfg : kConfigs) {
         SCOPED_TRACE(cfg.name);
         const Scene sc(segs, std::vector<std::int32_t>(6, 3), cfg.solid, cfg.caps);
@@ -1011,8 +1017,7 @@ TEST(Scene, RayAlongAStraightStrandHasOneEntryAndOneExit) {
 }
 
 TEST(Scene, SecondaryRayFromTheSurfaceGetsTheExit) {
-    std::vector<Segment> segs;
-    for (int k = 0; k < 4; ++k) segs.push_back(straight_piece(k, k + 1, 0.1));
+    const std::vector<Segment> segs = straight_strand(4, 0.1);
     for (const Config& cfg : kConfigs) {
         SCOPED_TRACE(cfg.name);
         const Scene sc(segs, std::vector<std::int32_t>(4, 0), cfg.solid, cfg.caps);
