@@ -76,6 +76,12 @@ inline constexpr std::size_t kParallelBuildMin = 4096;
 // Nodes with at least this many primitives bin them in parallel chunks of kBinChunk.
 inline constexpr std::size_t kParallelBinMin = 65536;
 inline constexpr std::size_t kBinChunk = 16384;
+// Ranges of at least this many primitives are binned into two sets of bins (see bin_range).
+inline constexpr std::uint32_t kTwoBinSetsMin = 256;
+// The collapse into wide nodes hands binary subtrees of at most this many nodes to parallel tasks
+// (the part above them is collapsed first, serially): a few hundred tasks on a big tree, each big
+// enough that its buffer and the final copy cost little next to its work.
+inline constexpr std::uint32_t kCollapseTaskNodes = 4096;
 // Relative widening of a slab test's t-range: (b - o) * (1 / d) has at most three roundings, each
 // a relative error of DBL_EPSILON / 2, so 4 DBL_EPSILON covers them with room to spare.
 inline constexpr double kSlabSlack = 4.0 * DBL_EPSILON;
@@ -763,12 +769,15 @@ private:
 private:
     // A bin: raw floats (no default member initialisers), so that the bins can be left
     // uninitialised and only those in use reset: clearing all of them for every node costs more
-    // than binning the small nodes.
+    // than binning the small nodes. Four lanes per corner (the fourth unused) so that a box grows
+    // by one SIMD min and max; x = a < b ? a : b and its mirror are exactly what _mm_min_ps and
+    // _mm_max_ps compute, NaN included, so both paths give the same bins.
     struct Bin {
-        float lo[3], hi[3];
+        alignas(16) float lo[4];
+        alignas(16) float hi[4];
         std::uint32_t count;
         void clear() {
-            for (int k = 0; k < 3; ++k) {
+            for (int k = 0; k < 4; ++k) {
                 lo[k] = std::numeric_limits<float>::infinity();
                 hi[k] = -std::numeric_limits<float>::infinity();
             }
@@ -779,6 +788,10 @@ private:
                 lo[k] = blo[k] < lo[k] ? blo[k] : lo[k];
                 hi[k] = bhi[k] > hi[k] ? bhi[k] : hi[k];
             }
+        }
+        void merge(const Bin& o) {
+            grow(o.lo, o.hi);
+            count += o.count;
         }
         float half_area() const {
             if (!(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2])) return 0.0f;
@@ -831,9 +844,14 @@ private:
 
         explicit Builder(BvhOptions o) : opt(o) {}
 
+        // The bin of centroid coordinate c: clamped in float before truncation (the same in the
+        // SIMD binning), so that a NaN (an infinite extent gives scale 0 and inf * 0) lands in 0.
         static int bin_of(float c, float lo, float scale, int nb) {
-            const int i = static_cast<int>((c - lo) * scale);
-            return std::clamp(i, 0, nb - 1);
+            float f = (c - lo) * scale;
+            f = f > 0.0f ? f : 0.0f;
+            const float top = static_cast<float>(nb - 1);
+            f = f < top ? f : top;
+            return static_cast<int>(f);
         }
 
         void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box3f& box) {
@@ -844,17 +862,99 @@ private:
             nd.count = end - begin;
         }
 
+        // Bins prims[begin, end) into `bins`. Two sets of bins take alternate primitives and are
+        // merged at the end: neighbouring primitives often land in the same bin, and one set
+        // would chain each update on the previous one's store.
         void bin_range(std::uint32_t begin, std::uint32_t end, const Box3f& cbox, const float* scale, int nb,
                        Bins& bins) const {
+            // (Only for ranges big enough to repay resetting and merging a second set.)
+            Bins second;
+            const bool two = end - begin >= bvh_knobs::kTwoBinSetsMin;
+            if (two) second.reset(nb);
+            Bins* set[2] = {&bins, two ? &second : &bins};
+#if defined(__SSE2__) || defined(_M_X64)
+            const __m128 lo4 = _mm_setr_ps(cbox.lo[0], cbox.lo[1], cbox.lo[2], 0.0f);
+            const __m128 sc4 = _mm_setr_ps(scale[0], scale[1], scale[2], 0.0f);
+            const __m128 top4 = _mm_set1_ps(static_cast<float>(nb - 1)), zero = _mm_setzero_ps();
             for (std::uint32_t i = begin; i < end; ++i) {
                 const Prim& p = prims[i];
-                const float* c = p.c;
+                // Unaligned four-lane loads of the three-float fields: the fourth lane is the
+                // next field of the same Prim (never past it), and unused.
+                const __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(p.c), lo4), sc4);
+                alignas(16) std::int32_t idx[4];
+                _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(f, zero), top4)));
+                const __m128 plo = _mm_loadu_ps(p.lo), phi = _mm_loadu_ps(p.hi);
+                Bins& bs = *set[(i - begin) & 1];
                 for (int k = 0; k < 3; ++k) {
-                    Bin& b = bins[k][bin_of(c[k], cbox.lo[k], scale[k], nb)];
+                    Bin& b = bs[k][idx[k]];
+                    _mm_store_ps(b.lo, _mm_min_ps(plo, _mm_load_ps(b.lo)));
+                    _mm_store_ps(b.hi, _mm_max_ps(phi, _mm_load_ps(b.hi)));
+                    ++b.count;
+                }
+            }
+#else
+            for (std::uint32_t i = begin; i < end; ++i) {
+                const Prim& p = prims[i];
+                Bins& bs = *set[(i - begin) & 1];
+                for (int k = 0; k < 3; ++k) {
+                    Bin& b = bs[k][bin_of(p.c[k], cbox.lo[k], scale[k], nb)];
                     b.grow(p.lo, p.hi);
                     ++b.count;
                 }
             }
+#endif
+            if (two)
+                for (int k = 0; k < 3; ++k)
+                    for (int i = 0; i < nb; ++i) bins[k][i].merge(second[k][i]);
+        }
+
+        // Centroid bounds kept in registers while partitioning (through a pointer to one side or
+        // the other they would go through memory for every primitive).
+        struct CentroidBounds {
+#if defined(__SSE2__) || defined(_M_X64)
+            __m128 lo = _mm_set1_ps(std::numeric_limits<float>::infinity()), hi = _mm_set1_ps(-std::numeric_limits<float>::infinity());
+            // The fourth lane is the Prim's id, never read back. min(c, lo) is Box3f::grow's
+            // c < lo ? c : lo, exactly.
+            void grow(const Prim& p) {
+                const __m128 c = _mm_loadu_ps(p.c);
+                lo = _mm_min_ps(c, lo);
+                hi = _mm_max_ps(c, hi);
+            }
+            void store(Box3f& b) const {
+                alignas(16) float l[4], h[4];
+                _mm_store_ps(l, lo);
+                _mm_store_ps(h, hi);
+                std::copy(l, l + 3, b.lo);
+                std::copy(h, h + 3, b.hi);
+            }
+#else
+            Box3f box;
+            void grow(const Prim& p) { box.grow(p.c); }
+            void store(Box3f& b) const { b = box; }
+#endif
+        };
+
+        // Partitions prims[begin, end) so that those with is_left come first (Hoare's scheme:
+        // each primitive tested once, the misplaced pairs swapped), returning the first of the
+        // rest and the two sides' centroid bounds.
+        template <class IsLeft>
+        const Prim* partition_prims(std::uint32_t begin, std::uint32_t end, IsLeft&& is_left, Box3f& lc, Box3f& rc) {
+            Prim* l = prims.data() + begin;
+            Prim* r = prims.data() + end;
+            CentroidBounds L, R;
+            for (;;) {
+                while (l < r && is_left(*l)) L.grow(*l++);
+                while (l < r && !is_left(r[-1])) R.grow(*--r);
+                if (l == r) break;
+                // *l belongs right and r[-1] left (so they are distinct).
+                --r;
+                std::swap(*l, *r);
+                L.grow(*l++);
+                R.grow(*r);
+            }
+            L.store(lc);
+            R.store(rc);
+            return l;
         }
 
         void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box3f& box, const Box3f& cbox,
@@ -895,10 +995,7 @@ private:
                     });
                     for (const Bins& pb : part)
                         for (int k = 0; k < 3; ++k)
-                            for (int i = 0; i < nb; ++i) {
-                                bins[k][i].grow(pb[k][i].lo, pb[k][i].hi);
-                                bins[k][i].count += pb[k][i].count;
-                            }
+                            for (int i = 0; i < nb; ++i) bins[k][i].merge(pb[k][i]);
                 } else {
                     bin_range(begin, end, cbox, scale, nb, bins);
                 }
@@ -942,12 +1039,8 @@ private:
                 const int k = best_axis;
                 const float lo = cbox.lo[k], sc = scale[k];
                 const Prim* first = prims.data() + begin;
-                // The children's centroid bounds come with the partition (cheaper than per bin).
-                Prim* m = std::partition(prims.data() + begin, prims.data() + end, [&](const Prim& p) {
-                    const bool left = bin_of(p.c[k], lo, sc, nb) <= best_split;
-                    (left ? lc : rc).grow(p.c);
-                    return left;
-                });
+                const Prim* m = partition_prims(begin, end, [&](const Prim& p) { return bin_of(p.c[k], lo, sc, nb) <= best_split; },
+                                                lc, rc);
                 mid = static_cast<std::uint32_t>(m - first) + begin;
                 Bin l, r;
                 l.clear();
@@ -991,26 +1084,29 @@ private:
     // filled by opening again. Each inner child left becomes a wide node in turn. Depth-first,
     // children in the binary tree's order (an opened child's two take its place, a pack takes its
     // first member's), ties to the first: the result depends only on the binary tree's shape.
-    void collapse(const Builder& b) {
+    //
+    // Binary subtrees of at most kCollapseTaskNodes nodes met below bigger ones are collapsed by
+    // parallel tasks into buffers of their own, then copied behind the top part with their child
+    // indices moved: the layout is the top part depth-first, then each such subtree depth-first,
+    // in the order the top part met them (which depends on the tree's shape only, not on threads).
+    struct CollapseKid {  // a child of a wide node: one binary node, or (m > 1) a pack of inner ones
+        std::uint32_t n[BvhNode::kWidth];
+        int m;
+    };
+    struct CollapseItem {
+        CollapseKid src;    // what the wide node stands for
+        std::uint32_t dst;  // the wide node (index in the buffer being written)
+    };
+
+    // Collapses the binary subtree `root` stands for into out[root.dst] and nodes appended to out.
+    // defer(kid) returns true for a kid to leave to a task: its wide node is appended blank, and
+    // the caller gets {kid, index} through deferred.
+    template <class Out, class Defer>
+    static void collapse_into(const Builder& b, const std::vector<std::uint8_t>& leaves, CollapseItem root, Out& out,
+                              Defer&& defer, std::vector<CollapseItem>* deferred) {
         constexpr int W = BvhNode::kWidth;
-        static_assert(W >= 2 && W <= 8, "a node's lanes are the bits of a byte");
+        using Kid = CollapseKid;
         const BvhNode blank{};
-        const std::size_t nb = b.nodes.size();
-        // Binary leaves below each node, up to W + 1 (a child has a larger index than its parent).
-        std::vector<std::uint8_t> leaves(nb);
-        for (std::size_t i = nb; i-- > 0;) {
-            const BinNode& s = b.nodes[i];
-            leaves[i] = s.count > 0 ? 1 : static_cast<std::uint8_t>(std::min(leaves[s.index] + leaves[s.index + 1], W + 1));
-        }
-        // Each wide node stands for a distinct binary inner node, of which there are fewer than
-        // half the nodes: no reallocation while collapsing (shrunk to fit at the end).
-        nodes_.reserve(nb / 2 + 1);
-        nodes_.assign(1, blank);
-        // A child of a wide node: one binary node, or (m > 1) a pack of inner ones.
-        struct Kid {
-            std::uint32_t n[W];
-            int m;
-        };
         auto box_of = [&](const Kid& k) {
             Box3f bx;
             for (int j = 0; j < k.m; ++j) {
@@ -1025,20 +1121,10 @@ private:
             return n;
         };
         auto is_leaf = [&](const Kid& k) { return k.m == 1 && b.nodes[k.n[0]].count > 0; };
-        if (b.nodes[0].count > 0) {  // the root is a leaf: one lane
-            const Box3f bx = box_of(Kid{{0}, 1});
-            quantize_node(nodes_[0], &bx, 1);
-            nodes_[0].child[0] = b.nodes[0].index, nodes_[0].count[0] = static_cast<std::uint8_t>(b.nodes[0].count);
-            return;
-        }
-        struct Item {
-            Kid src;            // what the wide node stands for
-            std::uint32_t dst;  // the wide node
-        };
-        std::vector<Item> stack;
-        stack.push_back({Kid{{0}, 1}, 0});
+        std::vector<CollapseItem> stack;
+        stack.push_back(root);
         while (!stack.empty()) {
-            const Item it = stack.back();
+            const CollapseItem it = stack.back();
             stack.pop_back();
             Kid kids[W];
             int c = 0;
@@ -1091,18 +1177,80 @@ private:
                 boxes[j] = box_of(kids[j]);
                 if (is_leaf(kids[j])) {
                     const BinNode& s = b.nodes[kids[j].n[0]];
-                    nodes_[it.dst].child[j] = s.index, nodes_[it.dst].count[j] = static_cast<std::uint8_t>(s.count);
+                    out[it.dst].child[j] = s.index, out[it.dst].count[j] = static_cast<std::uint8_t>(s.count);
                 } else {
-                    const auto idx = static_cast<std::uint32_t>(nodes_.size());
-                    nodes_.push_back(blank);
-                    nodes_[it.dst].child[j] = idx, nodes_[it.dst].count[j] = 0;
-                    made[n_made++] = j;
+                    const auto idx = static_cast<std::uint32_t>(out.size());
+                    out.push_back(blank);
+                    out[it.dst].child[j] = idx, out[it.dst].count[j] = 0;
+                    if (defer(kids[j]))
+                        deferred->push_back({kids[j], idx});
+                    else
+                        made[n_made++] = j;
                 }
             }
-            quantize_node(nodes_[it.dst], boxes, c);
+            quantize_node(out[it.dst], boxes, c);
             // Pushed last child first, so the first child's subtree is laid out next.
-            for (int q = n_made - 1; q >= 0; --q) stack.push_back({kids[made[q]], nodes_[it.dst].child[made[q]]});
+            for (int q = n_made - 1; q >= 0; --q) stack.push_back({kids[made[q]], out[it.dst].child[made[q]]});
         }
+    }
+
+    void collapse(const Builder& b) {
+        constexpr int W = BvhNode::kWidth;
+        static_assert(W >= 2 && W <= 8, "a node's lanes are the bits of a byte");
+        const BvhNode blank{};
+        const std::size_t nb = b.nodes.size();
+        // Binary leaves below each node, up to W + 1, and binary nodes in each subtree (a child
+        // has a larger index than its parent).
+        std::vector<std::uint8_t> leaves(nb);
+        std::vector<std::uint32_t> size(nb);
+        for (std::size_t i = nb; i-- > 0;) {
+            const BinNode& s = b.nodes[i];
+            if (s.count > 0) {
+                leaves[i] = 1, size[i] = 1;
+            } else {
+                leaves[i] = static_cast<std::uint8_t>(std::min(leaves[s.index] + leaves[s.index + 1], W + 1));
+                size[i] = 1 + size[s.index] + size[s.index + 1];
+            }
+        }
+        // Each wide node stands for a distinct binary inner node, of which there are fewer than
+        // half the nodes: no reallocation while collapsing (shrunk to fit at the end).
+        nodes_.reserve(nb / 2 + 1);
+        nodes_.assign(1, blank);
+        if (b.nodes[0].count > 0) {  // the root is a leaf: one lane
+            Box3f bx;
+            std::copy(b.nodes[0].lo, b.nodes[0].lo + 3, bx.lo);
+            std::copy(b.nodes[0].hi, b.nodes[0].hi + 3, bx.hi);
+            quantize_node(nodes_[0], &bx, 1);
+            nodes_[0].child[0] = b.nodes[0].index, nodes_[0].count[0] = static_cast<std::uint8_t>(b.nodes[0].count);
+            return;
+        }
+        std::vector<CollapseItem> tasks;
+        collapse_into(
+            b, leaves, CollapseItem{CollapseKid{{0}, 1}, 0}, nodes_,
+            [&](const CollapseKid& k) { return k.m == 1 && size[k.n[0]] <= bvh_knobs::kCollapseTaskNodes; }, &tasks);
+        std::vector<std::vector<BvhNode>> parts(tasks.size());
+        parallel::for_chunks(tasks.size(), 1, b.threads, [&](std::size_t t0, std::size_t t1) {
+            for (std::size_t t = t0; t < t1; ++t) {
+                parts[t].assign(1, blank);
+                collapse_into(b, leaves, CollapseItem{tasks[t].src, 0}, parts[t], [](const CollapseKid&) { return false; },
+                              nullptr);
+            }
+        });
+        // Each part's node 0 is its task's wide node, already in the top part; nodes 1.. go behind.
+        std::vector<std::size_t> base(tasks.size() + 1, nodes_.size());
+        for (std::size_t t = 0; t < tasks.size(); ++t) base[t + 1] = base[t] + parts[t].size() - 1;
+        nodes_.resize(base.back());
+        parallel::for_chunks(tasks.size(), 16, b.threads, [&](std::size_t t0, std::size_t t1) {
+            for (std::size_t t = t0; t < t1; ++t) {
+                const std::vector<BvhNode>& part = parts[t];
+                for (std::size_t j = 0; j < part.size(); ++j) {
+                    BvhNode nd = part[j];
+                    for (int i = 0; i < W; ++i)
+                        if (nd.used(i) && nd.count[i] == 0) nd.child[i] = static_cast<std::uint32_t>(base[t] + nd.child[i] - 1);
+                    nodes_[j == 0 ? tasks[t].dst : base[t] + j - 1] = nd;
+                }
+            }
+        });
         nodes_.shrink_to_fit();  // memory_bytes counts the capacity
     }
 

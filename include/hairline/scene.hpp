@@ -33,6 +33,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -109,25 +110,32 @@ struct SceneHit {
 class SegmentStore {
 public:
     SegmentStore() = default;
-    explicit SegmentStore(std::vector<Segment> segs) {
-        bool all_float = true;
-        for (const Segment& s : segs) {
-            for (int k = 0; k < 4 && all_float; ++k)
-                all_float = fits(s.p[k].x) && fits(s.p[k].y) && fits(s.p[k].z) && fits(s.r[k]);
-            if (!all_float) break;
-        }
-        if (!all_float) {
+    // threads: for the check and the conversion (0 = all).
+    explicit SegmentStore(std::vector<Segment> segs, int threads = 1) {
+        const std::size_t n = segs.size();
+        std::atomic<bool> all_float{true};
+        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b && all_float.load(std::memory_order_relaxed); ++i)
+                for (int k = 0; k < 4; ++k)
+                    if (!(fits(segs[i].p[k].x) && fits(segs[i].p[k].y) && fits(segs[i].p[k].z) && fits(segs[i].r[k]))) {
+                        all_float.store(false, std::memory_order_relaxed);
+                        break;
+                    }
+        });
+        if (!all_float.load()) {
             d_ = std::move(segs);
             return;
         }
-        f_.resize(segs.size());
-        for (std::size_t i = 0; i < segs.size(); ++i)
-            for (int k = 0; k < 4; ++k) {
-                f_[i].v[k][0] = static_cast<float>(segs[i].p[k].x);
-                f_[i].v[k][1] = static_cast<float>(segs[i].p[k].y);
-                f_[i].v[k][2] = static_cast<float>(segs[i].p[k].z);
-                f_[i].v[k][3] = static_cast<float>(segs[i].r[k]);
-            }
+        f_.resize(n);
+        parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+            for (std::size_t i = a; i < b; ++i)
+                for (int k = 0; k < 4; ++k) {
+                    f_[i].v[k][0] = static_cast<float>(segs[i].p[k].x);
+                    f_[i].v[k][1] = static_cast<float>(segs[i].p[k].y);
+                    f_[i].v[k][2] = static_cast<float>(segs[i].p[k].z);
+                    f_[i].v[k][3] = static_cast<float>(segs[i].r[k]);
+                }
+        });
     }
     // Whether v is 0 or a normal float exactly: biased double exponent within the floats' normal
     // range and no mantissa bit below the float's 23. Read from the bits, not by comparing v with
@@ -174,7 +182,7 @@ public:
     // Throws std::invalid_argument naming the first bad segment or strand id.
     Scene(std::vector<Segment> segments, std::vector<std::int32_t> strand_of_segment, Solid solid, Caps caps,
           int threads = 0)
-        : segs_(std::move(segments)), solid_(solid), caps_(caps) {
+        : segs_(std::move(segments), threads), solid_(solid), caps_(caps) {
         const auto t0 = std::chrono::steady_clock::now();
         const std::size_t n = segs_.size();
         if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
@@ -184,9 +192,22 @@ public:
         if (!strand_of_segment.empty() && strand_of_segment.size() != n)
             throw std::invalid_argument("strand_of_segment has " + std::to_string(strand_of_segment.size()) +
                                         " entries but there are " + std::to_string(n) + " segments");
-        for (std::size_t i = 0; i < n; ++i)
-            if (const InputError e = check_segment(segs_[i]); e != InputError::none)
-                throw std::invalid_argument("segment " + std::to_string(i) + ": " + describe(e));
+        {
+            // The first bad segment, checked in parallel: a chunk stops at a bad one or once a
+            // smaller bad index is known, so the smallest of all is what remains.
+            std::atomic<std::size_t> first_bad{n};
+            parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
+                for (std::size_t i = a; i < b && i < first_bad.load(std::memory_order_relaxed); ++i) {
+                    if (check_segment(segs_[i]) == InputError::none) continue;
+                    std::size_t cur = first_bad.load();
+                    while (i < cur && !first_bad.compare_exchange_weak(cur, i)) {
+                    }
+                    break;
+                }
+            });
+            if (const std::size_t i = first_bad.load(); i < n)
+                throw std::invalid_argument("segment " + std::to_string(i) + ": " + describe(check_segment(segs_[i])));
+        }
         make_strands(strand_of_segment);
 
         // BVH references: a segment whose two halves (u in [0, 1/2], [1/2, 1]) have much smaller
@@ -234,8 +255,12 @@ public:
                     rmax = std::max(rmax, segs_[i].max_radius());
                 }
                 st.rmax = rmax;
-                st.end_capsule[0] = capsule_of(segs_[st.begin], st.begin);
-                st.end_capsule[1] = capsule_of(segs_[st.end - 1], st.end - 1);
+                // A segment with one reference already has its whole capsule there.
+                auto whole = [&](std::uint32_t i) {
+                    return first_ref[i + 1] - first_ref[i] == 1 ? ref_caps[first_ref[i]] : capsule_of(segs_[i], i);
+                };
+                st.end_capsule[0] = whole(st.begin);
+                st.end_capsule[1] = whole(st.end - 1);
             }
         });
         bvh_.build(ref_boxes, threads);
