@@ -308,7 +308,7 @@ struct Options {
 struct HairlineEngine {
     Solid solid;
     std::unique_ptr<hairline::Scene> scene;
-    std::vector<double> build_ms;  // wall clock, by thread count index
+    std::vector<double> build_ms;  // wall clock, best of max_passes, by thread count index
     std::size_t bytes = 0;
     std::vector<hairline::SceneHit> first_buf;
     std::unique_ptr<bool[]> any_buf;
@@ -324,11 +324,17 @@ struct HairlineEngine {
             hairline::Scene warm(std::vector<Segment>(in.segments.begin(), in.segments.begin() + 1),
                                  std::vector<std::int32_t>{in.strand_of[0]}, solid, caps(), th);
             // The copies are made before the clock starts: the scene takes its vectors by value.
-            std::vector<Segment> s = in.segments;
-            std::vector<std::int32_t> st = in.strand_of;
-            const auto t0 = Clock::now();
-            scene = std::make_unique<hairline::Scene>(std::move(s), std::move(st), solid, caps(), th);
-            build_ms.push_back(1e3 * seconds_since(t0));
+            // The best of max_passes builds counts, as for the traced passes (and for Embree).
+            double best = kInfinity;
+            for (int pass = 0; pass < std::max(1, opt.max_passes); ++pass) {
+                scene.reset();
+                std::vector<Segment> s = in.segments;
+                std::vector<std::int32_t> st = in.strand_of;
+                const auto t0 = Clock::now();
+                scene = std::make_unique<hairline::Scene>(std::move(s), std::move(st), solid, caps(), th);
+                best = std::min(best, 1e3 * seconds_since(t0));
+            }
+            build_ms.push_back(best);
         }
         bytes = scene->memory_bytes();
     }
@@ -523,25 +529,35 @@ struct EmbreeEngine {
                 rtcCommitScene(warm);
                 rtcReleaseScene(warm);
             }
-            const std::int64_t before = es->bytes.load();
-            const auto t0 = Clock::now();
-            es->scene = rtcNewScene(es->device);
-            rtcSetSceneFlags(es->scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION |
-                                                                   (opt.embree_robust ? RTC_SCENE_FLAG_ROBUST : 0)));
-            rtcSetSceneBuildQuality(es->scene, q);
-            RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
-            rtcSetGeometryBuildQuality(g, q);
-            void* vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, vertices.size() / 4);
-            void* ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, 4, indices.size());
-            if (!vb || !ib) throw std::runtime_error("embree buffer allocation failed");
-            std::memcpy(vb, vertices.data(), vertices.size() * 4);
-            std::memcpy(ib, indices.data(), indices.size() * 4);
-            rtcCommitGeometry(g);
-            rtcAttachGeometry(es->scene, g);
-            rtcReleaseGeometry(g);
-            rtcCommitScene(es->scene);
-            build_ms.push_back(1e3 * seconds_since(t0));
-            bytes = static_cast<std::size_t>(es->bytes.load() - before);
+            // The best of max_passes builds counts (as for hairline); each pass builds a new scene
+            // on the same device after releasing the previous one.
+            double best = kInfinity;
+            for (int pass = 0; pass < std::max(1, opt.max_passes); ++pass) {
+                if (es->scene) {
+                    rtcReleaseScene(es->scene);
+                    es->scene = nullptr;
+                }
+                const std::int64_t before = es->bytes.load();
+                const auto t0 = Clock::now();
+                es->scene = rtcNewScene(es->device);
+                rtcSetSceneFlags(es->scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION |
+                                                                       (opt.embree_robust ? RTC_SCENE_FLAG_ROBUST : 0)));
+                rtcSetSceneBuildQuality(es->scene, q);
+                RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
+                rtcSetGeometryBuildQuality(g, q);
+                void* vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, vertices.size() / 4);
+                void* ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, 4, indices.size());
+                if (!vb || !ib) throw std::runtime_error("embree buffer allocation failed");
+                std::memcpy(vb, vertices.data(), vertices.size() * 4);
+                std::memcpy(ib, indices.data(), indices.size() * 4);
+                rtcCommitGeometry(g);
+                rtcAttachGeometry(es->scene, g);
+                rtcReleaseGeometry(g);
+                rtcCommitScene(es->scene);
+                best = std::min(best, 1e3 * seconds_since(t0));
+                bytes = static_cast<std::size_t>(es->bytes.load() - before);
+            }
+            build_ms.push_back(best);
             if (g_embree_failed) throw std::runtime_error("embree reported an error while building");
             scenes.push_back(std::move(es));
         }

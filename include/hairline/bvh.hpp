@@ -789,8 +789,16 @@ private:
                 hi[k] = bhi[k] > hi[k] ? bhi[k] : hi[k];
             }
         }
-        void merge(const Bin& o) {
+        void grow(const Bin& o) {
+#if defined(__SSE2__) || defined(_M_X64)
+            _mm_store_ps(lo, _mm_min_ps(_mm_load_ps(o.lo), _mm_load_ps(lo)));
+            _mm_store_ps(hi, _mm_max_ps(_mm_load_ps(o.hi), _mm_load_ps(hi)));
+#else
             grow(o.lo, o.hi);
+#endif
+        }
+        void merge(const Bin& o) {
+            grow(o);
             count += o.count;
         }
         float half_area() const {
@@ -1008,14 +1016,14 @@ private:
                     acc.clear();
                     std::uint32_t cnt = 0;
                     for (int i = nb - 1; i > 0; --i) {
-                        acc.grow(bins[k][i].lo, bins[k][i].hi);
+                        acc.grow(bins[k][i]);
                         cnt += bins[k][i].count;
                         right_cost[i] = acc.half_area() * static_cast<float>(cnt);
                     }
                     acc.clear();
                     cnt = 0;
                     for (int i = 0; i < nb - 1; ++i) {
-                        acc.grow(bins[k][i].lo, bins[k][i].hi);
+                        acc.grow(bins[k][i]);
                         cnt += bins[k][i].count;
                         if (cnt == 0 || cnt == n) continue;
                         const float cost = opt.traversal_cost +
@@ -1045,7 +1053,7 @@ private:
                 Bin l, r;
                 l.clear();
                 r.clear();
-                for (int i = 0; i < nb; ++i) (i <= best_split ? l : r).grow(bins[k][i].lo, bins[k][i].hi);
+                for (int i = 0; i < nb; ++i) (i <= best_split ? l : r).grow(bins[k][i]);
                 for (int a = 0; a < 3; ++a) {
                     lbox.lo[a] = l.lo[a], lbox.hi[a] = l.hi[a];
                     rbox.lo[a] = r.lo[a], rbox.hi[a] = r.hi[a];

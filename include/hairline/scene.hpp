@@ -817,7 +817,7 @@ private:
                 if (holds_start(sv)) return StrandState::resolved;
                 continue;
             }
-            if (!may_hit(j, c) || !box_meets(j, c, a, b)) continue;
+            if (!box_meets(j, c, a, b) || !may_hit(j, c)) continue;  // the cheaper test first
             s.computed.emplace_back(j, SegIntervals{});
             seg_intervals(j, ray, s.computed.back().second);
             if (holds_start(s.computed.back().second)) return StrandState::resolved;
@@ -860,7 +860,7 @@ private:
             } else if (const SegIntervals* done = computed_of(s, j)) {
                 v = done;
             } else {
-                if (!may_hit(j, c) || !box_meets(j, c, t0, t1)) continue;
+                if (!box_meets(j, c, t0, t1) || !may_hit(j, c)) continue;  // the cheaper test first
                 seg_intervals(j, ray, tmp);
                 v = &tmp;
             }
