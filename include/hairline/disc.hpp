@@ -204,10 +204,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
         // Clusters of N's roots no piece covers (see round::range_intervals): a disc proven to
         // hold the ray's point in its plane by N evaluated at the point gives that point.
-        at_uncovered_clusters(l, roots, pieces, [&](double t) {
+        at_uncovered_clusters(l, roots, pieces, [&](double t0, double lo, double hi) {
+            const double t = cluster_witness(sr, t0, lo, hi, exact::disc_margin);
+            if (!(t == t)) return;  // NaN: no witness
             const double x = l.x(t), y = l.y(t), rr = l.r(t), zp = p.zp(t);
             const double w = x * l.x.derivative()(t) + y * l.y.derivative()(t), d = rr * rr - x * x - y * y;
-            if (!(rr > 0.0 && d >= 0.0 && zp != 0.0 && w * w - zp * zp * d <= 0.0)) return;  // negated: NaN too
+            // Where the frame decides (t == t0): negated, so that NaN is no witness either.
+            if (zp == 0.0 || (t == t0 && !(rr > 0.0 && d >= 0.0 && w * w - zp * zp * d <= 0.0))) return;
             const Boundary b{l.z(t) + w / zp, sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
         });
@@ -400,7 +403,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
         const double xp = p.l.x.derivative()(u), yp = p.l.y.derivative()(u), zp = p.l.z.derivative()(u);
         const double w = x * xp + y * yp, d = r * r - x * x - y * y;
-        if (zp != 0.0 && r > 0.0 && w * w - zp * zp * d <= 0.0) {  // r = 0: see round::any_hit
+        if (zp != 0.0 && r > ::hairline::knobs::kWitnessRadiusUlps * p.l.rounding && w * w - zp * zp * d <= 0.0) {  // see round::any_hit
             const double s = z + w / zp;
             if (s >= p.f.smin && s <= p.f.smax) return true;
         }
@@ -417,7 +420,8 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
             for (int k = 0; k <= 10; ++k) {
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;
-                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp && r.l.r(t) > 0.0) {
+                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp &&
+                    r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * r.l.rounding) {
                     const double s = detail::s_at(r.l, polys, t, polys.D(t));
                     if (s >= p.f.smin && s <= p.f.smax) return true;
                 }

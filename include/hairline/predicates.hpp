@@ -1,6 +1,8 @@
 // Exact geometric predicates on double inputs, for the few decisions that rounding cannot be
 // allowed to make: whether a zero-radius tip lies on the ray line (the solid then touches the ray
-// in that one point; a ray 1e-17 off it misses, and no radius gives either answer slack).
+// in that one point; a ray 1e-17 off it misses, and no radius gives either answer slack). And, in
+// double-double, whether the ball or disc of a given u meets the ray line where r(u) is below the
+// rounding of the ray frame's coordinates (the solvers' witnesses next to zero-radius tips).
 //
 // Exactness rests on error-free transformations: a + b = s + e (TwoSum) and a * b = p + e (one
 // fma), so every quantity below is an exact sum of doubles, and a sum of doubles is zero exactly
@@ -75,6 +77,133 @@ inline bool on_ray_line(const Vec3& p, const Ray& ray) {
         if (!sum_is_zero(terms)) return false;
     }
     return true;
+}
+
+// Double-double numbers (hi + lo, |lo| <= ulp(hi) / 2): about 106 bits, for the witnesses below.
+// Not exact, but its errors are some 1e-31 of the inputs' magnitudes, fifteen orders below the
+// double rounding that the ray frame leaves in a radius near a zero-radius tip.
+struct DD {
+    double hi = 0.0, lo = 0.0;
+};
+inline DD dd_normalised(double s, double e) {  // |e| small next to s, or s = fl(s + e)
+    const double h = s + e;
+    return {h, e - (h - s)};
+}
+inline DD operator+(DD a, DD b) {
+    double s, e;
+    two_sum(a.hi, b.hi, s, e);
+    return dd_normalised(s, e + (a.lo + b.lo));
+}
+inline DD operator-(DD a) { return {-a.hi, -a.lo}; }
+inline DD operator-(DD a, DD b) { return a + (-b); }
+inline DD operator*(DD a, DD b) {
+    double p, e;
+    two_product(a.hi, b.hi, p, e);
+    return dd_normalised(p, e + (a.hi * b.lo + a.lo * b.hi));
+}
+inline DD dd(double x) { return {x, 0.0}; }
+
+// The cubic Bezier point and derivative of a segment at u, and its radius, in double-double.
+struct DDPoint {
+    DD p[3], dp[3], r;
+};
+inline DDPoint dd_eval(const Segment& seg, double u) {
+    double oh, ol;
+    two_sum(1.0, -u, oh, ol);
+    const DD om{oh, ol}, uu = dd(u);
+    const DD b0 = om * om * om, b1 = dd(3.0) * om * om * uu, b2 = dd(3.0) * om * uu * uu, b3 = uu * uu * uu;
+    const DD q0 = om * om, q1 = dd(2.0) * om * uu, q2 = uu * uu;  // derivative weights (times 3)
+    DDPoint out;
+    for (int k = 0; k < 3; ++k) {
+        const double c0 = seg.p[0][k], c1 = seg.p[1][k], c2 = seg.p[2][k], c3 = seg.p[3][k];
+        out.p[k] = b0 * dd(c0) + b1 * dd(c1) + b2 * dd(c2) + b3 * dd(c3);
+        out.dp[k] = dd(3.0) * (q0 * (dd(c1) - dd(c0)) + q1 * (dd(c2) - dd(c1)) + q2 * (dd(c3) - dd(c2)));
+    }
+    out.r = b0 * dd(seg.r[0]) + b1 * dd(seg.r[1]) + b2 * dd(seg.r[2]) + b3 * dd(seg.r[3]);
+    return out;
+}
+
+// How far inside ball u (centre p(u), radius r(u)) the ray's line passes, as a margin of the same
+// sign: r^2 |d|^2 - |(p - o) x d|^2 (>= 0: the ball meets the line). NaN for a NaN radius.
+inline DD ball_margin(const Segment& seg, double u, const Ray& ray) {
+    const DDPoint e = dd_eval(seg, u);
+    const DD w[3] = {e.p[0] - dd(ray.o.x), e.p[1] - dd(ray.o.y), e.p[2] - dd(ray.o.z)};
+    const DD d[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
+    DD c2, d2;
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const DD c = w[a] * d[b] - w[b] * d[a];
+        c2 = c2 + c * c;
+        d2 = d2 + d[k] * d[k];
+    }
+    return e.r * e.r * d2 - c2;
+}
+
+// The same for disc u (in the plane through p(u) normal to T = p'(u), radius r(u)): with
+// w = p - o, a = w.T, b = d.T the line meets the plane at o + (a / b) d, |a d - b w| / |b| from p,
+// so the margin is r^2 b^2 - |a d - b w|^2. A line parallel to the plane (b = 0) gets -1: that is
+// the chord case, which the solvers treat on their own.
+inline DD disc_margin(const Segment& seg, double u, const Ray& ray) {
+    const DDPoint e = dd_eval(seg, u);
+    const DD w[3] = {e.p[0] - dd(ray.o.x), e.p[1] - dd(ray.o.y), e.p[2] - dd(ray.o.z)};
+    const DD d[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
+    DD a, b;
+    for (int k = 0; k < 3; ++k) {
+        a = a + w[k] * e.dp[k];
+        b = b + d[k] * e.dp[k];
+    }
+    if (b.hi == 0.0) return dd(-1.0);
+    DD v2;
+    for (int k = 0; k < 3; ++k) {
+        const DD v = a * d[k] - b * w[k];
+        v2 = v2 + v * v;
+    }
+    return e.r * e.r * b * b - v2;
+}
+
+inline bool dd_nonnegative(DD x) { return x.hi > 0.0 || (x.hi == 0.0 && x.lo >= 0.0); }  // NaN: false
+inline bool dd_less(DD x, DD y) { return !dd_nonnegative(x - y); }
+
+namespace knobs {
+// Golden-section steps of witness_in: each keeps 0.618 of the u-range, so 80 take a cluster of
+// roots (at most 2^-24 wide in u) down to below 1e-23 of u, far below any feature a double u
+// can place.
+inline constexpr int kWitnessSearchSteps = 80;
+}  // namespace knobs
+
+// A u in [lo, hi] where margin(u) (ball_margin or disc_margin, bound to a segment and ray) is
+// largest, by golden-section search (the margin is close to a quadratic over the tiny ranges it is
+// used on; where it is not, the u found is still a point where it was evaluated, and the caller
+// trusts only its sign there). Returns the best u evaluated.
+template <class Margin>
+double witness_in(Margin&& margin, double lo, double hi) {
+    constexpr double g = 0.6180339887498949;  // (sqrt 5 - 1) / 2
+    double best_u = 0.5 * (lo + hi);
+    DD best = margin(best_u);
+    auto consider = [&](double u, DD m) {
+        if (dd_less(best, m)) best = m, best_u = u;
+    };
+    consider(lo, margin(lo));
+    consider(hi, margin(hi));
+    double a = lo, b = hi;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    DD f1 = margin(x1), f2 = margin(x2);
+    for (int it = 0; it < knobs::kWitnessSearchSteps && x1 < x2; ++it) {
+        consider(x1, f1);
+        consider(x2, f2);
+        if (dd_less(f1, f2)) {  // the larger margin lies right of x1
+            a = x1;
+            x1 = x2, f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = margin(x2);
+        } else {
+            b = x2;
+            x2 = x1, f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = margin(x1);
+        }
+    }
+    return best_u;
 }
 
 }  // namespace hairline::exact

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,14 @@ struct RayFrame {
 struct LocalSegment {
     Bernstein<3> x, y, z, r;
     double rmax = 0.0;  // max control radius: r(u) <= rmax on [0, 1] (convex combination)
+    // DBL_EPSILON times the largest |P_i - o| component: the scale of what the frame's x, y, z
+    // lost to rounding (to_local subtracts the origin and takes dot products).
+    double rounding = 0.0;
+    // The segment and ray it was made from (to_local; restrict keeps them), for the witnesses
+    // that the frame cannot decide (kWitnessRadiusUlps): valid while the solve that made it runs,
+    // null when unknown (the frame's answer then stands alone).
+    const Segment* world = nullptr;
+    const Ray* ray = nullptr;
 
     Vec3 point(double u) const { return {x(u), y(u), z(u)}; }
     Vec3 tangent(double u) const { return {x.derivative()(u), y.derivative()(u), z.derivative()(u)}; }
@@ -72,9 +81,10 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
         f.e2 = cross(f.e3, f.e1);
     }
     LocalSegment l;
-    double zsum = 0.0;
+    double zsum = 0.0, qmax = 0.0;
     for (int i = 0; i < 4; ++i) {
         const Vec3 q = seg.p[i] - f.o;
+        qmax = std::max(qmax, std::max(std::fabs(q.x), std::max(std::fabs(q.y), std::fabs(q.z))));
         l.x.c[i] = dot(f.e1, q);
         l.y.c[i] = dot(f.e2, q);
         l.z.c[i] = dot(f.e3, q);
@@ -84,6 +94,9 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
     f.s0 = 0.25 * zsum;
     for (double& z : l.z.c) z -= f.s0;
     l.rmax = seg.max_radius();
+    l.rounding = DBL_EPSILON * qmax;
+    l.world = &seg;
+    l.ray = &ray;
     f.smin = ray.tmin * f.dlen - f.s0;
     f.smax = ray.tmax * f.dlen - f.s0;  // +inf stays +inf
     return l;
@@ -124,6 +137,13 @@ inline constexpr int kClusterWitnessSteps = 6;
 // less than 1e-13 of the extent unless the chord is nearly tangent there; 1024 ulps (2e-13 of
 // the extent) covers that and stays 1e9 times below the 1e-4 r tolerance for r >= 1e-5 extent.
 inline constexpr double kSeamUlps = 1024.0;
+// A witness inside a cluster of roots (at_uncovered_clusters) is decided in the frame only where
+// r(u) exceeds this many times LocalSegment::rounding: x and y carry a few of those in error (a
+// 3-term dot product of rounded offsets), so below it the frame's "touch" may be the rounding's
+// (a ray passing within the rounding of a zero-radius tip), and the ball or disc is sought and
+// checked on the world segment in double-double instead (cluster_witness). 16 keeps a factor 3
+// over the error.
+inline constexpr double kWitnessRadiusUlps = 16.0;
 }  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
@@ -141,6 +161,9 @@ inline LocalSegment restrict(const LocalSegment& l, double t0, double t1) {
     o.z = l.z.restrict(t0, t1);
     o.r = l.r.restrict(t0, t1);
     o.rmax = o.r.max_coeff();
+    o.rounding = l.rounding;
+    o.world = l.world;
+    o.ray = l.ray;
     return o;
 }
 
@@ -310,8 +333,29 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
     return u;
 }
 
-// Calls witness(t) at the closest approach inside every cluster of roots that none of the spans
-// covers (the solvers' witnesses where coefficients cannot tell the sign; see round.hpp).
+// Where a cluster witness may be taken, in the sub-range's own t: `t` (the frame's closest
+// approach) where r there is clear of the coordinates' rounding, and the frame decides as before;
+// else the u in the cluster [lo, hi] where the world segment's ball or disc (margin:
+// exact::ball_margin or disc_margin) comes nearest to holding a point of the line, in
+// double-double, if it holds one there, and no witness (NaN) if not or if the world segment is
+// unknown.
+template <class Margin>
+double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margin&& margin) {
+    const LocalSegment& l = sr.l;
+    const double rr = l.r(t);
+    if (rr > knobs::kWitnessRadiusUlps * l.rounding) return t;
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    const Segment& seg = *l.world;
+    const Ray& ray = *l.ray;
+    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, sr.u_of(lo), sr.u_of(hi));
+    if (!exact::dd_nonnegative(margin(seg, u, ray))) return std::numeric_limits<double>::quiet_NaN();
+    const double w = sr.b - sr.a;
+    return w > 0.0 ? std::clamp((u - sr.a) / w, lo, hi) : lo;
+}
+
+// Calls witness(t, lo, hi) for every cluster [lo, hi] of roots that none of the spans covers, t
+// the closest approach inside it (the solvers' witnesses where coefficients cannot tell the sign;
+// see round.hpp).
 template <int RootCap, int SpanCap, class Witness>
 void at_uncovered_clusters(const LocalSegment& l, const RootList<RootCap>& roots, const SmallVec<Span, SpanCap>& spans,
                            Witness&& witness) {
@@ -319,7 +363,7 @@ void at_uncovered_clusters(const LocalSegment& l, const RootList<RootCap>& roots
         if (!r.cluster) continue;
         bool covered = false;
         for (const Span& k : spans) covered = covered || (k.lo <= r.hi && k.hi >= r.lo);
-        if (!covered) witness(closest_approach_in(l, r.lo, r.hi));
+        if (!covered) witness(closest_approach_in(l, r.lo, r.hi), r.lo, r.hi);
     }
 }
 

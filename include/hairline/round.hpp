@@ -142,11 +142,15 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
     // the radius is below what that noise resolves (next to a zero-radius tip, r ~ 1e-14) the
     // balls there can still meet the ray; a ball proven to by D evaluated at the point, from the
     // cubics' values (rounded only as the local coordinates are), gives its chord.
-    at_uncovered_clusters(l, roots, pieces, [&](double t) {
+    at_uncovered_clusters(l, roots, pieces, [&](double t0, double lo, double hi) {
+        const double t = cluster_witness(sr, t0, lo, hi, exact::ball_margin);
+        if (!(t == t)) return;  // NaN: no witness
         const double x = l.x(t), y = l.y(t), rr = l.r(t);
         const double d = rr * rr - x * x - y * y;
-        if (!(rr > 0.0 && d >= 0.0)) return;  // negated: NaN is no witness
-        const double sq = std::sqrt(d), z = l.z(t);
+        // Where the frame decides (t == t0) it needs r > 0 and D >= 0; a double-double witness
+        // stands, its chord in the frame being the point z where D rounds below 0.
+        if (t == t0 && !(rr > 0.0 && d >= 0.0)) return;
+        const double sq = d > 0.0 ? std::sqrt(d) : 0.0, z = l.z(t);
         out.push_back({{z - sq, sr.u_of(t), BoundaryKind::ball}, {z + sq, sr.u_of(t), BoundaryKind::ball}});
     });
 }
@@ -245,11 +249,12 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
     {
         // A witness near the closest approach ends the search before any polynomial is built:
         // D(u) >= 0 puts the ray point s = z(u) inside ball u.
-        // A zero radius is no witness: whether such a point is on the ray is a question of
-        // rounding (append_tip_touches answers it exactly for the end tips).
+        // A zero radius (or one within the coordinates' rounding, kWitnessRadiusUlps) is no
+        // witness: whether such a point is on the ray is a question of rounding
+        // (append_tip_touches answers it exactly for the end tips).
         const double u = closest_approach_guess(p.l);
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
-        if (r > 0.0 && r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
+        if (r > ::hairline::knobs::kWitnessRadiusUlps * p.l.rounding && r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
     }
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -264,7 +269,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
             if (polys.D.c[k] < 0.0) continue;
             const double t = k / 6.0;
             const double z = r.l.z(t);
-            if (z >= p.f.smin && z <= p.f.smax && r.l.r(t) > 0.0 && polys.D(t) >= 0.0) return true;
+            if (z >= p.f.smin && z <= p.f.smax && r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * r.l.rounding && polys.D(t) >= 0.0) return true;
         }
         range_intervals(r, iv);
     }

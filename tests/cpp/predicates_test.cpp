@@ -54,3 +54,82 @@ TEST(Exact, ZeroRadiusTipsDecideAnyHit) {
     EXPECT_FALSE(round::any_hit(off, near));
     EXPECT_FALSE(disc::any_hit(off, near, Caps::closed));
 }
+
+TEST(DoubleDouble, CarriesWhatADoubleDrops) {
+    // (1 + 2^-60) - 1 and (1 + 2^-30)^2 = 1 + 2^-29 + 2^-60, both lost in double.
+    const exact::DD a = exact::dd(1.0) + exact::dd(0x1p-60);
+    const exact::DD b = a - exact::dd(1.0);
+    EXPECT_EQ(b.hi, 0x1p-60);
+    EXPECT_EQ(b.lo, 0.0);
+    const exact::DD c = exact::dd(1.0 + 0x1p-30) * exact::dd(1.0 + 0x1p-30);
+    EXPECT_EQ(c.hi, 1.0 + 0x1p-29);
+    EXPECT_EQ(c.lo, 0x1p-60);
+    EXPECT_TRUE(exact::dd_less(c, exact::dd(1.0 + 0x1p-29) + exact::dd(0x1p-59)));
+    EXPECT_FALSE(exact::dd_nonnegative(exact::dd(std::nan(""))));
+}
+
+// A point segment (a ball of radius r) one ulp of 1 off the line x = y, z = 0: at distance
+// 2^-52 / sqrt 2 from it. The margin's sign must follow r across that distance by a millionth.
+TEST(DoubleDouble, BallMarginAtTheRoundingOfUnitCoordinates) {
+    const double delta = 0x1p-52, dist = delta / std::sqrt(2.0);
+    const Ray ray{{0.0, 0.0, 0.0}, {1.0, 1.0, 0.0}};
+    for (const double f : {1.0 + 1e-6, 1.0 - 1e-6}) {
+        Segment s;
+        for (int k = 0; k < 4; ++k) s.p[k] = {1.0, 1.0 + delta, 0.0}, s.r[k] = f * dist;
+        EXPECT_EQ(exact::dd_nonnegative(exact::ball_margin(s, 0.3, ray)), f > 1.0) << f;
+    }
+}
+
+// A straight segment along z (disc u in the plane z = u) one ulp off the diagonal ray, which meets
+// the plane z = 1 at (1, 1, 1), 2^-52 from p(1) = (1, 1 + 2^-52, 1).
+TEST(DoubleDouble, DiscMarginAtTheRoundingOfUnitCoordinates) {
+    const double delta = 0x1p-52;
+    const Ray ray{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}};
+    for (const double f : {1.0 + 1e-6, 1.0 - 1e-6}) {
+        Segment s;
+        for (int k = 0; k < 4; ++k) s.p[k] = {1.0, 1.0 + delta, k / 3.0}, s.r[k] = f * delta;
+        s.p[3].z = 1.0;
+        EXPECT_EQ(exact::dd_nonnegative(exact::disc_margin(s, 1.0, ray)), f > 1.0) << f;
+    }
+    // A ray parallel to the discs' planes is the chord case: no margin.
+    Segment s;
+    for (int k = 0; k < 4; ++k) s.p[k] = {1.0, 1.0, k / 3.0}, s.r[k] = 1.0;
+    EXPECT_FALSE(exact::dd_nonnegative(exact::disc_margin(s, 0.5, Ray{{0.0, 0.0, 0.5}, {1.0, 1.0, 0.0}})));
+}
+
+TEST(DoubleDouble, WitnessSearchFindsTheLargestMargin) {
+    const auto peak = [](double c) {
+        return [c](double u) { return exact::dd(-(u - c) * (u - c)); };
+    };
+    EXPECT_NEAR(exact::witness_in(peak(0.3), 0.0, 1.0), 0.3, 1e-12);
+    EXPECT_EQ(exact::witness_in(peak(2.0), 0.0, 1.0), 1.0);  // the range's end
+    // A cluster 1e-13 wide next to u = 0, as near a tip.
+    EXPECT_NEAR(exact::witness_in(peak(3e-14), 0.0, 1e-13), 3e-14, 1e-24);
+    EXPECT_EQ(exact::witness_in(peak(0.5), 0.25, 0.25), 0.25);
+}
+
+// Both sides of a witness below the frame's rounding, against the tests' exact reference
+// (tests/python/test_exact.py: cone_apex_graze and witness_at_rounding_radius): the ray through a
+// cone's zero-radius apex within 1e-16 crosses the round solid there; the ray within 1e-16 of a
+// tapered tip passes it by.
+TEST(DoubleDouble, ClusterWitnessesBelowTheRounding) {
+    Segment cone;
+    const double C[4][4] = {{0.0, 0.0, 0.75, 0.0}, {0.0, 0.0, 0.0, 0.25}, {0.0, 0.0, 0.0, 0.25}, {0.0, 0.0, 0.0, 0.25}};
+    for (int k = 0; k < 4; ++k) cone.p[k] = {C[k][0], C[k][1], C[k][2]}, cone.r[k] = C[k][3];
+    const Ray through{{-0.22499999999999998, 0.375, 0.1499999999999999}, {0.3, -0.5, 0.8}};
+    const auto h = round::first_hit(cone, through);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 0.75, 1e-12);
+    EXPECT_TRUE(round::any_hit(cone, through));
+
+    Segment tip;
+    const double T[4][4] = {{0.0, 0.55, 0.07261576226521194, 0.21877966208958444},
+                            {0.8253982474463295, 0.0, 0.6758032098856082, 0.1881070248021844},
+                            {-0.0973001765549435, 0.41474242466237166, 0.5500795939014895, 0.03741341773319536},
+                            {-0.23148737539357955, 0.8, 0.3116254605558766, 0.0}};
+    for (int k = 0; k < 4; ++k) tip.p[k] = {T[k][0], T[k][1], T[k][2]}, tip.r[k] = T[k][3];
+    const Ray by{{-0.23148737539357955, 3.599481242042179, -0.7667551658715359}, {0.0, -0.9331604140140597, 0.3594602088091375}};
+    EXPECT_FALSE(round::first_hit(tip, by).has_value());
+    EXPECT_FALSE(round::any_hit(tip, by));
+    EXPECT_FALSE(disc::first_hit(tip, by).has_value());
+}

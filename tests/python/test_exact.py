@@ -496,27 +496,12 @@ REGRESSIONS = {
     "cone_apex_graze": (
         [[0.0, 0.0, 0.75, 0.0], [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.25]],
         [-0.22499999999999998, 0.375, 0.1499999999999999, 0.0, 0.3, -0.5, 0.8, INF]),
-}
-
-
-
-
-# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
-# do not reach them): a ray within the coordinates' rounding of a zero-radius tip, and a thick
-# disc-solid segment whose discs turn through a right angle within 1e-8 in u next to a near-zero
-# end tangent. xfail without strict: an XPASS means it is
-# fixed, and the case then moves to REGRESSIONS.
-KNOWN_FAILURES = {
-    # found by strategy "degenerate" with 400 derandomized examples (P0 == P1 == P2 with radius 0:
-    # a zero-radius tip at the origin, and the ray passes exactly through it, t = 3): every solid
-    # touches the ray in that one point, but in the ray frame the tip lies ~1e-16 off the ray after
-    # rounding, so D(0) < 0 and every query misses. Measure zero, but the rule says any = True.
     # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P3; the ray passes within the
-    # rounding of P3): the witness inside the uncovered cluster of D's roots at u = 1 - 2e-16, where
-    # r(u) ~ 1e-17 is below the rounding of the local coordinates, says the ball there meets the
-    # ray, and every query reports a touch at t = 3 that no solid has. The other side of
-    # cone_apex_graze: near a zero-radius tip, features thinner than the coordinates' rounding
-    # are decided by that rounding, either way.
+    # rounding of P3): the witness inside the uncovered cluster of D's roots at u = 1 - 2e-16,
+    # where r(u) ~ 1e-17 is below the rounding of the local coordinates, said the ball there met
+    # the ray, and every query reported a touch at t = 3 that no solid has. The other side of
+    # cone_apex_graze; both are now decided on the world segment in double-double
+    # (ray_frame.hpp cluster_witness).
     "witness_at_rounding_radius": (
         [[0.0, 0.55, 0.07261576226521194, 0.21877966208958444],
          [0.8253982474463295, 0.0, 0.6758032098856082, 0.1881070248021844],
@@ -524,6 +509,14 @@ KNOWN_FAILURES = {
          [-0.23148737539357955, 0.8, 0.3116254605558766, 0.0]],
         [-0.23148737539357955, 3.599481242042179, -0.7667551658715359, 0.0,
          0.0, -0.9331604140140597, 0.3594602088091375, INF]),
+}
+
+
+# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
+# do not reach them): a thick disc-solid segment whose discs turn through a right angle within
+# 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
+# fixed, and the case then moves to REGRESSIONS.
+KNOWN_FAILURES = {
     # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
     # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
     "thick_fanned_end": (
