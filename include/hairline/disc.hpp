@@ -42,6 +42,23 @@ inline constexpr double kUnclippedBelowWidth = 0x1p-24;
 // ... and so is one where |z'| comes within this fraction of the hair's |p'| of zero: the ray is
 // within about 0.06 degrees of a normal plane there, where the clipped solve may miss a chord.
 inline constexpr double kUnclippedSlopeMargin = 1e-3;
+// A cluster of N's roots at least this wide in u is a stretch where N is within its noise floor of
+// 0, not a near-double root: there N is solved again on the stretch alone (range_intervals_clipped),
+// whose restricted cubics give N a floor of its own. Where the hair's tangent nearly vanishes (an
+// end with P2 ~ P3, a near-cusp) N scales with |p'|^2 and sinks below the floor of the whole
+// range, while the discs there fan through every orientation and the ray may cross many of them.
+// 2^-30 stays far above the near-double roots (kPieceClusterWidth), which are touching points.
+inline constexpr double kResolveClusterWidth = 0x1p-30;
+// At most this many nested re-solves: each gains the digits the stretch's smaller magnitudes give
+// back; what is left below the last one is treated as before (witnesses in the cluster).
+inline constexpr int kMaxClusterResolves = 3;
+// ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
+// derivatives are differences of control points about 8 ulps of the largest coordinate apart at
+// worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
+// kResolveMinSideRatio times) is left to the witnesses, as a re-solve there would work on noise
+// (a ray within 1e-11 of the normal planes next to a fanned end: its "W" changes sign at random).
+inline constexpr double kResolveMinSlopeRatio = 32.0;
+inline constexpr double kResolveMinSideRatio = 1024.0;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -78,14 +95,25 @@ inline Polys make_polys(const LocalSegment& l) {
 namespace detail {
 
 // s(u) = z + W/z', kept inside the ball chord [z - sqrt D, z + sqrt D] that contains disc u's
-// chord (it is exact there; the clamp only absorbs rounding where z' is tiny).
-inline double s_at(const LocalSegment& l, const Polys& p, double u, double d) {  // d = D(u)
+// chord (it is exact there; the clamp only absorbs rounding where z' is tiny). inward: for the end
+// of a piece of {N <= 0} that is no root of N (the edge of a cluster where N is only within noise
+// of 0), the side the piece lies on (+1: u above, -1: below; 0 otherwise). There |W / z'| may
+// still exceed sqrt D, and the piece's true end, the rim point where the two are equal, lies just
+// inside, at the chord end on the side of W / z' there: where z' vanishes at u itself (a ray
+// parallel to disc u), its sign inside is that of inward z'' (u is a root of z' but not of W).
+inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, int inward = 0) {  // d = D(u)
     const double z = l.z(u), zp = p.zp(u), w = p.W(u);
     const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
     const double off = w / zp;
+    if (std::fabs(off) <= sq) return z + off;
+    double zp_in = zp;
+    if (inward != 0 && !(std::fabs(zp) > p.noise_zp)) {
+        const double zpp = p.zp.derivative()(u);
+        if (zpp != 0.0) zp_in = inward * zpp;
+    }
     // Negated comparison: a NaN (0/0 where the ray lies in the plane) becomes the centre.
-    if (!(std::fabs(off) <= sq)) return z + (off > sq ? sq : (off < -sq ? -sq : 0.0));
-    return z + off;
+    if (!(w != 0.0 && zp_in != 0.0)) return z + (off > sq ? sq : (off < -sq ? -sq : 0.0));
+    return z + ((w > 0.0) == (zp_in > 0.0) ? sq : -sq);
 }
 
 // s at a rim point (a root of N: the ray meets disc u on its rim, |W / z'| = sqrt D): there the
@@ -94,10 +122,11 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u, double d) { 
 // root located to noise_N / |N'| in u gives it badly (and at a near-double root of N, where the
 // ray grazes the rim of discs that turn past it, hopelessly), while the chord end moves only at
 // the hair's own rate: that form is used there.
-inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d, double across) {
+// inward: as for s_at, where z' vanishes at u.
+inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d, double across, int inward) {
     const double zp = p.zp(u), w = p.W(u);
     if (!(std::fabs(zp) < knobs::kPlaneClipSlope * across) || zp == 0.0 || w == 0.0 || !(d > 0.0))
-        return s_at(l, p, u, d);  // negated: NaN takes the disc's formula
+        return s_at(l, p, u, d, inward);  // negated: NaN takes the disc's formula
     const double sq = std::sqrt(d);
     return l.z(u) + ((w > 0.0) == (zp > 0.0) ? sq : -sq);
 }
@@ -114,16 +143,44 @@ void add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, Inte
     out.push_back({{z - sq, sr.u_of(t0), BoundaryKind::rim}, {z + sq, sr.u_of(t0), BoundaryKind::rim}});
 }
 
+// Whether a stretch's restricted cubics tell its derivatives from their rounding (see
+// kResolveMinSlopeRatio).
+inline bool resolvable(const LocalSegment& q) {
+    const double m = std::max(q.x.max_abs_coeff(), std::max(q.y.max_abs_coeff(), q.z.max_abs_coeff()));
+    const double err = 8.0 * DBL_EPSILON * m;
+    const double side = std::max(q.x.derivative().max_abs_coeff(), q.y.derivative().max_abs_coeff());
+    // Negated: NaN is not resolvable.
+    return q.z.derivative().max_abs_coeff() >= knobs::kResolveMinSlopeRatio * err &&
+           side >= knobs::kResolveMinSideRatio * err && m == m;
+}
+
+// The spans of both lists, in one list (for at_uncovered_clusters).
+template <int A, int B>
+SmallVec<Span, A + B> resolved_and(const SmallVec<Span, A>& a, const SmallVec<Span, B>& b) {
+    SmallVec<Span, A + B> out;
+    for (const Span& k : a) out.push_back(k);
+    for (const Span& k : b) out.push_back(k);
+    return out;
+}
+
 }  // namespace detail
 
 // Appends the unmerged intervals (local s) of the ray line inside the part of the solid over one
 // sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
 // Polynomials are in the sub-range's local t; boundaries carry the segment's u.
 template <int Cap>
-void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out) {
+void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
-    if (p.D.max_coeff() < 0.0) return;  // the discs lie inside the balls: nothing to meet
+    if (p.D.max_coeff() < 0.0) {  // the discs lie inside the balls: nothing to meet, unless the
+        // balls miss by less than the rounding next to a zero-radius tip (tip_witness)
+        const double t = tip_witness(sr, p.D.max_coeff(), exact::disc_margin);
+        if (t == t) {
+            const Boundary b{l.z(t), sr.u_of(t), BoundaryKind::rim};
+            out.push_back({b, b});
+        }
+        return;
+    }
     const double width = sr.b - sr.a;
 
     if (p.zp.max_abs_coeff() <= p.noise_zp) {
@@ -148,8 +205,45 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
-        SmallVec<Span, 12> pieces;
+        SmallVec<Span, 24> pieces;
         nonnegative_spans(-1.0 * p.N, roots, pieces);
+        // Wide noise clusters (kResolveClusterWidth) are solved again on their own; the pieces are
+        // cut at them, their new ends being interior points like the ends of the range (flagged
+        // in `inner`, bit 0: lo, bit 1: hi).
+        SmallVec<Span, 12> resolved;
+        if (depth < knobs::kMaxClusterResolves)
+            for (const RootSpan& r : roots)
+                if (r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth &&
+                    detail::resolvable(restrict(l, r.lo, r.hi)))
+                    resolved.push_back({r.lo, r.hi});
+        std::uint8_t inner[24] = {};
+        if (!resolved.empty()) {
+            SmallVec<Span, 24> cut;
+            bool fits = true;
+            for (const Span& k : pieces) {
+                double a = k.lo;
+                std::uint8_t flags = 0;
+                for (const Span& c : resolved) {
+                    if (c.hi <= a || c.lo >= k.hi) continue;
+                    if (c.lo > a) {
+                        fits = fits && !cut.full();
+                        if (fits) inner[cut.size()] = flags | 2, cut.push_back({a, c.lo});
+                    }
+                    a = c.hi;
+                    flags = 1;
+                }
+                if (a < k.hi || (a == k.hi && flags == 0)) {
+                    fits = fits && !cut.full();
+                    if (fits) inner[cut.size()] = flags, cut.push_back({a, k.hi});
+                }
+            }
+            if (fits) {
+                pieces = cut;
+            } else {  // more parts than slots (never seen): no re-solve, the pieces as found
+                resolved.clear();
+                std::fill(std::begin(inner), std::end(inner), std::uint8_t{0});
+            }
+        }
         if (!pieces.empty()) {
             const Bernstein<1> zpp = p.zp.derivative();
             const Bernstein<4> Wp = p.W.derivative();
@@ -159,16 +253,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                    (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm +
                                     p.W.max_abs_coeff() * zpp.max_abs_coeff());
             const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
-            for (const Span& k : pieces) {
+            for (int ki = 0; ki < pieces.size(); ++ki) {
+                const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
-                auto consider = [&](double t, BoundaryKind kind, bool rim_root) {
+                auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0) {
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
                     // it does not meet): it bounds nothing.
                     const double d = p.D(t);
                     if (d < -p.noise_D) return;
-                    const double s = rim_root ? detail::s_at_rim(l, p, t, d, across) : detail::s_at(l, p, t, d);
+                    const double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
@@ -180,8 +275,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 };
                 // Piece ends inside the range are roots of N (or edges of a cluster where N ~ 0):
                 // rim points. At the range's ends the piece may go on: there s is the disc's.
-                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0);
-                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0);
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1), +1);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2), -1);
                 if (k.hi > k.lo) {
                     RootList<16> ext;
                     find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,
@@ -202,9 +297,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 out.push_back({lo, hi});
             }
         }
-        // Clusters of N's roots no piece covers (see round::range_intervals): a disc proven to
-        // hold the ray's point in its plane by N evaluated at the point gives that point.
-        at_uncovered_clusters(l, roots, pieces, [&](double t0, double lo, double hi) {
+        for (const Span& c : resolved)
+            range_intervals_clipped(SubRange{restrict(l, c.lo, c.hi), sr.u_of(c.lo), sr.u_of(c.hi)}, caps, out, depth + 1);
+        // Clusters of N's roots that no piece covers and that were not solved again (see
+        // round::range_intervals): a disc proven to hold the ray's point in its plane by N
+        // evaluated at the point gives that point.
+        auto witness = [&](double t0, double lo, double hi) {
             const double t = cluster_witness(sr, t0, lo, hi, exact::disc_margin);
             if (!(t == t)) return;  // NaN: no witness
             const double x = l.x(t), y = l.y(t), rr = l.r(t), zp = p.zp(t);
@@ -213,7 +311,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (zp == 0.0 || (t == t0 && !(rr > 0.0 && d >= 0.0 && w * w - zp * zp * d <= 0.0))) return;
             const Boundary b{l.z(t) + w / zp, sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
-        });
+        };
+        if (resolved.empty())
+            at_uncovered_clusters(l, roots, pieces, witness);
+        else
+            at_uncovered_clusters(l, roots, detail::resolved_and(pieces, resolved), witness);
     }
 
     // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.
@@ -227,7 +329,28 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     for (const RootSpan& r : zr) {
         const double t0 = 0.5 * (r.lo + r.hi);
         const Vec3 tg = l.tangent(t0);
-        const double w_tol = std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg));
+        // The discs next to u0 sweep the chord only where there are discs on both sides of it
+        // within the range: off u0 by d, W / z' ~ W(u0) / (z'' d) (plus a constant) reaches the
+        // chord's half length at d = |W(u0)| / (|z''| sqrt D), and takes the two signs on the two
+        // sides. Where one side is shorter than that (u0 at or next to an end of the segment, or of
+        // the part that can meet the ray) the ray must lie in disc u0's plane itself.
+        // At an end of the segment itself (z' = 0 there to the root tolerance) that is decided
+        // exactly: the ray lies in the end disc's plane or it does not (its discs on one side only
+        // pass it by to one side, as the pieces of N say). An end whose tangent vanishes
+        // (P0 == P1, P3 == P2) has no plane: its disc is the whole ball, which meets the ray in
+        // the ball's chord, as where p' = 0 inside the segment.
+        const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / width;
+        const int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
+        if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
+            const Segment& seg = *l.world;
+            const bool no_tangent = end == 0 ? seg.p[0] == seg.p[1] : seg.p[3] == seg.p[2];
+            if (no_tangent || exact::ray_in_end_plane(seg, end, *l.ray)) detail::add_chord(sr, p, end == 0 ? 0.0 : 1.0, kInfinity, out);
+            continue;
+        }
+        const double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * std::sqrt(std::max(p.D(t0), 0.0)));
+        const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
+        const double w_tol =
+            both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
         detail::add_chord(sr, p, t0, w_tol, out);
     }
 }
@@ -403,7 +526,8 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
         const double xp = p.l.x.derivative()(u), yp = p.l.y.derivative()(u), zp = p.l.z.derivative()(u);
         const double w = x * xp + y * yp, d = r * r - x * x - y * y;
-        if (zp != 0.0 && r > ::hairline::knobs::kWitnessRadiusUlps * p.l.rounding && w * w - zp * zp * d <= 0.0) {  // see round::any_hit
+        if (zp != 0.0 && r > 0.0 && w * w - zp * zp * d <= 0.0 &&
+            r > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) {  // see round::any_hit
             const double s = z + w / zp;
             if (s >= p.f.smin && s <= p.f.smax) return true;
         }
@@ -420,8 +544,8 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
             for (int k = 0; k <= 10; ++k) {
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;
-                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp &&
-                    r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * r.l.rounding) {
+                if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp && r.l.r(t) > 0.0 &&
+                    r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) {
                     const double s = detail::s_at(r.l, polys, t, polys.D(t));
                     if (s >= p.f.smin && s <= p.f.smax) return true;
                 }

@@ -79,6 +79,31 @@ inline bool on_ray_line(const Vec3& p, const Ray& ray) {
     return true;
 }
 
+// Whether the ray's line lies exactly in the plane of the end disc of the segment at `end` (0 or
+// 1): the plane through P0 normal to P1 - P0, or through P3 normal to P3 - P2 (the end tangent's
+// direction; false where it vanishes, P1 == P0 or P3 == P2). Both d . T and (P - o) . T are exact
+// sums of products of the coordinates, split by two_product.
+inline bool ray_in_end_plane(const Segment& seg, int end, const Ray& ray) {
+    const Vec3 P = end == 0 ? seg.p[0] : seg.p[3], Q = end == 0 ? seg.p[1] : seg.p[2];  // T ~ P - Q up to sign
+    if (P == Q) return false;
+    const double p[3] = {P.x, P.y, P.z}, q[3] = {Q.x, Q.y, Q.z};
+    const double d[3] = {ray.d.x, ray.d.y, ray.d.z}, o[3] = {ray.o.x, ray.o.y, ray.o.z};
+    std::array<double, 12> dt;  // d . (P - Q) = sum d_k P_k - d_k Q_k
+    std::array<double, 24> wt;  // (P - o) . (P - Q) = sum P_k P_k - P_k Q_k - o_k P_k + o_k Q_k
+    int nd = 0, nw = 0;
+    for (int k = 0; k < 3; ++k) {
+        two_product(d[k], p[k], dt[nd], dt[nd + 1]);
+        two_product(-d[k], q[k], dt[nd + 2], dt[nd + 3]);
+        nd += 4;
+        two_product(p[k], p[k], wt[nw], wt[nw + 1]);
+        two_product(-p[k], q[k], wt[nw + 2], wt[nw + 3]);
+        two_product(-o[k], p[k], wt[nw + 4], wt[nw + 5]);
+        two_product(o[k], q[k], wt[nw + 6], wt[nw + 7]);
+        nw += 8;
+    }
+    return sum_is_zero(dt) && sum_is_zero(wt);
+}
+
 // Double-double numbers (hi + lo, |lo| <= ulp(hi) / 2): about 106 bits, for the witnesses below.
 // Not exact, but its errors are some 1e-31 of the inputs' magnitudes, fifteen orders below the
 // double rounding that the ray frame leaves in a radius near a zero-radius tip.

@@ -36,9 +36,6 @@ struct RayFrame {
 struct LocalSegment {
     Bernstein<3> x, y, z, r;
     double rmax = 0.0;  // max control radius: r(u) <= rmax on [0, 1] (convex combination)
-    // DBL_EPSILON times the largest |P_i - o| component: the scale of what the frame's x, y, z
-    // lost to rounding (to_local subtracts the origin and takes dot products).
-    double rounding = 0.0;
     // The segment and ray it was made from (to_local; restrict keeps them), for the witnesses
     // that the frame cannot decide (kWitnessRadiusUlps): valid while the solve that made it runs,
     // null when unknown (the frame's answer then stands alone).
@@ -81,10 +78,9 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
         f.e2 = cross(f.e3, f.e1);
     }
     LocalSegment l;
-    double zsum = 0.0, qmax = 0.0;
+    double zsum = 0.0;
     for (int i = 0; i < 4; ++i) {
         const Vec3 q = seg.p[i] - f.o;
-        qmax = std::max(qmax, std::max(std::fabs(q.x), std::max(std::fabs(q.y), std::fabs(q.z))));
         l.x.c[i] = dot(f.e1, q);
         l.y.c[i] = dot(f.e2, q);
         l.z.c[i] = dot(f.e3, q);
@@ -94,12 +90,23 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
     f.s0 = 0.25 * zsum;
     for (double& z : l.z.c) z -= f.s0;
     l.rmax = seg.max_radius();
-    l.rounding = DBL_EPSILON * qmax;
     l.world = &seg;
     l.ray = &ray;
     f.smin = ray.tmin * f.dlen - f.s0;
     f.smax = ray.tmax * f.dlen - f.s0;  // +inf stays +inf
     return l;
+}
+
+// DBL_EPSILON times the largest |P_i - o| component: the scale of what the frame's x, y, z lose to
+// rounding (to_local subtracts the origin and takes dot products). Only the rare witness paths
+// need it (kWitnessRadiusUlps), so it is computed there, not kept.
+inline double coordinate_rounding(const Segment& seg, const Ray& ray) {
+    double m = 0.0;
+    for (const Vec3& p : seg.p) {
+        const Vec3 q = p - ray.o;
+        m = std::max(m, std::max(std::fabs(q.x), std::max(std::fabs(q.y), std::fabs(q.z))));
+    }
+    return DBL_EPSILON * m;
 }
 
 // Conservative rejection by the control points' hull grown by the largest radius: every point of
@@ -138,7 +145,7 @@ inline constexpr int kClusterWitnessSteps = 6;
 // the extent) covers that and stays 1e9 times below the 1e-4 r tolerance for r >= 1e-5 extent.
 inline constexpr double kSeamUlps = 1024.0;
 // A witness inside a cluster of roots (at_uncovered_clusters) is decided in the frame only where
-// r(u) exceeds this many times LocalSegment::rounding: x and y carry a few of those in error (a
+// r(u) exceeds this many times coordinate_rounding: x and y carry a few of those in error (a
 // 3-term dot product of rounded offsets), so below it the frame's "touch" may be the rounding's
 // (a ray passing within the rounding of a zero-radius tip), and the ball or disc is sought and
 // checked on the world segment in double-double instead (cluster_witness). 16 keeps a factor 3
@@ -161,7 +168,6 @@ inline LocalSegment restrict(const LocalSegment& l, double t0, double t1) {
     o.z = l.z.restrict(t0, t1);
     o.r = l.r.restrict(t0, t1);
     o.rmax = o.r.max_coeff();
-    o.rounding = l.rounding;
     o.world = l.world;
     o.ray = l.ray;
     return o;
@@ -334,23 +340,45 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
 }
 
 // Where a cluster witness may be taken, in the sub-range's own t: `t` (the frame's closest
-// approach) where r there is clear of the coordinates' rounding, and the frame decides as before;
-// else the u in the cluster [lo, hi] where the world segment's ball or disc (margin:
-// exact::ball_margin or disc_margin) comes nearest to holding a point of the line, in
-// double-double, if it holds one there, and no witness (NaN) if not or if the world segment is
-// unknown.
+// approach) where r there is clear of the coordinates' rounding (or the world segment is unknown),
+// and the frame decides as before; else the u in the cluster [lo, hi] where the world segment's
+// ball or disc (margin: exact::ball_margin or disc_margin) comes nearest to holding a point of the
+// line, in double-double, if it holds one there, and no witness (NaN) if not.
 template <class Margin>
 double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margin&& margin) {
     const LocalSegment& l = sr.l;
-    const double rr = l.r(t);
-    if (rr > knobs::kWitnessRadiusUlps * l.rounding) return t;
-    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    if (l.world == nullptr || l.ray == nullptr) return t;
     const Segment& seg = *l.world;
     const Ray& ray = *l.ray;
+    if (l.r(t) > knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) return t;
     const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, sr.u_of(lo), sr.u_of(hi));
     if (!exact::dd_nonnegative(margin(seg, u, ray))) return std::numeric_limits<double>::quiet_NaN();
     const double w = sr.b - sr.a;
     return w > 0.0 ? std::clamp((u - sr.a) / w, lo, hi) : lo;
+}
+
+// The touch below the frame's rounding next to a zero-radius tip: a range that reaches an end of
+// the segment with radius 0, where every ball misses the line by D's coefficients (dmax, their
+// largest, is < 0) but by less than the frame's error in D (x and y are off by a few
+// coordinate_rounding, see kWitnessRadiusUlps), may still hold a point of the line in the balls
+// or discs thinner than that rounding next to the tip. Returns the range's t where the world
+// segment's margin (exact::ball_margin or disc_margin) is largest, in double-double, if the line
+// meets the ball or disc there; NaN otherwise (and wherever the frame's answer stands).
+template <class Margin>
+double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    const Segment& seg = *l.world;
+    const Ray& ray = *l.ray;
+    const bool tip = (sr.a == 0.0 && seg.r[0] == 0.0) || (sr.b == 1.0 && seg.r[3] == 0.0);
+    if (!tip) return std::numeric_limits<double>::quiet_NaN();
+    const double reach = std::max(l.x.max_abs_coeff(), l.y.max_abs_coeff()) + std::max(l.rmax, 0.0);
+    const double err = 2.0 * knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) * reach;
+    if (!(dmax >= -err)) return std::numeric_limits<double>::quiet_NaN();  // negated: NaN too
+    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, sr.a, sr.b);
+    if (!exact::dd_nonnegative(margin(seg, u, ray))) return std::numeric_limits<double>::quiet_NaN();
+    const double w = sr.b - sr.a;
+    return w > 0.0 ? std::clamp((u - sr.a) / w, 0.0, 1.0) : 0.0;
 }
 
 // Calls witness(t, lo, hi) for every cluster [lo, hi] of roots that none of the spans covers, t

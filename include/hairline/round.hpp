@@ -121,7 +121,11 @@ template <int Cap>
 void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = true) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
-    if (p.D.max_coeff() < 0.0) return;  // every ball misses the line
+    if (p.D.max_coeff() < 0.0) {  // every ball misses the line, unless by less than the rounding
+        const double t = tip_witness(sr, p.D.max_coeff(), exact::ball_margin);
+        if (t == t) out.push_back({{l.z(t), sr.u_of(t), BoundaryKind::ball}, {l.z(t), sr.u_of(t), BoundaryKind::ball}});
+        return;
+    }
     const double width = sr.b - sr.a;
     RootList<24> roots;
     find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth / width, roots);
@@ -254,7 +258,9 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
         // (append_tip_touches answers it exactly for the end tips).
         const double u = closest_approach_guess(p.l);
         const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u), z = p.l.z(u);
-        if (r > ::hairline::knobs::kWitnessRadiusUlps * p.l.rounding && r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax) return true;
+        if (r > 0.0 && r * r - x * x - y * y >= 0.0 && z >= p.f.smin && z <= p.f.smax &&
+            r > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray))
+            return true;
     }
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -269,7 +275,9 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
             if (polys.D.c[k] < 0.0) continue;
             const double t = k / 6.0;
             const double z = r.l.z(t);
-            if (z >= p.f.smin && z <= p.f.smax && r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * r.l.rounding && polys.D(t) >= 0.0) return true;
+            if (z >= p.f.smin && z <= p.f.smax && r.l.r(t) > 0.0 && polys.D(t) >= 0.0 &&
+                r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray))
+                return true;
         }
         range_intervals(r, iv);
     }

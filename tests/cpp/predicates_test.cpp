@@ -133,3 +133,17 @@ TEST(DoubleDouble, ClusterWitnessesBelowTheRounding) {
     EXPECT_FALSE(round::any_hit(tip, by));
     EXPECT_FALSE(disc::first_hit(tip, by).has_value());
 }
+
+TEST(Exact, RayInEndPlane) {
+    Segment s;
+    s.p[0] = {0.0, 0.0, 0.0}, s.p[1] = {0.0, 0.0, 0.0}, s.p[2] = {1.0, 0.0, 0.0}, s.p[3] = {1.0, 1.0, 0.0};
+    // End 1: the plane through (1, 1, 0) normal to P3 - P2 = (0, 1, 0) is y = 1.
+    EXPECT_TRUE(exact::ray_in_end_plane(s, 1, Ray{{0.0, 1.0, 0.0}, {1.0, 0.0, 3.0}}));
+    EXPECT_FALSE(exact::ray_in_end_plane(s, 1, Ray{{0.0, 1.0 + 0x1p-52, 0.0}, {1.0, 0.0, 3.0}}));  // one ulp off
+    EXPECT_FALSE(exact::ray_in_end_plane(s, 1, Ray{{0.0, 1.0, 0.0}, {1.0, 1e-300, 0.0}}));         // not parallel
+    // Coordinates whose products round (0.1 * 0.1, 7 * 0.1): their exact sums still cancel.
+    s.p[2] = {0.1, 0.0, 0.0}, s.p[3] = {0.1, 0.3, 0.0};
+    EXPECT_TRUE(exact::ray_in_end_plane(s, 1, Ray{{7.0, 0.3, -2.0}, {1.0, 0.0, 1.0}}));
+    // End 0 has no tangent direction (P0 == P1): no plane.
+    EXPECT_FALSE(exact::ray_in_end_plane(s, 0, Ray{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}));
+}

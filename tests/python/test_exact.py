@@ -398,11 +398,8 @@ def test_fixed_cases(name):
     assert_passes(np.array(seg, float), np.array(ray, float))
 
 
-# Known library failures (found by the property tests, reduced by hand).  They
-# are xfail, not strict: the suite documents them without blocking, and they
-# show as XPASS once fixed.  A ray nearly (not exactly) inside the normal
-# planes: t(u) = P/Q sweeps the whole chord over a tiny u-range.
-# Failures found by the strategies, fixed since: kept as strict regression cases.
+# Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
+# None is known to be open; explore with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300.
 REGRESSIONS = {
     # found by strategy "end_on" with HAIRLINE_RANDOM (P0 == P3, closed caps; the ray passes within
     # 1e-17 of that shared end point, leaving through one end face and entering through the other
@@ -509,16 +506,12 @@ REGRESSIONS = {
          [-0.23148737539357955, 0.8, 0.3116254605558766, 0.0]],
         [-0.23148737539357955, 3.599481242042179, -0.7667551658715359, 0.0,
          0.0, -0.9331604140140597, 0.3594602088091375, INF]),
-}
-
-
-# Failures still open (found by exploring the strategies; with CI set the examples are fixed and
-# do not reach them): a thick disc-solid segment whose discs turn through a right angle within
-# 1e-8 in u next to a near-zero end tangent. xfail without strict: an XPASS means it is
-# fixed, and the case then moves to REGRESSIONS.
-KNOWN_FAILURES = {
-    # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan): the
-    # library enters at t = 3270.85 instead of 3395.05 (t in units of |d| = 1e-3)
+    # found by strategy "thick" (radius twice the length, P0 ~ P1: the end discs fan through a
+    # right angle within 1e-8 in u): the library entered at t = 3270.85 instead of 3395.05 (t in
+    # units of |d| = 1e-3). N is within its noise of 0 at u = 0, so the piece reached u = 0, where
+    # z' = 0 and W != 0: the ray is parallel to disc 0 and off its plane, and the true end of the
+    # piece is the rim point just inside, on the chord end that W / z' has there (the sign of z''
+    # inward, disc::detail::s_at), not the one the sign of a zero z' gave.
     "thick_fanned_end": (
         [[0.0, 3.0517578125e-05, 0.0, 1.2374477183176797],
          [0.0, 0.0003586075324353084, 0.0, 0.6242426303382674],
@@ -526,19 +519,63 @@ KNOWN_FAILURES = {
          [0.36823184674828613, 0.0, -0.3680560071457353, 0.9612520333021557]],
         [-4.498781120947559, 3.6253823812958504e-05, -0.15314079681098292, 0.0,
          0.001, 0.0, 0.0, INF]),
+    # found by strategy "grazing" with HAIRLINE_RANDOM (P0, P2, P3 within 1e-6 of each other: the
+    # curve runs out to P1 and back, and the ray is within 1e-7 rad of the normal planes): N lies
+    # within its noise floor over stretches 1e-6 wide, whose clusters no piece covered, and the
+    # library reported a point at 2.50959 instead of [2.41924, 2.59993]. Fixed by solving such
+    # stretches again on their own (disc::range_intervals_clipped, kResolveClusterWidth).
+    "noise_cluster_near_cusp": (
+        [[5.960464477539063e-08, 1e-06, 0.0, 0.20479054876344013],
+         [1.192092896e-07, -0.1266298263172343, -0.47752579118660055, 0.28927923933699434],
+         [5.960464477539063e-08, 1e-06, 0.0, 0.1],
+         [0.0, 1e-06, 0.0, 0.2]],
+        [-0.7396525291807003, -2.379784965864718, 0.41643068426324, 0.0, 0.3712916929691688, 0.897495964761007, -0.23799889069026747, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM (P1 ~ P3, so p'(1) ~ 1e-10: the end discs fan):
+    # N ~ |p'|^2 sinks below the whole range's noise floor next to u = 1, where the ray crosses
+    # the fanned discs, and the library left at 0.32786 instead of 0.36359. Fixed by the same
+    # re-solve of the cluster.
+    "fanned_end_lost_piece": (
+        [[0.425, 0.022146181160795142, -0.2486360775980731, 0.2691527088937123],
+         [0.0, 4.5757170387893495e-11, 0.0, 0.5914616704543312],
+         [0.0, 0.0, 0.0, 0.20243425612617655],
+         [0.0, 4.5757170387893495e-11, 0.0, 0.5914616704543311]],
+        [0.04904123676868527, -1.229267823708168, -0.028690401766410134, 0.0, 0.0, 5.0, 0.0, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P0; the ray passes within the
+    # rounding of the tip, inside the thin cone next to it): every ball misses by D's coefficients,
+    # by less than the frame's rounding, and the library missed the touch at t = 1.29719. Fixed by
+    # a double-double search next to zero-radius tips (ray_frame.hpp tip_witness).
+    "sub_rounding_tip_touch": (
+        [[0.40862995375938804, -0.7244716114557868, 0.0, 0.0],
+         [0.5705840109501135, 0.0, 0.0, 0.0766401311943914],
+         [0.4081535045417628, 0.14032211099753344, 0.0, 0.20545338272658842],
+         [-0.12895614692606805, 0.0, 0.15, 0.2937296216035041]],
+        [1.1008776006298613, -1.821511538667197, -6.13949398350063e-05, 0.0, -0.5336514584713891, 0.8457045102346977, 4.7329159346127304e-05, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM (P3 - P2 = 6e-5: a fanned end inside a
+    # piece of N): the piece's end candidate at u = 1 stood for the whole cluster there, and the
+    # library reported [0.13233, 0.18279] instead of [0.12597, 0.24204]. Fixed by the re-solve.
+    "fanned_end_cluster_in_piece": (
+        [[0.0, 0.55, 0.0, 0.11182631378540665],
+         [0.0, 0.55, 0.0, 0.1036534638091715],
+         [-0.28408415738710946, 0.0, -6.103515625e-05, 0.2326004682497901],
+         [-0.28408415738710946, 0.0, 0.0, 0.29017123457294935]],
+        [0.6359266569459793, 8.358221841316094e-05, 0.00019636624266126146, 0.0, -4.999999884599927, 0.0, -0.001074244255693176, INF]),
+    # found by strategy "secondary" with HAIRLINE_RANDOM (z' = 0 at u = 1: the ray is parallel to
+    # the end disc and 4e-17 off its plane): the chord tolerance for rays next to a normal plane
+    # took in disc 1's whole chord, though discs exist on one side of u = 1 only, and the library
+    # reported one exit at 0.73231 instead of [0.02379, 0.60434]. Fixed by deciding the end plane
+    # exactly (predicates.hpp ray_in_end_plane) and requiring discs on both sides elsewhere.
+    "parallel_to_end_disc": (
+        [[0.0, -0.1829022199076113, 0.0, 0.7405483446895437],
+         [-0.012973079423955203, 0.0, 0.008735185922062905, 0.7405483446895437],
+         [0.08205333728284281, -2.2991646427023777e-11, 0.0, 0.7405483446895437],
+         [-0.37526276440366146, -0.2, 0.0, 0.7405483446895437]],
+        [-0.4288653292745894, -0.07743341995005644, 0.003946824816153008, 7.405483446895437e-13, 0.0, 0.0, -1.0, INF]),
 }
 
 
 @pytest.mark.parametrize("name", list(REGRESSIONS))
 def test_regressions(name):
     seg, ray = REGRESSIONS[name]
-    assert_passes(np.array(seg, float), np.array(ray, float))
-
-
-@pytest.mark.xfail(reason="library: a known open case (KNOWN_FAILURES)", strict=False)
-@pytest.mark.parametrize("name", list(KNOWN_FAILURES))
-def test_known_failures(name):
-    seg, ray = KNOWN_FAILURES[name]
     assert_passes(np.array(seg, float), np.array(ray, float))
 
 
