@@ -36,6 +36,13 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// A ray whose slope along the hair, |z'|, stays below this fraction of the hair's sideways |x'|,
+// |y'| over a whole range is taken to lie in the normal planes there (z' == 0): it can meet a disc
+// only within |z'| sqrt D / |W'| of a root u0 of W, where the discs sweep disc u0's chord as W / z'
+// runs through it, and the sweep differs from that chord by about (|z'| + |r'|) r |z'| / |p'|^2:
+// below 1e-8 r for |r'| up to 10 |p'|. N cannot see those pieces (N ~ -z'^2 D there, far below
+// the rounding of W^2): a ray perpendicular to a planar hair, tilted by 1e-12, found nothing.
+inline constexpr double kInPlaneSlope = 1e-9;
 // A plane-clipped range narrower than this (in u) is also solved unclipped: restricted to it the
 // cubics keep only -log2 of it fewer digits of their derivatives (2^-24: half of them).
 inline constexpr double kUnclippedBelowWidth = 0x1p-24;
@@ -183,9 +190,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     }
     const double width = sr.b - sr.a;
 
-    if (p.zp.max_abs_coeff() <= p.noise_zp) {
-        // z' == 0: every normal plane contains the ray direction, so the ray meets a disc only by
-        // lying in its plane, where W = 0.
+    const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
+    if (p.zp.max_abs_coeff() <= std::max(p.noise_zp, knobs::kInPlaneSlope * across)) {
+        // z' == 0 (or as good as, kInPlaneSlope): every normal plane contains the ray direction,
+        // so the ray meets a disc only by lying in its plane, where W = 0.
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth / width, wr);
         for (const RootSpan& r : wr) {
@@ -252,7 +260,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
                                    (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm +
                                     p.W.max_abs_coeff() * zpp.max_abs_coeff());
-            const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
@@ -384,13 +391,20 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         // Worth it only where the ray is close to the normal planes (elsewhere the ball's clip
         // already bounds N's pieces), and not where it is in them (z' = 0: the roots of W are
         // found directly, and clipping to them would only shrink the range to nothing).
-        if (!(zmax < knobs::kPlaneClipSlope * across) || zmax <= ::hairline::knobs::kNoiseUlps * DBL_EPSILON * across) break;
+        if (!(zmax < knobs::kPlaneClipSlope * across) ||
+            zmax <= std::max(::hairline::knobs::kNoiseUlps * DBL_EPSILON, knobs::kInPlaneSlope) * across)
+            break;
         const Bernstein<5> xxp = sr.l.x * xp, yyp = sr.l.y * yp;
         const Bernstein<5> W = xxp + yyp;
         const double noise = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (xxp.max_abs_coeff() + yyp.max_abs_coeff());
         const double bound = zmax * std::max(sr.l.r.max_coeff(), 0.0) + noise;
         auto [t0, t1] = band_range(W, -bound, bound);
-        if (!(t1 >= t0)) return;  // no disc plane through the ray within its disc
+        if (!(t1 >= t0)) {  // no disc plane through the ray within its disc ...
+            // ... unless the range is already clipped so narrow that W is lost in the rounding
+            // of the restricted cubics (see needs_unclipped): the unclipped range decides then.
+            if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out);
+            return;
+        }
         t0 = std::max(t0, 0.0);
         t1 = std::min(t1, 1.0);
         if (t1 - t0 > 1.0 - ::hairline::knobs::kRangeClipProgress) break;

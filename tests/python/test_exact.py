@@ -570,6 +570,35 @@ REGRESSIONS = {
          [0.08205333728284281, -2.2991646427023777e-11, 0.0, 0.7405483446895437],
          [-0.37526276440366146, -0.2, 0.0, 0.7405483446895437]],
         [-0.4288653292745894, -0.07743341995005644, 0.003946824816153008, 7.405483446895437e-13, 0.0, 0.0, -1.0, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM (a planar segment; the ray lies exactly in
+    # the plane x = 0.71875 of the end disc at u = 0, nearly perpendicular to the hair): the clip
+    # by the disc planes narrowed [0, 0.125] five times towards u = 0, to a range 2e-10 wide whose
+    # restricted W is rounding, proved it empty, and the library missed the end disc's chord
+    # [1501.01, 1710.01] (t in units of |d| = 1e-3). Fixed by letting the unclipped range decide
+    # there (disc::range_intervals, needs_unclipped).
+    "end_disc_plane_clipped_away": (
+        [[0.71875, -0.078125, 0.09375, 0.15803076062014773],
+         [0.390625, -0.078125, 0.09375, 0.15687211792367042],
+         [0.359375, -0.0625, 0.09375, 0.2],
+         [0.75, -0.09375, 0.09375, 0.12488906752142731]],
+        [0.71875, -1.5727560719716323, 0.6919167964282193, 0.0, 0.0, 0.0009532491008408457, -0.000302185624651669, INF]),
+    # found by strategies "thin" and "end_on" with HAIRLINE_RANDOM (a hair in the plane x = 0 but
+    # for 1e-12, the ray along x: perpendicular to the plane, so |z'| ~ 1e-11 |p'| everywhere): the
+    # ray meets the discs only in sweeps of a chord within 1e-13 of the roots of W, where
+    # N ~ -z'^2 D is far below the rounding of W^2, and the library found nothing. Fixed by taking
+    # such a ray to lie in the normal planes (disc.hpp kInPlaneSlope).
+    "perpendicular_to_planar_hair_thin": (
+        [[0.0, -0.05193774490695824, -0.10511809041248088, 0.0009230569584106801],
+         [1e-12, 0.99999, -0.0815179480166297, 0.0014016261631220554],
+         [0.0, -0.43980229706936924, 0.0, 0.001795957972823717],
+         [0.0, 0.99999, 0.0, 0.0013862271600668533]],
+        [-5.974566422280584, 0.31093595901673393, -0.03137450600539948, 0.0, 1.0, 0.0, 5.995189222766923e-11, INF]),
+    "perpendicular_to_planar_hair_end_on": (
+        [[0.0, 0.0, 0.17251545333733653, 0.164314587073855],
+         [-3.414721287734852e-12, 0.0, 0.17251545333733653, 0.164314587073855],
+         [0.0, 0.0, -0.8896980014681435, 0.164314587073855],
+         [0.0, -0.7979616236169571, 0.0, 0.164314587073855]],
+        [2.30567072074743, 0.0, -0.0017303882755526634, 0.0, -1.0, 0.0, 0.0, INF]),
 }
 
 
