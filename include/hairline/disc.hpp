@@ -336,14 +336,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     for (const RootSpan& r : zr) {
         const double t0 = 0.5 * (r.lo + r.hi);
         const Vec3 tg = l.tangent(t0);
-        // The discs next to u0 sweep the chord only where there are discs on both sides of it
-        // within the range: off u0 by d, W / z' ~ W(u0) / (z'' d) (plus a constant) reaches the
-        // chord's half length at d = |W(u0)| / (|z''| sqrt D), and takes the two signs on the two
-        // sides. Where one side is shorter than that (u0 at or next to an end of the segment, or of
-        // the part that can meet the ray) the ray must lie in disc u0's plane itself.
-        // At an end of the segment itself (z' = 0 there to the root tolerance) that is decided
-        // exactly: the ray lies in the end disc's plane or it does not (its discs on one side only
-        // pass it by to one side, as the pieces of N say). An end whose tangent vanishes
+        // At an end of the segment itself (z' = 0 there to the root tolerance) the chord is decided
+        // exactly: the ray lies in the end disc's plane or it does not (the discs on the one side
+        // there pass it by to one side, as the pieces of N say). An end whose tangent vanishes
         // (P0 == P1, P3 == P2) has no plane: its disc is the whole ball, which meets the ray in
         // the ball's chord, as where p' = 0 inside the segment.
         const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / width;
@@ -351,9 +346,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
             const Segment& seg = *l.world;
             const bool no_tangent = end == 0 ? seg.p[0] == seg.p[1] : seg.p[3] == seg.p[2];
-            if (no_tangent || exact::ray_in_end_plane(seg, end, *l.ray)) detail::add_chord(sr, p, end == 0 ? 0.0 : 1.0, kInfinity, out);
+            if (no_tangent || exact::ray_in_end_plane(seg, end, *l.ray))
+                detail::add_chord(sr, p, end == 0 ? 0.0 : 1.0, kInfinity, out);
             continue;
         }
+        // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides
+        // of it within the range: off u0 by d, W / z' ~ W(u0) / (z'' d) (plus a constant) reaches
+        // the chord's half length at d = |W(u0)| / (|z''| sqrt D), and takes the two signs on the
+        // two sides. Where one side is shorter than that (u0 next to an end of the segment, or of
+        // the part that can meet the ray) the ray must lie in disc u0's plane itself.
         const double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * std::sqrt(std::max(p.D(t0), 0.0)));
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
