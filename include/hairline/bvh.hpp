@@ -15,7 +15,8 @@
 //
 // The tree's shape depends only on the input boxes, not on the number of threads that built it
 // (bins are reduced in a fixed order, and the collapse into wide nodes walks the binary tree
-// depth-first in child order afterwards).
+// depth-first in child order afterwards, its small subtrees in tasks whose outputs are laid out
+// in the order the walk met them).
 #pragma once
 
 #include <algorithm>
