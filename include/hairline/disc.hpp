@@ -555,7 +555,11 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
             // A witness ends the search: N(t) <= 0 with s(t) in range puts a point of the range
             // inside disc t. Try the control abscissae where N's coefficients are <= 0.
             const Polys polys = make_polys(r.l);
-            if (polys.D.max_coeff() < 0.0) continue;
+            if (polys.D.max_coeff() < 0.0) {  // every ball misses, unless below the rounding at a tip
+                const double t = tip_witness(r, polys.D.max_coeff(), exact::disc_margin);
+                if (t == t && r.l.z(t) >= p.f.smin && r.l.z(t) <= p.f.smax) return true;
+                continue;
+            }
             for (int k = 0; k <= 10; ++k) {
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;

@@ -270,7 +270,11 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
         // in [smin, smax] puts a point of the range inside ball t. Try the control abscissae,
         // where the coefficients say D is largest, before solving.
         const Polys polys = make_polys(r.l);
-        if (polys.D.max_coeff() < 0.0) continue;
+        if (polys.D.max_coeff() < 0.0) {  // every ball misses, unless below the rounding at a tip
+            const double t = tip_witness(r, polys.D.max_coeff(), exact::ball_margin);
+            if (t == t && r.l.z(t) >= p.f.smin && r.l.z(t) <= p.f.smax) return true;
+            continue;
+        }
         for (int k = 0; k <= 6; ++k) {
             if (polys.D.c[k] < 0.0) continue;
             const double t = k / 6.0;

@@ -399,7 +399,7 @@ def test_fixed_cases(name):
 
 
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
-# None is known to be open; explore with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300.
+# Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
     # found by strategy "end_on" with HAIRLINE_RANDOM (P0 == P3, closed caps; the ray passes within
     # 1e-17 of that shared end point, leaving through one end face and entering through the other
@@ -599,12 +599,48 @@ REGRESSIONS = {
          [0.0, 0.0, -0.8896980014681435, 0.164314587073855],
          [0.0, -0.7979616236169571, 0.0, 0.164314587073855]],
         [2.30567072074743, 0.0, -0.0017303882755526634, 0.0, -1.0, 0.0, 0.0, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM (r = 0 at P0; the ray passes within the
+    # rounding of the tip, inside the thin cone next to it): first and all crossings found the touch
+    # at t = 2.40329 (tip_witness), any hit did not: it skipped every range whose balls all miss by
+    # D's coefficients before solving it. Fixed by asking tip_witness there too.
+    "sub_rounding_tip_touch_any_hit": (
+        [[0.0, 0.0, 0.4963723992081561, 0.0],
+         [0.35033454802488406, 0.0, -0.952095300944432, 0.007508052956334142],
+         [0.0, 0.0, -0.7378789752884192, 0.1040319565466746],
+         [-0.3165698192047345, 0.0, 0.0, 0.26288016448844875]],
+        [-0.8299162872669195, 0.0, 2.7518148091527177, 0.0, 0.3453257071256237, 0.0, -0.9384829012817378, INF]),
+}
+
+
+# Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
+# not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
+# REGRESSIONS.
+KNOWN_FAILURES = {
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2, so z''(1/2) = 0;
+    # the ray passes within 1e-17 of p(1/2) in the normal plane of u = 1/2): the library takes disc
+    # 1/2's chord [8.88442, 21.28433], while the discs within 3e-17 of u = 1/2 sweep
+    # [8.86842, 21.27152] (t in units of |d| = 0.37): the chord tolerance for rays next to a normal
+    # plane assumes z'' != 0 there, so that the sweep is the chord. A triple degeneracy (the ray
+    # through the centreline, in the plane, and z'' = 0); a fix needs the sweep's own ends there.
+    "chord_sweep_with_flat_z": (
+        [[-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
+         [0.18684206459444164, -0.5, 0.0, 2.293983672963644],
+         [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
+         [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
+        [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
 }
 
 
 @pytest.mark.parametrize("name", list(REGRESSIONS))
 def test_regressions(name):
     seg, ray = REGRESSIONS[name]
+    assert_passes(np.array(seg, float), np.array(ray, float))
+
+
+@pytest.mark.xfail(reason="library: a known open case (KNOWN_FAILURES)", strict=False)
+@pytest.mark.parametrize("name", list(KNOWN_FAILURES))
+def test_known_failures(name):
+    seg, ray = KNOWN_FAILURES[name]
     assert_passes(np.array(seg, float), np.array(ray, float))
 
 
@@ -652,14 +688,16 @@ def _t_of_u(seg, ray, u):
         return np.einsum("ij,ij->i", p - o, dp) / (dp @ d)
 
 
-def sampling_complaints(seg, ray, t, n=32):
+def sampling_complaints(seg, ray, t, n=32, u=None):
     """A sampled hit must be t(u) for some u within 1/n of a rim crossing.
 
     The method brackets a sign change of N between samples; whatever it
     refines and reports, it is t(u) (or between two such) for u in a bracket
     of width <= 1/n around a root of N, a point where the ray crosses a disc
     rim.  Rims of the shrunk and grown solids count too, for near-tangent
-    sign changes that float rounding may create."""
+    sign changes that float rounding may create.  The window is sampled at
+    257 points, plus the method's own u when given (t(u) can peak between
+    samples where the ray is nearly in the normal planes)."""
     if not math.isfinite(t):
         return []
     ray = np.asarray(ray, float)
@@ -671,6 +709,8 @@ def sampling_complaints(seg, ray, t, n=32):
     for a in js:
         for ustar, tstar in a.rim:
             us = np.clip(np.linspace(float(ustar) - h, float(ustar) + h, 257), 0.0, 1.0)
+            if u is not None and abs(u - float(ustar)) <= h:
+                us = np.append(us, u)
             tt = _t_of_u(seg, ray, us)
             tt = np.concatenate([tt[np.isfinite(tt)], [float(tstar)]])
             if tt.min() - tol_t <= t <= tt.max() + tol_t:
@@ -689,7 +729,7 @@ def test_sampling_reports_only_disc_crossings(name):
         seg, ray = case
         res = hairline.sampling_pairs(np.asarray(seg, float)[None], np.asarray(ray, float)[None])
         t = float(res.t[0])
-        errs = sampling_complaints(seg, ray, t)
+        errs = sampling_complaints(seg, ray, t, u=float(res.u[0]) if math.isfinite(t) else None)
         if math.isfinite(t):
             u = float(res.u[0])
             if not 0.0 <= u <= 1.0:
@@ -697,6 +737,23 @@ def test_sampling_reports_only_disc_crossings(name):
         assert not errs, "\n" + literal(seg, ray) + "\n" + "\n".join(errs)
 
     check()
+
+
+def test_sampling_check_takes_the_methods_own_u():
+    """Found by the sampling strategy "random" with HAIRLINE_RANDOM: a ray nearly in the normal
+    planes, where t(u) peaks at 1868 within 2e-6 of u = 0, between the 257 window samples; the
+    method's sampled hit is t(u) at its own u, which the window now includes."""
+    seg = np.array([[-1.192092896e-07, 0.1, -0.10318847075600357, 0.20698887364615284],
+                    [0.2320423483962462, 0.1, -0.10318847075600357, 0.2],
+                    [0.0673584907540597, 0.479354480742207, 0.0, 0.20880749089235218],
+                    [-0.6540206623665306, 0.16316619554050704, 0.5611925739039934, 0.2]])
+    ray = np.array([4.90348183760842e-07, -0.7343240214357637, 0.93267475906907, 0.0,
+                    -4.714201283905263e-10, 0.0006452502913892001, -0.0007639712438710832, INF])
+    res = hairline.sampling_pairs(seg[None], ray[None])
+    t, u = float(res.t[0]), float(res.u[0])
+    assert math.isfinite(t)
+    assert t == pytest.approx(float(_t_of_u(seg, ray, np.array([u]))[0]), rel=1e-9)
+    assert sampling_complaints(seg, ray, t, u=u) == []
 
 
 def grazing_between_samples():
