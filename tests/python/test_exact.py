@@ -628,6 +628,47 @@ KNOWN_FAILURES = {
          [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
          [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
         [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (the ray nearly in the plane
+    # of the end disc at u = 0, 4e-7 off P0): the library reports the entry 0.0012707 as a point,
+    # the exit 0.0014228 is missing. The discs on the one side of u = 0 sweep half of disc 0's
+    # chord (from W'/z'' on, to one chord end); the library has no treatment of that one-sided
+    # sweep (the chord is added only for a ray exactly in the end plane). Before this session's
+    # changes it failed the same way.
+    "one_sided_end_sweep": (
+        [[0.6, 0.0, 0.18652749144589253, 0.15204625085077314],
+         [0.5657358314980283, 0.0, 0.5, 0.04537791177665075],
+         [0.0, 0.016244526872575937, 0.0, 0.07775825968023631],
+         [-0.39318684466005205, -1.0, 0.6754007613261424, 0.020000000000000004]],
+        [0.6000004383403547, 1.2707445743046344, 0.18652749144589253, 0.0, -0.0003449476500266027, -999.9999999999407, 0.0, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2 and P1 == P3, radii
+    # larger than the segment): the library reports only an exit at 2.40967 though the ray starts
+    # outside; the exact intervals are [0.81539, 2.16706] (limit reading) or [-0.59642, 2.40940]
+    # (ball reading). Failed the same way at the start of the session.
+    "symmetric_thick_exit_only": (
+        [[0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.735767684532048],
+         [0.3229967087397889, -0.4586573135783334, 0.275, 2.0142257736898146],
+         [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
+         [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
+        [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples (P3 - P2 along y; the ray
+    # is parallel to the end disc 1 and 1.7e-16 off its plane y = 0.125): the exact answer is
+    # [0.26530, 0.28223] (one side's sweep of disc 1's chord), the library reports a point at
+    # 0.26984 (before this session's changes it reported nothing). The one-sided end sweep again.
+    "end_plane_one_ulp_off": (
+        [[0.0, 0.0, -0.234375, 0.1645418481281492],
+         [-0.296875, 0.734375, 0.453125, 0.07505853545680725],
+         [-0.1484375, 0.609375, 0.109375, 0.05539499748151018],
+         [-0.1484375, 0.125, 0.109375, 0.044868972194927095]],
+        [1.2108119871100405, 0.12500000000000017, 0.27160035566103635, 0.0, -4.970912590226168, 0.0, -0.5385424963092227, INF]),
+    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples (the ray starts 1.9e-12
+    # inside, next to P3, nearly parallel to the end disc 1): the library reports an exit at
+    # 0.00014048 that no solid has. Failed the same way at the start of the session.
+    "secondary_near_end_exit": (
+        [[0.4678756575401637, 0.6684712023465442, -0.8822942130107743, 0.02538959900124741],
+         [0.8828114435513701, 0.3633810066173708, 0.0, 0.02538959900124741],
+         [0.6562599293402682, 0.0, -0.8679386960905249, 0.02538959900124741],
+         [0.0, 0.0, 0.9999999999999999, 0.02538959900124741]],
+        [-0.0014692683491133174, 0.002791645557381983, 0.9994838042891937, 1.8822942130107744e-12, -2.3841857919999323e-07, 0.9999999999999716, 0.0, INF]),
 }
 
 
