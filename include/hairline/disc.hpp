@@ -36,6 +36,9 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
+// u on its side: W and z' stay linear there to about this relative error.
+inline constexpr double kSweepModelWidth = 1e-4;
 // A ray whose slope along the hair, |z'|, stays below this fraction of the hair's sideways |x'|,
 // |y'| over a whole range is taken to lie in the normal planes there (z' == 0): it can meet a disc
 // only within |z'| sqrt D / |W'| of a root u0 of W, where the discs sweep disc u0's chord as W / z'
@@ -142,12 +145,38 @@ inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d
 // there) and meets it. w_tol: how far from 0 W(t0) may be and still count as 0 (t0 is a computed
 // root).
 template <int Cap>
-void add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, IntervalList<Cap>& out) {
-    if (!(std::fabs(p.W(t0)) <= w_tol)) return;
+bool add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, IntervalList<Cap>& out) {
+    if (!(std::fabs(p.W(t0)) <= w_tol)) return false;
     const double d = p.D(t0);
-    if (!(d >= 0.0)) return;
+    if (!(d >= 0.0)) return false;
     const double z = sr.l.z(t0), sq = std::sqrt(d);
     out.push_back({{z - sq, sr.u_of(t0), BoundaryKind::rim}, {z + sq, sr.u_of(t0), BoundaryKind::rim}});
+    return true;
+}
+
+// One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
+// plane but not in it (W(t0) = W0 != 0). For the discs at t0 + side * e, 0 < e <= L, to first
+// order z' = z'' side e and W = W0 + W' side e, so the ray meets disc t0 + side e at
+// s - z = c + W0 / (z'' side e), c = W' / z'': as e runs up to L the ray points fill
+// z + c + (W0 / (z'' side L), +-inf) on the side of W0 z'' side, of which the chord's part lies
+// in the solid. Taken only where N cannot see it (|W0| within kChordPlaneOffset of the plane, as
+// for the chord) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
+// pieces of N are resolved). Rays within 1e-7 r of an end disc's plane meet half its chord so.
+template <int Cap>
+void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, IntervalList<Cap>& out) {
+    const double w0 = p.W(t0), zpp = p.zp.derivative()(t0), d = p.D(t0);
+    if (!(std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) || w0 == 0.0 ||
+        zpp == 0.0 || !(d > 0.0))
+        return;  // negated: NaN adds nothing
+    const double L = std::min(side > 0 ? 1.0 - t0 : t0, knobs::kSweepModelWidth / (sr.b - sr.a));
+    if (!(L > 0.0)) return;
+    const double sq = std::sqrt(d), z = sr.l.z(t0), c = p.W.derivative()(t0) / zpp;
+    const double v_end = w0 / (zpp * side * L);
+    double lo = v_end > 0.0 ? c + v_end : -kInfinity, hi = v_end > 0.0 ? kInfinity : c + v_end;
+    lo = std::max(lo, -sq);
+    hi = std::min(hi, sq);
+    if (!(lo <= hi)) return;
+    out.push_back({{z + lo, sr.u_of(t0), BoundaryKind::rim}, {z + hi, sr.u_of(t0), BoundaryKind::rim}});
 }
 
 // Whether a stretch's restricted cubics tell its derivatives from their rounding (see
@@ -348,6 +377,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const bool no_tangent = end == 0 ? seg.p[0] == seg.p[1] : seg.p[3] == seg.p[2];
             if (no_tangent || exact::ray_in_end_plane(seg, end, *l.ray))
                 detail::add_chord(sr, p, end == 0 ? 0.0 : 1.0, kInfinity, out);
+            else
+                detail::add_sweep(sr, p, end == 0 ? 0.0 : 1.0, end == 0 ? +1 : -1, tg, out);
             continue;
         }
         // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides
@@ -359,7 +390,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
-        detail::add_chord(sr, p, t0, w_tol, out);
+        if (detail::add_chord(sr, p, t0, w_tol, out)) continue;
+        // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
+        detail::add_sweep(sr, p, t0, -1, tg, out);
+        detail::add_sweep(sr, p, t0, +1, tg, out);
     }
 }
 

@@ -609,6 +609,17 @@ REGRESSIONS = {
          [0.0, 0.0, -0.7378789752884192, 0.1040319565466746],
          [-0.3165698192047345, 0.0, 0.0, 0.26288016448844875]],
         [-0.8299162872669195, 0.0, 2.7518148091527177, 0.0, 0.3453257071256237, 0.0, -0.9384829012817378, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples (P3 - P2 along y; the ray
+    # is parallel to the end disc 1 and 1.7e-16 off its plane y = 0.125): the exact answer is
+    # [0.26530, 0.28223], the sweep of part of disc 1's chord by the discs on the one side of u = 1;
+    # the library reported nothing, then a point at 0.26984. Fixed by the one-sided sweep
+    # (disc::detail::add_sweep).
+    "end_plane_one_ulp_off": (
+        [[0.0, 0.0, -0.234375, 0.1645418481281492],
+         [-0.296875, 0.734375, 0.453125, 0.07505853545680725],
+         [-0.1484375, 0.609375, 0.109375, 0.05539499748151018],
+         [-0.1484375, 0.125, 0.109375, 0.044868972194927095]],
+        [1.2108119871100405, 0.12500000000000017, 0.27160035566103635, 0.0, -4.970912590226168, 0.0, -0.5385424963092227, INF]),
 }
 
 
@@ -650,16 +661,6 @@ KNOWN_FAILURES = {
          [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
          [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
         [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples (P3 - P2 along y; the ray
-    # is parallel to the end disc 1 and 1.7e-16 off its plane y = 0.125): the exact answer is
-    # [0.26530, 0.28223] (one side's sweep of disc 1's chord), the library reports a point at
-    # 0.26984 (before this session's changes it reported nothing). The one-sided end sweep again.
-    "end_plane_one_ulp_off": (
-        [[0.0, 0.0, -0.234375, 0.1645418481281492],
-         [-0.296875, 0.734375, 0.453125, 0.07505853545680725],
-         [-0.1484375, 0.609375, 0.109375, 0.05539499748151018],
-         [-0.1484375, 0.125, 0.109375, 0.044868972194927095]],
-        [1.2108119871100405, 0.12500000000000017, 0.27160035566103635, 0.0, -4.970912590226168, 0.0, -0.5385424963092227, INF]),
     # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples (the ray starts 1.9e-12
     # inside, next to P3, nearly parallel to the end disc 1): the library reports an exit at
     # 0.00014048 that no solid has. Failed the same way at the start of the session.
