@@ -36,6 +36,9 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// An end tangent (P1 - P0 or P3 - P2) shorter than this fraction of the segment's other spans is
+// taken for a fanned end, whose disc's own plane (oriented by a few ulps) decides nothing.
+inline constexpr double kFannedEndTangent = 1e-9;
 // The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
 // u on its side: W and z' stay linear there to about this relative error.
 inline constexpr double kSweepModelWidth = 1e-4;
@@ -152,6 +155,28 @@ bool add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, Inte
     const double z = sr.l.z(t0), sq = std::sqrt(d);
     out.push_back({{z - sq, sr.u_of(t0), BoundaryKind::rim}, {z + sq, sr.u_of(t0), BoundaryKind::rim}});
     return true;
+}
+
+// s where the ray crosses the plane of an end disc (a piece that reaches u = 0 or 1 with N < 0
+// there): z + W / z' at the end, with W and z' from the world segment's end tangent (P1 - P0 or
+// P3 - P2) rather than from the sub-range's cubics, whose derivatives a narrow restriction has
+// rounded away (a ray nearly parallel to the end disc, clipped to 4e-10 of u next to it, put the
+// crossing 1.4e-4 off). Falls back to s_frame where the world segment is unknown or the tangent
+// is not resolved.
+inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
+    if (l.world == nullptr || l.ray == nullptr) return s_frame;
+    const Segment& seg = *l.world;
+    const Ray& ray = *l.ray;
+    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+    const Vec3 q = (end == 0 ? seg.p[0] : seg.p[3]) - ray.o;
+    const double m = std::max(std::fabs(ray.d.x), std::max(std::fabs(ray.d.y), std::fabs(ray.d.z)));
+    const Vec3 e = normalize(ray.d / m);
+    const double zp = dot(e, T), w = dot(q, T) - dot(q, e) * zp;
+    const double off = w / zp;
+    // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0)
+    // or a NaN.
+    if (!(std::fabs(zp) > 0.0) || !std::isfinite(off)) return s_frame;
+    return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
@@ -299,7 +324,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // it does not meet): it bounds nothing.
                     const double d = p.D(t);
                     if (d < -p.noise_D) return;
-                    const double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
+                    double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
+                    if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1)
+                        s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
@@ -374,11 +401,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
         if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
             const Segment& seg = *l.world;
+            const double te = end == 0 ? 0.0 : 1.0;
             const bool no_tangent = end == 0 ? seg.p[0] == seg.p[1] : seg.p[3] == seg.p[2];
-            if (no_tangent || exact::ray_in_end_plane(seg, end, *l.ray))
-                detail::add_chord(sr, p, end == 0 ? 0.0 : 1.0, kInfinity, out);
+            // An end tangent far shorter than the segment (P1 ~ P0 to a few ulps) orients its
+            // disc by rounding: the discs next to it fan through every orientation within a
+            // sliver of u, as on both sides of an interior root, and the near-plane chord rule
+            // below stands for them.
+            const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+            const double span = std::max(length(seg.p[2] - seg.p[1]), length(seg.p[3] - seg.p[0]));
+            const bool fanned = !no_tangent && length(T) <= knobs::kFannedEndTangent * span;
+            if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray)))
+                detail::add_chord(sr, p, te, kInfinity, out);
+            else if (fanned)
+                detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
             else
-                detail::add_sweep(sr, p, end == 0 ? 0.0 : 1.0, end == 0 ? +1 : -1, tg, out);
+                detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, out);
             continue;
         }
         // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides

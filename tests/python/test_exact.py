@@ -620,6 +620,28 @@ REGRESSIONS = {
          [-0.1484375, 0.609375, 0.109375, 0.05539499748151018],
          [-0.1484375, 0.125, 0.109375, 0.044868972194927095]],
         [1.2108119871100405, 0.12500000000000017, 0.27160035566103635, 0.0, -4.970912590226168, 0.0, -0.5385424963092227, INF]),
+    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples (the ray starts 1.9e-12
+    # inside, next to P3, nearly parallel to the end disc 1): the library reported an exit at
+    # 0.00014048 that no solid has: the plane clip had narrowed the range to 4e-10 of u next to the
+    # end, whose cubics put the end disc's crossing 1.4e-4 off. Fixed by taking that crossing from
+    # the world segment's end tangent (disc::detail::s_at_end_disc).
+    "secondary_near_end_exit": (
+        [[0.4678756575401637, 0.6684712023465442, -0.8822942130107743, 0.02538959900124741],
+         [0.8828114435513701, 0.3633810066173708, 0.0, 0.02538959900124741],
+         [0.6562599293402682, 0.0, -0.8679386960905249, 0.02538959900124741],
+         [0.0, 0.0, 0.9999999999999999, 0.02538959900124741]],
+        [-0.0014692683491133174, 0.002791645557381983, 0.9994838042891937, 1.8822942130107744e-12, -2.3841857919999323e-07, 0.9999999999999716, 0.0, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 ~ P1 to one ulp, radius
+    # 1.2 over a segment of ~1): the ray starts inside (exact [-0.000391, 0.002453]) but the library
+    # reported an entry at 4.95e-5 before the exit, once end-disc chords were decided by the end
+    # plane exactly: that plane is oriented by an ulp-sized P1 - P0. Fixed by treating such an end
+    # as fanned (kFannedEndTangent), as the chord rule did before.
+    "thick_start_inside": (
+        [[0.49999999999999994, 0.34836560155673646, -0.30966696360904294, 1.2029659724586692],
+         [0.5, 0.34836560155673646, -0.30966696360904294, 1.2029659724586692],
+         [-0.2778907068572098, 0.0, 0.125, 1.2029659724586692],
+         [0.4425925901298824, 0.24426170243349488, 0.0, 1.2029659724586692]],
+        [1.2603994202234543, 0.1830637971398722, -0.5636000657054029, 0.0, -911.983905303854, 0.0, 410.2259821936328, INF]),
 }
 
 
@@ -661,15 +683,36 @@ KNOWN_FAILURES = {
          [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
          [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
         [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples (the ray starts 1.9e-12
-    # inside, next to P3, nearly parallel to the end disc 1): the library reports an exit at
-    # 0.00014048 that no solid has. Failed the same way at the start of the session.
-    "secondary_near_end_exit": (
-        [[0.4678756575401637, 0.6684712023465442, -0.8822942130107743, 0.02538959900124741],
-         [0.8828114435513701, 0.3633810066173708, 0.0, 0.02538959900124741],
-         [0.6562599293402682, 0.0, -0.8679386960905249, 0.02538959900124741],
-         [0.0, 0.0, 0.9999999999999999, 0.02538959900124741]],
-        [-0.0014692683491133174, 0.002791645557381983, 0.9994838042891937, 1.8822942130107744e-12, -2.3841857919999323e-07, 0.9999999999999716, 0.0, INF]),
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (P0 == P3: a closed loop;
+    # the ray passes exactly through that shared end point): the library splits the interval
+    # [0.73404, 1.20752] at 1.0307139694628 / ...4808, 2e-12 apart (an exit and an entry no solid
+    # has). At the start of the session it reported an exit at 1.32739 instead.
+    "closed_loop_end_seam": (
+        [[0.15248164818003884, 0.0, -0.8879208340666902, 0.15248164818003884],
+         [1.0, -0.8190839698503982, 0.2, 0.15],
+         [0.0, 1e-12, -0.08545281925319315, 0.12428302044081076],
+         [0.15248164818003884, 0.0, -0.8879208340666902, 0.29667226369810135]],
+        [0.15248164818003884, 1.030713969464808, -0.8879208340666902, 0.0, 0.0, -1.0, 0.0, INF]),
+    # found by strategy "thin" with HAIRLINE_RANDOM and 1000 examples (the ray passes 2e-8 from P0,
+    # nearly in end disc 0's plane, r = 1.1e-3): the library reports the entry as a point and no
+    # exit; the exact interval [6.916811, 6.917956] is half of disc 0's chord, as in
+    # one_sided_end_sweep. Failed the same way at the start of the session.
+    "thin_end_disc_half_chord": (
+        [[0.0, 0.44445445921920057, -0.5162708993851476, 0.0011446234234176083],
+         [0.0, 0.714829025948557, 0.0, 0.0016540620841492524],
+         [0.8424142223673599, -0.6245238401016703, 0.06618869399995053, 0.0010862477071773644],
+         [0.023475905395006214, 0.85, -0.04963334909861605, 0.0016054219996653127]],
+        [-6.916810884142602, 0.44445445921920057, -0.5162709192758935, 0.0, 1.0, 0.0, 2.8757105241182577e-09, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples (radius 1.01 over a
+    # segment of ~1, tmin = 2.36): the ray is inside at tmin (exact [1.38268, 3.40750]) and the
+    # library reports an entry at 2.37953 and an exit at 3.28829. Failed the same way at the start
+    # of the session.
+    "clipping_late_entry": (
+        [[-0.46050182968304343, -0.29831021329168367, 0.0, 1.0124068800111747],
+         [0.0, 0.0, 0.0, 1.0124068800111747],
+         [0.38041095555916526, -0.016890411528252103, 0.0, 1.0124068800111747],
+         [-0.33761539661639306, 0.20322139496022562, 0.48554342862110556, 1.0124068800111747]],
+        [-0.46050170899473847, -0.29831021329168367, -2.3950907052228136, 2.364556619899134, 0.0, 0.0, 1.0, INF]),
 }
 
 
