@@ -169,8 +169,7 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     const Ray& ray = *l.ray;
     const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
     const Vec3 q = (end == 0 ? seg.p[0] : seg.p[3]) - ray.o;
-    const double m = std::max(std::fabs(ray.d.x), std::max(std::fabs(ray.d.y), std::fabs(ray.d.z)));
-    const Vec3 e = normalize(ray.d / m);
+    const Vec3 e = unit_direction(ray.d);
     const double zp = dot(e, T), w = dot(q, T) - dot(q, e) * zp;
     const double off = w / zp;
     // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0)
@@ -273,11 +272,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // cut at them, their new ends being interior points like the ends of the range (flagged
         // in `inner`, bit 0: lo, bit 1: hi).
         SmallVec<Span, 12> resolved;
+        SmallVec<SubRange, 12> stretches;  // the same, restricted (checked by resolvable, then solved)
         if (depth < knobs::kMaxClusterResolves)
-            for (const RootSpan& r : roots)
-                if (r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth &&
-                    detail::resolvable(restrict(l, r.lo, r.hi)))
-                    resolved.push_back({r.lo, r.hi});
+            for (const RootSpan& r : roots) {
+                if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
+                const SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+                if (!detail::resolvable(q.l)) continue;
+                resolved.push_back({r.lo, r.hi});
+                stretches.push_back(q);
+            }
         std::uint8_t inner[24] = {};
         if (!resolved.empty()) {
             SmallVec<Span, 24> cut;
@@ -303,6 +306,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 pieces = cut;
             } else {  // more parts than slots (never seen): no re-solve, the pieces as found
                 resolved.clear();
+                stretches.clear();
                 std::fill(std::begin(inner), std::end(inner), std::uint8_t{0});
             }
         }
@@ -360,8 +364,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 out.push_back({lo, hi});
             }
         }
-        for (const Span& c : resolved)
-            range_intervals_clipped(SubRange{restrict(l, c.lo, c.hi), sr.u_of(c.lo), sr.u_of(c.hi)}, caps, out, depth + 1);
+        for (const SubRange& q : stretches) range_intervals_clipped(q, caps, out, depth + 1);
         // Clusters of N's roots that no piece covers and that were not solved again (see
         // round::range_intervals): a disc proven to hold the ray's point in its plane by N
         // evaluated at the point gives that point.

@@ -128,11 +128,12 @@ inline DD operator*(DD a, DD b) {
 }
 inline DD dd(double x) { return {x, 0.0}; }
 
-// The cubic Bezier point and derivative of a segment at u, and its radius, in double-double.
+// The cubic Bezier point of a segment at u less the ray's origin (w = p - o), its derivative and
+// radius, and the ray's direction, in double-double: what both margins below start from.
 struct DDPoint {
-    DD p[3], dp[3], r;
+    DD w[3], dp[3], r, d[3];
 };
-inline DDPoint dd_eval(const Segment& seg, double u) {
+inline DDPoint dd_eval(const Segment& seg, double u, const Ray& ray) {
     double oh, ol;
     two_sum(1.0, -u, oh, ol);
     const DD om{oh, ol}, uu = dd(u);
@@ -141,7 +142,8 @@ inline DDPoint dd_eval(const Segment& seg, double u) {
     DDPoint out;
     for (int k = 0; k < 3; ++k) {
         const double c0 = seg.p[0][k], c1 = seg.p[1][k], c2 = seg.p[2][k], c3 = seg.p[3][k];
-        out.p[k] = b0 * dd(c0) + b1 * dd(c1) + b2 * dd(c2) + b3 * dd(c3);
+        out.w[k] = b0 * dd(c0) + b1 * dd(c1) + b2 * dd(c2) + b3 * dd(c3) - dd(ray.o[k]);
+        out.d[k] = dd(ray.d[k]);
         out.dp[k] = dd(3.0) * (q0 * (dd(c1) - dd(c0)) + q1 * (dd(c2) - dd(c1)) + q2 * (dd(c3) - dd(c2)));
     }
     out.r = b0 * dd(seg.r[0]) + b1 * dd(seg.r[1]) + b2 * dd(seg.r[2]) + b3 * dd(seg.r[3]);
@@ -151,9 +153,8 @@ inline DDPoint dd_eval(const Segment& seg, double u) {
 // How far inside ball u (centre p(u), radius r(u)) the ray's line passes, as a margin of the same
 // sign: r^2 |d|^2 - |(p - o) x d|^2 (>= 0: the ball meets the line). NaN for a NaN radius.
 inline DD ball_margin(const Segment& seg, double u, const Ray& ray) {
-    const DDPoint e = dd_eval(seg, u);
-    const DD w[3] = {e.p[0] - dd(ray.o.x), e.p[1] - dd(ray.o.y), e.p[2] - dd(ray.o.z)};
-    const DD d[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
+    const DDPoint e = dd_eval(seg, u, ray);
+    const DD *w = e.w, *d = e.d;
     DD c2, d2;
     for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;
@@ -169,9 +170,8 @@ inline DD ball_margin(const Segment& seg, double u, const Ray& ray) {
 // so the margin is r^2 b^2 - |a d - b w|^2. A line parallel to the plane (b = 0) gets -1: that is
 // the chord case, which the solvers treat on their own.
 inline DD disc_margin(const Segment& seg, double u, const Ray& ray) {
-    const DDPoint e = dd_eval(seg, u);
-    const DD w[3] = {e.p[0] - dd(ray.o.x), e.p[1] - dd(ray.o.y), e.p[2] - dd(ray.o.z)};
-    const DD d[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
+    const DDPoint e = dd_eval(seg, u, ray);
+    const DD *w = e.w, *d = e.d;
     DD a, b;
     for (int k = 0; k < 3; ++k) {
         a = a + w[k] * e.dp[k];

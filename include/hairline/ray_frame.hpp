@@ -52,13 +52,18 @@ inline double scaled_length(const Vec3& d) {
     return m * length(d / m);
 }
 
+// d / |d|, scaled first like scaled_length (the frames' e3 and the scene's ray direction).
+inline Vec3 unit_direction(const Vec3& d) {
+    const double m = std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z)));
+    return normalize(d / m);
+}
+
 inline RayFrame make_frame(const Ray& ray) {
     RayFrame f;
     f.o = ray.o;
     f.d = ray.d;
     f.dlen = scaled_length(ray.d);
-    const double m = std::max(std::fabs(ray.d.x), std::max(std::fabs(ray.d.y), std::fabs(ray.d.z)));
-    f.e3 = normalize(ray.d / m);
+    f.e3 = unit_direction(ray.d);
     orthonormal_basis(f.e3, f.e1, f.e2);
     return f;
 }
@@ -344,6 +349,14 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
 // and the frame decides as before; else the u in the cluster [lo, hi] where the world segment's
 // ball or disc (margin: exact::ball_margin or disc_margin) comes nearest to holding a point of the
 // line, in double-double, if it holds one there, and no witness (NaN) if not.
+// The u in [ua, ub] where the world segment's margin (exact::ball_margin or disc_margin) is
+// largest, if the ray's line meets the ball or disc there (double-double); NaN otherwise.
+template <class Margin>
+double world_witness(const Segment& seg, const Ray& ray, double ua, double ub, Margin&& margin) {
+    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, ua, ub);
+    return exact::dd_nonnegative(margin(seg, u, ray)) ? u : std::numeric_limits<double>::quiet_NaN();
+}
+
 template <class Margin>
 double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margin&& margin) {
     const LocalSegment& l = sr.l;
@@ -351,8 +364,8 @@ double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margi
     const Segment& seg = *l.world;
     const Ray& ray = *l.ray;
     if (l.r(t) > knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) return t;
-    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, sr.u_of(lo), sr.u_of(hi));
-    if (!exact::dd_nonnegative(margin(seg, u, ray))) return std::numeric_limits<double>::quiet_NaN();
+    const double u = world_witness(seg, ray, sr.u_of(lo), sr.u_of(hi), margin);
+    if (!(u == u)) return u;  // NaN: no witness
     const double w = sr.b - sr.a;
     return w > 0.0 ? std::clamp((u - sr.a) / w, lo, hi) : lo;
 }
@@ -375,8 +388,8 @@ double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
     const double reach = std::max(l.x.max_abs_coeff(), l.y.max_abs_coeff()) + std::max(l.rmax, 0.0);
     const double err = 2.0 * knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) * reach;
     if (!(dmax >= -err)) return std::numeric_limits<double>::quiet_NaN();  // negated: NaN too
-    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, sr.a, sr.b);
-    if (!exact::dd_nonnegative(margin(seg, u, ray))) return std::numeric_limits<double>::quiet_NaN();
+    const double u = world_witness(seg, ray, sr.a, sr.b, margin);
+    if (!(u == u)) return u;  // NaN: no witness
     const double w = sr.b - sr.a;
     return w > 0.0 ? std::clamp((u - sr.a) / w, 0.0, 1.0) : 0.0;
 }

@@ -451,8 +451,7 @@ private:
         double gap_origin;   // the origin's term of the joint gap (Gap::origin)
         explicit Ctx(const Ray& r) : rb(r), o(r.o) {
             dlen = scaled_length(r.d);
-            const double m = std::max(std::fabs(r.d.x), std::max(std::fabs(r.d.y), std::fabs(r.d.z)));
-            e = normalize(r.d / m);
+            e = unit_direction(r.d);
             inv_dlen = 1.0 / dlen;
             const double omax = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
             gap_origin = scene_knobs::kJointGapUlps * DBL_EPSILON * omax * inv_dlen;
