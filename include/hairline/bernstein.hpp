@@ -13,8 +13,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <new>
 #include <type_traits>
 
 namespace hairline {
@@ -261,31 +264,95 @@ struct RootSpan {
     bool cluster;
 };
 
-// A fixed-capacity vector that does not construct its unused slots (the solvers create several
-// per query; initialising every slot cost more than the work).
+// A vector with room for Cap elements inside itself, which does not construct its unused slots
+// (the solvers create several per query; initialising every slot cost more than the work). Past
+// Cap it moves to the heap rather than drop anything: a lost interval would be a missed hit, and
+// the solvers' worst cases (several candidate ranges, each with re-solved noise clusters, chords
+// and witnesses) have no small bound. full() says whether the inline room is used up, for the
+// lists that prefer to coarsen (RootList) over growing.
 template <class T, int Cap>
-struct SmallVec {
+class SmallVec {
     static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
-    union {
-        T items[Cap];
-    };
-    int count = 0;
-    SmallVec() {}
+
+public:
     static constexpr int capacity = Cap;
-    bool full() const { return count >= Cap; }
-    void push_back(const T& x) {
-        if (count < Cap) items[count++] = x;
+    SmallVec() {}
+    SmallVec(const SmallVec& o) { append(o.data_, o.count_); }
+    SmallVec(SmallVec&& o) noexcept { take(o); }
+    SmallVec& operator=(const SmallVec& o) {
+        if (this != &o) {
+            count_ = 0;
+            append(o.data_, o.count_);
+        }
+        return *this;
     }
-    void clear() { count = 0; }
-    int size() const { return count; }
-    bool empty() const { return count == 0; }
-    T& operator[](int i) { return items[i]; }
-    const T& operator[](int i) const { return items[i]; }
-    T& back() { return items[count - 1]; }
-    const T* begin() const { return items; }
-    const T* end() const { return items + count; }
-    T* begin() { return items; }
-    T* end() { return items + count; }
+    SmallVec& operator=(SmallVec&& o) noexcept {
+        if (this != &o) {
+            release();
+            take(o);
+        }
+        return *this;
+    }
+    ~SmallVec() { release(); }
+
+    bool full() const { return count_ >= Cap; }
+    bool spilled() const { return data_ != items_; }
+    void push_back(const T& x) {
+        if (count_ == room_) grow(x);
+        else data_[count_++] = x;
+    }
+    void clear() { count_ = 0; }
+    // Keeps the first n elements (n <= size()).
+    void truncate(int n) { count_ = n < count_ ? n : count_; }
+    int size() const { return count_; }
+    bool empty() const { return count_ == 0; }
+    T& operator[](int i) { return data_[i]; }
+    const T& operator[](int i) const { return data_[i]; }
+    T& back() { return data_[count_ - 1]; }
+    const T& back() const { return data_[count_ - 1]; }
+    const T* begin() const { return data_; }
+    const T* end() const { return data_ + count_; }
+    T* begin() { return data_; }
+    T* end() { return data_ + count_; }
+
+private:
+    void release() {
+        if (spilled()) ::operator delete(data_);
+        data_ = items_, room_ = Cap, count_ = 0;
+    }
+    void take(SmallVec& o) {
+        if (o.spilled()) {
+            data_ = o.data_, room_ = o.room_, count_ = o.count_;
+            o.data_ = o.items_, o.room_ = Cap, o.count_ = 0;
+        } else {
+            std::memcpy(static_cast<void*>(items_), o.items_, sizeof(T) * static_cast<std::size_t>(o.count_));
+            count_ = o.count_;
+        }
+    }
+    void reserve(int n) {
+        if (n <= room_) return;
+        T* heap = static_cast<T*>(::operator new(sizeof(T) * static_cast<std::size_t>(n)));
+        std::memcpy(static_cast<void*>(heap), data_, sizeof(T) * static_cast<std::size_t>(count_));
+        if (spilled()) ::operator delete(data_);
+        data_ = heap, room_ = n;
+    }
+    void append(const T* x, int n) {
+        reserve(count_ + n);
+        std::memcpy(static_cast<void*>(data_ + count_), x, sizeof(T) * static_cast<std::size_t>(n));
+        count_ += n;
+    }
+    void grow(const T& x) {  // out of line from push_back's fast path; x may live in *this
+        const T keep = x;
+        reserve(2 * room_);
+        data_[count_++] = keep;
+    }
+
+    union {
+        T items_[Cap];
+    };
+    T* data_ = items_;
+    int count_ = 0;
+    int room_ = Cap;
 };
 
 template <int Cap>
@@ -293,7 +360,7 @@ struct RootList : SmallVec<RootSpan, Cap> {
     // Appends in order; when full, the last entry grows into a cluster covering the new one, so
     // that no root is ever dropped (only its position becomes less precise).
     void add(const RootSpan& r) {
-        if (this->count > 0) {
+        if (!this->empty()) {
             RootSpan& last = this->back();
             if (r.lo <= last.hi) {  // the same root reported by both neighbours of a split point
                 last.hi = std::max(last.hi, r.hi);

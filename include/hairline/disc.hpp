@@ -562,7 +562,7 @@ void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
-    const int from = out.count;
+    const int from = out.size();
     for (const SubRange& r : ranges) range_intervals(r, caps, out);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);

@@ -42,7 +42,7 @@ using IntervalList = SmallVec<Interval, Cap>;
 // Converts the local s of intervals appended since `from` to ray t, and tags them.
 template <int Cap>
 void to_ray_t(IntervalList<Cap>& v, int from, double s0, double dlen, std::int32_t tag) {
-    for (int i = from; i < v.count; ++i)
+    for (int i = from; i < v.size(); ++i)
         for (Boundary* b : {&v[i].lo, &v[i].hi}) {
             b->s = (b->s + s0) / dlen;
             b->tag = tag;
@@ -55,7 +55,7 @@ void to_ray_t(IntervalList<Cap>& v, int from, double s0, double dlen, std::int32
 template <int Cap>
 void merge_intervals(IntervalList<Cap>& v, double gap = 0.0) {
     // Insertion sort: a handful of entries, usually already in order.
-    for (int i = 1; i < v.count; ++i) {
+    for (int i = 1; i < v.size(); ++i) {
         const Interval x = v[i];
         int j = i - 1;
         while (j >= 0 && v[j].lo.s > x.lo.s) {
@@ -65,14 +65,14 @@ void merge_intervals(IntervalList<Cap>& v, double gap = 0.0) {
         v[j + 1] = x;
     }
     int out = 0;
-    for (int i = 0; i < v.count; ++i) {
+    for (int i = 0; i < v.size(); ++i) {
         if (out > 0 && v[i].lo.s <= v[out - 1].hi.s + gap) {
             if (v[i].hi.s > v[out - 1].hi.s) v[out - 1].hi = v[i].hi;
         } else {
             v[out++] = v[i];
         }
     }
-    v.count = out;
+    v.truncate(out);
 }
 
 // The first reportable interval end in [smin, smax] of merged intervals, with whether it enters.

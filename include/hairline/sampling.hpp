@@ -52,10 +52,9 @@ inline Sample sample(const Segment& seg, const Ray& ray, double u) {
 
 inline void search(const Segment& seg, const Ray& ray, const Params& prm, double ua, double ub, int count,
                    int level, Crossings& out) {
-    if (out.full()) return;
     Sample prev = sample(seg, ray, ua);
     Sample before = prev;
-    for (int i = 1; i <= count && !out.full(); ++i) {
+    for (int i = 1; i <= count; ++i) {
         const double u = i == count ? ub : ua + (ub - ua) * double(i) / count;
         const Sample cur = sample(seg, ray, u);
         const bool bracket = prev.valid && cur.valid && ((prev.g > 0.0) != (cur.g > 0.0));
@@ -104,9 +103,9 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, const Params&
     detail::search(seg, ray, prm, 0.0, 1.0, prm.n, 0, out);
     std::sort(out.begin(), out.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
     int k = 0;
-    for (int i = 0; i < out.count; ++i)
+    for (int i = 0; i < out.size(); ++i)
         if (k == 0 || std::fabs(out[i].u - out[k - 1].u) > 1e-12) out[k++] = out[i];
-    out.count = k;
+    out.truncate(k);
     return out;
 }
 

@@ -61,7 +61,8 @@ constexpr bool has_cap(Caps c, int end) { return (static_cast<std::uint8_t>(c) >
 
 // All crossings of one ray with one segment, in increasing t. A segment's round solid has at most
 // 4 separate intervals (D has degree 6); its disc solid at most 6 (N has degree 10) plus 2 chords
-// where the ray lies in a normal plane: 16 crossings always fit.
+// where the ray lies in a normal plane: 16 crossings fit inline (SmallVec spills beyond that, so
+// noise clusters solved again or a sampling run with many brackets lose nothing).
 using Crossings = SmallVec<Hit, 16>;
 
 // Why an input is rejected. The intersectors themselves do not check (that is the caller's job,

@@ -240,3 +240,53 @@ TEST(RefineBracketed, ConvergesAndStaysInBracket) {
     const double s = refine_bracketed(g, 0.0, 1.0, -1, 0.5, 1e-13);
     EXPECT_NEAR(s, 0.1, 1e-12);
 }
+
+// SmallVec keeps every element past its inline room (a dropped interval would be a missed hit),
+// through copies, moves and a push of one of its own elements at the moment it spills.
+TEST(SmallVec, SpillsToTheHeapAndKeepsEverything) {
+    SmallVec<int, 4> v;
+    for (int i = 0; i < 4; ++i) v.push_back(i);
+    EXPECT_TRUE(v.full());
+    EXPECT_FALSE(v.spilled());
+    v.push_back(v[0]);  // the element pushed lives in the inline room being left
+    for (int i = 5; i < 100; ++i) v.push_back(i);
+    EXPECT_TRUE(v.spilled());
+    ASSERT_EQ(v.size(), 100);
+    EXPECT_EQ(v[4], 0);
+    for (int i = 5; i < 100; ++i) EXPECT_EQ(v[i], i);
+
+    SmallVec<int, 4> copy(v);
+    ASSERT_EQ(copy.size(), 100);
+    EXPECT_TRUE(std::equal(copy.begin(), copy.end(), v.begin()));
+    SmallVec<int, 4> moved(std::move(copy));
+    ASSERT_EQ(moved.size(), 100);
+    EXPECT_EQ(moved[99], 99);
+    EXPECT_TRUE(copy.empty());  // NOLINT(bugprone-use-after-move): a moved-from SmallVec is empty
+    copy.push_back(7);          // and usable
+    EXPECT_EQ(copy[0], 7);
+
+    SmallVec<int, 4> small;
+    small.push_back(1);
+    small = v;  // inline <- spilled
+    ASSERT_EQ(small.size(), 100);
+    v = SmallVec<int, 4>{};  // spilled <- empty: back to the inline room
+    EXPECT_TRUE(v.empty());
+    EXPECT_FALSE(v.spilled());
+    small.truncate(3);
+    ASSERT_EQ(small.size(), 3);
+    EXPECT_EQ(small[2], 2);
+    small = small;  // NOLINT: self-assignment keeps the contents
+    EXPECT_EQ(small.size(), 3);
+}
+
+// A root list does not spill: past its room the last root coarsens into a cluster that covers
+// every later one, so no root is lost either.
+TEST(SmallVec, RootListCoarsensInsteadOfGrowing) {
+    RootList<3> r;
+    for (int i = 0; i < 10; ++i) r.add({0.1 * i, 0.1 * i, false});
+    ASSERT_EQ(r.size(), 3);
+    EXPECT_FALSE(r.spilled());
+    EXPECT_TRUE(r[2].cluster);
+    EXPECT_DOUBLE_EQ(r[2].lo, 0.2);
+    EXPECT_DOUBLE_EQ(r[2].hi, 0.9);
+}
