@@ -394,10 +394,13 @@ double refine_bracketed(Fn&& fn, double lo, double hi, int sign_lo, double x0, d
         else
             hi = x;
         const double step = fx / dfx;
-        // Converged: checked before the bracket test, since x - step may round back onto x (= a
-        // bracket end) and must not be taken for a step out of the bracket.
-        if (std::fabs(step) <= tol) return x - step;
         double xn = x - step;
+        // Converged: checked before the bracket test, since x - step may round back onto x (= a
+        // bracket end) and must not be taken for a step out of the bracket. But only onto a point
+        // of the closed bracket: a tiny step out of it is Newton heading for a root beyond the
+        // bracket's end (E of round.hpp with a near-root just outside u = 0 and its bracketed
+        // root at 0.7 went to the outside one: a missed entry), and bisection takes over.
+        if (std::fabs(step) <= tol && xn >= lo && xn <= hi) return xn;
         // Bisect where Newton would leave the bracket (or divides by 0: inf/NaN, caught by the
         // negated comparison), or stops converging (a step not under half the one before the
         // last, as in Numerical Recipes' rtsafe).

@@ -698,6 +698,18 @@ public:
             walk(double_lanes(rb), tmin, tmax, visit);
     }
 
+    // As traverse_slots, in no particular order (the children of a node as they lie): for
+    // queries that visit every leaf met or stop at the first success anywhere (all crossings,
+    // closed any hit), where sorting the children by distance buys nothing.
+    template <class Visit>
+    void traverse_slots_unordered(const RayBox& rb, double tmin, const double& tmax, Visit&& visit) const {
+        if (nodes_.empty()) return;
+        if (float_ok_ && rb.fits_float)
+            walk<false>(float_lanes(rb), tmin, tmax, visit);
+        else
+            walk<false>(double_lanes(rb), tmin, tmax, visit);
+    }
+
     // As traverse_slots, always with the double slab test (for tests: both must visit the same).
     template <class Visit>
     void traverse_slots_double(const RayBox& rb, double tmin, const double& tmax, Visit&& visit) const {
@@ -709,7 +721,7 @@ private:
     // node on the current path has at most kWidth - 1 children pending.
     static constexpr int kStackSize = bvh_knobs::kMaxDepth * (BvhNode::kWidth - 1) + 1;
 
-    template <class T, class Visit>
+    template <bool Ordered = true, class T, class Visit>
     void walk(const SlabLanes<T>& L, double tmin, const double& tmax, Visit& visit) const {
         constexpr int W = BvhNode::kWidth;
         struct Entry {
@@ -731,6 +743,15 @@ private:
                     const int i = std::countr_zero(m);
                     m &= m - 1;
                     if (m == 0) {  // one child met: the common case, no sorting
+                        ref = nd.child[i], count = nd.count[i];
+                        continue;
+                    }
+                    if constexpr (!Ordered) {  // the first now, the others pushed as they lie
+                        do {
+                            const int j = std::countr_zero(m);
+                            m &= m - 1;
+                            stack[top++] = Entry{nd.child[j], nd.count[j], tn[j]};
+                        } while (m != 0);
                         ref = nd.child[i], count = nd.count[i];
                         continue;
                     }

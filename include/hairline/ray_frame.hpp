@@ -288,14 +288,18 @@ void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, I
 
 // The Hit at an interval end b (b.s in ray t, as append_intervals gives it) on this segment, made
 // by the solid's make_hit in the segment's own frame.
+// The frame p (prepare(seg, ray)) may serve several interval ends of one segment.
 template <class MakeHit>
-Hit hit_in_ray_t(const Segment& seg, const Ray& ray, Boundary b, bool entering, MakeHit&& make_hit) {
-    const Prepared p = prepare(seg, ray);
+Hit hit_in_ray_t(const Prepared& p, Boundary b, bool entering, MakeHit&& make_hit) {
     const double t = b.s;
     b.s = t * p.f.dlen - p.f.s0;
     Hit h = make_hit(p.l, p.f, b, entering);
     h.t = t;  // exactly the t that was merged and compared
     return h;
+}
+template <class MakeHit>
+Hit hit_in_ray_t(const Segment& seg, const Ray& ray, const Boundary& b, bool entering, MakeHit&& make_hit) {
+    return hit_in_ray_t(prepare(seg, ray), b, entering, make_hit);
 }
 
 // How far apart (in local s) two interval ends of one segment may lie and still be the same

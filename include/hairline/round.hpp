@@ -199,11 +199,15 @@ void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, Inte
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 
-// The Hit at an interval end b of append_intervals (b.s in ray t) on this segment.
-inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
-    return hit_in_ray_t(seg, ray, b, entering, [](const LocalSegment& l, const RayFrame& f, const Boundary& lb, bool e) {
+// The Hit at an interval end b of append_intervals (b.s in ray t) on this segment; the second
+// form takes the segment's frame, prepare(seg, ray), made once for several ends.
+inline Hit hit_at(const Prepared& p, const Boundary& b, bool entering) {
+    return hit_in_ray_t(p, b, entering, [](const LocalSegment& l, const RayFrame& f, const Boundary& lb, bool e) {
         return make_hit(l, f, lb, e);
     });
+}
+inline Hit hit_at(const Segment& seg, const Ray& ray, const Boundary& b, bool entering) {
+    return hit_at(prepare(seg, ray), b, entering);
 }
 
 // The first crossing at or after tmin (the exit when the ray starts inside), if any in [tmin, tmax].

@@ -290,7 +290,7 @@ public:
         const Ctx c(ray);
         bool found = false;
         RecentSegments seen;
-        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
+        bvh_.traverse_slots_unordered(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
             if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
             found = segment_any_hit(slots_[k].segment, ray, c);
             return !found;
@@ -305,7 +305,7 @@ public:
         Scratch& s = scratch();
         s.ids.clear();
         const Ctx c(ray);
-        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
+        bvh_.traverse_slots_unordered(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
             if (slot_may_hit(k, c, ray.tmin, ray.tmax)) s.ids.push_back(slots_[k].segment);
             return true;
         });
@@ -437,6 +437,8 @@ private:
         std::vector<Interval> iv;
         std::vector<std::uint32_t> ids;
         std::vector<std::pair<std::uint32_t, SegIntervals>> computed;  // classify's solves, reused by resolve
+        std::vector<std::pair<Boundary, bool>> reports;                 // crossings_of_ids: ends to report
+        std::vector<std::uint32_t> order;                               // ... grouped by segment
     };
     static Scratch& scratch() {
         static thread_local Scratch s;
@@ -686,8 +688,13 @@ private:
     }
 
     SceneHit make_hit(const Ray& ray, const Boundary& b, bool entering) const {
+        const Segment seg = segs_[static_cast<std::uint32_t>(b.tag)];
+        return make_hit(prepare(seg, ray), b, entering);
+    }
+    // p: prepare(segment b.tag, ray), which may serve several ends of that segment.
+    SceneHit make_hit(const Prepared& p, const Boundary& b, bool entering) const {
         const std::uint32_t i = static_cast<std::uint32_t>(b.tag);
-        const Hit h = solid_ == Solid::round ? round::hit_at(segs_[i], ray, b, entering) : disc::hit_at(segs_[i], ray, b, entering);
+        const Hit h = solid_ == Solid::round ? round::hit_at(p, b, entering) : disc::hit_at(p, b, entering);
         SceneHit out;
         out.t = h.t;
         out.segment = b.tag;
@@ -703,6 +710,8 @@ private:
     // ray can meet must be among them).
     void crossings_of_ids(const Ray& ray, Scratch& s, std::vector<SceneHit>& out) const {
         out.clear();
+        s.reports.clear();
+        const Ctx c(ray);
         SegIntervals sv;
         std::size_t k = 0;
         while (k < s.ids.size()) {
@@ -713,16 +722,44 @@ private:
                 s.iv.insert(s.iv.end(), sv.begin(), sv.end());
             }
             if (s.iv.empty()) continue;
-            const Gap g = gap_of(st, ray);
+            const Gap g = gap_of(st, c);
             merge_with_gap(s.iv, g);
             const double t0 = start_of(ray, g);
             for (const Interval& iv : s.iv) {
                 if (iv.lo.s > ray.tmax) break;
-                if (iv.lo.s >= t0 && iv.lo.reportable) out.push_back(make_hit(ray, iv.lo, true));
-                if (iv.hi.s >= t0 && iv.hi.s <= ray.tmax && iv.hi.reportable) out.push_back(make_hit(ray, iv.hi, false));
+                if (iv.lo.s >= t0 && iv.lo.reportable) s.reports.emplace_back(iv.lo, true);
+                if (iv.hi.s >= t0 && iv.hi.s <= ray.tmax && iv.hi.reportable) s.reports.emplace_back(iv.hi, false);
             }
         }
-        std::stable_sort(out.begin(), out.end(), [](const SceneHit& a, const SceneHit& b) { return a.t < b.t; });
+        // The hits, one frame per segment: a ray through a segment usually reports its entry and
+        // its exit there.
+        const std::size_t n = s.reports.size();
+        out.resize(n);
+        s.order.resize(n);
+        for (std::size_t i = 0; i < n; ++i) s.order[i] = static_cast<std::uint32_t>(i);
+        std::sort(s.order.begin(), s.order.end(),
+                  [&](std::uint32_t a, std::uint32_t b) { return s.reports[a].first.tag < s.reports[b].first.tag; });
+        for (std::size_t i = 0; i < n;) {
+            const std::int32_t tag = s.reports[s.order[i]].first.tag;
+            const Segment seg = segs_[static_cast<std::uint32_t>(tag)];
+            const Prepared p = prepare(seg, ray);
+            for (; i < n && s.reports[s.order[i]].first.tag == tag; ++i) {
+                const auto& [b, entering] = s.reports[s.order[i]];
+                out[s.order[i]] = make_hit(p, b, entering);
+            }
+        }
+        // By t, equal t in the order found (strand order). Insertion sort for the usual handful.
+        auto by_t = [](const SceneHit& a, const SceneHit& b) { return a.t < b.t; };
+        if (n > 32) {
+            std::stable_sort(out.begin(), out.end(), by_t);
+        } else {
+            for (std::size_t i = 1; i < n; ++i) {
+                const SceneHit x = out[i];
+                std::size_t j = i;
+                for (; j > 0 && by_t(x, out[j - 1]); --j) out[j] = out[j - 1];
+                out[j] = x;
+            }
+        }
     }
 
     // ---- first hit ---------------------------------------------------------------------------

@@ -241,6 +241,17 @@ TEST(RefineBracketed, ConvergesAndStaysInBracket) {
     EXPECT_NEAR(s, 0.1, 1e-12);
 }
 
+// f = (x + 3e-14) (0.7 - x) has one root in the bracket (0, 1) and one 3e-14 outside it; Newton
+// from next to 0 takes a step far below the tolerance towards the outside root. That root must
+// not be returned: the refinement stays in the bracket and finds 0.7 (found as a missed entry of
+// the round solid, whose stationarity polynomial E had just this shape).
+TEST(RefineBracketed, TinyStepOutOfTheBracketIsNotConvergence) {
+    auto f = [](double x) { return std::pair{(x + 3e-14) * (0.7 - x), 0.7 - 3e-14 - 2.0 * x}; };
+    const double r = refine_bracketed(f, 0.0, 1.0, 1, 6e-14, 1e-6);
+    EXPECT_GE(r, 0.0);
+    EXPECT_NEAR(r, 0.7, 1e-6);
+}
+
 // SmallVec keeps every element past its inline room (a dropped interval would be a missed hit),
 // through copies, moves and a push of one of its own elements at the moment it spills.
 TEST(SmallVec, SpillsToTheHeapAndKeepsEverything) {

@@ -401,6 +401,17 @@ def test_fixed_cases(name):
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
 # Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
+    # found by strategy "thin" with HAIRLINE_RANDOM (the ray in the plane z = P0.z, through the end
+    # ball at u = 0): E of the round solid (and the disc's stationarity polynomial) had a near-root
+    # 3e-14 outside u = 0 and its one bracketed root at 0.7 of the piece; Newton from next to 0
+    # stepped to the outside root by less than the tolerance and took it for convergence, and the
+    # entry came out 4e-4 late (round and disc) or not at all (disc, open caps).
+    "newton_left_the_bracket": (
+        [[0.0, 0.0, 0.3519700518850273, 0.0009346217763911716], [0.0, -0.329534908427063, 0.0, 0.0009346217763911716],
+         [0.3505132219616043, -0.12359962144692438, 0.0, 0.0009346217763911716],
+         [0.3519700518850273, 0.0, -0.8270214730953676, 0.0009346217763911716]],
+        [-0.7688836836556716, -0.8929730077652427, 0.3519700518850273, 0.0, 0.6529464284697584, 0.7574040939608041,
+         0.0, INF]),
     # found by strategy "end_on" with HAIRLINE_RANDOM (P0 == P3, closed caps; the ray passes within
     # 1e-17 of that shared end point, leaving through one end face and entering through the other
     # 1e-17 later): the library merges the two touching intervals, which the judge now allows.
