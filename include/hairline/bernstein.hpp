@@ -124,14 +124,20 @@ struct Bernstein {
     double min_coeff() const { return *std::min_element(c.begin(), c.end()); }
     double max_coeff() const { return *std::max_element(c.begin(), c.end()); }
     // NaN if any coefficient is NaN, so that a NaN polynomial is never taken for a small one.
+    // On the bits: with the sign cleared, the IEEE order of |x| is the integer order of its bits,
+    // infinity included, and every NaN lies above infinity; a branch-free integer maximum
+    // (which the compiler vectorises, unlike a NaN-aware floating one) gives both at once.
     double max_abs_coeff() const {
-        double m = 0.0;
-        bool nan = false;
+        std::int64_t m = 0;
         for (double x : c) {
-            m = std::max(m, std::fabs(x));
-            nan = nan || std::isnan(x);
+            std::int64_t b;
+            std::memcpy(&b, &x, sizeof b);
+            b &= 0x7fffffffffffffff;
+            m = b > m ? b : m;
         }
-        return nan ? std::numeric_limits<double>::quiet_NaN() : m;
+        double out;
+        std::memcpy(&out, &m, sizeof out);
+        return out;
     }
 
     // Sign variations with zeros skipped (Descartes' rule for the Bernstein basis).

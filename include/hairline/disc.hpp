@@ -556,9 +556,11 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // `tag`. caps: which ends of this segment are strand ends closed by a cap; an end that is open
 // there (or an inner joint) gives non-reportable crossings, and merging with the neighbouring
 // segment's intervals removes joint crossings.
+// frame: make_frame(ray), made once by a caller that solves many segments for the ray.
 template <int Cap>
-void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_t tag, IntervalList<Cap>& out) {
-    const Prepared p = prepare(seg, ray);
+void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame, Caps caps, std::int32_t tag,
+                      IntervalList<Cap>& out) {
+    const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -566,6 +568,10 @@ void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_
     for (const SubRange& r : ranges) range_intervals(r, caps, out);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
+}
+template <int Cap>
+void append_intervals(const Segment& seg, const Ray& ray, Caps caps, std::int32_t tag, IntervalList<Cap>& out) {
+    append_intervals(seg, ray, make_frame(ray), caps, tag, out);
 }
 
 // The Hit at an interval end b of append_intervals (b.s in ray t) on this segment; the second
@@ -609,8 +615,8 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
 
 // Closed caps: whether some x(t), t in [tmin, tmax], is inside the solid. Open caps: whether the
 // surface is crossed in [tmin, tmax] (what first_hit would find).
-inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
-    const Prepared p = prepare(seg, ray);
+inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, Caps caps) {  // frame: make_frame(ray)
+    const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return false;
     if (caps == Caps::closed) {
         // A witness near the closest approach ends the search before any polynomial is built:
@@ -653,6 +659,10 @@ inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed
     append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
+}
+
+inline bool any_hit(const Segment& seg, const Ray& ray, Caps caps = Caps::closed) {
+    return any_hit(seg, ray, make_frame(ray), caps);
 }
 
 }  // namespace hairline::disc

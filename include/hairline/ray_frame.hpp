@@ -263,13 +263,16 @@ struct Prepared {
     LocalSegment l;
     bool missed;
 };
-inline Prepared prepare(const Segment& seg, const Ray& ray) {
+// frame: make_frame(ray), which a caller solving many segments for one ray (a scene) makes once;
+// the answers are the same bit for bit.
+inline Prepared prepare(const Segment& seg, const Ray& ray, const RayFrame& frame) {
     Prepared p;
-    p.f = make_frame(ray);
+    p.f = frame;
     p.l = to_local(seg, ray, p.f);
     p.missed = hull_misses(p.l, p.f);
     return p;
 }
+inline Prepared prepare(const Segment& seg, const Ray& ray) { return prepare(seg, ray, make_frame(ray)); }
 
 // Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
 // of radius 0 are that point): appended as point intervals in the frame's local s, decided by the

@@ -186,10 +186,11 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // with `tag`. Intervals of several segments of one strand merge into the strand's (merge_intervals).
 // need_hi = false leaves the exits unsolved: each interval's hi is then only a lower bound of
 // the true exit (at least its lo), which is all a first hit from outside the strand needs.
+// frame: make_frame(ray), made once by a caller that solves many segments for the ray.
 template <int Cap>
-void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out,
-                      bool need_hi = true) {
-    const Prepared p = prepare(seg, ray);
+void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame, std::int32_t tag,
+                      IntervalList<Cap>& out, bool need_hi = true) {
+    const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
@@ -197,6 +198,11 @@ void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, Inte
     for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
+}
+template <int Cap>
+void append_intervals(const Segment& seg, const Ray& ray, std::int32_t tag, IntervalList<Cap>& out,
+                      bool need_hi = true) {
+    append_intervals(seg, ray, make_frame(ray), tag, out, need_hi);
 }
 
 // The Hit at an interval end b of append_intervals (b.s in ray t) on this segment; the second
@@ -251,8 +257,8 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
 
 // Whether some point x(t), t in [tmin, tmax], is inside the solid: the slides' "min G(u, t) < 0",
 // decided by bounds and a witness instead of a sampled minimum.
-inline bool any_hit(const Segment& seg, const Ray& ray) {
-    const Prepared p = prepare(seg, ray);
+inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame) {  // frame: make_frame(ray)
+    const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return false;
     {
         // A witness near the closest approach ends the search before any polynomial is built:
@@ -293,5 +299,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray) {
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, true);
 }
+
+inline bool any_hit(const Segment& seg, const Ray& ray) { return any_hit(seg, ray, make_frame(ray)); }
 
 }  // namespace hairline::round

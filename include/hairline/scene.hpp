@@ -263,6 +263,7 @@ public:
                 st.end_capsule[1] = whole(st.end - 1);
             }
         });
+        for (const Strand& st : strands_) rmax_all_ = std::max(rmax_all_, st.rmax);
         bvh_.build(ref_boxes, threads);
         // The quick-reject capsules in leaf order; they replace the BVH's references.
         slots_.resize(n_refs);
@@ -319,9 +320,10 @@ public:
     std::optional<SceneHit> first_hit_reference(const Ray& ray) const {
         Scratch& s = scratch();
         Best best;
+        const Ctx c(ray);
         for (std::uint32_t st = 0; st < strands_.size(); ++st) {
-            gather_all(st, ray, s);
-            const Gap g = gap_of(st, ray);
+            gather_all(st, ray, c, s);
+            const Gap g = gap_of(st, c);
             merge_with_gap(s.iv, g);
             if (const auto b = first_boundary_of(s.iv, start_of(ray, g), ray.tmax)) consider(best, b->first, b->second);
         }
@@ -447,13 +449,14 @@ private:
 
     struct Ctx {
         RayBox rb;
+        RayFrame frame;      // make_frame(ray), for every segment's solve
         Vec3 o, e;           // origin, unit direction
         double dlen;         // |d|
         double inv_dlen;     // 1 / |d|
         double gap_origin;   // the origin's term of the joint gap (Gap::origin)
-        explicit Ctx(const Ray& r) : rb(r), o(r.o) {
-            dlen = scaled_length(r.d);
-            e = unit_direction(r.d);
+        explicit Ctx(const Ray& r) : rb(r), frame(make_frame(r)), o(r.o) {
+            dlen = frame.dlen;  // scaled_length(d)
+            e = frame.e3;       // unit_direction(d)
             inv_dlen = 1.0 / dlen;
             const double omax = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
             gap_origin = scene_knobs::kJointGapUlps * DBL_EPSILON * omax * inv_dlen;
@@ -606,10 +609,11 @@ private:
 
     // need_hi = false (round solid only; the disc solid finds both ends together): the exits are
     // left unsolved, each interval's hi only a lower bound (>= its lo).
-    void seg_intervals(std::uint32_t i, const Ray& ray, SegIntervals& out, bool need_hi = true) const {
+    void seg_intervals(std::uint32_t i, const Ray& ray, const Ctx& c, SegIntervals& out, bool need_hi = true) const {
         out.clear();
-        if (solid_ == Solid::round) round::append_intervals(segs_[i], ray, static_cast<std::int32_t>(i), out, need_hi);
-        else disc::append_intervals(segs_[i], ray, segment_caps(i), static_cast<std::int32_t>(i), out);
+        const Segment seg = segs_[i];
+        if (solid_ == Solid::round) round::append_intervals(seg, ray, c.frame, static_cast<std::int32_t>(i), out, need_hi);
+        else disc::append_intervals(seg, ray, c.frame, segment_caps(i), static_cast<std::int32_t>(i), out);
     }
 
     // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
@@ -617,7 +621,8 @@ private:
     bool segment_any_hit(std::uint32_t i, Ray ray, const Ctx& c) const {
         ray.tmin = start_of(ray, gap_of(strand_of_[i], c));
         if (!(ray.tmin <= ray.tmax)) return false;
-        return solid_ == Solid::round ? round::any_hit(segs_[i], ray) : disc::any_hit(segs_[i], ray, Caps::closed);
+        const Segment seg = segs_[i];
+        return solid_ == Solid::round ? round::any_hit(seg, ray, c.frame) : disc::any_hit(seg, ray, c.frame, Caps::closed);
     }
 
     // gap(t) of scene_knobs for one strand and ray.
@@ -678,11 +683,11 @@ private:
     }
 
     // All segments of a strand, solved and appended in index order (the reference's way).
-    void gather_all(std::uint32_t strand, const Ray& ray, Scratch& s) const {
+    void gather_all(std::uint32_t strand, const Ray& ray, const Ctx& c, Scratch& s) const {
         s.iv.clear();
         SegIntervals sv;
         for (std::uint32_t j = strands_[strand].begin; j < strands_[strand].end; ++j) {
-            seg_intervals(j, ray, sv);
+            seg_intervals(j, ray, c, sv);
             s.iv.insert(s.iv.end(), sv.begin(), sv.end());
         }
     }
@@ -718,7 +723,7 @@ private:
             const std::uint32_t st = strand_of_[s.ids[k]];
             s.iv.clear();
             for (; k < s.ids.size() && strand_of_[s.ids[k]] == st; ++k) {
-                seg_intervals(s.ids[k], ray, sv);
+                seg_intervals(s.ids[k], ray, c, sv);
                 s.iv.insert(s.iv.end(), sv.begin(), sv.end());
             }
             if (s.iv.empty()) continue;
@@ -742,7 +747,7 @@ private:
         for (std::size_t i = 0; i < n;) {
             const std::int32_t tag = s.reports[s.order[i]].first.tag;
             const Segment seg = segs_[static_cast<std::uint32_t>(tag)];
-            const Prepared p = prepare(seg, ray);
+            const Prepared p = prepare(seg, ray, c.frame);
             for (; i < n && s.reports[s.order[i]].first.tag == tag; ++i) {
                 const auto& [b, entering] = s.reports[s.order[i]];
                 out[s.order[i]] = make_hit(p, b, entering);
@@ -855,7 +860,7 @@ private:
             }
             if (!box_meets(j, c, a, b) || !may_hit(j, c)) continue;  // the cheaper test first
             s.computed.emplace_back(j, SegIntervals{});
-            seg_intervals(j, ray, s.computed.back().second);
+            seg_intervals(j, ray, c, s.computed.back().second);
             if (holds_start(s.computed.back().second)) return StrandState::resolved;
         }
         return StrandState::simple;
@@ -897,7 +902,7 @@ private:
                 v = done;
             } else {
                 if (!box_meets(j, c, t0, t1) || !may_hit(j, c)) continue;  // the cheaper test first
-                seg_intervals(j, ray, tmp);
+                seg_intervals(j, ray, c, tmp);
                 v = &tmp;
             }
             s.iv.insert(s.iv.end(), v->begin(), v->end());
@@ -914,13 +919,16 @@ private:
         StrandCache cache;
         RecentSegments seen;
         SegIntervals sv;
+        // The window reaches back from tmin by the start window (see classify); the capsule test
+        // takes the widest strand's (rmax_all_), so that it rejects most slots before their
+        // strand is looked up (a random access of its own).
+        const double t_back = ray.tmin - 4.0 * Gap{scene_knobs::kJointGapRadius * rmax_all_ * c.inv_dlen, c.gap_origin}(ray.tmin);
         bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
+            if (!slot_may_hit(k, c, t_back, tmax)) return true;
             const std::uint32_t i = slots_[k].segment;
             const std::uint32_t st = strand_of_[i];
             StrandState* state = cache.find(st);
             if (state && *state == StrandState::resolved) return true;
-            // The window reaches back from tmin by the start window (see classify).
-            if (!slot_may_hit(k, c, ray.tmin - 4.0 * gap_of(st, c)(ray.tmin), tmax)) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
             if (stop_at_any) {
                 if (!state && witness_safe(st, i, ray, c, tmax)) state = cache.insert(st, StrandState::witness);
@@ -932,12 +940,12 @@ private:
             // Entries first: where every interval starts after the start window (a ray from
             // outside the strand), the exits decide nothing here, and the round solid need not
             // solve for them; otherwise, and before any merge, the segment is solved in full.
-            seg_intervals(i, ray, sv, false);
+            seg_intervals(i, ray, c, sv, false);
             const StartWindow sw = start_window(st, ray, c);
             bool exact_hi = solid_ != Solid::round;
             auto full = [&] {
                 if (exact_hi) return;
-                seg_intervals(i, ray, sv);
+                seg_intervals(i, ray, c, sv);
                 exact_hi = true;
             };
             for (const Interval& iv : sv)
@@ -974,6 +982,7 @@ private:
     Bvh bvh_;
     Solid solid_;
     Caps caps_;
+    double rmax_all_ = 0.0;  // the largest strand rmax (a bound of every strand's joint gap)
     double build_ms_ = 0.0;
 };
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -300,4 +301,17 @@ TEST(SmallVec, RootListCoarsensInsteadOfGrowing) {
     EXPECT_TRUE(r[2].cluster);
     EXPECT_DOUBLE_EQ(r[2].lo, 0.2);
     EXPECT_DOUBLE_EQ(r[2].hi, 0.9);
+}
+
+// max_abs_coeff works on the bits of |c_i|: the largest magnitude, infinity as the largest
+// number, NaN (anywhere) above all.
+TEST(Bernstein, MaxAbsCoeff) {
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ((Bernstein<3>{{-0.0, 0.0, -0.0, 0.0}}.max_abs_coeff()), 0.0);
+    EXPECT_EQ((Bernstein<3>{{1.0, -3.5, 2.0, 1e-300}}.max_abs_coeff()), 3.5);
+    EXPECT_EQ((Bernstein<3>{{5e-324, -5e-324, 0.0, 0.0}}.max_abs_coeff()), 5e-324);
+    EXPECT_EQ((Bernstein<3>{{1.0, -inf, 2.0, 0.0}}.max_abs_coeff()), inf);
+    EXPECT_TRUE(std::isnan(Bernstein<3>{{1.0, -inf, nan, 0.0}}.max_abs_coeff()));
+    EXPECT_TRUE(std::isnan(Bernstein<3>{{-nan, 1.0, 2.0, 3.0}}.max_abs_coeff()));
+    EXPECT_TRUE(std::isnan(Bernstein<3>{{0.0, 1.0, 2.0, nan}}.max_abs_coeff()));
 }
