@@ -16,6 +16,7 @@
 
 #include "hairline/bernstein.hpp"
 #include "hairline/intervals.hpp"
+#include "hairline/predicates.hpp"
 #include "hairline/ray_frame.hpp"
 #include "hairline/round.hpp"
 #include "hairline/segment.hpp"
@@ -382,6 +383,48 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             at_uncovered_clusters(l, roots, pieces, witness);
         else
             at_uncovered_clusters(l, roots, detail::resolved_and(pieces, resolved), witness);
+    }
+
+    // The local form of the kInPlaneSlope rule: where |z'| <= kInPlaneSlope |p'| on part of the
+    // range (about a root of z', or next to an end where z' has a double root), the ray is as good
+    // as in the normal planes there and meets those discs only about a root u* of W, where W / z'
+    // sweeps through the whole chord of disc u* within |z'| sqrt D / |W'| of u* (a sliver N cannot
+    // resolve: a thick segment whose z' ~ u^2 at u = 0, the ray 1e-7 r off the end disc's plane,
+    // met the discs at u* = 1e-7 over 1e-14 of u). That chord stands for the sweep as in the
+    // in-plane case, where discs lie on both sides of u* within the sliver and z' keeps its value
+    // across it (|z''| times twice the sliver at most a quarter of |z'(u*)|: next to a root of z',
+    // as at an end disc parallel to the ray, W / z' sweeps only part of the chord).
+    // z'(u*) is taken from the world segment in double-double (the frame's z' carries the
+    // rounding of |P - o|, the world's only that of the control points' differences): the rule
+    // needs it resolved from 0, and without the world segment it is not applied.
+    if (l.world != nullptr && l.ray != nullptr) {
+        const double lim = knobs::kInPlaneSlope * across;
+        const auto [b0, b1] = band_range(p.zp, -lim, lim);
+        if (b1 > b0) {
+            RootList<8> wr;
+            find_roots(p.W.restrict(b0, b1), b0, b1, p.noise_W, knobs::kPieceClusterWidth / width, wr);
+            for (const RootSpan& r : wr) {
+                const double t0 = 0.5 * (r.lo + r.hi);
+                const exact::DDPoint e = exact::dd_eval(*l.world, sr.u_of(t0), *l.ray);
+                exact::DD b;  // d . p'(u*), per unit of world u
+                double dp2 = 0.0, d2 = 0.0;
+                for (int k = 0; k < 3; ++k) {
+                    b = b + e.d[k] * e.dp[k];
+                    dp2 += e.dp[k].hi * e.dp[k].hi;
+                    d2 += e.d[k].hi * e.d[k].hi;
+                }
+                if (!(std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) continue;  // not resolved (or NaN)
+                const double zp0 = b.hi / std::sqrt(d2) * width;  // in the range's local t, as p.zp
+                const double d0 = p.D(t0), wp0 = p.W.derivative()(t0);
+                if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
+                const double need = std::fabs(zp0) * std::sqrt(d0) / std::fabs(wp0);
+                if (!(t0 - need >= 0.0 && t0 + need <= 1.0)) continue;  // false for NaN too
+                const Bernstein<1> zpp = p.zp.derivative();  // linear: largest at an end of the sliver
+                const double zpp_max = std::max(std::fabs(zpp(t0 - 2.0 * need)), std::fabs(zpp(t0 + 2.0 * need)));
+                if (!(4.0 * 2.0 * need * zpp_max <= std::fabs(zp0))) continue;
+                detail::add_chord(sr, p, t0, kInfinity, out);
+            }
+        }
     }
 
     // Chords where the ray lies in a normal plane: z' (a quadratic) vanishes with W.

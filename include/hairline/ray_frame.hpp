@@ -62,8 +62,13 @@ inline RayFrame make_frame(const Ray& ray) {
     RayFrame f;
     f.o = ray.o;
     f.d = ray.d;
-    f.dlen = scaled_length(ray.d);
-    f.e3 = unit_direction(ray.d);
+    // scaled_length and unit_direction at once (the same operations: d / m and its length).
+    const Vec3& d = ray.d;
+    const double m = std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z)));
+    const Vec3 dm = d / m;
+    const double l = length(dm);
+    f.dlen = m * l;
+    f.e3 = dm / l;
     orthonormal_basis(f.e3, f.e1, f.e2);
     return f;
 }

@@ -401,6 +401,19 @@ def test_fixed_cases(name):
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
 # Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
+    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples (radius 1.01 over a
+    # segment of ~1, tmin = 2.36; P0, P1, P2 in the plane z = 0, so z' ~ u^2 at u = 0, and the ray
+    # runs along z 1e-7 r off end disc 0's plane): the ray is inside at tmin (exact [1.38268,
+    # 3.40750]: the discs at u* = 6e-8, where W = 0, sweep disc u*'s whole chord within 2e-15 of
+    # u), and the library reported an entry at 2.37953 and an exit at 3.28829 (a KNOWN_FAILURE
+    # since the second session). Fixed by the local in-plane rule (disc.hpp: chords at roots of W
+    # where |z'| <= kInPlaneSlope |p'|, z' taken from the world segment).
+    "in_plane_sliver_next_to_flat_end": (
+        [[-0.46050182968304343, -0.29831021329168367, 0.0, 1.0124068800111747],
+         [0.0, 0.0, 0.0, 1.0124068800111747],
+         [0.38041095555916526, -0.016890411528252103, 0.0, 1.0124068800111747],
+         [-0.33761539661639306, 0.20322139496022562, 0.48554342862110556, 1.0124068800111747]],
+        [-0.46050170899473847, -0.29831021329168367, -2.3950907052228136, 2.364556619899134, 0.0, 0.0, 1.0, INF]),
     # found by strategy "thin" with HAIRLINE_RANDOM (the ray in the plane z = P0.z, through the end
     # ball at u = 0): E of the round solid (and the disc's stationarity polynomial) had a near-root
     # 3e-14 outside u = 0 and its one bracketed root at 0.7 of the piece; Newton from next to 0
@@ -714,16 +727,6 @@ KNOWN_FAILURES = {
          [0.8424142223673599, -0.6245238401016703, 0.06618869399995053, 0.0010862477071773644],
          [0.023475905395006214, 0.85, -0.04963334909861605, 0.0016054219996653127]],
         [-6.916810884142602, 0.44445445921920057, -0.5162709192758935, 0.0, 1.0, 0.0, 2.8757105241182577e-09, INF]),
-    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples (radius 1.01 over a
-    # segment of ~1, tmin = 2.36): the ray is inside at tmin (exact [1.38268, 3.40750]) and the
-    # library reports an entry at 2.37953 and an exit at 3.28829. Failed the same way at the start
-    # of the session.
-    "clipping_late_entry": (
-        [[-0.46050182968304343, -0.29831021329168367, 0.0, 1.0124068800111747],
-         [0.0, 0.0, 0.0, 1.0124068800111747],
-         [0.38041095555916526, -0.016890411528252103, 0.0, 1.0124068800111747],
-         [-0.33761539661639306, 0.20322139496022562, 0.48554342862110556, 1.0124068800111747]],
-        [-0.46050170899473847, -0.29831021329168367, -2.3950907052228136, 2.364556619899134, 0.0, 0.0, 1.0, INF]),
 }
 
 
