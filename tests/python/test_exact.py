@@ -673,6 +673,26 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples in the fourth session (|d| =
+    # 1e-3; the ray passes through P0's axis 3e-12 below end disc 0's plane, parallel to it to
+    # 1e-12): the library takes disc 0's whole chord [4359.82, 4695.90] and so merges over the gap
+    # the exact solid has between 4527.99 and 4591.17 (only the part of the chord on one side of
+    # W'/z'' is swept by the discs next to u = 0): the one_sided_end_sweep family below.
+    "end_plane_chord_over_a_gap": (
+        [[0.0, 0.0, -0.6900895599646399, 0.16803811506236335], [0.0, 0.0, -0.9999999999999999, 0.16803811506236335],
+         [0.0, -0.9999999999999999, 1e-12, 0.16803811506236335],
+         [0.0, -0.6900895599646399, 0.6118095101669594, 0.16803811506236335]],
+        [3.201682291820562, 3.201682291820562, -0.6900895599678417, 0.0, -0.0007071067811865475,
+         -0.0007071067811865475, 7.071067811865476e-16, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
+    # P2, P1 == P3, radii above the length, as symmetric_thick_exit_only below): the library
+    # reports [2.03609, 8.15299], the exact interval is [3.78188, 6.05183] (limit reading) or
+    # starts at 2.03655 (ball reading).
+    "symmetric_thick_wide_interval": (
+        [[0.0, 0.0, 0.49999999999999994, 1.2089063888948064], [-0.2717910532681724, 0.0, 0.125, 0.6947046836119652],
+         [0.0, 0.0, 0.49999999999999994, 1.3893954731302582], [-0.2717910532681724, 0.0, 0.125, 1.59782077230752]],
+        [-0.1665066766766769, 1.4014074752593564, 1.5736450883126298, 0.0, 0.0, -0.27093362454851794,
+         -0.2519820848572428, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2, so z''(1/2) = 0;
     # the ray passes within 1e-17 of p(1/2) in the normal plane of u = 1/2): the library takes disc
     # 1/2's chord [8.88442, 21.28433], while the discs within 3e-17 of u = 1/2 sweep
