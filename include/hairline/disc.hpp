@@ -12,6 +12,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "hairline/bernstein.hpp"
@@ -179,6 +180,29 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
+// Where the ray crosses the plane of end disc `end` (0: u = 0, 1: u = 1), as the offset s - z of
+// the crossing from the end point along the ray, from the world segment in double-double: with
+// q = P - o, T the end tangent and d the ray's direction as given, the offset is
+// ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free of the frame's rounding of W. NaN where the world
+// segment is unknown or d.T is not resolved from 0 (the ray parallel to the disc).
+inline double end_disc_offset(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
+    exact::DD qt, qd, dt, dd2;
+    double dp2 = 0.0, d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        qt = qt + e.w[k] * e.dp[k];
+        qd = qd + e.w[k] * e.d[k];
+        dt = dt + e.d[k] * e.dp[k];
+        dd2 = dd2 + e.d[k] * e.d[k];
+        dp2 += e.dp[k].hi * e.dp[k].hi;
+        d2 += e.d[k].hi * e.d[k].hi;
+    }
+    if (!(std::fabs(dt.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) return std::numeric_limits<double>::quiet_NaN();
+    const exact::DD num = qt * dd2 - qd * dt;
+    return (num.hi + num.lo) / (dt.hi * std::sqrt(d2));
+}
+
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
 // plane but not in it (W(t0) = W0 != 0). For the discs at t0 + side * e, 0 < e <= L, to first
 // order z' = z'' side e and W = W0 + W' side e, so the ray meets disc t0 + side e at
@@ -193,11 +217,21 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     if (!(std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) || w0 == 0.0 ||
         zpp == 0.0 || !(d > 0.0))
         return;  // negated: NaN adds nothing
-    const double L = std::min(side > 0 ? 1.0 - t0 : t0, knobs::kSweepModelWidth / (sr.b - sr.a));
+    const double to_end = side > 0 ? 1.0 - t0 : t0;
+    const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     if (!(L > 0.0)) return;
     const double sq = std::sqrt(d), z = sr.l.z(t0), c = p.W.derivative()(t0) / zpp;
     const double v_end = w0 / (zpp * side * L);
-    double lo = v_end > 0.0 ? c + v_end : -kInfinity, hi = v_end > 0.0 ? kInfinity : c + v_end;
+    // The finite end of the swept part is where the last disc of the sweep meets the ray, c +
+    // v_end to first order. When that disc is the segment's end disc its crossing is taken from
+    // the world segment instead (end_disc_offset): W there can be as small as the frame's rounding.
+    double last = c + v_end;
+    if (L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
+        const double te = side > 0 ? 1.0 : 0.0;
+        const double off = end_disc_offset(sr.l, side > 0 ? 1 : 0);
+        if (off == off) last = sr.l.z(te) + off - z;
+    }
+    double lo = v_end > 0.0 ? last : -kInfinity, hi = v_end > 0.0 ? kInfinity : last;
     lo = std::max(lo, -sq);
     hi = std::min(hi, sq);
     if (!(lo <= hi)) return;
@@ -436,7 +470,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     // to the plane is |P| / |p'(u0)|.
     const double w_tol0 = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
     for (const RootSpan& r : zr) {
-        const double t0 = 0.5 * (r.lo + r.hi);
+        double t0 = 0.5 * (r.lo + r.hi);
         const Vec3 tg = l.tangent(t0);
         // At an end of the segment itself (z' = 0 there to the root tolerance) the chord is decided
         // exactly: the ray lies in the end disc's plane or it does not (the discs on the one side
@@ -444,7 +478,35 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // (P0 == P1, P3 == P2) has no plane: its disc is the whole ball, which meets the ray in
         // the ball's chord, as where p' = 0 inside the segment.
         const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / width;
-        const int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
+        int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
+        bool moved_off_end = false;
+        if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
+            // The root taken for the end's may lie a hair inside (or outside) the segment: z' at
+            // the end, from the world segment in double-double, resolved from 0 (the ray not
+            // parallel to the end disc, only within 2e-13 of u of it, a ray 1e-12 off parallel:
+            // the one-sided sweep from the end then took in the whole chord where the discs on
+            // the far side of the root sweep half of it). The root is then placed by a Newton
+            // step on the world's z' and treated as an interior one, or dropped if outside.
+            const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
+            exact::DD b;
+            double dp2 = 0.0, d2 = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                b = b + e.d[k] * e.dp[k];
+                dp2 += e.dp[k].hi * e.dp[k].hi;
+                d2 += e.d[k].hi * e.d[k].hi;
+            }
+            if (std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2)) {
+                const Segment& w = *l.world;
+                const Vec3 pp = end == 0 ? 6.0 * (w.p[0] - 2.0 * w.p[1] + w.p[2]) : 6.0 * (w.p[1] - 2.0 * w.p[2] + w.p[3]);
+                const double zpp_w = dot(l.ray->d, pp);  // d . p'' at the end, per unit of world u
+                const double u0 = (end == 0 ? 0.0 : 1.0) - b.hi / zpp_w;
+                if (!(u0 > 0.0 && u0 < 1.0)) continue;  // no root of z' on the segment (NaN too)
+                t0 = (u0 - sr.a) / (sr.b - sr.a);
+                if (!(t0 > 0.0 && t0 < 1.0)) continue;
+                end = -1;
+                moved_off_end = true;
+            }
+        }
         if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
             const Segment& seg = *l.world;
             const double te = end == 0 ? 0.0 : 1.0;
@@ -473,7 +535,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
-        if (detail::add_chord(sr, p, t0, w_tol, out)) continue;
+        // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
+        // for: its chord only where the discs on both sides sweep it.
+        if ((both_sides || !moved_off_end) && detail::add_chord(sr, p, t0, w_tol, out)) continue;
         // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
         detail::add_sweep(sr, p, t0, -1, tg, out);
         detail::add_sweep(sr, p, t0, +1, tg, out);

@@ -401,6 +401,31 @@ def test_fixed_cases(name):
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
 # Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples in the fourth session (|d| =
+    # 1e-3; the ray passes through P0's axis 3e-12 below end disc 0's plane, parallel to it to
+    # 1e-12): the library takes disc 0's whole chord [4359.82, 4695.90] and so merges over the gap
+    # the exact solid has between 4527.99 and 4591.17 (only the part of the chord on one side of
+    # W'/z'' is swept by the discs next to u = 0). Fixed: the root of z' 2e-13 inside u = 0 was
+    # taken for the end's; now placed from the world segment and treated as interior (the discs
+    # between it and the end sweep half the chord), the sweep's end taken from the end disc's
+    # crossing in double-double (end_disc_offset).
+    "end_plane_chord_over_a_gap": (
+        [[0.0, 0.0, -0.6900895599646399, 0.16803811506236335], [0.0, 0.0, -0.9999999999999999, 0.16803811506236335],
+         [0.0, -0.9999999999999999, 1e-12, 0.16803811506236335],
+         [0.0, -0.6900895599646399, 0.6118095101669594, 0.16803811506236335]],
+        [3.201682291820562, 3.201682291820562, -0.6900895599678417, 0.0, -0.0007071067811865475,
+         -0.0007071067811865475, 7.071067811865476e-16, INF]),
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (P0 == P3: a closed loop;
+    # the ray passes exactly through that shared end point): the library splits the interval
+    # [0.73404, 1.20752] at 1.0307139694628 / ...4808, 2e-12 apart (an exit and an entry no solid
+    # has). At the start of the third session it reported an exit at 1.32739 instead. Passes since
+    # the fourth session's end-root and end-crossing changes (kept strict from then on).
+    "closed_loop_end_seam": (
+        [[0.15248164818003884, 0.0, -0.8879208340666902, 0.15248164818003884],
+         [1.0, -0.8190839698503982, 0.2, 0.15],
+         [0.0, 1e-12, -0.08545281925319315, 0.12428302044081076],
+         [0.15248164818003884, 0.0, -0.8879208340666902, 0.29667226369810135]],
+        [0.15248164818003884, 1.030713969464808, -0.8879208340666902, 0.0, 0.0, -1.0, 0.0, INF]),
     # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples (radius 1.01 over a
     # segment of ~1, tmin = 2.36; P0, P1, P2 in the plane z = 0, so z' ~ u^2 at u = 0, and the ray
     # runs along z 1e-7 r off end disc 0's plane): the ray is inside at tmin (exact [1.38268,
@@ -673,17 +698,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples in the fourth session (|d| =
-    # 1e-3; the ray passes through P0's axis 3e-12 below end disc 0's plane, parallel to it to
-    # 1e-12): the library takes disc 0's whole chord [4359.82, 4695.90] and so merges over the gap
-    # the exact solid has between 4527.99 and 4591.17 (only the part of the chord on one side of
-    # W'/z'' is swept by the discs next to u = 0): the one_sided_end_sweep family below.
-    "end_plane_chord_over_a_gap": (
-        [[0.0, 0.0, -0.6900895599646399, 0.16803811506236335], [0.0, 0.0, -0.9999999999999999, 0.16803811506236335],
-         [0.0, -0.9999999999999999, 1e-12, 0.16803811506236335],
-         [0.0, -0.6900895599646399, 0.6118095101669594, 0.16803811506236335]],
-        [3.201682291820562, 3.201682291820562, -0.6900895599678417, 0.0, -0.0007071067811865475,
-         -0.0007071067811865475, 7.071067811865476e-16, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
     # P2, P1 == P3, radii above the length, as symmetric_thick_exit_only below): the library
     # reports [2.03609, 8.15299], the exact interval is [3.78188, 6.05183] (limit reading) or
@@ -727,16 +741,6 @@ KNOWN_FAILURES = {
          [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
          [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
         [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (P0 == P3: a closed loop;
-    # the ray passes exactly through that shared end point): the library splits the interval
-    # [0.73404, 1.20752] at 1.0307139694628 / ...4808, 2e-12 apart (an exit and an entry no solid
-    # has). At the start of the session it reported an exit at 1.32739 instead.
-    "closed_loop_end_seam": (
-        [[0.15248164818003884, 0.0, -0.8879208340666902, 0.15248164818003884],
-         [1.0, -0.8190839698503982, 0.2, 0.15],
-         [0.0, 1e-12, -0.08545281925319315, 0.12428302044081076],
-         [0.15248164818003884, 0.0, -0.8879208340666902, 0.29667226369810135]],
-        [0.15248164818003884, 1.030713969464808, -0.8879208340666902, 0.0, 0.0, -1.0, 0.0, INF]),
     # found by strategy "thin" with HAIRLINE_RANDOM and 1000 examples (the ray passes 2e-8 from P0,
     # nearly in end disc 0's plane, r = 1.1e-3): the library reports the entry as a point and no
     # exit; the exact interval [6.916811, 6.917956] is half of disc 0's chord, as in
