@@ -208,16 +208,22 @@ inline double end_disc_offset(const LocalSegment& l, int end) {
 // order z' = z'' side e and W = W0 + W' side e, so the ray meets disc t0 + side e at
 // s - z = c + W0 / (z'' side e), c = W' / z'': as e runs up to L the ray points fill
 // z + c + (W0 / (z'' side L), +-inf) on the side of W0 z'' side, of which the chord's part lies
-// in the solid. Taken only where N cannot see it (|W0| within kChordPlaneOffset of the plane, as
-// for the chord) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
+// in the solid. Taken where N cannot see it (|W0| within kChordPlaneOffset of the plane, as for
+// the chord) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
 // pieces of N are resolved). Rays within 1e-7 r of an end disc's plane meet half its chord so.
+// Also taken, whatever W0, where the sweep runs into the segment's end disc within
+// kSweepModelWidth: there the model's one finite end is that disc's crossing, computed from the
+// world segment, the other the limit e -> 0 where the model is exact, and N next to a root of z'
+// so close to the end sinks into its noise (a ray 4e-7 off P0, parallel to a disc 1e-6 inside
+// the end: N saw only the entry, as a point).
 template <int Cap>
-void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, IntervalList<Cap>& out) {
+void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, Caps caps, IntervalList<Cap>& out) {
     const double w0 = p.W(t0), zpp = p.zp.derivative()(t0), d = p.D(t0);
-    if (!(std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) || w0 == 0.0 ||
-        zpp == 0.0 || !(d > 0.0))
-        return;  // negated: NaN adds nothing
     const double to_end = side > 0 ? 1.0 - t0 : t0;
+    const bool into_end = (side > 0 ? sr.b == 1.0 : sr.a == 0.0) && to_end * (sr.b - sr.a) <= knobs::kSweepModelWidth;
+    if (!(into_end || std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) ||
+        w0 == 0.0 || zpp == 0.0 || !(d > 0.0))
+        return;  // negated: NaN adds nothing
     const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     if (!(L > 0.0)) return;
     const double sq = std::sqrt(d), z = sr.l.z(t0), c = p.W.derivative()(t0) / zpp;
@@ -226,16 +232,81 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     // v_end to first order. When that disc is the segment's end disc its crossing is taken from
     // the world segment instead (end_disc_offset): W there can be as small as the frame's rounding.
     double last = c + v_end;
+    BoundaryKind last_kind = BoundaryKind::rim;
     if (L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
         const double te = side > 0 ? 1.0 : 0.0;
         const double off = end_disc_offset(sr.l, side > 0 ? 1 : 0);
-        if (off == off) last = sr.l.z(te) + off - z;
+        if (off == off) {
+            last = sr.l.z(te) + off - z;
+            last_kind = side > 0 ? BoundaryKind::cap1 : BoundaryKind::cap0;  // through the end face
+        }
     }
-    double lo = v_end > 0.0 ? last : -kInfinity, hi = v_end > 0.0 ? kInfinity : last;
-    lo = std::max(lo, -sq);
-    hi = std::min(hi, sq);
+    const bool last_is_lo = v_end > 0.0;
+    double lo = last_is_lo ? last : -kInfinity, hi = last_is_lo ? kInfinity : last;
+    Boundary blo{0.0, sr.u_of(t0), BoundaryKind::rim}, bhi{0.0, sr.u_of(t0), BoundaryKind::rim};
+    if (lo < -sq) lo = -sq;
+    else if (last_is_lo) blo.kind = last_kind;
+    if (hi > sq) hi = sq;
+    else if (!last_is_lo) bhi.kind = last_kind;
     if (!(lo <= hi)) return;
-    out.push_back({{z + lo, sr.u_of(t0), BoundaryKind::rim}, {z + hi, sr.u_of(t0), BoundaryKind::rim}});
+    blo.s = z + lo, bhi.s = z + hi;
+    for (Boundary* b : {&blo, &bhi})
+        if (b->kind != BoundaryKind::rim) {
+            b->u = b->kind == BoundaryKind::cap0 ? 0.0 : 1.0;
+            b->reportable = has_cap(caps, b->kind == BoundaryKind::cap0 ? 0 : 1);
+        }
+    out.push_back({blo, bhi});
+}
+
+// The sweep of the discs next to an end whose z' vanishes just beyond it (the ray parallel, to a
+// hair, to a disc at u = -du or 1 + du, 0 < du <= kSweepModelWidth): no root of z' inside, so
+// neither the chord rules nor add_sweep see it, and N, tiny there, sinks into its noise (a ray
+// 2e-8 from P0, tilted 3e-9 from end disc 0's plane, r = 1e-3: half the chord was missed). Over
+// u in [0, L] (L = kSweepModelWidth) s = z + W / z' runs monotonically (z' has no root there)
+// from the end disc's crossing (end_disc_offset, exact) to its value at L, of which the end
+// disc's chord part is in the solid; beyond L the pieces of N resolve the rest.
+template <int Cap>
+void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return;
+    // First the frame's own values, which the usual ray fails by far: z' at the end within twice
+    // kSweepModelWidth of |z''| (in the range's local t) and the rounding.
+    {
+        const double te = end == 0 ? 0.0 : 1.0, width = sr.b - sr.a;
+        const double zpp = p.zp.derivative()(te);
+        if (!(std::fabs(p.zp(te)) <= 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp)) return;
+    }
+    const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
+    exact::DD b;  // d . p' at the end, per unit of world u
+    double dp2 = 0.0, d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        b = b + e.d[k] * e.dp[k];
+        dp2 += e.dp[k].hi * e.dp[k].hi;
+        d2 += e.d[k].hi * e.d[k].hi;
+    }
+    if (!(std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) return;  // parallel: the chord rules' case
+    const Segment& w = *l.world;
+    const Vec3 pp = end == 0 ? 6.0 * (w.p[0] - 2.0 * w.p[1] + w.p[2]) : 6.0 * (w.p[1] - 2.0 * w.p[2] + w.p[3]);
+    const double du = -b.hi / dot(l.ray->d, pp);  // z' = 0 at u = end + du (first order)
+    if (!(end == 0 ? (du < 0.0 && du >= -knobs::kSweepModelWidth) : (du > 0.0 && du <= knobs::kSweepModelWidth)))
+        return;  // negated: NaN adds nothing
+    const double width = sr.b - sr.a;
+    const double te = end == 0 ? 0.0 : 1.0;
+    const double tl = end == 0 ? std::min(1.0, knobs::kSweepModelWidth / width) : std::max(0.0, 1.0 - knobs::kSweepModelWidth / width);
+    const double d0 = p.D(te), zp_l = p.zp(tl);
+    const double off = end_disc_offset(l, end);
+    if (!(d0 > 0.0) || !(off == off) || zp_l == 0.0) return;
+    const double z0 = l.z(te), sq = std::sqrt(d0);
+    const double s_end = z0 + off, s_far = l.z(tl) + p.W(tl) / zp_l;
+    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+    Boundary lo{std::min(s_end, s_far), sr.u_of(te), s_end <= s_far ? cap : BoundaryKind::rim};
+    Boundary hi{std::max(s_end, s_far), sr.u_of(te), s_end <= s_far ? BoundaryKind::rim : cap};
+    if (lo.s < z0 - sq) lo.s = z0 - sq, lo.kind = BoundaryKind::rim;
+    if (hi.s > z0 + sq) hi.s = z0 + sq, hi.kind = BoundaryKind::rim;
+    if (!(lo.s <= hi.s)) return;
+    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
+    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
+    out.push_back({lo, hi});
 }
 
 // Whether a stretch's restricted cubics tell its derivatives from their rounding (see
@@ -523,7 +594,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             else if (fanned)
                 detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
             else
-                detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, out);
+                detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
             continue;
         }
         // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides
@@ -539,9 +610,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // for: its chord only where the discs on both sides sweep it.
         if ((both_sides || !moved_off_end) && detail::add_chord(sr, p, t0, w_tol, out)) continue;
         // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
-        detail::add_sweep(sr, p, t0, -1, tg, out);
-        detail::add_sweep(sr, p, t0, +1, tg, out);
+        detail::add_sweep(sr, p, t0, -1, tg, caps, out);
+        detail::add_sweep(sr, p, t0, +1, tg, caps, out);
     }
+    detail::add_end_sweep(sr, p, 0, caps, out);
+    detail::add_end_sweep(sr, p, 1, caps, out);
 }
 
 // Whether a plane-clipped range needs the unclipped answer as well (range_intervals): only where

@@ -401,6 +401,30 @@ def test_fixed_cases(name):
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
 # Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
+    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (the ray nearly in the plane
+    # of the end disc at u = 0, 4e-7 off P0): the library reports the entry 0.0012707 as a point,
+    # the exit 0.0014228 is missing. The discs on the one side of u = 0 sweep half of disc 0's
+    # chord (from W'/z'' on, to one chord end); the library has no treatment of that one-sided
+    # sweep (the chord is added only for a ray exactly in the end plane). Open since the second
+    # session; fixed in the fourth: the sweep that runs into the end disc within kSweepModelWidth is
+    # taken whatever W0 (add_sweep), its end at the end disc's crossing in double-double.
+    "one_sided_end_sweep": (
+        [[0.6, 0.0, 0.18652749144589253, 0.15204625085077314],
+         [0.5657358314980283, 0.0, 0.5, 0.04537791177665075],
+         [0.0, 0.016244526872575937, 0.0, 0.07775825968023631],
+         [-0.39318684466005205, -1.0, 0.6754007613261424, 0.020000000000000004]],
+        [0.6000004383403547, 1.2707445743046344, 0.18652749144589253, 0.0, -0.0003449476500266027, -999.9999999999407, 0.0, INF]),
+    # found by strategy "thin" with HAIRLINE_RANDOM and 1000 examples (the ray passes 2e-8 from P0,
+    # nearly in end disc 0's plane, r = 1.1e-3): the library reports the entry as a point and no
+    # exit; the exact interval [6.916811, 6.917956] is half of disc 0's chord, as in
+    # one_sided_end_sweep. Open since the second session; fixed in the fourth by the sweep of the
+    # discs next to an end whose z' root lies just beyond it (add_end_sweep).
+    "thin_end_disc_half_chord": (
+        [[0.0, 0.44445445921920057, -0.5162708993851476, 0.0011446234234176083],
+         [0.0, 0.714829025948557, 0.0, 0.0016540620841492524],
+         [0.8424142223673599, -0.6245238401016703, 0.06618869399995053, 0.0010862477071773644],
+         [0.023475905395006214, 0.85, -0.04963334909861605, 0.0016054219996653127]],
+        [-6.916810884142602, 0.44445445921920057, -0.5162709192758935, 0.0, 1.0, 0.0, 2.8757105241182577e-09, INF]),
     # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples in the fourth session (|d| =
     # 1e-3; the ray passes through P0's axis 3e-12 below end disc 0's plane, parallel to it to
     # 1e-12): the library takes disc 0's whole chord [4359.82, 4695.90] and so merges over the gap
@@ -719,18 +743,6 @@ KNOWN_FAILURES = {
          [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
          [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
         [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
-    # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (the ray nearly in the plane
-    # of the end disc at u = 0, 4e-7 off P0): the library reports the entry 0.0012707 as a point,
-    # the exit 0.0014228 is missing. The discs on the one side of u = 0 sweep half of disc 0's
-    # chord (from W'/z'' on, to one chord end); the library has no treatment of that one-sided
-    # sweep (the chord is added only for a ray exactly in the end plane). Before this session's
-    # changes it failed the same way.
-    "one_sided_end_sweep": (
-        [[0.6, 0.0, 0.18652749144589253, 0.15204625085077314],
-         [0.5657358314980283, 0.0, 0.5, 0.04537791177665075],
-         [0.0, 0.016244526872575937, 0.0, 0.07775825968023631],
-         [-0.39318684466005205, -1.0, 0.6754007613261424, 0.020000000000000004]],
-        [0.6000004383403547, 1.2707445743046344, 0.18652749144589253, 0.0, -0.0003449476500266027, -999.9999999999407, 0.0, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2 and P1 == P3, radii
     # larger than the segment): the library reports only an exit at 2.40967 though the ray starts
     # outside; the exact intervals are [0.81539, 2.16706] (limit reading) or [-0.59642, 2.40940]
@@ -741,16 +753,6 @@ KNOWN_FAILURES = {
          [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
          [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
         [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "thin" with HAIRLINE_RANDOM and 1000 examples (the ray passes 2e-8 from P0,
-    # nearly in end disc 0's plane, r = 1.1e-3): the library reports the entry as a point and no
-    # exit; the exact interval [6.916811, 6.917956] is half of disc 0's chord, as in
-    # one_sided_end_sweep. Failed the same way at the start of the session.
-    "thin_end_disc_half_chord": (
-        [[0.0, 0.44445445921920057, -0.5162708993851476, 0.0011446234234176083],
-         [0.0, 0.714829025948557, 0.0, 0.0016540620841492524],
-         [0.8424142223673599, -0.6245238401016703, 0.06618869399995053, 0.0010862477071773644],
-         [0.023475905395006214, 0.85, -0.04963334909861605, 0.0016054219996653127]],
-        [-6.916810884142602, 0.44445445921920057, -0.5162709192758935, 0.0, 1.0, 0.0, 2.8757105241182577e-09, INF]),
 }
 
 
