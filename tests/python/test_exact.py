@@ -722,6 +722,30 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fourth session (r = 0
+    # at P0; the ray passes 5e-13 from P0 and the curve crosses the ray's line at u = 1e-12, where
+    # r = 3e-25): the exact solid touches the ray there (a piece 1e-24 wide in u) and the library
+    # does not report the touch. The double-double witness search next to a zero-radius tip (a
+    # golden-section search of 80 steps) cannot land in so narrow a piece; a Newton search for the
+    # closest approach in double-double could. Round and disc alike.
+    "sub_rounding_touch_next_to_tip": (
+        [[0.0, -0.38273085814904995, -0.7934221341021588, 0.0],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.0, 5.960464477539063e-08, 0.0981624243114353],
+         [-0.043763933131080845, 0.6408965677644467, 0.0, 0.20603476349290428]],
+        [-4.376393313108084e-38, -2.7163395449758947, -3.906303338432637, 0.0, 0.0, 0.5998268915828875, 0.8001298020533987, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
+    # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
+    # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
+    # is through end disc 1 (horizontal) at 0.77700. The discs within 1e-16 of u = 1 do fan from
+    # that plane to the normal of P2 - P1; modelling that fan exactly (the world segment knows
+    # both normals) would replace the heuristic.
+    "exact_ulp_end_tangent": (
+        [[-0.18445842730533335, 1.0, -0.6375856713179711, 0.19456595213061195],
+         [-0.00812663217270937, 0.42351637700647804, 0.8792750852579743, 0.19456595213061195],
+         [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
+         [0.0, 0.0, 1.0, 0.19456595213061195]],
+        [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
     # P2, P1 == P3, radii above the length, as symmetric_thick_exit_only below): the library
     # reports [2.03609, 8.15299], the exact interval is [3.78188, 6.05183] (limit reading) or
