@@ -180,14 +180,14 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
-// Where the ray crosses the plane of end disc `end` (0: u = 0, 1: u = 1), as the offset s - z of
-// the crossing from the end point along the ray, from the world segment in double-double: with
-// q = P - o, T the end tangent and d the ray's direction as given, the offset is
-// ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free of the frame's rounding of W. NaN where the world
-// segment is unknown or d.T is not resolved from 0 (the ray parallel to the disc).
-inline double end_disc_offset(const LocalSegment& l, int end) {
+// Where the ray crosses the plane of disc u (of the segment), as the offset s - z of the crossing
+// from p(u) along the ray, from the world segment in double-double: with q = p(u) - o, T = p'(u)
+// and d the ray's direction as given, the offset is ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free
+// of the frame's rounding of W and of what a narrow restriction loses of z' and W. NaN where the
+// world segment is unknown or d.T is not resolved from 0 (the ray parallel to the disc).
+inline double world_disc_offset(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
-    const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
+    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
     exact::DD qt, qd, dt, dd2;
     double dp2 = 0.0, d2 = 0.0;
     for (int k = 0; k < 3; ++k) {
@@ -202,6 +202,8 @@ inline double end_disc_offset(const LocalSegment& l, int end) {
     const exact::DD num = qt * dd2 - qd * dt;
     return (num.hi + num.lo) / (dt.hi * std::sqrt(d2));
 }
+// The same for end disc `end` (0: u = 0, 1: u = 1).
+inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
 
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
 // plane but not in it (W(t0) = W0 != 0). For the discs at t0 + side * e, 0 < e <= L, to first
@@ -435,8 +437,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const double d = p.D(t);
                     if (d < -p.noise_D) return;
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
-                    if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1)
+                    if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
+                    } else if (depth == 0 && !rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)) &&
+                               d > 0.0) {
+                        // A piece running on into the next range: both ranges give s at this
+                        // split point, from restrictions that keep fewer digits of z' and W the
+                        // narrower they are; next to a normal plane W / z' magnifies that (a
+                        // grazing ray's chord split 4.5e-12 apart there). Both take it from the
+                        // world segment instead, by the same computation, so that the two sides
+                        // meet and merge. (Not in re-solved stretches, whose ends meet the
+                        // parent's pieces at points inside the parent's range.)
+                        const double off = detail::world_disc_offset(l, sr.u_of(t));
+                        const double sq = std::sqrt(d);
+                        if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
+                    }
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };

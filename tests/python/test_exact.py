@@ -401,6 +401,18 @@ def test_fixed_cases(name):
 # Failures found by the strategies (reduced by hand), fixed since: kept as strict regression cases.
 # Explore for new ones with HAIRLINE_RANDOM=1 HAIRLINE_NO_SHRINK=1 HAIRLINE_EXAMPLES=300 (or more).
 REGRESSIONS = {
+    # found by strategy "grazing" with HAIRLINE_RANDOM and 1000 examples in the fourth session (the
+    # ray within 3e-6 of u of the normal plane at the candidate ranges' split u = 1/2): the two
+    # ranges gave s at the split point 4.5e-12 and 1e-11 apart (W / z' from restrictions 1e-4
+    # wide), and the library reported an exit and an entry at the chord's centre. Piece ends at
+    # split points next to a normal plane now take s from the world segment (world_disc_offset).
+    "split_point_next_to_normal_plane": (
+        [[-0.8435590043445012, 0.23961204192484042, -0.4037611972750542, 0.18613302268445414],
+         [-0.7128411819021179, 0.1, 0.9999999999999999, 0.2],
+         [0.25542403863941554, 0.0, -0.40538770802065016, 0.17233714816346313],
+         [0.15712168847933428, 0.40855342388036253, 0.24907828286615996, 0.24392548840096398]],
+        [-0.9723124627012432, -0.6226343487126571, -1.7287847833214876, 0.0, 0.31203932801355694, 0.420183522870573,
+         0.8521016752013355, INF]),
     # found by strategy "random" with HAIRLINE_RANDOM and 1000 examples (the ray nearly in the plane
     # of the end disc at u = 0, 4e-7 off P0): the library reports the entry 0.0012707 as a point,
     # the exit 0.0014228 is missing. The discs on the one side of u = 0 sweep half of disc 0's
