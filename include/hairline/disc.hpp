@@ -180,6 +180,35 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
+// d . p'(u) of the world segment (the ray's direction as given, per unit of world u), in
+// double-double, and whether it is resolved from 0 (beyond 8 ulps of |d| |p'|): the z' that the
+// frame's restricted cubics may have rounded away next to a normal plane. NaN (unresolved) where
+// the world segment is unknown.
+struct WorldSlope {
+    double zp;       // d . p'(u)
+    double dlen;     // |d|
+    bool resolved;
+};
+inline WorldSlope world_slope(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return {std::numeric_limits<double>::quiet_NaN(), 1.0, false};
+    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
+    exact::DD b;
+    double dp2 = 0.0, d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        b = b + e.d[k] * e.dp[k];
+        dp2 += e.dp[k].hi * e.dp[k].hi;
+        d2 += e.d[k].hi * e.d[k].hi;
+    }
+    return {b.hi, std::sqrt(d2), std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2)};  // NaN: false
+}
+
+// d . p''(end) of the world segment at end 0 or 1 (per unit of world u squared).
+inline double world_curvature_slope(const LocalSegment& l, int end) {
+    const Segment& w = *l.world;
+    const Vec3 pp = end == 0 ? 6.0 * (w.p[0] - 2.0 * w.p[1] + w.p[2]) : 6.0 * (w.p[1] - 2.0 * w.p[2] + w.p[3]);
+    return dot(l.ray->d, pp);
+}
+
 // Where the ray crosses the plane of disc u (of the segment), as the offset s - z of the crossing
 // from p(u) along the ray, from the world segment in double-double: with q = p(u) - o, T = p'(u)
 // and d the ray's direction as given, the offset is ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free
@@ -278,18 +307,9 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
         const double zpp = p.zp.derivative()(te);
         if (!(std::fabs(p.zp(te)) <= 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp)) return;
     }
-    const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
-    exact::DD b;  // d . p' at the end, per unit of world u
-    double dp2 = 0.0, d2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        b = b + e.d[k] * e.dp[k];
-        dp2 += e.dp[k].hi * e.dp[k].hi;
-        d2 += e.d[k].hi * e.d[k].hi;
-    }
-    if (!(std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) return;  // parallel: the chord rules' case
-    const Segment& w = *l.world;
-    const Vec3 pp = end == 0 ? 6.0 * (w.p[0] - 2.0 * w.p[1] + w.p[2]) : 6.0 * (w.p[1] - 2.0 * w.p[2] + w.p[3]);
-    const double du = -b.hi / dot(l.ray->d, pp);  // z' = 0 at u = end + du (first order)
+    const WorldSlope ws = world_slope(l, end == 0 ? 0.0 : 1.0);
+    if (!ws.resolved) return;  // parallel to the end disc: the chord rules' case
+    const double du = -ws.zp / world_curvature_slope(l, end);  // z' = 0 at u = end + du (first order)
     if (!(end == 0 ? (du < 0.0 && du >= -knobs::kSweepModelWidth) : (du > 0.0 && du <= knobs::kSweepModelWidth)))
         return;  // negated: NaN adds nothing
     const double width = sr.b - sr.a;
@@ -525,16 +545,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             find_roots(p.W.restrict(b0, b1), b0, b1, p.noise_W, knobs::kPieceClusterWidth / width, wr);
             for (const RootSpan& r : wr) {
                 const double t0 = 0.5 * (r.lo + r.hi);
-                const exact::DDPoint e = exact::dd_eval(*l.world, sr.u_of(t0), *l.ray);
-                exact::DD b;  // d . p'(u*), per unit of world u
-                double dp2 = 0.0, d2 = 0.0;
-                for (int k = 0; k < 3; ++k) {
-                    b = b + e.d[k] * e.dp[k];
-                    dp2 += e.dp[k].hi * e.dp[k].hi;
-                    d2 += e.d[k].hi * e.d[k].hi;
-                }
-                if (!(std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) continue;  // not resolved (or NaN)
-                const double zp0 = b.hi / std::sqrt(d2) * width;  // in the range's local t, as p.zp
+                const detail::WorldSlope ws = detail::world_slope(l, sr.u_of(t0));
+                if (!ws.resolved) continue;
+                const double zp0 = ws.zp / ws.dlen * width;  // in the range's local t, as p.zp
                 const double d0 = p.D(t0), wp0 = p.W.derivative()(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
                 const double need = std::fabs(zp0) * std::sqrt(d0) / std::fabs(wp0);
@@ -573,19 +586,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // the one-sided sweep from the end then took in the whole chord where the discs on
             // the far side of the root sweep half of it). The root is then placed by a Newton
             // step on the world's z' and treated as an interior one, or dropped if outside.
-            const exact::DDPoint e = exact::dd_eval(*l.world, end == 0 ? 0.0 : 1.0, *l.ray);
-            exact::DD b;
-            double dp2 = 0.0, d2 = 0.0;
-            for (int k = 0; k < 3; ++k) {
-                b = b + e.d[k] * e.dp[k];
-                dp2 += e.dp[k].hi * e.dp[k].hi;
-                d2 += e.d[k].hi * e.d[k].hi;
-            }
-            if (std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2)) {
-                const Segment& w = *l.world;
-                const Vec3 pp = end == 0 ? 6.0 * (w.p[0] - 2.0 * w.p[1] + w.p[2]) : 6.0 * (w.p[1] - 2.0 * w.p[2] + w.p[3]);
-                const double zpp_w = dot(l.ray->d, pp);  // d . p'' at the end, per unit of world u
-                const double u0 = (end == 0 ? 0.0 : 1.0) - b.hi / zpp_w;
+            if (const detail::WorldSlope ws = detail::world_slope(l, end == 0 ? 0.0 : 1.0); ws.resolved) {
+                const double u0 = (end == 0 ? 0.0 : 1.0) - ws.zp / detail::world_curvature_slope(l, end);
                 if (!(u0 > 0.0 && u0 < 1.0)) continue;  // no root of z' on the segment (NaN too)
                 t0 = (u0 - sr.a) / (sr.b - sr.a);
                 if (!(t0 > 0.0 && t0 < 1.0)) continue;
