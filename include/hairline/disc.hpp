@@ -44,6 +44,13 @@ inline constexpr double kFannedEndTangent = 1e-9;
 // The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
 // u on its side: W and z' stay linear there to about this relative error.
 inline constexpr double kSweepModelWidth = 1e-4;
+// The world segment's z' (world_slope, in double-double) counts as resolved from 0 beyond this many
+// ulps of |d| |p'|: below it the frame's W, which the solver divides by z', is rounded more than
+// z' is large, and the ray is treated as parallel to the disc (the chord rules' case).
+inline constexpr double kWorldSlopeUlps = 8.0;
+// The local in-plane rule needs z' to keep its value across the sliver the discs sweep the chord
+// in: |z''| times this many slivers at most |z'(u*)| (twice the sliver, a quarter of z').
+inline constexpr double kInPlaneSliverMargin = 8.0;
 // A ray whose slope along the hair, |z'|, stays below this fraction of the hair's sideways |x'|,
 // |y'| over a whole range is taken to lie in the normal planes there (z' == 0): it can meet a disc
 // only within |z'| sqrt D / |W'| of a root u0 of W, where the discs sweep disc u0's chord as W / z'
@@ -199,7 +206,7 @@ inline WorldSlope world_slope(const LocalSegment& l, double u) {
         dp2 += e.dp[k].hi * e.dp[k].hi;
         d2 += e.d[k].hi * e.d[k].hi;
     }
-    return {b.hi, std::sqrt(d2), std::fabs(b.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2)};  // NaN: false
+    return {b.hi, std::sqrt(d2), std::fabs(b.hi) > knobs::kWorldSlopeUlps * DBL_EPSILON * std::sqrt(dp2 * d2)};  // NaN: false
 }
 
 // d . p''(end) of the world segment at end 0 or 1 (per unit of world u squared).
@@ -227,7 +234,8 @@ inline double world_disc_offset(const LocalSegment& l, double u) {
         dp2 += e.dp[k].hi * e.dp[k].hi;
         d2 += e.d[k].hi * e.d[k].hi;
     }
-    if (!(std::fabs(dt.hi) > 8.0 * DBL_EPSILON * std::sqrt(dp2 * d2))) return std::numeric_limits<double>::quiet_NaN();
+    if (!(std::fabs(dt.hi) > knobs::kWorldSlopeUlps * DBL_EPSILON * std::sqrt(dp2 * d2)))
+        return std::numeric_limits<double>::quiet_NaN();
     const exact::DD num = qt * dd2 - qd * dt;
     return (num.hi + num.lo) / (dt.hi * std::sqrt(d2));
 }
@@ -554,7 +562,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!(t0 - need >= 0.0 && t0 + need <= 1.0)) continue;  // false for NaN too
                 const Bernstein<1> zpp = p.zp.derivative();  // linear: largest at an end of the sliver
                 const double zpp_max = std::max(std::fabs(zpp(t0 - 2.0 * need)), std::fabs(zpp(t0 + 2.0 * need)));
-                if (!(4.0 * 2.0 * need * zpp_max <= std::fabs(zp0))) continue;
+                if (!(knobs::kInPlaneSliverMargin * need * zpp_max <= std::fabs(zp0))) continue;
                 detail::add_chord(sr, p, t0, kInfinity, out);
             }
         }
