@@ -104,3 +104,32 @@ TEST(Sampling, FindsTheTransversalHit) {
     ASSERT_TRUE(h);
     EXPECT_NEAR(h->t, 4.9, 1e-6);
 }
+
+// The world-segment helpers of the near-plane rules, against closed forms. Straight segment
+// p(u) = c + (0, 0, 3u), ray o = c + (-4, 0, 1.5 + h), d = (1, 0, k): at u = 1/2 the ray crosses the
+// disc plane z = c.z + 1.5 at t = -h / k, its foot on the ray is at (4 - h k) / (1 + k^2), so the
+// offset along the ray is (-h - 4k) / (k sqrt(1 + k^2)); d . p' = 3k.
+TEST(DiscWorld, DiscOffsetAndSlopeMatchClosedForms) {
+    for (const double cx : {0.0, 1e4}) {
+        for (const double k : {0x1p-30, 0.25}) {
+            const double h = 0x1p-40;
+            Segment s;
+            for (int i = 0; i < 4; ++i) s.p[i] = {cx, 0.0, double(i)}, s.r[i] = 0.1;
+            const Ray ray{{cx - 4.0, 0.0, 1.5 + h}, {1.0, 0.0, k}, 0.0, kInfinity};
+            const Prepared p = prepare(s, ray);
+            const double want = (-h - 4.0 * k) / (k * std::sqrt(1.0 + k * k));
+            EXPECT_NEAR(disc::detail::world_disc_offset(p.l, 0.5), want, 1e-14 * std::fabs(want)) << cx << " " << k;
+            const disc::detail::WorldSlope ws = disc::detail::world_slope(p.l, 0.5);
+            EXPECT_TRUE(ws.resolved);
+            EXPECT_NEAR(ws.zp, 3.0 * k, 1e-15 * k);
+        }
+    }
+    // Parallel to the discs (k = 0) or within rounding of it: no crossing, not resolved.
+    Segment s;
+    for (int i = 0; i < 4; ++i) s.p[i] = {0.0, 0.0, double(i)}, s.r[i] = 0.1;
+    for (const double k : {0.0, 1e-17}) {
+        const Prepared p = prepare(s, Ray{{-4.0, 0.0, 1.5}, {1.0, 0.0, k}, 0.0, kInfinity});
+        EXPECT_TRUE(std::isnan(disc::detail::world_disc_offset(p.l, 0.5))) << k;
+        EXPECT_FALSE(disc::detail::world_slope(p.l, 0.5).resolved) << k;
+    }
+}
