@@ -734,6 +734,16 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
+    # P3 and P1 within 1.6e-12 of the plane x = 0 of P2, the ray along y 1.5e-3 above that plane):
+    # the library enters at 0.57326, the exact entry is 0.55067 and a later exit at 0.60556 is
+    # missing (disc solid; the same at the start of the session).
+    "near_planar_loop_along_its_plane": (
+        [[1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09934344091911004],
+         [1.567701704167636e-12, 0.09189647311939345, 0.0, 0.09084553405012538],
+         [0.0, 0.0, 0.0, 0.09189647311939345],
+         [1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09084553405012538]],
+        [-0.014800510893646986, -2.247153996515112, 0.001514715920271943, 0.0, 0.0, 4.0, 0.0, INF]),
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fourth session (r = 0
     # at P0; the ray passes 5e-13 from P0 and the curve crosses the ray's line at u = 1e-12, where
     # r = 3e-25): the exact solid touches the ray there (a piece 1e-24 wide in u) and the library
