@@ -128,7 +128,8 @@ TEST(DiscWorld, DiscOffsetAndSlopeMatchClosedForms) {
     Segment s;
     for (int i = 0; i < 4; ++i) s.p[i] = {0.0, 0.0, double(i)}, s.r[i] = 0.1;
     for (const double k : {0.0, 1e-17}) {
-        const Prepared p = prepare(s, Ray{{-4.0, 0.0, 1.5}, {1.0, 0.0, k}, 0.0, kInfinity});
+        const Ray ray{{-4.0, 0.0, 1.5}, {1.0, 0.0, k}, 0.0, kInfinity};  // named: p.l points at it
+        const Prepared p = prepare(s, ray);
         EXPECT_TRUE(std::isnan(disc::detail::world_disc_offset(p.l, 0.5))) << k;
         EXPECT_FALSE(disc::detail::world_slope(p.l, 0.5).resolved) << k;
     }
