@@ -188,25 +188,31 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
 }
 
 // d . p'(u) of the world segment (the ray's direction as given, per unit of world u), in
-// double-double, and whether it is resolved from 0 (beyond 8 ulps of |d| |p'|): the z' that the
+// double-double, and whether it is resolved from 0 (kWorldSlopeUlps): the z' that the
 // frame's restricted cubics may have rounded away next to a normal plane. NaN (unresolved) where
 // the world segment is unknown.
 struct WorldSlope {
-    double zp;       // d . p'(u)
+    exact::DD dt;    // d . p'(u)
     double dlen;     // |d|
     bool resolved;
+    double zp() const { return dt.hi; }
 };
-inline WorldSlope world_slope(const LocalSegment& l, double u) {
-    if (l.world == nullptr || l.ray == nullptr) return {std::numeric_limits<double>::quiet_NaN(), 1.0, false};
-    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
-    exact::DD b;
+inline WorldSlope slope_of(const exact::DDPoint& e) {
+    WorldSlope ws{};
     double dp2 = 0.0, d2 = 0.0;
     for (int k = 0; k < 3; ++k) {
-        b = b + e.d[k] * e.dp[k];
+        ws.dt = ws.dt + e.d[k] * e.dp[k];
         dp2 += e.dp[k].hi * e.dp[k].hi;
         d2 += e.d[k].hi * e.d[k].hi;
     }
-    return {b.hi, std::sqrt(d2), std::fabs(b.hi) > knobs::kWorldSlopeUlps * DBL_EPSILON * std::sqrt(dp2 * d2)};  // NaN: false
+    ws.dlen = std::sqrt(d2);
+    // Negated: NaN is not resolved.
+    ws.resolved = std::fabs(ws.dt.hi) > knobs::kWorldSlopeUlps * DBL_EPSILON * std::sqrt(dp2 * d2);
+    return ws;
+}
+inline WorldSlope world_slope(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return {{std::numeric_limits<double>::quiet_NaN(), 0.0}, 1.0, false};
+    return slope_of(exact::dd_eval(*l.world, u, *l.ray));
 }
 
 // d . p''(end) of the world segment at end 0 or 1 (per unit of world u squared).
@@ -224,20 +230,16 @@ inline double world_curvature_slope(const LocalSegment& l, int end) {
 inline double world_disc_offset(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
     const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
-    exact::DD qt, qd, dt, dd2;
-    double dp2 = 0.0, d2 = 0.0;
+    const WorldSlope ws = slope_of(e);
+    if (!ws.resolved) return std::numeric_limits<double>::quiet_NaN();
+    exact::DD qt, qd, dd2;
     for (int k = 0; k < 3; ++k) {
         qt = qt + e.w[k] * e.dp[k];
         qd = qd + e.w[k] * e.d[k];
-        dt = dt + e.d[k] * e.dp[k];
         dd2 = dd2 + e.d[k] * e.d[k];
-        dp2 += e.dp[k].hi * e.dp[k].hi;
-        d2 += e.d[k].hi * e.d[k].hi;
     }
-    if (!(std::fabs(dt.hi) > knobs::kWorldSlopeUlps * DBL_EPSILON * std::sqrt(dp2 * d2)))
-        return std::numeric_limits<double>::quiet_NaN();
-    const exact::DD num = qt * dd2 - qd * dt;
-    return (num.hi + num.lo) / (dt.hi * std::sqrt(d2));
+    const exact::DD num = qt * dd2 - qd * ws.dt;
+    return (num.hi + num.lo) / (ws.zp() * ws.dlen);
 }
 // The same for end disc `end` (0: u = 0, 1: u = 1).
 inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
@@ -317,7 +319,7 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     }
     const WorldSlope ws = world_slope(l, end == 0 ? 0.0 : 1.0);
     if (!ws.resolved) return;  // parallel to the end disc: the chord rules' case
-    const double du = -ws.zp / world_curvature_slope(l, end);  // z' = 0 at u = end + du (first order)
+    const double du = -ws.zp() / world_curvature_slope(l, end);  // z' = 0 at u = end + du (first order)
     if (!(end == 0 ? (du < 0.0 && du >= -knobs::kSweepModelWidth) : (du > 0.0 && du <= knobs::kSweepModelWidth)))
         return;  // negated: NaN adds nothing
     const double width = sr.b - sr.a;
@@ -555,7 +557,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const double t0 = 0.5 * (r.lo + r.hi);
                 const detail::WorldSlope ws = detail::world_slope(l, sr.u_of(t0));
                 if (!ws.resolved) continue;
-                const double zp0 = ws.zp / ws.dlen * width;  // in the range's local t, as p.zp
+                const double zp0 = ws.zp() / ws.dlen * width;  // in the range's local t, as p.zp
                 const double d0 = p.D(t0), wp0 = p.W.derivative()(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
                 const double need = std::fabs(zp0) * std::sqrt(d0) / std::fabs(wp0);
@@ -595,7 +597,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // the far side of the root sweep half of it). The root is then placed by a Newton
             // step on the world's z' and treated as an interior one, or dropped if outside.
             if (const detail::WorldSlope ws = detail::world_slope(l, end == 0 ? 0.0 : 1.0); ws.resolved) {
-                const double u0 = (end == 0 ? 0.0 : 1.0) - ws.zp / detail::world_curvature_slope(l, end);
+                const double u0 = (end == 0 ? 0.0 : 1.0) - ws.zp() / detail::world_curvature_slope(l, end);
                 if (!(u0 > 0.0 && u0 < 1.0)) continue;  // no root of z' on the segment (NaN too)
                 t0 = (u0 - sr.a) / (sr.b - sr.a);
                 if (!(t0 > 0.0 && t0 < 1.0)) continue;

@@ -46,29 +46,28 @@ struct LocalSegment {
     Vec3 tangent(double u) const { return {x.derivative()(u), y.derivative()(u), z.derivative()(u)}; }
 };
 
-inline double scaled_length(const Vec3& d) {
-    // |d| without overflow or underflow for any finite non-zero d.
+// |d| and d / |d|, both from d scaled by its largest component first (no overflow or underflow for
+// any finite non-zero d): the frames' dlen and e3 and the scene's ray direction, bit for bit alike.
+struct ScaledDirection {
+    double length;
+    Vec3 unit;
+};
+inline ScaledDirection scaled_direction(const Vec3& d) {
     const double m = std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z)));
-    return m * length(d / m);
+    const Vec3 dm = d / m;
+    const double l = length(dm);
+    return {m * l, dm / l};
 }
-
-// d / |d|, scaled first like scaled_length (the frames' e3 and the scene's ray direction).
-inline Vec3 unit_direction(const Vec3& d) {
-    const double m = std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z)));
-    return normalize(d / m);
-}
+inline double scaled_length(const Vec3& d) { return scaled_direction(d).length; }
+inline Vec3 unit_direction(const Vec3& d) { return scaled_direction(d).unit; }
 
 inline RayFrame make_frame(const Ray& ray) {
     RayFrame f;
     f.o = ray.o;
     f.d = ray.d;
-    // scaled_length and unit_direction at once (the same operations: d / m and its length).
-    const Vec3& d = ray.d;
-    const double m = std::max(std::fabs(d.x), std::max(std::fabs(d.y), std::fabs(d.z)));
-    const Vec3 dm = d / m;
-    const double l = length(dm);
-    f.dlen = m * l;
-    f.e3 = dm / l;
+    const ScaledDirection sd = scaled_direction(ray.d);
+    f.dlen = sd.length;
+    f.e3 = sd.unit;
     orthonormal_basis(f.e3, f.e1, f.e2);
     return f;
 }
@@ -295,8 +294,8 @@ void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, I
 }
 
 // The Hit at an interval end b (b.s in ray t, as append_intervals gives it) on this segment, made
-// by the solid's make_hit in the segment's own frame.
-// The frame p (prepare(seg, ray)) may serve several interval ends of one segment.
+// by the solid's make_hit in the segment's own frame p (prepare(seg, ray)), which may serve
+// several interval ends of one segment.
 template <class MakeHit>
 Hit hit_in_ray_t(const Prepared& p, Boundary b, bool entering, MakeHit&& make_hit) {
     const double t = b.s;
@@ -304,10 +303,6 @@ Hit hit_in_ray_t(const Prepared& p, Boundary b, bool entering, MakeHit&& make_hi
     Hit h = make_hit(p.l, p.f, b, entering);
     h.t = t;  // exactly the t that was merged and compared
     return h;
-}
-template <class MakeHit>
-Hit hit_in_ray_t(const Segment& seg, const Ray& ray, const Boundary& b, bool entering, MakeHit&& make_hit) {
-    return hit_in_ray_t(prepare(seg, ray), b, entering, make_hit);
 }
 
 // How far apart (in local s) two interval ends of one segment may lie and still be the same

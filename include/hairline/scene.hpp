@@ -312,7 +312,7 @@ public:
         });
         std::sort(s.ids.begin(), s.ids.end());
         s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());  // both halves of a segment
-        crossings_of_ids(ray, s, out);
+        crossings_of_ids(ray, c, s, out);
     }
 
     // ---- the same answers without the BVH: every segment of every strand is solved ----------
@@ -343,7 +343,7 @@ public:
         Scratch& s = scratch();
         s.ids.resize(segs_.size());
         for (std::uint32_t i = 0; i < segs_.size(); ++i) s.ids[i] = i;
-        crossings_of_ids(ray, s, out);
+        crossings_of_ids(ray, Ctx(ray), s, out);
     }
 
     // ---- batches over all cores (threads = 0) or `threads` threads ---------------------------
@@ -634,10 +634,8 @@ private:
             return std::max(base, scene_knobs::kJointGapUlps * DBL_EPSILON * std::fabs(t) + origin);
         }
     };
-    Gap gap_of(std::uint32_t strand, const Ctx& c) const {
-        return {scene_knobs::kJointGapRadius * strands_[strand].rmax * c.inv_dlen, c.gap_origin};
-    }
-    Gap gap_of(std::uint32_t strand, const Ray& ray) const { return gap_of(strand, Ctx(ray)); }
+    static Gap gap_for(double rmax, const Ctx& c) { return {scene_knobs::kJointGapRadius * rmax * c.inv_dlen, c.gap_origin}; }
+    Gap gap_of(std::uint32_t strand, const Ctx& c) const { return gap_for(strands_[strand].rmax, c); }
 
     // Where a strand's crossings start to count: a gap after tmin (crossings before it are the
     // surface the ray starts on).
@@ -713,10 +711,9 @@ private:
 
     // Crossings of the strands of the sorted segment ids (every segment of those strands that the
     // ray can meet must be among them).
-    void crossings_of_ids(const Ray& ray, Scratch& s, std::vector<SceneHit>& out) const {
+    void crossings_of_ids(const Ray& ray, const Ctx& c, Scratch& s, std::vector<SceneHit>& out) const {
         out.clear();
         s.reports.clear();
-        const Ctx c(ray);
         SegIntervals sv;
         std::size_t k = 0;
         while (k < s.ids.size()) {
@@ -922,7 +919,7 @@ private:
         // The window reaches back from tmin by the start window (see classify); the capsule test
         // takes the widest strand's (rmax_all_), so that it rejects most slots before their
         // strand is looked up (a random access of its own).
-        const double t_back = ray.tmin - 4.0 * Gap{scene_knobs::kJointGapRadius * rmax_all_ * c.inv_dlen, c.gap_origin}(ray.tmin);
+        const double t_back = ray.tmin - 4.0 * gap_for(rmax_all_, c)(ray.tmin);
         bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
             if (!slot_may_hit(k, c, t_back, tmax)) return true;
             const std::uint32_t i = slots_[k].segment;

@@ -121,7 +121,7 @@ TEST(DiscWorld, DiscOffsetAndSlopeMatchClosedForms) {
             EXPECT_NEAR(disc::detail::world_disc_offset(p.l, 0.5), want, 1e-14 * std::fabs(want)) << cx << " " << k;
             const disc::detail::WorldSlope ws = disc::detail::world_slope(p.l, 0.5);
             EXPECT_TRUE(ws.resolved);
-            EXPECT_NEAR(ws.zp, 3.0 * k, 1e-15 * k);
+            EXPECT_NEAR(ws.zp(), 3.0 * k, 1e-15 * k);
         }
     }
     // Parallel to the discs (k = 0) or within rounding of it: no crossing, not resolved.
