@@ -698,9 +698,10 @@ public:
             walk(double_lanes(rb), tmin, tmax, visit);
     }
 
-    // As traverse_slots, in no particular order (the children of a node as they lie): for
-    // queries that visit every leaf met or stop at the first success anywhere (all crossings,
-    // closed any hit), where sorting the children by distance buys nothing.
+    // As traverse_slots, in no particular order (the children of a node as they lie): for queries
+    // that visit every leaf met (all crossings), where sorting the children by distance buys
+    // nothing. (A closed any hit stays ordered: on camera rays the near occluder found first ends
+    // it sooner, 1-2% faster in wall time though it costs a few more instructions.)
     template <class Visit>
     void traverse_slots_unordered(const RayBox& rb, double tmin, const double& tmax, Visit&& visit) const {
         if (nodes_.empty()) return;

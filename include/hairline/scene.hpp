@@ -291,7 +291,7 @@ public:
         const Ctx c(ray);
         bool found = false;
         RecentSegments seen;
-        bvh_.traverse_slots_unordered(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
+        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
             if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
             found = segment_any_hit(slots_[k].segment, ray, c);
             return !found;
