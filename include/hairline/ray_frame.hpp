@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "hairline/bernstein.hpp"
@@ -141,6 +142,15 @@ inline constexpr int kMaxClipPasses = 8;
 // The narrowest u-range handed to a solver (see candidate_ranges): 2^-36 keeps p'(u) to a dozen
 // digits after restriction and is still far below any piece that matters (t error |dt/du| 2^-36).
 inline constexpr double kMinRangeWidth = 0x1p-36;
+// The monotone front of candidate_ranges (monotone_range) cuts u to where |x| <= (1 + this) max r
+// instead of max r: the ends of the range are then clear of every ball and disc by at least
+// 1 - 1/1.125^2 (20%) of r^2, which the solvers' fast paths need to certify their shape from
+// the ends (round.hpp, disc.hpp), at 12.5% more range width.
+inline constexpr double kMonotoneBandMargin = 0.125;
+// ... and places those two crossings only to this step in u (they are moved outward past what is
+// left, so only the range's width depends on it): the range is then at most 1e-6 wider, and the
+// Newton steps usually stop one or two sooner than at kRootTolerance.
+inline constexpr double kMonotoneCrossingTolerance = 1e-6;
 // Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.
@@ -182,6 +192,79 @@ inline LocalSegment restrict(const LocalSegment& l, double t0, double t1) {
     return o;
 }
 
+namespace detail {
+
+// The smallest u in [0, 1] with X(u) >= level for an increasing cubic X whose derivative's
+// coefficients are at least xp_min > 0, moved down past the root's rounding so that X < level
+// below it for certain (X and level as given; level strictly between X(0) and X(1)).
+inline double monotone_crossing(const Bernstein<3>& X, double level, double xp_min) {
+    const Bernstein<2> Xp = X.derivative();
+    const double x0 = X.c[0], x3 = X.c[3];
+    const double guess = (level - x0) / (x3 - x0);
+    const double u = refine_bracketed([&](double v) { return std::pair{X(v) - level, Xp(v)}; }, 0.0, 1.0, -1, guess,
+                                      knobs::kMonotoneCrossingTolerance);
+    // X(v) - level is evaluated with an error below 8 ulps of the largest coefficient (de
+    // Casteljau: three rounds of convex combinations and the subtraction); X' >= xp_min turns
+    // the value's distance to the level, plus that error, into a distance in u.
+    const double err = 8.0 * DBL_EPSILON * (X.max_abs_coeff() + std::fabs(level));
+    return u - (std::fabs(X(u) - level) + err) / xp_min;
+}
+
+}  // namespace detail
+
+// What monotone_range made of a range.
+enum class MonotoneClip : std::uint8_t {
+    not_monotone,  // x is not strictly monotone on it (or the result is too narrow): clip instead
+    empty,         // no ball or disc there meets the ray
+    done,          // cut to where |x| <= max r, and max r did not shrink much: hand it to a solver
+    shrunk,        // cut, but max r shrank by more than kRangeClipProgress: cut again with it
+};
+
+// The usual case of candidate_ranges in one step: where x (the offset along the segment's chord as
+// seen along the ray) is strictly monotone on the range sr, {|x| <= max r} is one interval of it,
+// found by Newton on x = -+(1 + kMonotoneBandMargin) max r (moved outward past rounding) instead of
+// by clipping passes. Cuts sr to it in place unless the bands on y or z reject it. Where the
+// radius shrinks along the range (a tip), the cut range's max r is smaller: `shrunk` asks for
+// another cut with it, as the clipping passes would make.
+inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f) {
+    const Bernstein<2> xp = sr.l.x.derivative();
+    const double xmin = xp.min_coeff(), xmax = xp.max_coeff();
+    const double sign = xmin > 0.0 ? 1.0 : (xmax < 0.0 ? -1.0 : 0.0);  // NaN: 0, the passes reject it
+    const double rm = sr.l.r.max_coeff();
+    if (sign == 0.0 || !(rm > 0.0)) return MonotoneClip::not_monotone;
+    Bernstein<3> X = sr.l.x;
+    if (sign < 0.0)
+        for (double& c : X.c) c = -c;
+    const double xp_min = sign > 0.0 ? xmin : -xmax;
+    const double band = (1.0 + knobs::kMonotoneBandMargin) * rm;
+    if (X.c[0] > band || X.c[3] < -band) return MonotoneClip::empty;  // |x| > max r throughout
+    double t0 = 0.0, t1 = 1.0;
+    if (X.c[0] < -band) t0 = std::max(0.0, detail::monotone_crossing(X, -band, xp_min));
+    if (X.c[3] > band) {  // the mirror image: the largest t with X(t) <= band
+        Bernstein<3> M;
+        for (int i = 0; i < 4; ++i) M.c[i] = -X.c[3 - i];
+        t1 = std::min(1.0, 1.0 - detail::monotone_crossing(M, -band, xp_min));
+    }
+    const double w = sr.b - sr.a;
+    const double a = sr.a + w * t0, b = t1 >= 1.0 ? sr.b : sr.a + w * t1;
+    if (!(b - a >= knobs::kMinRangeWidth)) return MonotoneClip::not_monotone;
+    // The bands on y and z from y, z and r restricted alone first (most near misses end here).
+    const Bernstein<3> y = sr.l.y.restrict(t0, t1), rad = sr.l.r.restrict(t0, t1);
+    const double rr = rad.max_coeff();
+    // Negated: NaN coefficients reject.
+    if (!(y.min_coeff() <= rr && y.max_coeff() >= -rr)) return MonotoneClip::empty;
+    const Bernstein<3> z = sr.l.z.restrict(t0, t1);
+    if (!(z.max_coeff() + rr >= f.smin && z.min_coeff() - rr <= f.smax)) return MonotoneClip::empty;
+    sr.l.x = sr.l.x.restrict(t0, t1);
+    sr.l.y = y;
+    sr.l.z = z;
+    sr.l.r = rad;
+    sr.l.rmax = rr;
+    sr.a = a;
+    sr.b = b;
+    return rr < (1.0 - knobs::kRangeClipProgress) * rm ? MonotoneClip::shrunk : MonotoneClip::done;
+}
+
 // The parts of [0, 1] where the ray can come within r(u) of p(u) for s in [smin, smax]: u-ranges
 // outside which |x|, |y| > max r or z is farther than max r from the range are cut away by
 // Bezier clipping on the cubics, which is cheap and conservative (a solid point needs
@@ -200,6 +283,13 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
         SubRange& r = it.r;
         bool empty = false, stalled_at_once = false;
         for (int pass = 0; pass < knobs::kMaxClipPasses; ++pass) {
+            const MonotoneClip m = monotone_range(r, f);
+            if (m == MonotoneClip::empty) {
+                empty = true;
+                break;
+            }
+            if (m == MonotoneClip::done) break;
+            if (m == MonotoneClip::shrunk) continue;
             const double rm = r.l.r.max_coeff();
             if (!(rm >= 0.0)) {  // r < 0 throughout: no solid here (invalid input lands here too)
                 empty = true;

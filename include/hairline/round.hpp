@@ -27,6 +27,17 @@ inline constexpr double kPieceClusterWidth = 0x1p-40;
 // Roots of E only place the extrema of lo and hi, where lo and hi are stationary: an error w in u
 // costs O(w^2) in t, so a coarser cluster (6e-8 in u) keeps t within 1e-5 r for r >= 1e-5 L.
 inline constexpr double kExtremumClusterWidth = 0x1p-24;
+// The fast path (detail::concave_piece) decides only where D's values are this many noise floors
+// clear of 0: at the range's ends, at its peak and in the upper bound of its peak. 1024 noise
+// floors (6.4e4 ulps of D's terms) leave the rounding of every value it compares (a few floors)
+// far behind, and cost the fast path only rays that graze within ~1e-11 r of the surface.
+inline constexpr double kFastClearFloors = 1024.0;
+// ... and takes lo (or hi) for convex (concave) on the piece only where the second derivative's
+// bound from D'' beats z'' by this factor, so that rounding in either bound cannot flip it.
+inline constexpr double kFastConvexMargin = 2.0;
+// Newton on D' places D's peak only to bound it (D <= D(t*) + |D'(t*)| on a concave range): 1e-7
+// of the range is a tight enough bound and a step or two sooner than full precision.
+inline constexpr double kFastPeakTolerance = 1e-7;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -112,6 +123,75 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
     }
 }
 
+// The usual range in one go: D concave on it and clearly negative at both ends, so {D >= 0} is
+// one piece or none, with no root of D to isolate; and lo = z - sqrt D convex on that piece (hi
+// concave), so each has a single stationary point, found by Newton without forming E. Appends
+// that piece's interval (or, where D's bound says the balls all miss, nothing) and returns true;
+// returns false, appending nothing, wherever a condition is not met with room to spare
+// (knobs::kFastClearFloors, kFastConvexMargin), for the general solve to take over.
+//
+// Why it is exact: a concave D lies below its tangent at any t*, D(t) <= D(t*) + D'(t*) (t - t*),
+// which bounds the peak from one evaluation. On the piece lo'' = z'' - D''/(2 sqrt D) +
+// D'^2/(4 D^1.5) >= min z'' + min(-D'')/(2 sqrt(max D)), so a positive bound makes lo convex, and
+// lo' runs from -inf at the piece's first end to +inf at its last: one root. Outside the piece
+// the Newton function continues as -D' (hi: +D'), of the same sign there, so [0, 1] brackets it.
+template <int Cap>
+bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    const Bernstein<6>& D = p.D;
+    const double clear = knobs::kFastClearFloors * p.noise_D;
+    if (!(D.c[0] < -clear && D.c[6] < -clear)) return false;  // negated: NaN falls through
+    const Bernstein<5> Dp = D.derivative();
+    const Bernstein<4> Dpp = Dp.derivative();
+    // The second differences round to a few floors each; require the bound well below that.
+    const double dpp_max = Dpp.max_coeff();
+    if (!(dpp_max < -120.0 * p.noise_D)) return false;
+    // D's peak: D' falls from D'(0) to D'(1) (concave), so it is at 0, at 1 or at D''s root.
+    double tp = 0.0;
+    if (Dp.c[5] >= 0.0) {
+        tp = 1.0;
+    } else if (Dp.c[0] > 0.0) {
+        tp = refine_bracketed([&](double t) { return std::pair{Dp(t), Dpp(t)}; }, 0.0, 1.0, 1, 0.5,
+                              knobs::kFastPeakTolerance);
+    }
+    const double dm = D(tp), dpm = Dp(tp);
+    const double bound = dm + std::fabs(dpm) * std::max(tp, 1.0 - tp);
+    if (bound < -clear) return true;  // every ball misses the line (no tip: both ends are clear)
+    if (!(dm > clear)) return false;  // a graze within the noise, or NaN: the general solve
+    // Convexity of lo (concavity of hi) on the piece, from the bounds of z'' and D''.
+    const Bernstein<1> zpp = l.z.derivative().derivative();
+    const double pull = -dpp_max / (2.0 * std::sqrt(bound));
+    if (!(zpp.min_coeff() + pull > (1.0 - 1.0 / knobs::kFastConvexMargin) * pull)) return false;
+    if (need_hi && !(zpp.max_coeff() - pull < -(1.0 - 1.0 / knobs::kFastConvexMargin) * pull)) return false;
+    const Bernstein<2> zp = l.z.derivative();
+    // Starting points from the model piece (see extremum_candidates): D = Dm - h'' (t - t*)^2 / 2
+    // about the peak, half-width w = sqrt(2 Dm / -D''), and z' constant.
+    const double half = std::sqrt(2.0 * dm / -Dpp(tp));
+    const double k = zp(tp) * 2.0 * half / std::sqrt(dm);
+    const double x_model = k / std::sqrt(4.0 + k * k);
+    Boundary lo{kInfinity, 0.0, BoundaryKind::ball}, hi{-kInfinity, 0.0, BoundaryKind::ball};
+    for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
+        if (side > 0 && !need_hi) break;
+        auto fn = [&](double t) {
+            const double d = D(t), dp = Dp(t);
+            if (!(d > 0.0)) return std::pair{side * dp, std::numeric_limits<double>::quiet_NaN()};
+            const double sq = std::sqrt(d);
+            const double f = zp(t) + side * dp / (2.0 * sq);
+            const double df = zpp(t) + side * (Dpp(t) / (2.0 * sq) - dp * dp / (4.0 * d * sq));
+            return std::pair{f, df};
+        };
+        const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, tp + side * half * x_model,
+                                          ::hairline::knobs::kExtremumTolerance);
+        const double d = D(t);
+        if (!(d > 0.0)) return false;  // landed outside the piece (a sliver of one): general solve
+        const double sq = std::sqrt(d), z = l.z(t);
+        if (side < 0) lo = {z - sq, sr.u_of(t), BoundaryKind::ball};
+        hi = {z + sq, sr.u_of(t), BoundaryKind::ball};  // with need_hi false: a lower bound of the exit
+    }
+    out.push_back({lo, hi});
+    return true;
+}
+
 }  // namespace detail
 
 // Appends the unmerged intervals (local s) in which the ray line is inside the part of the solid
@@ -126,6 +206,7 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
         if (t == t) out.push_back({{l.z(t), sr.u_of(t), BoundaryKind::ball}, {l.z(t), sr.u_of(t), BoundaryKind::ball}});
         return;
     }
+    if (detail::concave_piece(sr, p, need_hi, out)) return;
     const double width = sr.b - sr.a;
     RootList<24> roots;
     find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth / width, roots);

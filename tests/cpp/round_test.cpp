@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 using namespace hairline;
 
 namespace {
@@ -24,4 +28,138 @@ TEST(Round, PerpendicularHitOnStraightSegment) {
     EXPECT_NEAR(all[1].t, 5.1, 1e-12);
     EXPECT_FALSE(all[1].entering);
     EXPECT_TRUE(round::any_hit(s, ray));
+}
+
+namespace {
+// Random curved, tapered segments crossed by rays through a point near the curve, as the segment
+// benchmark makes them (deterministic).
+struct Case {
+    Segment seg;
+    Ray ray;
+};
+Case random_case(std::mt19937_64& g, double rho) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    auto unit = [&](Vec3 v) { return v / length(v); };
+    Case c;
+    const Vec3 start{U(g), U(g), U(g)}, dir = unit({U(g), U(g), U(g)});
+    for (int k = 0; k < 4; ++k) {
+        const double bend = (k == 1 || k == 2) ? 0.15 : 0.0;
+        c.seg.p[k] = start + (k / 3.0) * dir + bend * Vec3{U(g), U(g), U(g)};
+    }
+    const double r0 = 0.005 + 0.025 * (0.5 + 0.5 * U(g)), taper = 0.3 + 0.35 * (1.0 + U(g));
+    for (int k = 0; k < 4; ++k) c.seg.r[k] = r0 * (1.0 - (1.0 - taper) * k / 3.0);
+    const double u = 0.5 + 0.4 * U(g);
+    const Vec3 p = c.seg.point(u), t = unit(c.seg.tangent(u));
+    const Vec3 n = unit(cross(t, Vec3{U(g), U(g), U(g)}));
+    Vec3 d = unit({U(g), U(g), U(g)});
+    d = unit(d - dot(d, n) * n);
+    const Vec3 through = p + rho * c.seg.radius(u) * n;
+    c.ray = Ray{through - 3.0 * d, d};
+    return c;
+}
+}  // namespace
+
+// Every u whose ball can meet the ray line (|x|, |y| <= r in the frame) lies in a candidate
+// range, whether the monotone front or the clipping passes made it; dense sampling checks it.
+TEST(CandidateRanges, CoverEveryBallThatCanMeetTheLine) {
+    std::mt19937_64 g(7);
+    int monotone = 0;
+    for (int i = 0; i < 400; ++i) {
+        const Case c = random_case(g, i % 4 == 0 ? 0.5 : (i % 4 == 1 ? 0.999 : (i % 4 == 2 ? 1.01 : 4.0)));
+        const Prepared p = prepare(c.seg, c.ray);
+        if (p.missed) continue;
+        SubRange whole{p.l, 0.0, 1.0};
+        monotone += monotone_range(whole, p.f) != MonotoneClip::not_monotone;
+        Ranges ranges;
+        candidate_ranges(p.l, p.f, ranges);
+        for (int k = 0; k <= 20000; ++k) {
+            const double u = k / 20000.0;
+            const double x = p.l.x(u), y = p.l.y(u), r = p.l.r(u);
+            if (!(std::fabs(x) <= r && std::fabs(y) <= r)) continue;
+            bool covered = false;
+            for (const SubRange& sr : ranges) covered = covered || (u >= sr.a && u <= sr.b);
+            ASSERT_TRUE(covered) << "case " << i << " u " << u;
+        }
+    }
+    EXPECT_GT(monotone, 200);  // the front takes most of them
+}
+
+TEST(CandidateRanges, MonotoneFrontCutsToTheBandAndAgainWhereTheRadiusShrinks) {
+    // A straight segment along x, r from 0.1 down to 0: the ray at x = -0.5 crosses it.
+    const Segment s{{Vec3{-1, 0, 0}, Vec3{-1.0 / 3, 0, 0}, Vec3{1.0 / 3, 0, 0}, Vec3{1, 0, 0}}, {0.1, 0.1, 0.1, 0.1}};
+    const Ray ray{{-0.5, 0.02, 5}, {0, 0, -1}};
+    const Prepared p = prepare(s, ray);
+    SubRange sr{p.l, 0.0, 1.0};
+    ASSERT_EQ(monotone_range(sr, p.f), MonotoneClip::done);
+    const double band = (1.0 + knobs::kMonotoneBandMargin) * 0.1;  // x(u) = 2u - 1 + 0.5 in the frame
+    EXPECT_NEAR(sr.a, (0.5 - band) / 2.0, 1e-6);
+    EXPECT_NEAR(sr.b, (0.5 + band) / 2.0, 1e-6);
+    EXPECT_LE(sr.a, (0.5 - band) / 2.0);  // moved outward, never inward
+    EXPECT_GE(sr.b, (0.5 + band) / 2.0);
+    // Tapered to a tip at u = 1 next to the ray: the first cut leaves max r much smaller.
+    const Segment tip{{Vec3{-1, 0, 0}, Vec3{-1.0 / 3, 0, 0}, Vec3{1.0 / 3, 0, 0}, Vec3{1, 0, 0}}, {0.5, 0.3, 0.1, 0.0}};
+    const Ray near_tip{{0.999, 0.0, 5}, {0, 0, -1}};
+    const Prepared q = prepare(tip, near_tip);
+    SubRange sq{q.l, 0.0, 1.0};
+    EXPECT_EQ(monotone_range(sq, q.f), MonotoneClip::shrunk);
+    // A U-shaped segment (x not monotone) is left to the clipping passes.
+    const Segment u{{Vec3{-1, 0, 0}, Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{-1, 1, 0}}, {0.1, 0.1, 0.1, 0.1}};
+    const Ray along{{0, 0.5, 5}, {0, 0, -1}};
+    const Prepared pu = prepare(u, along);
+    SubRange su{pu.l, 0.0, 1.0};
+    EXPECT_EQ(monotone_range(su, pu.f), MonotoneClip::not_monotone);
+}
+
+// The fast path's interval against a dense minimum (maximum) of z -+ sqrt(D) over the range.
+TEST(RoundFastPath, ConcavePieceMatchesTheDenseExtremaAndDeclinesGrazes) {
+    std::mt19937_64 g(11);
+    int taken = 0, declined = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Case c = random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
+        const Prepared p = prepare(c.seg, c.ray);
+        if (p.missed) continue;
+        Ranges ranges;
+        candidate_ranges(p.l, p.f, ranges);
+        for (const SubRange& sr : ranges) {
+            const round::Polys polys = round::make_polys(sr.l);
+            round::Intervals out;
+            if (!round::detail::concave_piece(sr, polys, true, out)) {
+                ++declined;
+                continue;
+            }
+            ++taken;
+            double lo = kInfinity, hi = -kInfinity, tlo = 0.0, thi = 0.0;
+            const int n = 200000;
+            for (int k = 0; k <= n; ++k) {
+                const double t = double(k) / n, d = polys.D(t);
+                if (!(d >= 0.0)) continue;
+                const double z = sr.l.z(t), sq = std::sqrt(d);
+                if (z - sq < lo) lo = z - sq, tlo = t;
+                if (z + sq > hi) hi = z + sq, thi = t;
+            }
+            if (lo == kInfinity) {
+                EXPECT_TRUE(out.empty()) << "case " << i;
+                continue;
+            }
+            ASSERT_EQ(out.size(), 1) << "case " << i;
+            // Sampling only overestimates the minimum, by O(step^2) at a smooth one.
+            const double tol = 1e-7 * std::max(1.0, std::fabs(lo));
+            EXPECT_LE(out[0].lo.s, lo + 1e-12) << "case " << i;
+            EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i << " t " << tlo;
+            EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
+            EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i << " t " << thi;
+        }
+    }
+    EXPECT_GT(taken, 150);
+    // A ray grazing within the noise floor of D is declined (the general solve decides it).
+    const Segment s = straight(0.1);
+    const Ray graze{{0.2, 0.1 * (1.0 - 1e-14), 5}, {0, 0, -1}};
+    const Prepared p = prepare(s, graze);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    ASSERT_EQ(ranges.size(), 1);
+    round::Intervals out;
+    EXPECT_FALSE(round::detail::concave_piece(ranges[0], round::make_polys(ranges[0].l), true, out));
+    EXPECT_TRUE(out.empty());
+    (void)declined;
 }
