@@ -81,6 +81,12 @@ inline constexpr int kMaxClusterResolves = 3;
 // (a ray within 1e-11 of the normal planes next to a fanned end: its "W" changes sign at random).
 inline constexpr double kResolveMinSlopeRatio = 32.0;
 inline constexpr double kResolveMinSideRatio = 1024.0;
+// The fast path (detail::convex_piece) decides only where N's values are this many noise floors
+// clear of 0 (at the range's ends, at its trough and in the lower bound of its trough), as the
+// round solid's does (round::knobs::kFastClearFloors, which says why 1024).
+inline constexpr double kFastClearFloors = 1024.0;
+// Newton on N' places N's trough only to bound it (N >= N(t*) - |N'(t*)| on a convex range).
+inline constexpr double kFastTroughTolerance = 1e-7;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -341,6 +347,66 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     out.push_back({lo, hi});
 }
 
+// The usual range in one go: inside the segment (no cap, no end sweep), z' clear of 0 throughout
+// (kUnclippedSlopeMargin: s = z + W / z' is smooth there and no chord or in-plane rule applies),
+// N convex and clearly positive at both ends, so {N <= 0} is one piece or none and its two ends
+// are N's only roots, refined by Newton on each side of N's trough without isolating them; and S
+// (s' = S / z'^2) of one sign on the piece, so s is monotone there and the piece's interval runs
+// between its two rim points (no fold). Appends that interval (or, where N's bound says no disc
+// holds a point of the line, nothing) and returns true; returns false, appending nothing, where a
+// condition is not met with room to spare, for the general solve.
+// Why it is exact: a convex N lies above its tangent at any t*, N(t) >= N(t*) + N'(t*) (t - t*),
+// which bounds the trough from one evaluation; N'' >= 0 leaves at most two roots, one on each
+// side of the trough when N(t*) < 0.
+template <int Cap>
+bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out) {
+    if (!(sr.a > 0.0 && sr.b < 1.0)) return false;  // caps and end sweeps: the general solve
+    const LocalSegment& l = sr.l;
+    const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
+    const double margin = knobs::kUnclippedSlopeMargin * std::max(across, p.zp.max_abs_coeff());
+    if (!(p.zp.min_coeff() > margin || p.zp.max_coeff() < -margin)) return false;  // NaN: general
+    const Bernstein<10>& N = p.N;
+    const double clear = knobs::kFastClearFloors * p.noise_N;
+    if (!(N.c[0] > clear && N.c[10] > clear)) return false;
+    const Bernstein<9> Np = N.derivative();
+    const Bernstein<8> Npp = Np.derivative();
+    // The second differences (times 90) round to a few hundred floors at most.
+    if (!(Npp.min_coeff() > 360.0 * p.noise_N)) return false;
+    // N's trough: N' rises from N'(0) to N'(1) (convex), so it is at 0, at 1 or at N''s root.
+    double tm = 0.0;
+    if (Np.c[9] <= 0.0) {
+        tm = 1.0;
+    } else if (Np.c[0] < 0.0) {
+        tm = refine_bracketed([&](double t) { return std::pair{Np(t), Npp(t)}; }, 0.0, 1.0, -1, 0.5,
+                              knobs::kFastTroughTolerance);
+    }
+    const double nm = N(tm);
+    const double bound = nm - std::fabs(Np(tm)) * std::max(tm, 1.0 - tm);
+    if (bound > clear) return true;  // no disc holds a point of the line here
+    if (!(nm < -clear)) return false;
+    // The piece's ends: one root of N on each side of the trough, from the model N ~ N(t*) +
+    // N''(t*) (t - t*)^2 / 2.
+    const double half = std::sqrt(-2.0 * nm / Npp(tm));
+    auto fn = [&](double t) { return std::pair{N(t), Np(t)}; };
+    const double k0 = refine_bracketed(fn, 0.0, tm, 1, tm - half, ::hairline::knobs::kRootTolerance);
+    const double k1 = refine_bracketed(fn, tm, 1.0, -1, tm + half, ::hairline::knobs::kRootTolerance);
+    // s monotone on the piece: S of one sign on the range, or else on the piece itself.
+    const Bernstein<1> zpp = p.zp.derivative();
+    const Bernstein<4> Wp = p.W.derivative();
+    const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
+    const double zpm = p.zp.max_abs_coeff();
+    const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+                           (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm + p.W.max_abs_coeff() * zpp.max_abs_coeff());
+    auto one_sign = [&](const Bernstein<6>& f) { return f.min_coeff() > noise_S || f.max_coeff() < -noise_S; };
+    if (!one_sign(S) && !one_sign(S.restrict(k0, k1))) return false;  // a fold: the general solve
+    const double d0 = p.D(k0), d1 = p.D(k1);
+    if (!(d0 >= -p.noise_D && d1 >= -p.noise_D)) return false;
+    const double s0 = s_at_rim(l, p, k0, d0, across, +1), s1 = s_at_rim(l, p, k1, d1, across, -1);
+    const Boundary b0{s0, sr.u_of(k0), BoundaryKind::rim}, b1{s1, sr.u_of(k1), BoundaryKind::rim};
+    out.push_back(s0 <= s1 ? Interval{b0, b1} : Interval{b1, b0});
+    return true;
+}
+
 // Whether a stretch's restricted cubics tell its derivatives from their rounding (see
 // kResolveMinSlopeRatio).
 inline bool resolvable(const LocalSegment& q) {
@@ -379,6 +445,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
         return;
     }
+    if (depth == 0 && detail::convex_piece(sr, p, out)) return;
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());

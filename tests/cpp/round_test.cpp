@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "random_cases.hpp"
+
 using namespace hairline;
 
 namespace {
@@ -30,34 +32,6 @@ TEST(Round, PerpendicularHitOnStraightSegment) {
     EXPECT_TRUE(round::any_hit(s, ray));
 }
 
-namespace {
-// Random curved, tapered segments crossed by rays through a point near the curve, as the segment
-// benchmark makes them (deterministic).
-struct Case {
-    Segment seg;
-    Ray ray;
-};
-Case random_case(std::mt19937_64& g, double rho) {
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    auto unit = [&](Vec3 v) { return v / length(v); };
-    Case c;
-    const Vec3 start{U(g), U(g), U(g)}, dir = unit({U(g), U(g), U(g)});
-    for (int k = 0; k < 4; ++k) {
-        const double bend = (k == 1 || k == 2) ? 0.15 : 0.0;
-        c.seg.p[k] = start + (k / 3.0) * dir + bend * Vec3{U(g), U(g), U(g)};
-    }
-    const double r0 = 0.005 + 0.025 * (0.5 + 0.5 * U(g)), taper = 0.3 + 0.35 * (1.0 + U(g));
-    for (int k = 0; k < 4; ++k) c.seg.r[k] = r0 * (1.0 - (1.0 - taper) * k / 3.0);
-    const double u = 0.5 + 0.4 * U(g);
-    const Vec3 p = c.seg.point(u), t = unit(c.seg.tangent(u));
-    const Vec3 n = unit(cross(t, Vec3{U(g), U(g), U(g)}));
-    Vec3 d = unit({U(g), U(g), U(g)});
-    d = unit(d - dot(d, n) * n);
-    const Vec3 through = p + rho * c.seg.radius(u) * n;
-    c.ray = Ray{through - 3.0 * d, d};
-    return c;
-}
-}  // namespace
 
 // Every u whose ball can meet the ray line (|x|, |y| <= r in the frame) lies in a candidate
 // range, whether the monotone front or the clipping passes made it; dense sampling checks it.
@@ -65,7 +39,7 @@ TEST(CandidateRanges, CoverEveryBallThatCanMeetTheLine) {
     std::mt19937_64 g(7);
     int monotone = 0;
     for (int i = 0; i < 400; ++i) {
-        const Case c = random_case(g, i % 4 == 0 ? 0.5 : (i % 4 == 1 ? 0.999 : (i % 4 == 2 ? 1.01 : 4.0)));
+        const test::Case c = test::random_case(g, i % 4 == 0 ? 0.5 : (i % 4 == 1 ? 0.999 : (i % 4 == 2 ? 1.01 : 4.0)));
         const Prepared p = prepare(c.seg, c.ray);
         if (p.missed) continue;
         SubRange whole{p.l, 0.0, 1.0};
@@ -115,7 +89,7 @@ TEST(RoundFastPath, ConcavePieceMatchesTheDenseExtremaAndDeclinesGrazes) {
     std::mt19937_64 g(11);
     int taken = 0, declined = 0;
     for (int i = 0; i < 300; ++i) {
-        const Case c = random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
+        const test::Case c = test::random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
         const Prepared p = prepare(c.seg, c.ray);
         if (p.missed) continue;
         Ranges ranges;

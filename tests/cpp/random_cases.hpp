@@ -1,0 +1,40 @@
+// Random ray-segment cases for the solvers' tests, shaped like the segment benchmark's.
+#pragma once
+
+#include <random>
+
+#include "hairline/segment.hpp"
+#include "hairline/vec.hpp"
+
+namespace hairline::test {
+
+struct Case {
+    Segment seg;
+    Ray ray;
+};
+
+// A curved, tapered segment (length ~1, radius 0.5%-3% of it) and a ray through the point at
+// rho r(u) from p(u) on a random normal, perpendicular to that normal (so the ray meets disc u
+// for rho < 1), starting 3 units before it.
+inline Case random_case(std::mt19937_64& g, double rho) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    auto unit = [&](Vec3 v) { return v / length(v); };
+    Case c;
+    const Vec3 start{U(g), U(g), U(g)}, dir = unit({U(g), U(g), U(g)});
+    for (int k = 0; k < 4; ++k) {
+        const double bend = (k == 1 || k == 2) ? 0.15 : 0.0;
+        c.seg.p[k] = start + (k / 3.0) * dir + bend * Vec3{U(g), U(g), U(g)};
+    }
+    const double r0 = 0.005 + 0.025 * (0.5 + 0.5 * U(g)), taper = 0.3 + 0.35 * (1.0 + U(g));
+    for (int k = 0; k < 4; ++k) c.seg.r[k] = r0 * (1.0 - (1.0 - taper) * k / 3.0);
+    const double u = 0.5 + 0.4 * U(g);
+    const Vec3 p = c.seg.point(u), t = unit(c.seg.tangent(u));
+    const Vec3 n = unit(cross(t, Vec3{U(g), U(g), U(g)}));
+    Vec3 d = unit({U(g), U(g), U(g)});
+    d = unit(d - dot(d, n) * n);
+    const Vec3 through = p + rho * c.seg.radius(u) * n;
+    c.ray = Ray{through - 3.0 * d, d};
+    return c;
+}
+
+}  // namespace hairline::test
