@@ -433,7 +433,7 @@ SmallVec<Span, A + B> resolved_and(const SmallVec<Span, A>& a, const SmallVec<Sp
 // sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
 // Polynomials are in the sub-range's local t; boundaries carry the segment's u.
 template <int Cap>
-void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0) {
+void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0, bool try_fast = true) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
     if (p.D.max_coeff() < 0.0) {  // the discs lie inside the balls: nothing to meet, unless the
@@ -445,7 +445,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
         return;
     }
-    if (depth == 0 && detail::convex_piece(sr, p, out)) return;
+    if (depth == 0 && try_fast && detail::convex_piece(sr, p, out)) return;
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
@@ -731,6 +731,9 @@ inline bool needs_unclipped(const SubRange& sr) {
 // rounding would swamp them; on the clipped range every term is small and N is accurate.
 template <int Cap>
 void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
+    // The fast path first, on the whole range: where its bounds decide (N clear of its noise
+    // floor), clipping by the disc planes has nothing to add.
+    if (detail::convex_piece(whole, make_polys(whole.l), out)) return;
     SubRange sr = whole;
     bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {
@@ -751,7 +754,7 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         if (!(t1 >= t0)) {  // no disc plane through the ray within its disc ...
             // ... unless the range is already clipped so narrow that W is lost in the rounding
             // of the restricted cubics (see needs_unclipped): the unclipped range decides then.
-            if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out);
+            if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out, 0, false);
             return;
         }
         t0 = std::max(t0, 0.0);
@@ -765,13 +768,13 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
         clipped = true;
         if (!(sr.b > sr.a)) break;
     }
-    range_intervals_clipped(sr, caps, out);
+    range_intervals_clipped(sr, caps, out, 0, clipped);  // unclipped: the fast path was tried
     // Clipped to a very narrow range, the restricted cubics can lose the digits that place a root
     // of W or z' (a ray exactly in a normal plane through the axis's side); the unclipped range
     // keeps them but resolves thin near-plane pieces poorly. Both are conservative in different
     // regimes, so near the normal planes the solid is taken as the union of the two answers.
     // (Known to be imperfect: see the disc cases in tests/python/test_exact.py KNOWN_FAILURES.)
-    if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out);
+    if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out, 0, false);
 }
 
 inline Intervals intervals(const Ranges& ranges, Caps caps) {
