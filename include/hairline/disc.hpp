@@ -350,16 +350,18 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
 // The usual range in one go: inside the segment (no cap, no end sweep), z' clear of 0 throughout
 // (kUnclippedSlopeMargin: s = z + W / z' is smooth there and no chord or in-plane rule applies),
 // N convex and clearly positive at both ends, so {N <= 0} is one piece or none and its two ends
-// are N's only roots, refined by Newton on each side of N's trough without isolating them; and S
-// (s' = S / z'^2) of one sign on the piece, so s is monotone there and the piece's interval runs
-// between its two rim points (no fold). Appends that interval (or, where N's bound says no disc
-// holds a point of the line, nothing) and returns true; returns false, appending nothing, where a
-// condition is not met with room to spare, for the general solve.
+// are N's only roots, refined by Newton on each side of a point inside it without isolating them;
+// and S (s' = S / z'^2) of one sign on the piece, so s is monotone there and the piece's interval
+// runs between its two rim points (no fold). Appends that interval (or, where N's bound says no
+// disc holds a point of the line, nothing) and returns true; returns false, appending nothing,
+// where a condition is not met with room to spare, for the general solve.
+// need_hi = false: where S has one sign on the whole range, only the entry's root is refined and
+// the interval's hi is its lo (a lower bound of the exit), as round::range_intervals does.
 // Why it is exact: a convex N lies above its tangent at any t*, N(t) >= N(t*) + N'(t*) (t - t*),
 // which bounds the trough from one evaluation; N'' >= 0 leaves at most two roots, one on each
-// side of the trough when N(t*) < 0.
+// side of any point where N < 0.
 template <int Cap>
-bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out) {
+bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true) {
     if (!(sr.a > 0.0 && sr.b < 1.0)) return false;  // caps and end sweeps: the general solve
     const LocalSegment& l = sr.l;
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
@@ -372,36 +374,58 @@ bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out) {
     const Bernstein<8> Npp = Np.derivative();
     // The second differences (times 90) round to a few hundred floors at most.
     if (!(Npp.min_coeff() > 360.0 * p.noise_N)) return false;
-    // N's trough: N' rises from N'(0) to N'(1) (convex), so it is at 0, at 1 or at N''s root.
-    double tm = 0.0;
-    if (Np.c[9] <= 0.0) {
-        tm = 1.0;
-    } else if (Np.c[0] < 0.0) {
-        tm = refine_bracketed([&](double t) { return std::pair{Np(t), Npp(t)}; }, 0.0, 1.0, -1, 0.5,
-                              knobs::kFastTroughTolerance);
+    // A point inside the piece: the middle first (on a monotone range, where the hair passes the
+    // ray), else N's trough, where N' (rising: N is convex) vanishes, or the end where it is least.
+    double tm = 0.5, nm = N(tm);
+    if (!(nm < -clear)) {
+        tm = 0.0;
+        if (Np.c[9] <= 0.0) {
+            tm = 1.0;
+        } else if (Np.c[0] < 0.0) {
+            tm = refine_bracketed([&](double t) { return std::pair{Np(t), Npp(t)}; }, 0.0, 1.0, -1, 0.5,
+                                  knobs::kFastTroughTolerance);
+        }
+        nm = N(tm);
+        const double bound = nm - std::fabs(Np(tm)) * std::max(tm, 1.0 - tm);
+        if (bound > clear) return true;  // no disc holds a point of the line here
+        if (!(nm < -clear)) return false;
     }
-    const double nm = N(tm);
-    const double bound = nm - std::fabs(Np(tm)) * std::max(tm, 1.0 - tm);
-    if (bound > clear) return true;  // no disc holds a point of the line here
-    if (!(nm < -clear)) return false;
-    // The piece's ends: one root of N on each side of the trough, from the model N ~ N(t*) +
-    // N''(t*) (t - t*)^2 / 2.
-    const double half = std::sqrt(-2.0 * nm / Npp(tm));
-    auto fn = [&](double t) { return std::pair{N(t), Np(t)}; };
-    const double k0 = refine_bracketed(fn, 0.0, tm, 1, tm - half, ::hairline::knobs::kRootTolerance);
-    const double k1 = refine_bracketed(fn, tm, 1.0, -1, tm + half, ::hairline::knobs::kRootTolerance);
-    // s monotone on the piece: S of one sign on the range, or else on the piece itself.
+    // s monotone on the piece: S of one sign on the range (checked on the piece itself below
+    // where it is not).
     const Bernstein<1> zpp = p.zp.derivative();
     const Bernstein<4> Wp = p.W.derivative();
     const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
     const double zpm = p.zp.max_abs_coeff();
     const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
                            (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm + p.W.max_abs_coeff() * zpp.max_abs_coeff());
-    auto one_sign = [&](const Bernstein<6>& f) { return f.min_coeff() > noise_S || f.max_coeff() < -noise_S; };
-    if (!one_sign(S) && !one_sign(S.restrict(k0, k1))) return false;  // a fold: the general solve
-    const double d0 = p.D(k0), d1 = p.D(k1);
-    if (!(d0 >= -p.noise_D && d1 >= -p.noise_D)) return false;
-    const double s0 = s_at_rim(l, p, k0, d0, across, +1), s1 = s_at_rim(l, p, k1, d1, across, -1);
+    auto sign_of = [&](const Bernstein<6>& f) { return f.min_coeff() > noise_S ? 1 : (f.max_coeff() < -noise_S ? -1 : 0); };
+    const int s_sign = sign_of(S);
+    // The piece's ends: one root of N on each side of tm, started from N's parabola about tm.
+    const double g1 = Np(tm), g2 = Npp(tm);
+    const double disc_root = std::sqrt(std::max(g1 * g1 - 2.0 * g2 * nm, 0.0));
+    auto fn = [&](double t) { return std::pair{N(t), Np(t)}; };
+    auto root = [&](int side) {  // side -1: the root below tm, +1: above
+        const double guess = tm + (-g1 + side * disc_root) / g2;
+        return side < 0 ? refine_bracketed(fn, 0.0, tm, 1, guess, ::hairline::knobs::kRootTolerance)
+                        : refine_bracketed(fn, tm, 1.0, -1, guess, ::hairline::knobs::kRootTolerance);
+    };
+    auto rim = [&](double k, int inward) {  // the rim point at root k; NaN where D says no disc
+        const double d = p.D(k);
+        if (!(d >= -p.noise_D)) return std::numeric_limits<double>::quiet_NaN();
+        return s_at_rim(l, p, k, d, across, inward);
+    };
+    if (!need_hi && s_sign != 0) {
+        // s rises with t (S > 0): the entry is the piece's first end; falls: its last.
+        const double k = root(s_sign > 0 ? -1 : 1), sv = rim(k, s_sign > 0 ? +1 : -1);
+        if (!(sv == sv)) return false;
+        const Boundary b{sv, sr.u_of(k), BoundaryKind::rim};
+        out.push_back({b, b});
+        return true;
+    }
+    const double k0 = root(-1), k1 = root(1);
+    if (s_sign == 0 && sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold: the general solve
+    const double s0 = rim(k0, +1), s1 = rim(k1, -1);
+    if (!(s0 == s0 && s1 == s1)) return false;
     const Boundary b0{s0, sr.u_of(k0), BoundaryKind::rim}, b1{s1, sr.u_of(k1), BoundaryKind::rim};
     out.push_back(s0 <= s1 ? Interval{b0, b1} : Interval{b1, b0});
     return true;
@@ -729,11 +753,13 @@ inline bool needs_unclipped(const SubRange& sr) {
 // small: a ray almost perpendicular to the hair) N's pieces are far narrower than the ball's,
 // around the roots of W, and N on the wide range is a small difference of large terms whose
 // rounding would swamp them; on the clipped range every term is small and N is accurate.
+// need_hi = false lets the fast path leave the exit unsolved (the interval's hi is then only a
+// lower bound of it, at least its lo); the general solve always finds both ends.
 template <int Cap>
-void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
+void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out, bool need_hi = true) {
     // The fast path first, on the whole range: where its bounds decide (N clear of its noise
     // floor), clipping by the disc planes has nothing to add.
-    if (detail::convex_piece(whole, make_polys(whole.l), out)) return;
+    if (detail::convex_piece(whole, make_polys(whole.l), out, need_hi)) return;
     SubRange sr = whole;
     bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {
@@ -777,9 +803,9 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out) {
     if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out, 0, false);
 }
 
-inline Intervals intervals(const Ranges& ranges, Caps caps) {
+inline Intervals intervals(const Ranges& ranges, Caps caps, bool need_hi = true) {
     Intervals out;
-    for (const SubRange& r : ranges) range_intervals(r, caps, out);
+    for (const SubRange& r : ranges) range_intervals(r, caps, out, need_hi);
     return out;
 }
 
@@ -834,15 +860,16 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // there (or an inner joint) gives non-reportable crossings, and merging with the neighbouring
 // segment's intervals removes joint crossings.
 // frame: make_frame(ray), made once by a caller that solves many segments for the ray.
+// need_hi = false may leave exits unsolved, as round::append_intervals says.
 template <int Cap>
 void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame, Caps caps, std::int32_t tag,
-                      IntervalList<Cap>& out) {
+                      IntervalList<Cap>& out, bool need_hi = true) {
     const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.size();
-    for (const SubRange& r : ranges) range_intervals(r, caps, out);
+    for (const SubRange& r : ranges) range_intervals(r, caps, out, need_hi);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
@@ -869,6 +896,24 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
     if (p.missed) return std::nullopt;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
+    // Where every interval starts at or after smin through the surface (a reportable entry: the
+    // ray starts outside, and no open cap hides the first one), the first crossing is the
+    // smallest entry, and the fast path need not solve for exits (round::first_hit does the same).
+    {
+        Intervals entries = intervals(ranges, caps, false);
+        append_tip_touches(seg, ray, p.f, entries);
+        if (entries.empty()) return std::nullopt;
+        const Interval* first = &entries[0];
+        bool plain = true;
+        for (const Interval& iv : entries) {
+            plain = plain && iv.lo.reportable;
+            if (iv.lo.s < first->lo.s) first = &iv;
+        }
+        if (plain && first->lo.s >= p.f.smin) {
+            if (!(first->lo.s <= p.f.smax)) return std::nullopt;
+            return make_hit(p.l, p.f, first->lo, true);
+        }
+    }
     Intervals iv = intervals(ranges, caps);
     append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));

@@ -607,13 +607,13 @@ private:
         return static_cast<Caps>((start ? 1u : 0u) | (end ? 2u : 0u));
     }
 
-    // need_hi = false (round solid only; the disc solid finds both ends together): the exits are
-    // left unsolved, each interval's hi only a lower bound (>= its lo).
+    // need_hi = false: the exits may be left unsolved, each interval's hi then only a lower bound
+    // (>= its lo).
     void seg_intervals(std::uint32_t i, const Ray& ray, const Ctx& c, SegIntervals& out, bool need_hi = true) const {
         out.clear();
         const Segment seg = segs_[i];
         if (solid_ == Solid::round) round::append_intervals(seg, ray, c.frame, static_cast<std::int32_t>(i), out, need_hi);
-        else disc::append_intervals(seg, ray, c.frame, segment_caps(i), static_cast<std::int32_t>(i), out);
+        else disc::append_intervals(seg, ray, c.frame, segment_caps(i), static_cast<std::int32_t>(i), out, need_hi);
     }
 
     // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
@@ -935,11 +935,11 @@ private:
                 }
             }
             // Entries first: where every interval starts after the start window (a ray from
-            // outside the strand), the exits decide nothing here, and the round solid need not
-            // solve for them; otherwise, and before any merge, the segment is solved in full.
+            // outside the strand), the exits decide nothing here, and the solvers' fast paths need
+            // not solve for them; otherwise, and before any merge, the segment is solved in full.
             seg_intervals(i, ray, c, sv, false);
             const StartWindow sw = start_window(st, ray, c);
-            bool exact_hi = solid_ != Solid::round;
+            bool exact_hi = false;
             auto full = [&] {
                 if (exact_hi) return;
                 seg_intervals(i, ray, c, sv);

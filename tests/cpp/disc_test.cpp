@@ -184,6 +184,13 @@ TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
             EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
             EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i;
             EXPECT_EQ(out[0].lo.kind, BoundaryKind::rim);
+            // Entries only: the same entry, and a hi no later than the exit.
+            disc::Intervals entry;
+            ASSERT_TRUE(disc::detail::convex_piece(sr, polys, entry, false));
+            ASSERT_EQ(entry.size(), 1);
+            EXPECT_EQ(entry[0].lo.s, out[0].lo.s) << "case " << i;
+            EXPECT_GE(entry[0].hi.s, entry[0].lo.s);
+            EXPECT_LE(entry[0].hi.s, out[0].hi.s);
         }
     }
     EXPECT_GT(taken, 150);
