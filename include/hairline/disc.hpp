@@ -409,23 +409,28 @@ bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bo
         return side < 0 ? refine_bracketed(fn, 0.0, tm, 1, guess, ::hairline::knobs::kRootTolerance)
                         : refine_bracketed(fn, tm, 1.0, -1, guess, ::hairline::knobs::kRootTolerance);
     };
-    auto rim = [&](double k, int inward) {  // the rim point at root k; NaN where D says no disc
-        const double d = p.D(k);
-        if (!(d >= -p.noise_D)) return std::numeric_limits<double>::quiet_NaN();
-        return s_at_rim(l, p, k, d, across, inward);
-    };
-    if (!need_hi && s_sign != 0) {
-        // s rises with t (S > 0): the entry is the piece's first end; falls: its last.
-        const double k = root(s_sign > 0 ? -1 : 1), sv = rim(k, s_sign > 0 ? +1 : -1);
-        if (!(sv == sv)) return false;
-        const Boundary b{sv, sr.u_of(k), BoundaryKind::rim};
-        out.push_back({b, b});
+    // The rim point at root k (D there is W^2 / z'^2 >= 0 up to rounding, which s_at_rim absorbs).
+    // Every decision above is the same whatever need_hi, so that the entry's last bits do not
+    // depend on the query (a scene's first hit is the first of its all crossings, exactly).
+    auto rim = [&](double k, int inward) { return s_at_rim(l, p, k, p.D(k), across, inward); };
+    if (s_sign != 0) {
+        // s rises with t (S > 0): the entry is the piece's first end, the exit its last; falls:
+        // the other way round.
+        const bool rising = s_sign > 0;
+        const double ke = root(rising ? -1 : 1);
+        const Boundary entry{rim(ke, rising ? +1 : -1), sr.u_of(ke), BoundaryKind::rim};
+        Boundary exit = entry;
+        if (need_hi) {
+            const double kx = root(rising ? 1 : -1);
+            exit = {rim(kx, rising ? -1 : +1), sr.u_of(kx), BoundaryKind::rim};
+            exit.s = std::max(exit.s, entry.s);  // a sliver of a piece: rounding may swap them
+        }
+        out.push_back({entry, exit});
         return true;
     }
     const double k0 = root(-1), k1 = root(1);
-    if (s_sign == 0 && sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold: the general solve
+    if (sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold on the piece: the general solve
     const double s0 = rim(k0, +1), s1 = rim(k1, -1);
-    if (!(s0 == s0 && s1 == s1)) return false;
     const Boundary b0{s0, sr.u_of(k0), BoundaryKind::rim}, b1{s1, sr.u_of(k1), BoundaryKind::rim};
     out.push_back(s0 <= s1 ? Interval{b0, b1} : Interval{b1, b0});
     return true;
@@ -755,11 +760,13 @@ inline bool needs_unclipped(const SubRange& sr) {
 // rounding would swamp them; on the clipped range every term is small and N is accurate.
 // need_hi = false lets the fast path leave the exit unsolved (the interval's hi is then only a
 // lower bound of it, at least its lo); the general solve always finds both ends.
+// whole_polys: make_polys(whole.l).
 template <int Cap>
-void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out, bool need_hi = true) {
+void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps, IntervalList<Cap>& out,
+                     bool need_hi = true) {
     // The fast path first, on the whole range: where its bounds decide (N clear of its noise
     // floor), clipping by the disc planes has nothing to add.
-    if (detail::convex_piece(whole, make_polys(whole.l), out, need_hi)) return;
+    if (detail::convex_piece(whole, whole_polys, out, need_hi)) return;
     SubRange sr = whole;
     bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {
@@ -801,6 +808,11 @@ void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out, b
     // regimes, so near the normal planes the solid is taken as the union of the two answers.
     // (Known to be imperfect: see the disc cases in tests/python/test_exact.py KNOWN_FAILURES.)
     if (clipped && needs_unclipped(sr)) range_intervals_clipped(whole, caps, out, 0, false);
+}
+
+template <int Cap>
+void range_intervals(const SubRange& whole, Caps caps, IntervalList<Cap>& out, bool need_hi = true) {
+    range_intervals(whole, make_polys(whole.l), caps, out, need_hi);
 }
 
 inline Intervals intervals(const Ranges& ranges, Caps caps, bool need_hi = true) {
@@ -957,10 +969,10 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, C
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv;
     for (const SubRange& r : ranges) {
+        const Polys polys = make_polys(r.l);
         if (caps == Caps::closed) {
             // A witness ends the search: N(t) <= 0 with s(t) in range puts a point of the range
             // inside disc t. Try the control abscissae where N's coefficients are <= 0.
-            const Polys polys = make_polys(r.l);
             if (polys.D.max_coeff() < 0.0) {  // every ball misses, unless below the rounding at a tip
                 const double t = tip_witness(r, polys.D.max_coeff(), exact::disc_margin);
                 if (t == t && r.l.z(t) >= p.f.smin && r.l.z(t) <= p.f.smax) return true;
@@ -976,7 +988,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, C
                 }
             }
         }
-        range_intervals(r, caps, iv);
+        range_intervals(r, polys, caps, iv);
     }
     append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));

@@ -198,16 +198,22 @@ namespace detail {
 // coefficients are at least xp_min > 0, moved down past the root's rounding so that X < level
 // below it for certain (X and level as given; level strictly between X(0) and X(1)).
 inline double monotone_crossing(const Bernstein<3>& X, double level, double xp_min) {
-    const Bernstein<2> Xp = X.derivative();
+    // X - level and its derivative at v by de Casteljau (no division): the last level's two
+    // points give the value and, times 3, the slope.
+    auto fn = [&](double v) {
+        const double a0 = X.c[0] - level, a1 = X.c[1] - level, a2 = X.c[2] - level, a3 = X.c[3] - level;
+        const double b0 = a0 + v * (a1 - a0), b1 = a1 + v * (a2 - a1), b2 = a2 + v * (a3 - a2);
+        const double c0 = b0 + v * (b1 - b0), c1 = b1 + v * (b2 - b1);
+        return std::pair{c0 + v * (c1 - c0), 3.0 * (c1 - c0)};
+    };
     const double x0 = X.c[0], x3 = X.c[3];
     const double guess = (level - x0) / (x3 - x0);
-    const double u = refine_bracketed([&](double v) { return std::pair{X(v) - level, Xp(v)}; }, 0.0, 1.0, -1, guess,
-                                      knobs::kMonotoneCrossingTolerance);
-    // X(v) - level is evaluated with an error below 8 ulps of the largest coefficient (de
-    // Casteljau: three rounds of convex combinations and the subtraction); X' >= xp_min turns
-    // the value's distance to the level, plus that error, into a distance in u.
-    const double err = 8.0 * DBL_EPSILON * (X.max_abs_coeff() + std::fabs(level));
-    return u - (std::fabs(X(u) - level) + err) / xp_min;
+    const double u = refine_bracketed(fn, 0.0, 1.0, -1, guess, knobs::kMonotoneCrossingTolerance);
+    // X(v) - level is evaluated with an error below 16 ulps of the largest of |X| and |level|
+    // (the subtraction and three rounds of interpolation, each a few roundings); X' >= xp_min
+    // turns the value's distance to the level, plus that error, into a distance in u.
+    const double err = 16.0 * DBL_EPSILON * (X.max_abs_coeff() + std::fabs(level));
+    return u - (std::fabs(fn(u).first) + err) / xp_min;
 }
 
 }  // namespace detail

@@ -161,8 +161,10 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
     // Convexity of lo (concavity of hi) on the piece, from the bounds of z'' and D''.
     const Bernstein<1> zpp = l.z.derivative().derivative();
     const double pull = -dpp_max / (2.0 * std::sqrt(bound));
+    // Both, whatever need_hi: the path taken (and so the entry's last bits) must not depend on the
+    // query, or a scene's first hit and its all crossings could differ by an ulp.
     if (!(zpp.min_coeff() + pull > (1.0 - 1.0 / knobs::kFastConvexMargin) * pull)) return false;
-    if (need_hi && !(zpp.max_coeff() - pull < -(1.0 - 1.0 / knobs::kFastConvexMargin) * pull)) return false;
+    if (!(zpp.max_coeff() - pull < -(1.0 - 1.0 / knobs::kFastConvexMargin) * pull)) return false;
     const Bernstein<2> zp = l.z.derivative();
     // Starting points from the model piece (see extremum_candidates): D = Dm - h'' (t - t*)^2 / 2
     // about the peak, half-width w = sqrt(2 Dm / -D''), and z' constant.
@@ -198,9 +200,8 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
 // over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
 // serve every query.
 template <int Cap>
-void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = true) {
+void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true) {  // p: make_polys(sr.l)
     const LocalSegment& l = sr.l;
-    const Polys p = make_polys(l);
     if (p.D.max_coeff() < 0.0) {  // every ball misses the line, unless by less than the rounding
         const double t = tip_witness(sr, p.D.max_coeff(), exact::ball_margin);
         if (t == t) out.push_back({{l.z(t), sr.u_of(t), BoundaryKind::ball}, {l.z(t), sr.u_of(t), BoundaryKind::ball}});
@@ -238,6 +239,11 @@ void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = 
         const double sq = d > 0.0 ? std::sqrt(d) : 0.0, z = l.z(t);
         out.push_back({{z - sq, sr.u_of(t), BoundaryKind::ball}, {z + sq, sr.u_of(t), BoundaryKind::ball}});
     });
+}
+
+template <int Cap>
+void range_intervals(const SubRange& sr, IntervalList<Cap>& out, bool need_hi = true) {
+    range_intervals(sr, make_polys(sr.l), out, need_hi);
 }
 
 inline Intervals intervals(const Ranges& ranges, bool need_hi = true) {
@@ -374,7 +380,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame) {
                 r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray))
                 return true;
         }
-        range_intervals(r, iv);
+        range_intervals(r, polys, iv);
     }
     append_tip_touches(seg, ray, p.f, iv);
     merge_intervals(iv, seam_gap(p.l));
