@@ -148,9 +148,9 @@ inline constexpr double kMinRangeWidth = 0x1p-36;
 // the ends (round.hpp, disc.hpp), at 12.5% more range width.
 inline constexpr double kMonotoneBandMargin = 0.125;
 // ... and places those two crossings only to this step in u (they are moved outward past what is
-// left, so only the range's width depends on it): the range is then at most 1e-6 wider, and the
-// Newton steps usually stop one or two sooner than at kRootTolerance.
-inline constexpr double kMonotoneCrossingTolerance = 1e-6;
+// left, so only the range's width depends on it): Newton's last step of 1e-4 leaves an error of
+// its square, and one step fewer than at kRootTolerance is 1-2% of a solve.
+inline constexpr double kMonotoneCrossingTolerance = 1e-4;
 // Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.
@@ -272,8 +272,9 @@ inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f) {
 }
 
 // The parts of [0, 1] where the ray can come within r(u) of p(u) for s in [smin, smax]: u-ranges
-// outside which |x|, |y| > max r or z is farther than max r from the range are cut away by
-// Bezier clipping on the cubics, which is cheap and conservative (a solid point needs
+// outside which |x|, |y| > max r or z is farther than max r from the range are cut away, by
+// monotone_range's cut where x is monotone and else by Bezier clipping on the cubics; both are
+// cheap and conservative (a solid point needs
 // |x(u)|, |y(u)| <= r(u) and z(u) within r(u) of the ray point). Both solids lie in the balls.
 template <int Cap>
 void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<SubRange, Cap>& out) {

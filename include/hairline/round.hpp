@@ -185,7 +185,13 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
         const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, tp + side * half * x_model,
                                           ::hairline::knobs::kExtremumTolerance);
         const double d = D(t);
-        if (!(d > 0.0)) return false;  // landed outside the piece (a sliver of one): general solve
+        if (!(d > 0.0)) {
+            // Landed where D rounds to <= 0: the piece is a sliver within rounding of a point.
+            // For lo, the general solve decides; hi keeps the chord end at lo's point (equal to
+            // rounding), so that the path taken does not depend on need_hi.
+            if (side < 0) return false;
+            break;
+        }
         const double sq = std::sqrt(d), z = l.z(t);
         if (side < 0) lo = {z - sq, sr.u_of(t), BoundaryKind::ball};
         hi = {z + sq, sr.u_of(t), BoundaryKind::ball};  // with need_hi false: a lower bound of the exit

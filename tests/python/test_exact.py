@@ -756,6 +756,17 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 5.960464477539063e-08, 0.0981624243114353],
          [-0.043763933131080845, 0.6408965677644467, 0.0, 0.20603476349290428]],
         [-4.376393313108084e-38, -2.7163395449758947, -3.906303338432637, 0.0, 0.0, 0.5998268915828875, 0.8001298020533987, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r = 0
+    # at P3; the ray crosses the hair's axis 74 degrees from it within ~1e-16 of the tip, on the
+    # side of the cone of balls next to it): the exact solid is touched over [3.0, 3.0 + 4e-16] and
+    # the library reports nothing, for both solids. Fails the same on the fourth session's code:
+    # the family of the case above (a touch below the frame's rounding next to a zero-radius tip).
+    "sub_rounding_touch_at_tip_crossing": (
+        [[0.0, -0.7110291908016233, 0.0, 0.1320702294426169],
+         [-0.59283057065773, 0.0, -0.1685598926583307, 0.13207022944261687],
+         [0.0, -0.5775348159493919, 0.0, 0.05446032521271573],
+         [0.0, 0.5414635095034042, 0.0, 0.0]],
+        [-2.1921602841175586e-32, -0.2973683510309495, 2.880340450320496, 0.0, 0.0, 0.2796106201781177, -0.9601134834401652, INF]),
     # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
     # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
     # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
