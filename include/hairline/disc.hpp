@@ -372,8 +372,8 @@ bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bo
     if (!(N.c[0] > clear && N.c[10] > clear)) return false;
     const Bernstein<9> Np = N.derivative();
     const Bernstein<8> Npp = Np.derivative();
-    // The second differences (times 90) round to a few hundred floors at most.
-    if (!(Npp.min_coeff() > 360.0 * p.noise_N)) return false;
+    // N'' coefficients are 10 * 9 second differences of N's, each off by at most 4 noise floors.
+    if (!(Npp.min_coeff() > 10.0 * 9.0 * 4.0 * p.noise_N)) return false;
     // A point inside the piece: the middle first (on a monotone range, where the hair passes the
     // ray), else N's trough, where N' (rising: N is convex) vanishes, or the end where it is least.
     double tm = 0.5, nm = N(tm);

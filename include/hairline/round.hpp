@@ -143,9 +143,9 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
     if (!(D.c[0] < -clear && D.c[6] < -clear)) return false;  // negated: NaN falls through
     const Bernstein<5> Dp = D.derivative();
     const Bernstein<4> Dpp = Dp.derivative();
-    // The second differences round to a few floors each; require the bound well below that.
+    // D'' coefficients are 6 * 5 second differences of D's, each off by at most 4 noise floors.
     const double dpp_max = Dpp.max_coeff();
-    if (!(dpp_max < -120.0 * p.noise_D)) return false;
+    if (!(dpp_max < -6.0 * 5.0 * 4.0 * p.noise_D)) return false;
     // D's peak: D' falls from D'(0) to D'(1) (concave), so it is at 0, at 1 or at D''s root.
     double tp = 0.0;
     if (Dp.c[5] >= 0.0) {
