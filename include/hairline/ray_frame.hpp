@@ -106,6 +106,9 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
     f.smax = ray.tmax * f.dlen - f.s0;  // +inf stays +inf
     return l;
 }
+LocalSegment to_local(Segment&&, const Ray&, RayFrame&) = delete;  // as prepare: no temporaries
+LocalSegment to_local(const Segment&, Ray&&, RayFrame&) = delete;
+LocalSegment to_local(Segment&&, Ray&&, RayFrame&) = delete;
 
 // DBL_EPSILON times the largest |P_i - o| component: the scale of what the frame's x, y, z lose to
 // rounding (to_local subtracts the origin and takes dot products). Only the rare witness paths
@@ -374,6 +377,14 @@ inline Prepared prepare(const Segment& seg, const Ray& ray, const RayFrame& fram
     return p;
 }
 inline Prepared prepare(const Segment& seg, const Ray& ray) { return prepare(seg, ray, make_frame(ray)); }
+// The local segment keeps pointers to seg and ray (LocalSegment::world, ray): from temporaries
+// they would dangle, so those calls do not compile.
+Prepared prepare(Segment&&, const Ray&, const RayFrame&) = delete;
+Prepared prepare(const Segment&, Ray&&, const RayFrame&) = delete;
+Prepared prepare(Segment&&, Ray&&, const RayFrame&) = delete;
+Prepared prepare(Segment&&, const Ray&) = delete;
+Prepared prepare(const Segment&, Ray&&) = delete;
+Prepared prepare(Segment&&, Ray&&) = delete;
 
 // Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
 // of radius 0 are that point): appended as point intervals in the frame's local s, decided by the
