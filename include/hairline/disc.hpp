@@ -830,7 +830,7 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
     const Vec3 w{-q.x, -q.y, b.s - q.z};  // hit point minus disc centre, local
     const Vec3 T = l.tangent(b.u);
     const double tl = length(T);
-    const Vec3 th = unit_tangent(l, b.u);
+    const Vec3 th = tl > 0.0 ? T / tl : unit_tangent(l, b.u);  // unit_tangent: T / |T| where |T| > 0
     Vec3 n;
     bool orient = true;
     if (b.kind == BoundaryKind::cap0) {
