@@ -767,6 +767,17 @@ KNOWN_FAILURES = {
          [0.0, -0.5775348159493919, 0.0, 0.05446032521271573],
          [0.0, 0.5414635095034042, 0.0, 0.0]],
         [-2.1921602841175586e-32, -0.2973683510309495, 2.880340450320496, 0.0, 0.0, 0.2796106201781177, -0.9601134834401652, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r0 = r1
+    # = 0, so r ~ u^2 at P0; the ray passes within rounding of P0, 9 degrees off the end tangent):
+    # the exact disc solid is touched at t = 3.0000000000000004 and the library's disc any hit says
+    # no (first and all find nothing either). Fails the same on the fourth session's code: the
+    # family above.
+    "sub_rounding_touch_at_cusp_tip": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.38797849974450194, 0.8591318351193418, 0.0],
+         [0.0, 0.0, 0.9935966897985327, 0.13138934830404295],
+         [0.0, 0.0, 0.37287945749362694, 0.20644810007022557]],
+        [0.0, -1.6342099198676872, -2.5158215234404144, 0.0, 0.0, 0.5447366399558957, 0.8386071744801382, INF]),
     # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
     # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
     # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
