@@ -211,6 +211,20 @@ struct Bernstein {
         return out;
     }
 
+    // f, f' and f'' at u in one de Casteljau pass (N >= 2): the last three points of level N - 2
+    // give all three, where evaluating f, f' and f'' apart would take three passes.
+    struct Jet {
+        double value, d1, d2;
+    };
+    Jet jet(double u) const {
+        static_assert(N >= 2, "jet needs a degree of at least 2");
+        std::array<double, N + 1> w = c;
+        for (int k = 1; k <= N - 2; ++k)
+            for (int i = 0; i <= N - k; ++i) w[i] = w[i] + u * (w[i + 1] - w[i]);
+        const double a = w[0] + u * (w[1] - w[0]), b = w[1] + u * (w[2] - w[1]);
+        return {a + u * (b - a), N * (b - a), N * (N - 1) * (w[2] - 2.0 * w[1] + w[0])};
+    }
+
     Bernstein<(N > 0 ? N - 1 : 0)> derivative() const {
         Bernstein<(N > 0 ? N - 1 : 0)> d;
         if constexpr (N > 0)

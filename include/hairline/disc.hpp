@@ -826,9 +826,10 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
     h.t = f.t_of(b.s);
     h.u = b.u;
     h.entering = entering;
-    const Vec3 q = l.point(b.u);
-    const Vec3 w{-q.x, -q.y, b.s - q.z};  // hit point minus disc centre, local
-    const Vec3 T = l.tangent(b.u);
+    // p, p', p'', r and r' at u: one de Casteljau pass per cubic.
+    const auto jx = l.x.jet(b.u), jy = l.y.jet(b.u), jz = l.z.jet(b.u), jr = l.r.jet(b.u);
+    const Vec3 w{-jx.value, -jy.value, b.s - jz.value};  // hit point minus disc centre, local
+    const Vec3 T{jx.d1, jy.d1, jz.d1};
     const double tl = length(T);
     const Vec3 th = tl > 0.0 ? T / tl : unit_tangent(l, b.u);  // unit_tangent: T / |T| where |T| > 0
     Vec3 n;
@@ -849,11 +850,9 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
         const Vec3 wp = w - dot(w, th) * th;
         const double wl = length(wp);
         const Vec3 wh = wl > 0.0 ? wp / wl : Vec3{0, 0, entering ? -1.0 : 1.0};
-        const Bernstein<1> xx = l.x.derivative().derivative(), yy = l.y.derivative().derivative(),
-                           zz = l.z.derivative().derivative();
-        const Vec3 pp{xx(b.u), yy(b.u), zz(b.u)};
-        const double alpha = tl - l.r(b.u) * dot(wh, pp) / tl;
-        n = alpha * wh - l.r.derivative()(b.u) * th;
+        const Vec3 pp{jx.d2, jy.d2, jz.d2};
+        const double alpha = tl - jr.value * dot(wh, pp) / tl;
+        n = alpha * wh - jr.d1 * th;
         orient = !(alpha > 0.0);  // only a folded rim can face inwards
     }
     const double nl = length(n);

@@ -263,13 +263,16 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
     h.t = f.t_of(b.s);
     h.u = b.u;
     h.entering = entering;
-    const Vec3 q = l.point(b.u);
-    const Vec3 w{-q.x, -q.y, b.s - q.z};  // hit point minus ball centre, local
+    // p and p' at u: one de Casteljau pass per cubic.
+    const auto jx = l.x.jet(b.u), jy = l.y.jet(b.u), jz = l.z.jet(b.u);
+    const Vec3 w{-jx.value, -jy.value, b.s - jz.value};  // hit point minus ball centre, local
     const double wl = length(w);
     // A zero-radius tip has no sphere to take the normal from: face the ray.
     const Vec3 n = wl > 0.0 ? w / wl : Vec3{0, 0, entering ? -1.0 : 1.0};
     h.normal = f.to_world(n);
-    h.v = angle_around(w, unit_tangent(l, b.u));
+    const Vec3 T{jx.d1, jy.d1, jz.d1};
+    const double tl = length(T);
+    h.v = angle_around(w, tl > 0.0 ? T / tl : unit_tangent(l, b.u));  // unit_tangent where T = 0
     return h;
 }
 

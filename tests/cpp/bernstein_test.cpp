@@ -315,3 +315,18 @@ TEST(Bernstein, MaxAbsCoeff) {
     EXPECT_TRUE(std::isnan(Bernstein<3>{{-nan, 1.0, 2.0, 3.0}}.max_abs_coeff()));
     EXPECT_TRUE(std::isnan(Bernstein<3>{{0.0, 1.0, 2.0, nan}}.max_abs_coeff()));
 }
+
+TEST(Bernstein, JetMatchesTheDerivatives) {
+    const Bernstein<3> f{{0.3, -1.2, 2.5, 0.7}};
+    const Bernstein<6> g{{1.0, -2.0, 0.5, 3.0, -1.5, 0.25, 2.0}};
+    for (double u : {0.0, 0.1, 0.37, 0.5, 0.81, 1.0}) {
+        const auto jf = f.jet(u);
+        EXPECT_NEAR(jf.value, f(u), 1e-14);
+        EXPECT_NEAR(jf.d1, f.derivative()(u), 1e-13);
+        EXPECT_NEAR(jf.d2, f.derivative().derivative()(u), 1e-12);
+        const auto jg = g.jet(u);
+        EXPECT_NEAR(jg.value, g(u), 1e-14);
+        EXPECT_NEAR(jg.d1, g.derivative()(u), 1e-12);
+        EXPECT_NEAR(jg.d2, g.derivative().derivative()(u), 1e-11);
+    }
+}
