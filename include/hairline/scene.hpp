@@ -279,15 +279,17 @@ public:
     // The closest crossing at or after tmin (the exit of the strand when the ray starts inside
     // one, e.g. a secondary ray leaving a surface with tmin = 0), if any in [tmin, tmax].
     std::optional<SceneHit> first_hit(const Ray& ray) const {
-        const Best b = first_impl(ray, scratch(), false);
+        const Ctx c(ray);
+        const Best b = first_impl(ray, c, scratch(), false);
         if (!b.found) return std::nullopt;
-        return make_hit(ray, b.boundary, b.entering);
+        const Segment seg = segs_[static_cast<std::uint32_t>(b.boundary.tag)];
+        return make_hit(prepare(seg, ray, c.frame), b.boundary, b.entering);  // the frame of the solve
     }
 
     // Closed solids: whether some point x(t), t in [tmin, tmax], is inside a strand (a shadow
     // ray's occlusion). With an open cap: whether first_hit would find a crossing.
     bool any_hit(const Ray& ray) const {
-        if (!all_closed()) return first_impl(ray, scratch(), true).found;
+        if (!all_closed()) return first_impl(ray, Ctx(ray), scratch(), true).found;
         const Ctx c(ray);
         bool found = false;
         RecentSegments seen;
@@ -909,10 +911,9 @@ private:
     }
 
     // stop_at_any: return as soon as any crossing in range is known (any_hit with open caps).
-    Best first_impl(const Ray& ray, Scratch& s, bool stop_at_any) const {
+    Best first_impl(const Ray& ray, const Ctx& c, Scratch& s, bool stop_at_any) const {  // c: Ctx(ray)
         Best best;
         double tmax = ray.tmax;
-        const Ctx c(ray);
         StrandCache cache;
         RecentSegments seen;
         SegIntervals sv;
