@@ -778,6 +778,26 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.9935966897985327, 0.13138934830404295],
          [0.0, 0.0, 0.37287945749362694, 0.20644810007022557]],
         [0.0, -1.6342099198676872, -2.5158215234404144, 0.0, 0.0, 0.5447366399558957, 0.8386071744801382, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r0 = r1
+    # = 0 again; a touch at t = 6.2016 next to the tip P0): round and disc any hit say no. Fails the
+    # same on the fourth session's code; the family above.
+    "sub_rounding_touch_at_cusp_tip_both_solids": (
+        [[0.0, -0.6316298028505449, 0.949767274509767, 0.0],
+         [0.0, -0.04321853496778405, 0.5, 0.0],
+         [0.0, 0.0, -0.2905521576905875, 0.04819860193828886],
+         [-0.3555596255797625, 0.4242008104369279, 0.0, 0.14859063478678552]],
+        [0.0, -0.09757326898806551, -5.228791696318092, 0.0, 0.0, -0.08611596659166884, 0.9962851199822181, INF]),
+    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fifth session (P0 ==
+    # P3, P2 1e-6 from them: a closed loop whose last span is short; thick, r = 0.238): the exact
+    # disc solid is [9.13450, 12.05528]; the library reports an exit at 11.10408 (closed caps, after
+    # the right entry) or only that exit (open caps). Fails the same on the fourth session's code,
+    # like near_planar_loop_along_its_plane above (a closed loop seen along its plane).
+    "closed_loop_short_last_span": (
+        [[0.0, 0.0, 0.0, 0.2378000705597033],
+         [0.5, 0.988644150718847, 0.0, 0.2378000705597033],
+         [0.0, 1e-06, 0.0, 0.2378000705597033],
+         [0.0, 0.0, 0.0, 0.2378000705597033]],
+        [-1.0306200041793634, -2.037832877491523, 0.0, 0.0, 0.11282722339120967, 0.22309194889513623, 0.0, INF]),
     # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
     # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
     # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
