@@ -59,7 +59,7 @@ TEST(CandidateRanges, CoverEveryBallThatCanMeetTheLine) {
 }
 
 TEST(CandidateRanges, MonotoneFrontCutsToTheBandAndAgainWhereTheRadiusShrinks) {
-    // A straight segment along x, r from 0.1 down to 0: the ray at x = -0.5 crosses it.
+    // A straight segment along x, r = 0.1: the ray at x = -0.5 crosses it.
     const Segment s{{Vec3{-1, 0, 0}, Vec3{-1.0 / 3, 0, 0}, Vec3{1.0 / 3, 0, 0}, Vec3{1, 0, 0}}, {0.1, 0.1, 0.1, 0.1}};
     const Ray ray{{-0.5, 0.02, 5}, {0, 0, -1}};
     const Prepared p = prepare(s, ray);
