@@ -246,6 +246,8 @@ public:
                 }
             }
         });
+        // Only an open strand end asks for its end segment's capsule (classify, witness_safe).
+        if (!all_closed()) end_capsules_.resize(2 * strands_.size());
         parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t s = a; s < b; ++s) {
                 Strand& st = strands_[s];
@@ -259,8 +261,10 @@ public:
                 auto whole = [&](std::uint32_t i) {
                     return first_ref[i + 1] - first_ref[i] == 1 ? ref_caps[first_ref[i]] : capsule_of(segs_[i], i);
                 };
-                st.end_capsule[0] = whole(st.begin);
-                st.end_capsule[1] = whole(st.end - 1);
+                if (!end_capsules_.empty()) {
+                    end_capsules_[2 * s] = whole(st.begin);
+                    end_capsules_[2 * s + 1] = whole(st.end - 1);
+                }
             }
         });
         for (const Strand& st : strands_) rmax_all_ = std::max(rmax_all_, st.rmax);
@@ -409,6 +413,7 @@ public:
     std::size_t memory_bytes() const {
         return segs_.memory_bytes() + slots_.capacity() * sizeof(Capsule) +
                strand_of_.capacity() * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
+               end_capsules_.capacity() * sizeof(Capsule) +
                bvh_.memory_bytes();
     }
 
@@ -428,9 +433,6 @@ private:
         std::int32_t id = 0;               // as given
         double rmax = 0.0;                 // largest control radius (for the merge gap)
         Box3f box;                         // union of its segments' boxes
-        // The capsules of its first and last segments: whether a ray may meet an end segment
-        // (and so, with open caps, enter through an end) is asked once per strand and ray.
-        Capsule end_capsule[2];
     };
 
 
@@ -839,7 +841,7 @@ private:
             for (int end = 0; end < 2; ++end) {
                 if (has_cap(caps_, end)) continue;
                 const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
-                if (j == i || capsule_may_hit(S.end_capsule[end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
+                if (j == i || capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
             }
         }
         for (const Interval& iv : sv)
@@ -878,7 +880,7 @@ private:
         for (int end = 0; end < 2; ++end) {
             if (has_cap(caps_, end)) continue;
             const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
-            if (j == i || capsule_may_hit(S.end_capsule[end], c, sw.t0 - sw.w, t1)) return false;
+            if (j == i || capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return false;
         }
         double tn;
         return !slab_hit(S.box, c.rb, sw.t0 - sw.w, sw.t0 + sw.w, tn);
@@ -977,6 +979,10 @@ private:
     std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
     std::vector<std::uint32_t> strand_of_;
     std::vector<Strand> strands_;
+    // The capsules of each strand's first and last segments (2 per strand), kept only where a cap
+    // is open: whether a ray may meet an end segment (and so enter through an open end) is asked
+    // once per strand and ray.
+    std::vector<Capsule> end_capsules_;
     Bvh bvh_;
     Solid solid_;
     Caps caps_;
