@@ -907,22 +907,13 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
     if (p.missed) return std::nullopt;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
-    // Where every interval starts at or after smin through the surface (a reportable entry: the
-    // ray starts outside, and no open cap hides the first one), the first crossing is the
-    // smallest entry, and the fast path need not solve for exits (round::first_hit does the same).
+    // Entries first (first_from_entries): the fast path then need not solve for exits.
     {
         Intervals entries = intervals(ranges, caps, false);
         append_tip_touches(seg, ray, p.f, entries);
-        if (entries.empty()) return std::nullopt;
-        const Interval* first = &entries[0];
-        bool plain = true;
-        for (const Interval& iv : entries) {
-            plain = plain && iv.lo.reportable;
-            if (iv.lo.s < first->lo.s) first = &iv;
-        }
-        if (plain && first->lo.s >= p.f.smin) {
-            if (!(first->lo.s <= p.f.smax)) return std::nullopt;
-            return make_hit(p.l, p.f, first->lo, true);
+        if (const FirstEntry e = first_from_entries(entries, p.f.smin, p.f.smax); e.decided) {
+            if (!e.entry) return std::nullopt;
+            return make_hit(p.l, p.f, *e.entry, true);
         }
     }
     Intervals iv = intervals(ranges, caps);

@@ -87,6 +87,28 @@ std::optional<std::pair<Boundary, bool>> first_boundary(const IntervalList<Cap>&
     return std::nullopt;
 }
 
+// A first hit read from entries alone (one segment's unmerged intervals, whose hi may be only a
+// lower bound of the exit): where every entry is a reportable crossing and the smallest lies at
+// or after smin (the ray starts outside the solid, and no open cap hides the first entry), that
+// entry is the first crossing, or there is none in [smin, smax]. Otherwise (decided = false) the
+// exits matter, and the merge of the full intervals decides.
+struct FirstEntry {
+    bool decided;
+    const Boundary* entry;  // the first crossing, null for none (when decided)
+};
+template <int Cap>
+FirstEntry first_from_entries(const IntervalList<Cap>& entries, double smin, double smax) {
+    if (entries.empty()) return {true, nullptr};
+    const Interval* first = &entries[0];
+    bool plain = true;
+    for (const Interval& iv : entries) {
+        plain = plain && iv.lo.reportable;
+        if (iv.lo.s < first->lo.s) first = &iv;
+    }
+    if (!(plain && first->lo.s >= smin)) return {false, nullptr};  // negated: NaN is undecided
+    return {true, first->lo.s <= smax ? &first->lo : nullptr};
+}
+
 // Whether the ray is blocked on [smin, smax]. A closed solid blocks where some point of the range
 // is inside it (the slides' "min G < 0"); a surface with open caps blocks only where a reportable
 // crossing lies in the range, as first_boundary would find one.

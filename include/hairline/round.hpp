@@ -320,15 +320,13 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     candidate_ranges(p.l, p.f, ranges);
     // Where every interval starts at or after smin (the ray starts outside: primary and shadow
     // rays), the first crossing is the smallest entry and no exit needs solving for.
-    Intervals entries = intervals(ranges, false);
-    append_tip_touches(seg, ray, p.f, entries);
-    if (entries.empty()) return std::nullopt;
-    const Interval* first = &entries[0];
-    for (const Interval& iv : entries)
-        if (iv.lo.s < first->lo.s) first = &iv;
-    if (first->lo.s >= p.f.smin) {
-        if (!(first->lo.s <= p.f.smax)) return std::nullopt;
-        return make_hit(p.l, p.f, first->lo, true);
+    {
+        Intervals entries = intervals(ranges, false);
+        append_tip_touches(seg, ray, p.f, entries);
+        if (const FirstEntry e = first_from_entries(entries, p.f.smin, p.f.smax); e.decided) {
+            if (!e.entry) return std::nullopt;
+            return make_hit(p.l, p.f, *e.entry, true);
+        }
     }
     Intervals iv = intervals(ranges);
     append_tip_touches(seg, ray, p.f, iv);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "hairline/sampling.hpp"
 #include "random_cases.hpp"
@@ -142,57 +141,49 @@ TEST(DiscWorld, DiscOffsetAndSlopeMatchClosedForms) {
 // every sampled u with N(u) <= 0 puts s(u) = z + W / z' in the interval, and its ends lie within
 // one sample step (in s) of the extreme samples.
 TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
-    std::mt19937_64 g(5);
     int taken = 0, misses = 0;
-    for (int i = 0; i < 300; ++i) {
-        const test::Case c = test::random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
-        const Prepared p = prepare(c.seg, c.ray);
-        if (p.missed) continue;
-        Ranges ranges;
-        candidate_ranges(p.l, p.f, ranges);
-        for (const SubRange& sr : ranges) {
-            const disc::Polys polys = disc::make_polys(sr.l);
-            disc::Intervals out;
-            if (!disc::detail::convex_piece(sr, polys, out)) continue;
-            ++taken;
-            const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
-            double lo = kInfinity, hi = -kInfinity, step = 0.0, last = kInfinity;
-            const int n = 200000;
-            for (int k = 0; k <= n; ++k) {
-                const double t = double(k) / n;
-                const double x = sr.l.x(t), y = sr.l.y(t), r = sr.l.r(t), q = zp(t);
-                const double w = x * xp(t) + y * yp(t), d = r * r - x * x - y * y;
-                if (!(w * w - q * q * d <= 0.0)) {
-                    last = kInfinity;
-                    continue;
-                }
-                const double sv = sr.l.z(t) + w / q;
-                if (last != kInfinity) step = std::max(step, std::fabs(sv - last));
-                last = sv;
-                lo = std::min(lo, sv);
-                hi = std::max(hi, sv);
-            }
-            if (lo == kInfinity) {
-                EXPECT_TRUE(out.empty()) << "case " << i;
-                ++misses;
+    test::for_each_candidate_range(5, 300, [&](int i, const SubRange& sr) {
+        const disc::Polys polys = disc::make_polys(sr.l);
+        disc::Intervals out;
+        if (!disc::detail::convex_piece(sr, polys, out)) return;
+        ++taken;
+        const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
+        double lo = kInfinity, hi = -kInfinity, step = 0.0, last = kInfinity;
+        const int n = 200000;
+        for (int k = 0; k <= n; ++k) {
+            const double t = double(k) / n;
+            const double x = sr.l.x(t), y = sr.l.y(t), r = sr.l.r(t), q = zp(t);
+            const double w = x * xp(t) + y * yp(t), d = r * r - x * x - y * y;
+            if (!(w * w - q * q * d <= 0.0)) {
+                last = kInfinity;
                 continue;
             }
-            ASSERT_EQ(out.size(), 1) << "case " << i;
-            const double tol = 2.0 * step + 1e-12;
-            EXPECT_LE(out[0].lo.s, lo + 1e-12) << "case " << i;
-            EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i;
-            EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
-            EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i;
-            EXPECT_EQ(out[0].lo.kind, BoundaryKind::rim);
-            // Entries only: the same entry, and a hi no later than the exit.
-            disc::Intervals entry;
-            ASSERT_TRUE(disc::detail::convex_piece(sr, polys, entry, false));
-            ASSERT_EQ(entry.size(), 1);
-            EXPECT_EQ(entry[0].lo.s, out[0].lo.s) << "case " << i;
-            EXPECT_GE(entry[0].hi.s, entry[0].lo.s);
-            EXPECT_LE(entry[0].hi.s, out[0].hi.s);
+            const double sv = sr.l.z(t) + w / q;
+            if (last != kInfinity) step = std::max(step, std::fabs(sv - last));
+            last = sv;
+            lo = std::min(lo, sv);
+            hi = std::max(hi, sv);
         }
-    }
+        if (lo == kInfinity) {
+            EXPECT_TRUE(out.empty()) << "case " << i;
+            ++misses;
+            return;
+        }
+        ASSERT_EQ(out.size(), 1) << "case " << i;
+        const double tol = 2.0 * step + 1e-12;
+        EXPECT_LE(out[0].lo.s, lo + 1e-12) << "case " << i;
+        EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i;
+        EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
+        EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i;
+        EXPECT_EQ(out[0].lo.kind, BoundaryKind::rim);
+        // Entries only: the same entry, and a hi no later than the exit.
+        disc::Intervals entry;
+        ASSERT_TRUE(disc::detail::convex_piece(sr, polys, entry, false));
+        ASSERT_EQ(entry.size(), 1);
+        EXPECT_EQ(entry[0].lo.s, out[0].lo.s) << "case " << i;
+        EXPECT_GE(entry[0].hi.s, entry[0].lo.s);
+        EXPECT_LE(entry[0].hi.s, out[0].hi.s);
+    });
     EXPECT_GT(taken, 150);
     EXPECT_GT(misses, 20);
     // A ray through the end of the segment, and one in a normal plane (z' = 0): the general solve.

@@ -1,8 +1,10 @@
 // Random ray-segment cases for the solvers' tests, shaped like the segment benchmark's.
 #pragma once
 
+#include <cstdint>
 #include <random>
 
+#include "hairline/ray_frame.hpp"
 #include "hairline/segment.hpp"
 #include "hairline/vec.hpp"
 
@@ -35,6 +37,21 @@ inline Case random_case(std::mt19937_64& g, double rho) {
     const Vec3 through = p + rho * c.seg.radius(u) * n;
     c.ray = Ray{through - 3.0 * d, d};
     return c;
+}
+
+// Calls fn(i, sr) for every candidate range of n random cases (a third each passing at 0.3 r,
+// grazing at 0.99 r and missing at 1.02 r), the ranges the solvers' fast paths see.
+template <class Fn>
+void for_each_candidate_range(std::uint64_t seed, int n, Fn&& fn) {
+    std::mt19937_64 g(seed);
+    for (int i = 0; i < n; ++i) {
+        const Case c = random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
+        const Prepared p = prepare(c.seg, c.ray);
+        if (p.missed) continue;
+        Ranges ranges;
+        candidate_ranges(p.l, p.f, ranges);
+        for (const SubRange& sr : ranges) fn(i, sr);
+    }
 }
 
 }  // namespace hairline::test

@@ -86,44 +86,33 @@ TEST(CandidateRanges, MonotoneFrontCutsToTheBandAndAgainWhereTheRadiusShrinks) {
 
 // The fast path's interval against a dense minimum (maximum) of z -+ sqrt(D) over the range.
 TEST(RoundFastPath, ConcavePieceMatchesTheDenseExtremaAndDeclinesGrazes) {
-    std::mt19937_64 g(11);
-    int taken = 0, declined = 0;
-    for (int i = 0; i < 300; ++i) {
-        const test::Case c = test::random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
-        const Prepared p = prepare(c.seg, c.ray);
-        if (p.missed) continue;
-        Ranges ranges;
-        candidate_ranges(p.l, p.f, ranges);
-        for (const SubRange& sr : ranges) {
-            const round::Polys polys = round::make_polys(sr.l);
-            round::Intervals out;
-            if (!round::detail::concave_piece(sr, polys, true, out)) {
-                ++declined;
-                continue;
-            }
-            ++taken;
-            double lo = kInfinity, hi = -kInfinity, tlo = 0.0, thi = 0.0;
-            const int n = 200000;
-            for (int k = 0; k <= n; ++k) {
-                const double t = double(k) / n, d = polys.D(t);
-                if (!(d >= 0.0)) continue;
-                const double z = sr.l.z(t), sq = std::sqrt(d);
-                if (z - sq < lo) lo = z - sq, tlo = t;
-                if (z + sq > hi) hi = z + sq, thi = t;
-            }
-            if (lo == kInfinity) {
-                EXPECT_TRUE(out.empty()) << "case " << i;
-                continue;
-            }
-            ASSERT_EQ(out.size(), 1) << "case " << i;
-            // Sampling only overestimates the minimum, by O(step^2) at a smooth one.
-            const double tol = 1e-7 * std::max(1.0, std::fabs(lo));
-            EXPECT_LE(out[0].lo.s, lo + 1e-12) << "case " << i;
-            EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i << " t " << tlo;
-            EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
-            EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i << " t " << thi;
+    int taken = 0;
+    test::for_each_candidate_range(11, 300, [&](int i, const SubRange& sr) {
+        const round::Polys polys = round::make_polys(sr.l);
+        round::Intervals out;
+        if (!round::detail::concave_piece(sr, polys, true, out)) return;
+        ++taken;
+        double lo = kInfinity, hi = -kInfinity, tlo = 0.0, thi = 0.0;
+        const int n = 200000;
+        for (int k = 0; k <= n; ++k) {
+            const double t = double(k) / n, d = polys.D(t);
+            if (!(d >= 0.0)) continue;
+            const double z = sr.l.z(t), sq = std::sqrt(d);
+            if (z - sq < lo) lo = z - sq, tlo = t;
+            if (z + sq > hi) hi = z + sq, thi = t;
         }
-    }
+        if (lo == kInfinity) {
+            EXPECT_TRUE(out.empty()) << "case " << i;
+            return;
+        }
+        ASSERT_EQ(out.size(), 1) << "case " << i;
+        // Sampling only overestimates the minimum, by O(step^2) at a smooth one.
+        const double tol = 1e-7 * std::max(1.0, std::fabs(lo));
+        EXPECT_LE(out[0].lo.s, lo + 1e-12) << "case " << i;
+        EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i << " t " << tlo;
+        EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
+        EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i << " t " << thi;
+    });
     EXPECT_GT(taken, 150);
     // A ray grazing within the noise floor of D is declined (the general solve decides it).
     const Segment s = straight(0.1);
@@ -135,5 +124,4 @@ TEST(RoundFastPath, ConcavePieceMatchesTheDenseExtremaAndDeclinesGrazes) {
     round::Intervals out;
     EXPECT_FALSE(round::detail::concave_piece(ranges[0], round::make_polys(ranges[0].l), true, out));
     EXPECT_TRUE(out.empty());
-    (void)declined;
 }
