@@ -841,7 +841,16 @@ private:
             for (int end = 0; end < 2; ++end) {
                 if (has_cap(caps_, end)) continue;
                 const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
-                if (j == i || capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
+                if (j == i) {
+                    // Segment i's own intervals say whether the ray crosses this open end's face
+                    // (they hold every crossing of i on the ray; the solver marks a face's
+                    // crossing not reportable, and its fast path leaving hi unsolved only runs
+                    // clear of both end faces).
+                    for (const Interval& iv : sv)
+                        if (!iv.lo.reportable || !iv.hi.reportable) return StrandState::resolved;
+                    continue;
+                }
+                if (capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
             }
         }
         for (const Interval& iv : sv)

@@ -154,6 +154,51 @@ def test_random_scene_matches_reference(random_scene_data, solid, caps):
     assert 1000 < h.hit.sum() < 4500
 
 
+def open_end_rays(rng, c, strand, n):
+    """Rays through the end faces of short strands: aimed at a strand's first or last point from
+    near its end tangent (into the tube through the open face, or out through it), some starting
+    inside next to the end, some clipped to end inside."""
+    first = np.flatnonzero(np.r_[True, strand[1:] != strand[:-1]])
+    last = np.r_[first[1:], len(strand)] - 1
+    pick = rng.integers(0, len(first), n)
+    at_start = rng.random(n) < 0.5
+    seg = np.where(at_start, first[pick], last[pick])
+    cs = c[seg]
+    end = np.where(at_start[:, None], cs[:, 0, :3], cs[:, 3, :3])
+    tangent = np.where(at_start[:, None], cs[:, 1, :3] - cs[:, 0, :3], cs[:, 3, :3] - cs[:, 2, :3])
+    outward = unit(np.where(at_start[:, None], -tangent, tangent))
+    r = np.where(at_start, cs[:, 0, 3], cs[:, 3, 3])[:, None]
+    # Through the face at up to 1.3 r from its centre, within ~35 degrees of the axis.
+    target = end + 1.3 * r * rng.random((n, 1)) * unit(rng.normal(size=(n, 3)))
+    d = unit(-outward + 0.6 * rng.normal(size=(n, 3)) * rng.random((n, 1)))
+    flip = rng.random(n) < 0.3  # from inside the tube out through the face
+    d[flip] = -d[flip]
+    back = np.where(flip[:, None], 0.5 * r, 4.0 * r + 1.0)
+    o = target - back * d
+    tmin = np.zeros(n)
+    tmax = np.where(rng.random(n) < 0.2, (back[:, 0] + 2.0 * r[:, 0]), np.inf)
+    return np.concatenate([o, tmin[:, None], d, tmax[:, None]], axis=1)
+
+
+@pytest.mark.parametrize("segments_per_strand", [1, 2, 3])
+def test_open_strand_ends_match_reference(segments_per_strand):
+    """Short strands (every segment next to an open end) and rays through those ends: a ray that
+    enters through an open face is inside the strand without crossing its surface there, so the
+    scene must merge such a strand rather than take the first entry of its segments."""
+    rng = np.random.default_rng(11 + segments_per_strand)
+    pts, rad, off = random_strands(rng, 60, "bezier")
+    keep = 3 * segments_per_strand + 1
+    pts = np.concatenate([pts[a:a + keep] for a in off[:-1]])
+    rad = np.concatenate([rad[a:a + keep] for a in off[:-1]])
+    off = np.arange(0, len(pts) + 1, keep)
+    sc = hairline.Scene.from_strands(pts, rad, off, "bezier", solid="disc", caps="open")
+    strand = hairline.strands_to_segments(pts, rad, off, "bezier").strand_of_segment
+    rays = np.concatenate([open_end_rays(rng, sc.curves, strand, 3000), ray_mix(rng, sc, 600)])
+    h = check_against_reference(sc, rays)
+    # The rays do meet the open faces: some enter the tube there and are first seen leaving it.
+    assert h.hit.sum() > 1000 and (h.hit & ~h.entering).sum() > 100
+
+
 @pytest.mark.parametrize("basis", ["linear", "bezier", "bspline"])
 def test_other_bases_match_reference(basis):
     rng = np.random.default_rng(7)
