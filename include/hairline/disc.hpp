@@ -347,36 +347,53 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     out.push_back({lo, hi});
 }
 
-// The usual range in one go: inside the segment (no cap, no end sweep), z' clear of 0 throughout
-// (kUnclippedSlopeMargin: s = z + W / z' is smooth there and no chord or in-plane rule applies),
-// N convex and clearly positive at both ends, so {N <= 0} is one piece or none and its two ends
-// are N's only roots, refined by Newton on each side of a point inside it without isolating them;
-// and S (s' = S / z'^2) of one sign on the piece, so s is monotone there and the piece's interval
-// runs between its two rim points (no fold). Appends that interval (or, where N's bound says no
-// disc holds a point of the line, nothing) and returns true; returns false, appending nothing,
-// where a condition is not met with room to spare, for the general solve.
-// need_hi = false: where S has one sign on the whole range, only the entry's root is refined and
-// the interval's hi is its lo (a lower bound of the exit), as round::range_intervals does.
+// The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
+// smooth there and no chord or in-plane rule applies) and not about to vanish just beyond an end
+// of the segment (add_end_sweep's case), N convex, clearly positive at the range's ends inside the
+// segment and clearly positive or clearly negative at an end of the segment: then {N <= 0} is one
+// piece or none, its ends inside the range are N's only roots, refined by Newton without
+// isolating them, and an end of the piece at an end of the segment with N < 0 there is that end
+// disc's crossing (a cap, as the general solve takes it: s_at_end_disc). And S (s' = S / z'^2) of
+// one sign on the piece, so s is monotone there and the piece's interval runs between its two
+// ends (no fold). Appends that interval (or, where N's bound says no disc holds a point of the
+// line, nothing) and returns true; returns false, appending nothing, where a condition is not met
+// with room to spare, for the general solve.
+// need_hi = false: where S has one sign on the whole range, the exit is computed only where it is
+// an end disc's crossing (no root to refine); a rim exit is left as a lower bound, the entry's s
+// (kind rim), as round::range_intervals does.
 // Why it is exact: a convex N lies above its tangent at any t*, N(t) >= N(t*) + N'(t*) (t - t*),
 // which bounds the trough from one evaluation; N'' >= 0 leaves at most two roots, one on each
-// side of any point where N < 0.
+// side of any point where N < 0, and none between two points where N < 0 (N lies below its
+// chord there).
 template <int Cap>
-bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true) {
-    if (!(sr.a > 0.0 && sr.b < 1.0)) return false;  // caps and end sweeps: the general solve
+bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Cap>& out, bool need_hi = true) {
     const LocalSegment& l = sr.l;
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
     const double margin = knobs::kUnclippedSlopeMargin * std::max(across, p.zp.max_abs_coeff());
     if (!(p.zp.min_coeff() > margin || p.zp.max_coeff() < -margin)) return false;  // NaN: general
     const Bernstein<10>& N = p.N;
     const double clear = knobs::kFastClearFloors * p.noise_N;
-    if (!(N.c[0] > clear && N.c[10] > clear)) return false;
+    const bool seg_end[2] = {sr.a == 0.0, sr.b == 1.0};
+    const double n_end[2] = {N.c[0], N.c[10]};
+    for (int e = 0; e < 2; ++e) {
+        if (!(n_end[e] > clear || (seg_end[e] && n_end[e] < -clear))) return false;  // NaN: general
+        // z' vanishing within kSweepModelWidth beyond the segment's end: add_end_sweep's test, on
+        // the frame's values, declines to the general solve that runs it.
+        if (seg_end[e]) {
+            const double te = e, zpp = p.zp.derivative()(te);
+            if (!(std::fabs(p.zp(te)) > 2.0 * knobs::kSweepModelWidth / (sr.b - sr.a) * std::fabs(zpp) + p.noise_zp))
+                return false;
+        }
+    }
+    const bool cut[2] = {n_end[0] < 0.0, n_end[1] < 0.0};  // the ray crosses end disc e's plane inside it
     const Bernstein<9> Np = N.derivative();
     const Bernstein<8> Npp = Np.derivative();
     // N'' coefficients are 10 * 9 second differences of N's, each off by at most 4 noise floors.
     if (!(Npp.min_coeff() > 10.0 * 9.0 * 4.0 * p.noise_N)) return false;
-    // A point inside the piece: the middle first (on a monotone range, where the hair passes the
-    // ray), else N's trough, where N' (rising: N is convex) vanishes, or the end where it is least.
-    double tm = 0.5, nm = N(tm);
+    // A point inside the piece: an end where N < 0, else the middle (on a monotone range, where
+    // the hair passes the ray), else N's trough, where N' (rising: N is convex) vanishes, or the
+    // end where it is least.
+    double tm = cut[0] ? 0.0 : (cut[1] ? 1.0 : 0.5), nm = cut[0] ? n_end[0] : (cut[1] ? n_end[1] : N(tm));
     if (!(nm < -clear)) {
         tm = 0.0;
         if (Np.c[9] <= 0.0) {
@@ -400,7 +417,8 @@ bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bo
                            (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm + p.W.max_abs_coeff() * zpp.max_abs_coeff());
     auto sign_of = [&](const Bernstein<6>& f) { return f.min_coeff() > noise_S ? 1 : (f.max_coeff() < -noise_S ? -1 : 0); };
     const int s_sign = sign_of(S);
-    // The piece's ends: one root of N on each side of tm, started from N's parabola about tm.
+    // The piece's ends: an end of the range where N < 0 there, else the root of N on that side of
+    // tm, started from N's parabola about tm.
     const double g1 = Np(tm), g2 = Npp(tm);
     const double disc_root = std::sqrt(std::max(g1 * g1 - 2.0 * g2 * nm, 0.0));
     auto fn = [&](double t) { return std::pair{N(t), Np(t)}; };
@@ -409,30 +427,39 @@ bool convex_piece(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bo
         return side < 0 ? refine_bracketed(fn, 0.0, tm, 1, guess, ::hairline::knobs::kRootTolerance)
                         : refine_bracketed(fn, tm, 1.0, -1, guess, ::hairline::knobs::kRootTolerance);
     };
-    // The rim point at root k (D there is W^2 / z'^2 >= 0 up to rounding, which s_at_rim absorbs).
+    // The piece's end on one side (-1: its lo in t, +1: its hi): end disc e's crossing where the
+    // piece reaches it, else the rim point at the root k of N on that side (D there is
+    // W^2 / z'^2 >= 0 up to rounding, which s_at_rim absorbs).
+    auto piece_end = [&](int side) { return cut[side < 0 ? 0 : 1] ? (side < 0 ? 0.0 : 1.0) : root(side); };
+    auto end_of = [&](int side, double k) {
+        const int e = side < 0 ? 0 : 1;
+        if (cut[e]) {
+            const BoundaryKind kind = e == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+            Boundary b{s_at_end_disc(l, e, s_at(l, p, k, p.D(k), -side)), sr.u_of(k), kind};
+            b.reportable = has_cap(caps, e);
+            return b;
+        }
+        return Boundary{s_at_rim(l, p, k, p.D(k), across, -side), sr.u_of(k), BoundaryKind::rim};
+    };
     // Every decision above is the same whatever need_hi, so that the entry's last bits do not
     // depend on the query (a scene's first hit is the first of its all crossings, exactly).
-    auto rim = [&](double k, int inward) { return s_at_rim(l, p, k, p.D(k), across, inward); };
     if (s_sign != 0) {
         // s rises with t (S > 0): the entry is the piece's first end, the exit its last; falls:
         // the other way round.
-        const bool rising = s_sign > 0;
-        const double ke = root(rising ? -1 : 1);
-        const Boundary entry{rim(ke, rising ? +1 : -1), sr.u_of(ke), BoundaryKind::rim};
-        Boundary exit = entry;
-        if (need_hi) {
-            const double kx = root(rising ? 1 : -1);
-            exit = {rim(kx, rising ? -1 : +1), sr.u_of(kx), BoundaryKind::rim};
+        const int entry_side = s_sign > 0 ? -1 : 1;
+        const Boundary entry = end_of(entry_side, piece_end(entry_side));
+        Boundary exit{entry.s, entry.u, BoundaryKind::rim};
+        if (need_hi || cut[entry_side < 0 ? 1 : 0]) {
+            exit = end_of(-entry_side, piece_end(-entry_side));
             exit.s = std::max(exit.s, entry.s);  // a sliver of a piece: rounding may swap them
         }
         out.push_back({entry, exit});
         return true;
     }
-    const double k0 = root(-1), k1 = root(1);
+    const double k0 = piece_end(-1), k1 = piece_end(1);
     if (sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold on the piece: the general solve
-    const double s0 = rim(k0, +1), s1 = rim(k1, -1);
-    const Boundary b0{s0, sr.u_of(k0), BoundaryKind::rim}, b1{s1, sr.u_of(k1), BoundaryKind::rim};
-    out.push_back(s0 <= s1 ? Interval{b0, b1} : Interval{b1, b0});
+    const Boundary b0 = end_of(-1, k0), b1 = end_of(1, k1);
+    out.push_back(b0.s <= b1.s ? Interval{b0, b1} : Interval{b1, b0});
     return true;
 }
 
@@ -474,7 +501,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
         return;
     }
-    if (depth == 0 && try_fast && detail::convex_piece(sr, p, out)) return;
+    if (depth == 0 && try_fast && detail::convex_piece(sr, p, caps, out)) return;
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
@@ -766,7 +793,7 @@ void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps,
                      bool need_hi = true) {
     // The fast path first, on the whole range: where its bounds decide (N clear of its noise
     // floor), clipping by the disc planes has nothing to add.
-    if (detail::convex_piece(whole, whole_polys, out, need_hi)) return;
+    if (detail::convex_piece(whole, whole_polys, caps, out, need_hi)) return;
     SubRange sr = whole;
     bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {

@@ -139,16 +139,20 @@ TEST(DiscWorld, DiscOffsetAndSlopeMatchClosedForms) {
 
 // The fast path's interval against the dense sweep of the ray's crossings with the disc planes:
 // every sampled u with N(u) <= 0 puts s(u) = z + W / z' in the interval, and its ends lie within
-// one sample step (in s) of the extreme samples.
-TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
-    int taken = 0, misses = 0;
-    test::for_each_candidate_range(5, 300, [&](int i, const SubRange& sr) {
+// one sample step (in s) of the extreme samples. An extreme at an end of the segment where N < 0
+// is that end disc's crossing (a cap, reportable as the caps say); elsewhere a rim point.
+namespace {
+void check_convex_piece_against_sweep(std::uint64_t seed, int n_cases, bool at_ends, int min_taken, int min_misses,
+                                      int min_caps) {
+    int taken = 0, misses = 0, caps_seen = 0;
+    test::for_each_candidate_range(seed, n_cases, [&](int i, const SubRange& sr) {
         const disc::Polys polys = disc::make_polys(sr.l);
         disc::Intervals out;
-        if (!disc::detail::convex_piece(sr, polys, out)) return;
+        const Caps caps = i % 2 == 0 ? Caps::closed : Caps::open;
+        if (!disc::detail::convex_piece(sr, polys, caps, out)) return;
         ++taken;
         const Bernstein<2> xp = sr.l.x.derivative(), yp = sr.l.y.derivative(), zp = sr.l.z.derivative();
-        double lo = kInfinity, hi = -kInfinity, step = 0.0, last = kInfinity;
+        double lo = kInfinity, hi = -kInfinity, step = 0.0, last = kInfinity, t_lo = 0.0, t_hi = 0.0;
         const int n = 200000;
         for (int k = 0; k <= n; ++k) {
             const double t = double(k) / n;
@@ -161,8 +165,8 @@ TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
             const double sv = sr.l.z(t) + w / q;
             if (last != kInfinity) step = std::max(step, std::fabs(sv - last));
             last = sv;
-            lo = std::min(lo, sv);
-            hi = std::max(hi, sv);
+            if (sv < lo) lo = sv, t_lo = t;
+            if (sv > hi) hi = sv, t_hi = t;
         }
         if (lo == kInfinity) {
             EXPECT_TRUE(out.empty()) << "case " << i;
@@ -175,26 +179,54 @@ TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
         EXPECT_NEAR(out[0].lo.s, lo, tol) << "case " << i;
         EXPECT_GE(out[0].hi.s, hi - 1e-12) << "case " << i;
         EXPECT_NEAR(out[0].hi.s, hi, tol) << "case " << i;
-        EXPECT_EQ(out[0].lo.kind, BoundaryKind::rim);
-        // Entries only: the same entry, and a hi no later than the exit.
+        // The kind of each end: a cap where the extreme sample is an end of the segment.
+        auto expected_kind = [&](double t) {
+            if (t == 0.0 && sr.a == 0.0) return BoundaryKind::cap0;
+            if (t == 1.0 && sr.b == 1.0) return BoundaryKind::cap1;
+            return BoundaryKind::rim;
+        };
+        for (const auto& [b, t] : {std::pair{out[0].lo, t_lo}, std::pair{out[0].hi, t_hi}}) {
+            EXPECT_EQ(b.kind, expected_kind(t)) << "case " << i;
+            EXPECT_EQ(b.reportable, b.kind == BoundaryKind::rim || caps == Caps::closed) << "case " << i;
+            caps_seen += b.kind != BoundaryKind::rim;
+        }
+        // Entries only: the same entry, and a hi no later than the exit; an exit through an end
+        // face is computed all the same (a scene asks whether the ray crosses an open one).
         disc::Intervals entry;
-        ASSERT_TRUE(disc::detail::convex_piece(sr, polys, entry, false));
+        ASSERT_TRUE(disc::detail::convex_piece(sr, polys, caps, entry, false));
         ASSERT_EQ(entry.size(), 1);
         EXPECT_EQ(entry[0].lo.s, out[0].lo.s) << "case " << i;
+        EXPECT_EQ(entry[0].lo.kind, out[0].lo.kind) << "case " << i;
         EXPECT_GE(entry[0].hi.s, entry[0].lo.s);
         EXPECT_LE(entry[0].hi.s, out[0].hi.s);
-    });
-    EXPECT_GT(taken, 150);
-    EXPECT_GT(misses, 20);
-    // A ray through the end of the segment, and one in a normal plane (z' = 0): the general solve.
-    const Segment s = straight(0.1);
-    for (const Ray& ray : {Ray{{0.95, 0.0, 5}, {0.3, 0, -1}}, Ray{{0.2, 0.05, 5}, {0, 0, -1}}}) {
-        const Prepared p = prepare(s, ray);
-        Ranges ranges;
-        candidate_ranges(p.l, p.f, ranges);
-        for (const SubRange& sr : ranges) {
-            disc::Intervals out;
-            EXPECT_FALSE(disc::detail::convex_piece(sr, disc::make_polys(sr.l), out));
+        if (out[0].hi.kind != BoundaryKind::rim) {
+            EXPECT_EQ(entry[0].hi.s, out[0].hi.s) << "case " << i;
+            EXPECT_EQ(entry[0].hi.reportable, out[0].hi.reportable) << "case " << i;
         }
+    }, at_ends);
+    EXPECT_GT(taken, min_taken);
+    EXPECT_GT(misses, min_misses);
+    EXPECT_GE(caps_seen, min_caps);
+}
+}  // namespace
+
+TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
+    check_convex_piece_against_sweep(5, 300, false, 150, 20, 0);
+    // A ray in a normal plane (z' = 0): the general solve.
+    const Segment s = straight(0.1);
+    const Ray ray{{0.2, 0.05, 5}, {0, 0, -1}};
+    const Prepared p = prepare(s, ray);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    EXPECT_FALSE(ranges.empty());
+    for (const SubRange& sr : ranges) {
+        disc::Intervals out;
+        EXPECT_FALSE(disc::detail::convex_piece(sr, disc::make_polys(sr.l), Caps::closed, out));
     }
+}
+
+// Rays through the end discs: the pieces that reach an end of the segment, with N < 0 there (the
+// ray crosses that end face) or N > 0 (it passes beside it).
+TEST(DiscFastPath, ConvexPieceAtTheSegmentEndsMatchesTheDenseSweep) {
+    check_convex_piece_against_sweep(9, 300, true, 150, 2, 100);
 }
