@@ -844,8 +844,8 @@ private:
                 if (j == i) {
                     // Segment i's own intervals say whether the ray crosses this open end's face
                     // (they hold every crossing of i on the ray; the solver marks a face's
-                    // crossing not reportable, and its fast path leaving hi unsolved only runs
-                    // clear of both end faces).
+                    // crossing not reportable, and where its fast path leaves an exit unsolved
+                    // that exit is a rim point, never a face's crossing).
                     for (const Interval& iv : sv)
                         if (!iv.lo.reportable || !iv.hi.reportable) return StrandState::resolved;
                     continue;
