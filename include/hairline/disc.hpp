@@ -898,16 +898,18 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // there (or an inner joint) gives non-reportable crossings, and merging with the neighbouring
 // segment's intervals removes joint crossings.
 // frame: make_frame(ray), made once by a caller that solves many segments for the ray.
-// need_hi = false may leave exits unsolved, as round::append_intervals says.
+// need_hi = false may leave exits unsolved, and t_limit leave out intervals that begin after
+// it, as round::append_intervals says.
 template <int Cap>
 void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame, Caps caps, std::int32_t tag,
-                      IntervalList<Cap>& out, bool need_hi = true) {
+                      IntervalList<Cap>& out, bool need_hi = true, double t_limit = kInfinity) {
     const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.size();
-    for (const SubRange& r : ranges) range_intervals(r, caps, out, need_hi);
+    for (const SubRange& r : ranges)
+        if (!range_after(r, p.f, t_limit)) range_intervals(r, caps, out, need_hi);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }

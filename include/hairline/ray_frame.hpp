@@ -361,6 +361,18 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
 // The u-ranges a solver works on (candidate_ranges): at most one per leaf of the splits.
 using Ranges = SmallVec<SubRange, (1 << knobs::kMaxRangeSplits)>;
 
+// Where a caller needs no crossing after ray t t_limit (a first hit that has found one there):
+// whether candidate range r lies wholly after it. Every point of either solid over r lies within
+// r(u) <= max r of p(u), so at local s >= min z - max r; the solvers' s carry a few roundings of
+// the frame's magnitudes, which the slack (64 ulps of them) covers. t_limit = inf (or NaN) keeps
+// every range.
+inline bool range_after(const SubRange& r, const RayFrame& f, double t_limit) {
+    const double s_lim = t_limit * f.dlen - f.s0;
+    const double zmin = r.l.z.min_coeff(), rmax = r.l.r.max_coeff();
+    const double slack = 64.0 * DBL_EPSILON * (std::fabs(t_limit * f.dlen) + std::fabs(f.s0) + r.l.z.max_abs_coeff() + std::fabs(rmax));
+    return zmin - rmax > s_lim + slack;  // false for NaN and for t_limit = inf
+}
+
 // One ray-segment pair made ready for a solver: the frame, the segment in it, the quick hull test.
 struct Prepared {
     RayFrame f;

@@ -282,16 +282,20 @@ inline Hit make_hit(const LocalSegment& l, const RayFrame& f, const Boundary& b,
 // with `tag`. Intervals of several segments of one strand merge into the strand's (merge_intervals).
 // need_hi = false leaves the exits unsolved: each interval's hi is then only a lower bound of
 // the true exit (at least its lo), which is all a first hit from outside the strand needs.
+// t_limit: the caller needs no crossing after it (a first hit found there already); the
+// candidate ranges wholly after it are not solved (range_after), and intervals that begin after
+// it may be missing.
 // frame: make_frame(ray), made once by a caller that solves many segments for the ray.
 template <int Cap>
 void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame, std::int32_t tag,
-                      IntervalList<Cap>& out, bool need_hi = true) {
+                      IntervalList<Cap>& out, bool need_hi = true, double t_limit = kInfinity) {
     const Prepared p = prepare(seg, ray, frame);
     if (p.missed) return;
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     const int from = out.size();
-    for (const SubRange& r : ranges) range_intervals(r, out, need_hi);
+    for (const SubRange& r : ranges)
+        if (!range_after(r, p.f, t_limit)) range_intervals(r, out, need_hi);
     append_tip_touches(seg, ray, p.f, out);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }

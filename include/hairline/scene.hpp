@@ -613,11 +613,14 @@ private:
 
     // need_hi = false: the exits may be left unsolved, each interval's hi then only a lower bound
     // (>= its lo).
-    void seg_intervals(std::uint32_t i, const Ray& ray, const Ctx& c, SegIntervals& out, bool need_hi = true) const {
+    // t_limit: intervals that begin after it may be left out (the solvers' append_intervals).
+    void seg_intervals(std::uint32_t i, const Ray& ray, const Ctx& c, SegIntervals& out, bool need_hi = true,
+                       double t_limit = kInfinity) const {
         out.clear();
         const Segment seg = segs_[i];
-        if (solid_ == Solid::round) round::append_intervals(seg, ray, c.frame, static_cast<std::int32_t>(i), out, need_hi);
-        else disc::append_intervals(seg, ray, c.frame, segment_caps(i), static_cast<std::int32_t>(i), out, need_hi);
+        const std::int32_t tag = static_cast<std::int32_t>(i);
+        if (solid_ == Solid::round) round::append_intervals(seg, ray, c.frame, tag, out, need_hi, t_limit);
+        else disc::append_intervals(seg, ray, c.frame, segment_caps(i), tag, out, need_hi, t_limit);
     }
 
     // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
@@ -949,12 +952,15 @@ private:
             // Entries first: where every interval starts after the start window (a ray from
             // outside the strand), the exits decide nothing here, and the solvers' fast paths need
             // not solve for them; otherwise, and before any merge, the segment is solved in full.
-            seg_intervals(i, ray, c, sv, false);
+            // Nothing after tmax and the merge's reach beyond it (resolve's t1) can matter, so the
+            // solvers skip the parts of the segment wholly after that (behind a hit found already).
+            const double t_limit = tmax + 4.0 * gap_of(st, c)(tmax);
+            seg_intervals(i, ray, c, sv, false, t_limit);
             const StartWindow sw = start_window(st, ray, c);
             bool exact_hi = false;
             auto full = [&] {
                 if (exact_hi) return;
-                seg_intervals(i, ray, c, sv);
+                seg_intervals(i, ray, c, sv, true, t_limit);
                 exact_hi = true;
             };
             for (const Interval& iv : sv)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "hairline/disc.hpp"
 #include "random_cases.hpp"
 
 using namespace hairline;
@@ -56,6 +57,46 @@ TEST(CandidateRanges, CoverEveryBallThatCanMeetTheLine) {
         }
     }
     EXPECT_GT(monotone, 200);  // the front takes most of them
+}
+
+// range_after: a range it drops for t_limit has no crossing at or before t_limit, for both
+// solids; and just above a range's first entry it keeps the range. The limits are taken at the
+// range's own entry and a relative 1e-15 either side of it, where rounding would show.
+TEST(CandidateRanges, RangeAfterDropsOnlyRangesWhollyAfterTheLimit) {
+    std::mt19937_64 g(17);
+    int kept_at_entry = 0;
+    for (int i = 0; i < 400; ++i) {
+        test::Case c = test::random_case(g, i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.99 : 1.02));
+        if (i % 2 == 1) {  // far from the origin: the frame's re-centring carries the magnitudes
+            for (Vec3& q : c.seg.p) q = q + Vec3{3e3, -2e3, 1e3};
+            c.ray.o = c.ray.o + Vec3{3e3, -2e3, 1e3};
+        }
+        const Prepared p = prepare(c.seg, c.ray);
+        if (p.missed) continue;
+        Ranges ranges;
+        candidate_ranges(p.l, p.f, ranges);
+        for (const SubRange& sr : ranges) {
+            for (int solid = 0; solid < 2; ++solid) {
+                IntervalList<24> out;
+                if (solid == 0) round::range_intervals(sr, out);
+                else disc::range_intervals(sr, Caps::closed, out);
+                if (out.empty()) continue;
+                double first = kInfinity;  // in ray t
+                for (const Interval& iv : out) first = std::min(first, p.f.t_of(iv.lo.s));
+                for (const double t : {first * (1.0 - 1e-15), first, first * (1.0 + 1e-15), first + 1.0}) {
+                    const bool drop = range_after(sr, p.f, t);
+                    if (t >= first) {
+                        EXPECT_FALSE(drop) << "case " << i << " solid " << solid << " t " << t;
+                        kept_at_entry += !drop;
+                    }
+                }
+                EXPECT_TRUE(range_after(sr, p.f, first - 1.0)) << "case " << i;  // ranges are ~r long
+                EXPECT_FALSE(range_after(sr, p.f, kInfinity));
+                EXPECT_FALSE(range_after(sr, p.f, std::nan("")));
+            }
+        }
+    }
+    EXPECT_GT(kept_at_entry, 500);
 }
 
 TEST(CandidateRanges, MonotoneFrontCutsToTheBandAndAgainWhereTheRadiusShrinks) {
