@@ -20,6 +20,8 @@
 #include <new>
 #include <type_traits>
 
+#include "hairline/vec.hpp"
+
 namespace hairline {
 
 namespace knobs {
@@ -257,6 +259,21 @@ Bernstein<N + M> operator*(const Bernstein<N>& a, const Bernstein<M>& b) {
     out.c.fill(0.0);
     for (int i = 0; i <= N; ++i)
         for (int j = 0; j <= M; ++j) out.c[i + j] += w[i][j] * a.c[i] * b.c[j];
+    return out;
+}
+
+// a * a with each cross term taken once (B_i B_j = B_j B_i, w_ij = w_ji): about half the
+// products of operator*, for the squares that the solvers' polynomials are built from. Equal to
+// a * a up to the order of the sums' roundings.
+template <int N>
+HAIRLINE_ALWAYS_INLINE Bernstein<2 * N> square(const Bernstein<N>& a) {
+    constexpr auto& w = detail::kProductWeights<N, N>;
+    Bernstein<2 * N> out;
+    out.c.fill(0.0);
+    for (int i = 0; i <= N; ++i) {
+        out.c[2 * i] += w[i][i] * a.c[i] * a.c[i];
+        for (int j = i + 1; j <= N; ++j) out.c[i + j] += (2.0 * w[i][j]) * a.c[i] * a.c[j];
+    }
     return out;
 }
 

@@ -411,12 +411,6 @@ struct RayBox {
 // Whether the ray meets box [lo, hi] for some t in [tmin, tmax]; tnear is where it enters (or
 // tmin). NaN-safe: a NaN entry or exit (origin on a slab plane with that direction component 0)
 // leaves the range as it is, which is right, since the ray then lies in the closed slab.
-#if defined(__GNUC__)
-#define HAIRLINE_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define HAIRLINE_ALWAYS_INLINE inline
-#endif
-
 HAIRLINE_ALWAYS_INLINE bool slab_hit(const float* lo, const float* hi, const RayBox& r, double tmin, double tmax,
                                      double& tnear) {
     double t0 = tmin, t1 = tmax;

@@ -106,10 +106,10 @@ inline Polys make_polys(const LocalSegment& l) {
     p.zp = l.z.derivative();
     const Bernstein<5> xxp = l.x * xp, yyp = l.y * yp;
     p.W = xxp + yyp;
-    const Bernstein<6> rr = l.r * l.r, xx = l.x * l.x, yy = l.y * l.y;
+    const Bernstein<6> rr = square(l.r), xx = square(l.x), yy = square(l.y);
     p.D = rr - (xx + yy);
-    const Bernstein<4> zp2 = p.zp * p.zp;
-    const Bernstein<10> W2 = p.W * p.W, zp2D = zp2 * p.D;
+    const Bernstein<4> zp2 = square(p.zp);
+    const Bernstein<10> W2 = square(p.W), zp2D = zp2 * p.D;
     p.N = W2 - zp2D;
     // Noise floors from the magnitudes of the terms that were summed (their rounding errors).
     const double scale_len = std::max(std::max(xp.max_abs_coeff(), yp.max_abs_coeff()), p.zp.max_abs_coeff());
@@ -119,6 +119,26 @@ inline Polys make_polys(const LocalSegment& l) {
     p.noise_N = ulp * (W2.max_abs_coeff() + zp2.max_abs_coeff() * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff()));
     return p;
 }
+
+// S = z'^3 + W' z' - W z'', whose sign is that of s' (s = z + W / z', s' = S / z'^2): the folds
+// of the ray's crossings with the disc planes are its roots. Built as A z' - W z'' with
+// A = z'^2 + W'; the noise floor from the magnitudes of the terms.
+struct FoldParts {
+    Bernstein<4> A;     // z'^2 + W'
+    Bernstein<1> zpp;   // z''
+    double noise = 0.0;
+};
+inline FoldParts fold_parts(const Polys& p) {
+    FoldParts f;
+    f.zpp = p.zp.derivative();
+    const Bernstein<4> Wp = p.W.derivative();
+    f.A = square(p.zp) + Wp;
+    const double zpm = p.zp.max_abs_coeff();
+    f.noise = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
+              (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm + p.W.max_abs_coeff() * f.zpp.max_abs_coeff());
+    return f;
+}
+inline Bernstein<6> fold_poly(const Polys& p, const FoldParts& f) { return f.A * p.zp - p.W * f.zpp; }
 
 namespace detail {
 
@@ -408,15 +428,17 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
         if (!(nm < -clear)) return false;
     }
     // s monotone on the piece: S of one sign on the range (checked on the piece itself below
-    // where it is not).
-    const Bernstein<1> zpp = p.zp.derivative();
-    const Bernstein<4> Wp = p.W.derivative();
-    const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
-    const double zpm = p.zp.max_abs_coeff();
-    const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                           (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm + p.W.max_abs_coeff() * zpp.max_abs_coeff());
-    auto sign_of = [&](const Bernstein<6>& f) { return f.min_coeff() > noise_S ? 1 : (f.max_coeff() < -noise_S ? -1 : 0); };
-    const int s_sign = sign_of(S);
+    // where it is not). S = A z' - W z'' with A = z'^2 + W' (fold_poly): where A's least value
+    // times z''s least size outweighs |W| |z''| at their largest, S has the sign of z' (one sign
+    // here) without its coefficients; they are built only where that bound does not decide.
+    const FoldParts fp = fold_parts(p);
+    const double zp_least = p.zp.min_coeff() > 0.0 ? p.zp.min_coeff() : -p.zp.max_coeff();
+    const int zp_sign = p.zp.min_coeff() > 0.0 ? 1 : -1;
+    const bool hull_decides = fp.A.min_coeff() * zp_least - p.W.max_abs_coeff() * fp.zpp.max_abs_coeff() > fp.noise;
+    Bernstein<6> S;
+    if (!hull_decides) S = fold_poly(p, fp);
+    auto sign_of = [&](const Bernstein<6>& f) { return f.min_coeff() > fp.noise ? 1 : (f.max_coeff() < -fp.noise ? -1 : 0); };
+    const int s_sign = hull_decides ? zp_sign : sign_of(S);
     // The piece's ends: an end of the range where N < 0 there, else the root of N on that side of
     // tm, started from N's parabola about tm.
     const double g1 = Np(tm), g2 = Npp(tm);
@@ -458,6 +480,7 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
     }
     const double k0 = piece_end(-1), k1 = piece_end(1);
     if (sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold on the piece: the general solve
+    // (s_sign == 0 here, so S was built)
     const Boundary b0 = end_of(-1, k0), b1 = end_of(1, k1);
     out.push_back(b0.s <= b1.s ? Interval{b0, b1} : Interval{b1, b0});
     return true;
@@ -572,13 +595,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             }
         }
         if (!pieces.empty()) {
-            const Bernstein<1> zpp = p.zp.derivative();
-            const Bernstein<4> Wp = p.W.derivative();
-            const Bernstein<6> S = (p.zp * p.zp) * p.zp + Wp * p.zp - p.W * zpp;
-            const double zpm = p.zp.max_abs_coeff();
-            const double noise_S = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                                   (zpm * zpm * zpm + Wp.max_abs_coeff() * zpm +
-                                    p.W.max_abs_coeff() * zpp.max_abs_coeff());
+            const FoldParts fp = fold_parts(p);
+            const Bernstein<6> S = fold_poly(p, fp);
+            const double noise_S = fp.noise;
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};

@@ -50,7 +50,7 @@ struct Polys {
 
 inline Polys make_polys(const LocalSegment& l) {
     Polys p;
-    const Bernstein<6> rr = l.r * l.r, xx = l.x * l.x, yy = l.y * l.y;
+    const Bernstein<6> rr = square(l.r), xx = square(l.x), yy = square(l.y);
     p.D = rr - (xx + yy);
     p.noise_D = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff());
     return p;

@@ -4,6 +4,14 @@
 
 #include <cmath>
 
+// For the few small hot functions that the compiler would otherwise call (their callers measured
+// faster with them inlined).
+#if defined(__GNUC__)
+#define HAIRLINE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define HAIRLINE_ALWAYS_INLINE inline
+#endif
+
 namespace hairline {
 
 struct Vec3 {

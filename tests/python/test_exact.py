@@ -792,6 +792,20 @@ KNOWN_FAILURES = {
     # disc solid is [9.13450, 12.05528]; the library reports an exit at 11.10408 (closed caps, after
     # the right entry) or only that exit (open caps). Fails the same on the fourth session's code,
     # like near_planar_loop_along_its_plane above (a closed loop seen along its plane).
+    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples in the sixth session
+    # (P0, P1, P2 in one plane normal to the ray, so z' = 1.25 u^2 has a double root at the end
+    # u = 0, and the ray lies within rounding of end disc 0's plane, 0.13 from P0 with r0 = 1.02):
+    # the discs next to the end sweep the whole chord of disc 0 (exact [-0.93125, 1.10130]); the
+    # library reports [0.02873, 0.85692] (a fold and a rim point further in). Fails the same on
+    # the session's starting code: the end's one-sided sweep (disc::detail::add_sweep) models z'
+    # to first order and gives up where z'' = 0 there too; a second-order model (z' ~ z''' u^2 / 2,
+    # so W / z' sweeps in from +-inf) would cover it.
+    "end_disc_plane_double_root_of_slope": (
+        [[0.0, 0.0, 0.0, 1.0205418875126162],
+         [-5e-06, -0.45564242894383256, 0.0, 1.011556551108546],
+         [-5e-06, -0.45564242894383256, 0.0, 0.4047930810760509],
+         [0.20594124979416273, 0.0, 0.41688342003012857, 0.3382555900448478]],
+        [-0.0974143345895846, 1.0689778693340202e-06, -0.0799814996164534, 1.0205418875126162e-09, 0.0, 0.0, 1.0, INF]),
     "closed_loop_short_last_span": (
         [[0.0, 0.0, 0.0, 0.2378000705597033],
          [0.5, 0.988644150718847, 0.0, 0.2378000705597033],
