@@ -580,6 +580,12 @@ private:
         return capsule_may_hit(slots_[k], c, t0, t1);
     }
     static bool capsule_may_hit(const Capsule& s, const Ctx& c, double t0, double t1) {
+        double near;
+        return capsule_may_hit(s, c, t0, t1, near);
+    }
+    // near: where along the unit direction (s = t |d|) the capsule begins, min(ae, be) - lim: no
+    // point of it lies before (capsule_after).
+    HAIRLINE_ALWAYS_INLINE static bool capsule_may_hit(const Capsule& s, const Ctx& c, double t0, double t1, double& near) {
         const Vec3 a = Vec3{s.p0[0], s.p0[1], s.p0[2]} - c.o, b = Vec3{s.p3[0], s.p3[1], s.p3[2]} - c.o;
         const double ae = dot(a, c.e), be = dot(b, c.e);
         const Vec3 ap = a - ae * c.e, bp = b - be * c.e;
@@ -590,10 +596,16 @@ private:
         const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(b.x), std::fabs(b.y),
                                      std::fabs(b.z)});
         const double lim = static_cast<double>(s.reach) + 16.0 * DBL_EPSILON * mag;
-        const double s0 = t0 * c.dlen, s1 = t1 * c.dlen;
+        const double s0 = t0 * c.dlen;
+        near = std::min(ae, be) - lim;
         // Negated: a NaN (invalid ray) does not reject, the solver then finds nothing.
         return !(dot(q, q) > lim * lim) && !(std::max(ae, be) + lim < s0 - 4.0 * DBL_EPSILON * std::fabs(s0)) &&
-               !(std::min(ae, be) - lim > s1 + 4.0 * DBL_EPSILON * std::fabs(s1));
+               !capsule_after(near, c, t1);
+    }
+    // Whether a capsule that begins at near (capsule_may_hit) lies wholly after ray t t1.
+    static bool capsule_after(double near, const Ctx& c, double t1) {
+        const double s1 = t1 * c.dlen;
+        return near > s1 + 4.0 * DBL_EPSILON * std::fabs(s1);
     }
 
     bool box_meets(std::uint32_t i, const Ctx& c, double t0, double t1) const {
@@ -936,7 +948,8 @@ private:
         // strand is looked up (a random access of its own).
         const double t_back = ray.tmin - 4.0 * gap_for(rmax_all_, c)(ray.tmin);
         bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
-            if (!slot_may_hit(k, c, t_back, tmax)) return true;
+            double near;
+            if (!capsule_may_hit(slots_[k], c, t_back, tmax, near)) return true;
             const std::uint32_t i = slots_[k].segment;
             const std::uint32_t st = strand_of_[i];
             StrandState* state = cache.find(st);
@@ -952,12 +965,15 @@ private:
             // Entries first: where every interval starts after the start window (a ray from
             // outside the strand), the exits decide nothing here, and the solvers' fast paths need
             // not solve for them; otherwise, and before any merge, the segment is solved in full.
+            // A segment whose capsule begins before the start window's end may hold the ray's
+            // start (a secondary ray leaving this strand's surface): it is solved in full at once
+            // (the answers are the same either way: no solver decision depends on need_hi).
             // Nothing after tmax and the merge's reach beyond it (resolve's t1) can matter, so the
             // solvers skip the parts of the segment wholly after that (behind a hit found already).
-            const double t_limit = tmax + 4.0 * gap_of(st, c)(tmax);
-            seg_intervals(i, ray, c, sv, false, t_limit);
             const StartWindow sw = start_window(st, ray, c);
-            bool exact_hi = false;
+            const double t_limit = tmax + 4.0 * gap_of(st, c)(tmax);
+            bool exact_hi = !capsule_after(near, c, sw.t0 + sw.w);
+            seg_intervals(i, ray, c, sv, exact_hi, t_limit);
             auto full = [&] {
                 if (exact_hi) return;
                 seg_intervals(i, ray, c, sv, true, t_limit);
