@@ -270,6 +270,25 @@ inline double world_disc_offset(const LocalSegment& l, double u) {
 // The same for end disc `end` (0: u = 0, 1: u = 1).
 inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
 
+// The sign of W at u (the side of disc u's plane the ray line passes, as the frame's W counts
+// it) from the world segment in double-double: the numerator of world_disc_offset, which has W's
+// sign whatever d.T (the frame scales W by |d|^2 and the range's width, both positive). 0 where
+// the world segment is unknown or the numerator is 0.
+inline int world_w_sign(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return 0;
+    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
+    exact::DD qt, qd, dd2, dt;
+    for (int k = 0; k < 3; ++k) {
+        qt = qt + e.w[k] * e.dp[k];
+        qd = qd + e.w[k] * e.d[k];
+        dd2 = dd2 + e.d[k] * e.d[k];
+        dt = dt + e.d[k] * e.dp[k];
+    }
+    const exact::DD num = qt * dd2 - qd * dt;
+    const double v = num.hi + num.lo;
+    return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
+}
+
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
 // plane but not in it (W(t0) = W0 != 0). For the discs at t0 + side * e, 0 < e <= L, to first
 // order z' = z'' side e and W = W0 + W' side e, so the ray meets disc t0 + side e at
@@ -283,24 +302,57 @@ inline double end_disc_offset(const LocalSegment& l, int end) { return world_dis
 // world segment, the other the limit e -> 0 where the model is exact, and N next to a root of z'
 // so close to the end sinks into its noise (a ray 4e-7 off P0, parallel to a disc 1e-6 inside
 // the end: N saw only the entry, as a point).
+//
+// Where z'' vanishes at t0 too (a double root of z' at an end: P0, P1, P2 in one plane normal to
+// the ray), z' = a e^2 with a = z'''/2, and the ray meets disc t0 + side e at
+// s - z = f(e) = (W0 + side W' e) / (a e^2): f runs in from sign(W0 / a) inf as e -> 0 and, where
+// side W' has the other sign, turns at e* = -2 W0 / (side W'), f(e*) = -W'^2 / (4 a W0), huge for
+// a tiny W0 (the whole chord is swept). W0's sign decides which, and the ray is then within
+// rounding of the plane, so where the frame's W0 is below its noise floor the sign is taken from
+// the world segment (world_w_sign). (A ray 1e-16 off end disc 0's plane with z' = 1.25 u^2 there:
+// the whole chord, r = 1, was missed.)
 template <int Cap>
 void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, Caps caps, IntervalList<Cap>& out) {
-    const double w0 = p.W(t0), zpp = p.zp.derivative()(t0), d = p.D(t0);
+    double w0 = p.W(t0);
+    const double zpp = p.zp.derivative()(t0), d = p.D(t0);
+    const double zppp = p.zp.derivative().derivative().c[0];
     const double to_end = side > 0 ? 1.0 - t0 : t0;
     const bool into_end = (side > 0 ? sr.b == 1.0 : sr.a == 0.0) && to_end * (sr.b - sr.a) <= knobs::kSweepModelWidth;
     if (!(into_end || std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) ||
-        w0 == 0.0 || zpp == 0.0 || !(d > 0.0))
+        w0 == 0.0 || (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
         return;  // negated: NaN adds nothing
     const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     if (!(L > 0.0)) return;
-    const double sq = std::sqrt(d), z = sr.l.z(t0), c = p.W.derivative()(t0) / zpp;
-    const double v_end = w0 / (zpp * side * L);
-    // The finite end of the swept part is where the last disc of the sweep meets the ray, c +
-    // v_end to first order. When that disc is the segment's end disc its crossing is taken from
-    // the world segment instead (end_disc_offset): W there can be as small as the frame's rounding.
-    double last = c + v_end;
+    const double sq = std::sqrt(d), z = sr.l.z(t0), wp = p.W.derivative()(t0);
+    // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
+    // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the
+    // extreme of f over (0, L].
+    double last;
+    bool last_is_lo, at_last_disc = true;
+    if (zpp != 0.0) {
+        const double v_end = w0 / (zpp * side * L);
+        last = wp / zpp + v_end;
+        last_is_lo = v_end > 0.0;
+    } else {
+        if (std::fabs(w0) <= p.noise_W) {
+            const int sign = world_w_sign(sr.l, sr.u_of(t0));
+            if (sign != 0) w0 = sign * std::fabs(w0);
+        }
+        const double a = 0.5 * zppp, w1 = side * wp;
+        auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e); };
+        last_is_lo = (w0 > 0.0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
+        last = f(L);
+        const double es = -2.0 * w0 / w1;
+        if (es > 0.0 && es < L) {  // false for NaN
+            const double fe = f(es);
+            if (last_is_lo ? fe < last : fe > last) last = fe, at_last_disc = false;
+        }
+        if (!(last == last)) return;  // negated: a NaN end adds nothing
+    }
     BoundaryKind last_kind = BoundaryKind::rim;
-    if (L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
+    // Where the last disc is the segment's end disc its crossing is taken from the world segment
+    // instead (end_disc_offset): W there can be as small as the frame's rounding.
+    if (at_last_disc && L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
         const double te = side > 0 ? 1.0 : 0.0;
         const double off = end_disc_offset(sr.l, side > 0 ? 1 : 0);
         if (off == off) {
@@ -308,7 +360,6 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
             last_kind = side > 0 ? BoundaryKind::cap1 : BoundaryKind::cap0;  // through the end face
         }
     }
-    const bool last_is_lo = v_end > 0.0;
     double lo = last_is_lo ? last : -kInfinity, hi = last_is_lo ? kInfinity : last;
     Boundary blo{0.0, sr.u_of(t0), BoundaryKind::rim}, bhi{0.0, sr.u_of(t0), BoundaryKind::rim};
     if (lo < -sq) lo = -sq;

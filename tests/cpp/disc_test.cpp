@@ -230,3 +230,31 @@ TEST(DiscFastPath, ConvexPieceMatchesTheDenseSweepAndDeclinesTheRest) {
 TEST(DiscFastPath, ConvexPieceAtTheSegmentEndsMatchesTheDenseSweep) {
     check_convex_piece_against_sweep(9, 300, true, 150, 2, 100);
 }
+
+// P0, P1, P2 in the plane z = 0, so z' = 1.25 u^2 for a ray along z: a double root of z' at the end
+// u = 0, and the ray 2e-16 off end disc 0's plane (its frame W0 is rounding). The discs within
+// ~1e-16 of the end fan past the ray and sweep ball 0's chord, z(0) -+ sqrt(r0^2 - rho^2); the
+// one-sided sweep's first-order model (z' = z'' u) gave up there (z'' = 0) and the chord was lost.
+TEST(DiscSweep, DoubleRootOfTheSlopeAtAnEndSweepsTheEndChord) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{-5e-06, -0.45564242894383256, 0.0}, Vec3{-5e-06, -0.45564242894383256, 0.0},
+                     Vec3{0.20594124979416273, 0.0, 0.41688342003012857}},
+                    {1.0205418875126162, 1.011556551108546, 0.4047930810760509, 0.3382555900448478}};
+    const Ray ray{{-0.0974143345895846, 1.0689778693340202e-06, -0.0799814996164534}, {0, 0, 1}, -kInfinity, kInfinity};
+    const double rho2 = ray.o.x * ray.o.x + ray.o.y * ray.o.y;
+    const double half = std::sqrt(s.r[0] * s.r[0] - rho2), z0 = -ray.o.z;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        EXPECT_NEAR(all[0].t, z0 - half, 1e-9);
+        EXPECT_NEAR(all[1].t, z0 + half, 1e-9);
+        EXPECT_TRUE(all[0].entering);
+        EXPECT_TRUE(disc::any_hit(s, ray, caps));
+    }
+    // Starting inside (a secondary ray), the first crossing is the chord's far end.
+    Ray inside = ray;
+    inside.tmin = 1e-9;
+    const auto h = disc::first_hit(s, inside);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, z0 + half, 1e-9);
+    EXPECT_FALSE(h->entering);
+}

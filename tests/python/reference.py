@@ -337,15 +337,17 @@ def _roots01(p):
     return roots
 
 
-def _pieces(f, want):
+def _pieces(f, want, brackets=False):
     """Closed pieces of {u in [0,1] : sign(f(u)) in want} (want = {0,1} or {0,-1}).
 
-    Returns a list of (u_lo, u_hi, lo_is_root, hi_is_root).  A root of f that
-    is isolated in the set gives a point piece.  Exact: signs are evaluated at
-    rational points strictly between the isolating brackets.
+    Returns a list of (u_lo, u_hi, lo_is_root, hi_is_root), with brackets=True
+    also the ends' isolating brackets (_Root; lo == hi at 0, 1 and exact roots).
+    A root of f that is isolated in the set gives a point piece.  Exact: signs
+    are evaluated at rational points strictly between the isolating brackets.
     """
     if not f:
-        return [(Fraction(0), Fraction(1), True, True)]
+        whole = (Fraction(0), Fraction(1), True, True)
+        return [whole + (_Root(Fraction(0), Fraction(0)), _Root(Fraction(1), Fraction(1)))] if brackets else [whole]
     roots = _roots01(f)
     # nodes: 0, roots..., 1 with their brackets
     nodes = []
@@ -375,9 +377,42 @@ def _pieces(f, want):
         j = i
         while j < len(gap_in) and gap_in[j]:
             j += 1
-        pieces.append((nodes[i][0].u, nodes[j][0].u, nodes[i][1], nodes[j][1]))
+        piece = (nodes[i][0].u, nodes[j][0].u, nodes[i][1], nodes[j][1])
+        pieces.append(piece + (nodes[i][0], nodes[j][0]) if brackets else piece)
         i = j + 1
     return pieces
+
+
+def _t_at_root(f, root, PE, QE):
+    """t = P/Q at a root of f (N), its isolating bracket halved by exact bisection until t at
+    both ends agrees to 10^-(WORK_DPS // 2) relative: next to a ray that lies within rounding of
+    a disc's plane, t(u) can change by 1e32 per unit of u, so the root's 2^-ROOT_BITS (about
+    1e-34) alone would leave t wrong in its second digit.  None where Q vanishes at either end."""
+    lo, hi = root.lo, root.hi
+    tol = mpmath.mpf(10) ** (-(WORK_DPS // 2))
+    slo = _sign_frac(f, lo)
+    for _ in range(400):
+        qa, qb = QE(lo), QE(hi)
+        if qa == 0 or qb == 0:
+            return None
+        ta, tb = _mpf(PE(lo) / qa), _mpf(PE(hi) / qb)
+        if abs(ta - tb) <= tol * (1 + abs(ta)) or lo == hi:
+            break
+        mid = (lo + hi) / 2
+        sm = _sign_frac(f, mid)
+        if sm == 0:
+            lo = hi = mid
+        elif sm == slo:
+            lo = mid
+        else:
+            hi = mid
+    q = QE((lo + hi) / 2)
+    return None if q == 0 else _mpf(PE((lo + hi) / 2) / q)
+
+
+def _sign_frac(f, x):
+    v = _eval(f, x)
+    return (v > 0) - (v < 0)
 
 
 # ---------------------------------------------------------------------------
@@ -598,18 +633,22 @@ def _disc(P, R, o, d, tangent_zero):
         return any(abs(u - x) <= _SAME_U for x in common)
 
     raw = []
-    for (u0, u1, r0, r1) in _pieces(N, {0, -1}):
+    for (u0, u1, r0, r1, b0, b1) in _pieces(N, {0, -1}, brackets=True):
         best_lo = best_hi = None
-        pts = [(u0, "end"), (u1, "end")]
-        pts += [(u, "w") for u in wroots if u0 - _SAME_U <= u <= u1 + _SAME_U]
+        pts = [(u0, "end", b0 if r0 else None), (u1, "end", b1 if r1 else None)]
+        pts += [(u, "w", None) for u in wroots if u0 - _SAME_U <= u <= u1 + _SAME_U]
         point_piece = (u1 - u0) <= _SAME_U
-        for u, kind in pts:
+        for u, kind, bracket in pts:
             if point_piece and near_common(u):
                 continue          # t = P/Q has no meaning in an isolated chord
             q = QE(u)
             if q == 0:
                 continue          # exactly a common root: covered by the chord
             t = _mpf(PE(u) / q)
+            if bracket is not None and bracket.lo != bracket.hi:
+                tr = _t_at_root(N, bracket, PE, QE)
+                if tr is not None:
+                    t = tr
             tag = ""
             if kind == "end" and u in (0, 1) and NE(u) < 0:
                 tag = "cap0" if u == 0 else "cap1"

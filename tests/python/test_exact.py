@@ -727,6 +727,33 @@ REGRESSIONS = {
          [-0.2778907068572098, 0.0, 0.125, 1.2029659724586692],
          [0.4425925901298824, 0.24426170243349488, 0.0, 1.2029659724586692]],
         [1.2603994202234543, 0.1830637971398722, -0.5636000657054029, 0.0, -911.983905303854, 0.0, 410.2259821936328, INF]),
+    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples in the sixth session
+    # (P0, P1, P2 in one plane normal to the ray, so z' = 1.25 u^2 has a double root at the end
+    # u = 0, and the ray lies 2e-16 off end disc 0's plane, 0.097 from P0 with r0 = 1.02): the
+    # discs within ~1e-16 of the end fan past the ray and sweep ball 0's chord [-0.93590, 1.09586];
+    # the library reported [0.02873, 0.85692] (a fold and a rim point further in): the end's
+    # one-sided sweep (disc::detail::add_sweep) modelled z' to first order only and gave up where
+    # z'' = 0 too. Fixed by its second-order model (z' = z''' u^2 / 2, W0's sign from the world
+    # segment). The reference had it 0.005 off too (its rim roots at u ~ 1e-16, where t(u) changes
+    # by 1e32 per unit of u, were located to 2^-112 only); it now refines them until t settles.
+    "end_disc_plane_double_root_of_slope": (
+        [[0.0, 0.0, 0.0, 1.0205418875126162],
+         [-5e-06, -0.45564242894383256, 0.0, 1.011556551108546],
+         [-5e-06, -0.45564242894383256, 0.0, 0.4047930810760509],
+         [0.20594124979416273, 0.0, 0.41688342003012857, 0.3382555900448478]],
+        [-0.0974143345895846, 1.0689778693340202e-06, -0.0799814996164534, 1.0205418875126162e-09, 0.0, 0.0, 1.0, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2, so z''(1/2) = 0;
+    # the ray passes within 1e-17 of p(1/2) in the normal plane of u = 1/2): the library takes disc
+    # 1/2's chord [8.88442, 21.28433], which the reference put at [8.86842, 21.27152] (t in units of
+    # |d| = 0.37) until the sixth session: its rim roots were located to 2^-112, and t(u) there is
+    # steep enough to move by 0.016 over that. Refined until t settles, the reference agrees with
+    # the library to 1e-15: the library was right.
+    "chord_sweep_with_flat_z": (
+        [[-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
+         [0.18684206459444164, -0.5, 0.0, 2.293983672963644],
+         [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
+         [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
+        [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
 }
 
 
@@ -792,20 +819,6 @@ KNOWN_FAILURES = {
     # disc solid is [9.13450, 12.05528]; the library reports an exit at 11.10408 (closed caps, after
     # the right entry) or only that exit (open caps). Fails the same on the fourth session's code,
     # like near_planar_loop_along_its_plane above (a closed loop seen along its plane).
-    # found by strategy "secondary" with HAIRLINE_RANDOM and 1000 examples in the sixth session
-    # (P0, P1, P2 in one plane normal to the ray, so z' = 1.25 u^2 has a double root at the end
-    # u = 0, and the ray lies within rounding of end disc 0's plane, 0.13 from P0 with r0 = 1.02):
-    # the discs next to the end sweep the whole chord of disc 0 (exact [-0.93125, 1.10130]); the
-    # library reports [0.02873, 0.85692] (a fold and a rim point further in). Fails the same on
-    # the session's starting code: the end's one-sided sweep (disc::detail::add_sweep) models z'
-    # to first order and gives up where z'' = 0 there too; a second-order model (z' ~ z''' u^2 / 2,
-    # so W / z' sweeps in from +-inf) would cover it.
-    "end_disc_plane_double_root_of_slope": (
-        [[0.0, 0.0, 0.0, 1.0205418875126162],
-         [-5e-06, -0.45564242894383256, 0.0, 1.011556551108546],
-         [-5e-06, -0.45564242894383256, 0.0, 0.4047930810760509],
-         [0.20594124979416273, 0.0, 0.41688342003012857, 0.3382555900448478]],
-        [-0.0974143345895846, 1.0689778693340202e-06, -0.0799814996164534, 1.0205418875126162e-09, 0.0, 0.0, 1.0, INF]),
     "closed_loop_short_last_span": (
         [[0.0, 0.0, 0.0, 0.2378000705597033],
          [0.5, 0.988644150718847, 0.0, 0.2378000705597033],
@@ -833,18 +846,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.49999999999999994, 1.3893954731302582], [-0.2717910532681724, 0.0, 0.125, 1.59782077230752]],
         [-0.1665066766766769, 1.4014074752593564, 1.5736450883126298, 0.0, 0.0, -0.27093362454851794,
          -0.2519820848572428, INF]),
-    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2, so z''(1/2) = 0;
-    # the ray passes within 1e-17 of p(1/2) in the normal plane of u = 1/2): the library takes disc
-    # 1/2's chord [8.88442, 21.28433], while the discs within 3e-17 of u = 1/2 sweep
-    # [8.86842, 21.27152] (t in units of |d| = 0.37): the chord tolerance for rays next to a normal
-    # plane assumes z'' != 0 there, so that the sweep is the chord. A triple degeneracy (the ray
-    # through the centreline, in the plane, and z'' = 0); a fix needs the sweep's own ends there.
-    "chord_sweep_with_flat_z": (
-        [[-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
-         [0.18684206459444164, -0.5, 0.0, 2.293983672963644],
-         [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
-         [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
-        [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2 and P1 == P3, radii
     # larger than the segment): the library reports only an exit at 2.40967 though the ray starts
     # outside; the exact intervals are [0.81539, 2.16706] (limit reading) or [-0.59642, 2.40940]

@@ -225,6 +225,30 @@ def test_root_isolation_clusters():
     assert all(abs(a - b) < F(1, 2 ** 100) for a, b in zip(roots, expect))
 
 
+def test_disc_rim_t_next_to_a_plane_the_ray_nearly_lies_in():
+    """P0, P1, P2 in the plane z = 0 (so d.p' = 1.25 u^2 for d = e_z: a double root at u = 0) and
+    the ray within 1e-16 of end disc 0's plane, 0.0974 from P0: the discs within ~1e-16 of u = 0
+    fan past the ray and sweep ball 0's chord, z(0) -+ sqrt(r0^2 - rho^2), computed here in closed
+    form. The rim roots of N lie at u ~ 1e-16 where t(u) = P/Q changes by ~1e32 per unit of u:
+    located to 2^-112 alone they put t 0.005 off; the reference refines them until t settles."""
+    seg = [[0.0, 0.0, 0.0, 1.0205418875126162],
+           [-5e-06, -0.45564242894383256, 0.0, 1.011556551108546],
+           [-5e-06, -0.45564242894383256, 0.0, 0.4047930810760509],
+           [0.20594124979416273, 0.0, 0.41688342003012857, 0.3382555900448478]]
+    ray = [-0.0974143345895846, 1.0689778693340202e-06, -0.0799814996164534, 0.0, 0.0, 0.0, 1.0, INF]
+    import mpmath
+    with mpmath.workdps(50):
+        r0 = mpmath.mpf(seg[0][3])
+        rho2 = mpmath.mpf(ray[0]) ** 2 + mpmath.mpf(ray[1]) ** 2
+        half = mpmath.sqrt(r0 ** 2 - rho2)
+        z0 = -mpmath.mpf(ray[2])
+        want = [(z0 - half, z0 + half)]
+    got = R.analyze(seg, ray, "disc").intervals
+    assert len(got) == 1
+    # The chord of ball 0 up to the discs' own tilt within the sweep (u ~ 1e-16): 1e-12.
+    assert fl(got) == pytest.approx(fl(want), abs=1e-12)
+
+
 # ---------------------------------------------------------------------------
 # Dense sampling cross-check.
 # ---------------------------------------------------------------------------
