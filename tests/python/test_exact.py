@@ -870,6 +870,27 @@ KNOWN_FAILURES = {
          [-0.06779271140828047, -0.3160342338657194, 0.30266187410691847, 0.46558906231223096],
          [0.0, -0.11844778394724653, 0.0, 0.7449424996995696]],
         [-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323, 0.0, 1.0, 2.59181779218284e-12, 0.0, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the sixth session (P0 ==
+    # P2 and P1 == P3, radii 2.9 to 0.8 over a segment of ~0.6, a fast ray: |d| = 1000): the
+    # library exits at 0.0022211 (disc, either cap), the exact disc solid ends at 0.0012961
+    # (limit reading) or 0.0022204 (ball reading, 2.5 tol off); the thick symmetric family above.
+    # Fails the same on the session's starting code.
+    "thick_symmetric_fast_ray": (
+        [[0.0, 0.5, 0.0, 2.9214413891558357],
+         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 2.494072986946171],
+         [0.0, 0.5, 0.0, 0.8115114969877323],
+         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 0.834209367737926]],
+        [-0.8295126383841317, 0.4099005716720247, 0.23297620123752344, 0.0, 680.5271338733633, -732.7026755494884, 5.441443257657373, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r0 =
+    # r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at one point,
+    # t = 0.0061928, next to the tip): round and disc any hit say no; the family of
+    # sub_rounding_touch_at_cusp_tip above. Fails the same on the session's starting code.
+    "exact_touch_at_cusp_tip": (
+        [[-0.003995691160621151, -6.103515625e-05, 0.0, 0.0],
+         [-0.003995691160621151, 0.3418304696980139, 0.0, 0.0],
+         [-0.003995691160621151, -0.8969789315383387, 0.0, 0.007408035685512814],
+         [0.0, 0.3418304696980139, 0.9968977702874633, 0.1431012026579543]],
+        [6.188128522787612, 0.09452517126591665, 0.0, 0.0, -999.8833538775219, -15.273461907451692, 0.0, INF]),
 }
 
 
