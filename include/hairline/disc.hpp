@@ -87,6 +87,10 @@ inline constexpr double kResolveMinSideRatio = 1024.0;
 inline constexpr double kFastClearFloors = 1024.0;
 // Newton on N' places N's trough only to bound it (N >= N(t*) - |N'(t*)| on a convex range).
 inline constexpr double kFastTroughTolerance = 1e-7;
+// A fold candidate whose z' is below its rounding is checked on the world segment: its ray point
+// must lie in disc u to this relative slack (the world offset is good to ~1e-30 of |P - o|; the
+// slack only keeps a candidate on the rim itself).
+inline constexpr double kFoldWorldSlack = 1e-9;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -649,6 +653,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const FoldParts fp = fold_parts(p);
             const Bernstein<6> S = fold_poly(p, fp);
             const double noise_S = fp.noise;
+            // What the range's z' coefficients, 3 (c_i+1 - c_i) of z's, carry of z's rounding.
+            const double zp_rounding = 8.0 * 3.0 * DBL_EPSILON * l.z.max_abs_coeff();
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
@@ -674,6 +680,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(d);
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
+                    } else if (kind == BoundaryKind::fold && !(std::fabs(p.zp(t)) > zp_rounding)) {
+                        // A fold candidate where the range's z' is below its own rounding (a
+                        // re-solved stretch next to an end disc's plane: its restricted z keeps
+                        // |z|'s ulps, not z''s): W / z' there says nothing, and its clamp to the
+                        // chord picked an end at random. The world segment says whether the ray's
+                        // point lies in disc u at all (not: no candidate) and where. (A ray 6e-12
+                        // from P0, 3e-12 off end disc 0's plane: disc 0's whole chord was
+                        // reported, where the discs sweep half of it.)
+                        const double off = detail::world_disc_offset(l, sr.u_of(t));
+                        const double sq = std::sqrt(std::max(d, 0.0));
+                        if (off == off) {
+                            if (!(std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off)))) return;
+                            s = l.z(t) + std::clamp(off, -sq, sq);
+                        }
                     }
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};

@@ -258,3 +258,21 @@ TEST(DiscSweep, DoubleRootOfTheSlopeAtAnEndSweepsTheEndChord) {
     EXPECT_NEAR(h->t, z0 + half, 1e-9);
     EXPECT_FALSE(h->entering);
 }
+
+// A ray 6e-12 from P0, tilted 2.6e-12 from end disc 0's plane: N at the end is far below its noise
+// floor, the cluster is solved again on a stretch whose restricted z' is below its rounding, and a
+// fold candidate there once took disc 0's far chord end on a random sign (exit 2.81352). The exact
+// disc solid is [1.6226179, 2.7487592] (tests/python/reference.py, exact rationals).
+TEST(DiscSweep, FoldCandidatesBelowTheSlopeRoundingAreCheckedOnTheWorldSegment) {
+    const Segment s{{Vec3{0.0, -3.0517578125e-05, -0.0035683751417955323}, Vec3{0.0, -0.12644176132184132, -0.06779271140828047},
+                     Vec3{-0.06779271140828047, -0.3160342338657194, 0.30266187410691847}, Vec3{0.0, -0.11844778394724653, 0.0}},
+                    {0.5053173508441311, 0.317694416576881, 0.46558906231223096, 0.7449424996995696}};
+    const Ray ray{{-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323}, {1.0, 2.59181779218284e-12, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        EXPECT_NEAR(all[0].t, 1.6226179137432344, 1e-6);
+        EXPECT_NEAR(all[1].t, 2.7487592034428636, 1e-6);
+        EXPECT_FALSE(all[1].entering);
+    }
+}

@@ -754,6 +754,21 @@ REGRESSIONS = {
          [-0.2577692356653311, -0.4910745797830953, -0.42798529119530304, 2.293983672963644],
          [-0.49239604126646475, 0.09198002381155368, 0.0, 2.293983672963644]],
         [-0.12036834876805802, -0.42153978691510346, -5.7952115449717745, 0.0, 0.0, 0.0, 0.37, INF]),
+    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the sixth session (the
+    # ray passes 6e-12 from P0, tilted 2.6e-12 from end disc 0's plane, r0 = 0.505; z' = -3.3e-13
+    # at u = 0 with its root just outside the segment): the exact solid is [1.62262, 2.74876]; the
+    # library added the whole chord of disc 0, [1.80289, 2.81352], so its exit was 2.81352. N at
+    # the end (5e-25) is far below its noise floor: the noise cluster is solved again on a stretch
+    # of 3.7e-7 in u whose restricted z' (1e-19 at u = 0) is below its own rounding, and a fold
+    # candidate there was clamped to the chord's far end on a random sign. Fixed by checking such
+    # candidates on the world segment (disc::knobs::kFoldWorldSlack). Failed the same on the
+    # session's starting code.
+    "end_plane_noise_cluster_fold": (
+        [[0.0, -3.0517578125e-05, -0.0035683751417955323, 0.5053173508441311],
+         [0.0, -0.12644176132184132, -0.06779271140828047, 0.317694416576881],
+         [-0.06779271140828047, -0.3160342338657194, 0.30266187410691847, 0.46558906231223096],
+         [0.0, -0.11844778394724653, 0.0, 0.7449424996995696]],
+        [-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323, 0.0, 1.0, 2.59181779218284e-12, 0.0, INF]),
 }
 
 
@@ -856,20 +871,6 @@ KNOWN_FAILURES = {
          [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
          [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
         [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the sixth session (the
-    # ray passes 6e-12 from P0, tilted 2.6e-12 from end disc 0's plane, r0 = 0.505; z' = -3.3e-13
-    # at u = 0 with its root just outside the segment): the discs past u = 3e-12 sweep
-    # t in [1.803, ~2.26] there and the exact solid is [1.62262, 2.74876]; the library adds the
-    # whole chord of disc 0, [1.80289 (rim, u = 0), 2.81352 (fold, u = 0)], so its exit is 2.81352.
-    # N at the end (5e-25) is far below its noise floor (~1e-15): the noise cluster there is taken
-    # for a piece, and a fold candidate in it is clamped to the chord's far end. Fails the same on
-    # the session's starting code.
-    "end_plane_noise_cluster_fold": (
-        [[0.0, -3.0517578125e-05, -0.0035683751417955323, 0.5053173508441311],
-         [0.0, -0.12644176132184132, -0.06779271140828047, 0.317694416576881],
-         [-0.06779271140828047, -0.3160342338657194, 0.30266187410691847, 0.46558906231223096],
-         [0.0, -0.11844778394724653, 0.0, 0.7449424996995696]],
-        [-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323, 0.0, 1.0, 2.59181779218284e-12, 0.0, INF]),
     # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the sixth session (P0 ==
     # P2 and P1 == P3, radii 2.9 to 0.8 over a segment of ~0.6, a fast ray: |d| = 1000): the
     # library exits at 0.0022211 (disc, either cap), the exact disc solid ends at 0.0012961
