@@ -684,10 +684,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // A fold candidate where the range's z' is below its own rounding (a
                         // re-solved stretch next to an end disc's plane: its restricted z keeps
                         // |z|'s ulps, not z''s): W / z' there says nothing, and its clamp to the
-                        // chord picked an end at random. The world segment says whether the ray's
-                        // point lies in disc u at all (not: no candidate) and where. (A ray 6e-12
-                        // from P0, 3e-12 off end disc 0's plane: disc 0's whole chord was
-                        // reported, where the discs sweep half of it.)
+                        // chord picked an end at random. The world segment says where the ray
+                        // meets disc u's plane, and whether that point lies in the disc at all
+                        // (if not, this is no candidate). (A ray 6e-12 from P0, 3e-12 off end disc
+                        // 0's plane: disc 0's whole chord was reported, where the discs sweep half
+                        // of it.)
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(std::max(d, 0.0));
                         if (off == off) {
