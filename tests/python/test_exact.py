@@ -892,6 +892,16 @@ KNOWN_FAILURES = {
          [-0.003995691160621151, -0.8969789315383387, 0.0, 0.007408035685512814],
          [0.0, 0.3418304696980139, 0.9968977702874633, 0.1431012026579543]],
         [6.188128522787612, 0.09452517126591665, 0.0, 0.0, -999.8833538775219, -15.273461907451692, 0.0, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r = 0
+    # at P3, 1e-12 off the plane of the other points; the ray touches the exact solid at one point,
+    # t = 3.0000000000000004, next to that tip): round and disc report nothing. Fails the same on the
+    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
+    "exact_touch_at_tip_off_plane": (
+        [[0.0, 0.14889051242032125, -0.7993284039013631, 0.05218422300283944],
+         [0.0, 0.0, -0.7843264326009667, 0.039537564332919654],
+         [0.0, -0.7843264326009667, -0.7993284039013631, 0.037479689100360876],
+         [0.006, 0.0, 1e-12, 0.0]],
+        [-2.545311676339586, 1.51945921458014, 0.4266760192483864, 0.0, 0.8504372254465286, -0.5064864048600467, -0.14222533974912888, INF]),
 }
 
 
