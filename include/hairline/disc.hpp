@@ -257,18 +257,22 @@ inline double world_curvature_slope(const LocalSegment& l, int end) {
 // and d the ray's direction as given, the offset is ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free
 // of the frame's rounding of W and of what a narrow restriction loses of z' and W. NaN where the
 // world segment is unknown or d.T is not resolved from 0 (the ray parallel to the disc).
-inline double world_disc_offset(const LocalSegment& l, double u) {
-    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
-    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
-    const WorldSlope ws = slope_of(e);
-    if (!ws.resolved) return std::numeric_limits<double>::quiet_NaN();
+// (q.T)(d.d) - (q.d)(d.T) at the point e of the world segment, in double-double; dt = d.T.
+inline exact::DD plane_offset_numerator(const exact::DDPoint& e, const exact::DD& dt) {
     exact::DD qt, qd, dd2;
     for (int k = 0; k < 3; ++k) {
         qt = qt + e.w[k] * e.dp[k];
         qd = qd + e.w[k] * e.d[k];
         dd2 = dd2 + e.d[k] * e.d[k];
     }
-    const exact::DD num = qt * dd2 - qd * ws.dt;
+    return qt * dd2 - qd * dt;
+}
+inline double world_disc_offset(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
+    const WorldSlope ws = slope_of(e);
+    if (!ws.resolved) return std::numeric_limits<double>::quiet_NaN();
+    const exact::DD num = plane_offset_numerator(e, ws.dt);
     return (num.hi + num.lo) / (ws.zp() * ws.dlen);
 }
 // The same for end disc `end` (0: u = 0, 1: u = 1).
@@ -281,14 +285,7 @@ inline double end_disc_offset(const LocalSegment& l, int end) { return world_dis
 inline int world_w_sign(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return 0;
     const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
-    exact::DD qt, qd, dd2, dt;
-    for (int k = 0; k < 3; ++k) {
-        qt = qt + e.w[k] * e.dp[k];
-        qd = qd + e.w[k] * e.d[k];
-        dd2 = dd2 + e.d[k] * e.d[k];
-        dt = dt + e.d[k] * e.dp[k];
-    }
-    const exact::DD num = qt * dd2 - qd * dt;
+    const exact::DD num = plane_offset_numerator(e, slope_of(e).dt);
     const double v = num.hi + num.lo;
     return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
 }
@@ -387,17 +384,24 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
 // u in [0, L] (L = kSweepModelWidth) s = z + W / z' runs monotonically (z' has no root there)
 // from the end disc's crossing (end_disc_offset, exact) to its value at L, of which the end
 // disc's chord part is in the solid; beyond L the pieces of N resolve the rest.
+// add_end_sweep's first test, on the frame's values: |z'| at end `end` of the segment and the
+// bound it must stay within for z' to vanish within kSweepModelWidth beyond that end (twice
+// kSweepModelWidth of |z''|, in the range's local t, plus the rounding).
+struct EndSlope {
+    double zp, bound;
+};
+inline EndSlope end_slope(const SubRange& sr, const Polys& p, int end) {
+    const double te = end == 0 ? 0.0 : 1.0, width = sr.b - sr.a;
+    const double zpp = p.zp.derivative()(te);
+    return {std::fabs(p.zp(te)), 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp};
+}
+
 template <int Cap>
 void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return;
-    // First the frame's own values, which the usual ray fails by far: z' at the end within twice
-    // kSweepModelWidth of |z''| (in the range's local t) and the rounding.
-    {
-        const double te = end == 0 ? 0.0 : 1.0, width = sr.b - sr.a;
-        const double zpp = p.zp.derivative()(te);
-        if (!(std::fabs(p.zp(te)) <= 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp)) return;
-    }
+    // First the frame's own values, which the usual ray fails by far (end_slope).
+    if (const EndSlope es = end_slope(sr, p, end); !(es.zp <= es.bound)) return;
     const WorldSlope ws = world_slope(l, end == 0 ? 0.0 : 1.0);
     if (!ws.resolved) return;  // parallel to the end disc: the chord rules' case
     const double du = -ws.zp() / world_curvature_slope(l, end);  // z' = 0 at u = end + du (first order)
@@ -452,12 +456,11 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
     const double n_end[2] = {N.c[0], N.c[10]};
     for (int e = 0; e < 2; ++e) {
         if (!(n_end[e] > clear || (seg_end[e] && n_end[e] < -clear))) return false;  // NaN: general
-        // z' vanishing within kSweepModelWidth beyond the segment's end: add_end_sweep's test, on
-        // the frame's values, declines to the general solve that runs it.
+        // z' vanishing within kSweepModelWidth beyond the segment's end (add_end_sweep's test)
+        // declines to the general solve that runs it.
         if (seg_end[e]) {
-            const double te = e, zpp = p.zp.derivative()(te);
-            if (!(std::fabs(p.zp(te)) > 2.0 * knobs::kSweepModelWidth / (sr.b - sr.a) * std::fabs(zpp) + p.noise_zp))
-                return false;
+            const EndSlope es = end_slope(sr, p, e);
+            if (!(es.zp > es.bound)) return false;
         }
     }
     const bool cut[2] = {n_end[0] < 0.0, n_end[1] < 0.0};  // the ray crosses end disc e's plane inside it

@@ -367,6 +367,7 @@ using Ranges = SmallVec<SubRange, (1 << knobs::kMaxRangeSplits)>;
 // the frame's magnitudes, which the slack (64 ulps of them) covers. t_limit = inf (or NaN) keeps
 // every range.
 inline bool range_after(const SubRange& r, const RayFrame& f, double t_limit) {
+    if (!(t_limit < kInfinity)) return false;  // no limit (all crossings, merges): nothing to test
     const double s_lim = t_limit * f.dlen - f.s0;
     const double zmin = r.l.z.min_coeff(), rmax = r.l.r.max_coeff();
     const double slack = 64.0 * DBL_EPSILON * (std::fabs(t_limit * f.dlen) + std::fabs(f.s0) + r.l.z.max_abs_coeff() + std::fabs(rmax));
