@@ -25,8 +25,8 @@
 // Storage: the segments exactly as given: in float (64 bytes each) when every value is a float
 // exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
 // control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
-// the whole exactness budget), the strand index per segment, 112 bytes per strand (with its end
-// segments' capsules), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised child boxes) over
+// the whole exactness budget), the strand index per segment, 48 bytes per strand (80 with open
+// caps: the balls about its two end points), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised child boxes) over
 // one or two references per segment (its halves, when that tightens the boxes), each reference a
 // 32-byte capsule in leaf order (float chord ends, reach, segment index) that rejects most
 // segments before the solver. straight.hair: 163 bytes per segment.
@@ -86,6 +86,14 @@ inline constexpr float kSplitAreaRatio = 0.7f;
 // Segments remembered per ray so that both references of one are solved once: the two halves'
 // leaves are usually met close together.
 inline constexpr int kRecentSegments = 16;
+// An open strand end is crossed only through its face, the disc of radius r at the end point
+// (whatever plane the solver gives it: a fanned or tangent-less end still has its discs within r
+// of the point), so a ray that misses the ball about the end point cannot cross it. The ball is
+// grown by this fraction of the end segment's size (largest radius plus extent): ~1e7 times the
+// solver's rounding in placing a crossing on the face or beside it, and 10 times the 1e-4 r
+// within which a crossing is judged. A ray through the rest of the end segment (its capsule,
+// most of a short strand) then keeps the strand simple.
+inline constexpr double kOpenEndFaceMargin = 0x1p-10;
 }  // namespace scene_knobs
 
 enum class Solid : std::uint8_t { round, disc };
@@ -246,8 +254,8 @@ public:
                 }
             }
         });
-        // Only an open strand end asks for its end segment's capsule (classify, witness_safe).
-        if (!all_closed()) end_capsules_.resize(2 * strands_.size());
+        // Only an open strand end asks for the ball about its end point (classify, witness_safe).
+        if (!all_closed()) end_balls_.resize(2 * strands_.size());
         parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t s = a; s < b; ++s) {
                 Strand& st = strands_[s];
@@ -257,13 +265,9 @@ public:
                     rmax = std::max(rmax, segs_[i].max_radius());
                 }
                 st.rmax = rmax;
-                // A segment with one reference already has its whole capsule there.
-                auto whole = [&](std::uint32_t i) {
-                    return first_ref[i + 1] - first_ref[i] == 1 ? ref_caps[first_ref[i]] : capsule_of(segs_[i], i);
-                };
-                if (!end_capsules_.empty()) {
-                    end_capsules_[2 * s] = whole(st.begin);
-                    end_capsules_[2 * s + 1] = whole(st.end - 1);
+                if (!end_balls_.empty()) {
+                    end_balls_[2 * s] = end_face_ball(segs_[st.begin], 0);
+                    end_balls_[2 * s + 1] = end_face_ball(segs_[st.end - 1], 1);
                 }
             }
         });
@@ -413,7 +417,7 @@ public:
     std::size_t memory_bytes() const {
         return segs_.memory_bytes() + slots_.capacity() * sizeof(Capsule) +
                strand_of_.capacity() * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
-               end_capsules_.capacity() * sizeof(Capsule) +
+               end_balls_.capacity() * sizeof(EndBall) +
                bvh_.memory_bytes();
     }
 
@@ -427,6 +431,12 @@ private:
         std::uint32_t segment;
     };
     static_assert(sizeof(Capsule) == 32);
+    // A ball about an open strand end point (end_face_ball): centre in float and reach.
+    struct EndBall {
+        float c[3];
+        float reach;
+    };
+    static_assert(sizeof(EndBall) == 16);
 
     struct Strand {
         std::uint32_t begin = 0, end = 0;  // its segments [begin, end)
@@ -567,6 +577,31 @@ private:
         c.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON) * mag);
         c.segment = index;
         return c;
+    }
+
+    // The ball about end point e of a segment (0: P0, 1: P3) that holds that end's face with the
+    // margin of kOpenEndFaceMargin, grown by the float rounding of its centre as capsule_of grows
+    // its reach.
+    static EndBall end_face_ball(const Segment& s, int e) {
+        const Vec3 c = s.p[e == 0 ? 0 : 3];
+        double mag = 0.0, extent = 0.0;
+        for (const Vec3& p : s.p) {
+            mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+            extent = std::max(extent, length(p - c));
+        }
+        const double rmax = std::max(0.0, s.max_radius());
+        const double r = std::max(0.0, s.r[e == 0 ? 0 : 3]) + scene_knobs::kOpenEndFaceMargin * (rmax + extent);
+        EndBall b;
+        for (int k = 0; k < 3; ++k) b.c[k] = static_cast<float>(c[k]);
+        b.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON) * mag);
+        return b;
+    }
+    // Whether the ray may meet strand st's open end e (its face) for t in [t0, t1]: the end ball
+    // as a capsule of zero length.
+    bool open_end_may_hit(std::uint32_t st, int e, const Ctx& c, double t0, double t1) const {
+        const EndBall& b = end_balls_[2 * st + e];
+        const Capsule cap{{b.c[0], b.c[1], b.c[2]}, b.reach, {b.c[0], b.c[1], b.c[2]}, 0};
+        return capsule_may_hit(cap, c, t0, t1);
     }
 
     // Quick reject: the ray's line stays farther than the reach from the chord, or the capsule
@@ -787,7 +822,7 @@ private:
     //
     // Let t0 = start_of(ray) for a strand S. S needs no merge when the ray is not inside S at t0
     // (no interval of S comes within a few gaps of t0) and every crossing in range is reportable
-    // (closed caps, or the ray misses S's open end segments): then S's first crossing is the
+    // (closed caps, or the ray misses the balls about S's open ends): then S's first crossing is the
     // smallest entry >= t0 over its segments, which no other interval of S can cover (a covering
     // interval would enter earlier, at or after t0, or hold t0). Such a strand contributes each
     // segment's entries as they are met. Any other strand is merged in full the first time it is
@@ -865,7 +900,7 @@ private:
                         if (!iv.lo.reportable || !iv.hi.reportable) return StrandState::resolved;
                     continue;
                 }
-                if (capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return StrandState::resolved;
+                if (open_end_may_hit(st, end, c, sw.t0 - sw.w, t1)) return StrandState::resolved;
             }
         }
         for (const Interval& iv : sv)
@@ -893,19 +928,17 @@ private:
 
     // For an any-hit ray with open caps: whether strand st can be decided by witnesses. The ray
     // starts outside the strand (its box misses the start window) and cannot come near an open
-    // strand end within [start, tmax] (the end segments' capsules miss it), so it can only get
-    // into the strand through the wall: any point of [start, tmax] inside a segment's solid
-    // (closed at inner joints) was reached by crossing the surface at or after start, and
-    // without such a point no segment of the strand is met at all.
-    bool witness_safe(std::uint32_t st, std::uint32_t i, const Ray& ray, const Ctx& c, double tmax) const {
+    // strand end's face within [start, tmax] (the balls about the end points miss it; this holds
+    // for the end segments themselves too), so it can only get into the strand through the wall:
+    // any point of [start, tmax] inside a segment's solid (closed at inner joints) was reached by
+    // crossing the surface at or after start, and without such a point no segment of the strand
+    // is met at all.
+    bool witness_safe(std::uint32_t st, const Ray& ray, const Ctx& c, double tmax) const {
         const Strand& S = strands_[st];
         const StartWindow sw = start_window(st, ray, c);
         const double t1 = tmax + 4.0 * gap_of(st, c)(tmax);
-        for (int end = 0; end < 2; ++end) {
-            if (has_cap(caps_, end)) continue;
-            const std::uint32_t j = end == 0 ? S.begin : S.end - 1;
-            if (j == i || capsule_may_hit(end_capsules_[2 * st + end], c, sw.t0 - sw.w, t1)) return false;
-        }
+        for (int end = 0; end < 2; ++end)
+            if (!has_cap(caps_, end) && open_end_may_hit(st, end, c, sw.t0 - sw.w, t1)) return false;
         double tn;
         return !slab_hit(S.box, c.rb, sw.t0 - sw.w, sw.t0 + sw.w, tn);
     }
@@ -956,7 +989,7 @@ private:
             if (state && *state == StrandState::resolved) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
             if (stop_at_any) {
-                if (!state && witness_safe(st, i, ray, c, tmax)) state = cache.insert(st, StrandState::witness);
+                if (!state && witness_safe(st, ray, c, tmax)) state = cache.insert(st, StrandState::witness);
                 if (state && *state == StrandState::witness) {
                     best.found = segment_any_hit(i, ray, c);
                     return !best.found;
@@ -1010,10 +1043,10 @@ private:
     std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
     std::vector<std::uint32_t> strand_of_;
     std::vector<Strand> strands_;
-    // The capsules of each strand's first and last segments (2 per strand), kept only where a cap
-    // is open: whether a ray may meet an end segment (and so enter through an open end) is asked
-    // once per strand and ray.
-    std::vector<Capsule> end_capsules_;
+    // The balls about each strand's first and last points (2 per strand, end_face_ball), kept only
+    // where a cap is open: whether a ray may cross an open end's face (and so enter the strand
+    // without crossing its surface) is asked once per strand and ray.
+    std::vector<EndBall> end_balls_;
     Bvh bvh_;
     Solid solid_;
     Caps caps_;
