@@ -468,12 +468,14 @@ private:
         double dlen;         // |d|
         double inv_dlen;     // 1 / |d|
         double gap_origin;   // the origin's term of the joint gap (Gap::origin)
+        double capsule_slack;  // the origin's part of capsule_may_hit's rounding slack
         explicit Ctx(const Ray& r) : rb(r), frame(make_frame(r)), o(r.o) {
             dlen = frame.dlen;  // scaled_length(d)
             e = frame.e3;       // unit_direction(d)
             inv_dlen = 1.0 / dlen;
             const double omax = std::max({std::fabs(r.o.x), std::fabs(r.o.y), std::fabs(r.o.z)});
             gap_origin = scene_knobs::kJointGapUlps * DBL_EPSILON * omax * inv_dlen;
+            capsule_slack = kCapsuleSlackUlps * DBL_EPSILON * omax;
         }
     };
 
@@ -559,6 +561,16 @@ private:
         return {a, b};
     }
 
+    // capsule_may_hit's distances carry a few roundings of the largest |P - o| component; this
+    // many ulps of it cover them (the test's slack, as it was when computed per test).
+    static constexpr double kCapsuleSlackUlps = 16.0;
+    // What a reach adds to the radii it holds, for a segment whose largest |coordinate| is mag:
+    // the float rounding of the capsule's ends (2^-24 mag each), the double rounding of the
+    // reach's own sum, and the capsule's part of capsule_may_hit's slack (the ends' coordinates
+    // are within 2^-24 of mag; the origin's part is Ctx::capsule_slack).
+    static double reach_slack(double mag) {
+        return (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON + kCapsuleSlackUlps * DBL_EPSILON * (1.0 + 0x1p-20)) * mag;
+    }
     static Capsule capsule_of(const Segment& s, std::uint32_t index) {
         const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
         const double l2 = dot(ab, ab);
@@ -574,7 +586,7 @@ private:
             c.p0[k] = static_cast<float>(s.p[0][k]);
             c.p3[k] = static_cast<float>(s.p[3][k]);
         }
-        c.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON) * mag);
+        c.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + reach_slack(mag));
         c.segment = index;
         return c;
     }
@@ -593,7 +605,7 @@ private:
         const double r = std::max(0.0, s.r[e == 0 ? 0 : 3]) + scene_knobs::kOpenEndFaceMargin * (rmax + extent);
         EndBall b;
         for (int k = 0; k < 3; ++k) b.c[k] = static_cast<float>(c[k]);
-        b.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON) * mag);
+        b.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + reach_slack(mag));
         return b;
     }
     // Whether the ray may meet strand st's open end e (its face) for t in [t0, t1]: the end ball
@@ -628,9 +640,9 @@ private:
         const double l2 = dot(ab, ab);
         const double u = l2 > 0.0 ? std::clamp(-dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
         const Vec3 q = ap + u * ab;
-        const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(b.x), std::fabs(b.y),
-                                     std::fabs(b.z)});
-        const double lim = static_cast<double>(s.reach) + 16.0 * DBL_EPSILON * mag;
+        // The slack: kCapsuleSlackUlps ulps of the largest |P - o| component, which is at most the
+        // capsule's own coordinates' (in its reach, reach_slack) plus the origin's (per ray).
+        const double lim = static_cast<double>(s.reach) + c.capsule_slack;
         const double s0 = t0 * c.dlen;
         near = std::min(ae, be) - lim;
         // Negated: a NaN (invalid ray) does not reject, the solver then finds nothing.
