@@ -29,7 +29,7 @@
 // caps: the balls about its two end points), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised child boxes) over
 // one or two references per segment (its halves, when that tightens the boxes), each reference a
 // 32-byte capsule in leaf order (float chord ends, reach, segment index) that rejects most
-// segments before the solver. straight.hair: 163 bytes per segment.
+// segments before the solver. straight.hair: 161 bytes per segment with open caps.
 #pragma once
 
 #include <algorithm>
