@@ -179,6 +179,14 @@ inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d
     const double zp = p.zp(u), w = p.W(u);
     if (!(std::fabs(zp) < knobs::kPlaneClipSlope * across) || zp == 0.0 || w == 0.0 || !(d > 0.0))
         return s_at(l, p, u, d, inward);  // negated: NaN takes the disc's formula
+    // ... where the ray is near the plane of disc u itself: |z'| small against p'(u)'s own
+    // sideways part, not only against the range's largest. Next to a stationary point of p (p' =
+    // 0 to second order, P0 == P2 and P1 == P3), z' and W vanish together and N with their
+    // squares, so N's roots there are a noise cluster whose edge is no rim point; W / z' is then
+    // the ray's point in disc u, well inside it, and the chord end a point of ball u that the
+    // disc does not reach (an entry invented 1.7 tol early).
+    const double xp = l.x.derivative()(u), yp = l.y.derivative()(u);
+    if (!(zp * zp < knobs::kPlaneClipSlope * knobs::kPlaneClipSlope * (xp * xp + yp * yp))) return s_at(l, p, u, d, inward);
     const double sq = std::sqrt(d);
     return l.z(u) + ((w > 0.0) == (zp > 0.0) ? sq : -sq);
 }

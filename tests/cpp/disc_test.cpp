@@ -276,3 +276,54 @@ TEST(DiscSweep, FoldCandidatesBelowTheSlopeRoundingAreCheckedOnTheWorldSegment) 
         EXPECT_FALSE(all[1].entering);
     }
 }
+
+// P0 == P2 and P1 == P3: p' = 3 (P1 - P0) (1 - 2u)^2 vanishes to second order at u = 1/2 (the
+// curve stops there and goes on the same way). The disc of u = 1/2 has no tangent and is read as
+// the whole ball, which holds the nearly equal discs next to it; along these rays the solid is that
+// ball's chord (the reference's ball reading). N carries (1 - 2u)^4, so next to u = 1/2 it lies
+// within its noise: the edges of that cluster once took the chord ends of the balls there (rim
+// points of discs the ray does not reach) and entered 1.7 tol before the ball.
+TEST(DiscStationaryPoint, TheRayMeetsTheBallOfTheStationaryPointNotTheBallsBesideIt) {
+    struct Case {
+        Segment s;
+        Ray ray;
+    };
+    const Case cases[] = {
+        {{{Vec3{0.0, 0.0, 0.49999999999999994}, Vec3{-0.2717910532681724, 0.0, 0.125}, Vec3{0.0, 0.0, 0.49999999999999994},
+           Vec3{-0.2717910532681724, 0.0, 0.125}},
+          {1.2089063888948064, 0.6947046836119652, 1.3893954731302582, 1.59782077230752}},
+         Ray{{-0.1665066766766769, 1.4014074752593564, 1.5736450883126298}, {0.0, -0.27093362454851794, -0.2519820848572428}}},
+        {{{Vec3{0.1777874996302452, -0.34808557366160287, -0.30332625954020237},
+           Vec3{0.3229967087397889, -0.4586573135783334, 0.275},
+           Vec3{0.1777874996302452, -0.34808557366160287, -0.30332625954020237},
+           Vec3{0.3229967087397889, -0.4586573135783334, 0.275}},
+          {1.735767684532048, 2.0142257736898146, 1.0378062549202125, 1.352030246643446}},
+         Ray{{-0.43978368689625214, 0.1843462416274606, -0.30332452456489367}, {0.7573839920298283, -0.6529697455602065, 0.0}}},
+    };
+    for (const Case& k : cases) {
+        // Ball u = 1/2: centre (P0 + P1) / 2, radius (r0 + 3 r1 + 3 r2 + r3) / 8; its chord on the ray.
+        const Vec3 c = 0.5 * (k.s.p[0] + k.s.p[1]);
+        const double r = (k.s.r[0] + 3.0 * k.s.r[1] + 3.0 * k.s.r[2] + k.s.r[3]) / 8.0;
+        const Vec3 q = k.ray.o - c;
+        const double a = dot(k.ray.d, k.ray.d), b = dot(q, k.ray.d), cc = dot(q, q) - r * r;
+        const double h = std::sqrt(b * b - a * cc);
+        const double t0 = (-b - h) / a, t1 = (-b + h) / a;
+        for (const Caps caps : {Caps::closed, Caps::open}) {
+            const Crossings all = disc::all_crossings(k.s, k.ray, caps);
+            const auto hit = disc::first_hit(k.s, k.ray, caps);
+            ASSERT_TRUE(hit);
+            if (t0 >= 0.0) {  // the ray starts outside the ball: in and out through it
+                ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+                EXPECT_NEAR(all[0].t, t0, 1e-9);
+                EXPECT_NEAR(all[1].t, t1, 1e-9);
+                EXPECT_NEAR(hit->t, t0, 1e-9);
+                EXPECT_TRUE(hit->entering);
+            } else {  // it starts inside: the far end only
+                ASSERT_EQ(all.size(), 1) << static_cast<int>(caps);
+                EXPECT_NEAR(all[0].t, t1, 1e-9);
+                EXPECT_NEAR(hit->t, t1, 1e-9);
+                EXPECT_FALSE(hit->entering);
+            }
+        }
+    }
+}

@@ -769,6 +769,35 @@ REGRESSIONS = {
          [-0.06779271140828047, -0.3160342338657194, 0.30266187410691847, 0.46558906231223096],
          [0.0, -0.11844778394724653, 0.0, 0.7449424996995696]],
         [-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323, 0.0, 1.0, 2.59181779218284e-12, 0.0, INF]),
+    # The thick symmetric family (P0 == P2 and P1 == P3: p' = 3 (P1 - P0) (1 - 2u)^2, a stop at
+    # u = 1/2), found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the fourth (the
+    # first two) and sixth sessions, known failures until the seventh: N carries (1 - 2u)^4, so
+    # around u = 1/2 it lies within its noise over ~2e-4 of u, and at that cluster's edges the rim
+    # formula took the chord end of ball u (the ray within 14 degrees of the disc planes, judged
+    # against the range's largest sideways slope, where p'(u) itself is ~1e-7 of it): a ball the
+    # discs there do not reach: it entered before the ball of u = 1/2 (which the solid holds in the
+    # ball reading), or exited after it. s_at_rim now judges the slope against p'(u) itself, and
+    # W / z' (the ray's point in disc u, well inside it) stands.
+    # Was: [2.03609, 8.15299], where the ball reading's chord is [2.03655, 8.15299].
+    "symmetric_thick_wide_interval": (
+        [[0.0, 0.0, 0.49999999999999994, 1.2089063888948064], [-0.2717910532681724, 0.0, 0.125, 0.6947046836119652],
+         [0.0, 0.0, 0.49999999999999994, 1.3893954731302582], [-0.2717910532681724, 0.0, 0.125, 1.59782077230752]],
+        [-0.1665066766766769, 1.4014074752593564, 1.5736450883126298, 0.0, 0.0, -0.27093362454851794,
+         -0.2519820848572428, INF]),
+    # Was: only an exit at 2.40967 (ball reading: the ray starts inside and leaves at 2.40940).
+    "symmetric_thick_exit_only": (
+        [[0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.735767684532048],
+         [0.3229967087397889, -0.4586573135783334, 0.275, 2.0142257736898146],
+         [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
+         [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
+        [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
+    # Was: an exit at 0.0022211, 2.5 tol after the ball reading's 0.0022204 (|d| = 1000).
+    "thick_symmetric_fast_ray": (
+        [[0.0, 0.5, 0.0, 2.9214413891558357],
+         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 2.494072986946171],
+         [0.0, 0.5, 0.0, 0.8115114969877323],
+         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 0.834209367737926]],
+        [-0.8295126383841317, 0.4099005716720247, 0.23297620123752344, 0.0, 680.5271338733633, -732.7026755494884, 5.441443257657373, INF]),
 }
 
 
@@ -852,36 +881,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
          [0.0, 0.0, 1.0, 0.19456595213061195]],
         [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
-    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
-    # P2, P1 == P3, radii above the length, as symmetric_thick_exit_only below): the library
-    # reports [2.03609, 8.15299], the exact interval is [3.78188, 6.05183] (limit reading) or
-    # starts at 2.03655 (ball reading).
-    "symmetric_thick_wide_interval": (
-        [[0.0, 0.0, 0.49999999999999994, 1.2089063888948064], [-0.2717910532681724, 0.0, 0.125, 0.6947046836119652],
-         [0.0, 0.0, 0.49999999999999994, 1.3893954731302582], [-0.2717910532681724, 0.0, 0.125, 1.59782077230752]],
-        [-0.1665066766766769, 1.4014074752593564, 1.5736450883126298, 0.0, 0.0, -0.27093362454851794,
-         -0.2519820848572428, INF]),
-    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples (P0 == P2 and P1 == P3, radii
-    # larger than the segment): the library reports only an exit at 2.40967 though the ray starts
-    # outside; the exact intervals are [0.81539, 2.16706] (limit reading) or [-0.59642, 2.40940]
-    # (ball reading). Failed the same way at the start of the session.
-    "symmetric_thick_exit_only": (
-        [[0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.735767684532048],
-         [0.3229967087397889, -0.4586573135783334, 0.275, 2.0142257736898146],
-         [0.1777874996302452, -0.34808557366160287, -0.30332625954020237, 1.0378062549202125],
-         [0.3229967087397889, -0.4586573135783334, 0.275, 1.352030246643446]],
-        [-0.43978368689625214, 0.1843462416274606, -0.30332452456489367, 0.0, 0.7573839920298283, -0.6529697455602065, 0.0, INF]),
-    # found by strategy "thick" with HAIRLINE_RANDOM and 1000 examples in the sixth session (P0 ==
-    # P2 and P1 == P3, radii 2.9 to 0.8 over a segment of ~0.6, a fast ray: |d| = 1000): the
-    # library exits at 0.0022211 (disc, either cap), the exact disc solid ends at 0.0012961
-    # (limit reading) or 0.0022204 (ball reading, 2.5 tol off); the thick symmetric family above.
-    # Fails the same on the session's starting code.
-    "thick_symmetric_fast_ray": (
-        [[0.0, 0.5, 0.0, 2.9214413891558357],
-         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 2.494072986946171],
-         [0.0, 0.5, 0.0, 0.8115114969877323],
-         [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 0.834209367737926]],
-        [-0.8295126383841317, 0.4099005716720247, 0.23297620123752344, 0.0, 680.5271338733633, -732.7026755494884, 5.441443257657373, INF]),
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r0 =
     # r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at one point,
     # t = 0.0061928, next to the tip): round and disc any hit say no; the family of
