@@ -26,10 +26,11 @@
 // exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
 // control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
 // the whole exactness budget), the strand index per segment, 48 bytes per strand (80 with open
-// caps: the balls about its two end points), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised child boxes) over
-// one or two references per segment (its halves, when that tightens the boxes), each reference a
-// 32-byte capsule in leaf order (float chord ends, reach, segment index) that rejects most
-// segments before the solver. straight.hair: 161 bytes per segment with open caps.
+// caps: the balls about its two end points), and the BVH (bvh.hpp: 64-byte 4-wide nodes with
+// quantised child boxes) over one or two references per segment (its halves, when that tightens
+// the boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment
+// index) that rejects most segments before the solver. straight.hair: 161 bytes per segment with
+// open caps.
 #pragma once
 
 #include <algorithm>
@@ -834,8 +835,8 @@ private:
     //
     // Let t0 = start_of(ray) for a strand S. S needs no merge when the ray is not inside S at t0
     // (no interval of S comes within a few gaps of t0) and every crossing in range is reportable
-    // (closed caps, or the ray misses the balls about S's open ends): then S's first crossing is the
-    // smallest entry >= t0 over its segments, which no other interval of S can cover (a covering
+    // (closed caps, or the ray misses the balls about S's open ends): then S's first crossing is
+    // the smallest entry >= t0 over its segments, which no other interval of S can cover (a covering
     // interval would enter earlier, at or after t0, or hold t0). Such a strand contributes each
     // segment's entries as they are met. Any other strand is merged in full the first time it is
     // met ("resolved"), over the segments whose boxes the ray meets in range.
