@@ -901,6 +901,17 @@ KNOWN_FAILURES = {
          [0.0, -0.7843264326009667, -0.7993284039013631, 0.037479689100360876],
          [0.006, 0.0, 1e-12, 0.0]],
         [-2.545311676339586, 1.51945921458014, 0.4266760192483864, 0.0, 0.8504372254465286, -0.5064864048600467, -0.14222533974912888, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r = 0 at P3; the ray passes 2.2e-16 from P3, which exact::on_ray_line rightly does not put on
+    # the line, 61 degrees off the tip's axis): the exact solid is touched at the single point
+    # t = 3.7594962624817585 and round and disc (closed) report nothing. Fails the same on the
+    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
+    "sub_rounding_touch_through_tip_cone": (
+        [[-0.9609131210321764, 0.0, -0.53875554248836, 0.10835526678971363],
+         [0.887842398437376, 0.29765809866253723, 0.0, 0.02],
+         [0.0, -0.37514283145043537, 0.0, 0.22355004976074488],
+         [1.192092896e-07, 0.6392730861585276, 0.0, 0.0]],
+        [1.192092896e-07, 2.478175987016303, 3.2790621020089215, 0.0, 0.0, -0.489135451259595, -0.8722078366542416, INF]),
 }
 
 
