@@ -41,6 +41,13 @@ inline constexpr double kChordPlaneOffset = 1e-7;
 // An end tangent (P1 - P0 or P3 - P2) shorter than this fraction of the segment's other spans is
 // taken for a fanned end, whose disc's own plane (oriented by a few ulps) decides nothing.
 inline constexpr double kFannedEndTangent = 1e-9;
+// A near-cusp: where |p'(u0)| <= this times |p''(u0)| (in u), the curve turns back within a sliver
+// of u: p' ~ p'(u0) + p''(u0) (u - u0) reverses over |u - u0| ~ this, so over w = sqrt(this)
+// (2^-18) either side the discs turn through a half-turn but for 2 * 2^-18 rad, while their
+// centres move by |p''| w^2 / 2 and their radii by |r'| w (< 1.2e-5 of the largest radius): they
+// sweep ball u0 to far within the 1e-4 r tolerance, as the tangent-less disc of an exact cusp is
+// that ball. (A curve folded back on itself within 1e-12 of u: N cannot see the fan's pieces.)
+inline constexpr double kNearCuspRatio = 0x1p-36;
 // The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
 // u on its side: W and z' stay linear there to about this relative error.
 inline constexpr double kSweepModelWidth = 1e-4;
@@ -189,6 +196,20 @@ inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d
     if (!(zp * zp < knobs::kPlaneClipSlope * knobs::kPlaneClipSlope * (xp * xp + yp * yp))) return s_at(l, p, u, d, inward);
     const double sq = std::sqrt(d);
     return l.z(u) + ((w > 0.0) == (zp > 0.0) ? sq : -sq);
+}
+
+// Whether local t0 of the sub-range is a near-cusp of the segment (kNearCuspRatio): |p'| against
+// |p''| in u (p' in local t is (b - a) times p' in u, p'' (b - a)^2 times), and the sweep's width
+// sqrt(kNearCuspRatio) clear of the segment's ends on both sides (an end cuts the turn short).
+inline bool near_cusp(const SubRange& sr, double t0) {
+    const LocalSegment& l = sr.l;
+    const double w = sr.b - sr.a, u0 = sr.u_of(t0);
+    const double half = std::sqrt(knobs::kNearCuspRatio);
+    if (!(u0 >= half && u0 <= 1.0 - half)) return false;
+    const Vec3 d1 = l.tangent(t0);
+    const Vec3 d2{l.x.derivative().derivative()(t0), l.y.derivative().derivative()(t0), l.z.derivative().derivative()(t0)};
+    // Negated: NaN is no cusp.
+    return length(d1) * w <= knobs::kNearCuspRatio * length(d2) && length(d2) > 0.0;
 }
 
 // Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0
@@ -847,6 +868,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
             else
                 detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
+            continue;
+        }
+        // A near-cusp (kNearCuspRatio) well inside the segment: the discs about u0 sweep its
+        // ball, whose chord stands for them.
+        if (detail::near_cusp(sr, t0)) {
+            detail::add_chord(sr, p, t0, kInfinity, out);
             continue;
         }
         // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides

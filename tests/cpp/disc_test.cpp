@@ -327,3 +327,43 @@ TEST(DiscStationaryPoint, TheRayMeetsTheBallOfTheStationaryPointNotTheBallsBesid
         }
     }
 }
+
+// A curve folded back on itself along a line: all control points on the y axis but for x = 1.6e-12
+// at three of them, so p' nearly vanishes where y turns (|p'| ~ 1e-12 |p''|) and the discs there
+// turn through a half-turn within ~1e-12 of u, sweeping the ball about the turning point. A ray
+// along y beside the line passes through both turning points' balls: the solid along it is the
+// union of their chords (N cannot see the fan's pieces; the disc planes y = const alone give only
+// the curve's own y range, which is what the library reported before near-cusps took the ball).
+TEST(DiscNearCusp, TheDiscsAboutATurnBackSweepItsBall) {
+    const double e = 1.567701704167636e-12;
+    const Segment s{{Vec3{e, 0.07704703157779691, 0.0}, Vec3{e, 0.09189647311939345, 0.0}, Vec3{0.0, 0.0, 0.0},
+                     Vec3{e, 0.07704703157779691, 0.0}},
+                    {0.09934344091911004, 0.09084553405012538, 0.09189647311939345, 0.09084553405012538}};
+    const Ray ray{{-0.014800510893646986, -2.247153996515112, 0.001514715920271943}, {0.0, 4.0, 0.0}};
+    // y(u) = sum y_i B_i(u); y'(u) = 3 [a (1-u)^2 + 2 b u (1-u) + c u^2] with a, b, c the control
+    // differences: its two roots are the turning points.
+    const double y[4] = {s.p[0].y, s.p[1].y, s.p[2].y, s.p[3].y};
+    const double a = y[1] - y[0], b = y[2] - y[1], c = y[3] - y[2];
+    const double qa = a - 2.0 * b + c, qb = 2.0 * (b - a), qc = a;  // a (1-u)^2 + 2b u(1-u) + c u^2 in powers of u
+    const double disc = std::sqrt(qb * qb - 4.0 * qa * qc);
+    double t_lo = kInfinity, t_hi = -kInfinity;
+    for (const double u : {(-qb - disc) / (2.0 * qa), (-qb + disc) / (2.0 * qa)}) {
+        ASSERT_TRUE(u > 0.0 && u < 1.0);
+        const double B[4] = {(1 - u) * (1 - u) * (1 - u), 3 * u * (1 - u) * (1 - u), 3 * u * u * (1 - u), u * u * u};
+        Vec3 ctr{0, 0, 0};
+        double r = 0.0;
+        for (int k = 0; k < 4; ++k) ctr = ctr + B[k] * s.p[k], r += B[k] * s.r[k];
+        const Vec3 q = ray.o - ctr;
+        const double A = dot(ray.d, ray.d), Bh = dot(q, ray.d), C = dot(q, q) - r * r;
+        const double h = std::sqrt(Bh * Bh - A * C);
+        t_lo = std::min(t_lo, (-Bh - h) / A);
+        t_hi = std::max(t_hi, (-Bh + h) / A);
+    }
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        EXPECT_NEAR(all[0].t, t_lo, 1e-9);
+        EXPECT_NEAR(all[1].t, t_hi, 1e-9);
+        EXPECT_TRUE(all[0].entering);
+    }
+}

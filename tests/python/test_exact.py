@@ -798,6 +798,19 @@ REGRESSIONS = {
          [0.0, 0.5, 0.0, 0.8115114969877323],
          [-0.28105809199863935, -0.0963262265127306, -0.4732359773289032, 0.834209367737926]],
         [-0.8295126383841317, 0.4099005716720247, 0.23297620123752344, 0.0, 680.5271338733633, -732.7026755494884, 5.441443257657373, INF]),
+    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fourth session, a
+    # known failure until the seventh: the control points lie on the y axis but for x = 1.6e-12 at
+    # three of them (a curve folded back on itself along a line) and the ray runs along y 1.5e-3
+    # above it. Where y turns, p' nearly vanishes (~1e-12 |p''|) and the discs turn through a
+    # half-turn within ~1e-12 of u, sweeping the balls about the two turning points, which N
+    # cannot resolve; the library gave only the disc planes' [0.57326, 0.58146] where the exact
+    # solid is [0.55067, 0.60556]. Near-cusps (kNearCuspRatio) now take that ball's chord.
+    "near_planar_loop_along_its_plane": (
+        [[1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09934344091911004],
+         [1.567701704167636e-12, 0.09189647311939345, 0.0, 0.09084553405012538],
+         [0.0, 0.0, 0.0, 0.09189647311939345],
+         [1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09084553405012538]],
+        [-0.014800510893646986, -2.247153996515112, 0.001514715920271943, 0.0, 0.0, 4.0, 0.0, INF]),
 }
 
 
@@ -805,16 +818,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P0 ==
-    # P3 and P1 within 1.6e-12 of the plane x = 0 of P2, the ray along y 1.5e-3 above that plane):
-    # the library enters at 0.57326, the exact entry is 0.55067 and a later exit at 0.60556 is
-    # missing (disc solid; the same at the start of the session).
-    "near_planar_loop_along_its_plane": (
-        [[1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09934344091911004],
-         [1.567701704167636e-12, 0.09189647311939345, 0.0, 0.09084553405012538],
-         [0.0, 0.0, 0.0, 0.09189647311939345],
-         [1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09084553405012538]],
-        [-0.014800510893646986, -2.247153996515112, 0.001514715920271943, 0.0, 0.0, 4.0, 0.0, INF]),
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fourth session (r = 0
     # at P0; the ray passes 5e-13 from P0 and the curve crosses the ray's line at u = 1e-12, where
     # r = 3e-25): the exact solid touches the ray there (a piece 1e-24 wide in u) and the library
@@ -912,6 +915,17 @@ KNOWN_FAILURES = {
          [0.0, -0.37514283145043537, 0.0, 0.22355004976074488],
          [1.192092896e-07, 0.6392730861585276, 0.0, 0.0]],
         [1.192092896e-07, 2.478175987016303, 3.2790621020089215, 0.0, 0.0, -0.489135451259595, -0.8722078366542416, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r0 = r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at the one
+    # point t = 3.0 next to it, and first and all crossings may report nothing there (a touch),
+    # but round and disc (closed) any hit say no though the shrunk solid is touched too). Fails
+    # the same on the session's starting code; the family of exact_touch_at_cusp_tip above.
+    "exact_touch_at_cusp_tip_any": (
+        [[0.0, 0.03554986024165463, -0.8753759237210019, 0.0],
+         [0.0, 0.4101595437164518, -0.08131762308321133, 0.0],
+         [0.0, -0.8094772258345717, 0.6719421588344154, 0.04398675463589335],
+         [-0.6200955364388577, 0.21899298582236137, 0.27186775523330386, 0.05]],
+        [0.0, -2.9071735592926773, -0.2919559410977053, 0.0, 0.0, 0.980907806511444, -0.19447332754109886, INF]),
 }
 
 
