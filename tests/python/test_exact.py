@@ -926,6 +926,16 @@ KNOWN_FAILURES = {
          [0.0, -0.8094772258345717, 0.6719421588344154, 0.04398675463589335],
          [-0.6200955364388577, 0.21899298582236137, 0.27186775523330386, 0.05]],
         [0.0, -2.9071735592926773, -0.2919559410977053, 0.0, 0.0, 0.980907806511444, -0.19447332754109886, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r0 = r1 = 0 at P0; a slow ray, |d| = 1e-3, touches the exact solid at the one point t =
+    # 5390.599 next to that tip): round and disc (closed) any hit say no though the shrunk solid
+    # is touched too. Fails the same on the session's starting code; the family above.
+    "exact_touch_at_cusp_tip_slow_ray": (
+        [[0.08782368225204196, 0.0, 0.0, 0.0],
+         [0.0, -0.9999999999999999, 0.0, 0.0],
+         [-0.99999, 0.05, 0.0, 5.000000000000001e-07],
+         [0.0, 0.04728610312092685, -0.30120862338250454, 0.05]],
+        [-1.0709652562415526, -5.264576729215299, 0.0, 0.0, 0.00021496477318729988, 0.0009766218030990976, 0.0, INF]),
 }
 
 
