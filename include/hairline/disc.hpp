@@ -208,7 +208,7 @@ inline bool near_cusp(const SubRange& sr, double t0) {
     if (!(u0 >= half && u0 <= 1.0 - half)) return false;
     const Vec3 d1 = l.tangent(t0);
     const Vec3 d2{l.x.derivative().derivative()(t0), l.y.derivative().derivative()(t0), l.z.derivative().derivative()(t0)};
-    // Negated: NaN is no cusp.
+    // Both comparisons are false for NaN: no cusp.
     return length(d1) * w <= knobs::kNearCuspRatio * length(d2) && length(d2) > 0.0;
 }
 
