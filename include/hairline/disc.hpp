@@ -206,10 +206,10 @@ inline bool near_cusp(const SubRange& sr, double t0) {
     const double w = sr.b - sr.a, u0 = sr.u_of(t0);
     const double half = std::sqrt(knobs::kNearCuspRatio);
     if (!(u0 >= half && u0 <= 1.0 - half)) return false;
-    const Vec3 d1 = l.tangent(t0);
-    const Vec3 d2{l.x.derivative().derivative()(t0), l.y.derivative().derivative()(t0), l.z.derivative().derivative()(t0)};
+    const auto jx = l.x.jet(t0), jy = l.y.jet(t0), jz = l.z.jet(t0);
+    const double d1 = length(Vec3{jx.d1, jy.d1, jz.d1}), d2 = length(Vec3{jx.d2, jy.d2, jz.d2});
     // Both comparisons are false for NaN: no cusp.
-    return length(d1) * w <= knobs::kNearCuspRatio * length(d2) && length(d2) > 0.0;
+    return d1 * w <= knobs::kNearCuspRatio * d2 && d2 > 0.0;
 }
 
 // Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0

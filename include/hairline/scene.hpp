@@ -565,12 +565,19 @@ private:
     // capsule_may_hit's distances carry a few roundings of the largest |P - o| component; this
     // many ulps of it cover them (the test's slack, as it was when computed per test).
     static constexpr double kCapsuleSlackUlps = 16.0;
-    // What a reach adds to the radii it holds, for a segment whose largest |coordinate| is mag:
-    // the float rounding of the capsule's ends (2^-24 mag each), the double rounding of the
-    // reach's own sum, and the capsule's part of capsule_may_hit's slack (the ends' coordinates
-    // are within 2^-24 of mag; the origin's part is Ctx::capsule_slack).
-    static double reach_slack(double mag) {
-        return (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON + kCapsuleSlackUlps * DBL_EPSILON * (1.0 + 0x1p-20)) * mag;
+    // The float reach of a capsule or end ball that holds radius r about its float ends, for a
+    // segment whose largest |coordinate| is mag: r grown by the float rounding of the ends (2^-24
+    // mag each), the double rounding of the sum, and the capsule's part of capsule_may_hit's slack
+    // (the ends' coordinates are within 2^-24 of mag; the origin's part is Ctx::capsule_slack).
+    static float reach_holding(double r, double mag) {
+        return float_up(r * (1.0 + 16.0 * DBL_EPSILON) +
+                        (2.0 * 0x1p-24 + 16.0 * DBL_EPSILON + kCapsuleSlackUlps * DBL_EPSILON * (1.0 + 0x1p-20)) * mag);
+    }
+    // The largest |coordinate| of a segment's control points.
+    static double coordinate_magnitude(const Segment& s) {
+        double mag = 0.0;
+        for (const Vec3& p : s.p) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+        return mag;
     }
     static Capsule capsule_of(const Segment& s, std::uint32_t index) {
         const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
@@ -579,34 +586,28 @@ private:
             const double u = l2 > 0.0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
             return length(p - (a + u * ab));
         };
-        double mag = 0.0;
-        for (const Vec3& p : s.p) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
         const double r = bulge(dist(s.p[1]), dist(s.p[2])) + std::max(0.0, s.max_radius());
         Capsule c;
         for (int k = 0; k < 3; ++k) {
             c.p0[k] = static_cast<float>(s.p[0][k]);
             c.p3[k] = static_cast<float>(s.p[3][k]);
         }
-        c.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + reach_slack(mag));
+        c.reach = reach_holding(r, coordinate_magnitude(s));
         c.segment = index;
         return c;
     }
 
     // The ball about end point e of a segment (0: P0, 1: P3) that holds that end's face with the
-    // margin of kOpenEndFaceMargin, grown by the float rounding of its centre as capsule_of grows
-    // its reach.
+    // margin of kOpenEndFaceMargin, its reach grown as a capsule's (reach_holding).
     static EndBall end_face_ball(const Segment& s, int e) {
         const Vec3 c = s.p[e == 0 ? 0 : 3];
-        double mag = 0.0, extent = 0.0;
-        for (const Vec3& p : s.p) {
-            mag = std::max({mag, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-            extent = std::max(extent, length(p - c));
-        }
+        double extent = 0.0;
+        for (const Vec3& p : s.p) extent = std::max(extent, length(p - c));
         const double rmax = std::max(0.0, s.max_radius());
         const double r = std::max(0.0, s.r[e == 0 ? 0 : 3]) + scene_knobs::kOpenEndFaceMargin * (rmax + extent);
         EndBall b;
         for (int k = 0; k < 3; ++k) b.c[k] = static_cast<float>(c[k]);
-        b.reach = float_up(r * (1.0 + 16.0 * DBL_EPSILON) + reach_slack(mag));
+        b.reach = reach_holding(r, coordinate_magnitude(s));
         return b;
     }
     // Whether the ray may meet strand st's open end e (its face) for t in [t0, t1]: the end ball
@@ -642,7 +643,7 @@ private:
         const double u = l2 > 0.0 ? std::clamp(-dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
         const Vec3 q = ap + u * ab;
         // The slack: kCapsuleSlackUlps ulps of the largest |P - o| component, which is at most the
-        // capsule's own coordinates' (in its reach, reach_slack) plus the origin's (per ray).
+        // capsule's own coordinates' (in its reach, reach_holding) plus the origin's (per ray).
         const double lim = static_cast<double>(s.reach) + c.capsule_slack;
         const double s0 = t0 * c.dlen;
         near = std::min(ae, be) - lim;
