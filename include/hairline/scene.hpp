@@ -25,15 +25,18 @@
 // Storage: the segments exactly as given: in float (64 bytes each) when every value is a float
 // exactly, as in hair files, else in double (128 bytes; the solvers work in double, and rounding
 // control points to float would move a strand of radius 0.05 at 60 units by ~1e-4 of its radius,
-// the whole exactness budget), the strand index per segment, 48 bytes per strand (80 with open
-// caps: the balls about its two end points), and the BVH (bvh.hpp: 64-byte 4-wide nodes with
-// quantised child boxes) over one or two references per segment (its halves, when that tightens
-// the boxes), each reference a 32-byte capsule in leaf order (float chord ends, reach, segment
-// index) that rejects most segments before the solver. straight.hair: 161 bytes per segment with
-// open caps.
+// the whole exactness budget), a quarter of a byte per segment for its strand (StrandIndex), 48
+// bytes per strand (with open caps they hold the reaches of the balls about its end points, whose
+// centres are read from the segments), and the BVH (bvh.hpp: 64-byte 4-wide nodes with quantised
+// child boxes) over one or two references per segment (its halves, when that tightens the boxes),
+// each reference a 32-byte capsule in leaf order (float chord ends, reach, segment index) that
+// rejects most segments before the solver. straight.hair: 155 bytes per segment, the fur ball and
+// the head 168, with either solid and either caps.
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <atomic>
 #include <cfloat>
 #include <chrono>
@@ -172,6 +175,15 @@ public:
         }
         return s;
     }
+    // Control point k of segment i rounded to float (exact when the store is in float).
+    std::array<float, 3> point_in_float(std::size_t i, int k) const {
+        if (!d_.empty()) {
+            const Vec3& p = d_[i].p[k];
+            return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+        }
+        const float* v = f_[i].v[k];
+        return {v[0], v[1], v[2]};
+    }
     std::size_t memory_bytes() const { return d_.capacity() * sizeof(Segment) + f_.capacity() * sizeof(FloatSegment); }
 
 private:
@@ -180,6 +192,39 @@ private:
     };
     std::vector<Segment> d_;
     std::vector<FloatSegment> f_;
+};
+
+// Which strand each segment belongs to, in a quarter of a byte per segment instead of four: the
+// strands are consecutive runs of segments, so strand_of(i) is the number of strand starts at or
+// before i, less one. One bit per segment marks the starts, and each word of 64 carries the count
+// of starts before it (a rank directory): a lookup is one 16-byte load, a mask and a popcount.
+class StrandIndex {
+public:
+    // begins: each strand's first segment, increasing, the first 0; n: the number of segments.
+    void build(const std::vector<std::uint32_t>& begins, std::size_t n) {
+        words_.assign((n + 63) / 64, Word{});
+        for (const std::uint32_t b : begins) words_[b >> 6].starts |= std::uint64_t{1} << (b & 63);
+        std::uint32_t before = 0;
+        for (Word& w : words_) {
+            w.before = before;
+            before += static_cast<std::uint32_t>(std::popcount(w.starts));
+        }
+    }
+    std::uint32_t operator()(std::uint32_t i) const {
+        const Word& w = words_[i >> 6];
+        // The starts at bits 0 .. i & 63 of the word (segment 0 always starts one).
+        const std::uint64_t upto = w.starts & (~std::uint64_t{0} >> (63 - (i & 63)));
+        return w.before + static_cast<std::uint32_t>(std::popcount(upto)) - 1;
+    }
+    std::size_t memory_bytes() const { return words_.capacity() * sizeof(Word); }
+
+private:
+    struct Word {
+        std::uint32_t before = 0;  // strand starts in the words before this one
+        std::uint32_t unused = 0;
+        std::uint64_t starts = 0;  // bit k: segment 64 w + k begins a strand
+    };
+    std::vector<Word> words_;
 };
 
 class Scene {
@@ -256,7 +301,7 @@ public:
             }
         });
         // Only an open strand end asks for the ball about its end point (classify, witness_safe).
-        if (!all_closed()) end_balls_.resize(2 * strands_.size());
+        const bool open_ends = !all_closed();
         parallel::for_chunks(strands_.size(), 256, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t s = a; s < b; ++s) {
                 Strand& st = strands_[s];
@@ -265,14 +310,14 @@ public:
                     st.box.grow(boxes[i]);
                     rmax = std::max(rmax, segs_[i].max_radius());
                 }
-                st.rmax = rmax;
-                if (!end_balls_.empty()) {
-                    end_balls_[2 * s] = end_face_ball(segs_[st.begin], 0);
-                    end_balls_[2 * s + 1] = end_face_ball(segs_[st.end - 1], 1);
+                st.rmax = float_up(rmax);
+                if (open_ends) {
+                    st.end_reach[0] = end_face_reach(segs_[st.begin], 0);
+                    st.end_reach[1] = end_face_reach(segs_[st.end - 1], 1);
                 }
             }
         });
-        for (const Strand& st : strands_) rmax_all_ = std::max(rmax_all_, st.rmax);
+        for (const Strand& st : strands_) rmax_all_ = std::max(rmax_all_, static_cast<double>(st.rmax));
         bvh_.build(ref_boxes, threads);
         // The quick-reject capsules in leaf order; they replace the BVH's references.
         slots_.resize(n_refs);
@@ -409,17 +454,15 @@ public:
     Segment segment(std::size_t i) const { return segs_[i]; }
     // Whether the segments are held in float (every value given was a float exactly).
     bool segments_in_float() const { return segs_.is_float(); }
-    std::int32_t strand_id(std::size_t segment) const { return strands_[strand_of_[segment]].id; }
+    std::int32_t strand_id(std::size_t segment) const { return strands_[strand_of(static_cast<std::uint32_t>(segment))].id; }
     // World bounds of everything (float, rounded outward); empty for an empty scene.
     Box3f bounds() const { return bvh_.bounds(); }
     const Bvh& bvh() const { return bvh_; }
     // Bytes held: segments, capsules (in leaf order, with the segment index: the BVH's
-    // references), per-segment strand index, strands, BVH nodes.
+    // references), the segment-to-strand index, strands, BVH nodes.
     std::size_t memory_bytes() const {
-        return segs_.memory_bytes() + slots_.capacity() * sizeof(Capsule) +
-               strand_of_.capacity() * sizeof(std::uint32_t) + strands_.capacity() * sizeof(Strand) +
-               end_balls_.capacity() * sizeof(EndBall) +
-               bvh_.memory_bytes();
+        return segs_.memory_bytes() + slots_.capacity() * sizeof(Capsule) + strand_of_.memory_bytes() +
+               strands_.capacity() * sizeof(Strand) + bvh_.memory_bytes();
     }
 
 private:
@@ -432,19 +475,16 @@ private:
         std::uint32_t segment;
     };
     static_assert(sizeof(Capsule) == 32);
-    // A ball about an open strand end point (end_face_ball): centre in float and reach.
-    struct EndBall {
-        float c[3];
-        float reach;
-    };
-    static_assert(sizeof(EndBall) == 16);
-
     struct Strand {
         std::uint32_t begin = 0, end = 0;  // its segments [begin, end)
         std::int32_t id = 0;               // as given
-        double rmax = 0.0;                 // largest control radius (for the merge gap)
-        Box3f box;                         // union of its segments' boxes
+        float rmax = 0.0f;                 // largest control radius, rounded up (for the merge gap)
+        // With open caps: the reach of the ball about each end point (end_face_reach); its centre
+        // is that control point, read from the segments.
+        float end_reach[2] = {0.0f, 0.0f};
+        Box3f box;  // union of its segments' boxes
     };
+    static_assert(sizeof(Strand) == 48);
 
 
     using SegIntervals = IntervalList<24>;  // one segment: round gives <= 12, disc <= 12 (see the solvers)
@@ -498,7 +538,6 @@ private:
 
     void make_strands(const std::vector<std::int32_t>& ids) {
         const std::size_t n = segs_.size();
-        strand_of_.resize(n);
         std::unordered_set<std::int32_t> ended;
         for (std::size_t i = 0; i < n; ++i) {
             const std::int32_t id = ids.empty() ? static_cast<std::int32_t>(i) : ids[i];
@@ -515,9 +554,11 @@ private:
                 strands_.push_back(s);
             }
             strands_.back().end = static_cast<std::uint32_t>(i + 1);
-            strand_of_[i] = static_cast<std::uint32_t>(strands_.size() - 1);
         }
         strands_.shrink_to_fit();
+        std::vector<std::uint32_t> begins(strands_.size());
+        for (std::size_t s = 0; s < strands_.size(); ++s) begins[s] = strands_[s].begin;
+        strand_of_.build(begins, n);
     }
 
     // A capsule around the chord P0 P3 that holds both solids. With P1', P2' the points of the
@@ -597,24 +638,23 @@ private:
         return c;
     }
 
-    // The ball about end point e of a segment (0: P0, 1: P3) that holds that end's face with the
-    // margin of kOpenEndFaceMargin, its reach grown as a capsule's (reach_holding).
-    static EndBall end_face_ball(const Segment& s, int e) {
+    // The reach of the ball about end point e of a segment (0: P0, 1: P3), centred on that point
+    // rounded to float, that holds that end's face with the margin of kOpenEndFaceMargin, grown as
+    // a capsule's (reach_holding).
+    static float end_face_reach(const Segment& s, int e) {
         const Vec3 c = s.p[e == 0 ? 0 : 3];
         double extent = 0.0;
         for (const Vec3& p : s.p) extent = std::max(extent, length(p - c));
         const double rmax = std::max(0.0, s.max_radius());
         const double r = std::max(0.0, s.r[e == 0 ? 0 : 3]) + scene_knobs::kOpenEndFaceMargin * (rmax + extent);
-        EndBall b;
-        for (int k = 0; k < 3; ++k) b.c[k] = static_cast<float>(c[k]);
-        b.reach = reach_holding(r, coordinate_magnitude(s));
-        return b;
+        return reach_holding(r, coordinate_magnitude(s));
     }
     // Whether the ray may meet strand st's open end e (its face) for t in [t0, t1]: the end ball
     // as a capsule of zero length.
     bool open_end_may_hit(std::uint32_t st, int e, const Ctx& c, double t0, double t1) const {
-        const EndBall& b = end_balls_[2 * st + e];
-        const Capsule cap{{b.c[0], b.c[1], b.c[2]}, b.reach, {b.c[0], b.c[1], b.c[2]}, 0};
+        const Strand& S = strands_[st];
+        const std::array<float, 3> f = e == 0 ? segs_.point_in_float(S.begin, 0) : segs_.point_in_float(S.end - 1, 3);
+        const Capsule cap{{f[0], f[1], f[2]}, S.end_reach[e], {f[0], f[1], f[2]}, 0};
         return capsule_may_hit(cap, c, t0, t1);
     }
 
@@ -664,9 +704,11 @@ private:
 
     bool all_closed() const { return solid_ == Solid::round || caps_ == Caps::closed; }
 
+    std::uint32_t strand_of(std::uint32_t i) const { return strand_of_(i); }
+
     // The solver's caps for segment i: the strand's caps at strand ends, closed at inner joints.
     Caps segment_caps(std::uint32_t i) const {
-        const Strand& st = strands_[strand_of_[i]];
+        const Strand& st = strands_[strand_of(i)];
         const bool start = i == st.begin ? has_cap(caps_, 0) : true;
         const bool end = i + 1 == st.end ? has_cap(caps_, 1) : true;
         return static_cast<Caps>((start ? 1u : 0u) | (end ? 2u : 0u));
@@ -687,7 +729,7 @@ private:
     // Only for all-closed scenes (inner joints and strand ends all closed): whether some point
     // of [start, tmax] is inside segment i, start skipping the strand's surface at the origin.
     bool segment_any_hit(std::uint32_t i, Ray ray, const Ctx& c) const {
-        ray.tmin = start_of(ray, gap_of(strand_of_[i], c));
+        ray.tmin = start_of(ray, gap_of(strand_of(i), c));
         if (!(ray.tmin <= ray.tmax)) return false;
         const Segment seg = segs_[i];
         return solid_ == Solid::round ? round::any_hit(seg, ray, c.frame) : disc::any_hit(seg, ray, c.frame, Caps::closed);
@@ -769,7 +811,7 @@ private:
         SceneHit out;
         out.t = h.t;
         out.segment = b.tag;
-        out.strand = strands_[strand_of_[i]].id;
+        out.strand = strands_[strand_of(i)].id;
         out.u = h.u;
         out.v = h.v;
         out.normal = h.normal;
@@ -785,9 +827,9 @@ private:
         SegIntervals sv;
         std::size_t k = 0;
         while (k < s.ids.size()) {
-            const std::uint32_t st = strand_of_[s.ids[k]];
+            const std::uint32_t st = strand_of(s.ids[k]);
             s.iv.clear();
-            for (; k < s.ids.size() && strand_of_[s.ids[k]] == st; ++k) {
+            for (; k < s.ids.size() && strand_of(s.ids[k]) == st; ++k) {
                 seg_intervals(s.ids[k], ray, c, sv);
                 s.iv.insert(s.iv.end(), sv.begin(), sv.end());
             }
@@ -998,7 +1040,7 @@ private:
             double near;
             if (!capsule_may_hit(slots_[k], c, t_back, tmax, near)) return true;
             const std::uint32_t i = slots_[k].segment;
-            const std::uint32_t st = strand_of_[i];
+            const std::uint32_t st = strand_of(i);
             StrandState* state = cache.find(st);
             if (state && *state == StrandState::resolved) return true;
             if (!seen.insert(i)) return true;  // solved already through its other half
@@ -1055,12 +1097,11 @@ private:
 
     SegmentStore segs_;
     std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
-    std::vector<std::uint32_t> strand_of_;
+    StrandIndex strand_of_;
     std::vector<Strand> strands_;
     // The balls about each strand's first and last points (2 per strand, end_face_ball), kept only
     // where a cap is open: whether a ray may cross an open end's face (and so enter the strand
     // without crossing its surface) is asked once per strand and ray.
-    std::vector<EndBall> end_balls_;
     Bvh bvh_;
     Solid solid_;
     Caps caps_;

@@ -86,6 +86,31 @@ TEST(SceneStorage, FloatValuesAreKeptInFloatExactly) {
     EXPECT_GT(hits, 20);
 }
 
+// The segment-to-strand index against the runs it was built from: runs of 1 to 150 segments (so
+// words with no start, one, and many), ending on and off a word boundary.
+TEST(SceneStorage, StrandIndexMatchesTheRuns) {
+    std::mt19937_64 rng(11);
+    for (int trial = 0; trial < 40; ++trial) {
+        std::uniform_int_distribution<int> len(1, trial % 2 ? 3 : 150);
+        std::vector<std::uint32_t> begins, expected;
+        const std::size_t n = 64 * (1 + trial % 5) + (trial % 3 == 0 ? 0 : 1 + trial);
+        while (expected.size() < n) {
+            begins.push_back(static_cast<std::uint32_t>(expected.size()));
+            for (int k = len(rng); k > 0 && expected.size() < n; --k)
+                expected.push_back(static_cast<std::uint32_t>(begins.size() - 1));
+        }
+        StrandIndex index;
+        index.build(begins, n);
+        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(index(static_cast<std::uint32_t>(i)), expected[i]) << "trial " << trial << " segment " << i;
+        EXPECT_EQ(index.memory_bytes(), (n + 63) / 64 * 16);
+    }
+    // Through the scene: strand ids as given, per segment.
+    std::vector<std::int32_t> ids;
+    const std::vector<Segment> segs = float_strands(rng, 40, ids);  // 160 segments, 4 per strand
+    const Scene sc(segs, ids, Solid::disc, Caps::open);
+    for (std::size_t i = 0; i < segs.size(); ++i) EXPECT_EQ(sc.strand_id(i), ids[i]) << "segment " << i;
+}
+
 TEST(SceneStorage, WhatCountsAsAFloat) {
     EXPECT_TRUE(SegmentStore::fits(0.0));
     EXPECT_TRUE(SegmentStore::fits(-0.0));
