@@ -866,6 +866,15 @@ private:
         std::vector<BinNode, DefaultInitAllocator<BinNode>> nodes;
         std::atomic<std::uint32_t> next{0};
         int threads = 0;
+        // A subtree built by one task takes its nodes from a block it reserves at its root (one
+        // atomic add instead of one per node: on two threads the shared counter's cache line
+        // moving between cores for every node cost a fifth of the build). A binary tree over m
+        // primitives has at most 2m - 1 nodes, so the block holds 2m - 2 below the root and the
+        // total stays within the 2n - 1 reserved; a block's unused tail is marked kHole.
+        struct Block {
+            std::uint32_t next, end;
+        };
+        static constexpr std::uint32_t kHole = 0xFFFFFFFFu;  // BinNode::index of an unused node
 
         explicit Builder(BvhOptions o) : opt(o) {}
 
@@ -983,8 +992,16 @@ private:
         }
 
         void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Box3f& box, const Box3f& cbox,
-                   int depth) {
+                   int depth, Block* block = nullptr) {
             const std::uint32_t n = end - begin;
+            if (!block && n < bvh_knobs::kParallelBuildMin) {
+                // This subtree is one task's: its nodes come from one block.
+                Block own{0, 0};
+                if (n > 1) own.next = next.fetch_add(2 * n - 2), own.end = own.next + 2 * n - 2;
+                build(node, begin, end, box, cbox, depth, &own);
+                for (std::uint32_t i = own.next; i < own.end; ++i) nodes[i].index = kHole, nodes[i].count = 0;
+                return;
+            }
             // Deep down (see kMedianDepth) the SAH gives way to halving by order, which ends
             // within 32 more levels with leaves of at most max_leaf_size.
             const bool deep = depth >= opt.median_depth;
@@ -1088,14 +1105,21 @@ private:
                     (i < mid ? lc : rc).grow(prims[i].c);
                 }
             }
-            const std::uint32_t child = next.fetch_add(2);
+            std::uint32_t child;
+            if (block) child = block->next, block->next += 2;
+            else child = next.fetch_add(2);
             BinNode& nd = nodes[node];
             std::copy(box.lo, box.lo + 3, nd.lo);
             std::copy(box.hi, box.hi + 3, nd.hi);
             nd.index = child;
             nd.count = 0;
+            if (block) {
+                build(child, begin, mid, lbox, lc, depth + 1, block);
+                build(child + 1, mid, end, rbox, rc, depth + 1, block);
+                return;
+            }
             parallel::invoke(
-                n >= bvh_knobs::kParallelBuildMin, [&] { build(child, begin, mid, lbox, lc, depth + 1); },
+                true, [&] { build(child, begin, mid, lbox, lc, depth + 1); },
                 [&] { build(child + 1, mid, end, rbox, rc, depth + 1); });
         }
     };
@@ -1230,6 +1254,7 @@ private:
         std::vector<std::uint32_t> size(nb);
         for (std::size_t i = nb; i-- > 0;) {
             const BinNode& s = b.nodes[i];
+            if (s.count == 0 && s.index == Builder::kHole) continue;  // no node (a block's unused tail)
             if (s.count > 0) {
                 leaves[i] = 1, size[i] = 1;
             } else {

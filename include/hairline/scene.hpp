@@ -48,7 +48,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -268,17 +267,26 @@ public:
         // boxes than itself (long, diagonal or curved) gets one reference per half; the solver
         // still runs on the whole segment, once per ray.
         std::vector<Box3f> boxes(n), half_boxes(2 * n);  // the halves' boxes, kept for the references
+        std::vector<Capsule> seg_caps(2 * n);              // per segment: its capsule, or its halves'
         std::vector<std::uint32_t> first_ref(n + 1, 0);
         parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t i = a; i < b; ++i) {
                 const Segment seg = segs_[i];
+                const auto index = static_cast<std::uint32_t>(i);
                 boxes[i] = segment_box(seg);
                 const auto [h0, h1] = halves(seg);
                 half_boxes[2 * i] = segment_box(h0);
                 half_boxes[2 * i + 1] = segment_box(h1);
                 const float whole = boxes[i].half_area(),
                             parts = half_boxes[2 * i].half_area() + half_boxes[2 * i + 1].half_area();
-                first_ref[i + 1] = parts < scene_knobs::kSplitAreaRatio * whole ? 2 : 1;
+                const bool split = parts < scene_knobs::kSplitAreaRatio * whole;
+                first_ref[i + 1] = split ? 2 : 1;
+                if (split) {
+                    seg_caps[2 * i] = capsule_of(h0, index);
+                    seg_caps[2 * i + 1] = capsule_of(h1, index);
+                } else {
+                    seg_caps[2 * i] = capsule_of(seg, index);
+                }
             }
         });
         for (std::size_t i = 0; i < n; ++i) first_ref[i + 1] += first_ref[i];
@@ -287,16 +295,14 @@ public:
         std::vector<Capsule> ref_caps(n_refs);
         parallel::for_chunks(n, scene_knobs::kBuildGrain, threads, [&](std::size_t a, std::size_t b) {
             for (std::size_t i = a; i < b; ++i) {
-                const std::uint32_t k = first_ref[i], seg = static_cast<std::uint32_t>(i);
+                const std::uint32_t k = first_ref[i];
+                ref_caps[k] = seg_caps[2 * i];
                 if (first_ref[i + 1] - k == 1) {
                     ref_boxes[k] = boxes[i];
-                    ref_caps[k] = capsule_of(segs_[i], seg);
                 } else {
-                    const auto [h0, h1] = halves(segs_[i]);
                     ref_boxes[k] = half_boxes[2 * i];
                     ref_boxes[k + 1] = half_boxes[2 * i + 1];
-                    ref_caps[k] = capsule_of(h0, seg);
-                    ref_caps[k + 1] = capsule_of(h1, seg);
+                    ref_caps[k + 1] = seg_caps[2 * i + 1];
                 }
             }
         });
@@ -538,26 +544,35 @@ private:
 
     void make_strands(const std::vector<std::int32_t>& ids) {
         const std::size_t n = segs_.size();
-        std::unordered_set<std::int32_t> ended;
+        std::vector<std::uint32_t> begins;
         for (std::size_t i = 0; i < n; ++i) {
             const std::int32_t id = ids.empty() ? static_cast<std::int32_t>(i) : ids[i];
             if (strands_.empty() || strands_.back().id != id) {
-                if (!ids.empty()) {
-                    if (!strands_.empty()) ended.insert(strands_.back().id);
-                    if (ended.count(id))
-                        throw std::invalid_argument("strand_of_segment[" + std::to_string(i) + "] = " + std::to_string(id) +
-                                                    ": that strand's segments are not consecutive (it ended before)");
-                }
                 Strand s;
                 s.begin = static_cast<std::uint32_t>(i);
                 s.id = id;
                 strands_.push_back(s);
+                begins.push_back(s.begin);
             }
             strands_.back().end = static_cast<std::uint32_t>(i + 1);
         }
         strands_.shrink_to_fit();
-        std::vector<std::uint32_t> begins(strands_.size());
-        for (std::size_t s = 0; s < strands_.size(); ++s) begins[s] = strands_[s].begin;
+        // A strand's segments must be consecutive: no id may begin two runs. Increasing ids (the
+        // usual numbering) cannot repeat; otherwise sorted (id, run) pairs find the repeats, and
+        // the error names the first segment, in order, at which an id that ended begins again.
+        bool increasing = true;
+        for (std::size_t s = 1; s < strands_.size() && increasing; ++s) increasing = strands_[s - 1].id < strands_[s].id;
+        if (!increasing) {
+            std::vector<std::pair<std::int32_t, std::uint32_t>> runs(strands_.size());
+            for (std::size_t s = 0; s < strands_.size(); ++s) runs[s] = {strands_[s].id, static_cast<std::uint32_t>(s)};
+            std::sort(runs.begin(), runs.end());
+            std::size_t first = n;
+            for (std::size_t k = 1; k < runs.size(); ++k)
+                if (runs[k].first == runs[k - 1].first) first = std::min<std::size_t>(first, strands_[runs[k].second].begin);
+            if (first < n)
+                throw std::invalid_argument("strand_of_segment[" + std::to_string(first) + "] = " + std::to_string(ids[first]) +
+                                            ": that strand's segments are not consecutive (it ended before)");
+        }
         strand_of_.build(begins, n);
     }
 

@@ -1156,6 +1156,19 @@ TEST(Scene, ConstructorRejectsBadInput) {
     std::vector<Segment> segs{straight_piece(0, 1, 0.1), straight_piece(1, 2, 0.1), straight_piece(2, 3, 0.1)};
     EXPECT_THROW(Scene(segs, {0, 1, 0}, Solid::round, Caps::closed), std::invalid_argument);  // not consecutive
     EXPECT_THROW(Scene(segs, {0, 1}, Solid::round, Caps::closed), std::invalid_argument);     // wrong length
+    {
+        // The error names the first segment, in order, at which an ended strand begins again: id 5
+        // at segment 4 (id 3 begins again only at segment 5), whatever order the ids sort in.
+        std::vector<Segment> six;
+        for (int i = 0; i < 6; ++i) six.push_back(straight_piece(i, i + 1, 0.1));
+        try {
+            Scene(six, {5, 5, 3, 3, 5, 3}, Solid::round, Caps::closed);
+            FAIL() << "a strand in two runs accepted";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("strand_of_segment[4] = 5"), std::string::npos) << e.what();
+        }
+        EXPECT_NO_THROW(Scene(six, {5, 5, 3, 3, 7, 6}, Solid::round, Caps::closed));  // decreasing is fine
+    }
     EXPECT_THROW(Scene(segs, {}, Solid::round, Caps::open), std::invalid_argument);           // round is closed
     segs[1].r[2] = -1.0;
     try {
