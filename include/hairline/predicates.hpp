@@ -190,10 +190,12 @@ inline bool dd_nonnegative(DD x) { return x.hi > 0.0 || (x.hi == 0.0 && x.lo >= 
 inline bool dd_less(DD x, DD y) { return !dd_nonnegative(x - y); }
 
 namespace knobs {
-// Golden-section steps of witness_in: each keeps 0.618 of the u-range, so 80 take a cluster of
-// roots (at most 2^-24 wide in u) down to below 1e-23 of u, far below any feature a double u
-// can place.
-inline constexpr int kWitnessSearchSteps = 80;
+// Golden-section steps of witness_in: each keeps 0.618 of the u-range, so 160 take a range of
+// width w (tip_witness searches a whole sub-range) down to 1e-33 w. Next to a
+// cusp-like tip (r0 = r1 = 0, r ~ u^2) passed at 1e-16 the balls that meet the line lie within
+// a sliver of u far below 1e-23: 80 steps (down to 1e-17 of a sub-range) missed one that 160
+// find (test_exact's exact_touch_at_cusp_tip_slow_ray). Only the rare witness searches pay.
+inline constexpr int kWitnessSearchSteps = 160;
 }  // namespace knobs
 
 // A u in [lo, hi] where margin(u) (ball_margin or disc_margin, bound to a segment and ray) is

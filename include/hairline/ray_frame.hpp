@@ -173,6 +173,11 @@ inline constexpr double kSeamUlps = 1024.0;
 // checked on the world segment in double-double instead (cluster_witness). 16 keeps a factor 3
 // over the error.
 inline constexpr double kWitnessRadiusUlps = 16.0;
+// A cluster witness's u-range that ends within this many ulps of u = 1 is searched up to 1: root
+// isolation leaves the last gap or two below 1 (2.2e-16 each) outside its clusters, and there the
+// balls next to a zero-radius tip at P3 can be all that meets the line. Any wider reach only
+// searches more of the segment (a witness is a point proven inside wherever it is found).
+inline constexpr double kTipGapUlps = 8.0;
 }  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
@@ -479,8 +484,18 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
 // line, in double-double, if it holds one there, and no witness (NaN) if not.
 // The u in [ua, ub] where the world segment's margin (exact::ball_margin or disc_margin) is
 // largest, if the ray's line meets the ball or disc there (double-double); NaN otherwise.
+// A range nearer u = 1 is searched on the reversed segment (P3 .. P0, u' = 1 - u): doubles are
+// spaced 1.1e-16 just below 1 but densely above 0, and next to a zero-radius tip at P3 the balls
+// or discs that meet the line may all lie within 1e-16 of it in u (a cone's apex passed at 1e-16).
+// The witness is proven at the u' evaluated; the u returned (1 - u', rounded) only places it.
 template <class Margin>
 double world_witness(const Segment& seg, const Ray& ray, double ua, double ub, Margin&& margin) {
+    if (ua + ub > 1.0) {
+        Segment rev;
+        for (int k = 0; k < 4; ++k) rev.p[k] = seg.p[3 - k], rev.r[k] = seg.r[3 - k];
+        const double v = exact::witness_in([&](double w) { return margin(rev, w, ray); }, 1.0 - ub, 1.0 - ua);
+        return exact::dd_nonnegative(margin(rev, v, ray)) ? 1.0 - v : std::numeric_limits<double>::quiet_NaN();
+    }
     const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, ua, ub);
     return exact::dd_nonnegative(margin(seg, u, ray)) ? u : std::numeric_limits<double>::quiet_NaN();
 }
@@ -492,7 +507,12 @@ double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margi
     const Segment& seg = *l.world;
     const Ray& ray = *l.ray;
     if (l.r(t) > knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) return t;
-    const double u = world_witness(seg, ray, sr.u_of(lo), sr.u_of(hi), margin);
+    // A cluster that ends a few ulps short of u = 1 (where doubles are 1.1e-16 apart) reaches the
+    // end: the balls that meet the line next to a zero-radius tip there may all lie in that last
+    // gap, which only the reversed search (world_witness) can place points in.
+    double ub = sr.u_of(hi);
+    if (ub >= 1.0 - knobs::kTipGapUlps * std::numeric_limits<double>::epsilon()) ub = 1.0;
+    const double u = world_witness(seg, ray, sr.u_of(lo), ub, margin);
     if (!(u == u)) return u;  // NaN: no witness
     const double w = sr.b - sr.a;
     return w > 0.0 ? std::clamp((u - sr.a) / w, lo, hi) : lo;

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "hairline/disc.hpp"
 #include "hairline/round.hpp"
@@ -132,6 +133,36 @@ TEST(DoubleDouble, ClusterWitnessesBelowTheRounding) {
     EXPECT_FALSE(round::first_hit(tip, by).has_value());
     EXPECT_FALSE(round::any_hit(tip, by));
     EXPECT_FALSE(disc::first_hit(tip, by).has_value());
+}
+
+// Witnesses next to a zero-radius tip at P3, against the tests' exact reference (test_exact.py's
+// REGRESSIONS sub_rounding_touch_at_tip_crossing and sub_rounding_touch_through_tip_cone): the
+// balls and discs that meet the line lie within 2e-16 of u = 1, between the last doubles below 1,
+// so they are found only on the reversed segment (u' = 1 - u, world_witness), the first also
+// only once its cluster is searched up to u = 1 (kTipGapUlps).
+TEST(DoubleDouble, WitnessesNextToATipAtTheSegmentsEnd) {
+    const double A[4][4] = {{0.0, -0.7110291908016233, 0.0, 0.1320702294426169},
+                            {-0.59283057065773, 0.0, -0.1685598926583307, 0.13207022944261687},
+                            {0.0, -0.5775348159493919, 0.0, 0.05446032521271573},
+                            {0.0, 0.5414635095034042, 0.0, 0.0}};
+    const double B[4][4] = {{-0.9609131210321764, 0.0, -0.53875554248836, 0.10835526678971363},
+                            {0.887842398437376, 0.29765809866253723, 0.0, 0.02},
+                            {0.0, -0.37514283145043537, 0.0, 0.22355004976074488},
+                            {1.192092896e-07, 0.6392730861585276, 0.0, 0.0}};
+    const Ray ra{{-2.1921602841175586e-32, -0.2973683510309495, 2.880340450320496}, {0.0, 0.2796106201781177, -0.9601134834401652}};
+    const Ray rb{{1.192092896e-07, 2.478175987016303, 3.2790621020089215}, {0.0, -0.489135451259595, -0.8722078366542416}};
+    const std::pair<const double(*)[4], Ray> cases[] = {{A, ra}, {B, rb}};
+    const double t_touch[] = {3.0, 3.7594962624817585};
+    for (int c = 0; c < 2; ++c) {
+        Segment seg;
+        for (int k = 0; k < 4; ++k) seg.p[k] = {cases[c].first[k][0], cases[c].first[k][1], cases[c].first[k][2]}, seg.r[k] = cases[c].first[k][3];
+        const Ray& ray = cases[c].second;
+        EXPECT_TRUE(round::any_hit(seg, ray)) << "case " << c;
+        EXPECT_TRUE(disc::any_hit(seg, ray, Caps::closed)) << "case " << c;
+        const auto h = round::first_hit(seg, ray);
+        ASSERT_TRUE(h.has_value()) << "case " << c;
+        EXPECT_NEAR(h->t, t_touch[c], 1e-12) << "case " << c;
+    }
 }
 
 TEST(Exact, RayInEndPlane) {

@@ -811,6 +811,46 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.09189647311939345],
          [1.567701704167636e-12, 0.07704703157779691, 0.0, 0.09084553405012538]],
         [-0.014800510893646986, -2.247153996515112, 0.001514715920271943, 0.0, 0.0, 4.0, 0.0, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r = 0
+    # at P3; the ray crosses the hair's axis 74 degrees from it within ~1e-16 of the tip, on the
+    # side of the cone of balls next to it): the exact solid is touched over [3.0, 3.0 + 4e-16] and
+    # the library reports nothing, for both solids. Fails the same on the fourth session's code:
+    # the family of the case above (a touch below the frame's rounding next to a zero-radius tip).
+    # A known failure until the eighth session: the balls that meet the line lie within 2e-16 of u =
+    # 1, past the last cluster of roots (which ended at 1 - 2^-52) and between the doubles below 1;
+    # the cluster witness now searches up to u = 1 (kTipGapUlps) on the reversed segment
+    # (world_witness), where u' = 1 - u is dense.
+    "sub_rounding_touch_at_tip_crossing": (
+        [[0.0, -0.7110291908016233, 0.0, 0.1320702294426169],
+         [-0.59283057065773, 0.0, -0.1685598926583307, 0.13207022944261687],
+         [0.0, -0.5775348159493919, 0.0, 0.05446032521271573],
+         [0.0, 0.5414635095034042, 0.0, 0.0]],
+        [-2.1921602841175586e-32, -0.2973683510309495, 2.880340450320496, 0.0, 0.0, 0.2796106201781177, -0.9601134834401652, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r = 0
+    # at P3, 1e-12 off the plane of the other points; the ray touches the exact solid at one point,
+    # t = 3.0000000000000004, next to that tip): round and disc report nothing. Fails the same on the
+    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
+    # A known failure until the eighth session: the witness next to P3 is searched on the reversed
+    # segment (world_witness), where u' = 1 - u can place points within 1e-16 of the tip.
+    "exact_touch_at_tip_off_plane": (
+        [[0.0, 0.14889051242032125, -0.7993284039013631, 0.05218422300283944],
+         [0.0, 0.0, -0.7843264326009667, 0.039537564332919654],
+         [0.0, -0.7843264326009667, -0.7993284039013631, 0.037479689100360876],
+         [0.006, 0.0, 1e-12, 0.0]],
+        [-2.545311676339586, 1.51945921458014, 0.4266760192483864, 0.0, 0.8504372254465286, -0.5064864048600467, -0.14222533974912888, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r = 0 at P3; the ray passes 2.2e-16 from P3, which exact::on_ray_line rightly does not put on
+    # the line, 61 degrees off the tip's axis): the exact solid is touched at the single point
+    # t = 3.7594962624817585 and round and disc (closed) report nothing. Fails the same on the
+    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
+    # A known failure until the eighth session: fixed as exact_touch_at_tip_off_plane above (the
+    # reversed witness search next to P3).
+    "sub_rounding_touch_through_tip_cone": (
+        [[-0.9609131210321764, 0.0, -0.53875554248836, 0.10835526678971363],
+         [0.887842398437376, 0.29765809866253723, 0.0, 0.02],
+         [0.0, -0.37514283145043537, 0.0, 0.22355004976074488],
+         [1.192092896e-07, 0.6392730861585276, 0.0, 0.0]],
+        [1.192092896e-07, 2.478175987016303, 3.2790621020089215, 0.0, 0.0, -0.489135451259595, -0.8722078366542416, INF]),
 }
 
 
@@ -830,17 +870,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 5.960464477539063e-08, 0.0981624243114353],
          [-0.043763933131080845, 0.6408965677644467, 0.0, 0.20603476349290428]],
         [-4.376393313108084e-38, -2.7163395449758947, -3.906303338432637, 0.0, 0.0, 0.5998268915828875, 0.8001298020533987, INF]),
-    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r = 0
-    # at P3; the ray crosses the hair's axis 74 degrees from it within ~1e-16 of the tip, on the
-    # side of the cone of balls next to it): the exact solid is touched over [3.0, 3.0 + 4e-16] and
-    # the library reports nothing, for both solids. Fails the same on the fourth session's code:
-    # the family of the case above (a touch below the frame's rounding next to a zero-radius tip).
-    "sub_rounding_touch_at_tip_crossing": (
-        [[0.0, -0.7110291908016233, 0.0, 0.1320702294426169],
-         [-0.59283057065773, 0.0, -0.1685598926583307, 0.13207022944261687],
-         [0.0, -0.5775348159493919, 0.0, 0.05446032521271573],
-         [0.0, 0.5414635095034042, 0.0, 0.0]],
-        [-2.1921602841175586e-32, -0.2973683510309495, 2.880340450320496, 0.0, 0.0, 0.2796106201781177, -0.9601134834401652, INF]),
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r0 = r1
     # = 0, so r ~ u^2 at P0; the ray passes within rounding of P0, 9 degrees off the end tangent):
     # the exact disc solid is touched at t = 3.0000000000000004 and the library's disc any hit says
@@ -894,27 +923,6 @@ KNOWN_FAILURES = {
          [-0.003995691160621151, -0.8969789315383387, 0.0, 0.007408035685512814],
          [0.0, 0.3418304696980139, 0.9968977702874633, 0.1431012026579543]],
         [6.188128522787612, 0.09452517126591665, 0.0, 0.0, -999.8833538775219, -15.273461907451692, 0.0, INF]),
-    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r = 0
-    # at P3, 1e-12 off the plane of the other points; the ray touches the exact solid at one point,
-    # t = 3.0000000000000004, next to that tip): round and disc report nothing. Fails the same on the
-    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
-    "exact_touch_at_tip_off_plane": (
-        [[0.0, 0.14889051242032125, -0.7993284039013631, 0.05218422300283944],
-         [0.0, 0.0, -0.7843264326009667, 0.039537564332919654],
-         [0.0, -0.7843264326009667, -0.7993284039013631, 0.037479689100360876],
-         [0.006, 0.0, 1e-12, 0.0]],
-        [-2.545311676339586, 1.51945921458014, 0.4266760192483864, 0.0, 0.8504372254465286, -0.5064864048600467, -0.14222533974912888, INF]),
-    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples in the seventh session
-    # (r = 0 at P3; the ray passes 2.2e-16 from P3, which exact::on_ray_line rightly does not put on
-    # the line, 61 degrees off the tip's axis): the exact solid is touched at the single point
-    # t = 3.7594962624817585 and round and disc (closed) report nothing. Fails the same on the
-    # session's starting code; the family of sub_rounding_touch_at_tip_crossing above.
-    "sub_rounding_touch_through_tip_cone": (
-        [[-0.9609131210321764, 0.0, -0.53875554248836, 0.10835526678971363],
-         [0.887842398437376, 0.29765809866253723, 0.0, 0.02],
-         [0.0, -0.37514283145043537, 0.0, 0.22355004976074488],
-         [1.192092896e-07, 0.6392730861585276, 0.0, 0.0]],
-        [1.192092896e-07, 2.478175987016303, 3.2790621020089215, 0.0, 0.0, -0.489135451259595, -0.8722078366542416, INF]),
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
     # (r0 = r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at the one
     # point t = 3.0 next to it, and first and all crossings may report nothing there (a touch),
@@ -929,7 +937,9 @@ KNOWN_FAILURES = {
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
     # (r0 = r1 = 0 at P0; a slow ray, |d| = 1e-3, touches the exact solid at the one point t =
     # 5390.599 next to that tip): round and disc (closed) any hit say no though the shrunk solid
-    # is touched too. Fails the same on the session's starting code; the family above.
+    # is touched too. Fails the same on the session's starting code; the family above. Since the
+    # eighth session the round solid's witness search (160 golden-section steps, from 80) finds the
+    # ball; the disc solid's any hit still says no.
     "exact_touch_at_cusp_tip_slow_ray": (
         [[0.08782368225204196, 0.0, 0.0, 0.0],
          [0.0, -0.9999999999999999, 0.0, 0.0],
