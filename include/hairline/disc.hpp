@@ -1039,7 +1039,7 @@ void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame,
     const int from = out.size();
     for (const SubRange& r : ranges)
         if (!range_after(r, p.f, t_limit)) range_intervals(r, caps, out, need_hi);
-    append_tip_touches(seg, ray, p.f, out);
+    append_tip_touches(seg, ray, p.f, out, true);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 template <int Cap>
@@ -1068,14 +1068,14 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray, Caps cap
     // Entries first (first_from_entries): the fast path then need not solve for exits.
     {
         Intervals entries = intervals(ranges, caps, false);
-        append_tip_touches(seg, ray, p.f, entries);
+        append_tip_touches(seg, ray, p.f, entries, true);
         if (const FirstEntry e = first_from_entries(entries, p.f.smin, p.f.smax); e.decided) {
             if (!e.entry) return std::nullopt;
             return make_hit(p.l, p.f, *e.entry, true);
         }
     }
     Intervals iv = intervals(ranges, caps);
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, true);
     merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -1089,7 +1089,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray, Caps caps = C
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges, caps);
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, true);
     merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -1138,7 +1138,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, C
         }
         range_intervals(r, polys, caps, iv);
     }
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, true);
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, caps == Caps::closed);
 }

@@ -33,11 +33,10 @@ inline void two_product(double a, double b, double& p, double& e) {
     e = std::fma(a, b, -p);
 }
 
-// Whether the sum of the n doubles in x is exactly zero: grows a nonoverlapping expansion term by
-// term (each step exact) and looks at its components.
+// The nonoverlapping expansion of the sum of the doubles in x (Shewchuk's Grow-Expansion, term
+// by term, each step exact): its n components, smallest magnitude first, add up to the sum exactly.
 template <std::size_t N>
-bool sum_is_zero(const std::array<double, N>& x) {
-    std::array<double, N> e{};  // the expansion, n components used
+std::size_t expansion_of(const std::array<double, N>& x, std::array<double, N>& e) {
     std::size_t n = 0;
     for (double v : x) {
         double q = v;
@@ -51,31 +50,45 @@ bool sum_is_zero(const std::array<double, N>& x) {
         e[m++] = q;
         n = m;
     }
+    return n;
+}
+
+// Whether the sum of the n doubles in x is exactly zero: whether its expansion has no non-zero
+// component.
+template <std::size_t N>
+bool sum_is_zero(const std::array<double, N>& x) {
+    std::array<double, N> e{};
+    const std::size_t n = expansion_of(x, e);
     for (std::size_t i = 0; i < n; ++i)
         if (e[i] != 0.0) return false;
     return true;
 }
 
-// Whether p lies exactly on the line o + t d: (p - o) x d == 0, each component an exact sum of
-// eight products' halves. d must not be zero (a validated ray).
-inline bool on_ray_line(const Vec3& p, const Ray& ray) {
+// Component k of (p - o) x d as eight doubles that add up to it exactly: p - o is exact as
+// hi + lo (TwoSum), and each product of a half with a direction component splits into two.
+inline std::array<double, 8> offset_cross_terms(const Vec3& p, const Ray& ray, int k) {
     double q[3][2];  // p - o, exactly, as hi + lo
     two_sum(p.x, -ray.o.x, q[0][0], q[0][1]);
     two_sum(p.y, -ray.o.y, q[1][0], q[1][1]);
     two_sum(p.z, -ray.o.z, q[2][0], q[2][1]);
     const double d[3] = {ray.d.x, ray.d.y, ray.d.z};
-    for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, b = (k + 2) % 3;  // component k of q x d = q_a d_b - q_b d_a
-        std::array<double, 8> terms;
-        int n = 0;
-        for (int h = 0; h < 2; ++h) {
-            two_product(q[a][h], d[b], terms[n], terms[n + 1]);
-            n += 2;
-            two_product(-q[b][h], d[a], terms[n], terms[n + 1]);
-            n += 2;
-        }
-        if (!sum_is_zero(terms)) return false;
+    const int a = (k + 1) % 3, b = (k + 2) % 3;  // component k of q x d = q_a d_b - q_b d_a
+    std::array<double, 8> terms;
+    int n = 0;
+    for (int h = 0; h < 2; ++h) {
+        two_product(q[a][h], d[b], terms[n], terms[n + 1]);
+        n += 2;
+        two_product(-q[b][h], d[a], terms[n], terms[n + 1]);
+        n += 2;
     }
+    return terms;
+}
+
+// Whether p lies exactly on the line o + t d: (p - o) x d == 0, each component an exact sum
+// (offset_cross_terms). d must not be zero (a validated ray).
+inline bool on_ray_line(const Vec3& p, const Ray& ray) {
+    for (int k = 0; k < 3; ++k)
+        if (!sum_is_zero(offset_cross_terms(p, ray, k))) return false;
     return true;
 }
 
@@ -127,6 +140,24 @@ inline DD operator*(DD a, DD b) {
     return dd_normalised(p, e + (a.hi * b.lo + a.lo * b.hi));
 }
 inline DD dd(double x) { return {x, 0.0}; }
+
+// The sum of the doubles in x to double-double precision (relative error ~2^-104 of the sum, not
+// of the terms): its exact expansion (expansion_of), added up smallest component first.
+template <std::size_t N>
+DD dd_sum(const std::array<double, N>& x) {
+    std::array<double, N> e{};
+    const std::size_t n = expansion_of(x, e);
+    DD s;
+    for (std::size_t i = 0; i < n; ++i) s = s + dd(e[i]);
+    return s;
+}
+
+// (p - o) x d to double-double precision of the result itself, however much of p - o the cross
+// product cancels (a ray passing 1e-16 from p at distance 3 keeps ~30 digits of its 1e-16).
+inline std::array<DD, 3> offset_cross(const Vec3& p, const Ray& ray) {
+    return {dd_sum(offset_cross_terms(p, ray, 0)), dd_sum(offset_cross_terms(p, ray, 1)),
+            dd_sum(offset_cross_terms(p, ray, 2))};
+}
 
 // The cubic Bezier point of a segment at u less the ray's origin (w = p - o), its derivative and
 // radius, and the ray's direction, in double-double: what both margins below start from.

@@ -178,6 +178,19 @@ inline constexpr double kWitnessRadiusUlps = 16.0;
 // balls next to a zero-radius tip at P3 can be all that meets the line. Any wider reach only
 // searches more of the segment (a witness is a point proven inside wherever it is found).
 inline constexpr double kTipGapUlps = 8.0;
+// tip_crossing is tried where the ray's line passes a zero-radius tip within this many
+// coordinate_rounding (~2e-10 for unit coordinates): there the balls next to a tip with r ~ u^2
+// can be far below the frame's rounding (r(u0) ~ u0^2 ~ 1e-20 at that distance) and the solvers
+// see no sign of them. A wider gate only costs its test (one exact cross product per tip).
+inline constexpr double kTipCrossingGate = 0x1p20;
+// ... and looks for the crossing within this much u of the tip; beyond it r is above the
+// rounding and the solvers' own roots and witnesses decide.
+inline constexpr double kTipCrossingReach = 1e-6;
+// The bracket about the closest approach that tip_crossing proves a crossing in: this many ulps of
+// u0 either side, well over what u0 carries from its double-double Newton steps (an ulp or two),
+// and still so narrow that the chord bound ((u_b - u_a)^2 / 8 |W''|, ~1e-30 u0^2 |W''|) stays far
+// below a radius that grows like u0 or u0^2 from the tip.
+inline constexpr double kTipCrossingBracketUlps = 4.0;
 }  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
@@ -404,15 +417,142 @@ Prepared prepare(Segment&&, const Ray&) = delete;
 Prepared prepare(const Segment&, Ray&&) = delete;
 Prepared prepare(Segment&&, Ray&&) = delete;
 
+// The certificate of a crossing next to a zero-radius tip that no point witness can give. A ray
+// passing ~1e-16 from a tip where r ~ u^2 (r0 = r1 = 0) may still cross the centre curve at some
+// u0 ~ 1e-17, inside balls and discs of radius ~1e-34: the u's whose ball meets the line span
+// ~1e-34, thirty times less than the doubles' spacing there, so no double u is a witness, and the
+// frame's roundings (~1e-16) hide it altogether. Instead: W(u) = (p(u) - o) x d, whose length is
+// |d| times the line's distance from p(u), is taken in the power basis about the tip, W = A0 +
+// u B1 + u^2 B2 + u^3 B3, with A0 = (P0 - o) x d from its exact sum (offset_cross) and the rest in
+// double-double: at u ~ 1e-17 that resolves W to ~1e-48. Two doubles u_a < u_b a few ulps either
+// side of the linear part's closest approach bracket it if the origin of W-space projects inside
+// the chord W_a W_b; the curve stays within (u_b - u_a)^2 / 8 max|W''| of that chord, so some u in
+// [u_a, u_b] has |W(u)| <= dist(0, chord) + that, and if this is below r's least value on the
+// bracket times |d| the line meets ball u (round), or, allowing for the angle phi between the line
+// and the tangent, disc u (its plane is crossed within dist (1 + 1 / |cos phi|) of p(u)). Every
+// bound is rounded outward with room (2^-96 of each term's size for the double-double errors,
+// 2^-40 relative on the comparisons). seg has its tip at P0 (r0 = 0; the caller reverses a segment
+// whose tip is P3). Returns false where it cannot decide: no crossing in reach, a tangent that
+// vanishes at the tip (B1 = 0), values near underflow.
+inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
+    using exact::DD;
+    using exact::dd;
+    const std::array<DD, 3> A0 = exact::offset_cross(seg.p[0], ray);
+    const double d2 = dot(ray.d, ray.d), dlen = std::sqrt(d2);
+    const double a0 = std::sqrt(A0[0].hi * A0[0].hi + A0[1].hi * A0[1].hi + A0[2].hi * A0[2].hi);
+    // Negated: NaN does not pass.
+    if (!(a0 <= knobs::kTipCrossingGate * coordinate_rounding(seg, ray) * dlen)) return false;
+    // Power-basis coefficients of p(u) - P0 (c1 = 3 (P1 - P0), c2 = 3 (P2 - 2 P1 + P0), c3 = P3 -
+    // 3 P2 + 3 P1 - P0) and of r(u) (r0 = 0), in double-double, and B_k = c_k x d.
+    DD c[4][3], rho[4];
+    for (int k = 0; k < 3; ++k) {
+        const DD q0 = dd(seg.p[0][k]), q1 = dd(seg.p[1][k]), q2 = dd(seg.p[2][k]), q3 = dd(seg.p[3][k]);
+        c[1][k] = dd(3.0) * (q1 - q0);
+        c[2][k] = dd(3.0) * (q2 - dd(2.0) * q1 + q0);
+        c[3][k] = q3 - dd(3.0) * q2 + dd(3.0) * q1 - q0;
+    }
+    {
+        const DD s0 = dd(seg.r[0]), s1 = dd(seg.r[1]), s2 = dd(seg.r[2]), s3 = dd(seg.r[3]);
+        rho[1] = dd(3.0) * (s1 - s0);
+        rho[2] = dd(3.0) * (s2 - dd(2.0) * s1 + s0);
+        rho[3] = s3 - dd(3.0) * s2 + dd(3.0) * s1 - s0;
+    }
+    const DD dv[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
+    DD B[4][3];
+    double bn[4] = {0.0, 0.0, 0.0, 0.0}, cn[4] = {0.0, 0.0, 0.0, 0.0};  // |B_k|, |c_k|
+    for (int j = 1; j <= 3; ++j) {
+        for (int k = 0; k < 3; ++k) {
+            const int a = (k + 1) % 3, b = (k + 2) % 3;
+            B[j][k] = c[j][a] * dv[b] - c[j][b] * dv[a];
+        }
+        bn[j] = std::sqrt(B[j][0].hi * B[j][0].hi + B[j][1].hi * B[j][1].hi + B[j][2].hi * B[j][2].hi);
+        cn[j] = std::sqrt(c[j][0].hi * c[j][0].hi + c[j][1].hi * c[j][1].hi + c[j][2].hi * c[j][2].hi);
+    }
+    auto W = [&](double u, DD* out) {
+        const DD uu = dd(u), u2 = uu * uu, u3 = u2 * uu;
+        for (int k = 0; k < 3; ++k) out[k] = A0[k] + uu * B[1][k] + u2 * B[2][k] + u3 * B[3][k];
+    };
+    auto r_at = [&](double u) {
+        const DD uu = dd(u);
+        return uu * rho[1] + uu * uu * rho[2] + uu * uu * uu * rho[3];
+    };
+    auto ddot = [](const DD* x, const DD* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+    // The closest approach of W's linear part, then Newton steps on W . W' = 0 for the rest.
+    double u0 = -(A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi) / (bn[1] * bn[1]);
+    for (int it = 0; it < 3 && u0 > 0.0 && u0 <= knobs::kTipCrossingReach; ++it) {
+        DD w[3], wp[3];
+        W(u0, w);
+        const DD uu = dd(u0);
+        for (int k = 0; k < 3; ++k) wp[k] = B[1][k] + dd(2.0) * uu * B[2][k] + dd(3.0) * uu * uu * B[3][k];
+        const DD f = ddot(w, wp), fp = ddot(wp, wp);
+        u0 -= f.hi / fp.hi;
+    }
+    // Negated: NaN (B1 = 0) does not pass. Below 1e-140 the products below could underflow.
+    if (!(u0 > 1e-140 && u0 <= knobs::kTipCrossingReach)) return false;
+    const double h = knobs::kTipCrossingBracketUlps * (std::nextafter(u0, 1.0) - u0);
+    const double ua = u0 - h, ub = u0 + h;
+    DD Wa[3], Wb[3], g[3];
+    W(ua, Wa);
+    W(ub, Wb);
+    for (int k = 0; k < 3; ++k) g[k] = Wb[k] - Wa[k];
+    auto norm = [](const DD* x) { return std::sqrt(x[0].hi * x[0].hi + x[1].hi * x[1].hi + x[2].hi * x[2].hi); };
+    const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
+    // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
+    // other terms through a few double-double products).
+    const double errW = 0x1p-96 * (a0 + ub * bn[1] + ub * ub * bn[2] + ub * ub * ub * bn[3]);
+    if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return false;
+    // The origin's projection on the chord lies between W_a and W_b.
+    const double ea = 4.0 * errW * ng + 0x1p-96 * (na + nb) * ng;
+    if (!(ddot(Wa, g).hi < -ea && ddot(Wb, g).hi > ea)) return false;
+    // Its distance from the chord, |W_a x W_b| / |g|, rounded up, and the chord's distance from the
+    // curve, (u_b - u_a)^2 / 8 max|W''| with |W''| <= |p''| |d| <= (2 |c2| + 6 u |c3|) |d|.
+    DD X[3];
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        X[k] = Wa[a] * Wb[b] - Wa[b] * Wb[a];
+    }
+    const double w = ub - ua;
+    const double beta = (norm(X) + errW * (na + nb) + 0x1p-96 * na * nb) / (ng - 2.0 * errW) * (1.0 + 0x1p-40);
+    const double chord = w * w / 8.0 * (2.0 * cn[2] + 6.0 * ub * cn[3]) * dlen * (1.0 + 0x1p-40);
+    const double reach_W = beta + chord + errW;  // some u in [ua, ub] has |W(u)| <= reach_W
+    // r's least value on the bracket: the smaller end less the same chord bound for r, and its
+    // double-double error.
+    const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
+    const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
+                         0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
+    if (!(r_min > 0.0)) return false;
+    double dist = reach_W / dlen;  // how far from the line the curve's point passes, at most
+    if (discs) {
+        // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most
+        // w |p''|, which the lower bound allows for.
+        auto tk = [&](int k) { return c[1][k].hi + 2.0 * u0 * c[2][k].hi + 3.0 * u0 * u0 * c[3][k].hi; };
+        const Vec3 T{tk(0), tk(1), tk(2)};
+        const double tn = length(T);
+        const double cos_lo = std::fabs(dot(ray.d, T)) / (dlen * tn) * (1.0 - 0x1p-30) - w * (2.0 * cn[2] + 6.0 * cn[3]) / tn;
+        if (!(cos_lo > 0x1p-20)) return false;
+        dist *= 1.0 + 1.0 / cos_lo;
+    }
+    return dist * (1.0 + 0x1p-40) <= r_min * (1.0 - 0x1p-40);
+}
+
 // Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
 // of radius 0 are that point): appended as point intervals in the frame's local s, decided by the
 // exact predicate, since in the frame the tip is only within rounding of the ray (and a ray that
 // misses it by 1e-17 must not touch it). The solvers' own roots never report such a touch: a
-// zero radius gives D <= 0 around it, with equality at most in the rounding.
+// zero radius gives D <= 0 around it, with equality at most in the rounding. A ray that passes
+// the tip within kTipCrossingGate roundings and crosses the centre curve next to it inside balls
+// (discs: `discs`) far thinner than that (tip_crossing) gets the same point interval, at the tip's
+// s: the crossing lies within ~1e-16 of it.
 template <int Cap>
-void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, IntervalList<Cap>& out) {
+void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, IntervalList<Cap>& out, bool discs) {
     for (const int k : {0, 3}) {
-        if (seg.r[k] != 0.0 || !exact::on_ray_line(seg.p[k], ray)) continue;
+        if (seg.r[k] != 0.0) continue;
+        if (!exact::on_ray_line(seg.p[k], ray)) {
+            Segment tip_first = seg;  // the tip at P0
+            if (k == 3)
+                for (int j = 0; j < 4; ++j) tip_first.p[j] = seg.p[3 - j], tip_first.r[j] = seg.r[3 - j];
+            if (!tip_crossing(tip_first, ray, discs)) continue;
+        }
         const double s = dot(seg.p[k] - f.o, f.e3) - f.s0;
         const double u = k == 0 ? 0.0 : 1.0;
         out.push_back({{s, u, BoundaryKind::ball}, {s, u, BoundaryKind::ball}});

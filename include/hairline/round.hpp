@@ -296,7 +296,7 @@ void append_intervals(const Segment& seg, const Ray& ray, const RayFrame& frame,
     const int from = out.size();
     for (const SubRange& r : ranges)
         if (!range_after(r, p.f, t_limit)) range_intervals(r, out, need_hi);
-    append_tip_touches(seg, ray, p.f, out);
+    append_tip_touches(seg, ray, p.f, out, false);
     to_ray_t(out, from, p.f.s0, p.f.dlen, tag);
 }
 template <int Cap>
@@ -326,14 +326,14 @@ inline std::optional<Hit> first_hit(const Segment& seg, const Ray& ray) {
     // rays), the first crossing is the smallest entry and no exit needs solving for.
     {
         Intervals entries = intervals(ranges, false);
-        append_tip_touches(seg, ray, p.f, entries);
+        append_tip_touches(seg, ray, p.f, entries, false);
         if (const FirstEntry e = first_from_entries(entries, p.f.smin, p.f.smax); e.decided) {
             if (!e.entry) return std::nullopt;
             return make_hit(p.l, p.f, *e.entry, true);
         }
     }
     Intervals iv = intervals(ranges);
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, false);
     merge_intervals(iv, seam_gap(p.l));
     const auto b = first_boundary(iv, p.f.smin, p.f.smax);
     if (!b) return std::nullopt;
@@ -347,7 +347,7 @@ inline Crossings all_crossings(const Segment& seg, const Ray& ray) {
     Ranges ranges;
     candidate_ranges(p.l, p.f, ranges);
     Intervals iv = intervals(ranges);
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, false);
     merge_intervals(iv, seam_gap(p.l));
     return collect_crossings(iv, p.f.smin, p.f.smax,
                              [&](const Boundary& b, bool entering) { return make_hit(p.l, p.f, b, entering); });
@@ -393,7 +393,7 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame) {
         }
         range_intervals(r, polys, iv);
     }
-    append_tip_touches(seg, ray, p.f, iv);
+    append_tip_touches(seg, ray, p.f, iv, false);
     merge_intervals(iv, seam_gap(p.l));
     return blocks(iv, p.f.smin, p.f.smax, true);
 }

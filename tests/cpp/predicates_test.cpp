@@ -165,6 +165,33 @@ TEST(DoubleDouble, WitnessesNextToATipAtTheSegmentsEnd) {
     }
 }
 
+// A ray crossing the centre curve 3.8e-17 in u from a cusp-like tip (r0 = r1 = 0: r ~ 1.9e-34
+// there), where no double u is a witness; test_exact.py's REGRESSIONS exact_touch_at_cusp_tip_any.
+// Moving the ray 1e-35 off the curve's plane keeps it inside (the reference, at 90 digits: the
+// line's least distance from p(u) less r(u) is -1.8e-34), 1e-33 takes it out (+8.1e-34).
+TEST(DoubleDouble, CrossingNextToACuspTip) {
+    const double C[4][4] = {{0.0, 0.03554986024165463, -0.8753759237210019, 0.0},
+                            {0.0, 0.4101595437164518, -0.08131762308321133, 0.0},
+                            {0.0, -0.8094772258345717, 0.6719421588344154, 0.04398675463589335},
+                            {-0.6200955364388577, 0.21899298582236137, 0.27186775523330386, 0.05}};
+    Segment seg;
+    for (int k = 0; k < 4; ++k) seg.p[k] = {C[k][0], C[k][1], C[k][2]}, seg.r[k] = C[k][3];
+    const Vec3 d{0.0, 0.980907806511444, -0.19447332754109886};
+    for (const double off : {0.0, 1e-35, -1e-35, 1e-33, -1e-33}) {
+        const Ray ray{{off, -2.9071735592926773, -0.2919559410977053}, d};
+        const bool inside = std::fabs(off) < 1e-34;
+        EXPECT_EQ(round::any_hit(seg, ray), inside) << "offset " << off;
+        EXPECT_EQ(disc::any_hit(seg, ray, Caps::closed), inside) << "offset " << off;
+        const auto h = round::first_hit(seg, ray);
+        EXPECT_EQ(h.has_value(), inside) << "offset " << off;
+        if (h) {
+            EXPECT_NEAR(h->t, 3.0, 1e-12);
+        }
+        // The certificate on its own (the tip at P0).
+        EXPECT_EQ(tip_crossing(seg, ray, false), inside) << "offset " << off;
+    }
+}
+
 TEST(Exact, RayInEndPlane) {
     Segment s;
     s.p[0] = {0.0, 0.0, 0.0}, s.p[1] = {0.0, 0.0, 0.0}, s.p[2] = {1.0, 0.0, 0.0}, s.p[3] = {1.0, 1.0, 0.0};

@@ -851,19 +851,16 @@ REGRESSIONS = {
          [0.0, -0.37514283145043537, 0.0, 0.22355004976074488],
          [1.192092896e-07, 0.6392730861585276, 0.0, 0.0]],
         [1.192092896e-07, 2.478175987016303, 3.2790621020089215, 0.0, 0.0, -0.489135451259595, -0.8722078366542416, INF]),
-}
-
-
-# Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
-# not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
-# REGRESSIONS.
-KNOWN_FAILURES = {
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fourth session (r = 0
     # at P0; the ray passes 5e-13 from P0 and the curve crosses the ray's line at u = 1e-12, where
     # r = 3e-25): the exact solid touches the ray there (a piece 1e-24 wide in u) and the library
     # does not report the touch. The double-double witness search next to a zero-radius tip (a
     # golden-section search of 80 steps) cannot land in so narrow a piece; a Newton search for the
     # closest approach in double-double could. Round and disc alike.
+    # A known failure until the eighth session: the line crosses the centre curve at u = 1e-12 (r =
+    # 3e-25), which tip_crossing (ray_frame.hpp) proves from W(u) = (p(u) - o) x d in the power
+    # basis about the tip, its constant term from an exact sum: the origin of W-space lies within r
+    # |d| of the chord between two doubles bracketing the crossing.
     "sub_rounding_touch_next_to_tip": (
         [[0.0, -0.38273085814904995, -0.7934221341021588, 0.0],
          [0.0, 0.0, 0.0, 0.0],
@@ -875,6 +872,8 @@ KNOWN_FAILURES = {
     # the exact disc solid is touched at t = 3.0000000000000004 and the library's disc any hit says
     # no (first and all find nothing either). Fails the same on the fourth session's code: the
     # family above.
+    # A known failure until the eighth session (disc): the crossing next to the cusp tip is proven
+    # by tip_crossing, as sub_rounding_touch_next_to_tip above.
     "sub_rounding_touch_at_cusp_tip": (
         [[0.0, 0.0, 0.0, 0.0],
          [0.0, 0.38797849974450194, 0.8591318351193418, 0.0],
@@ -884,12 +883,61 @@ KNOWN_FAILURES = {
     # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the fifth session (r0 = r1
     # = 0 again; a touch at t = 6.2016 next to the tip P0): round and disc any hit say no. Fails the
     # same on the fourth session's code; the family above.
+    # A known failure until the eighth session: proven by tip_crossing, as
+    # sub_rounding_touch_next_to_tip above.
     "sub_rounding_touch_at_cusp_tip_both_solids": (
         [[0.0, -0.6316298028505449, 0.949767274509767, 0.0],
          [0.0, -0.04321853496778405, 0.5, 0.0],
          [0.0, 0.0, -0.2905521576905875, 0.04819860193828886],
          [-0.3555596255797625, 0.4242008104369279, 0.0, 0.14859063478678552]],
         [0.0, -0.09757326898806551, -5.228791696318092, 0.0, 0.0, -0.08611596659166884, 0.9962851199822181, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r0 =
+    # r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at one point,
+    # t = 0.0061928, next to the tip): round and disc any hit say no; the family of
+    # sub_rounding_touch_at_cusp_tip above. Fails the same on the session's starting code.
+    # A known failure until the eighth session: the line crosses the centre curve at u = 7.3e-18,
+    # where r = 1.2e-36 and no double u is a witness (the balls that meet the line span ~1e-36 of u,
+    # the doubles there are 1.5e-33 apart); tip_crossing proves it.
+    "exact_touch_at_cusp_tip": (
+        [[-0.003995691160621151, -6.103515625e-05, 0.0, 0.0],
+         [-0.003995691160621151, 0.3418304696980139, 0.0, 0.0],
+         [-0.003995691160621151, -0.8969789315383387, 0.0, 0.007408035685512814],
+         [0.0, 0.3418304696980139, 0.9968977702874633, 0.1431012026579543]],
+        [6.188128522787612, 0.09452517126591665, 0.0, 0.0, -999.8833538775219, -15.273461907451692, 0.0, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r0 = r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at the one
+    # point t = 3.0 next to it, and first and all crossings may report nothing there (a touch),
+    # but round and disc (closed) any hit say no though the shrunk solid is touched too). Fails
+    # the same on the session's starting code; the family of exact_touch_at_cusp_tip above.
+    # A known failure until the eighth session: the crossing at u = 3.8e-17 (r = 1.9e-34, the
+    # doubles 6e-33 apart there) is proven by tip_crossing; C++ test
+    # DoubleDouble.CrossingNextToACuspTip moves the ray 1e-35 (still inside) and 1e-33 (outside) off
+    # it.
+    "exact_touch_at_cusp_tip_any": (
+        [[0.0, 0.03554986024165463, -0.8753759237210019, 0.0],
+         [0.0, 0.4101595437164518, -0.08131762308321133, 0.0],
+         [0.0, -0.8094772258345717, 0.6719421588344154, 0.04398675463589335],
+         [-0.6200955364388577, 0.21899298582236137, 0.27186775523330386, 0.05]],
+        [0.0, -2.9071735592926773, -0.2919559410977053, 0.0, 0.0, 0.980907806511444, -0.19447332754109886, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
+    # (r0 = r1 = 0 at P0; a slow ray, |d| = 1e-3, touches the exact solid at the one point t =
+    # 5390.599 next to that tip): round and disc (closed) any hit say no though the shrunk solid
+    # is touched too. Fails the same on the session's starting code; the family above.
+    # A known failure until the eighth session (disc; round since the 160-step witness search):
+    # proven by tip_crossing.
+    "exact_touch_at_cusp_tip_slow_ray": (
+        [[0.08782368225204196, 0.0, 0.0, 0.0],
+         [0.0, -0.9999999999999999, 0.0, 0.0],
+         [-0.99999, 0.05, 0.0, 5.000000000000001e-07],
+         [0.0, 0.04728610312092685, -0.30120862338250454, 0.05]],
+        [-1.0709652562415526, -5.264576729215299, 0.0, 0.0, 0.00021496477318729988, 0.0009766218030990976, 0.0, INF]),
+}
+
+
+# Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
+# not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
+# REGRESSIONS.
+KNOWN_FAILURES = {
     # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fifth session (P0 ==
     # P3, P2 1e-6 from them: a closed loop whose last span is short; thick, r = 0.238): the exact
     # disc solid is [9.13450, 12.05528]; the library reports an exit at 11.10408 (closed caps, after
@@ -913,39 +961,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
          [0.0, 0.0, 1.0, 0.19456595213061195]],
         [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
-    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the sixth session (r0 =
-    # r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at one point,
-    # t = 0.0061928, next to the tip): round and disc any hit say no; the family of
-    # sub_rounding_touch_at_cusp_tip above. Fails the same on the session's starting code.
-    "exact_touch_at_cusp_tip": (
-        [[-0.003995691160621151, -6.103515625e-05, 0.0, 0.0],
-         [-0.003995691160621151, 0.3418304696980139, 0.0, 0.0],
-         [-0.003995691160621151, -0.8969789315383387, 0.0, 0.007408035685512814],
-         [0.0, 0.3418304696980139, 0.9968977702874633, 0.1431012026579543]],
-        [6.188128522787612, 0.09452517126591665, 0.0, 0.0, -999.8833538775219, -15.273461907451692, 0.0, INF]),
-    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
-    # (r0 = r1 = 0: a cusp-like zero-radius tip at P0; the ray touches the exact solid at the one
-    # point t = 3.0 next to it, and first and all crossings may report nothing there (a touch),
-    # but round and disc (closed) any hit say no though the shrunk solid is touched too). Fails
-    # the same on the session's starting code; the family of exact_touch_at_cusp_tip above.
-    "exact_touch_at_cusp_tip_any": (
-        [[0.0, 0.03554986024165463, -0.8753759237210019, 0.0],
-         [0.0, 0.4101595437164518, -0.08131762308321133, 0.0],
-         [0.0, -0.8094772258345717, 0.6719421588344154, 0.04398675463589335],
-         [-0.6200955364388577, 0.21899298582236137, 0.27186775523330386, 0.05]],
-        [0.0, -2.9071735592926773, -0.2919559410977053, 0.0, 0.0, 0.980907806511444, -0.19447332754109886, INF]),
-    # found by strategy "tapered" with HAIRLINE_RANDOM and 1000 examples in the seventh session
-    # (r0 = r1 = 0 at P0; a slow ray, |d| = 1e-3, touches the exact solid at the one point t =
-    # 5390.599 next to that tip): round and disc (closed) any hit say no though the shrunk solid
-    # is touched too. Fails the same on the session's starting code; the family above. Since the
-    # eighth session the round solid's witness search (160 golden-section steps, from 80) finds the
-    # ball; the disc solid's any hit still says no.
-    "exact_touch_at_cusp_tip_slow_ray": (
-        [[0.08782368225204196, 0.0, 0.0, 0.0],
-         [0.0, -0.9999999999999999, 0.0, 0.0],
-         [-0.99999, 0.05, 0.0, 5.000000000000001e-07],
-         [0.0, 0.04728610312092685, -0.30120862338250454, 0.05]],
-        [-1.0709652562415526, -5.264576729215299, 0.0, 0.0, 0.00021496477318729988, 0.0009766218030990976, 0.0, INF]),
 }
 
 
