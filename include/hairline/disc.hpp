@@ -425,6 +425,25 @@ inline EndSlope end_slope(const SubRange& sr, const Polys& p, int end) {
     return {std::fabs(p.zp(te)), 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp};
 }
 
+// The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
+// chord, the end's side a cap crossing (reported where that end is capped).
+template <int Cap>
+void push_end_sweep(const SubRange& sr, const Polys& p, int end, double s_end, double s_far, Caps caps, IntervalList<Cap>& out) {
+    const double te = end == 0 ? 0.0 : 1.0;
+    const double d0 = p.D(te);
+    if (!(d0 > 0.0)) return;  // negated: NaN adds nothing
+    const double z0 = sr.l.z(te), sq = std::sqrt(d0);
+    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+    Boundary lo{std::min(s_end, s_far), sr.u_of(te), s_end <= s_far ? cap : BoundaryKind::rim};
+    Boundary hi{std::max(s_end, s_far), sr.u_of(te), s_end <= s_far ? BoundaryKind::rim : cap};
+    if (lo.s < z0 - sq) lo.s = z0 - sq, lo.kind = BoundaryKind::rim;
+    if (hi.s > z0 + sq) hi.s = z0 + sq, hi.kind = BoundaryKind::rim;
+    if (!(lo.s <= hi.s)) return;
+    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
+    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
+    out.push_back({lo, hi});
+}
+
 template <int Cap>
 void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
     const LocalSegment& l = sr.l;
@@ -439,20 +458,48 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     const double width = sr.b - sr.a;
     const double te = end == 0 ? 0.0 : 1.0;
     const double tl = end == 0 ? std::min(1.0, knobs::kSweepModelWidth / width) : std::max(0.0, 1.0 - knobs::kSweepModelWidth / width);
-    const double d0 = p.D(te), zp_l = p.zp(tl);
+    const double zp_l = p.zp(tl);
     const double off = end_disc_offset(l, end);
-    if (!(d0 > 0.0) || !(off == off) || zp_l == 0.0) return;
-    const double z0 = l.z(te), sq = std::sqrt(d0);
-    const double s_end = z0 + off, s_far = l.z(tl) + p.W(tl) / zp_l;
-    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
-    Boundary lo{std::min(s_end, s_far), sr.u_of(te), s_end <= s_far ? cap : BoundaryKind::rim};
-    Boundary hi{std::max(s_end, s_far), sr.u_of(te), s_end <= s_far ? BoundaryKind::rim : cap};
-    if (lo.s < z0 - sq) lo.s = z0 - sq, lo.kind = BoundaryKind::rim;
-    if (hi.s > z0 + sq) hi.s = z0 + sq, hi.kind = BoundaryKind::rim;
-    if (!(lo.s <= hi.s)) return;
-    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
-    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
-    out.push_back({lo, hi});
+    if (!(off == off) || zp_l == 0.0) return;
+    const double s_end = l.z(te) + off, s_far = l.z(tl) + p.W(tl) / zp_l;
+    push_end_sweep(sr, p, end, s_end, s_far, caps, out);
+}
+
+// Whether the discs that sweep the chord about a root t0 of W in an in-plane range (within
+// |z'| sqrt D / |W'| of it, z' from the world segment) would reach past an end of the segment:
+// then only one side's discs exist, which sweep the chord's part on the solid's side of the end
+// disc's crossing (add_in_plane_end_sweep), not the whole chord. (W's root 1.3e-12 from u = 1,
+// the ray 2e-12 rad from end disc 1's plane: the whole chord reached 0.43 past the end disc.)
+// False where the world segment does not resolve z' there (the ray in the plane: both sides
+// sweep the chord).
+inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double t0) {
+    if (!(sr.a == 0.0 || sr.b == 1.0)) return false;
+    const WorldSlope ws = world_slope(sr.l, sr.u_of(t0));
+    if (!ws.resolved) return false;
+    const double zp0 = ws.zp() / ws.dlen * (sr.b - sr.a);  // in the range's local t, as p.zp
+    const double need = std::fabs(zp0) * std::sqrt(std::max(p.D(t0), 0.0)) / std::fabs(p.W.derivative()(t0));
+    if (!(need == need)) return false;  // NaN (W' = 0): the chord stands
+    return (sr.a == 0.0 && t0 - need < 0.0) || (sr.b == 1.0 && t0 + need > 1.0);
+}
+
+// The same sweep in a range whose z' the frame cannot tell from 0 (range_intervals_clipped's
+// in-plane case, which otherwise looks only at W's roots), at an end of the segment: the world
+// segment still resolves z' at both ends of the range, of one sign (no root of z' between, so s =
+// z + W / z' runs monotonically from the end disc's crossing to the range's far end's). The ray
+// within 1e-9 rad of end disc 0's plane, through its centre: the discs of u in [0, 6e-11] carry
+// its point across half the chord (W's root at the end itself, so the chord rule's two-sided
+// sliver does not fit), and the frame, whose z' over that range rounds to 0, saw only the entry.
+template <int Cap>
+void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return;
+    const double ue = end == 0 ? 0.0 : 1.0, uf = end == 0 ? sr.b : sr.a;  // the segment's end, the range's other
+    const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
+    if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return;
+    const double off_e = world_disc_offset(l, ue), off_f = world_disc_offset(l, uf);
+    if (!(off_e == off_e) || !(off_f == off_f)) return;  // NaN: unresolved
+    const double te = end == 0 ? 0.0 : 1.0, tf = 1.0 - te;
+    push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
 }
 
 // The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
@@ -622,7 +669,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         find_roots(p.W, 0.0, 1.0, p.noise_W, knobs::kPieceClusterWidth / width, wr);
         for (const RootSpan& r : wr) {
             if (!r.cluster) {
-                detail::add_chord(sr, p, r.lo, kInfinity, out);
+                if (!detail::in_plane_sliver_past_end(sr, p, r.lo)) detail::add_chord(sr, p, r.lo, kInfinity, out);
                 continue;
             }
             // W = 0 over a whole u-range (a segment that is a single point, or an arc about the
@@ -631,6 +678,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }
+        detail::add_in_plane_end_sweep(sr, p, 0, caps, out);
+        detail::add_in_plane_end_sweep(sr, p, 1, caps, out);
         return;
     }
 

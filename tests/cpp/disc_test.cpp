@@ -367,3 +367,54 @@ TEST(DiscNearCusp, TheDiscsAboutATurnBackSweepItsBall) {
         EXPECT_TRUE(all[0].entering);
     }
 }
+
+// A ray within 1e-9 rad of end disc 0's plane, crossing it 1e-17 from its centre
+// (test_exact.py's REGRESSIONS ray_along_end_disc_wedge): the discs of u in [0, 6e-11] carry its
+// point in their planes across half the end disc's chord, so the solid along it runs from the end
+// disc's crossing to the end ball's chord end (the exact exit is at disc u = 6.2e-11, 1e-10 of r
+// from it). The frame's z' over that sliver rounds to 0; before the in-plane end sweep only the
+// entry was found, as a touch.
+TEST(DiscEndSweep, ARayAlongAnEndDiscCrossesHalfItsChord) {
+    const Segment s{{Vec3{-0.6761271156406488, 0.0, 0.0}, Vec3{0.0, 1e-12, 0.713069538565251},
+                     Vec3{0.0, 0.0, -0.45207367609916893}, Vec3{0.0, -0.8994600480571555, 0.0}},
+                    {0.1749392865569574, 0.10612799765397586, 0.25, 0.15}};
+    Ray ray{{-0.6761271208443627, 3.4169666009701305, 0.0}, {7.614522594559422e-09, -5.0, 0.0}};
+    ray.tmin = 0.23028478563503826;
+    const Vec3 T0 = s.p[1] - s.p[0], q = ray.o - s.p[0];
+    const double t_plane = -dot(q, T0) / dot(ray.d, T0);
+    const double A = dot(ray.d, ray.d), Bh = dot(q, ray.d), C = dot(q, q) - s.r[0] * s.r[0];
+    const double t_chord_end = (-Bh + std::sqrt(Bh * Bh - A * C)) / A;
+    const Crossings closed = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(closed.size(), 2);
+    EXPECT_TRUE(closed[0].entering);
+    EXPECT_NEAR(closed[0].t, t_plane, 1e-9);
+    EXPECT_NEAR(closed[1].t, t_chord_end, 1e-8);
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);  // the entry is through the open end
+    ASSERT_EQ(open.size(), 1);
+    EXPECT_FALSE(open[0].entering);
+    EXPECT_NEAR(open[0].t, t_chord_end, 1e-8);
+}
+
+// W's root 1.3e-12 in u from end 1, the ray 2e-12 rad from end disc 1's plane
+// (test_exact.py's REGRESSIONS in_plane_chord_past_end_disc): only the discs below u = 1 sweep
+// the end ball's chord, up to the end disc's crossing; the whole chord (the two-sided rule) ran
+// 0.43 past it.
+TEST(DiscEndSweep, TheChordStopsAtTheEndDiscsCrossing) {
+    const Segment s{{Vec3{0.0, 0.203125, 0.0}, Vec3{0.0, 0.203125, 0.0}, Vec3{0.296875, 0.203125, 0.0},
+                     Vec3{0.375, 0.203125, 0.0}},
+                    {0.17788094455684395, 0.14299779413814942, 0.05, 0.29803042898469045}};
+    const Ray ray{{0.37499999999886313, -0.18513716024704696, 1.355280819325472e-07},
+                  {7.993997855587593e-13, 0.3699999999999877, -9.529588054285206e-08}};
+    const Vec3 q = ray.o - s.p[3];
+    const double A = dot(ray.d, ray.d), Bh = dot(q, ray.d), C = dot(q, q) - s.r[3] * s.r[3];
+    const double t_chord_start = (-Bh - std::sqrt(Bh * Bh - A * C)) / A;
+    const double t_plane = (s.p[3].x - ray.o.x) / ray.d.x;  // end disc 1's plane: x = P3.x
+    const Crossings closed = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(closed.size(), 2);
+    EXPECT_NEAR(closed[0].t, t_chord_start, 1e-8);
+    EXPECT_NEAR(closed[1].t, t_plane, 1e-9);
+    EXPECT_FALSE(closed[1].entering);
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);  // the exit is through the open end
+    ASSERT_EQ(open.size(), 1);
+    EXPECT_TRUE(open[0].entering);
+}

@@ -931,6 +931,35 @@ REGRESSIONS = {
          [-0.99999, 0.05, 0.0, 5.000000000000001e-07],
          [0.0, 0.04728610312092685, -0.30120862338250454, 0.05]],
         [-1.0709652562415526, -5.264576729215299, 0.0, 0.0, 0.00021496477318729988, 0.0009766218030990976, 0.0, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the eighth session
+    # (the ray within 1e-9 rad of parallel to the plane of end disc 0, P1 - P0 = (0.676, 1e-12,
+    # 0.713)): the exact disc solid is [0.68339, 0.71838], entered through the end disc and left
+    # through the rim of disc u = 6.2e-11, the ray running along the thin wedge that the discs next
+    # to the end sweep; the library reports only the entry, as a touch [0.68339, 0.68339] (both
+    # caps). Failed the same on the seventh session's starting code. Fixed in the eighth: the frame's
+    # z' over that sliver rounds to 0 (its in-plane case looked only at W's roots); the world
+    # segment's z' gives the one-sided sweep from the end disc's crossing (add_in_plane_end_sweep).
+    "ray_along_end_disc_wedge": (
+        [[-0.6761271156406488, 0.0, 0.0, 0.1749392865569574],
+         [0.0, 1e-12, 0.713069538565251, 0.10612799765397586],
+         [0.0, 0.0, -0.45207367609916893, 0.25],
+         [0.0, -0.8994600480571555, 0.0, 0.15]],
+        [-0.6761271208443627, 3.4169666009701305, 0.0, 0.23028478563503826, 7.614522594559422e-09, -5.0, 0.0, INF]),
+    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples in the eighth session
+    # (every control point in the plane z = 0, the ray 1.4e-7 above it and 2e-12 rad from end disc
+    # 1's plane x = 0.375): the exact disc solid is [0.24387, 1.42215], left through end disc 1;
+    # the library's all crossings gave the exit at 1.85484, the end ball's chord end (the frame's
+    # z' rounds to 0 over [0.5, 1], and W's root, 1.3e-12 in u from the end, took the whole chord
+    # although only the discs below u = 1 sweep it). Failed the same on the seventh session's
+    # starting code. Fixed in the eighth: the chord only where the discs on both sides of the root
+    # fit in the segment (in_plane_sliver_past_end), else the one-sided end sweep (up to the end
+    # disc's crossing, add_in_plane_end_sweep).
+    "in_plane_chord_past_end_disc": (
+        [[0.0, 0.203125, 0.0, 0.17788094455684395],
+         [0.0, 0.203125, 0.0, 0.14299779413814942],
+         [0.296875, 0.203125, 0.0, 0.05],
+         [0.375, 0.203125, 0.0, 0.29803042898469045]],
+        [0.37499999999886313, -0.18513716024704696, 1.355280819325472e-07, 0.0, 7.993997855587593e-13, 0.3699999999999877, -9.529588054285206e-08, INF]),
 }
 
 
@@ -961,29 +990,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
          [0.0, 0.0, 1.0, 0.19456595213061195]],
         [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
-    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the eighth session
-    # (the ray within 1e-9 rad of parallel to the plane of end disc 0, P1 - P0 = (0.676, 1e-12,
-    # 0.713)): the exact disc solid is [0.68339, 0.71838], entered through the end disc and left
-    # through the rim of disc u = 6.2e-11, the ray running along the thin wedge that the discs next
-    # to the end sweep; the library reports only the entry, as a touch [0.68339, 0.68339] (both
-    # caps). Fails the same on the seventh session's starting code.
-    "ray_along_end_disc_wedge": (
-        [[-0.6761271156406488, 0.0, 0.0, 0.1749392865569574],
-         [0.0, 1e-12, 0.713069538565251, 0.10612799765397586],
-         [0.0, 0.0, -0.45207367609916893, 0.25],
-         [0.0, -0.8994600480571555, 0.0, 0.15]],
-        [-0.6761271208443627, 3.4169666009701305, 0.0, 0.23028478563503826, 7.614522594559422e-09, -5.0, 0.0, INF]),
-    # found by strategy "degenerate" with HAIRLINE_RANDOM and 1000 examples in the eighth session
-    # (P0 == P1: a vanishing end tangent, so the discs fan at u = 0; the ray nearly along y, 1.4e-7
-    # above the plane z = 0 that holds every control point): the exact disc solid is [0.24387,
-    # 1.42215]; the library's all crossings report the exit at 1.85484, past the exact one (first
-    # hit is right). Fails the same on the seventh session's starting code.
-    "fanned_end_exit_along_its_plane": (
-        [[0.0, 0.203125, 0.0, 0.17788094455684395],
-         [0.0, 0.203125, 0.0, 0.14299779413814942],
-         [0.296875, 0.203125, 0.0, 0.05],
-         [0.375, 0.203125, 0.0, 0.29803042898469045]],
-        [0.37499999999886313, -0.18513716024704696, 1.355280819325472e-07, 0.0, 7.993997855587593e-13, 0.3699999999999877, -9.529588054285206e-08, INF]),
 }
 
 
