@@ -432,16 +432,18 @@ Prepared prepare(Segment&&, Ray&&) = delete;
 // and the tangent, disc u (its plane is crossed within dist (1 + 1 / |cos phi|) of p(u)). Every
 // bound is rounded outward with room (2^-96 of each term's size for the double-double errors,
 // 2^-40 relative on the comparisons). seg has its tip at P0 (r0 = 0; the caller reverses a segment
-// whose tip is P3). Returns false where it cannot decide: no crossing in reach, a tangent that
-// vanishes at the tip (B1 = 0), values near underflow.
-inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
+// whose tip is P3). Returns the crossing's u (to a few ulps) where it is proven, NaN where it is not
+// or cannot be decided: no crossing in reach, a tangent that vanishes at the tip (B1 = 0), values
+// near underflow.
+inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
     using exact::DD;
     using exact::dd;
     const std::array<DD, 3> A0 = exact::offset_cross(seg.p[0], ray);
     const double d2 = dot(ray.d, ray.d), dlen = std::sqrt(d2);
     const double a0 = std::sqrt(A0[0].hi * A0[0].hi + A0[1].hi * A0[1].hi + A0[2].hi * A0[2].hi);
     // Negated: NaN does not pass.
-    if (!(a0 <= knobs::kTipCrossingGate * coordinate_rounding(seg, ray) * dlen)) return false;
+    if (!(a0 <= knobs::kTipCrossingGate * coordinate_rounding(seg, ray) * dlen)) return kNone;
     // Power-basis coefficients of p(u) - P0 (c1 = 3 (P1 - P0), c2 = 3 (P2 - 2 P1 + P0), c3 = P3 -
     // 3 P2 + 3 P1 - P0) and of r(u) (r0 = 0), in double-double, and B_k = c_k x d.
     DD c[4][3], rho[4];
@@ -488,7 +490,7 @@ inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
         u0 -= f.hi / fp.hi;
     }
     // Negated: NaN (B1 = 0) does not pass. Below 1e-140 the products below could underflow.
-    if (!(u0 > 1e-140 && u0 <= knobs::kTipCrossingReach)) return false;
+    if (!(u0 > 1e-140 && u0 <= knobs::kTipCrossingReach)) return kNone;
     const double h = knobs::kTipCrossingBracketUlps * (std::nextafter(u0, 1.0) - u0);
     const double ua = u0 - h, ub = u0 + h;
     DD Wa[3], Wb[3], g[3];
@@ -500,10 +502,10 @@ inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
     // other terms through a few double-double products).
     const double errW = 0x1p-96 * (a0 + ub * bn[1] + ub * ub * bn[2] + ub * ub * ub * bn[3]);
-    if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return false;
+    if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return kNone;
     // The origin's projection on the chord lies between W_a and W_b.
     const double ea = 4.0 * errW * ng + 0x1p-96 * (na + nb) * ng;
-    if (!(ddot(Wa, g).hi < -ea && ddot(Wb, g).hi > ea)) return false;
+    if (!(ddot(Wa, g).hi < -ea && ddot(Wb, g).hi > ea)) return kNone;
     // Its distance from the chord, |W_a x W_b| / |g|, rounded up, and the chord's distance from the
     // curve, (u_b - u_a)^2 / 8 max|W''| with |W''| <= |p''| |d| <= (2 |c2| + 6 u |c3|) |d|.
     DD X[3];
@@ -520,7 +522,7 @@ inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
     const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
                          0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
-    if (!(r_min > 0.0)) return false;
+    if (!(r_min > 0.0)) return kNone;
     double dist = reach_W / dlen;  // how far from the line the curve's point passes, at most
     if (discs) {
         // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most
@@ -529,10 +531,10 @@ inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
         const Vec3 T{tk(0), tk(1), tk(2)};
         const double tn = length(T);
         const double cos_lo = std::fabs(dot(ray.d, T)) / (dlen * tn) * (1.0 - 0x1p-30) - w * (2.0 * cn[2] + 6.0 * cn[3]) / tn;
-        if (!(cos_lo > 0x1p-20)) return false;
+        if (!(cos_lo > 0x1p-20)) return kNone;
         dist *= 1.0 + 1.0 / cos_lo;
     }
-    return dist * (1.0 + 0x1p-40) <= r_min * (1.0 - 0x1p-40);
+    return dist * (1.0 + 0x1p-40) <= r_min * (1.0 - 0x1p-40) ? u0 : kNone;
 }
 
 // Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
@@ -541,20 +543,24 @@ inline bool tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
 // misses it by 1e-17 must not touch it). The solvers' own roots never report such a touch: a
 // zero radius gives D <= 0 around it, with equality at most in the rounding. A ray that passes
 // the tip within kTipCrossingGate roundings and crosses the centre curve next to it inside balls
-// (discs: `discs`) far thinner than that (tip_crossing) gets the same point interval, at the tip's
-// s: the crossing lies within ~1e-16 of it.
+// (discs: `discs`) far thinner than that (tip_crossing) gets a point interval at the crossing.
 template <int Cap>
 void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, IntervalList<Cap>& out, bool discs) {
     for (const int k : {0, 3}) {
         if (seg.r[k] != 0.0) continue;
+        double u = k == 0 ? 0.0 : 1.0;
+        Vec3 at = seg.p[k];
         if (!exact::on_ray_line(seg.p[k], ray)) {
             Segment tip_first = seg;  // the tip at P0
             if (k == 3)
                 for (int j = 0; j < 4; ++j) tip_first.p[j] = seg.p[3 - j], tip_first.r[j] = seg.r[3 - j];
-            if (!tip_crossing(tip_first, ray, discs)) continue;
+            const double v = tip_crossing(tip_first, ray, discs);
+            if (!(v == v)) continue;  // NaN: not proven
+            u = k == 0 ? v : 1.0 - v;
+            const double b[4] = {(1 - v) * (1 - v) * (1 - v), 3 * v * (1 - v) * (1 - v), 3 * v * v * (1 - v), v * v * v};
+            at = b[0] * tip_first.p[0] + b[1] * tip_first.p[1] + b[2] * tip_first.p[2] + b[3] * tip_first.p[3];
         }
-        const double s = dot(seg.p[k] - f.o, f.e3) - f.s0;
-        const double u = k == 0 ? 0.0 : 1.0;
+        const double s = dot(at - f.o, f.e3) - f.s0;
         out.push_back({{s, u, BoundaryKind::ball}, {s, u, BoundaryKind::ball}});
     }
 }

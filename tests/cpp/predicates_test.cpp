@@ -188,7 +188,11 @@ TEST(DoubleDouble, CrossingNextToACuspTip) {
             EXPECT_NEAR(h->t, 3.0, 1e-12);
         }
         // The certificate on its own (the tip at P0).
-        EXPECT_EQ(tip_crossing(seg, ray, false), inside) << "offset " << off;
+        const double u = tip_crossing(seg, ray, false);
+        EXPECT_EQ(u == u, inside) << "offset " << off;
+        if (inside) {
+            EXPECT_NEAR(u, 3.8208834e-17, 1e-23);  // the reference's closest approach
+        }
     }
 }
 
