@@ -246,6 +246,55 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
+// Whether end `end` of the world segment is fanned: its tangent (P1 - P0 or P3 - P2) is not zero
+// but shorter than kFannedEndTangent of the segment's other spans, so that its disc's plane and
+// the planes of the discs next to it differ by up to a right angle within a sliver of u.
+inline bool fanned_end(const Segment& seg, int end) {
+    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+    const double span = std::max(length(seg.p[2] - seg.p[1]), length(seg.p[3] - seg.p[0]));
+    return !(T == Vec3{0, 0, 0}) && length(T) <= knobs::kFannedEndTangent * span;
+}
+
+// The part of a fanned end's fan that the ray meets, in the frame's s. Next to end e the tangent
+// is p'/3 ~ T + lambda a (lambda = 2u or ~2(1 - u), a = P2 - P1), so within ~1e3 |T| / |a| of u
+// (where the discs' centres and radii move by far less than the 1e-4 r tolerance) the discs turn
+// from the end disc's plane (normal T) to within 1e-3 rad of the plane normal to a, about the end
+// point: they sweep the wedge of the end ball where (x - P).T and (x - P).a have opposite signs.
+// Along the ray (x - P).X = (s - s_X) (e.X), with s_X where the ray crosses the plane through P
+// normal to X, so where (e.T)(e.a) > 0 the ray's part of the wedge is the chord's part between
+// s_T and s_a: its ends are returned, the s_T side a cap crossing (the end disc's face). Where
+// (e.T)(e.a) <= 0 (the ray's part in two pieces, or a plane parallel to the ray) nothing is
+// decided (decided = false) and the caller keeps its own candidate. d: D at the end, in the
+// frame (the end ball's chord is z +- sqrt d).
+struct FanWedge {
+    bool decided = false, empty = true;
+    double lo = 0.0, hi = 0.0;
+    bool lo_is_cap = false, hi_is_cap = false;
+};
+inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
+    FanWedge w;
+    if (l.world == nullptr || l.ray == nullptr || !(d >= 0.0)) return w;
+    const Segment& seg = *l.world;
+    const Vec3 P = end == 0 ? seg.p[0] : seg.p[3];
+    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+    const Vec3 a = seg.p[2] - seg.p[1];
+    const Vec3 e = unit_direction(l.ray->d), q = P - l.ray->o;
+    const double eT = dot(e, T), ea = dot(e, a);
+    if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
+    const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
+    // s_X = z + ((P - o).X - ((P - o).e)(e.X)) / (e.X), as s_at_end_disc
+    const double sT = z + (dot(q, T) - dot(q, e) * eT) / eT, sa = z + (dot(q, a) - dot(q, e) * ea) / ea;
+    if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
+    w.decided = true;
+    const double lo = std::max(std::min(sT, sa), z - sq), hi = std::min(std::max(sT, sa), z + sq);
+    if (!(lo <= hi)) return w;
+    w.empty = false;
+    w.lo = lo, w.hi = hi;
+    w.lo_is_cap = sT <= sa && lo == sT;
+    w.hi_is_cap = sT > sa && hi == sT;
+    return w;
+}
+
 // d . p'(u) of the world segment (the ray's direction as given, per unit of world u), in
 // double-double, and whether it is resolved from 0 (kWorldSlopeUlps): the z' that the
 // frame's restricted cubics may have rounded away next to a normal plane. NaN (unresolved) where
@@ -746,6 +795,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // it does not meet): it bounds nothing.
                     const double d = p.D(t);
                     if (d < -p.noise_D) return;
+                    // At a fanned end of the segment the discs within a sliver of u sweep a
+                    // wedge of the end ball, which the frame's W / z' there (its z' rounding)
+                    // cannot see: the wedge's part of the ray stands for the end's candidate.
+                    if (const int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
+                        fe >= 0 && l.world != nullptr && detail::fanned_end(*l.world, fe)) {
+                        const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(d, 0.0));
+                        if (fw.decided) {
+                            if (fw.empty) return;
+                            const BoundaryKind cap = fe == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+                            const double u = sr.u_of(t);
+                            if (fw.lo < lo.s) lo = {fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim};
+                            if (fw.hi > hi.s) hi = {fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
+                            return;
+                        }
+                    }
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
                     if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);

@@ -418,3 +418,24 @@ TEST(DiscEndSweep, TheChordStopsAtTheEndDiscsCrossing) {
     ASSERT_EQ(open.size(), 1);
     EXPECT_TRUE(open[0].entering);
 }
+
+// A fanned end: P3 - P2 = (0, 0, 1.1e-16), so end disc 1 lies in the plane z = 1 and the discs
+// within a sliver of u below the end turn from it towards the plane normal to P2 - P1, sweeping a
+// wedge of the end ball (test_exact.py's REGRESSIONS exact_ulp_end_tangent). The ray enters
+// through end disc 1 (the exact entry, 0.77700); the frame's W / z' at u = 1 had put the entry at
+// the end ball's chord start (0.73808).
+TEST(DiscFannedEnd, TheRayEntersThroughTheEndDiscNotTheWholeBall) {
+    const Segment s{{Vec3{-0.18445842730533335, 1.0, -0.6375856713179711}, Vec3{-0.00812663217270937, 0.42351637700647804, 0.8792750852579743},
+                     Vec3{0.0, 0.0, 0.9999999999999999}, Vec3{0.0, 0.0, 1.0}},
+                    {0.19456595213061195, 0.19456595213061195, 0.19456595213061195, 0.19456595213061195}};
+    const Ray ray{{-3.8571790471428535, -0.4625632968325926, 1.035710300215109}, {4.964219850019656, 0.5953226106337516, -0.04595943797561532}};
+    const double t_end_disc = (1.0 - ray.o.z) / ray.d.z;
+    const Crossings closed = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(closed.size(), 2);
+    EXPECT_TRUE(closed[0].entering);
+    EXPECT_NEAR(closed[0].t, t_end_disc, 1e-9);
+    EXPECT_NEAR(closed[1].t, 0.81604394751211349, 1e-6);  // the exact exit (the tests' reference), through a rim
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);
+    ASSERT_EQ(open.size(), 1);
+    EXPECT_FALSE(open[0].entering);
+}

@@ -960,6 +960,22 @@ REGRESSIONS = {
          [0.296875, 0.203125, 0.0, 0.05],
          [0.375, 0.203125, 0.0, 0.29803042898469045]],
         [0.37499999999886313, -0.18513716024704696, 1.355280819325472e-07, 0.0, 7.993997855587593e-13, 0.3699999999999877, -9.529588054285206e-08, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
+    # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
+    # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
+    # is through end disc 1 (horizontal) at 0.77700. The discs within 1e-16 of u = 1 do fan from
+    # that plane to the normal of P2 - P1; modelling that fan exactly (the world segment knows
+    # both normals) would replace the heuristic.
+    # A known failure until the eighth session: at a fanned end the general solve's candidate is
+    # now the ray's part of the wedge that the fan sweeps (between the crossings of the end disc's
+    # plane and of the plane normal to P2 - P1 through P3, fanned_end_wedge), the end disc's side
+    # a cap crossing: the entry is the exact 0.77700.
+    "exact_ulp_end_tangent": (
+        [[-0.18445842730533335, 1.0, -0.6375856713179711, 0.19456595213061195],
+         [-0.00812663217270937, 0.42351637700647804, 0.8792750852579743, 0.19456595213061195],
+         [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
+         [0.0, 0.0, 1.0, 0.19456595213061195]],
+        [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
 }
 
 
@@ -978,18 +994,6 @@ KNOWN_FAILURES = {
          [0.0, 1e-06, 0.0, 0.2378000705597033],
          [0.0, 0.0, 0.0, 0.2378000705597033]],
         [-1.0306200041793634, -2.037832877491523, 0.0, 0.0, 0.11282722339120967, 0.22309194889513623, 0.0, INF]),
-    # found by strategy "clipping" with HAIRLINE_RANDOM and 1000 examples in the fourth session (P3 -
-    # P2 = (0, 0, 1e-16), an exact but ulp-long end tangent): the library treats the end as fanned
-    # (kFannedEndTangent: its discs oriented by rounding) and enters at 0.73808, the exact entry
-    # is through end disc 1 (horizontal) at 0.77700. The discs within 1e-16 of u = 1 do fan from
-    # that plane to the normal of P2 - P1; modelling that fan exactly (the world segment knows
-    # both normals) would replace the heuristic.
-    "exact_ulp_end_tangent": (
-        [[-0.18445842730533335, 1.0, -0.6375856713179711, 0.19456595213061195],
-         [-0.00812663217270937, 0.42351637700647804, 0.8792750852579743, 0.19456595213061195],
-         [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
-         [0.0, 0.0, 1.0, 0.19456595213061195]],
-        [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
 }
 
 
