@@ -866,10 +866,10 @@ private:
         std::vector<BinNode, DefaultInitAllocator<BinNode>> nodes;
         std::atomic<std::uint32_t> next{0};
         int threads = 0;
-        // A subtree built by one task takes its nodes from a block it reserves at its root (one
-        // atomic add instead of one per node: on two threads the shared counter's cache line
-        // moving between cores for every node cost a fifth of the build). A binary tree over m
-        // primitives has at most 2m - 1 nodes, so the block holds 2m - 2 below the root and the
+        // A subtree built by one task takes its nodes from a block it reserves at its root: one
+        // atomic add per task instead of one per node, so that tasks on different cores do not
+        // pass the shared counter's cache line back and forth for every node. A binary tree over
+        // m primitives has at most 2m - 1 nodes, so the block holds 2m - 2 below the root and the
         // total stays within the 2n - 1 reserved; a block's unused tail is marked kHole.
         struct Block {
             std::uint32_t next, end;

@@ -2,7 +2,8 @@
 // allowed to make: whether a zero-radius tip lies on the ray line (the solid then touches the ray
 // in that one point; a ray 1e-17 off it misses, and no radius gives either answer slack). And, in
 // double-double, whether the ball or disc of a given u meets the ray line where r(u) is below the
-// rounding of the ray frame's coordinates (the solvers' witnesses next to zero-radius tips).
+// rounding of the ray frame's coordinates (the solvers' witnesses next to zero-radius tips), and
+// (p - o) x d to double-double precision of its own size, from its exact sum (tip_crossing).
 //
 // Exactness rests on error-free transformations: a + b = s + e (TwoSum) and a * b = p + e (one
 // fma), so every quantity below is an exact sum of doubles, and a sum of doubles is zero exactly

@@ -56,6 +56,29 @@ TEST(Exact, ZeroRadiusTipsDecideAnyHit) {
     EXPECT_FALSE(disc::any_hit(off, near, Caps::closed));
 }
 
+// dd_sum keeps what cancels away in a double sum: the exact expansion first, then its parts.
+TEST(DoubleDouble, SumOfCancellingTerms) {
+    const exact::DD s = exact::dd_sum(std::array<double, 4>{1e16, 1.0, -1e16, 1e-20});
+    EXPECT_EQ(s.hi, 1.0);
+    EXPECT_EQ(s.lo, 1e-20);
+    const exact::DD z = exact::dd_sum(std::array<double, 3>{0.1, -0.1, 0.0});
+    EXPECT_EQ(z.hi, 0.0);
+    // (p - o) x d where p - o is 3 long and the line passes 2^-60 from p: the cross product keeps
+    // that 2^-60 (times |d|) to double-double precision of itself, where the doubles' product
+    // rounds it away.
+    const Ray ray{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+    const Vec3 p{3.0, 0x1p-60, 0.0};
+    const std::array<exact::DD, 3> c = exact::offset_cross(p, ray);  // (p - o) x d = (0, 0, -2^-60)
+    EXPECT_EQ(c[0].hi, 0.0);
+    EXPECT_EQ(c[1].hi, 0.0);
+    EXPECT_EQ(c[2].hi, -0x1p-60);
+    // p - o itself not a double: 3 - 1e-16 is kept as 3 and -1e-16.
+    const Ray off{{1e-16, 0.0, 0.0}, {0.0, 1.0, 0.0}};
+    const std::array<exact::DD, 3> w = exact::offset_cross(Vec3{3.0, 0.0, 0.0}, off);  // z: (p - o)_x d_y
+    EXPECT_EQ(w[2].hi, 3.0);
+    EXPECT_EQ(w[2].lo, -1e-16);
+}
+
 TEST(DoubleDouble, CarriesWhatADoubleDrops) {
     // (1 + 2^-60) - 1 and (1 + 2^-30)^2 = 1 + 2^-29 + 2^-60, both lost in double.
     const exact::DD a = exact::dd(1.0) + exact::dd(0x1p-60);
