@@ -500,8 +500,9 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     auto norm = [](const DD* x) { return std::sqrt(x[0].hi * x[0].hi + x[1].hi * x[1].hi + x[2].hi * x[2].hi); };
     const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
     // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
-    // other terms through a few double-double products).
-    const double errW = 0x1p-96 * (a0 + ub * bn[1] + ub * ub * bn[2] + ub * ub * ub * bn[3]);
+    // other terms through a few double-double products, whose errors scale with |c_k| |d| even
+    // where c_k x d cancels).
+    const double errW = 0x1p-96 * (a0 + (ub * cn[1] + ub * ub * cn[2] + ub * ub * ub * cn[3]) * dlen);
     if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return kNone;
     // The origin's projection on the chord lies between W_a and W_b.
     const double ea = 4.0 * errW * ng + 0x1p-96 * (na + nb) * ng;
