@@ -231,18 +231,23 @@ bool add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, Inte
 // rounded away (a ray nearly parallel to the end disc, clipped to 4e-10 of u next to it, put the
 // crossing 1.4e-4 off). Falls back to s_frame where the world segment is unknown or the tangent
 // is not resolved.
+// Where, along the unit direction e from the ray's origin, the ray crosses the plane through a
+// point q (relative to the origin) normal to X, less q's own position along e: ((q.X) - (q.e)(e.X))
+// / (e.X). Not finite where the plane is parallel to the ray (e.X = 0).
+inline double plane_offset(const Vec3& q, const Vec3& e, const Vec3& X) {
+    const double zp = dot(e, X);
+    return (dot(q, X) - dot(q, e) * zp) / zp;
+}
 inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     if (l.world == nullptr || l.ray == nullptr) return s_frame;
     const Segment& seg = *l.world;
     const Ray& ray = *l.ray;
     const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
     const Vec3 q = (end == 0 ? seg.p[0] : seg.p[3]) - ray.o;
-    const Vec3 e = unit_direction(ray.d);
-    const double zp = dot(e, T), w = dot(q, T) - dot(q, e) * zp;
-    const double off = w / zp;
-    // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0)
-    // or a NaN.
-    if (!(std::fabs(zp) > 0.0) || !std::isfinite(off)) return s_frame;
+    const double off = plane_offset(q, unit_direction(ray.d), T);
+    // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0,
+    // e.T = 0 gives no finite offset) or a NaN.
+    if (!std::isfinite(off)) return s_frame;
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
@@ -282,8 +287,7 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     const double eT = dot(e, T), ea = dot(e, a);
     if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
-    // s_X = z + ((P - o).X - ((P - o).e)(e.X)) / (e.X), as s_at_end_disc
-    const double sT = z + (dot(q, T) - dot(q, e) * eT) / eT, sa = z + (dot(q, a) - dot(q, e) * ea) / ea;
+    const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
     if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
     w.decided = true;
     const double lo = std::max(std::min(sT, sa), z - sq), hi = std::min(std::max(sT, sa), z + sq);
@@ -514,6 +518,19 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     push_end_sweep(sr, p, end, s_end, s_far, caps, out);
 }
 
+// z' at local t0 of the range from the world segment, in the range's local t (as p.zp); NaN where
+// the world segment does not resolve it.
+inline double world_zp_local(const SubRange& sr, double t0) {
+    const WorldSlope ws = world_slope(sr.l, sr.u_of(t0));
+    return ws.resolved ? ws.zp() / ws.dlen * (sr.b - sr.a) : std::numeric_limits<double>::quiet_NaN();
+}
+// How far (local t) either side of a root t0 of W the discs sweep its chord for a ray within a
+// hair of the normal planes: W / z' runs through the chord's half length sqrt D as W moves by
+// |z'| sqrt D, so |z'| sqrt D / |W'|.
+inline double in_plane_sliver(const Polys& p, double t0, double zp0) {
+    return std::fabs(zp0) * std::sqrt(std::max(p.D(t0), 0.0)) / std::fabs(p.W.derivative()(t0));
+}
+
 // Whether the discs that sweep the chord about a root t0 of W in an in-plane range (within
 // |z'| sqrt D / |W'| of it, z' from the world segment) would reach past an end of the segment:
 // then only one side's discs exist, which sweep the chord's part on the solid's side of the end
@@ -523,11 +540,8 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
 // sweep the chord).
 inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double t0) {
     if (!(sr.a == 0.0 || sr.b == 1.0)) return false;
-    const WorldSlope ws = world_slope(sr.l, sr.u_of(t0));
-    if (!ws.resolved) return false;
-    const double zp0 = ws.zp() / ws.dlen * (sr.b - sr.a);  // in the range's local t, as p.zp
-    const double need = std::fabs(zp0) * std::sqrt(std::max(p.D(t0), 0.0)) / std::fabs(p.W.derivative()(t0));
-    if (!(need == need)) return false;  // NaN (W' = 0): the chord stands
+    const double need = in_plane_sliver(p, t0, world_zp_local(sr, t0));
+    if (!(need == need)) return false;  // NaN (z' unresolved, or W' = 0): the chord stands
     return (sr.a == 0.0 && t0 - need < 0.0) || (sr.b == 1.0 && t0 + need > 1.0);
 }
 
@@ -914,12 +928,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             find_roots(p.W.restrict(b0, b1), b0, b1, p.noise_W, knobs::kPieceClusterWidth / width, wr);
             for (const RootSpan& r : wr) {
                 const double t0 = 0.5 * (r.lo + r.hi);
-                const detail::WorldSlope ws = detail::world_slope(l, sr.u_of(t0));
-                if (!ws.resolved) continue;
-                const double zp0 = ws.zp() / ws.dlen * width;  // in the range's local t, as p.zp
-                const double d0 = p.D(t0), wp0 = p.W.derivative()(t0);
+                const double zp0 = detail::world_zp_local(sr, t0);  // NaN where unresolved
+                const double d0 = p.D(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
-                const double need = std::fabs(zp0) * std::sqrt(d0) / std::fabs(wp0);
+                const double need = detail::in_plane_sliver(p, t0, zp0);
                 if (!(t0 - need >= 0.0 && t0 + need <= 1.0)) continue;  // false for NaN too
                 const Bernstein<1> zpp = p.zp.derivative();  // linear: largest at an end of the sliver
                 const double zpp_max = std::max(std::fabs(zpp(t0 - 2.0 * need)), std::fabs(zpp(t0 + 2.0 * need)));
@@ -972,9 +984,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // disc by rounding: the discs next to it fan through every orientation within a
             // sliver of u, as on both sides of an interior root, and the near-plane chord rule
             // below stands for them.
-            const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
-            const double span = std::max(length(seg.p[2] - seg.p[1]), length(seg.p[3] - seg.p[0]));
-            const bool fanned = !no_tangent && length(T) <= knobs::kFannedEndTangent * span;
+            const bool fanned = detail::fanned_end(seg, end);
             if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray)))
                 detail::add_chord(sr, p, te, kInfinity, out);
             else if (fanned)

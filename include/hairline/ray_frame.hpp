@@ -439,9 +439,9 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
     using exact::DD;
     using exact::dd;
+    auto norm = [](const DD* x) { return std::sqrt(x[0].hi * x[0].hi + x[1].hi * x[1].hi + x[2].hi * x[2].hi); };
     const std::array<DD, 3> A0 = exact::offset_cross(seg.p[0], ray);
-    const double d2 = dot(ray.d, ray.d), dlen = std::sqrt(d2);
-    const double a0 = std::sqrt(A0[0].hi * A0[0].hi + A0[1].hi * A0[1].hi + A0[2].hi * A0[2].hi);
+    const double dlen = length(ray.d), a0 = norm(A0.data());
     // Negated: NaN does not pass.
     if (!(a0 <= knobs::kTipCrossingGate * coordinate_rounding(seg, ray) * dlen)) return kNone;
     // Power-basis coefficients of p(u) - P0 (c1 = 3 (P1 - P0), c2 = 3 (P2 - 2 P1 + P0), c3 = P3 -
@@ -461,15 +461,15 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     }
     const DD dv[3] = {dd(ray.d.x), dd(ray.d.y), dd(ray.d.z)};
     DD B[4][3];
-    double bn[4] = {0.0, 0.0, 0.0, 0.0}, cn[4] = {0.0, 0.0, 0.0, 0.0};  // |B_k|, |c_k|
+    double cn[4] = {0.0, 0.0, 0.0, 0.0};  // |c_k|
     for (int j = 1; j <= 3; ++j) {
         for (int k = 0; k < 3; ++k) {
             const int a = (k + 1) % 3, b = (k + 2) % 3;
             B[j][k] = c[j][a] * dv[b] - c[j][b] * dv[a];
         }
-        bn[j] = std::sqrt(B[j][0].hi * B[j][0].hi + B[j][1].hi * B[j][1].hi + B[j][2].hi * B[j][2].hi);
-        cn[j] = std::sqrt(c[j][0].hi * c[j][0].hi + c[j][1].hi * c[j][1].hi + c[j][2].hi * c[j][2].hi);
+        cn[j] = norm(c[j]);
     }
+    const double b1 = norm(B[1]);
     auto W = [&](double u, DD* out) {
         const DD uu = dd(u), u2 = uu * uu, u3 = u2 * uu;
         for (int k = 0; k < 3; ++k) out[k] = A0[k] + uu * B[1][k] + u2 * B[2][k] + u3 * B[3][k];
@@ -480,7 +480,7 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     };
     auto ddot = [](const DD* x, const DD* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
     // The closest approach of W's linear part, then Newton steps on W . W' = 0 for the rest.
-    double u0 = -(A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi) / (bn[1] * bn[1]);
+    double u0 = -(A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi) / (b1 * b1);
     for (int it = 0; it < 3 && u0 > 0.0 && u0 <= knobs::kTipCrossingReach; ++it) {
         DD w[3], wp[3];
         W(u0, w);
@@ -497,7 +497,6 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     W(ua, Wa);
     W(ub, Wb);
     for (int k = 0; k < 3; ++k) g[k] = Wb[k] - Wa[k];
-    auto norm = [](const DD* x) { return std::sqrt(x[0].hi * x[0].hi + x[1].hi * x[1].hi + x[2].hi * x[2].hi); };
     const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
     // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
     // other terms through a few double-double products, whose errors scale with |c_k| |d| even
@@ -528,8 +527,7 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     if (discs) {
         // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most
         // w |p''|, which the lower bound allows for.
-        auto tk = [&](int k) { return c[1][k].hi + 2.0 * u0 * c[2][k].hi + 3.0 * u0 * u0 * c[3][k].hi; };
-        const Vec3 T{tk(0), tk(1), tk(2)};
+        const Vec3 T = seg.tangent(u0);
         const double tn = length(T);
         const double cos_lo = std::fabs(dot(ray.d, T)) / (dlen * tn) * (1.0 - 0x1p-30) - w * (2.0 * cn[2] + 6.0 * cn[3]) / tn;
         if (!(cos_lo > 0x1p-20)) return kNone;
@@ -552,14 +550,11 @@ void append_tip_touches(const Segment& seg, const Ray& ray, const RayFrame& f, I
         double u = k == 0 ? 0.0 : 1.0;
         Vec3 at = seg.p[k];
         if (!exact::on_ray_line(seg.p[k], ray)) {
-            Segment tip_first = seg;  // the tip at P0
-            if (k == 3)
-                for (int j = 0; j < 4; ++j) tip_first.p[j] = seg.p[3 - j], tip_first.r[j] = seg.r[3 - j];
+            const Segment tip_first = k == 0 ? seg : seg.reversed();  // the tip at P0
             const double v = tip_crossing(tip_first, ray, discs);
             if (!(v == v)) continue;  // NaN: not proven
             u = k == 0 ? v : 1.0 - v;
-            const double b[4] = {(1 - v) * (1 - v) * (1 - v), 3 * v * (1 - v) * (1 - v), 3 * v * v * (1 - v), v * v * v};
-            at = b[0] * tip_first.p[0] + b[1] * tip_first.p[1] + b[2] * tip_first.p[2] + b[3] * tip_first.p[3];
+            at = tip_first.point(v);
         }
         const double s = dot(at - f.o, f.e3) - f.s0;
         out.push_back({{s, u, BoundaryKind::ball}, {s, u, BoundaryKind::ball}});
@@ -638,8 +633,7 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
 template <class Margin>
 double world_witness(const Segment& seg, const Ray& ray, double ua, double ub, Margin&& margin) {
     if (ua + ub > 1.0) {
-        Segment rev;
-        for (int k = 0; k < 4; ++k) rev.p[k] = seg.p[3 - k], rev.r[k] = seg.r[3 - k];
+        const Segment rev = seg.reversed();
         const double v = exact::witness_in([&](double w) { return margin(rev, w, ray); }, 1.0 - ub, 1.0 - ua);
         return exact::dd_nonnegative(margin(rev, v, ray)) ? 1.0 - v : std::numeric_limits<double>::quiet_NaN();
     }

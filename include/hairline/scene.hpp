@@ -1114,9 +1114,6 @@ private:
     std::vector<Capsule> slots_;  // one per BVH reference, in leaf order
     StrandIndex strand_of_;
     std::vector<Strand> strands_;
-    // The balls about each strand's first and last points (2 per strand, end_face_ball), kept only
-    // where a cap is open: whether a ray may cross an open end's face (and so enter the strand
-    // without crossing its surface) is asked once per strand and ray.
     Bvh bvh_;
     Solid solid_;
     Caps caps_;

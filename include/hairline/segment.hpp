@@ -32,6 +32,8 @@ struct Segment {
     }
     double radius(double u) const { return Bernstein<3>{{r[0], r[1], r[2], r[3]}}(u); }
     double max_radius() const { return std::max(std::max(r[0], r[1]), std::max(r[2], r[3])); }
+    // The same segment run backwards (P3 .. P0, u' = 1 - u).
+    Segment reversed() const { return {{p[3], p[2], p[1], p[0]}, {r[3], r[2], r[1], r[0]}}; }
 };
 
 // x(t) = o + t d for t in [tmin, tmax]; d need not be unit length (t is in units of |d|).
