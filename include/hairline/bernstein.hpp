@@ -672,4 +672,45 @@ void nonnegative_spans(const Bernstein<N>& f, const RootList<RootCap>& roots,
     if (open) out.push_back({open_lo, prev < 1.0 ? 1.0 : prev});
 }
 
+// The spans of both lists, in one list (for at_uncovered_clusters).
+template <int A, int B>
+SmallVec<Span, A + B> joined_spans(const SmallVec<Span, A>& a, const SmallVec<Span, B>& b) {
+    SmallVec<Span, A + B> out;
+    for (const Span& k : a) out.push_back(k);
+    for (const Span& k : b) out.push_back(k);
+    return out;
+}
+
+// Cuts the spans at the given stretches (sorted, disjoint, within [0, 1]): what remains of each
+// span outside them, in order. inner[i] flags the new ends of piece i (bit 0: its lo, bit 1: its
+// hi is a stretch's edge, not a root). False, leaving the spans and flags as they were, where
+// the parts would not fit in the list's inline room (never seen: a stretch is a wide cluster).
+template <int P, int R>
+bool cut_spans(SmallVec<Span, P>& spans, const SmallVec<Span, R>& stretches, std::uint8_t (&inner)[P]) {
+    SmallVec<Span, P> cut;
+    std::uint8_t flags_out[P] = {};
+    for (const Span& k : spans) {
+        double a = k.lo;
+        std::uint8_t flags = 0;
+        for (const Span& c : stretches) {
+            if (c.hi <= a || c.lo >= k.hi) continue;
+            if (c.lo > a) {
+                if (cut.full()) return false;
+                flags_out[cut.size()] = flags | 2;
+                cut.push_back({a, c.lo});
+            }
+            a = c.hi;
+            flags = 1;
+        }
+        if (a < k.hi || (a == k.hi && flags == 0)) {
+            if (cut.full()) return false;
+            flags_out[cut.size()] = flags;
+            cut.push_back({a, k.hi});
+        }
+    }
+    spans = cut;
+    std::copy(std::begin(flags_out), std::end(flags_out), std::begin(inner));
+    return true;
+}
+
 }  // namespace hairline

@@ -81,6 +81,12 @@ inline constexpr double kResolveClusterWidth = 0x1p-30;
 // At most this many nested re-solves: each gains the digits the stretch's smaller magnitudes give
 // back; what is left below the last one is treated as before (witnesses in the cluster).
 inline constexpr int kMaxClusterResolves = 3;
+// A wide noise cluster at an end of the segment that the restricted cubics cannot resolve (see
+// kResolveMinSlopeRatio) is the end's one-sided sweep (detail::add_stretch_end_sweep) where its
+// discs stay within this fraction of the segment's largest radius of the end disc (centre and
+// radius): the sweep clipped to the end ball's chord then differs from the stretch's solid by
+// that much, 100 times below the 1e-4 r within which a crossing is judged.
+inline constexpr double kStretchSweepDrift = 1e-6;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -552,17 +558,42 @@ inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double 
 // within 1e-9 rad of end disc 0's plane, through its centre: the discs of u in [0, 6e-11] carry
 // its point across half the chord (W's root at the end itself, so the chord rule's two-sided
 // sliver does not fit), and the frame, whose z' over that range rounds to 0, saw only the entry.
+// tf: the local t of the sweep's far end (the range's other end unless given).
 template <int Cap>
-void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
+void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
+                            double tf = -1.0) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return;
-    const double ue = end == 0 ? 0.0 : 1.0, uf = end == 0 ? sr.b : sr.a;  // the segment's end, the range's other
+    const double te = end == 0 ? 0.0 : 1.0;
+    if (!(tf >= 0.0)) tf = 1.0 - te;
+    const double ue = end == 0 ? 0.0 : 1.0, uf = sr.u_of(tf);  // the segment's end, the sweep's other
     const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
     if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return;
     const double off_e = world_disc_offset(l, ue), off_f = world_disc_offset(l, uf);
     if (!(off_e == off_e) || !(off_f == off_f)) return;  // NaN: unresolved
-    const double te = end == 0 ? 0.0 : 1.0, tf = 1.0 - te;
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
+}
+
+// A wide noise cluster of N at an end of the segment whose stretch [t0, t1] (local t of the
+// range) the restricted cubics cannot resolve (kResolveMinSlopeRatio: the ray within a hair of
+// the normal planes there, z' ~ 1e-7 |p'|): over so short a stretch the discs are the end disc to
+// kStretchSweepDrift (checked on the world segment), so their part of the ray is the one-sided
+// sweep of the ray's crossing with their planes from the end disc's to the stretch's far disc's
+// (world z' of one sign at both: no root between), clipped to the end ball's chord, as
+// add_in_plane_end_sweep makes over a whole in-plane range. (A ray through P0, 6e-8 rad off the
+// end disc's plane, r = 0.038: the discs of u in [0, 8e-9] carry its crossing across half the
+// chord; N saw a point.)
+template <int Cap>
+void add_stretch_end_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr) return;
+    const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
+    if (end < 0) return;
+    const Segment& w = *l.world;
+    const double ue = end == 0 ? 0.0 : 1.0, uf = sr.u_of(end == 0 ? t1 : t0);
+    const double drift = length(w.point(uf) - w.point(ue)) + std::fabs(w.radius(uf) - w.radius(ue));
+    if (!(drift <= knobs::kStretchSweepDrift * w.max_radius())) return;  // negated: NaN adds nothing
+    add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
 }
 
 // The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
@@ -694,14 +725,6 @@ inline bool resolvable(const LocalSegment& q) {
            side >= knobs::kResolveMinSideRatio * err && m == m;
 }
 
-// The spans of both lists, in one list (for at_uncovered_clusters).
-template <int A, int B>
-SmallVec<Span, A + B> resolved_and(const SmallVec<Span, A>& a, const SmallVec<Span, B>& b) {
-    SmallVec<Span, A + B> out;
-    for (const Span& k : a) out.push_back(k);
-    for (const Span& k : b) out.push_back(k);
-    return out;
-}
 
 }  // namespace detail
 
@@ -760,38 +783,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             for (const RootSpan& r : roots) {
                 if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
                 const SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
-                if (!detail::resolvable(q.l)) continue;
+                if (!detail::resolvable(q.l)) {
+                    detail::add_stretch_end_sweep(sr, p, r.lo, r.hi, caps, out);
+                    continue;
+                }
                 resolved.push_back({r.lo, r.hi});
                 stretches.push_back(q);
             }
         std::uint8_t inner[24] = {};
-        if (!resolved.empty()) {
-            SmallVec<Span, 24> cut;
-            bool fits = true;
-            for (const Span& k : pieces) {
-                double a = k.lo;
-                std::uint8_t flags = 0;
-                for (const Span& c : resolved) {
-                    if (c.hi <= a || c.lo >= k.hi) continue;
-                    if (c.lo > a) {
-                        fits = fits && !cut.full();
-                        if (fits) inner[cut.size()] = flags | 2, cut.push_back({a, c.lo});
-                    }
-                    a = c.hi;
-                    flags = 1;
-                }
-                if (a < k.hi || (a == k.hi && flags == 0)) {
-                    fits = fits && !cut.full();
-                    if (fits) inner[cut.size()] = flags, cut.push_back({a, k.hi});
-                }
-            }
-            if (fits) {
-                pieces = cut;
-            } else {  // more parts than slots (never seen): no re-solve, the pieces as found
-                resolved.clear();
-                stretches.clear();
-                std::fill(std::begin(inner), std::end(inner), std::uint8_t{0});
-            }
+        if (!resolved.empty() && !cut_spans(pieces, resolved, inner)) {
+            // more parts than slots (never seen): no re-solve, the pieces as found
+            resolved.clear();
+            stretches.clear();
         }
         if (!pieces.empty()) {
             const FoldParts fp = fold_parts(p);
@@ -905,7 +908,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (resolved.empty())
             at_uncovered_clusters(l, roots, pieces, witness);
         else
-            at_uncovered_clusters(l, roots, detail::resolved_and(pieces, resolved), witness);
+            at_uncovered_clusters(l, roots, joined_spans(pieces, resolved), witness);
     }
 
     // The local form of the kInPlaneSlope rule: where |z'| <= kInPlaneSlope |p'| on part of the

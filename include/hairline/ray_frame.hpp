@@ -20,6 +20,71 @@
 
 namespace hairline {
 
+namespace knobs {
+// Range clipping stops once a pass removes less than this fraction of the remaining u-range;
+// the range is then split (if the hull still pokes out of the band) or handed to the solver.
+inline constexpr double kRangeClipProgress = 0.3;
+// At most this many halvings of the u-range before the solver takes what is left; each level
+// can separate two passes of the ray near the curve (a U-shaped segment seen end-on).
+inline constexpr int kMaxRangeSplits = 3;
+// Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
+inline constexpr int kMaxClipPasses = 8;
+// to_local re-orthogonalises the frame's e1 where the chord's part across the ray is below this
+// fraction of it: there one pass leaves e1 . e3 up to a few ulps over this fraction (a few ulps
+// of 8 |P - o| in x: as much as the coordinates' own rounding); elsewhere the second pass is
+// skipped, as it changes nothing that matters.
+inline constexpr double kFrameSecondPass = 0.125;
+// The narrowest u-range handed to a solver (see candidate_ranges): 2^-36 keeps p'(u) to a dozen
+// digits after restriction and is still far below any piece that matters (t error |dt/du| 2^-36).
+inline constexpr double kMinRangeWidth = 0x1p-36;
+// The monotone front of candidate_ranges (monotone_range) cuts u to where |x| <= (1 + this) max r
+// instead of max r: the ends of the range are then clear of every ball and disc by at least
+// 1 - 1/1.125^2 (20%) of r^2, which the solvers' fast paths need to certify their shape from
+// the ends (round.hpp, disc.hpp), at 12.5% more range width.
+inline constexpr double kMonotoneBandMargin = 0.125;
+// ... and places those two crossings only to this step in u (they are moved outward past what is
+// left, so only the range's width depends on it): Newton's last step of 1e-4 leaves an error of
+// its square, and one step fewer than at kRootTolerance is 1-2% of a solve.
+inline constexpr double kMonotoneCrossingTolerance = 1e-4;
+// Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
+// a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
+// the full solve they might save.
+inline constexpr int kWitnessSteps = 2;
+// Newton steps of closest_approach_in inside a cluster (a u-range narrower than 2^-40 of the
+// segment): the distance is nearly quadratic there, so a handful converge to rounding.
+inline constexpr int kClusterWitnessSteps = 6;
+// seam_gap in ulps of the frame's extent: the s of a seam is computed from two restrictions of the
+// cubics (a handful of roundings each) and a root refined to ~1e-13 in u, which moves s by far
+// less than 1e-13 of the extent unless the chord is nearly tangent there; 1024 ulps (2e-13 of
+// the extent) covers that and stays 1e9 times below the 1e-4 r tolerance for r >= 1e-5 extent.
+inline constexpr double kSeamUlps = 1024.0;
+// A witness inside a cluster of roots (at_uncovered_clusters) is decided in the frame only where
+// r(u) exceeds this many times coordinate_rounding: x and y carry a few of those in error (a
+// 3-term dot product of rounded offsets), so below it the frame's "touch" may be the rounding's
+// (a ray passing within the rounding of a zero-radius tip), and the ball or disc is sought and
+// checked on the world segment in double-double instead (cluster_witness). 16 keeps a factor 3
+// over the error.
+inline constexpr double kWitnessRadiusUlps = 16.0;
+// A cluster witness's u-range that ends within this many ulps of u = 1 is searched up to 1: root
+// isolation leaves the last gap or two below 1 (2.2e-16 each) outside its clusters, and there the
+// balls next to a zero-radius tip at P3 can be all that meets the line. Any wider reach only
+// searches more of the segment (a witness is a point proven inside wherever it is found).
+inline constexpr double kTipGapUlps = 8.0;
+// tip_crossing is tried where the ray's line passes a zero-radius tip within this many
+// coordinate_rounding (~2e-10 for unit coordinates): there the balls next to a tip with r ~ u^2
+// can be far below the frame's rounding (r(u0) ~ u0^2 ~ 1e-20 at that distance) and the solvers
+// see no sign of them. A wider gate only costs its test (one exact cross product per tip).
+inline constexpr double kTipCrossingGate = 0x1p20;
+// ... and looks for the crossing within this much u of the tip; beyond it r is above the
+// rounding and the solvers' own roots and witnesses decide.
+inline constexpr double kTipCrossingReach = 1e-6;
+// The bracket about the closest approach that tip_crossing proves a crossing in: this many ulps of
+// u0 either side, well over what u0 carries from its double-double Newton steps (an ulp or two),
+// and still so narrow that the chord bound ((u_b - u_a)^2 / 8 |W''|, ~1e-30 u0^2 |W''|) stays far
+// below a radius that grows like u0 or u0^2 from the tip.
+inline constexpr double kTipCrossingBracketUlps = 4.0;
+}  // namespace knobs
+
 struct RayFrame {
     Vec3 o;               // ray origin (world)
     Vec3 e1, e2, e3;      // orthonormal, e3 = d / |d|
@@ -81,7 +146,14 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
     // clipping band on y rejects a near miss at once and the band on x cuts u down to where the
     // hair passes the ray. (Any e1 perpendicular to e3 is valid; this one makes the bounds tight.)
     const Vec3 chord = seg.p[3] - seg.p[0];
-    const Vec3 across = chord - dot(chord, f.e3) * f.e3;
+    // One Gram-Schmidt pass leaves a part along e3 of a few ulps of |chord|, a large fraction of
+    // `across` where the chord is nearly along the ray; e1 must be orthogonal to e3 to far better
+    // than that, since x = e1 . (P - o) takes that fraction of the distance along the ray (1e-10
+    // of 3200 units is 3e-7, a third of a 1e-3 radius). A second pass, where |across| is below
+    // kFrameSecondPass of |chord|, leaves a few ulps of |across| itself.
+    Vec3 across = chord - dot(chord, f.e3) * f.e3;
+    if (dot(across, across) < knobs::kFrameSecondPass * knobs::kFrameSecondPass * dot(chord, chord))
+        across = across - dot(across, f.e3) * f.e3;
     const double al = length(across);
     if (al > 1e-9 * length(chord)) {  // not seen end-on (nor a single point)
         f.e1 = across / al;
@@ -133,65 +205,6 @@ inline bool hull_misses(const LocalSegment& l, const RayFrame& f) {
     return false;
 }
 
-namespace knobs {
-// Range clipping stops once a pass removes less than this fraction of the remaining u-range;
-// the range is then split (if the hull still pokes out of the band) or handed to the solver.
-inline constexpr double kRangeClipProgress = 0.3;
-// At most this many halvings of the u-range before the solver takes what is left; each level
-// can separate two passes of the ray near the curve (a U-shaped segment seen end-on).
-inline constexpr int kMaxRangeSplits = 3;
-// Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
-inline constexpr int kMaxClipPasses = 8;
-// The narrowest u-range handed to a solver (see candidate_ranges): 2^-36 keeps p'(u) to a dozen
-// digits after restriction and is still far below any piece that matters (t error |dt/du| 2^-36).
-inline constexpr double kMinRangeWidth = 0x1p-36;
-// The monotone front of candidate_ranges (monotone_range) cuts u to where |x| <= (1 + this) max r
-// instead of max r: the ends of the range are then clear of every ball and disc by at least
-// 1 - 1/1.125^2 (20%) of r^2, which the solvers' fast paths need to certify their shape from
-// the ends (round.hpp, disc.hpp), at 12.5% more range width.
-inline constexpr double kMonotoneBandMargin = 0.125;
-// ... and places those two crossings only to this step in u (they are moved outward past what is
-// left, so only the range's width depends on it): Newton's last step of 1e-4 leaves an error of
-// its square, and one step fewer than at kRootTolerance is 1-2% of a solve.
-inline constexpr double kMonotoneCrossingTolerance = 1e-4;
-// Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
-// a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
-// the full solve they might save.
-inline constexpr int kWitnessSteps = 2;
-// Newton steps of closest_approach_in inside a cluster (a u-range narrower than 2^-40 of the
-// segment): the distance is nearly quadratic there, so a handful converge to rounding.
-inline constexpr int kClusterWitnessSteps = 6;
-// seam_gap in ulps of the frame's extent: the s of a seam is computed from two restrictions of the
-// cubics (a handful of roundings each) and a root refined to ~1e-13 in u, which moves s by far
-// less than 1e-13 of the extent unless the chord is nearly tangent there; 1024 ulps (2e-13 of
-// the extent) covers that and stays 1e9 times below the 1e-4 r tolerance for r >= 1e-5 extent.
-inline constexpr double kSeamUlps = 1024.0;
-// A witness inside a cluster of roots (at_uncovered_clusters) is decided in the frame only where
-// r(u) exceeds this many times coordinate_rounding: x and y carry a few of those in error (a
-// 3-term dot product of rounded offsets), so below it the frame's "touch" may be the rounding's
-// (a ray passing within the rounding of a zero-radius tip), and the ball or disc is sought and
-// checked on the world segment in double-double instead (cluster_witness). 16 keeps a factor 3
-// over the error.
-inline constexpr double kWitnessRadiusUlps = 16.0;
-// A cluster witness's u-range that ends within this many ulps of u = 1 is searched up to 1: root
-// isolation leaves the last gap or two below 1 (2.2e-16 each) outside its clusters, and there the
-// balls next to a zero-radius tip at P3 can be all that meets the line. Any wider reach only
-// searches more of the segment (a witness is a point proven inside wherever it is found).
-inline constexpr double kTipGapUlps = 8.0;
-// tip_crossing is tried where the ray's line passes a zero-radius tip within this many
-// coordinate_rounding (~2e-10 for unit coordinates): there the balls next to a tip with r ~ u^2
-// can be far below the frame's rounding (r(u0) ~ u0^2 ~ 1e-20 at that distance) and the solvers
-// see no sign of them. A wider gate only costs its test (one exact cross product per tip).
-inline constexpr double kTipCrossingGate = 0x1p20;
-// ... and looks for the crossing within this much u of the tip; beyond it r is above the
-// rounding and the solvers' own roots and witnesses decide.
-inline constexpr double kTipCrossingReach = 1e-6;
-// The bracket about the closest approach that tip_crossing proves a crossing in: this many ulps of
-// u0 either side, well over what u0 carries from its double-double Newton steps (an ulp or two),
-// and still so narrow that the chord bound ((u_b - u_a)^2 / 8 |W''|, ~1e-30 u0^2 |W''|) stays far
-// below a radius that grows like u0 or u0^2 from the tip.
-inline constexpr double kTipCrossingBracketUlps = 4.0;
-}  // namespace knobs
 
 // A part [a, b] of the segment's u-range with the cubics re-expressed on it (local t in [0, 1],
 // u = a + (b - a) t).

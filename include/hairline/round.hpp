@@ -35,6 +35,22 @@ inline constexpr double kFastClearFloors = 1024.0;
 // ... and takes lo (or hi) for convex (concave) on the piece only where the second derivative's
 // bound from D'' beats z'' by this factor, so that rounding in either bound cannot flip it.
 inline constexpr double kFastConvexMargin = 2.0;
+// A cluster of D's roots at least this wide in u is a stretch where D is within the noise floor of
+// the whole range, not a near-double root: it is solved again on its own (range_intervals), where
+// the restricted cubics, far smaller next to a zero-radius tip, give D a floor of its own. (A ray
+// 8e-10 off a tip whose radius grows like u^2: D < 0 for u < 2.7e-4 but below the floor up to
+// 2e-3, so the piece began at the tip itself, 5e-4 before the true entry.) As disc's
+// kResolveClusterWidth: far above the near-double roots (kPieceClusterWidth).
+inline constexpr double kResolveClusterWidth = 0x1p-30;
+// At most this many nested re-solves, each where the stretch's floor (its own, or what the
+// restriction carries of the parent's magnitudes, kRestrictionUlps) is at least
+// kResolveFloorGain times below the parent's: elsewhere the stretch is no better resolved.
+inline constexpr int kMaxClusterResolves = 3;
+inline constexpr double kResolveFloorGain = 16.0;
+// A restriction's coefficients carry about 18 roundings of the parent's largest coefficient (two
+// de Casteljau passes of three levels), so D on the stretch carries twice that times the
+// stretch's own magnitudes: 64 covers it.
+inline constexpr double kRestrictionUlps = 64.0;
 // Newton on D' places D's peak only to bound it (D <= D(t*) + |D'(t*)| on a concave range): 1e-7
 // of the range is a tight enough bound and a step or two sooner than full precision.
 inline constexpr double kFastPeakTolerance = 1e-7;
@@ -205,8 +221,20 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
 // Appends the unmerged intervals (local s) in which the ray line is inside the part of the solid
 // over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
 // serve every query.
+// D's floor on a stretch q restricted from l: its own, or what the restriction carries of l's
+// magnitudes (kRestrictionUlps), whichever is larger.
+inline Polys stretch_polys(const LocalSegment& q, const LocalSegment& l) {
+    Polys p = make_polys(q);
+    const double carried = knobs::kRestrictionUlps * DBL_EPSILON *
+                           (q.x.max_abs_coeff() * l.x.max_abs_coeff() + q.y.max_abs_coeff() * l.y.max_abs_coeff() +
+                            q.r.max_abs_coeff() * l.r.max_abs_coeff());
+    p.noise_D = std::max(p.noise_D, carried);
+    return p;
+}
+
 template <int Cap>
-void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true) {  // p: make_polys(sr.l)
+void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true,
+                     int depth = 0) {  // p: make_polys(sr.l), or stretch_polys for a re-solved stretch
     const LocalSegment& l = sr.l;
     if (p.D.max_coeff() < 0.0) {  // every ball misses the line, unless by less than the rounding
         const double t = tip_witness(sr, p.D.max_coeff(), exact::ball_margin);
@@ -219,6 +247,27 @@ void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out,
     find_roots(p.D, 0.0, 1.0, p.noise_D, knobs::kPieceClusterWidth / width, roots);
     SmallVec<Span, 12> pieces;
     nonnegative_spans(p.D, roots, pieces);
+    // Wide noise clusters (kResolveClusterWidth) solved again on their own; the pieces are cut at
+    // them. A piece's new end at a stretch's edge keeps its candidate: D rises clear of the floor
+    // just past it (the piece goes on there), so the chord there is the limit of the piece's own.
+    SmallVec<Span, 12> resolved;
+    SmallVec<SubRange, 12> stretches;
+    SmallVec<Polys, 12> stretch_floors;
+    if (depth < knobs::kMaxClusterResolves)
+        for (const RootSpan& r : roots) {
+            if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth) || stretches.full()) continue;
+            const SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+            const Polys qp = stretch_polys(q.l, l);
+            if (!(qp.noise_D * knobs::kResolveFloorGain <= p.noise_D)) continue;  // no better there (NaN too)
+            resolved.push_back({r.lo, r.hi});
+            stretches.push_back(q);
+            stretch_floors.push_back(qp);
+        }
+    std::uint8_t inner[12] = {};
+    if (!resolved.empty() && !cut_spans(pieces, resolved, inner)) {
+        resolved.clear();
+        stretches.clear();
+    }
     for (const Span& k : pieces) {
         Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::ball}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::ball};
         detail::extremum_candidates(l, p, k, need_hi, [&](double t) {
@@ -230,11 +279,12 @@ void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out,
         });
         out.push_back({lo, hi});
     }
+    for (int i = 0; i < stretches.size(); ++i) range_intervals(stretches[i], stretch_floors[i], out, need_hi, depth + 1);
     // A cluster of D's roots that no piece covers: D within its noise there, of either sign. Where
     // the radius is below what that noise resolves (next to a zero-radius tip, r ~ 1e-14) the
     // balls there can still meet the ray; a ball proven to by D evaluated at the point, from the
     // cubics' values (rounded only as the local coordinates are), gives its chord.
-    at_uncovered_clusters(l, roots, pieces, [&](double t0, double lo, double hi) {
+    auto witness = [&](double t0, double lo, double hi) {
         const double t = cluster_witness(sr, t0, lo, hi, exact::ball_margin);
         if (!(t == t)) return;  // NaN: no witness
         const double x = l.x(t), y = l.y(t), rr = l.r(t);
@@ -244,7 +294,11 @@ void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out,
         if (t == t0 && !(rr > 0.0 && d >= 0.0)) return;
         const double sq = d > 0.0 ? std::sqrt(d) : 0.0, z = l.z(t);
         out.push_back({{z - sq, sr.u_of(t), BoundaryKind::ball}, {z + sq, sr.u_of(t), BoundaryKind::ball}});
-    });
+    };
+    if (resolved.empty())
+        at_uncovered_clusters(l, roots, pieces, witness);
+    else  // the stretches' clusters are their own solves'
+        at_uncovered_clusters(l, roots, joined_spans(pieces, resolved), witness);
 }
 
 template <int Cap>

@@ -419,6 +419,30 @@ TEST(DiscEndSweep, TheChordStopsAtTheEndDiscsCrossing) {
     EXPECT_TRUE(open[0].entering);
 }
 
+// A ray through P0 (== P2), 6e-8 rad off end disc 0's plane (test_exact.py's REGRESSIONS
+// end_stretch_sweep_through_P0): the discs of u in [0, 8e-9] carry its crossing with their planes
+// from P0 across the far half of the end ball's chord, where N is a noise cluster the restricted
+// cubics cannot resolve. The stretch's end sweep gives that half chord: in through the end disc at
+// P0, out at the chord's end (the 50-digit reference: 2.1809119256330356, 2.2847980072361556).
+TEST(DiscEndSweep, AnUnresolvedClusterAtAnEndIsTheEndsSweep) {
+    const Segment s{{Vec3{0.0, -1.192092896e-07, -0.10123107686800581}, Vec3{5.960464477539063e-08, 0.31943341449963936, -0.1204786746303339},
+                     Vec3{0.0, -1.192092896e-07, -0.10123107686800581}, Vec3{0.5452870593922232, -1.192092896e-07, -0.8456308915671036}},
+                    {0.038437846023056166, 0.22483615474433805, 0.1381179829942184, 0.29999999999999993}};
+    const Ray ray{{-0.8069374124842232, -1.192092896e-07, -0.10123107686800581}, {0.37, 0.0, 0.0}};
+    const double t_plane = (s.p[0].x - ray.o.x) / ray.d.x;             // P0 lies on the ray
+    const double t_chord_end = (s.p[0].x + s.r[0] - ray.o.x) / ray.d.x;  // and so ball 0's chord
+    const Crossings closed = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(closed.size(), 4);
+    EXPECT_TRUE(closed[0].entering);
+    EXPECT_NEAR(closed[0].t, t_plane, 1e-9);
+    EXPECT_FALSE(closed[1].entering);
+    EXPECT_NEAR(closed[1].t, t_chord_end, 1e-7);  // the discs drift 1e-8 from the end's
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);  // the entry is through the open end
+    ASSERT_EQ(open.size(), 3);
+    EXPECT_FALSE(open[0].entering);
+    EXPECT_NEAR(open[0].t, t_chord_end, 1e-7);
+}
+
 // A fanned end: P3 - P2 = (0, 0, 1.1e-16), so end disc 1 lies in the plane z = 1 and the discs
 // within a sliver of u below the end turn from it towards the plane normal to P2 - P1, sweeping a
 // wedge of the end ball (test_exact.py's REGRESSIONS exact_ulp_end_tangent). The ray enters

@@ -166,3 +166,43 @@ TEST(RoundFastPath, ConcavePieceMatchesTheDenseExtremaAndDeclinesGrazes) {
     EXPECT_FALSE(round::detail::concave_piece(ranges[0], round::make_polys(ranges[0].l), true, out));
     EXPECT_TRUE(out.empty());
 }
+
+// The frame's e1 follows the chord's part across the ray; where the chord lies nearly along the
+// ray that part is a small difference, and one Gram-Schmidt pass leaves e1 . e3 at a few ulps of
+// |chord| / |across| (1e-10 at 1.7e-6 rad), which x = e1 . (P - o) turns into 3e-7 of error 3200
+// units out. to_local's second pass (kFrameSecondPass) keeps it at a few ulps.
+TEST(RayFrame, EOneStaysOrthogonalToTheRayForAChordAlongIt) {
+    for (const double angle : {1e-2, 1e-4, 1.7e-6, 1e-8}) {
+        const Vec3 d{0.3, 3202.0, -0.2};
+        const Vec3 e = d / length(d);
+        Vec3 n1, n2;
+        orthonormal_basis(e, n1, n2);
+        const Vec3 p0{0.1, 3202.0, -0.2}, chord = 0.07 * (e + angle * n1);
+        const Segment s{{p0, p0 + chord / 3.0, p0 + 2.0 * chord / 3.0, p0 + chord}, {8e-4, 8e-4, 8e-4, 8e-4}};
+        const Ray ray{{0, 0, 0}, d};
+        RayFrame f = make_frame(ray);
+        (void)to_local(s, ray, f);
+        EXPECT_LE(std::fabs(dot(f.e1, f.e3)), 8.0 * DBL_EPSILON) << angle;
+        EXPECT_LE(std::fabs(dot(f.e2, f.e3)), 8.0 * DBL_EPSILON) << angle;
+        EXPECT_NEAR(length(f.e1), 1.0, 8.0 * DBL_EPSILON) << angle;
+    }
+}
+
+// test_exact.py's REGRESSIONS round_tip_noise_cluster: the ray passes 8.2e-10 from a zero-radius
+// tip whose radius grows like 0.0115 u^2; over u < 2e-3 D is below the floor of the whole range
+// (set by r = 0.224 at the far end), while the balls miss the ray up to u = 2.7e-4. That wide noise
+// cluster is solved again on its own stretch, where the floor is its own: the entry is the exact
+// one (the 50-digit reference: t = 2815.9074588412177, u = 2.6675e-4), not the tip, 5e-4 before it.
+TEST(RoundNoiseCluster, AWideClusterNextToATipIsSolvedOnItsOwnStretch) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.6265053353427259, 0.0, 0.0}, Vec3{0.6265053353427259, 0.0, 0.0},
+                     Vec3{0.22976916377559342, 0.0, -0.05711277142727078}},
+                    {0.0, 0.0, 0.0038259340703679545, 0.224102597994908}};
+    const Ray ray{{-2.815406227806344, 0.0, 8.19673903251897e-10}, {0.001, 0.0, 0.0}};
+    const auto h = round::first_hit(s, ray);
+    ASSERT_TRUE(h);
+    // 1e-4 of the largest radius over |d|, the judge's tolerance, is 0.0224 in t; the entry is far
+    // closer than that.
+    EXPECT_NEAR(h->t, 2815.9074588412177, 1e-6);
+    EXPECT_NEAR(h->u, 2.6675e-4, 1e-7);
+    EXPECT_TRUE(h->entering);
+}

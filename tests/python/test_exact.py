@@ -976,6 +976,40 @@ REGRESSIONS = {
          [0.0, 0.0, 0.9999999999999999, 0.19456595213061195],
          [0.0, 0.0, 1.0, 0.19456595213061195]],
         [-3.8571790471428535, -0.4625632968325926, 1.035710300215109, 0.0, 4.964219850019656, 0.5953226106337516, -0.04595943797561532, INF]),
+    # found by strategy "far" with HAIRLINE_RANDOM in the ninth session (both solids): the chord
+    # 3202 units out lies within 1.7e-6 rad of the ray, and the frame's e1, made from the chord's
+    # part across the ray by one Gram-Schmidt pass, kept 1e-10 of e3: x took 3e-7 of the distance
+    # along the ray (a third of r = 8e-4) and every crossing moved by 9e-7 (11 tol). A second pass
+    # where that part is small (kFrameSecondPass) gives the exact 0.9999991283653.
+    "far_chord_along_ray_frame": (
+        [[0.0, 3202.0750319894128, -0.00037670327239949135, 0.0008024361020402415],
+         [0.0, 3202.0750319894128, -0.00037670327239949135, 0.0008024361020402415],
+         [-0.2624115783473052, 3201.1981865402804, -0.00037660011724329514, 0.0008024361020402415],
+         [0.0, 3202.145930779764, -0.00037660011724329514, 0.0008024361020402415]],
+        [0.0, 0.0, 0.0, 0.0, -0.0033477812037999155, 3202.0638677686934, -0.0003767019420787858, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM in the ninth session (round): the ray passes
+    # 8.2e-10 from a zero-radius tip whose radius grows like 0.0115 u^2, and D = r^2 - x^2 - y^2
+    # stays below the whole range's noise floor up to u ~ 2e-3 while it is negative up to 2.7e-4;
+    # the piece began at the tip, 5e-4 before the true entry (22 tol). The wide noise cluster is
+    # now solved again on its own stretch (round's kResolveClusterWidth), where r and y are small
+    # and so is the floor: the entry is the exact 2815.90746.
+    "round_tip_noise_cluster": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.6265053353427259, 0.0, 0.0, 0.0],
+         [0.6265053353427259, 0.0, 0.0, 0.0038259340703679545],
+         [0.22976916377559342, 0.0, -0.05711277142727078, 0.224102597994908]],
+        [-2.815406227806344, 0.0, 8.19673903251897e-10, 0.0, 0.001, 0.0, 0.0, INF]),
+    # found by strategy "random" with HAIRLINE_RANDOM in the ninth session (disc, both caps): the ray
+    # passes through P0 (== P2) 6e-8 rad off the end disc's plane; the discs of u in [0, 8e-9] carry
+    # its crossing across half the end ball's chord, where N is a noise cluster that the restricted
+    # cubics cannot resolve (z' ~ 1e-7 |p'|). Only the entry was reported, as a point; the stretch's
+    # end sweep (add_stretch_end_sweep) gives the exact [2.18091, 2.28480].
+    "end_stretch_sweep_through_P0": (
+        [[0.0, -1.192092896e-07, -0.10123107686800581, 0.038437846023056166],
+         [5.960464477539063e-08, 0.31943341449963936, -0.1204786746303339, 0.22483615474433805],
+         [0.0, -1.192092896e-07, -0.10123107686800581, 0.1381179829942184],
+         [0.5452870593922232, -1.192092896e-07, -0.8456308915671036, 0.29999999999999993]],
+        [-0.8069374124842232, -1.192092896e-07, -0.10123107686800581, 0.0, 0.37, 0.0, 0.0, INF]),
 }
 
 
