@@ -714,6 +714,49 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
     return true;
 }
 
+// The stretch [ta, tb] of the range (local t) made from the world segment instead of the range's
+// cubics: its control points from p and p' at both ends (a cubic's Hermite form: Q1 = Q0 + h/3
+// p'(ua), Q2 = Q3 - h/3 p'(ub), h = ub - ua) in double-double, in a frame about the same ray
+// direction, z re-centred on Q0. Its cubics then keep the digits of their own size, where the
+// range's restriction keeps those of the range's (|z| ~ 1 about a stretch 1e-7 long: z' kept
+// two digits). The stretch's s plus `shift` (the range's z at ta) is the range's s. r is the
+// range's, restricted (its size is the stretch's own). Only with the world segment.
+inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& shift) {
+    const LocalSegment& l = sr.l;
+    const double ua = sr.u_of(ta), ub = sr.u_of(tb);
+    const exact::DDPoint A = exact::dd_eval(*l.world, ua, *l.ray), B = exact::dd_eval(*l.world, ub, *l.ray);
+    double hh, hl;
+    exact::two_sum(ub, -ua, hh, hl);
+    const double third = 1.0 / 3.0;
+    const exact::DD h3 = exact::DD{hh, hl} * exact::DD{third, std::fma(-3.0, third, 1.0) / 3.0};
+    exact::DD q[4][3];  // Q_i - o
+    for (int k = 0; k < 3; ++k) {
+        q[0][k] = A.w[k];
+        q[1][k] = A.w[k] + h3 * A.dp[k];
+        q[2][k] = B.w[k] - h3 * B.dp[k];
+        q[3][k] = B.w[k];
+    }
+    const RayFrame f = make_frame(*l.ray);
+    auto along = [](const Vec3& e, const exact::DD* v) {
+        return exact::dd(e.x) * v[0] + exact::dd(e.y) * v[1] + exact::dd(e.z) * v[2];
+    };
+    SubRange out;
+    out.a = ua, out.b = ub;
+    const exact::DD z0 = along(f.e3, q[0]);
+    for (int i = 0; i < 4; ++i) {
+        const exact::DD x = along(f.e1, q[i]), y = along(f.e2, q[i]), z = along(f.e3, q[i]) - z0;
+        out.l.x.c[i] = x.hi + x.lo;
+        out.l.y.c[i] = y.hi + y.lo;
+        out.l.z.c[i] = z.hi + z.lo;
+    }
+    out.l.r = l.r.restrict(ta, tb);
+    out.l.rmax = out.l.r.max_coeff();
+    out.l.world = l.world;
+    out.l.ray = l.ray;
+    shift = l.z(ta);
+    return out;
+}
+
 // Whether a stretch's restricted cubics tell its derivatives from their rounding (see
 // kResolveMinSlopeRatio).
 inline bool resolvable(const LocalSegment& q) {
@@ -779,16 +822,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // in `inner`, bit 0: lo, bit 1: hi).
         SmallVec<Span, 12> resolved;
         SmallVec<SubRange, 12> stretches;  // the same, restricted (checked by resolvable, then solved)
+        SmallVec<double, 12> shifts;        // ... their s's offset from the range's (world_stretch)
         if (depth < knobs::kMaxClusterResolves)
             for (const RootSpan& r : roots) {
                 if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
-                const SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+                SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+                double shift = 0.0;
+                if (!detail::resolvable(q.l) && l.world != nullptr && l.ray != nullptr)
+                    q = detail::world_stretch(sr, r.lo, r.hi, shift);
                 if (!detail::resolvable(q.l)) {
                     detail::add_stretch_end_sweep(sr, p, r.lo, r.hi, caps, out);
                     continue;
                 }
                 resolved.push_back({r.lo, r.hi});
                 stretches.push_back(q);
+                shifts.push_back(shift);
             }
         std::uint8_t inner[24] = {};
         if (!resolved.empty() && !cut_spans(pieces, resolved, inner)) {
@@ -891,7 +939,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 out.push_back({lo, hi});
             }
         }
-        for (const SubRange& q : stretches) range_intervals_clipped(q, caps, out, depth + 1);
+        for (int i = 0; i < stretches.size(); ++i) {
+            const int from = out.size();
+            range_intervals_clipped(stretches[i], caps, out, depth + 1);
+            for (int j = from; j < out.size(); ++j) out[j].lo.s += shifts[i], out[j].hi.s += shifts[i];
+        }
         // Clusters of N's roots that no piece covers and that were not solved again (see
         // round::range_intervals): a disc proven to hold the ray's point in its plane by N
         // evaluated at the point gives that point.

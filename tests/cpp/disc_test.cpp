@@ -463,3 +463,45 @@ TEST(DiscFannedEnd, TheRayEntersThroughTheEndDiscNotTheWholeBall) {
     ASSERT_EQ(open.size(), 1);
     EXPECT_FALSE(open[0].entering);
 }
+
+// world_stretch: the same cubic as the range's restriction, but with z re-centred on the stretch
+// and each coefficient to its own size's ulps. Against the points and tangents of the world
+// segment (along the ray, z), at both ends of a stretch 1.2e-7 long.
+TEST(DiscWorldStretch, TheStretchIsTheSegmentsArcReCentred) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.5, 0.988644150718847, 0.0}, Vec3{0.0, 1e-06, 0.0}, Vec3{0.0, 0.0, 0.0}},
+                    {0.2378000705597033, 0.2378000705597033, 0.2378000705597033, 0.2378000705597033}};
+    const Ray ray{{-1.0306200041793634, -2.037832877491523, 0.0}, {0.11282722339120967, 0.22309194889513623, 0.0}};
+    const Prepared p = prepare(s, ray);
+    const SubRange whole{p.l, 0.0, 1.0};
+    const double ta = 0.33333327, tb = 0.33333339;
+    double shift = 0.0;
+    const SubRange q = disc::detail::world_stretch(whole, ta, tb, shift);
+    EXPECT_EQ(q.a, ta);
+    EXPECT_EQ(q.b, tb);
+    EXPECT_EQ(q.l.z.c[0], 0.0);
+    EXPECT_NEAR(shift, p.l.z(ta), 1e-15);
+    const Vec3 e = ray.d / length(ray.d);
+    for (const double t : {0.0, 1.0}) {
+        const double u = t == 0.0 ? ta : tb;
+        // z along the ray from Q0, and z' per unit of the stretch's t: (b - a) (e . p'(u)).
+        EXPECT_NEAR(q.l.z(t), dot(s.point(u) - s.point(ta), e), 1e-16);
+        EXPECT_NEAR(q.l.z.derivative()(t), (tb - ta) * dot(s.tangent(u), e), 1e-20);
+    }
+    // The range's own restriction keeps z' only to the ulps of |z| ~ 2 (4e-16 against ~1e-13).
+    EXPECT_GT(q.l.z.derivative().max_abs_coeff(), 0.0);
+}
+
+// test_exact.py's REGRESSIONS closed_loop_short_last_span: the exit is a rim point at u =
+// 0.3333335 next to a root of z', in a noise cluster of N that the range's restriction could not
+// resolve; solved again on the world's stretch it is the exact 12.05528 (50-digit reference:
+// [9.1344976256825866, 12.05527852011159]).
+TEST(DiscWorldStretch, TheExitNextToAParallelDiscIsFound) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.5, 0.988644150718847, 0.0}, Vec3{0.0, 1e-06, 0.0}, Vec3{0.0, 0.0, 0.0}},
+                    {0.2378000705597033, 0.2378000705597033, 0.2378000705597033, 0.2378000705597033}};
+    const Ray ray{{-1.0306200041793634, -2.037832877491523, 0.0}, {0.11282722339120967, 0.22309194889513623, 0.0}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[0].t, 9.1344976256825866, 1e-9);
+    EXPECT_NEAR(all[1].t, 12.05527852011159, 1e-6);
+    EXPECT_FALSE(all[1].entering);
+}

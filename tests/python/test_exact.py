@@ -1010,6 +1010,19 @@ REGRESSIONS = {
          [0.0, -1.192092896e-07, -0.10123107686800581, 0.1381179829942184],
          [0.5452870593922232, -1.192092896e-07, -0.8456308915671036, 0.29999999999999993]],
         [-0.8069374124842232, -1.192092896e-07, -0.10123107686800581, 0.0, 0.37, 0.0, 0.0, INF]),
+    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fifth session (P0 ==
+    # P3, P2 1e-6 from them: a closed loop whose last span is short; thick, r = 0.238), a known
+    # failure until the ninth session: the exact disc solid is [9.13450, 12.05528]; the library
+    # reported an exit at 11.10408. The exit is a rim point at u = 0.3333335 next to a root of z'
+    # (the ray parallel to disc 1/3), inside a noise cluster of N 1.2e-7 wide whose restriction
+    # from the range kept two digits of z' (|z| ~ 2 about it); the stretch is now made from the
+    # world segment in double-double, z re-centred on it (disc's world_stretch), and solved again.
+    "closed_loop_short_last_span": (
+        [[0.0, 0.0, 0.0, 0.2378000705597033],
+         [0.5, 0.988644150718847, 0.0, 0.2378000705597033],
+         [0.0, 1e-06, 0.0, 0.2378000705597033],
+         [0.0, 0.0, 0.0, 0.2378000705597033]],
+        [-1.0306200041793634, -2.037832877491523, 0.0, 0.0, 0.11282722339120967, 0.22309194889513623, 0.0, INF]),
 }
 
 
@@ -1017,17 +1030,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "end_on" with HAIRLINE_RANDOM and 1000 examples in the fifth session (P0 ==
-    # P3, P2 1e-6 from them: a closed loop whose last span is short; thick, r = 0.238): the exact
-    # disc solid is [9.13450, 12.05528]; the library reports an exit at 11.10408 (closed caps, after
-    # the right entry) or only that exit (open caps). Fails the same on the fourth session's code,
-    # like near_planar_loop_along_its_plane above (a closed loop seen along its plane).
-    "closed_loop_short_last_span": (
-        [[0.0, 0.0, 0.0, 0.2378000705597033],
-         [0.5, 0.988644150718847, 0.0, 0.2378000705597033],
-         [0.0, 1e-06, 0.0, 0.2378000705597033],
-         [0.0, 0.0, 0.0, 0.2378000705597033]],
-        [-1.0306200041793634, -2.037832877491523, 0.0, 0.0, 0.11282722339120967, 0.22309194889513623, 0.0, INF]),
 }
 
 
