@@ -853,7 +853,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
-                auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0) {
+                // seam: t is a piece's new end at a re-solved stretch's edge (see below).
+                auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false) {
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
@@ -878,15 +879,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
                     if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
-                    } else if (depth == 0 && !rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)) &&
+                    } else if ((seam || (!rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)))) &&
                                d > 0.0) {
                         // A piece running on into the next range: both ranges give s at this
                         // split point, from restrictions that keep fewer digits of z' and W the
                         // narrower they are; next to a normal plane W / z' magnifies that (a
                         // grazing ray's chord split 4.5e-12 apart there). Both take it from the
                         // world segment instead, by the same computation, so that the two sides
-                        // meet and merge. (Not in re-solved stretches, whose ends meet the
-                        // parent's pieces at points inside the parent's range.)
+                        // meet and merge. The same where a piece meets a re-solved stretch: the
+                        // piece's new end (seam) and the stretch's end (a range end of its own
+                        // solve) are one point, whose s next to a fanned end W / z' gave 7.8e-6
+                        // apart on the two sides (a gap inside the solid).
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(d);
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
@@ -917,8 +920,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 };
                 // Piece ends inside the range are roots of N (or edges of a cluster where N ~ 0):
                 // rim points. At the range's ends the piece may go on: there s is the disc's.
-                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1), +1);
-                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2), -1);
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1), +1, (inner[ki] & 1) != 0);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2), -1, (inner[ki] & 2) != 0);
                 if (k.hi > k.lo) {
                     RootList<16> ext;
                     find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,

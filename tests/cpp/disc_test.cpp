@@ -505,3 +505,21 @@ TEST(DiscWorldStretch, TheExitNextToAParallelDiscIsFound) {
     EXPECT_NEAR(all[1].t, 12.05527852011159, 1e-6);
     EXPECT_FALSE(all[1].entering);
 }
+
+// test_exact.py's REGRESSIONS seam_at_resolved_stretch_near_fanned_end: a piece of N meets a
+// re-solved noise cluster next to an end whose last span is 3e-8 long; the two sides computed s
+// at their common point from their own W / z', 7.8e-6 apart, and a false exit and re-entry
+// appeared inside the solid. One interval (50-digit reference: [2.172510486878725,
+// 3.3957322907233986]).
+TEST(DiscSeam, APieceAndAReSolvedStretchMeetWithoutAGap) {
+    const Segment s{{Vec3{0.0, 0.1431823182581361, -0.49038403781218154}, Vec3{0.17905955899117199, -0.3542732701206286, 0.0},
+                     Vec3{0.0, 0.0, -2.9802322387695312e-08}, Vec3{0.0, 0.0, 0.0}},
+                    {0.6044543527885609, 0.6044543527885609, 0.6044543527885609, 0.6044543527885609}};
+    const Ray ray{{-2.547996280666058, -0.12141866969140598, -1.070173366638682}, {0.9163653880235626, 0.0, 0.40034294752427646}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        EXPECT_NEAR(all[0].t, 2.172510486878725, 1e-9);
+        EXPECT_NEAR(all[1].t, 3.3957322907233986, 1e-9);
+    }
+}

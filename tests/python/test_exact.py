@@ -1023,6 +1023,23 @@ REGRESSIONS = {
          [0.0, 1e-06, 0.0, 0.2378000705597033],
          [0.0, 0.0, 0.0, 0.2378000705597033]],
         [-1.0306200041793634, -2.037832877491523, 0.0, 0.0, 0.11282722339120967, 0.22309194889513623, 0.0, INF]),
+    # found by strategies "thick" and "clipping" with HAIRLINE_RANDOM in the ninth session (disc,
+    # both caps): a false exit and re-entry inside the solid, 7.8e-6 and 3.9e-4 apart, where a piece
+    # of N meets a re-solved noise cluster (the first next to an end whose last span is 3e-8 long):
+    # the piece's new end and the stretch's end are one point, whose s both sides took from their
+    # own W / z'. Both now take it from the world segment (world_disc_offset), as range splits do.
+    "seam_at_resolved_stretch_near_fanned_end": (
+        [[0.0, 0.1431823182581361, -0.49038403781218154, 0.6044543527885609],
+         [0.17905955899117199, -0.3542732701206286, 0.0, 0.6044543527885609],
+         [0.0, 0.0, -2.9802322387695312e-08, 0.6044543527885609],
+         [0.0, 0.0, 0.0, 0.6044543527885609]],
+        [-2.547996280666058, -0.12141866969140598, -1.070173366638682, 0.0, 0.9163653880235626, 0.0, 0.40034294752427646, INF]),
+    "seam_at_resolved_stretch_ray_along_z": (
+        [[0.37629933825132356, 0.0, 0.0, 0.6956357192360114],
+         [-0.19849041452762134, 0.13754432563544594, 0.0, 1.0542862428300128],
+         [-0.19849041452762134, 0.13754432563544594, 0.0, 0.4038055365383389],
+         [0.0, 0.0, -0.21262317153796334, 1.0403320990664089]],
+        [0.3762996147594619, 0.0, -3.0633452296853814, 0.0, -1.0934563596994993e-07, 0.0, 0.9999999999999941, INF]),
 }
 
 
@@ -1030,6 +1047,20 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "random" with HAIRLINE_RANDOM in the ninth session (disc, both caps): the
+    # last span is 6e-8 long, so within ~1e-7 of u = 1 the discs fan; the exit is a rim point at u =
+    # 0.99999979 inside a noise cluster of N 3e-8 wide (in u), 2e-7 from the end, where the discs
+    # sweep the ray's crossing across 4.7e-3 of it (1.6e5 tol_t * |d|). The library's exit is the
+    # cluster's lower edge. Solved again on the world stretch (world_stretch) the exit is right, but
+    # the stretch's sideways x', y' are only ~20 ulps of its |x| (the ray 0.15 off the centre line,
+    # moving 5e-15 over the stretch), below what resolvable demands (kResolveMinSideRatio: W / z'
+    # would carry that error), so it is not re-solved.
+    "fanned_end_exit_inside_cluster": (
+        [[0.6464684985422959, 0.01977969342365138, 0.8180363927065639, 0.17986715755542879],
+         [-0.9297693507462896, 0.5874970361682306, 0.0, 0.17677998944167547],
+         [0.0, 0.6222474702982401, 5.960464477539063e-08, 0.2903979605520874],
+         [0.0, 0.6222474702982401, 0.0, 0.2903979605520874]],
+        [-1.4055714522239153, 1.6018180516575953, -1.1134076595427822, 0.0, 634.9630320691413, -489.53036826540716, 597.6470249666583, INF]),
 }
 
 
