@@ -81,11 +81,11 @@ inline constexpr double kResolveClusterWidth = 0x1p-30;
 // At most this many nested re-solves: each gains the digits the stretch's smaller magnitudes give
 // back; what is left below the last one is treated as before (witnesses in the cluster).
 inline constexpr int kMaxClusterResolves = 3;
-// A wide noise cluster at an end of the segment that the restricted cubics cannot resolve (see
-// kResolveMinSlopeRatio) is the end's one-sided sweep (detail::add_stretch_end_sweep) where its
-// discs stay within this fraction of the segment's largest radius of the end disc (centre and
-// radius): the sweep clipped to the end ball's chord then differs from the stretch's solid by
-// that much, 100 times below the 1e-4 r within which a crossing is judged.
+// A wide noise cluster that neither the range's restriction nor the world segment resolves (see
+// kResolveMinSlopeRatio) is the sweep of its discs' planes across the ray (detail::add_stretch_sweep)
+// where its discs stay within this fraction of their radius of the first one (centre and radius):
+// the sweep clipped to that ball's chord then differs from the stretch's solid by that much, 100
+// times below the 1e-4 r within which a crossing is judged.
 inline constexpr double kStretchSweepDrift = 1e-6;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
@@ -574,26 +574,38 @@ void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
 }
 
-// A wide noise cluster of N at an end of the segment whose stretch [t0, t1] (local t of the
-// range) the restricted cubics cannot resolve (kResolveMinSlopeRatio: the ray within a hair of
-// the normal planes there, z' ~ 1e-7 |p'|): over so short a stretch the discs are the end disc to
-// kStretchSweepDrift (checked on the world segment), so their part of the ray is the one-sided
-// sweep of the ray's crossing with their planes from the end disc's to the stretch's far disc's
-// (world z' of one sign at both: no root between), clipped to the end ball's chord, as
-// add_in_plane_end_sweep makes over a whole in-plane range. (A ray through P0, 6e-8 rad off the
-// end disc's plane, r = 0.038: the discs of u in [0, 8e-9] carry its crossing across half the
-// chord; N saw a point.)
+// A wide noise cluster of N whose stretch [t0, t1] (local t of the range) neither the range's
+// restriction nor the world segment resolves (kResolveMinSlopeRatio: the ray within a hair of the
+// normal planes there, or the hair's sideways motion below its rounding next to a fanned end):
+// over so short a stretch its discs are the first one to kStretchSweepDrift (checked on the world
+// segment), so their part of the ray is where the ray's crossing with their planes sweeps (from
+// the first disc's to the last's, the world's z' of one sign at both: no root between) inside
+// that disc's ball. At an end of the segment the end's side is the end disc's crossing (a cap,
+// as add_in_plane_end_sweep makes over a whole in-plane range). (A ray through P0, 6e-8 rad off
+// the end disc's plane, r = 0.038: the discs of u in [0, 8e-9] carry its crossing across half the
+// chord, where N saw a point.)
 template <int Cap>
-void add_stretch_end_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
+void add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
     const LocalSegment& l = sr.l;
-    if (l.world == nullptr) return;
-    const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
-    if (end < 0) return;
+    if (l.world == nullptr || l.ray == nullptr) return;
     const Segment& w = *l.world;
-    const double ue = end == 0 ? 0.0 : 1.0, uf = sr.u_of(end == 0 ? t1 : t0);
-    const double drift = length(w.point(uf) - w.point(ue)) + std::fabs(w.radius(uf) - w.radius(ue));
-    if (!(drift <= knobs::kStretchSweepDrift * w.max_radius())) return;  // negated: NaN adds nothing
-    add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
+    const double ua = sr.u_of(t0), ub = sr.u_of(t1);
+    const double drift = length(w.point(ub) - w.point(ua)) + std::fabs(w.radius(ub) - w.radius(ua));
+    // Negated: NaN adds nothing.
+    if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return;
+    const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
+    if (end >= 0) {
+        add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
+        return;
+    }
+    const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
+    if (!wa.resolved || !wb.resolved || (wa.zp() > 0.0) != (wb.zp() > 0.0)) return;
+    const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub), d = p.D(t0);
+    if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return;  // NaN: unresolved
+    const double sa = l.z(t0) + off_a, sb = l.z(t1) + off_b, z = l.z(t0), sq = std::sqrt(d);
+    const Boundary lo{std::max(std::min(sa, sb), z - sq), sa <= sb ? ua : ub, BoundaryKind::rim};
+    const Boundary hi{std::min(std::max(sa, sb), z + sq), sa <= sb ? ub : ua, BoundaryKind::rim};
+    if (lo.s <= hi.s) out.push_back({lo, hi});
 }
 
 // The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
@@ -768,7 +780,6 @@ inline bool resolvable(const LocalSegment& q) {
            side >= knobs::kResolveMinSideRatio * err && m == m;
 }
 
-
 }  // namespace detail
 
 // Appends the unmerged intervals (local s) of the ray line inside the part of the solid over one
@@ -831,7 +842,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!detail::resolvable(q.l) && l.world != nullptr && l.ray != nullptr)
                     q = detail::world_stretch(sr, r.lo, r.hi, shift);
                 if (!detail::resolvable(q.l)) {
-                    detail::add_stretch_end_sweep(sr, p, r.lo, r.hi, caps, out);
+                    detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
                     continue;
                 }
                 resolved.push_back({r.lo, r.hi});

@@ -30,9 +30,9 @@ inline constexpr int kMaxRangeSplits = 3;
 // Clipping passes per range: a handful shrinks a transversal crossing to ~r/L of the segment.
 inline constexpr int kMaxClipPasses = 8;
 // to_local re-orthogonalises the frame's e1 where the chord's part across the ray is below this
-// fraction of it: there one pass leaves e1 . e3 up to a few ulps over this fraction (a few ulps
-// of 8 |P - o| in x: as much as the coordinates' own rounding); elsewhere the second pass is
-// skipped, as it changes nothing that matters.
+// fraction of the chord. Above it one Gram-Schmidt pass leaves e1 . e3 within a few ulps divided
+// by this fraction (x then carries a few times 8 ulps of |P - o|, about what the coordinates' own
+// rounding gives it), and the second pass is skipped.
 inline constexpr double kFrameSecondPass = 0.125;
 // The narrowest u-range handed to a solver (see candidate_ranges): 2^-36 keeps p'(u) to a dozen
 // digits after restriction and is still far below any piece that matters (t error |dt/du| 2^-36).

@@ -523,3 +523,19 @@ TEST(DiscSeam, APieceAndAReSolvedStretchMeetWithoutAGap) {
         EXPECT_NEAR(all[1].t, 3.3957322907233986, 1e-9);
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_exit_inside_cluster: the last span is 6e-8 long, and the
+// exit is a rim point 2e-7 from u = 1 inside a noise cluster of N that neither the range nor the
+// world segment resolves sideways; its discs move 7e-14 over it, so the stretch is the sweep of
+// their planes inside the first one's ball, which ends at the exact exit (50-digit reference:
+// [0.0017025303707780819, 0.0022836666223832311], [0.0025613144765180878, 0.0032317471208981565]).
+TEST(DiscStretchSweep, AnExitInsideAnUnresolvedClusterIsWhereTheSweepLeavesTheBall) {
+    const Segment s{{Vec3{0.6464684985422959, 0.01977969342365138, 0.8180363927065639}, Vec3{-0.9297693507462896, 0.5874970361682306, 0.0},
+                     Vec3{0.0, 0.6222474702982401, 5.960464477539063e-08}, Vec3{0.0, 0.6222474702982401, 0.0}},
+                    {0.17986715755542879, 0.17677998944167547, 0.2903979605520874, 0.2903979605520874}};
+    const Ray ray{{-1.4055714522239153, 1.6018180516575953, -1.1134076595427822}, {634.9630320691413, -489.53036826540716, 597.6470249666583}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 4);
+    const double exact[4] = {0.0017025303707780819, 0.0022836666223832311, 0.0025613144765180878, 0.0032317471208981565};
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(all[i].t, exact[i], 1e-12) << i;  // 1e-12 in t is 1e-9 along the ray
+}

@@ -1003,7 +1003,7 @@ REGRESSIONS = {
     # passes through P0 (== P2) 6e-8 rad off the end disc's plane; the discs of u in [0, 8e-9] carry
     # its crossing across half the end ball's chord, where N is a noise cluster that the restricted
     # cubics cannot resolve (z' ~ 1e-7 |p'|). Only the entry was reported, as a point; the stretch's
-    # end sweep (add_stretch_end_sweep) gives the exact [2.18091, 2.28480].
+    # end sweep (add_stretch_sweep) gives the exact [2.18091, 2.28480].
     "end_stretch_sweep_through_P0": (
         [[0.0, -1.192092896e-07, -0.10123107686800581, 0.038437846023056166],
          [5.960464477539063e-08, 0.31943341449963936, -0.1204786746303339, 0.22483615474433805],
@@ -1040,6 +1040,20 @@ REGRESSIONS = {
          [-0.19849041452762134, 0.13754432563544594, 0.0, 0.4038055365383389],
          [0.0, 0.0, -0.21262317153796334, 1.0403320990664089]],
         [0.3762996147594619, 0.0, -3.0633452296853814, 0.0, -1.0934563596994993e-07, 0.0, 0.9999999999999941, INF]),
+    # found by strategy "random" with HAIRLINE_RANDOM in the ninth session (disc, both caps): the
+    # last span is 6e-8 long, so within ~1e-7 of u = 1 the discs fan; the exit is a rim point at u =
+    # 0.99999979 inside a noise cluster of N 3e-8 wide (in u), 2e-7 from the end, where the discs
+    # sweep the ray's crossing across 4.7e-3 of it (1.6e5 tol_t * |d|). The exit was the cluster's
+    # lower edge. Even on the world stretch the hair's sideways x', y' are only ~20 ulps of its |x|
+    # (the ray 0.15 off the centre line, the hair moving 5e-15 over the stretch), too few for
+    # resolvable; the stretch is now the sweep of its discs' planes inside the first disc's ball
+    # (add_stretch_sweep: the discs move 7e-14 over it), which ends at the exact exit.
+    "fanned_end_exit_inside_cluster": (
+        [[0.6464684985422959, 0.01977969342365138, 0.8180363927065639, 0.17986715755542879],
+         [-0.9297693507462896, 0.5874970361682306, 0.0, 0.17677998944167547],
+         [0.0, 0.6222474702982401, 5.960464477539063e-08, 0.2903979605520874],
+         [0.0, 0.6222474702982401, 0.0, 0.2903979605520874]],
+        [-1.4055714522239153, 1.6018180516575953, -1.1134076595427822, 0.0, 634.9630320691413, -489.53036826540716, 597.6470249666583, INF]),
 }
 
 
@@ -1047,20 +1061,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "random" with HAIRLINE_RANDOM in the ninth session (disc, both caps): the
-    # last span is 6e-8 long, so within ~1e-7 of u = 1 the discs fan; the exit is a rim point at u =
-    # 0.99999979 inside a noise cluster of N 3e-8 wide (in u), 2e-7 from the end, where the discs
-    # sweep the ray's crossing across 4.7e-3 of it (1.6e5 tol_t * |d|). The library's exit is the
-    # cluster's lower edge. Solved again on the world stretch (world_stretch) the exit is right, but
-    # the stretch's sideways x', y' are only ~20 ulps of its |x| (the ray 0.15 off the centre line,
-    # moving 5e-15 over the stretch), below what resolvable demands (kResolveMinSideRatio: W / z'
-    # would carry that error), so it is not re-solved.
-    "fanned_end_exit_inside_cluster": (
-        [[0.6464684985422959, 0.01977969342365138, 0.8180363927065639, 0.17986715755542879],
-         [-0.9297693507462896, 0.5874970361682306, 0.0, 0.17677998944167547],
-         [0.0, 0.6222474702982401, 5.960464477539063e-08, 0.2903979605520874],
-         [0.0, 0.6222474702982401, 0.0, 0.2903979605520874]],
-        [-1.4055714522239153, 1.6018180516575953, -1.1134076595427822, 0.0, 634.9630320691413, -489.53036826540716, 597.6470249666583, INF]),
 }
 
 
