@@ -196,17 +196,17 @@ struct Bernstein {
     }
 
     // In-place one-sided de Casteljau: keep only the part on [0, t], or only the part on [t, 1].
-    void keep_left(double t) {
+    HAIRLINE_ALWAYS_INLINE void keep_left(double t) {
         for (int k = 1; k <= N; ++k)
             for (int i = N; i >= k; --i) c[i] = c[i - 1] + t * (c[i] - c[i - 1]);
     }
-    void keep_right(double t) {
+    HAIRLINE_ALWAYS_INLINE void keep_right(double t) {
         for (int k = 1; k <= N; ++k)
             for (int i = 0; i <= N - k; ++i) c[i] = c[i] + t * (c[i + 1] - c[i]);
     }
 
     // The same polynomial re-expressed on the sub-interval [a, b] of the current interval.
-    Bernstein restrict(double a, double b) const {
+    HAIRLINE_ALWAYS_INLINE Bernstein restrict(double a, double b) const {
         Bernstein out = *this;
         if (a > 0.0) out.keep_right(a);
         if (b < 1.0) out.keep_left(a > 0.0 ? (b - a) / (1.0 - a) : b);

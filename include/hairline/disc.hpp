@@ -412,6 +412,13 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         return;  // negated: NaN adds nothing
     const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     if (!(L > 0.0)) return;
+    // W0's sign says which side of the sweep's finite end is swept; within the frame's rounding it
+    // is the world segment's (a ray parallel to end disc 0's plane, 1e-17 outside it: the frame's
+    // W0, -3e-17, put it inside, and the whole end ball's chord was reported).
+    if (std::fabs(w0) <= p.noise_W) {
+        const int sign = world_w_sign(sr.l, sr.u_of(t0));
+        if (sign != 0) w0 = sign * std::fabs(w0);
+    }
     const double sq = std::sqrt(d), z = sr.l.z(t0), wp = p.W.derivative()(t0);
     // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
     // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the
@@ -423,10 +430,6 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         last = wp / zpp + v_end;
         last_is_lo = v_end > 0.0;
     } else {
-        if (std::fabs(w0) <= p.noise_W) {
-            const int sign = world_w_sign(sr.l, sr.u_of(t0));
-            if (sign != 0) w0 = sign * std::fabs(w0);
-        }
         const double a = 0.5 * zppp, w1 = side * wp;
         auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e); };
         last_is_lo = (w0 > 0.0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
@@ -763,6 +766,7 @@ inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& 
     }
     out.l.r = l.r.restrict(ta, tb);
     out.l.rmax = out.l.r.max_coeff();
+    out.l.rounding = l.rounding;
     out.l.world = l.world;
     out.l.ray = l.ray;
     shift = l.z(ta);

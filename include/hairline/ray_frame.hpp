@@ -102,6 +102,10 @@ struct RayFrame {
 struct LocalSegment {
     Bernstein<3> x, y, z, r;
     double rmax = 0.0;  // max control radius: r(u) <= rmax on [0, 1] (convex combination)
+    // A bound of what x, y, z lose to the frame: DBL_EPSILON times sqrt(3) times the largest
+    // control value of |x|, |y|, |z + s0| (>= coordinate_rounding, as |P - o| is at most sqrt(3)
+    // times that). Set by hull_misses (prepare); restrict keeps it; 0 where unknown.
+    double rounding = 0.0;
     // The segment and ray it was made from (to_local; restrict keeps them), for the witnesses
     // that the frame cannot decide (kWitnessRadiusUlps): valid while the solve that made it runs,
     // null when unknown (the frame's answer then stands alone).
@@ -194,14 +198,25 @@ inline double coordinate_rounding(const Segment& seg, const Ray& ray) {
     return DBL_EPSILON * m;
 }
 
+// The narrowest band the cheap rejections (hull_misses, candidate_ranges) use about the ray: the
+// frame's x and y carry a few coordinate_rounding of error (kWitnessRadiusUlps), so a band of a
+// radius below that could cut away the balls that the line passes through (a ray through the
+// centre curve at u = 1e-5 of a tip with r = 0.086 u^3, r = 9e-17 there: the range was dropped).
+inline double band_floor(const LocalSegment& l) { return knobs::kWitnessRadiusUlps * l.rounding; }
+
 // Conservative rejection by the control points' hull grown by the largest radius: every point of
-// either solid lies within r(u) <= rmax of the hull of the control points.
-inline bool hull_misses(const LocalSegment& l, const RayFrame& f) {
-    const double rm = l.rmax;
-    if (l.x.min_coeff() > rm || l.x.max_coeff() < -rm) return true;
-    if (l.y.min_coeff() > rm || l.y.max_coeff() < -rm) return true;
+// either solid lies within r(u) <= rmax of the hull of the control points. Sets l.rounding from the
+// same hull (to_local's segment, before any restriction).
+inline bool hull_misses(LocalSegment& l, const RayFrame& f) {
+    const double x0 = l.x.min_coeff(), x1 = l.x.max_coeff(), y0 = l.y.min_coeff(), y1 = l.y.max_coeff();
+    const double z0 = l.z.min_coeff(), z1 = l.z.max_coeff();
+    const double m = std::max(std::max(std::max(-x0, x1), std::max(-y0, y1)), std::max(std::fabs(z0 + f.s0), std::fabs(z1 + f.s0)));
+    l.rounding = 1.7320508075688774 * DBL_EPSILON * m;
+    const double rm = l.rmax >= 0.0 ? std::max(l.rmax, band_floor(l)) : l.rmax;
+    if (x0 > rm || x1 < -rm) return true;
+    if (y0 > rm || y1 < -rm) return true;
     // Negated so that a NaN range rejects.
-    if (!(l.z.max_coeff() + rm >= f.smin) || !(l.z.min_coeff() - rm <= f.smax)) return true;
+    if (!(z1 + rm >= f.smin) || !(z0 - rm <= f.smax)) return true;
     return false;
 }
 
@@ -221,6 +236,7 @@ inline LocalSegment restrict(const LocalSegment& l, double t0, double t1) {
     o.z = l.z.restrict(t0, t1);
     o.r = l.r.restrict(t0, t1);
     o.rmax = o.r.max_coeff();
+    o.rounding = l.rounding;
     o.world = l.world;
     o.ray = l.ray;
     return o;
@@ -266,12 +282,14 @@ enum class MonotoneClip : std::uint8_t {
 // by clipping passes. Cuts sr to it in place unless the bands on y or z reject it. Where the
 // radius shrinks along the range (a tip), the cut range's max r is smaller: `shrunk` asks for
 // another cut with it, as the clipping passes would make.
-inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f) {
+// floor: band_floor of the whole segment, the least radius a band is given (0: none).
+inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f, double floor = 0.0) {
     const Bernstein<2> xp = sr.l.x.derivative();
     const double xmin = xp.min_coeff(), xmax = xp.max_coeff();
     const double sign = xmin > 0.0 ? 1.0 : (xmax < 0.0 ? -1.0 : 0.0);  // NaN: 0, the passes reject it
-    const double rm = sr.l.r.max_coeff();
-    if (sign == 0.0 || !(rm > 0.0)) return MonotoneClip::not_monotone;
+    const double r_max = sr.l.r.max_coeff();
+    if (sign == 0.0 || !(r_max > 0.0)) return MonotoneClip::not_monotone;
+    const double rm = std::max(r_max, floor);
     Bernstein<3> X = sr.l.x;
     if (sign < 0.0)
         for (double& c : X.c) c = -c;
@@ -290,7 +308,7 @@ inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f) {
     if (!(b - a >= knobs::kMinRangeWidth)) return MonotoneClip::not_monotone;
     // The bands on y and z from y, z and r restricted alone first (most near misses end here).
     const Bernstein<3> y = sr.l.y.restrict(t0, t1), rad = sr.l.r.restrict(t0, t1);
-    const double rr = rad.max_coeff();
+    const double rad_max = rad.max_coeff(), rr = std::max(rad_max, floor);
     // Negated: NaN coefficients reject.
     if (!(y.min_coeff() <= rr && y.max_coeff() >= -rr)) return MonotoneClip::empty;
     const Bernstein<3> z = sr.l.z.restrict(t0, t1);
@@ -299,7 +317,7 @@ inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f) {
     sr.l.y = y;
     sr.l.z = z;
     sr.l.r = rad;
-    sr.l.rmax = rr;
+    sr.l.rmax = rad_max;
     sr.a = a;
     sr.b = b;
     return rr < (1.0 - knobs::kRangeClipProgress) * rm ? MonotoneClip::shrunk : MonotoneClip::done;
@@ -319,23 +337,25 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
     Item stack[knobs::kMaxRangeSplits + 2];
     int top = 0;
     stack[top++] = {{whole, 0.0, 1.0}, 0};
+    const double floor = band_floor(whole);
     while (top > 0) {
         Item it = stack[--top];
         SubRange& r = it.r;
         bool empty = false, stalled_at_once = false;
         for (int pass = 0; pass < knobs::kMaxClipPasses; ++pass) {
-            const MonotoneClip m = monotone_range(r, f);
+            const MonotoneClip m = monotone_range(r, f, floor);
             if (m == MonotoneClip::empty) {
                 empty = true;
                 break;
             }
             if (m == MonotoneClip::done) break;
             if (m == MonotoneClip::shrunk) continue;
-            const double rm = r.l.r.max_coeff();
-            if (!(rm >= 0.0)) {  // r < 0 throughout: no solid here (invalid input lands here too)
+            const double r_max = r.l.r.max_coeff();
+            if (!(r_max >= 0.0)) {  // r < 0 throughout: no solid here (invalid input lands here too)
                 empty = true;
                 break;
             }
+            const double rm = std::max(r_max, floor);
             auto [t0, t1] = band_range(r.l.x, -rm, rm);
             const auto [y0, y1] = band_range(r.l.y, -rm, rm);
             const auto [z0, z1] = band_range(r.l.z, f.smin - rm, f.smax + rm);
@@ -679,13 +699,23 @@ double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margi
 // or discs thinner than that rounding next to the tip. Returns the range's t where the world
 // segment's margin (exact::ball_margin or disc_margin) is largest, in double-double, if the line
 // meets the ball or disc there; NaN otherwise (and wherever the frame's answer stands).
+// Whether every ball of the range is thinner than the frame's error in x and y (a few
+// coordinate_rounding, kWitnessRadiusUlps): there D's coefficients, whose noise floor follows
+// their own small size, say nothing, and only the world segment can tell whether the line meets
+// a ball (a range that the clipping cut down to beside a tip, not touching it: a ray through the
+// centre curve at u = 1e-5 of a tip with r = 0.086 u^3, r = 9e-17 there, where the frame's D was
+// negative throughout). False without the world segment.
+inline bool below_rounding(const LocalSegment& l) {
+    return l.world != nullptr && l.ray != nullptr && l.rmax >= 0.0 && l.rmax <= knobs::kWitnessRadiusUlps * l.rounding;
+}
+
 template <class Margin>
 double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
     const Segment& seg = *l.world;
     const Ray& ray = *l.ray;
-    const bool tip = (sr.a == 0.0 && seg.r[0] == 0.0) || (sr.b == 1.0 && seg.r[3] == 0.0);
+    const bool tip = (sr.a == 0.0 && seg.r[0] == 0.0) || (sr.b == 1.0 && seg.r[3] == 0.0) || below_rounding(l);
     if (!tip) return std::numeric_limits<double>::quiet_NaN();
     const double reach = std::max(l.x.max_abs_coeff(), l.y.max_abs_coeff()) + std::max(l.rmax, 0.0);
     const double err = 2.0 * knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) * reach;

@@ -236,8 +236,10 @@ template <int Cap>
 void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true,
                      int depth = 0) {  // p: make_polys(sr.l), or stretch_polys for a re-solved stretch
     const LocalSegment& l = sr.l;
-    if (p.D.max_coeff() < 0.0) {  // every ball misses the line, unless by less than the rounding
-        const double t = tip_witness(sr, p.D.max_coeff(), exact::ball_margin);
+    // Every ball thinner than the frame's rounding: the world segment's witness decides, at a point.
+    const bool thin = below_rounding(l);
+    if (p.D.max_coeff() < 0.0 || thin) {  // every ball misses the line, unless by less than the rounding
+        const double t = tip_witness(sr, thin ? 0.0 : p.D.max_coeff(), exact::ball_margin);
         if (t == t) out.push_back({{l.z(t), sr.u_of(t), BoundaryKind::ball}, {l.z(t), sr.u_of(t), BoundaryKind::ball}});
         return;
     }

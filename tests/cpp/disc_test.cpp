@@ -539,3 +539,19 @@ TEST(DiscStretchSweep, AnExitInsideAnUnresolvedClusterIsWhereTheSweepLeavesTheBa
     const double exact[4] = {0.0017025303707780819, 0.0022836666223832311, 0.0025613144765180878, 0.0032317471208981565};
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(all[i].t, exact[i], 1e-12) << i;  // 1e-12 in t is 1e-9 along the ray
 }
+
+// test_exact.py's REGRESSIONS parallel_to_end_disc_outside_by_rounding: the ray is parallel to end
+// disc 0's plane and 1e-17 outside it (the exact reference: no crossing at all); the end's
+// one-sided sweep took W0's sign from the frame's rounding and reported the end ball's chord.
+TEST(DiscEndSweep, ARayJustOutsideAnEndDiscParallelToItMisses) {
+    const Segment s{{Vec3{0.3384214026035457, 0.1715662726052748, 0.0}, Vec3{-0.05432799851901804, -0.1532484329493013, 0.0},
+                     Vec3{0.0, 0.0, 0.11653033871096607}, Vec3{-0.2502676712675313, 0.39467021454037465, 2.9802322387695312e-08}},
+                    {0.8724259934536661, 0.8724259934536661, 0.8724259934536661, 0.8724259934536661}};
+    Ray ray{{0.5657197353795154, -0.10327129646814798, 0.1383211384355703}, {0.0, 0.0, -1.0}};
+    ray.tmin = 8.72425993453666e-07;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty()) << static_cast<int>(caps);
+        EXPECT_FALSE(disc::first_hit(s, ray, caps)) << static_cast<int>(caps);
+        EXPECT_FALSE(disc::any_hit(s, ray, caps)) << static_cast<int>(caps);
+    }
+}

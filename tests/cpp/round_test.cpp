@@ -206,3 +206,21 @@ TEST(RoundNoiseCluster, AWideClusterNextToATipIsSolvedOnItsOwnStretch) {
     EXPECT_NEAR(h->u, 2.6675e-4, 1e-7);
     EXPECT_TRUE(h->entering);
 }
+
+// test_exact.py's REGRESSIONS ray_through_centre_beside_thin_tip: the ray passes through the centre
+// curve at u = 1e-5 of a tip with r = 0.086 u^3, where r = 9e-17 is below the frame's rounding of x
+// and y (~4e-16). The clipping bands (band_floor) keep the range, and the world segment's witness
+// gives the touch (the 50-digit reference: a point at t = 0.26858333115165760, u = 1e-5); before,
+// a band of that radius cut the range away and the hit was missed.
+TEST(RoundThinRange, ARayThroughTheCentreOfASubRoundingBallIsAHit) {
+    const Segment s{{Vec3{0.023588824717395207, 0.0, -0.9963597252612892}, Vec3{-0.4857149810753433, 0.7294040635481402, -0.5},
+                     Vec3{0.0, 0.3333333333333333, 0.0}, Vec3{0.0, 0.8280943225530537, -0.8319563946584836}},
+                    {0.0, 0.0, 0.0, 0.08575548078159098}};
+    const Ray ray{{1.1334629960467104, 0.5974443749853442, -1.4596556560421388}, {-4.132383962124132, -2.2243468745412915, 1.7250170350746232}};
+    EXPECT_TRUE(round::any_hit(s, ray));
+    const auto h = round::first_hit(s, ray);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 0.26858333115165760, 1e-12);
+    EXPECT_NEAR(h->u, 1e-5, 1e-9);
+    EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
+}

@@ -1054,6 +1054,27 @@ REGRESSIONS = {
          [0.0, 0.6222474702982401, 5.960464477539063e-08, 0.2903979605520874],
          [0.0, 0.6222474702982401, 0.0, 0.2903979605520874]],
         [-1.4055714522239153, 1.6018180516575953, -1.1134076595427822, 0.0, 634.9630320691413, -489.53036826540716, 597.6470249666583, INF]),
+    # found by strategy "tapered" with HAIRLINE_RANDOM in the ninth session (all solids): the ray
+    # passes through the centre curve at u = 1e-5 of a tip with r = 0.086 u^3 (r = 9e-17 there,
+    # below the frame's rounding of x and y, 4e-16); the clipping bands of that radius cut the range
+    # away (a missed hit). The bands are now never narrower than the frame's rounding (band_floor),
+    # and a range whose balls are all thinner than it is decided by the world segment's witness.
+    "ray_through_centre_beside_thin_tip": (
+        [[0.023588824717395207, 0.0, -0.9963597252612892, 0.0],
+         [-0.4857149810753433, 0.7294040635481402, -0.5, 0.0],
+         [0.0, 0.3333333333333333, 0.0, 0.0],
+         [0.0, 0.8280943225530537, -0.8319563946584836, 0.08575548078159098]],
+        [1.1334629960467104, 0.5974443749853442, -1.4596556560421388, 0.0, -4.132383962124132, -2.2243468745412915, 1.7250170350746232, INF]),
+    # found by strategy "secondary" with HAIRLINE_RANDOM in the ninth session (disc, both caps): the
+    # ray is parallel to end disc 0's plane and 1e-17 outside it; the one-sided sweep from the end
+    # (add_sweep) took W0's sign from the frame (-3e-17, rounding) and reported the whole end ball's
+    # chord, an invented hit. Within W's noise floor the sign is now the world segment's.
+    "parallel_to_end_disc_outside_by_rounding": (
+        [[0.3384214026035457, 0.1715662726052748, 0.0, 0.8724259934536661],
+         [-0.05432799851901804, -0.1532484329493013, 0.0, 0.8724259934536661],
+         [0.0, 0.0, 0.11653033871096607, 0.8724259934536661],
+         [-0.2502676712675313, 0.39467021454037465, 2.9802322387695312e-08, 0.8724259934536661]],
+        [0.5657197353795154, -0.10327129646814798, 0.1383211384355703, 8.72425993453666e-07, 0.0, 0.0, -1.0, INF]),
 }
 
 
@@ -1061,6 +1082,18 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session (disc, both caps): a
+    # segment folded back along the x axis (P0.y = -1.2e-7 the only offset) with the ray running
+    # along it 0.057 off the axis inside the tube (r = 0.172). At the turn p' ~ 7e-8 (only its tiny
+    # y part) against |p''| ~ 3, above the near-cusp rule's 2^-36 (kNearCuspRatio), so the discs
+    # flip through a half-turn within ~1e-7 of u around a root of z' (which rules out the stretch
+    # sweep); the library's exit is 0.0077 along the ray short of the exact 0.406364.
+    "folded_axis_turn_above_near_cusp_ratio": (
+        [[0.5624858412286122, -1.192092896e-07, 0.0, 0.17240785482721505],
+         [0.0, 0.0, 0.0, 0.17240785482721505],
+         [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
+         [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
+        [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
 }
 
 
