@@ -1094,6 +1094,27 @@ KNOWN_FAILURES = {
          [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
          [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
         [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
+    # found by strategy "thin" with HAIRLINE_RANDOM at the end of the ninth session (disc, both caps;
+    # not yet looked into): P0 == P2, r = 0.002, the ray in the plane z = P0.z through P0's ball; the
+    # exact solid is [4.715084, 4.722531], the library reports a point at 4.718808 (u = 9.2e-5).
+    "thin_p0_equals_p2_point_for_chord": (
+        [[0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
+         [0.0, -0.9421317412313712, -0.9740793447047169, 0.002049701252685651],
+         [0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
+         [-0.3431961329532415, 0.0, 0.2269376121447435, 0.002049701252685651]],
+        [1.7459588240432293, -0.4263737695261922, 0.6724822773880641, 0.0, -0.37, 0.0, 0.0, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM at the end of the ninth session (disc, both
+    # caps; not yet looked into beyond this): the ray runs within 4e-7 rad of end disc 0's plane
+    # (z' at u = 0 is 8e-15 of |p'|, resolved by the world segment) and crosses it at P0; the discs
+    # next to the end sweep half the end ball's chord (the exact [1.455963, 2.108879], beyond tmax
+    # = 0.868), but a ball-chord rule at u = 0 adds the whole chord and so an entry at 0.803 inside
+    # [tmin, tmax]: an invented hit.
+    "near_end_plane_whole_chord": (
+        [[-2.9802322387695312e-08, 0.0, 0.03202133918964545, 0.6529157332133241],
+         [0.0, 0.0, 0.11116130304666128, 0.6529157332133241],
+         [-0.41247196917805096, 0.0, -0.3372061084603244, 0.6529157332133241],
+         [0.16666666666666666, 2.9802322387695312e-08, -0.49999999999999994, 0.6529157332133241]],
+        [-1.545353133762172e-07, 1.4559632100922708, 0.03202133918964545, 0.0, 8.567042774426734e-08, -0.9999999999999963, 0.0, 0.8683353460224709]),
 }
 
 
