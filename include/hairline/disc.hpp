@@ -793,9 +793,10 @@ template <int Cap>
 void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0, bool try_fast = true) {
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
-    if (p.D.max_coeff() < 0.0) {  // the discs lie inside the balls: nothing to meet, unless the
-        // balls miss by less than the rounding next to a zero-radius tip (tip_witness)
-        const double t = tip_witness(sr, p.D.max_coeff(), exact::disc_margin);
+    const bool thin = below_rounding(l);  // every disc thinner than the frame's rounding
+    if (p.D.max_coeff() < 0.0 || thin) {  // the discs lie inside the balls: nothing to meet, unless
+        // the balls miss by less than the rounding next to a zero-radius tip (tip_witness)
+        const double t = tip_witness(sr, thin ? 0.0 : p.D.max_coeff(), exact::disc_margin);
         if (t == t) {
             const Boundary b{l.z(t), sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
@@ -1116,6 +1117,12 @@ inline bool needs_unclipped(const SubRange& sr) {
 template <int Cap>
 void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps, IntervalList<Cap>& out,
                      bool need_hi = true) {
+    // Every disc thinner than the frame's rounding (below_rounding): the polynomials' signs say
+    // nothing there, and the world segment's witness decides (range_intervals_clipped).
+    if (below_rounding(whole.l)) {
+        range_intervals_clipped(whole, caps, out, 0, false);
+        return;
+    }
     // The fast path first, on the whole range: where its bounds decide (N clear of its noise
     // floor), clipping by the disc planes has nothing to add.
     if (detail::convex_piece(whole, whole_polys, caps, out, need_hi)) return;
