@@ -819,7 +819,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             }
             // W = 0 over a whole u-range (a segment that is a single point, or an arc about the
             // ray): the ray lies in every normal plane there and meets each disc in its ball's
-            // chord, so that part of the solid is the round solid over the range.
+            // chord, so that part of the solid is the round solid over the range. Unless the
+            // world segment says the ray is not in those planes (its z' resolved, of one sign, at
+            // both ends of the part): then W is only within the frame's noise there, and the part
+            // is the sweep of its discs' planes (add_stretch_sweep; a ray through P0, 4e-7 rad off
+            // end disc 0's plane, had the end ball's whole chord).
+            {
+                const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(r.lo)), wb = detail::world_slope(l, sr.u_of(r.hi));
+                if (wa.resolved && wb.resolved && (wa.zp() > 0.0) == (wb.zp() > 0.0)) {
+                    detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    continue;
+                }
+            }
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }
@@ -1006,6 +1017,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const double d0 = p.D(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
                 const double need = detail::in_plane_sliver(p, t0, zp0);
+                // W's root is placed only to its noise (noise_W / |W'|): where the sliver and that
+                // reach past an end of the segment, the root may be the end itself (a ray through
+                // P0, 4e-7 rad off end disc 0's plane: the frame put W's root at u = 1.3e-13), and
+                // only the discs on the segment's side exist, which sweep from the end disc's
+                // crossing (add_in_plane_end_sweep), not the whole chord.
+                const double slack = p.noise_W / std::fabs(p.W.derivative()(t0));
+                const bool past0 = sr.a == 0.0 && !(t0 - need - slack > 0.0);
+                const bool past1 = sr.b == 1.0 && !(t0 + need + slack < 1.0);
+                if (past0 != past1) {  // one end (both: a sliver of a range, left to the pieces)
+                    const double reach = 2.0 * need + slack;
+                    detail::add_in_plane_end_sweep(sr, p, past0 ? 0 : 1, caps, out,
+                                                   past0 ? std::min(1.0, t0 + reach) : std::max(0.0, t0 - reach));
+                    continue;
+                }
                 if (!(t0 - need >= 0.0 && t0 + need <= 1.0)) continue;  // false for NaN too
                 const Bernstein<1> zpp = p.zp.derivative();  // linear: largest at an end of the sliver
                 const double zpp_max = std::max(std::fabs(zpp(t0 - 2.0 * need)), std::fabs(zpp(t0 + 2.0 * need)));
@@ -1083,8 +1108,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
         // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
-        // for: its chord only where the discs on both sides sweep it.
-        if ((both_sides || !moved_off_end) && detail::add_chord(sr, p, t0, w_tol, out)) continue;
+        // for: its chord only where the discs on both sides sweep it. So is a cluster of z''s roots
+        // that reaches an end of the segment, within kSweepModelWidth of it, where the frame's W
+        // there is within its noise (`need` then says nothing): the side towards the end may be
+        // cut short by the end disc, which the sweeps below model from the world segment (a ray
+        // 4e-7 rad off end disc 0's plane, through P0, with z' = 0 at u = 3.6e-8: the whole chord
+        // was taken where the discs sweep half of it).
+        const bool cut_by_end = r.cluster && ((sr.a == 0.0 && r.lo == 0.0) || (sr.b == 1.0 && r.hi == 1.0)) &&
+                                std::min(t0, 1.0 - t0) * width <= knobs::kSweepModelWidth &&
+                                std::fabs(p.W(t0)) <= p.noise_W;
+        if ((both_sides || !moved_off_end) && !cut_by_end && detail::add_chord(sr, p, t0, w_tol, out)) continue;
         // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
         detail::add_sweep(sr, p, t0, -1, tg, caps, out);
         detail::add_sweep(sr, p, t0, +1, tg, caps, out);

@@ -555,3 +555,22 @@ TEST(DiscEndSweep, ARayJustOutsideAnEndDiscParallelToItMisses) {
         EXPECT_FALSE(disc::any_hit(s, ray, caps)) << static_cast<int>(caps);
     }
 }
+
+// test_exact.py's REGRESSIONS near_end_plane_whole_chord: the ray passes through P0 within 4e-7 rad
+// of end disc 0's plane; only the discs on the segment's side of the end disc exist, and they
+// sweep the far half of the end ball's chord (the 50-digit reference: [1.4559632100922764,
+// 2.1088789433056]), so nothing lies in [0, 0.868]. The in-plane rules had taken the whole chord.
+TEST(DiscEndSweep, ARayThroughP0NearlyInTheEndPlaneMeetsHalfTheChord) {
+    const Segment s{{Vec3{-2.9802322387695312e-08, 0.0, 0.03202133918964545}, Vec3{0.0, 0.0, 0.11116130304666128},
+                     Vec3{-0.41247196917805096, 0.0, -0.3372061084603244}, Vec3{0.16666666666666666, 2.9802322387695312e-08, -0.49999999999999994}},
+                    {0.6529157332133241, 0.6529157332133241, 0.6529157332133241, 0.6529157332133241}};
+    Ray ray{{-1.545353133762172e-07, 1.4559632100922708, 0.03202133918964545}, {8.567042774426734e-08, -0.9999999999999963, 0.0}};
+    ray.tmax = 0.8683353460224709;
+    EXPECT_FALSE(disc::first_hit(s, ray, Caps::closed));
+    EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
+    ray.tmax = kInfinity;
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[0].t, 1.4559632100922764, 1e-9);
+    EXPECT_NEAR(all[1].t, 2.1088789433056, 1e-9);
+}

@@ -1075,6 +1075,20 @@ REGRESSIONS = {
          [0.0, 0.0, 0.11653033871096607, 0.8724259934536661],
          [-0.2502676712675313, 0.39467021454037465, 2.9802322387695312e-08, 0.8724259934536661]],
         [0.5657197353795154, -0.10327129646814798, 0.1383211384355703, 8.72425993453666e-07, 0.0, 0.0, -1.0, INF]),
+    # found by strategy "clipping" with HAIRLINE_RANDOM at the end of the ninth session (disc, both
+    # caps): the ray runs within 4e-7 rad of end disc 0's plane (z' at u = 0 is 8e-15 of |p'|,
+    # resolved by the world segment) and passes through P0; the discs next to the end sweep half the
+    # end ball's chord (the exact [1.455963, 2.108879], beyond tmax = 0.868), but two in-plane rules
+    # took the whole chord (an entry at 0.803 inside [tmin, tmax]: an invented hit): the whole-range
+    # one for W within its noise (now the stretch sweep where the world resolves z') and the local
+    # one for W's root placed 1.3e-13 inside by rounding (now the end sweep where its sliver and
+    # W's noise reach the end).
+    "near_end_plane_whole_chord": (
+        [[-2.9802322387695312e-08, 0.0, 0.03202133918964545, 0.6529157332133241],
+         [0.0, 0.0, 0.11116130304666128, 0.6529157332133241],
+         [-0.41247196917805096, 0.0, -0.3372061084603244, 0.6529157332133241],
+         [0.16666666666666666, 2.9802322387695312e-08, -0.49999999999999994, 0.6529157332133241]],
+        [-1.545353133762172e-07, 1.4559632100922708, 0.03202133918964545, 0.0, 8.567042774426734e-08, -0.9999999999999963, 0.0, 0.8683353460224709]),
 }
 
 
@@ -1103,18 +1117,6 @@ KNOWN_FAILURES = {
          [0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
          [-0.3431961329532415, 0.0, 0.2269376121447435, 0.002049701252685651]],
         [1.7459588240432293, -0.4263737695261922, 0.6724822773880641, 0.0, -0.37, 0.0, 0.0, INF]),
-    # found by strategy "clipping" with HAIRLINE_RANDOM at the end of the ninth session (disc, both
-    # caps; not yet looked into beyond this): the ray runs within 4e-7 rad of end disc 0's plane
-    # (z' at u = 0 is 8e-15 of |p'|, resolved by the world segment) and crosses it at P0; the discs
-    # next to the end sweep half the end ball's chord (the exact [1.455963, 2.108879], beyond tmax
-    # = 0.868), but a ball-chord rule at u = 0 adds the whole chord and so an entry at 0.803 inside
-    # [tmin, tmax]: an invented hit.
-    "near_end_plane_whole_chord": (
-        [[-2.9802322387695312e-08, 0.0, 0.03202133918964545, 0.6529157332133241],
-         [0.0, 0.0, 0.11116130304666128, 0.6529157332133241],
-         [-0.41247196917805096, 0.0, -0.3372061084603244, 0.6529157332133241],
-         [0.16666666666666666, 2.9802322387695312e-08, -0.49999999999999994, 0.6529157332133241]],
-        [-1.545353133762172e-07, 1.4559632100922708, 0.03202133918964545, 0.0, 8.567042774426734e-08, -0.9999999999999963, 0.0, 0.8683353460224709]),
 }
 
 
