@@ -1108,16 +1108,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
         // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
-        // for: its chord only where the discs on both sides sweep it. So is a cluster of z''s roots
-        // that reaches an end of the segment, within kSweepModelWidth of it, where the frame's W
-        // there is within its noise (`need` then says nothing): the side towards the end may be
-        // cut short by the end disc, which the sweeps below model from the world segment (a ray
-        // 4e-7 rad off end disc 0's plane, through P0, with z' = 0 at u = 3.6e-8: the whole chord
-        // was taken where the discs sweep half of it).
-        const bool cut_by_end = r.cluster && ((sr.a == 0.0 && r.lo == 0.0) || (sr.b == 1.0 && r.hi == 1.0)) &&
-                                std::min(t0, 1.0 - t0) * width <= knobs::kSweepModelWidth &&
-                                std::fabs(p.W(t0)) <= p.noise_W;
-        if ((both_sides || !moved_off_end) && !cut_by_end && detail::add_chord(sr, p, t0, w_tol, out)) continue;
+        // for: its chord only where the discs on both sides sweep it.
+        if ((both_sides || !moved_off_end) && detail::add_chord(sr, p, t0, w_tol, out)) continue;
         // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
         detail::add_sweep(sr, p, t0, -1, tg, caps, out);
         detail::add_sweep(sr, p, t0, +1, tg, caps, out);
