@@ -218,9 +218,6 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
 
 }  // namespace detail
 
-// Appends the unmerged intervals (local s) in which the ray line is inside the part of the solid
-// over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
-// serve every query.
 // D's floor on a stretch q restricted from l: its own, or what the restriction carries of l's
 // magnitudes (kRestrictionUlps), whichever is larger.
 inline Polys stretch_polys(const LocalSegment& q, const LocalSegment& l) {
@@ -232,6 +229,9 @@ inline Polys stretch_polys(const LocalSegment& q, const LocalSegment& l) {
     return p;
 }
 
+// Appends the unmerged intervals (local s) in which the ray line is inside the part of the solid
+// over one sub-range. Not clipped to [smin, smax]: callers clip, so that the same intervals
+// serve every query.
 template <int Cap>
 void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out, bool need_hi = true,
                      int depth = 0) {  // p: make_polys(sr.l), or stretch_polys for a re-solved stretch
