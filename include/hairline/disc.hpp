@@ -71,16 +71,12 @@ inline constexpr double kUnclippedBelowWidth = 0x1p-24;
 // ... and so is one where |z'| comes within this fraction of the hair's |p'| of zero: the ray is
 // within about 0.06 degrees of a normal plane there, where the clipped solve may miss a chord.
 inline constexpr double kUnclippedSlopeMargin = 1e-3;
-// A cluster of N's roots at least this wide in u is a stretch where N is within its noise floor of
-// 0, not a near-double root: there N is solved again on the stretch alone (range_intervals_clipped),
-// whose restricted cubics give N a floor of its own. Where the hair's tangent nearly vanishes (an
-// end with P2 ~ P3, a near-cusp) N scales with |p'|^2 and sinks below the floor of the whole
-// range, while the discs there fan through every orientation and the ray may cross many of them.
-// 2^-30 stays far above the near-double roots (kPieceClusterWidth), which are touching points.
-inline constexpr double kResolveClusterWidth = 0x1p-30;
-// At most this many nested re-solves: each gains the digits the stretch's smaller magnitudes give
-// back; what is left below the last one is treated as before (witnesses in the cluster).
-inline constexpr int kMaxClusterResolves = 3;
+// Wide noise clusters of N are solved again on the stretch alone (range_intervals_clipped) as the
+// round solver does D's, with its knobs: where the hair's tangent nearly vanishes (an end with P2
+// ~ P3, a near-cusp) N scales with |p'|^2 and sinks below the floor of the whole range, while the
+// discs there fan through every orientation and the ray may cross many of them.
+using round::knobs::kResolveClusterWidth;
+using round::knobs::kMaxClusterResolves;
 // A wide noise cluster that neither the range's restriction nor the world segment resolves (see
 // kResolveMinSlopeRatio) is the sweep of its discs' planes across the ray (detail::add_stretch_sweep)
 // where its discs stay within this fraction of their radius of the first one (centre and radius):

@@ -35,16 +35,17 @@ inline constexpr double kFastClearFloors = 1024.0;
 // ... and takes lo (or hi) for convex (concave) on the piece only where the second derivative's
 // bound from D'' beats z'' by this factor, so that rounding in either bound cannot flip it.
 inline constexpr double kFastConvexMargin = 2.0;
-// A cluster of D's roots at least this wide in u is a stretch where D is within the noise floor of
-// the whole range, not a near-double root: it is solved again on its own (range_intervals), where
-// the restricted cubics, far smaller next to a zero-radius tip, give D a floor of its own. (A ray
-// 8e-10 off a tip whose radius grows like u^2: D < 0 for u < 2.7e-4 but below the floor up to
-// 2e-3, so the piece began at the tip itself, 5e-4 before the true entry.) As disc's
-// kResolveClusterWidth: far above the near-double roots (kPieceClusterWidth).
+// A cluster of roots (D's here, N's in the disc solver, which uses these two knobs too) at least
+// this wide in u is a stretch where the polynomial is within the noise floor of the whole range,
+// not a near-double root: it is solved again on its own, where the restricted cubics give it a
+// floor of their own. (A ray 8e-10 off a tip whose radius grows like u^2: D < 0 for u < 2.7e-4 but
+// below the floor up to 2e-3, so the piece began at the tip itself, 5e-4 before the true entry.)
+// 2^-30 stays far above the near-double roots (kPieceClusterWidth), which are touching points.
 inline constexpr double kResolveClusterWidth = 0x1p-30;
-// At most this many nested re-solves, each where the stretch's floor (its own, or what the
-// restriction carries of the parent's magnitudes, kRestrictionUlps) is at least
-// kResolveFloorGain times below the parent's: elsewhere the stretch is no better resolved.
+// At most this many nested re-solves: each gains the digits the stretch's smaller magnitudes give
+// back; what is left below the last one is treated as before (witnesses in the cluster). Here each
+// is made only where the stretch's floor (its own, or what the restriction carries of the
+// parent's magnitudes, kRestrictionUlps) is at least kResolveFloorGain times below the parent's.
 inline constexpr int kMaxClusterResolves = 3;
 inline constexpr double kResolveFloorGain = 16.0;
 // A restriction's coefficients carry about 18 roundings of the parent's largest coefficient (two
