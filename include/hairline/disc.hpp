@@ -65,6 +65,13 @@ inline constexpr double kInPlaneSliverMargin = 8.0;
 // below 1e-8 r for |r'| up to 10 |p'|. N cannot see those pieces (N ~ -z'^2 D there, far below
 // the rounding of W^2): a ray perpendicular to a planar hair, tilted by 1e-12, found nothing.
 inline constexpr double kInPlaneSlope = 1e-9;
+// The local form of that rule (about a root of W inside a range that is not in-plane as a whole)
+// applies up to this slope: the chord it gives differs from the discs' sweep by the same (|z'| +
+// |r'|) r |z'| / |p'|^2, 1.1e-6 r at |r'| = 10 |p'|, and N cannot resolve the sweep's pieces well
+// above 1e-9 (it sees z'^2 D against W^2's rounding: a ray 1.7e-9 rad off the planes next to a
+// root of z' at u = 0, through discs of radius 0.002, swept 0.0074 of t within 9e-13 of u, where
+// N's roots were one cluster 1e-10 wide and only a point of it was reported).
+inline constexpr double kLocalInPlaneSlope = 1e-7;
 // A plane-clipped range narrower than this (in u) is also solved unclipped: restricted to it the
 // cubics keep only -log2 of it fewer digits of their derivatives (2^-24: half of them).
 inline constexpr double kUnclippedBelowWidth = 0x1p-24;
@@ -989,7 +996,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             at_uncovered_clusters(l, roots, joined_spans(pieces, resolved), witness);
     }
 
-    // The local form of the kInPlaneSlope rule: where |z'| <= kInPlaneSlope |p'| on part of the
+    // The local form of the kInPlaneSlope rule: where |z'| <= kLocalInPlaneSlope |p'| on part of the
     // range (about a root of z', or next to an end where z' has a double root), the ray is as good
     // as in the normal planes there and meets those discs only about a root u* of W, where W / z'
     // sweeps through the whole chord of disc u* within |z'| sqrt D / |W'| of u* (a sliver N cannot
@@ -1002,7 +1009,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     // rounding of |P - o|, the world's only that of the control points' differences): the rule
     // needs it resolved from 0, and without the world segment it is not applied.
     if (l.world != nullptr && l.ray != nullptr) {
-        const double lim = knobs::kInPlaneSlope * across;
+        const double lim = knobs::kLocalInPlaneSlope * across;
         const auto [b0, b1] = band_range(p.zp, -lim, lim);
         if (b1 > b0) {
             RootList<8> wr;

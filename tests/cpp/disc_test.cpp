@@ -574,3 +574,24 @@ TEST(DiscEndSweep, ARayThroughP0NearlyInTheEndPlaneMeetsHalfTheChord) {
     EXPECT_NEAR(all[0].t, 1.4559632100922764, 1e-9);
     EXPECT_NEAR(all[1].t, 2.1088789433056, 1e-9);
 }
+
+// test_exact.py's REGRESSIONS thin_p0_equals_p2_point_for_chord: P0 == P2, the ray 1.7e-9 rad off
+// the normal planes next to z''s double root at u = 0; the discs of u within 9e-13 of u* = 9.2e-5
+// sweep disc u*'s chord (the 50-digit reference: [4.7150841263080142, 4.7225311387919726]), which
+// N cannot resolve (its roots are one cluster 1e-10 wide): only a point had been reported.
+TEST(DiscInPlane, ASweepTooNarrowForNIsTheChordOfItsDisc) {
+    const Segment s{{Vec3{0.0, -0.42478298269666215, 0.6724822773880641}, Vec3{0.0, -0.9421317412313712, -0.9740793447047169},
+                     Vec3{0.0, -0.42478298269666215, 0.6724822773880641}, Vec3{-0.3431961329532415, 0.0, 0.2269376121447435}},
+                    {0.002049701252685651, 0.002049701252685651, 0.002049701252685651, 0.002049701252685651}};
+    const Ray ray{{1.7459588240432293, -0.4263737695261922, 0.6724822773880641}, {-0.37, 0.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        // 1e-4 r along the ray is 5.5e-7 in t (|d| = 0.37).
+        EXPECT_NEAR(all[0].t, 4.7150841263080142, 1e-8);
+        EXPECT_NEAR(all[1].t, 4.7225311387919726, 1e-8);
+        const auto first = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(first);
+        EXPECT_NEAR(first->t, 4.7150841263080142, 1e-8);
+    }
+}

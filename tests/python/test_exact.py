@@ -1089,6 +1089,18 @@ REGRESSIONS = {
          [-0.41247196917805096, 0.0, -0.3372061084603244, 0.6529157332133241],
          [0.16666666666666666, 2.9802322387695312e-08, -0.49999999999999994, 0.6529157332133241]],
         [-1.545353133762172e-07, 1.4559632100922708, 0.03202133918964545, 0.0, 8.567042774426734e-08, -0.9999999999999963, 0.0, 0.8683353460224709]),
+    # found by strategy "thin" with HAIRLINE_RANDOM in the ninth session (disc, both caps; fixed in
+    # the tenth): P0 == P2, r = 0.002, the ray in the plane z = P0.z through P0's ball, 1.7e-9 rad
+    # off the normal planes next to the double root of z' at u = 0: the discs sweep the chord of
+    # disc u* = 9.2e-5 within 9e-13 of u (exact [4.715084, 4.722531]), N's roots were one cluster
+    # 1e-10 wide and the library reported only a point of it; the local in-plane rule now reaches
+    # slopes up to kLocalInPlaneSlope (1e-7).
+    "thin_p0_equals_p2_point_for_chord": (
+        [[0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
+         [0.0, -0.9421317412313712, -0.9740793447047169, 0.002049701252685651],
+         [0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
+         [-0.3431961329532415, 0.0, 0.2269376121447435, 0.002049701252685651]],
+        [1.7459588240432293, -0.4263737695261922, 0.6724822773880641, 0.0, -0.37, 0.0, 0.0, INF]),
 }
 
 
@@ -1108,15 +1120,6 @@ KNOWN_FAILURES = {
          [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
          [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
         [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
-    # found by strategy "thin" with HAIRLINE_RANDOM at the end of the ninth session (disc, both caps;
-    # not yet looked into): P0 == P2, r = 0.002, the ray in the plane z = P0.z through P0's ball; the
-    # exact solid is [4.715084, 4.722531], the library reports a point at 4.718808 (u = 9.2e-5).
-    "thin_p0_equals_p2_point_for_chord": (
-        [[0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
-         [0.0, -0.9421317412313712, -0.9740793447047169, 0.002049701252685651],
-         [0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
-         [-0.3431961329532415, 0.0, 0.2269376121447435, 0.002049701252685651]],
-        [1.7459588240432293, -0.4263737695261922, 0.6724822773880641, 0.0, -0.37, 0.0, 0.0, INF]),
     # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session's fifth run (disc, both
     # caps; not yet looked into beyond this): the ray runs nearly along the segment's plane and
     # grazes the rims of discs next to a root of z' (u ~ 0.4078, the ray parallel to that disc): N
