@@ -952,6 +952,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // rim points. At the range's ends the piece may go on: there s is the disc's.
                 consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1), +1, (inner[ki] & 1) != 0);
                 consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2), -1, (inner[ki] & 2) != 0);
+                // A root of N inside the piece (N between it and the next one is within noise of
+                // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:
+                // a point of the solid, and maybe its extreme. (A ray grazing the rims of discs
+                // 7.4e-10 of u apart, next to a disc parallel to it: the exit was that rim point,
+                // and S had placed no fold between the two roots.)
+                for (const RootSpan& r : roots)
+                    if (!r.cluster && r.lo > k.lo && r.lo < k.hi) consider(r.lo, BoundaryKind::rim, true);
                 if (k.hi > k.lo) {
                     RootList<16> ext;
                     find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,

@@ -595,3 +595,19 @@ TEST(DiscInPlane, ASweepTooNarrowForNIsTheChordOfItsDisc) {
         EXPECT_NEAR(first->t, 4.7150841263080142, 1e-8);
     }
 }
+
+// test_exact.py's REGRESSIONS near_double_rim_root_next_to_parallel_disc: the ray grazes the rims
+// of discs next to one parallel to it; N's two roots there are 7.4e-10 of u apart with N within
+// noise between them, so one piece runs across both, and its exit is the rim point at the first
+// (the 50-digit reference: [0.49358654868865511, 1.7509813005057206], entering by end disc 1). The
+// piece's candidates had been its ends and S's one fold (1.6389).
+TEST(DiscPieces, ARootOfNInsideAPieceIsACandidate) {
+    const Segment s{{Vec3{6.103515625e-05, 0.0, 5.960464477539063e-08}, Vec3{0.8851884527996665, 0.0, 6.103515625e-05},
+                     Vec3{0.6864907701799434, 0.0, 0.0}, Vec3{-0.6035795131439231, 0.0, 0.0}},
+                    {0.05, 0.12216012607600532, 0.1554908166376348, 0.05000000000000001}};
+    const Ray ray{{-1.0971660606613725, 0.0, -7.552728383033814e-05}, {0.9999999976271522, 0.0, 6.888900992682116e-05}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[0].t, 0.49358654868865511, 1e-9);
+    EXPECT_NEAR(all[1].t, 1.7509813005057206, 1e-9);
+}

@@ -1101,6 +1101,18 @@ REGRESSIONS = {
          [0.0, -0.42478298269666215, 0.6724822773880641, 0.002049701252685651],
          [-0.3431961329532415, 0.0, 0.2269376121447435, 0.002049701252685651]],
         [1.7459588240432293, -0.4263737695261922, 0.6724822773880641, 0.0, -0.37, 0.0, 0.0, INF]),
+    # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session's fifth run (disc, both
+    # caps; fixed in the tenth): the ray grazes the rims of discs next to a root of z' (u ~ 0.4078,
+    # the ray parallel to that disc); N has two roots 7.4e-10 apart in u, between which N is within
+    # noise, so the piece ran on across them, and the exact exit, the rim point at the first
+    # (1.7509813, u = 0.4077560719), was no candidate: the library's exit was a fold at 1.6389. A
+    # piece's interior roots of N are its candidates now.
+    "near_double_rim_root_next_to_parallel_disc": (
+        [[6.103515625e-05, 0.0, 5.960464477539063e-08, 0.05],
+         [0.8851884527996665, 0.0, 6.103515625e-05, 0.12216012607600532],
+         [0.6864907701799434, 0.0, 0.0, 0.1554908166376348],
+         [-0.6035795131439231, 0.0, 0.0, 0.05000000000000001]],
+        [-1.0971660606613725, 0.0, -7.552728383033814e-05, 0.0, 0.9999999976271522, 0.0, 6.888900992682116e-05, INF]),
 }
 
 
@@ -1120,18 +1132,6 @@ KNOWN_FAILURES = {
          [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
          [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
         [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
-    # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session's fifth run (disc, both
-    # caps; not yet looked into beyond this): the ray runs nearly along the segment's plane and
-    # grazes the rims of discs next to a root of z' (u ~ 0.4078, the ray parallel to that disc): N
-    # has two roots 7.4e-10 apart in u, between whose rim points the ray's crossing sweeps from t =
-    # 1.5267 to 1.7510; the exact exit is 1.7509813 (rim, u = 0.4077560719), the library's a fold
-    # candidate at 1.6389.
-    "near_double_rim_root_next_to_parallel_disc": (
-        [[6.103515625e-05, 0.0, 5.960464477539063e-08, 0.05],
-         [0.8851884527996665, 0.0, 6.103515625e-05, 0.12216012607600532],
-         [0.6864907701799434, 0.0, 0.0, 0.1554908166376348],
-         [-0.6035795131439231, 0.0, 0.0, 0.05000000000000001]],
-        [-1.0971660606613725, 0.0, -7.552728383033814e-05, 0.0, 0.9999999976271522, 0.0, 6.888900992682116e-05, INF]),
 }
 
 
