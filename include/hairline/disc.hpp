@@ -48,6 +48,16 @@ inline constexpr double kFannedEndTangent = 1e-9;
 // sweep ball u0 to far within the 1e-4 r tolerance, as the tangent-less disc of an exact cusp is
 // that ball. (A curve folded back on itself within 1e-12 of u: N cannot see the fan's pieces.)
 inline constexpr double kNearCuspRatio = 0x1p-36;
+// ... or, where |p'| <= kNearCuspMaxRatio |p''| only, wherever the sweep of the discs about u0 is
+// bounded (near_cusp: the angle by which the discs fall short of a half-turn, the motion of their
+// centres and radii) to within kNearCuspError r(u0) of ball u0's chord: 2.5 times below the 1e-4 r
+// within which a crossing is judged (the bound is an upper one; the first case needed 3.3e-5). (A
+// segment folded back along a line with |p'| / |p''| ~ 7e-9 at the turn: its discs turn within
+// ~1e-8 of u, and N's pieces left out 0.0077 of the ball's chord.)
+// kNearCuspMaxRatio only keeps the bound from being computed where it cannot hold: at 1e-3 the
+// turn alone spans ~1e-3 of u, over which the centres move by |p''| 1e-6 / 2.
+inline constexpr double kNearCuspMaxRatio = 1e-3;
+inline constexpr double kNearCuspError = 4e-5;
 // The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
 // u on its side: W and z' stay linear there to about this relative error.
 inline constexpr double kSweepModelWidth = 1e-4;
@@ -210,6 +220,14 @@ inline double s_at_rim(const LocalSegment& l, const Polys& p, double u, double d
 // Whether local t0 of the sub-range is a near-cusp of the segment (kNearCuspRatio): |p'| against
 // |p''| in u (p' in local t is (b - a) times p' in u, p'' (b - a)^2 times), and the sweep's width
 // sqrt(kNearCuspRatio) clear of the segment's ends on both sides (an end cuts the turn short).
+// Failing that, the bound of kNearCuspError: over u0 +- h the tangent p' = p1 + p2 d + p3 d^2 / 2
+// (in u) runs from -e to +e (e = p2 / |p2|) but for an angle of tan g <= (|p1| + |p3 x e| h^2 / 2)
+// / (|p2| h - |p1| - |p3 . e| h^2 / 2) at each end, so by continuity a disc holds every point of
+// ball u0 outside a wedge about the plane across e, of half-width g r plus the centres' motion
+// (at most c = |p1| h + |p2| h^2 / 2 + |p3| h^3 / 6), which the ray (along z in the frame) crosses
+// within 2 (g r + c) / |e_z| of its chord ends; and the discs stay within c plus the radii's
+// motion (|r'| h + |r''| h^2 / 2 + |r'''| h^3 / 6) of ball u0. h is tried about where the angle's
+// and the centres' terms balance.
 inline bool near_cusp(const SubRange& sr, double t0) {
     const LocalSegment& l = sr.l;
     const double w = sr.b - sr.a, u0 = sr.u_of(t0);
@@ -218,7 +236,32 @@ inline bool near_cusp(const SubRange& sr, double t0) {
     const auto jx = l.x.jet(t0), jy = l.y.jet(t0), jz = l.z.jet(t0);
     const double d1 = length(Vec3{jx.d1, jy.d1, jz.d1}), d2 = length(Vec3{jx.d2, jy.d2, jz.d2});
     // Both comparisons are false for NaN: no cusp.
-    return d1 * w <= knobs::kNearCuspRatio * d2 && d2 > 0.0;
+    if (d1 * w <= knobs::kNearCuspRatio * d2 && d2 > 0.0) return true;
+    if (!(d1 * w <= knobs::kNearCuspMaxRatio * d2)) return false;  // the usual case: no turn at all
+    // In u from here on. The frame's rounding of the control values (l.rounding) reaches p1 through
+    // their differences, 3 (c_i+1 - c_i): a few roundings each.
+    const double p1 = (d1 + 16.0 * l.rounding) / w, p2 = d2 / (w * w);
+    const auto third = [&](const Bernstein<3>& f) { return 6.0 * (f.c[3] - 3.0 * f.c[2] + 3.0 * f.c[1] - f.c[0]) / (w * w * w); };
+    const Vec3 e = Vec3{jx.d2, jy.d2, jz.d2} * (1.0 / d2), p3v{third(l.x), third(l.y), third(l.z)};
+    const double p3 = length(p3v), p3e = std::fabs(dot(p3v, e)), p3x = length(cross(p3v, e));
+    const auto jr = l.r.jet(t0);
+    const double r1 = std::fabs(jr.d1) / w, r2 = std::fabs(jr.d2) / (w * w), r3 = std::fabs(third(l.r));
+    const double r0 = l.r(t0), ez = std::fabs(e.z);
+    if (!(r0 > 0.0 && ez > 0.0)) return false;
+    const double h0 = std::cbrt(l.rmax * p1 / (ez * p2 * p2));
+    for (int k = -4; k <= 4; ++k) {
+        const double h = h0 * std::exp2(0.25 * k);
+        if (!(u0 - h >= 0.0 && u0 + h <= 1.0)) continue;
+        const double along = p2 * h - p1 - 0.5 * p3e * h * h;
+        if (!(along > 0.0)) continue;
+        const double g = (p1 + 0.5 * p3x * h * h) / along;
+        const double centres = p1 * h + 0.5 * p2 * h * h + p3 * h * h * h / 6.0;
+        const double radii = r1 * h + 0.5 * r2 * h * h + r3 * h * h * h / 6.0;
+        // Both false for NaN.
+        if (2.0 * (l.rmax * g + centres) / ez <= knobs::kNearCuspError * r0 && centres + radii <= knobs::kNearCuspError * r0)
+            return true;
+    }
+    return false;
 }
 
 // Adds the chord of disc t0 (local t of the sub-range) when the ray lies in its plane (z' = W = 0

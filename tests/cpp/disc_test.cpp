@@ -611,3 +611,25 @@ TEST(DiscPieces, ARootOfNInsideAPieceIsACandidate) {
     EXPECT_NEAR(all[0].t, 0.49358654868865511, 1e-9);
     EXPECT_NEAR(all[1].t, 1.7509813005057206, 1e-9);
 }
+
+// test_exact.py's REGRESSIONS folded_axis_turn_above_near_cusp_ratio: a segment folded back along
+// the x axis, |p'| / |p''| ~ 7e-9 at the turn (u0 = 0.7024), the ray along it inside the tube:
+// the discs turn through a half-turn within ~1e-8 of u and sweep ball u0, whose far end is the
+// exit (the 50-digit reference: [0.17764223963467223, 0.40636405946865659], entering by end disc
+// 0). Above kNearCuspRatio; the bounded sweep (kNearCuspError) takes it.
+TEST(DiscNearCusp, ATurnWhoseSweepIsBoundedIsItsBall) {
+    const Segment s{{Vec3{0.5624858412286122, -1.192092896e-07, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{-0.4858213279909983, 0.0, 0.0},
+                     Vec3{0.026876612405879685, 0.0, 0.0}},
+                    {0.17240785482721505, 0.17240785482721505, 0.17240785482721505, 0.17240785482721505}};
+    const Ray ray{{1.2730547875876495, -0.057469554744676375, 0.0}, {-3.99999999999991, 8.477318422068289e-07, 0.0}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    // 1e-4 r along the ray is 4.3e-6 in t (|d| = 4).
+    EXPECT_NEAR(all[0].t, 0.17764223963467223, 1e-9);
+    EXPECT_NEAR(all[1].t, 0.40636405946865659, 1e-9);
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);
+    ASSERT_EQ(open.size(), 1);
+    EXPECT_NEAR(open[0].t, 0.40636405946865659, 1e-9);
+    // The bound is what decides it: kNearCuspRatio alone does not.
+    EXPECT_GT(7e-9, disc::knobs::kNearCuspRatio);
+}

@@ -1113,6 +1113,19 @@ REGRESSIONS = {
          [0.6864907701799434, 0.0, 0.0, 0.1554908166376348],
          [-0.6035795131439231, 0.0, 0.0, 0.05000000000000001]],
         [-1.0971660606613725, 0.0, -7.552728383033814e-05, 0.0, 0.9999999976271522, 0.0, 6.888900992682116e-05, INF]),
+    # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session (disc, both caps; fixed
+    # in the tenth): a segment folded back along the x axis (P0.y = -1.2e-7 the only offset) with
+    # the ray running along it 0.057 off the axis inside the tube (r = 0.172). At the turn |p'| /
+    # |p''| ~ 7e-9, above the near-cusp rule's 2^-36 (kNearCuspRatio): the discs flip through a
+    # half-turn within ~1e-8 of u around a root of z', and the library's exit was 0.0077 along the
+    # ray short of the exact 0.406364 (ball u0's far end). The near-cusp rule now also takes a
+    # turn whose sweep is bounded within kNearCuspError of ball u0.
+    "folded_axis_turn_above_near_cusp_ratio": (
+        [[0.5624858412286122, -1.192092896e-07, 0.0, 0.17240785482721505],
+         [0.0, 0.0, 0.0, 0.17240785482721505],
+         [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
+         [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
+        [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
 }
 
 
@@ -1120,18 +1133,7 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "end_on" with HAIRLINE_RANDOM in the ninth session (disc, both caps): a
-    # segment folded back along the x axis (P0.y = -1.2e-7 the only offset) with the ray running
-    # along it 0.057 off the axis inside the tube (r = 0.172). At the turn p' ~ 7e-8 (only its tiny
-    # y part) against |p''| ~ 3, above the near-cusp rule's 2^-36 (kNearCuspRatio), so the discs
-    # flip through a half-turn within ~1e-7 of u around a root of z' (which rules out the stretch
-    # sweep); the library's exit is 0.0077 along the ray short of the exact 0.406364.
-    "folded_axis_turn_above_near_cusp_ratio": (
-        [[0.5624858412286122, -1.192092896e-07, 0.0, 0.17240785482721505],
-         [0.0, 0.0, 0.0, 0.17240785482721505],
-         [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
-         [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
-        [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
+    # none open: the tenth session fixed the last three
 }
 
 
