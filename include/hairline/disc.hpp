@@ -1037,7 +1037,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const double w = x * l.x.derivative()(t) + y * l.y.derivative()(t), d = rr * rr - x * x - y * y;
             // Where the frame decides (t == t0): negated, so that NaN is no witness either.
             if (zp == 0.0 || (t == t0 && !(rr > 0.0 && d >= 0.0 && w * w - zp * zp * d <= 0.0))) return;
-            const Boundary b{l.z(t) + w / zp, sr.u_of(t), BoundaryKind::rim};
+            // Where the point lies: W / z' in the frame, or better from the world segment, whose
+            // offset keeps the digits that a tiny z' magnifies W's rounding by (a cluster at an end
+            // where z' ~ 1e-15: the frame put the point 2.5e-7 before the solid, 3 tol).
+            const double off = detail::world_disc_offset(l, sr.u_of(t));
+            const Boundary b{l.z(t) + (off == off ? off : w / zp), sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
         };
         if (resolved.empty())

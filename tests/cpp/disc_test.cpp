@@ -633,3 +633,22 @@ TEST(DiscNearCusp, ATurnWhoseSweepIsBoundedIsItsBall) {
     // The bound is what decides it: kNearCuspRatio alone does not.
     EXPECT_GT(7e-9, disc::knobs::kNearCuspRatio);
 }
+
+// test_exact.py's REGRESSIONS end_plane_cluster_witness_placed_by_frame: the ray runs within 1e-13
+// of end disc 0's plane; N's roots by the end are one noise cluster, whose witness point the frame
+// placed at W / z' with z' ~ 1e-15 there: 2.5e-7 before the solid (the 50-digit reference:
+// [7.953494469424647, 7.954308072694148]; 1e-4 r is 8.5e-8 of t).
+TEST(DiscClusterWitness, AWitnessNextToAnEndPlaneIsPlacedByTheWorldSegment) {
+    const Segment s{{Vec3{-0.6945827251862249, 0.0, 0.0}, Vec3{1.0, 0.0, 0.0}, Vec3{0.0, -0.5, 0.9171078103265402},
+                     Vec3{-0.9999999999999999, 0.0, 1.192092896e-07}},
+                    {0.0008467435890030783, 0.0008467435890030783, 0.0008467435890030783, 0.0008467435890030783}};
+    const Ray ray{{-0.6945827251951927, 7.953461329105145, 0.0}, {1.1275328744974197e-12, -1.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const auto first = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(first) << static_cast<int>(caps);
+        const double entry = 7.953494469424647, exit = 7.954308072694148;
+        EXPECT_NEAR(first->t, caps == Caps::closed ? entry : exit, 1e-8) << static_cast<int>(caps);
+        for (const Hit& c : disc::all_crossings(s, ray, caps))
+            EXPECT_TRUE(std::fabs(c.t - entry) <= 1e-8 || std::fabs(c.t - exit) <= 1e-8) << c.t;
+    }
+}

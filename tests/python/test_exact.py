@@ -1126,6 +1126,16 @@ REGRESSIONS = {
          [-0.4858213279909983, 0.0, 0.0, 0.17240785482721505],
          [0.026876612405879685, 0.0, 0.0, 0.17240785482721505]],
         [1.2730547875876495, -0.057469554744676375, 0.0, 0.0, -3.99999999999991, 8.477318422068289e-07, 0.0, INF]),
+    # found by strategy "thin" with HAIRLINE_RANDOM in the tenth session (disc, both caps): the ray
+    # runs within 1e-13 of end disc 0's plane, 1e-12 rad off it; N's roots next to the end are one
+    # cluster 2e-11 of u wide, whose witness put its point from the frame's W / z' (z' ~ 1e-15
+    # there) 2.5e-7 before the solid's entry (3 tol): the world segment places it now.
+    "end_plane_cluster_witness_placed_by_frame": (
+        [[-0.6945827251862249, 0.0, 0.0, 0.0008467435890030783],
+         [1.0, 0.0, 0.0, 0.0008467435890030783],
+         [0.0, -0.5, 0.9171078103265402, 0.0008467435890030783],
+         [-0.9999999999999999, 0.0, 1.192092896e-07, 0.0008467435890030783]],
+        [-0.6945827251951927, 7.953461329105145, 0.0, 0.0, 1.1275328744974197e-12, -1.0, 0.0, INF]),
 }
 
 
