@@ -1039,8 +1039,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (zp == 0.0 || (t == t0 && !(rr > 0.0 && d >= 0.0 && w * w - zp * zp * d <= 0.0))) return;
             // Where the point lies: W / z' in the frame, or better from the world segment, whose
             // offset keeps the digits that a tiny z' magnifies W's rounding by (a cluster at an end
-            // where z' ~ 1e-15: the frame put the point 2.5e-7 before the solid, 3 tol).
+            // where z' ~ 1e-15: the frame put the point 2.5e-7 before the solid, 3 tol). Where the
+            // world puts it outside disc u, a decision of the frame's (t == t0) was noise (W = 0
+            // and z' ~ 1e-16: a point 0.68 past the solid), and there is no witness.
             const double off = detail::world_disc_offset(l, sr.u_of(t));
+            if (const double sq = std::sqrt(std::max(d, 0.0));
+                t == t0 && off == off && !(std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off))))
+                return;
             const Boundary b{l.z(t) + (off == off ? off : w / zp), sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
         };

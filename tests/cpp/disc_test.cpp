@@ -652,3 +652,20 @@ TEST(DiscClusterWitness, AWitnessNextToAnEndPlaneIsPlacedByTheWorldSegment) {
             EXPECT_TRUE(std::fabs(c.t - entry) <= 1e-8 || std::fabs(c.t - exit) <= 1e-8) << c.t;
     }
 }
+
+// test_exact.py's REGRESSIONS witness_noise_decided_p0_equals_p1: a cluster witness that the frame
+// decided on noise (W = 0, z' ~ 1e-16 at u = 0.05) lies, by the world segment's offset, 0.68 past
+// disc u's centre, outside it: no witness (the 50-digit reference: [3.5280920280850006,
+// 3.537288159215529] only). Placed by the world offset it had been a point at 4.2118.
+TEST(DiscClusterWitness, AWitnessTheWorldSegmentPutsOutsideItsDiscIsNone) {
+    const Segment s{{Vec3{0.0, 0.0, 0.17253028199040332}, Vec3{0.0, 0.0, 0.17253028199040332}, Vec3{0.05, 0.9768643695707988, 0.5573923216472769},
+                     Vec3{0.7974696966843742, -0.32653138478611854, 0.0}},
+                    {0.27759947551455416, 0.27759947551455416, 0.27759947551455416, 0.27759947551455416}};
+    const Ray ray{{-3.534350296223917, 0.2531070918048099, 0.2136713357259644}, {0.993264021960462, -0.09781512925501257, 0.06211910469213213}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        EXPECT_NEAR(all[0].t, 3.5280920280850006, 1e-9);
+        EXPECT_NEAR(all[1].t, 3.537288159215529, 1e-9);
+    }
+}
