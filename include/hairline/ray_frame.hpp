@@ -143,8 +143,8 @@ inline RayFrame make_frame(const Ray& ray) {
 }
 
 // Transforms the segment into the frame and re-centres s on the segment's control points; sets
-// the frame's local [smin, smax].
-inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
+// the frame's local [smin, smax]. Written into l (prepare's own, so that it is not copied there).
+inline void to_local(const Segment& seg, const Ray& ray, RayFrame& f, LocalSegment& l) {
     // Turn the frame about the ray so that e1 follows the segment's chord as seen along the ray:
     // then y is the distance across the hair, whose control values span only the bend, so the
     // clipping band on y rejects a near miss at once and the band on x cuts u down to where the
@@ -163,7 +163,7 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
         f.e1 = across / al;
         f.e2 = cross(f.e3, f.e1);
     }
-    LocalSegment l;
+    l = LocalSegment{};
     double zsum = 0.0;
     for (int i = 0; i < 4; ++i) {
         const Vec3 q = seg.p[i] - f.o;
@@ -180,11 +180,18 @@ inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
     l.ray = &ray;
     f.smin = ray.tmin * f.dlen - f.s0;
     f.smax = ray.tmax * f.dlen - f.s0;  // +inf stays +inf
+}
+inline LocalSegment to_local(const Segment& seg, const Ray& ray, RayFrame& f) {
+    LocalSegment l;
+    to_local(seg, ray, f, l);
     return l;
 }
 LocalSegment to_local(Segment&&, const Ray&, RayFrame&) = delete;  // as prepare: no temporaries
 LocalSegment to_local(const Segment&, Ray&&, RayFrame&) = delete;
 LocalSegment to_local(Segment&&, Ray&&, RayFrame&) = delete;
+void to_local(Segment&&, const Ray&, RayFrame&, LocalSegment&) = delete;
+void to_local(const Segment&, Ray&&, RayFrame&, LocalSegment&) = delete;
+void to_local(Segment&&, Ray&&, RayFrame&, LocalSegment&) = delete;
 
 // DBL_EPSILON times the largest |P_i - o| component: the scale of what the frame's x, y, z lose to
 // rounding (to_local subtracts the origin and takes dot products). Only the rare witness paths
@@ -339,7 +346,8 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
     stack[top++] = {{whole, 0.0, 1.0}, 0};
     const double floor = band_floor(whole);
     while (top > 0) {
-        Item it = stack[--top];
+        // Worked on where it lies (a SubRange is ~180 bytes); popped when done with.
+        Item& it = stack[top - 1];
         SubRange& r = it.r;
         bool empty = false, stalled_at_once = false;
         for (int pass = 0; pass < knobs::kMaxClipPasses; ++pass) {
@@ -381,7 +389,10 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
             r.a = a + w * t0;
             if (!(r.b > r.a)) break;
         }
-        if (empty) continue;
+        if (empty) {
+            --top;
+            continue;
+        }
         if (r.b - r.a < knobs::kMinRangeWidth) {
             // A range clipped to (almost) a point keeps a little width around it: restricted to a
             // point the cubics lose their derivatives, which the solvers need (the disc of u is
@@ -390,11 +401,12 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
             const double a = std::max(0.0, c - 0.5 * knobs::kMinRangeWidth), b = std::min(1.0, c + 0.5 * knobs::kMinRangeWidth);
             r = {restrict(whole, a, b), a, b};
         }
-        if (stalled_at_once && it.depth < knobs::kMaxRangeSplits && top + 2 <= knobs::kMaxRangeSplits + 2 && !out.full()) {
+        // (top - 1: the stack once this item is popped.)
+        if (stalled_at_once && it.depth < knobs::kMaxRangeSplits && top - 1 + 2 <= knobs::kMaxRangeSplits + 2 && !out.full()) {
             const double mid = 0.5 * (r.a + r.b);
             Item L{{restrict(r.l, 0.0, 0.5), r.a, mid}, it.depth + 1};
             Item R{{restrict(r.l, 0.5, 1.0), mid, r.b}, it.depth + 1};
-            stack[top++] = R;
+            stack[top - 1] = R;  // in this item's place
             stack[top++] = L;
             continue;
         }
@@ -403,9 +415,11 @@ void candidate_ranges(const LocalSegment& whole, const RayFrame& f, SmallVec<Sub
             SubRange& last = out.back();
             last.l = restrict(whole, last.a, r.b);
             last.b = r.b;
+            --top;
             continue;
         }
         out.push_back(r);
+        --top;
     }
 }
 
@@ -436,7 +450,7 @@ struct Prepared {
 inline Prepared prepare(const Segment& seg, const Ray& ray, const RayFrame& frame) {
     Prepared p;
     p.f = frame;
-    p.l = to_local(seg, ray, p.f);
+    to_local(seg, ray, p.f, p.l);
     p.missed = hull_misses(p.l, p.f);
     return p;
 }
