@@ -750,7 +750,15 @@ private:
                         ref = nd.child[i], count = nd.count[i];
                         continue;
                     }
-                    // Two or more: sorted by tnear (insertion sort of at most W), the farthest
+                    if ((m & (m - 1)) == 0) {  // two: the nearer now, the farther pushed
+                        int j = std::countr_zero(m);
+                        int a = i;
+                        if (tn[j] < tn[a]) std::swap(a, j);  // ties: the lower lane first, as below
+                        stack[top++] = Entry{nd.child[j], nd.count[j], tn[j]};
+                        ref = nd.child[a], count = nd.count[a];
+                        continue;
+                    }
+                    // Three or more: sorted by tnear (insertion sort of at most W), the farthest
                     // pushed first, so they pop nearest first; the nearest is visited now.
                     int idx[W];
                     T tv[W];
