@@ -758,8 +758,20 @@ private:
                         ref = nd.child[a], count = nd.count[a];
                         continue;
                     }
-                    // Three or more: sorted by tnear (insertion sort of at most W), the farthest
-                    // pushed first, so they pop nearest first; the nearest is visited now.
+                    if (const unsigned rest = m & (m - 1); (rest & (rest - 1)) == 0) {
+                        // three: sorted by three compare-exchanges of neighbours that swap only
+                        // when strictly out of order (stable, as the insertion sort below)
+                        int a = i, b = std::countr_zero(m), c = std::countr_zero(rest);
+                        if (tn[b] < tn[a]) std::swap(a, b);
+                        if (tn[c] < tn[b]) std::swap(b, c);
+                        if (tn[b] < tn[a]) std::swap(a, b);
+                        stack[top++] = Entry{nd.child[c], nd.count[c], tn[c]};
+                        stack[top++] = Entry{nd.child[b], nd.count[b], tn[b]};
+                        ref = nd.child[a], count = nd.count[a];
+                        continue;
+                    }
+                    // Four: sorted by tnear (insertion sort), the farthest pushed first, so they
+                    // pop nearest first; the nearest is visited now.
                     int idx[W];
                     T tv[W];
                     idx[0] = i, tv[0] = tn[i];
