@@ -966,15 +966,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(d);
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
-                    } else if (kind == BoundaryKind::fold && !(std::fabs(p.zp(t)) > zp_rounding)) {
-                        // A fold candidate where the range's z' is below its own rounding (a
-                        // re-solved stretch next to an end disc's plane: its restricted z keeps
-                        // |z|'s ulps, not z''s): W / z' there says nothing, and its clamp to the
-                        // chord picked an end at random. The world segment says where the ray
-                        // meets disc u's plane, and whether that point lies in the disc at all
-                        // (if not, this is no candidate). (A ray 6e-12 from P0, 3e-12 off end disc
-                        // 0's plane: disc 0's whole chord was reported, where the discs sweep half
-                        // of it.)
+                    } else if ((kind == BoundaryKind::fold || (kind == BoundaryKind::rim && !rim_root && (t == 0.0 || t == 1.0))) &&
+                               !(std::fabs(p.zp(t)) > zp_rounding)) {
+                        // A fold candidate, or a piece's end at an end of the segment that is no
+                        // root of N, where the range's z' is below its own rounding (a re-solved
+                        // stretch next to an end disc's plane: its restricted z keeps |z|'s ulps,
+                        // not z''s): W / z' there says nothing, and its clamp to the chord picked
+                        // an end at random. The world segment says where the ray meets disc u's
+                        // plane, and whether that point lies in the disc at all (if not, this is
+                        // no candidate). (A ray 6e-12 from P0, 3e-12 off end disc 0's plane: disc
+                        // 0's whole chord was reported, where the discs sweep half of it; a ray
+                        // parallel to end disc 1, 7e-7 off it, next to an end tangent of 6e-8: a
+                        // stretch's end at u = 1, where N is within noise of 0, took the end ball's
+                        // chord end, 0.19 r before the solid.)
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(std::max(d, 0.0));
                         if (off == off) {

@@ -669,3 +669,22 @@ TEST(DiscClusterWitness, AWitnessTheWorldSegmentPutsOutsideItsDiscIsNone) {
         EXPECT_NEAR(all[1].t, 3.537288159215529, 1e-9);
     }
 }
+
+// test_exact.py's REGRESSIONS stretch_end_at_near_fanned_end_took_chord_end: an end tangent of
+// 6e-8, the ray parallel to end disc 1's plane 7e-7 off it; the re-solved stretch by u = 1 ended
+// there with N within noise of 0 and z' below its rounding, and took the end ball's chord end (the
+// 50-digit reference: [0.0003427948911674817, 0.0021209322255885403]; the entry had been
+// 0.00015234, 0.19 r early).
+TEST(DiscEndSweep, AStretchEndAtANearlyFannedEndIsCheckedOnTheWorldSegment) {
+    const Segment s{{Vec3{0.0, -0.034968825944253656, 0.0}, Vec3{0.0, -0.4575743205312024, -0.22429257179446543},
+                     Vec3{5.96046448e-08, 0.47505636007600205, -0.35948013838495285}, Vec3{0.0, 0.47505636007600205, -0.35948013838495285}},
+                    {1.385377956701854, 0.5156998010393422, 1.525482332797389, 0.9904034602070124}};
+    const Ray ray{{-7.057822339579513e-07, 0.3600726909918927, -1.495522655653237}, {0.000631452655020969, 0.0, 999.9999999998006}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
+        // 1e-4 r along the ray is 1.5e-7 in t (|d| = 1000, r = 1.5).
+        EXPECT_NEAR(all[0].t, 0.0003427948911674817, 1e-10);
+        EXPECT_NEAR(all[1].t, 0.0021209322255885403, 1e-10);
+    }
+}

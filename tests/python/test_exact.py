@@ -1165,6 +1165,18 @@ REGRESSIONS = {
          [0.90625, 0.6015625, 0.109375, 0.12453024584396492],
          [0.90625, 1.2109375, 0.703125, 0.12453024584396492]],
         [4.116093764763235, -1.5411344158441773, 0.39740624999999996, 0.0, -0.8031428286996501, 0.5957865361925566, 0.0, INF]),
+    # found by strategy "thick" in the tenth session's sixth exploration run (disc, both caps; it
+    # fails on the ninth session's code too): end tangent P3 - P2 = 6e-8 (above kFannedEndTangent),
+    # the ray parallel to end disc 1's plane 7e-7 off it; the cluster of N by u = 1 was solved
+    # again on its stretch, whose end at u = 1 (N within noise of 0, z' below the stretch's
+    # rounding) took the end ball's chord end: an entry 0.19 r early. Such an end is checked on the
+    # world segment now, as a fold candidate is.
+    "stretch_end_at_near_fanned_end_took_chord_end": (
+        [[0.0, -0.034968825944253656, 0.0, 1.385377956701854],
+         [0.0, -0.4575743205312024, -0.22429257179446543, 0.5156998010393422],
+         [5.96046448e-08, 0.47505636007600205, -0.35948013838495285, 1.525482332797389],
+         [0.0, 0.47505636007600205, -0.35948013838495285, 0.9904034602070124]],
+        [-7.057822339579513e-07, 0.3600726909918927, -1.495522655653237, 0.0, 0.000631452655020969, 0.0, 999.9999999998006, INF]),
 }
 
 
