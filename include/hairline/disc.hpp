@@ -1150,6 +1150,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // sliver of u, as on both sides of an interior root, and the near-plane chord rule
             // below stands for them.
             const bool fanned = detail::fanned_end(seg, end);
+            // A zero radius there makes the end's disc (or ball) the end point itself, whose touch
+            // append_tip_touches decides exactly; the frame's chord of it is a point wherever D
+            // rounds to 0 (a ray 2.6e-17 off a tip with P0 == P1 got a touch there).
+            if (seg.r[end == 0 ? 0 : 3] == 0.0) continue;
             if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray)))
                 detail::add_chord(sr, p, te, kInfinity, out);
             else if (fanned)

@@ -688,3 +688,18 @@ TEST(DiscEndSweep, AStretchEndAtANearlyFannedEndIsCheckedOnTheWorldSegment) {
         EXPECT_NEAR(all[1].t, 0.0021209322255885403, 1e-10);
     }
 }
+
+// test_exact.py's REGRESSIONS tip_without_tangent_chord_point: r = 0.2 u^3 and P0 == P1, the ray
+// 2.6e-17 off the zero-radius tip: no touch there (the 50-digit reference: [1.3853568660697393,
+// 1.7970055071722726] only); the chord rule at the tangent-less end had made the end ball's
+// chord, a point where the frame's D rounds to 0, a touch at 2.3899.
+TEST(DiscEndChord, AZeroRadiusEndIsLeftToTheExactTipTest) {
+    const Segment s{{Vec3{0.0, 0.20411823468746593, -5.7568787350278126e-08}, Vec3{0.0, 0.20411823468746593, -5.7568787350278126e-08},
+                     Vec3{-0.5182555269239114, 0.0, 0.0}, Vec3{-0.9787595910908031, 0.0, 0.07434680173379982}},
+                    {0.0, 0.0, 0.0, 0.2}};
+    const Ray ray{{-2.357123702464452, -0.19029152165275534, -5.7568787350278126e-08}, {0.9862881539026944, 0.16503235280154963, 0.0}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[0].t, 1.3853568660697393, 1e-9);
+    EXPECT_NEAR(all[1].t, 1.7970055071722726, 1e-9);
+}

@@ -1177,6 +1177,17 @@ REGRESSIONS = {
          [5.96046448e-08, 0.47505636007600205, -0.35948013838495285, 1.525482332797389],
          [0.0, 0.47505636007600205, -0.35948013838495285, 0.9904034602070124]],
         [-7.057822339579513e-07, 0.3600726909918927, -1.495522655653237, 0.0, 0.000631452655020969, 0.0, 999.9999999998006, INF]),
+    # found by strategy "tapered" in the tenth session's seventh exploration run (disc, both caps;
+    # it fails on the ninth session's code too): r = 0.2 u^3 with P0 == P1, the ray 2.6e-17 off the
+    # zero-radius tip P0; the chord rule at an end without tangent took the end ball's chord, which
+    # the frame's D (rounded to 0) made a point: a touch the exact tip test (append_tip_touches)
+    # rejects. A zero-radius end is left to that test now.
+    "tip_without_tangent_chord_point": (
+        [[0.0, 0.20411823468746593, -5.7568787350278126e-08, 0.0],
+         [0.0, 0.20411823468746593, -5.7568787350278126e-08, 0.0],
+         [-0.5182555269239114, 0.0, 0.0, 0.0],
+         [-0.9787595910908031, 0.0, 0.07434680173379982, 0.2]],
+        [-2.357123702464452, -0.19029152165275534, -5.7568787350278126e-08, 0.0, 0.9862881539026944, 0.16503235280154963, 0.0, INF]),
 }
 
 
@@ -1184,7 +1195,20 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # none open: the tenth session fixed the last three
+    # found by strategy "secondary" in the tenth session's eighth exploration run (disc, both caps;
+    # it fails on the ninth session's code too, and is not fixed yet): an end tangent P1 - P0 of
+    # 6e-8 (above kFannedEndTangent), the ray 6e-8 off disc 0's plane and parallel to the disc at
+    # u0 = 5.9e-15, where z' has a root. The exact solid has a gap [0.6612, 0.8634]; the chord
+    # rule's "discs on both sides" takes disc u0's whole chord (its sides are only `need` long,
+    # while the discs near the centre of the chord lie ~1e5 need away, where those next to such an
+    # end have turned), and the piece that reaches u = 0 takes a cap and a fold candidate there
+    # (s -0.37, -0.38) inside the gap. Both would have to go for the gap to show.
+    "near_fanned_end_parallel_disc_gap_covered": (
+        [[0.0, -5.96046448e-08, 0.0, 1.2919964344137438],
+         [0.0, 0.0, 0.0, 1.2919964344137438],
+         [-0.22807672944478358, 0.27245014311621296, 0.5, 1.2919964344137438],
+         [0.0, 0.0, -0.38661532493261985, 1.2919964344137438]],
+        [1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196, 0.00012919964344137438, -0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219, INF]),
 }
 
 
