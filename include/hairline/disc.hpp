@@ -1151,14 +1151,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // below stands for them.
             const bool fanned = detail::fanned_end(seg, end);
             // A zero radius there makes the end's disc (or ball) the end point itself, whose touch
-            // append_tip_touches decides exactly; the frame's chord of it is a point wherever D
-            // rounds to 0 (a ray 2.6e-17 off a tip with P0 == P1 got a touch there).
-            if (seg.r[end == 0 ? 0 : 3] == 0.0) continue;
-            if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray)))
-                detail::add_chord(sr, p, te, kInfinity, out);
-            else if (fanned)
-                detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
-            else
+            // append_tip_touches decides exactly: no chord of it here, where the frame's chord is
+            // a point wherever D rounds to 0 (a ray 2.6e-17 off a tip with P0 == P1 got a touch).
+            // The one-sided sweep of the discs beyond the end stays (their radii are not 0).
+            const bool point_end = seg.r[end == 0 ? 0 : 3] == 0.0;
+            if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray))) {
+                if (!point_end) detail::add_chord(sr, p, te, kInfinity, out);
+            } else if (fanned) {
+                if (!point_end)
+                    detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
+            } else
                 detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
             continue;
         }
