@@ -997,8 +997,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 };
                 // Piece ends inside the range are roots of N (or edges of a cluster where N ~ 0):
                 // rim points. At the range's ends the piece may go on: there s is the disc's.
-                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1), +1, (inner[ki] & 1) != 0);
-                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2), -1, (inner[ki] & 2) != 0);
+                // An end at the edge of a noise cluster of N is no rim point either: s there is the
+                // disc's (s_at, inward), not the chord end of s_at_rim (next to a stall of the hair,
+                // p' ~ (1 - 2u)^2, the ray's point lay in the middle of disc u at the cluster's
+                // edge, and the chord end of its ball was an exit 1.5 tol past the solid).
+                bool edge_lo = false, edge_hi = false;
+                for (const RootSpan& r : roots) {
+                    edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
+                    edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
+                }
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1, (inner[ki] & 2) != 0);
                 // A root of N inside the piece (N between it and the next one is within noise of
                 // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:
                 // a point of the solid, and maybe its extreme. (A ray grazing the rims of discs

@@ -703,3 +703,18 @@ TEST(DiscEndChord, AZeroRadiusEndIsLeftToTheExactTipTest) {
     EXPECT_NEAR(all[0].t, 1.3853568660697393, 1e-9);
     EXPECT_NEAR(all[1].t, 1.7970055071722726, 1e-9);
 }
+
+// test_exact.py's REGRESSIONS symmetric_stall_ball_exit: P0 == P2 and P1 == P3 (straight, stalling
+// at u = 1/2); the ball variant's solid is ball 1/2's chord [30.056397907944498, 306.59911581367034]
+// (50 digits), and the exit had come from a piece's end at the edge of N's noise cluster about
+// u = 1/2, taken for a rim point: 306.6332, 1.5 tol beyond (1e-4 r is 0.0218 of t here).
+TEST(DiscPieces, AClusterEdgeIsNoRimPoint) {
+    const Segment s{{Vec3{-0.015484920796160817, -0.32228273818135533, -0.3591498905488737}, Vec3{0.0, -0.38440024637180903, -0.3589043619328709},
+                     Vec3{-0.015484920796160817, -0.32228273818135533, -0.3591498905488737}, Vec3{0.0, -0.38440024637180903, -0.3589043619328709}},
+                    {0.11590487062075003, 0.05872767473293824, 0.2175547512571279, 0.1614417862904249}};
+    const Ray ray{{-0.17607021725888783, -0.35244860769382647, -0.3590306554989227}, {0.001, 0.0, 0.0}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2);
+    EXPECT_NEAR(all[0].t, 30.056397907944498, 1e-6);
+    EXPECT_NEAR(all[1].t, 306.59911581367034, 1e-6);
+}

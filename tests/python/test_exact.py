@@ -1188,6 +1188,19 @@ REGRESSIONS = {
          [-0.5182555269239114, 0.0, 0.0, 0.0],
          [-0.9787595910908031, 0.0, 0.07434680173379982, 0.2]],
         [-2.357123702464452, -0.19029152165275534, -5.7568787350278126e-08, 0.0, 0.9862881539026944, 0.16503235280154963, 0.0, INF]),
+    # found by strategy "thick" in the tenth session's ninth exploration run (disc, closed caps;
+    # it failed on the ninth session's code too; fixed in the tenth): P0 == P2 and P1 == P3, so
+    # p' = 3 (P1 - P0) (1 - 2u)^2, a straight segment that stalls at u = 1/2 without turning. The
+    # judge's "ball" variant is [30.0564, 306.5991] (|d| = 0.001), ball u = 1/2's chord; the library
+    # had its exit at 306.6332, 1.5 tol beyond, from a piece's end at the edge of N's noise cluster
+    # about u = 1/2, taken for a rim point (the chord end of its ball), where the ray's point lies
+    # in the middle of that disc. Cluster edges are not rim points now.
+    "symmetric_stall_ball_exit": (
+        [[-0.015484920796160817, -0.32228273818135533, -0.3591498905488737, 0.11590487062075003],
+         [0.0, -0.38440024637180903, -0.3589043619328709, 0.05872767473293824],
+         [-0.015484920796160817, -0.32228273818135533, -0.3591498905488737, 0.2175547512571279],
+         [0.0, -0.38440024637180903, -0.3589043619328709, 0.1614417862904249]],
+        [-0.17607021725888783, -0.35244860769382647, -0.3590306554989227, 0.0, 0.001, 0.0, 0.0, INF]),
 }
 
 
@@ -1209,20 +1222,6 @@ KNOWN_FAILURES = {
          [-0.22807672944478358, 0.27245014311621296, 0.5, 1.2919964344137438],
          [0.0, 0.0, -0.38661532493261985, 1.2919964344137438]],
         [1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196, 0.00012919964344137438, -0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219, INF]),
-    # found by strategy "thick" in the tenth session's ninth exploration run (disc, closed caps; it
-    # fails on the ninth session's code too, not looked into beyond this): P0 == P2 and P1 == P3, so
-    # p' = 3 (P1 - P0) (1 - 2u)^2, a straight segment that stalls at u = 1/2 without turning (its
-    # discs all lie across P1 - P0). With |d| = 0.001 the judge's "limit" solid is [51.1632,
-    # 304.2457] and its "ball" variant (the disc at a tangent zero is the whole ball) [30.0564,
-    # 306.5991], ball u = 1/2's own chord. The library reports [30.0564, 306.6332]: the entry is that
-    # ball's, the exit 1.5 tol beyond it, from some other candidate (a ball about u = 1/2 + 2e-4,
-    # where r' = 0.15, would give it; which rule adds it is the first thing to find).
-    "symmetric_stall_ball_exit": (
-        [[-0.015484920796160817, -0.32228273818135533, -0.3591498905488737, 0.11590487062075003],
-         [0.0, -0.38440024637180903, -0.3589043619328709, 0.05872767473293824],
-         [-0.015484920796160817, -0.32228273818135533, -0.3591498905488737, 0.2175547512571279],
-         [0.0, -0.38440024637180903, -0.3589043619328709, 0.1614417862904249]],
-        [-0.17607021725888783, -0.35244860769382647, -0.3590306554989227, 0.0, 0.001, 0.0, 0.0, INF]),
 }
 
 
