@@ -706,13 +706,6 @@ double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margi
     return w > 0.0 ? std::clamp((u - sr.a) / w, lo, hi) : lo;
 }
 
-// The touch below the frame's rounding next to a zero-radius tip: a range that reaches an end of
-// the segment with radius 0, where every ball misses the line by D's coefficients (dmax, their
-// largest, is < 0) but by less than the frame's error in D (x and y are off by a few
-// coordinate_rounding, see kWitnessRadiusUlps), may still hold a point of the line in the balls
-// or discs thinner than that rounding next to the tip. Returns the range's t where the world
-// segment's margin (exact::ball_margin or disc_margin) is largest, in double-double, if the line
-// meets the ball or disc there; NaN otherwise (and wherever the frame's answer stands).
 // Whether every ball of the range is thinner than the frame's error in x and y (a few
 // coordinate_rounding, kWitnessRadiusUlps): there D's coefficients, whose noise floor follows
 // their own small size, say nothing, and only the world segment can tell whether the line meets
@@ -720,9 +713,16 @@ double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margi
 // centre curve at u = 1e-5 of a tip with r = 0.086 u^3, r = 9e-17 there, where the frame's D was
 // negative throughout). False without the world segment.
 inline bool below_rounding(const LocalSegment& l) {
-    return l.world != nullptr && l.ray != nullptr && l.rmax >= 0.0 && l.rmax <= knobs::kWitnessRadiusUlps * l.rounding;
+    return l.world != nullptr && l.ray != nullptr && l.rmax >= 0.0 && l.rmax <= band_floor(l);
 }
 
+// The touch below the frame's rounding next to a zero-radius tip: a range that reaches an end of
+// the segment with radius 0, where every ball misses the line by D's coefficients (dmax, their
+// largest, is < 0) but by less than the frame's error in D (x and y are off by a few
+// coordinate_rounding, see kWitnessRadiusUlps), may still hold a point of the line in the balls
+// or discs thinner than that rounding next to the tip. Returns the range's t where the world
+// segment's margin (exact::ball_margin or disc_margin) is largest, in double-double, if the line
+// meets the ball or disc there; NaN otherwise (and wherever the frame's answer stands).
 template <class Margin>
 double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
     const LocalSegment& l = sr.l;
