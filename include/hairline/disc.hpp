@@ -38,6 +38,9 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
 inline constexpr double kChordPlaneOffset = 1e-7;
+// The chord rule's discs on both sides of u0 must sweep the chord but for a gap of at most this
+// fraction of r(u0) (a hundredth of the 1e-4 r tolerance): see the rule for the width it asks.
+inline constexpr double kChordSweepGap = 1e-6;
 // An end tangent (P1 - P0 or P3 - P2) shorter than this fraction of the segment's other spans is
 // taken for a fanned end, whose disc's own plane (oriented by a few ulps) decides nothing.
 inline constexpr double kFannedEndTangent = 1e-9;
@@ -609,18 +612,19 @@ inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double 
 // sliver does not fit), and the frame, whose z' over that range rounds to 0, saw only the entry.
 // tf: the local t of the sweep's far end (the range's other end unless given).
 template <int Cap>
-void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
+bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
                             double tf = -1.0) {
     const LocalSegment& l = sr.l;
-    if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return;
+    if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
     const double te = end == 0 ? 0.0 : 1.0;
     if (!(tf >= 0.0)) tf = 1.0 - te;
     const double ue = end == 0 ? 0.0 : 1.0, uf = sr.u_of(tf);  // the segment's end, the sweep's other
     const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
-    if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return;
+    if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return false;
     const double off_e = world_disc_offset(l, ue), off_f = world_disc_offset(l, uf);
-    if (!(off_e == off_e) || !(off_f == off_f)) return;  // NaN: unresolved
+    if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
+    return true;
 }
 
 // A wide noise cluster of N whose stretch [t0, t1] (local t of the range) neither the range's
@@ -633,28 +637,63 @@ void add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
 // as add_in_plane_end_sweep makes over a whole in-plane range). (A ray through P0, 6e-8 rad off
 // the end disc's plane, r = 0.038: the discs of u in [0, 8e-9] carry its crossing across half the
 // chord, where N saw a point.)
+// Where the world's z' has opposite signs at the two ends, its root u0 lies inside: over the
+// stretch z' and W are affine in u (their next terms are below the drift), so s - z = W / z' is a
+// ratio of two affine functions, monotone on either side of its pole u0, where it runs off to
+// sign(W(u0) z') infinity: each side sweeps from its far disc's crossing to that end of the chord
+// (and where W(u0) is 0 the ray lies in disc u0's plane: its whole chord). (A near-fanned end,
+// tangent 6e-8, z' = 0 at u0 = 5.9e-15 inside the cluster [0, 1.9e-7]: the two sides leave a gap
+// of 0.16 r in the chord, which the piece running through the cluster from u = 0 had covered.)
+// Returns whether the stretch's part was decided (then the pieces of N are cut at it).
 template <int Cap>
-void add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
+bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
     const LocalSegment& l = sr.l;
-    if (l.world == nullptr || l.ray == nullptr) return;
+    if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
     const double ua = sr.u_of(t0), ub = sr.u_of(t1);
     const double drift = length(w.point(ub) - w.point(ua)) + std::fabs(w.radius(ub) - w.radius(ua));
     // Negated: NaN adds nothing.
-    if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return;
+    if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return false;
     const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
-    if (end >= 0) {
-        add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
-        return;
-    }
     const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
-    if (!wa.resolved || !wb.resolved || (wa.zp() > 0.0) != (wb.zp() > 0.0)) return;
+    if (!wa.resolved || !wb.resolved) return false;
+    if ((wa.zp() > 0.0) != (wb.zp() > 0.0)) {
+        const double d = p.D(t0), z = l.z(t0);
+        const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub);
+        if (!(d > 0.0) || !(off_a == off_a) || !(off_b == off_b)) return false;  // NaN: unresolved
+        const double sq = std::sqrt(d);
+        const double u0 = ua + (ub - ua) * (wa.zp() / (wa.zp() - wb.zp()));
+        const int w0 = world_w_sign(l, u0);
+        if (w0 == 0) {
+            const Boundary lo{z - sq, u0, BoundaryKind::rim}, hi{z + sq, u0, BoundaryKind::rim};
+            out.push_back({lo, hi});
+            return true;
+        }
+        // Side a runs from disc ua's crossing toward sign(W(u0) z'(ua)) infinity, side b likewise.
+        const double s_a = l.z(t0) + off_a, s_b = l.z(t1) + off_b;
+        const double far_a = (w0 > 0) == (wa.zp() > 0.0) ? kInfinity : -kInfinity;
+        const double far_b = (w0 > 0) == (wb.zp() > 0.0) ? kInfinity : -kInfinity;
+        auto side = [&](double s_near, double far, double u, bool at_end) {
+            if (at_end) {
+                push_end_sweep(sr, p, end, s_near, far, caps, out);
+                return;
+            }
+            const Boundary lo{std::max(std::min(s_near, far), z - sq), u, BoundaryKind::rim};
+            const Boundary hi{std::min(std::max(s_near, far), z + sq), u, BoundaryKind::rim};
+            if (lo.s <= hi.s) out.push_back({lo, hi});
+        };
+        side(s_a, far_a, ua, end == 0);
+        side(s_b, far_b, ub, end == 1);
+        return true;
+    }
+    if (end >= 0) return add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
     const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub), d = p.D(t0);
-    if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return;  // NaN: unresolved
+    if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return false;  // NaN: unresolved
     const double sa = l.z(t0) + off_a, sb = l.z(t1) + off_b, z = l.z(t0), sq = std::sqrt(d);
     const Boundary lo{std::max(std::min(sa, sb), z - sq), sa <= sb ? ua : ub, BoundaryKind::rim};
     const Boundary hi{std::min(std::max(sa, sb), z + sq), sa <= sb ? ub : ua, BoundaryKind::rim};
     if (lo.s <= hi.s) out.push_back({lo, hi});
+    return true;
 }
 
 // The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
@@ -904,7 +943,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!detail::resolvable(q.l) && l.world != nullptr && l.ray != nullptr)
                     q = detail::world_stretch(sr, r.lo, r.hi, shift);
                 if (!detail::resolvable(q.l)) {
-                    detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
+                    // part the sweep is.
+                    if (detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) {
+                        resolved.push_back({r.lo, r.hi});
+                        stretches.push_back(q);
+                        shifts.push_back(std::numeric_limits<double>::quiet_NaN());
+                    }
                     continue;
                 }
                 resolved.push_back({r.lo, r.hi});
@@ -1036,6 +1081,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             }
         }
         for (int i = 0; i < stretches.size(); ++i) {
+            if (!(shifts[i] == shifts[i])) continue;  // swept, not solved
             const int from = out.size();
             range_intervals_clipped(stretches[i], caps, out, depth + 1);
             for (int j = from; j < out.size(); ++j) out[j].lo.s += shifts[i], out[j].hi.s += shifts[i];
@@ -1133,7 +1179,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // the ball's chord, as where p' = 0 inside the segment.
         const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / width;
         int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
-        bool moved_off_end = false;
+        bool moved_off_end = false, off_fanned_end = false;
         if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
             // The root taken for the end's may lie a hair inside (or outside) the segment: z' at
             // the end, from the world segment in double-double, resolved from 0 (the ray not
@@ -1146,6 +1192,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!(u0 > 0.0 && u0 < 1.0)) continue;  // no root of z' on the segment (NaN too)
                 t0 = (u0 - sr.a) / (sr.b - sr.a);
                 if (!(t0 > 0.0 && t0 < 1.0)) continue;
+                off_fanned_end = detail::fanned_end(*l.world, end);
                 end = -1;
                 moved_off_end = true;
             }
@@ -1180,11 +1227,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             continue;
         }
         // Elsewhere the discs next to u0 sweep the chord only where there are discs on both sides
-        // of it within the range: off u0 by d, W / z' ~ W(u0) / (z'' d) (plus a constant) reaches
-        // the chord's half length at d = |W(u0)| / (|z''| sqrt D), and takes the two signs on the
-        // two sides. Where one side is shorter than that (u0 next to an end of the segment, or of
-        // the part that can meet the ray) the ray must lie in disc u0's plane itself.
-        const double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * std::sqrt(std::max(p.D(t0), 0.0)));
+        // of it within the range: off u0 by d, the ray meets disc u0 + d at s - z = c + W(u0) /
+        // (z'' d) (c = W' / z''), with the two signs on the two sides, so the discs within d of u0
+        // leave out only |s - z - c| < |W(u0)| / (|z''| d): kChordSweepGap r of it at
+        // d = |W(u0)| / (|z''| kChordSweepGap r). Where one side is shorter than that (u0 next to
+        // an end of the segment, or of the part that can meet the ray) the ray must lie in disc
+        // u0's plane itself. (The sweep reaching only the chord's half length, d = |W(u0)| /
+        // (|z''| sqrt D), took a root of z' 5.9e-15 of u from a near-fanned end, tangent 6e-8, for
+        // two-sided: the chord hid a gap of 0.16 r in the solid.) Next to a fanned end the frame's
+        // W(u0) is its rounding, as the tangent is, and the discs there fan through every
+        // orientation within the sliver: the half length is asked for there.
+        const double gap = off_fanned_end ? std::sqrt(std::max(p.D(t0), 0.0)) : knobs::kChordSweepGap * std::max(l.r(t0), 0.0);
+        const double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * gap);
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <iomanip>
 
 #include "hairline/sampling.hpp"
 #include "random_cases.hpp"
@@ -11,6 +14,21 @@
 using namespace hairline;
 
 namespace {
+// Whether the crossings' t are `want`, in order, each within tol: the count is compared first, so
+// that a missed or an invented crossing is named, then the first t out of tolerance.
+testing::AssertionResult crossings_near(const Crossings& all, std::initializer_list<double> want, double tol) {
+    if (static_cast<std::size_t>(all.size()) != want.size())
+        return testing::AssertionFailure() << all.size() << " crossings, expected " << want.size();
+    int i = 0;
+    for (const double t : want) {
+        if (!(std::fabs(all[i].t - t) <= tol))  // negated: a NaN t fails
+            return testing::AssertionFailure() << std::setprecision(17) << "crossing " << i << ": t = " << all[i].t
+                                               << ", expected " << t << " within " << tol;
+        ++i;
+    }
+    return testing::AssertionSuccess();
+}
+
 Segment straight(double r) {
     return {{Vec3{-1, 0, 0}, Vec3{-1.0 / 3, 0, 0}, Vec3{1.0 / 3, 0, 0}, Vec3{1, 0, 0}}, {r, r, r, r}};
 }
@@ -48,9 +66,8 @@ TEST(Disc, NearPerpendicularRaysWithAndWithoutTheUnclippedSolve) {
         const Vec3 d{std::sin(a), 0, -std::cos(a)};
         const Ray ray{Vec3{0.2, 0, 0} - 5.0 * d, d};
         const Crossings all = disc::all_crossings(s, ray);
-        ASSERT_EQ(all.size(), 2) << "a=" << a;
-        EXPECT_NEAR(all[0].t, 5.0 - 0.1 / std::cos(a), 1e-9) << "a=" << a;
-        EXPECT_NEAR(all[1].t, 5.0 + 0.1 / std::cos(a), 1e-9) << "a=" << a;
+        SCOPED_TRACE(testing::Message() << "a=" << a);
+        ASSERT_TRUE(crossings_near(all, {5.0 - 0.1 / std::cos(a), 5.0 + 0.1 / std::cos(a)}, 1e-9));
         const Prepared p = prepare(s, ray);
         const bool near_plane = std::tan(a) < disc::knobs::kUnclippedSlopeMargin;
         EXPECT_EQ(disc::needs_unclipped(SubRange{p.l, 0.0, 1.0}), near_plane) << "a=" << a;
@@ -244,9 +261,8 @@ TEST(DiscSweep, DoubleRootOfTheSlopeAtAnEndSweepsTheEndChord) {
     const double half = std::sqrt(s.r[0] * s.r[0] - rho2), z0 = -ray.o.z;
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-        EXPECT_NEAR(all[0].t, z0 - half, 1e-9);
-        EXPECT_NEAR(all[1].t, z0 + half, 1e-9);
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(all, {z0 - half, z0 + half}, 1e-9));
         EXPECT_TRUE(all[0].entering);
         EXPECT_TRUE(disc::any_hit(s, ray, caps));
     }
@@ -270,9 +286,8 @@ TEST(DiscSweep, FoldCandidatesBelowTheSlopeRoundingAreCheckedOnTheWorldSegment) 
     const Ray ray{{-2.3082056819422827, -3.051758410744855e-05, -0.0035683751417955323}, {1.0, 2.59181779218284e-12, 0.0}};
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-        EXPECT_NEAR(all[0].t, 1.6226179137432344, 1e-6);
-        EXPECT_NEAR(all[1].t, 2.7487592034428636, 1e-6);
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(all, {1.6226179137432344, 2.7487592034428636}, 1e-6));
         EXPECT_FALSE(all[1].entering);
     }
 }
@@ -313,9 +328,8 @@ TEST(DiscStationaryPoint, TheRayMeetsTheBallOfTheStationaryPointNotTheBallsBesid
             const auto hit = disc::first_hit(k.s, k.ray, caps);
             ASSERT_TRUE(hit);
             if (t0 >= 0.0) {  // the ray starts outside the ball: in and out through it
-                ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-                EXPECT_NEAR(all[0].t, t0, 1e-9);
-                EXPECT_NEAR(all[1].t, t1, 1e-9);
+                SCOPED_TRACE(static_cast<int>(caps));
+                ASSERT_TRUE(crossings_near(all, {t0, t1}, 1e-9));
                 EXPECT_NEAR(hit->t, t0, 1e-9);
                 EXPECT_TRUE(hit->entering);
             } else {  // it starts inside: the far end only
@@ -361,9 +375,8 @@ TEST(DiscNearCusp, TheDiscsAboutATurnBackSweepItsBall) {
     }
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-        EXPECT_NEAR(all[0].t, t_lo, 1e-9);
-        EXPECT_NEAR(all[1].t, t_hi, 1e-9);
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(all, {t_lo, t_hi}, 1e-9));
         EXPECT_TRUE(all[0].entering);
     }
 }
@@ -518,9 +531,8 @@ TEST(DiscSeam, APieceAndAReSolvedStretchMeetWithoutAGap) {
     const Ray ray{{-2.547996280666058, -0.12141866969140598, -1.070173366638682}, {0.9163653880235626, 0.0, 0.40034294752427646}};
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-        EXPECT_NEAR(all[0].t, 2.172510486878725, 1e-9);
-        EXPECT_NEAR(all[1].t, 3.3957322907233986, 1e-9);
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(all, {2.172510486878725, 3.3957322907233986}, 1e-9));
     }
 }
 
@@ -570,9 +582,7 @@ TEST(DiscEndSweep, ARayThroughP0NearlyInTheEndPlaneMeetsHalfTheChord) {
     EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
     ray.tmax = kInfinity;
     const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2);
-    EXPECT_NEAR(all[0].t, 1.4559632100922764, 1e-9);
-    EXPECT_NEAR(all[1].t, 2.1088789433056, 1e-9);
+    ASSERT_TRUE(crossings_near(all, {1.4559632100922764, 2.1088789433056}, 1e-9));
 }
 
 // test_exact.py's REGRESSIONS thin_p0_equals_p2_point_for_chord: P0 == P2, the ray 1.7e-9 rad off
@@ -607,9 +617,7 @@ TEST(DiscPieces, ARootOfNInsideAPieceIsACandidate) {
                     {0.05, 0.12216012607600532, 0.1554908166376348, 0.05000000000000001}};
     const Ray ray{{-1.0971660606613725, 0.0, -7.552728383033814e-05}, {0.9999999976271522, 0.0, 6.888900992682116e-05}};
     const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2);
-    EXPECT_NEAR(all[0].t, 0.49358654868865511, 1e-9);
-    EXPECT_NEAR(all[1].t, 1.7509813005057206, 1e-9);
+    ASSERT_TRUE(crossings_near(all, {0.49358654868865511, 1.7509813005057206}, 1e-9));
 }
 
 // test_exact.py's REGRESSIONS folded_axis_turn_above_near_cusp_ratio: a segment folded back along
@@ -664,9 +672,8 @@ TEST(DiscClusterWitness, AWitnessTheWorldSegmentPutsOutsideItsDiscIsNone) {
     const Ray ray{{-3.534350296223917, 0.2531070918048099, 0.2136713357259644}, {0.993264021960462, -0.09781512925501257, 0.06211910469213213}};
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2) << static_cast<int>(caps);
-        EXPECT_NEAR(all[0].t, 3.5280920280850006, 1e-9);
-        EXPECT_NEAR(all[1].t, 3.537288159215529, 1e-9);
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(all, {3.5280920280850006, 3.537288159215529}, 1e-9));
     }
 }
 
@@ -699,9 +706,7 @@ TEST(DiscEndChord, AZeroRadiusEndIsLeftToTheExactTipTest) {
                     {0.0, 0.0, 0.0, 0.2}};
     const Ray ray{{-2.357123702464452, -0.19029152165275534, -5.7568787350278126e-08}, {0.9862881539026944, 0.16503235280154963, 0.0}};
     const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2);
-    EXPECT_NEAR(all[0].t, 1.3853568660697393, 1e-9);
-    EXPECT_NEAR(all[1].t, 1.7970055071722726, 1e-9);
+    ASSERT_TRUE(crossings_near(all, {1.3853568660697393, 1.7970055071722726}, 1e-9));
 }
 
 // test_exact.py's REGRESSIONS symmetric_stall_ball_exit: P0 == P2 and P1 == P3 (straight, stalling
@@ -714,7 +719,28 @@ TEST(DiscPieces, AClusterEdgeIsNoRimPoint) {
                     {0.11590487062075003, 0.05872767473293824, 0.2175547512571279, 0.1614417862904249}};
     const Ray ray{{-0.17607021725888783, -0.35244860769382647, -0.3590306554989227}, {0.001, 0.0, 0.0}};
     const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2);
-    EXPECT_NEAR(all[0].t, 30.056397907944498, 1e-6);
-    EXPECT_NEAR(all[1].t, 306.59911581367034, 1e-6);
+    ASSERT_TRUE(crossings_near(all, {30.056397907944498, 306.59911581367034}, 1e-6));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_parallel_disc_gap: an end tangent P1 - P0 of 6e-8,
+// the ray 6e-8 off end disc 0's plane and parallel to disc u0 = 5.9e-15 (a root of z' inside N's
+// noise cluster [0, 1.9e-7] at the end). The discs on the two sides of u0 sweep the two ends of
+// ball u0's chord and leave a gap that another part of the segment only half fills: the solid
+// has the gap [0.66119, 0.86341] (the tests' reference). The chord rule had taken u0's side
+// toward the end, 5.9e-15 long, for long enough to sweep the whole chord, and the piece running
+// through the cluster from u = 0 had joined the end disc's crossing to the discs past the cluster.
+TEST(DiscStretchSweep, ARootOfTheSlopeInsideAnUnresolvedClusterSplitsItsSweep) {
+    const Segment s{{Vec3{0.0, -5.96046448e-08, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{-0.22807672944478358, 0.27245014311621296, 0.5},
+                     Vec3{0.0, 0.0, -0.38661532493261985}},
+                    {1.2919964344137438, 1.2919964344137438, 1.2919964344137438, 1.2919964344137438}};
+    const Ray ray{{1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196},
+                  {-0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219}, 0.00012919964344137438};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        // 1e-4 r is 1.3e-4 of t here; the ray starts inside (tmin = 1e-4 r past the surface).
+        ASSERT_TRUE(crossings_near(all, {0.6611865475238766, 0.863408375064874, 1.8784136121558375}, 1e-6));
+        EXPECT_FALSE(all[0].entering);
+        EXPECT_TRUE(all[1].entering);
+    }
 }

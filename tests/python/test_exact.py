@@ -1201,6 +1201,20 @@ REGRESSIONS = {
          [-0.015484920796160817, -0.32228273818135533, -0.3591498905488737, 0.2175547512571279],
          [0.0, -0.38440024637180903, -0.3589043619328709, 0.1614417862904249]],
         [-0.17607021725888783, -0.35244860769382647, -0.3590306554989227, 0.0, 0.001, 0.0, 0.0, INF]),
+    # found by strategy "secondary" in the tenth session's eighth exploration run (disc, both caps;
+    # it failed on the ninth session's code too; fixed in the eleventh): an end tangent P1 - P0 of
+    # 6e-8 (above kFannedEndTangent), the ray 6e-8 off disc 0's plane and parallel to the disc at
+    # u0 = 5.9e-15, where z' has a root inside N's noise cluster [0, 1.9e-7]. The exact solid has a
+    # gap [0.6612, 0.8634]. The chord rule's "discs on both sides" had taken disc u0's whole chord
+    # (each side asked only to sweep half the chord, not to close it to kChordSweepGap r), and the
+    # piece through the cluster had joined u = 0's candidates (s -0.37, -0.38) to the discs past
+    # it; the cluster's sweep now splits at the root of z' and the pieces are cut at it.
+    "near_fanned_end_parallel_disc_gap": (
+        [[0.0, -5.96046448e-08, 0.0, 1.2919964344137438],
+         [0.0, 0.0, 0.0, 1.2919964344137438],
+         [-0.22807672944478358, 0.27245014311621296, 0.5, 1.2919964344137438],
+         [0.0, 0.0, -0.38661532493261985, 1.2919964344137438]],
+        [1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196, 0.00012919964344137438, -0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219, INF]),
 }
 
 
@@ -1208,20 +1222,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by strategy "secondary" in the tenth session's eighth exploration run (disc, both caps;
-    # it fails on the ninth session's code too, and is not fixed yet): an end tangent P1 - P0 of
-    # 6e-8 (above kFannedEndTangent), the ray 6e-8 off disc 0's plane and parallel to the disc at
-    # u0 = 5.9e-15, where z' has a root. The exact solid has a gap [0.6612, 0.8634]; the chord
-    # rule's "discs on both sides" takes disc u0's whole chord (its sides are only `need` long,
-    # while the discs near the centre of the chord lie ~1e5 need away, where those next to such an
-    # end have turned), and the piece that reaches u = 0 takes a cap and a fold candidate there
-    # (s -0.37, -0.38) inside the gap. Both would have to go for the gap to show.
-    "near_fanned_end_parallel_disc_gap_covered": (
-        [[0.0, -5.96046448e-08, 0.0, 1.2919964344137438],
-         [0.0, 0.0, 0.0, 1.2919964344137438],
-         [-0.22807672944478358, 0.27245014311621296, 0.5, 1.2919964344137438],
-         [0.0, 0.0, -0.38661532493261985, 1.2919964344137438]],
-        [1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196, 0.00012919964344137438, -0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219, INF]),
 }
 
 
