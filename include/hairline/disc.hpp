@@ -306,6 +306,12 @@ inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
     return l.z(end == 0 ? 0.0 : 1.0) + off;
 }
 
+// Whether a world disc offset `off` (world_disc_offset) puts the ray's point inside disc u, whose
+// ball's half chord is sq, within kFoldWorldSlack of the larger (NaN: not inside).
+inline bool offset_in_disc(double off, double sq) {
+    return std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off));
+}
+
 // Whether end `end` of the world segment is fanned: its tangent (P1 - P0 or P3 - P2) is not zero
 // but shorter than kFannedEndTangent of the segment's other spans, so that its disc's plane and
 // the planes of the discs next to it differ by up to a right angle within a sliver of u.
@@ -1027,7 +1033,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(std::max(d, 0.0));
                         if (off == off) {
-                            if (!(std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off)))) return;
+                            if (!detail::offset_in_disc(off, sq)) return;
                             s = l.z(t) + std::clamp(off, -sq, sq);
                         }
                     }
@@ -1103,7 +1109,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // and z' ~ 1e-16: a point 0.68 past the solid), and there is no witness.
             const double off = detail::world_disc_offset(l, sr.u_of(t));
             if (const double sq = std::sqrt(std::max(d, 0.0));
-                t == t0 && off == off && !(std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off))))
+                t == t0 && off == off && !detail::offset_in_disc(off, sq))
                 return;
             const Boundary b{l.z(t) + (off == off ? off : w / zp), sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});
