@@ -887,11 +887,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     const bool thin = below_rounding(l);  // every disc thinner than the frame's rounding
     if (p.D.max_coeff() < 0.0 || thin) {  // the discs lie inside the balls: nothing to meet, unless
         // the balls miss by less than the rounding next to a zero-radius tip (tip_witness)
-        const double t = tip_witness(sr, thin ? 0.0 : p.D.max_coeff(), exact::disc_margin);
-        if (t == t) {
-            const Boundary b{l.z(t), sr.u_of(t), BoundaryKind::rim};
-            out.push_back({b, b});
-        }
+        append_tip_point(sr, p.D.max_coeff(), thin, exact::disc_margin, BoundaryKind::rim, out);
         return;
     }
     if (depth == 0 && try_fast && detail::convex_piece(sr, p, caps, out)) return;

@@ -740,6 +740,18 @@ double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
     return w > 0.0 ? std::clamp((u - sr.a) / w, 0.0, 1.0) : 0.0;
 }
 
+// The solvers' answer for a range where every ball (or disc) misses the line by D's coefficients
+// (dmax, their largest, < 0) or is thinner than the rounding (thin: below_rounding, where dmax says
+// nothing and 0 stands for it): the tip witness's point as a one-point interval of boundary kind
+// `kind`, if there is one.
+template <int Cap, class Margin>
+void append_tip_point(const SubRange& sr, double dmax, bool thin, Margin&& margin, BoundaryKind kind, IntervalList<Cap>& out) {
+    const double t = tip_witness(sr, thin ? 0.0 : dmax, margin);
+    if (!(t == t)) return;  // NaN: no witness
+    const Boundary b{sr.l.z(t), sr.u_of(t), kind};
+    out.push_back({b, b});
+}
+
 // Calls witness(t, lo, hi) for every cluster [lo, hi] of roots that none of the spans covers, t
 // the closest approach inside it (the solvers' witnesses where coefficients cannot tell the sign;
 // see round.hpp).

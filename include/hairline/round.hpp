@@ -240,8 +240,7 @@ void range_intervals(const SubRange& sr, const Polys& p, IntervalList<Cap>& out,
     // Every ball thinner than the frame's rounding: the world segment's witness decides, at a point.
     const bool thin = below_rounding(l);
     if (p.D.max_coeff() < 0.0 || thin) {  // every ball misses the line, unless by less than the rounding
-        const double t = tip_witness(sr, thin ? 0.0 : p.D.max_coeff(), exact::ball_margin);
-        if (t == t) out.push_back({{l.z(t), sr.u_of(t), BoundaryKind::ball}, {l.z(t), sr.u_of(t), BoundaryKind::ball}});
+        append_tip_point(sr, p.D.max_coeff(), thin, exact::ball_margin, BoundaryKind::ball, out);
         return;
     }
     if (detail::concave_piece(sr, p, need_hi, out)) return;
