@@ -684,8 +684,10 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
                 push_end_sweep(sr, p, end, s_near, far, caps, out);
                 return;
             }
-            const Boundary lo{std::max(std::min(s_near, far), z - sq), u, BoundaryKind::rim};
-            const Boundary hi{std::min(std::max(s_near, far), z + sq), u, BoundaryKind::rim};
+            // The chord's end is reached by the discs next to u0, the near end by disc u.
+            const bool near_lo = s_near <= far;
+            const Boundary lo{std::max(std::min(s_near, far), z - sq), near_lo ? u : u0, BoundaryKind::rim};
+            const Boundary hi{std::min(std::max(s_near, far), z + sq), near_lo ? u0 : u, BoundaryKind::rim};
             if (lo.s <= hi.s) out.push_back({lo, hi});
         };
         side(s_a, far_a, ua, end == 0);
