@@ -370,6 +370,30 @@ def clipping_case(draw):
     return seg, ray
 
 
+@st.composite
+def near_fanned_case(draw):
+    """An end tangent 1e-12..1e-5 of the segment's span (a near-fanned end: the discs next to it
+    turn through a large angle within a sliver of u), the ray through or near the end ball, most
+    often nearly in the end disc's plane and close to the end point."""
+    P = draw(_polygon())
+    end = draw(st.sampled_from([0, 3]))
+    span = max(np.linalg.norm(P[2] - P[1]), np.linalg.norm(P[3] - P[0]), 0.1)
+    T = draw(_direction())
+    P[1 if end == 0 else 2] = P[end] + T * (10.0 ** draw(_f(-12.0, -5.0)) * span)
+    R = draw(_radii(0.05, 0.5))
+    seg = _seg(P, R)
+    r = float(R[end])
+    if draw(st.booleans()):
+        tilt = draw(st.sampled_from([0.0, 1e-12, 1e-9, 1e-7, 1e-5, 1e-3])) * draw(_f(-1.0, 1.0))
+        d = _unit(_perp(T, draw(_direction())) + tilt * T)
+    else:
+        d = draw(_direction())
+    lift = draw(st.sampled_from([0.0, 1e-9, 1e-7, 1e-5, 1e-3])) * draw(_f(-1.0, 1.0))
+    off = _perp(d, draw(_direction())) * draw(_f(0.0, 1.3)) * r + _unit(T) * lift * r
+    o = P[end] + off - d * draw(_f(2.0, 4.0))
+    return seg, _ray(o, d)
+
+
 STRATEGIES = {
     "random": random_case(),
     "grazing": grazing_case(),
@@ -383,4 +407,5 @@ STRATEGIES = {
     "u_shaped": u_shaped_case(),
     "secondary": secondary_case(),
     "clipping": clipping_case(),
+    "near_fanned": near_fanned_case(),
 }
