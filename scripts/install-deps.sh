@@ -44,6 +44,7 @@ wanted = [
     ("mpmath", "mpmath", None),
     ("sympy", "sympy", None),
     ("PIL", "Pillow", None),
+    ("pxr", "usd-core", None),  # the optional USD loader's tests
 ]
 
 def version_tuple(v):

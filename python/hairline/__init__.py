@@ -468,9 +468,9 @@ class Scene:
 
     @classmethod
     def load(cls, path, solid: str = "round", caps: str = "closed", basis: str | None = None, threads=None) -> "Scene":
-        """A scene from a hair file (.hair .ply .pbrt .txt/.mitsuba .npy .npz; see hairline.io.load).
+        """A scene from a hair file (.hair .ply .pbrt .txt/.mitsuba .npy .npz .usd*; see hairline.io.load).
         basis overrides the file's default basis for the formats that do not fix it (HAIR, PLY,
-        Mitsuba); formats that store their own basis (pbrt, npy, npz) refuse it."""
+        Mitsuba); formats that store their own basis (pbrt, npy, npz, USD) refuse it."""
         strands = _load_strands(path, basis)
         return cls.from_strands(strands, solid=solid, caps=caps, threads=threads)
 

@@ -33,6 +33,7 @@ __all__ = [
     "load_pbrt",
     "load_mitsuba",
     "load_npy",
+    "load_usd",
     "save_hair",
     "save_npz",
     "generate_head",
@@ -1184,6 +1185,231 @@ def save_npz(path, strands: Strands) -> None:
 
 
 # --------------------------------------------------------------------------- #
+# USD BasisCurves (optional: needs the usd-core package)
+# --------------------------------------------------------------------------- #
+
+# Per USD basis, the 4x4 map from a window of four control points to the Bezier control points of
+# the segment it makes (exact: every basis here is a cubic polynomial basis).
+_USD_CUBIC_TO_BEZIER = {
+    "bezier": np.eye(4),
+    "bspline": _BSPLINE_TO_BEZIER,
+    # Catmull-Rom through P1, P2 with tangents (P2 - P0) / 2, (P3 - P1) / 2 (Bezier: a third of them).
+    "catmullRom": np.array([[0, 6, 0, 0], [-1, 6, 1, 0], [0, 1, 6, -1], [0, 0, 6, 0]], dtype=np.float64) / 6.0,
+}
+_LINEAR_TO_BEZIER = np.array([[3, 0], [2, 1], [1, 2], [0, 3]], dtype=np.float64) / 3.0
+
+
+def _usd_windows(counts, starts, basis, wrap, kind):
+    """Per segment, the indices of its control-point window (S, 4) or (S, 2), and per curve its
+    segment count. Periodic curves wrap around; counts are already checked."""
+    if kind == "linear":
+        nseg = counts if wrap == "periodic" else counts - 1
+        width, step = 2, 1
+    elif basis == "bezier":
+        nseg = counts // 3 if wrap == "periodic" else (counts - 1) // 3
+        width, step = 4, 3
+    else:
+        nseg = counts if wrap == "periodic" else counts - 3
+        width, step = 4, 1
+    curve = np.repeat(np.arange(counts.size), nseg)
+    first = np.cumsum(nseg) - nseg
+    j = np.arange(int(nseg.sum())) - np.repeat(first, nseg)  # segment index within its curve
+    local = j[:, None] * step + np.arange(width)[None, :]
+    if wrap == "periodic":
+        local = local % counts[curve][:, None]
+    return starts[curve][:, None] + local, nseg
+
+
+def _usd_prim_segments(path, prim, time, usd):
+    """One BasisCurves prim -> (points (S, 4, 3), radii (S, 4), segments per curve), Bezier, in
+    world space."""
+    UsdGeom = usd["UsdGeom"]
+    where = f"prim {prim.GetPath()}"
+    curves = UsdGeom.BasisCurves(prim)
+    kind = curves.GetTypeAttr().Get(time) or "cubic"
+    basis = curves.GetBasisAttr().Get(time) or "bezier"
+    wrap = curves.GetWrapAttr().Get(time) or "nonperiodic"
+    if kind not in ("linear", "cubic"):
+        raise _fail(path, f"{where}: curve type {kind!r} is not 'linear' or 'cubic'")
+    if kind == "cubic" and basis not in _USD_CUBIC_TO_BEZIER:
+        raise _fail(path, f"{where}: cubic basis {basis!r} is not supported (bezier, bspline, catmullRom)")
+    if wrap not in ("nonperiodic", "periodic", "pinned"):
+        raise _fail(path, f"{where}: wrap {wrap!r} is not nonperiodic, periodic or pinned")
+    counts_v = curves.GetCurveVertexCountsAttr().Get(time)
+    points_v = curves.GetPointsAttr().Get(time)
+    if counts_v is None or points_v is None:
+        raise _fail(path, f"{where}: no curveVertexCounts or no points")
+    counts = np.asarray(counts_v, dtype=np.int64).reshape(-1)
+    pts = np.asarray(points_v, dtype=np.float64).reshape(-1, 3)
+    bad = np.flatnonzero(counts < 0)
+    if bad.size:
+        raise _fail(path, f"{where}: curve {int(bad[0])} has a negative vertex count {int(counts[bad[0]])}")
+    if int(counts.sum()) != pts.shape[0]:
+        raise _fail(path, f"{where}: curveVertexCounts sum to {int(counts.sum())} but there are {pts.shape[0]} points")
+    _first_nonfinite(path, pts, f"{where}: point")
+    # Pinned changes only bspline and catmullRom (USD): for linear and bezier it is nonperiodic.
+    spline = kind == "cubic" and basis != "bezier"
+    if wrap == "pinned" and not spline:
+        wrap = "nonperiodic"
+    if kind == "linear":
+        badc, rule = counts < 2, ">= 2 points"
+    elif basis == "bezier" and wrap == "periodic":
+        badc, rule = (counts < 3) | (counts % 3 != 0), "3n points (n >= 1), periodic bezier"
+    elif basis == "bezier":
+        badc, rule = (counts < 4) | ((counts - 1) % 3 != 0), "3n+1 points (n >= 1), bezier"
+    else:
+        least = {"nonperiodic": 4, "pinned": 2, "periodic": 3}[wrap]
+        badc, rule = counts < least, f">= {least} points, {wrap} {basis}"
+    bad = np.flatnonzero(badc)
+    if bad.size:
+        c = int(bad[0])
+        raise _fail(path, f"{where}: curve {c} has {int(counts[c])} points; needs {rule}")
+    widths_v = curves.GetWidthsAttr().Get(time)
+    interp = curves.GetWidthsInterpolation() if widths_v is not None else "constant"
+    widths = np.asarray(widths_v if widths_v is not None else [1.0], dtype=np.float64).reshape(-1)
+    bad = np.flatnonzero(~(widths >= 0) | ~np.isfinite(widths))  # catches NaN too
+    if bad.size:
+        raise _fail(path, f"{where}: width {int(bad[0])} is {float(widths[bad[0]])!r}; widths must be finite and >= 0")
+    if interp == "vertex" and widths.size != pts.shape[0]:
+        raise _fail(path, f"{where}: {widths.size} vertex widths for {pts.shape[0]} points")
+    rad_v = 0.5 * widths if interp == "vertex" else None  # radii per control point
+    starts = np.cumsum(counts) - counts
+    if wrap == "pinned":
+        # The curve runs through its first and last points: phantom points 2 P0 - P1 and
+        # 2 Pn - Pn-1 at its two ends (USD's definition), then it is read as nonperiodic.
+        first, last = starts, starts + counts - 1
+        curve_of = np.repeat(np.arange(counts.size), counts)
+        into = np.arange(pts.shape[0]) + 2 * curve_of + 1  # where each point goes
+        new_starts = starts + 2 * np.arange(counts.size)
+
+        def pad(v):
+            out = np.empty((v.shape[0] + 2 * counts.size,) + v.shape[1:])
+            out[into] = v
+            out[new_starts] = 2.0 * v[first] - v[first + 1]
+            out[new_starts + counts + 1] = 2.0 * v[last] - v[last - 1]
+            return out
+
+        pts = pad(pts)
+        if rad_v is not None:
+            rad_v = pad(rad_v)
+        counts, starts, wrap = counts + 2, new_starts, "nonperiodic"
+    idx, nseg = _usd_windows(counts, starts, basis, wrap, kind)
+    M = _LINEAR_TO_BEZIER if kind == "linear" else _USD_CUBIC_TO_BEZIER[basis]
+    seg_pts = np.einsum("ij,sjk->sik", M, pts[idx])
+    ncurves, total = nseg.size, int(nseg.sum())
+    if interp == "constant":
+        if widths.size != 1:
+            raise _fail(path, f"{where}: {widths.size} constant widths (one expected)")
+        seg_rad = np.full((total, 4), 0.5 * widths[0])
+    elif interp == "uniform":
+        if widths.size != ncurves:
+            raise _fail(path, f"{where}: {widths.size} uniform widths for {ncurves} curves")
+        seg_rad = np.repeat(0.5 * widths, nseg)[:, None] * np.ones((1, 4))
+    elif interp == "vertex":
+        seg_rad = rad_v[idx] @ M.T
+    elif interp in ("varying", "faceVarying"):
+        # One value per segment end (a periodic curve's last end is its first), linear in u along
+        # each segment.
+        nvals = nseg if wrap == "periodic" else nseg + 1
+        if widths.size != int(nvals.sum()):
+            raise _fail(path, f"{where}: {widths.size} {interp} widths; the curves' segment ends need {int(nvals.sum())}")
+        curve = np.repeat(np.arange(ncurves), nseg)
+        j = np.arange(total) - np.repeat(np.cumsum(nseg) - nseg, nseg)
+        vstart = (np.cumsum(nvals) - nvals)[curve]
+        b = vstart + ((j + 1) % nvals[curve] if wrap == "periodic" else j + 1)
+        seg_rad = (0.5 * np.stack([widths[vstart + j], widths[b]], axis=1)) @ _LINEAR_TO_BEZIER.T
+    else:
+        raise _fail(path, f"{where}: widths interpolation {interp!r} is not supported")
+    neg = np.flatnonzero((seg_rad < 0).any(axis=1))
+    if neg.size:
+        s0 = int(neg[0])
+        c = int(np.searchsorted(np.cumsum(nseg), s0, side="right"))
+        raise _fail(
+            path,
+            f"{where}: curve {c}: a Bezier control radius of its exact conversion is negative "
+            f"({seg_rad[s0].min():.6g}); hairline's strands need control radii >= 0",
+        )
+    # World space, in USD's row-vector convention (p' = p M); widths scale by the transform's mean
+    # scale (the cube root of its determinant), exact for a similarity.
+    xf = np.array(UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(time), dtype=np.float64).reshape(4, 4)
+    lin = xf[:3, :3]
+    seg_pts = seg_pts @ lin + xf[3, :3]
+    scale = abs(float(np.linalg.det(lin))) ** (1.0 / 3.0)
+    return seg_pts, seg_rad * scale, nseg
+
+
+def _import_usd():
+    try:
+        from pxr import Usd, UsdGeom  # noqa: F401
+    except ImportError:
+        raise ImportError(
+            "reading USD needs the usd-core package: pip install usd-core (or pip install hairline[usd])"
+        ) from None
+    return {"Usd": Usd, "UsdGeom": UsdGeom}
+
+
+def load_usd(path, prim=None, time=None) -> Strands:
+    """Load the BasisCurves of a USD stage (.usd, .usda, .usdc, .usdz; needs usd-core) as
+    "bezier" strands, one per curve, by exact conversion of every basis USD has for curves
+    (linear; cubic bezier, bspline, catmullRom; nonperiodic, pinned or periodic: a periodic
+    curve's seam is its strand's two ends). Points are taken to world space (the prims'
+    transforms); ``widths`` are diameters, halved, in any interpolation (constant, uniform,
+    vertex, varying), scaled by the transform's mean scale; without widths the radius is 0.5.
+
+    ``prim``: the path of one BasisCurves prim, or of a prim whose BasisCurves descendants are
+    read (default: the whole stage). Inactive and invisible prims, and those of purpose
+    "guide" or "proxy" (not rendered), are left out. ``time``: the time code (default: each
+    attribute's earliest sample, or its default value).
+    """
+    usd = _import_usd()
+    Usd, UsdGeom = usd["Usd"], usd["UsdGeom"]
+    path_s = os.fspath(path)
+    if not os.path.exists(path_s):
+        raise FileNotFoundError(2, "No such file or directory", path_s)
+    try:
+        stage = Usd.Stage.Open(path_s)
+    except Exception as e:  # pxr raises Tf.ErrorException for a file it cannot read
+        raise _fail(path, f"not a readable USD stage ({str(e).strip().splitlines()[-1] if str(e).strip() else e})") from None
+    if stage is None:
+        raise _fail(path, "not a readable USD stage")
+    t = Usd.TimeCode.EarliestTime() if time is None else Usd.TimeCode(float(time))
+    root = stage.GetPseudoRoot() if prim is None else stage.GetPrimAtPath(str(prim))
+    if not root or not root.IsValid():
+        raise _fail(path, f"no prim at {prim!r}")
+    pts, rad, nsegs, names = [], [], [], []
+    for p in Usd.PrimRange(root):
+        if not p.IsA(UsdGeom.BasisCurves):
+            continue
+        img = UsdGeom.Imageable(p)
+        if img.ComputeVisibility(t) == UsdGeom.Tokens.invisible:
+            continue
+        if img.ComputePurpose() in (UsdGeom.Tokens.guide, UsdGeom.Tokens.proxy):
+            continue
+        a, b, n = _usd_prim_segments(path, p, t, usd)
+        pts.append(a)
+        rad.append(b)
+        nsegs.append(n)
+        names.append(str(p.GetPath()))
+    if not names:
+        raise _fail(path, "no BasisCurves prim" + (f" under {prim}" if prim is not None else ""))
+    seg_pts = np.concatenate(pts)
+    seg_rad = np.concatenate(rad)
+    nseg = np.concatenate(nsegs)
+    keep = nseg > 0  # a curve with no segment (no points) makes no strand
+    nseg = nseg[keep]
+    if nseg.size == 0:
+        raise _fail(path, "the BasisCurves have no segments")
+    # Strand k: its segments' first three control points, then the last segment's fourth.
+    ends = np.cumsum(nseg)
+    flat_p = seg_pts[:, :3].reshape(-1, 3)
+    flat_r = seg_rad[:, :3].reshape(-1)
+    flat_p = np.insert(flat_p, 3 * ends, seg_pts[ends - 1, 3], axis=0)
+    flat_r = np.insert(flat_r, 3 * ends, seg_rad[ends - 1, 3])
+    offsets = np.concatenate([[0], 3 * ends + np.arange(1, nseg.size + 1)]).astype(np.int64)
+    return Strands(flat_p, flat_r, offsets, "bezier", source=path_s)
+
+
+# --------------------------------------------------------------------------- #
 # dispatch
 # --------------------------------------------------------------------------- #
 
@@ -1195,13 +1421,17 @@ _LOADERS = {
     ".mitsuba": load_mitsuba,
     ".npy": load_npy,
     ".npz": load_npy,
+    ".usd": load_usd,
+    ".usda": load_usd,
+    ".usdc": load_usd,
+    ".usdz": load_usd,
 }
 
 
 def load(path, **kw) -> Strands:
     """Load strands, choosing the loader by extension: .hair, .ply, .pbrt,
-    .txt / .mitsuba (Mitsuba curves), .npy / .npz.  Keyword arguments go to
-    the loader."""
+    .txt / .mitsuba (Mitsuba curves), .npy / .npz, .usd / .usda / .usdc / .usdz
+    (BasisCurves; needs usd-core).  Keyword arguments go to the loader."""
     ext = os.path.splitext(os.fspath(path))[1].lower()
     fn = _LOADERS.get(ext)
     if fn is None:

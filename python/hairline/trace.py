@@ -17,7 +17,8 @@ from .cli import EXIT_ERROR, CliError, _load_npy, _Parser, add_query_options, sa
 
 _EPILOG = """\
 SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
-.npy ((N, 4, 4) Bezier segments, each its own strand) or .npz (hairline.io.save_npz). --basis
+.npy ((N, 4, 4) Bezier segments, each its own strand), .npz (hairline.io.save_npz) or
+.usd/.usda/.usdc/.usdz (USD BasisCurves, with the usd-core package). --basis
 overrides the file's default curve basis for HAIR, PLY and Mitsuba files (default: catmull_rom for
 HAIR and PLY, bspline for Mitsuba).
 
