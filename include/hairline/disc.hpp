@@ -182,11 +182,21 @@ namespace detail {
 // still exceed sqrt D, and the piece's true end, the rim point where the two are equal, lies just
 // inside, at the chord end on the side of W / z' there: where z' vanishes at u itself (a ray
 // parallel to disc u), its sign inside is that of inward z'' (u is a root of z' but not of W).
-inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, int inward = 0) {  // d = D(u)
+// zp_beyond: z' past a noise cluster that the piece begins (or ends) with at u, NaN if none. Where
+// it and z'(u) are of opposite signs, both resolved, z' has a root inside the cluster, across which
+// W / z' runs off to infinity and comes back from the other side: the rim point that begins the
+// piece is then the chord end on the side of W zp_beyond. (Next to a near-fanned end, tangent
+// 4.7e-7, z' = 0 at u = 1.35e-17: the ray's point in disc 0 lies 10 r out on one side, and the
+// piece from the cluster at u = 0 had taken that side's chord end, 0.2 past the solid's exit.)
+inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, int inward = 0,
+                   double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {  // d = D(u)
     const double z = l.z(u), zp = p.zp(u), w = p.W(u);
     const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
     const double off = w / zp;
     if (std::fabs(off) <= sq) return z + off;
+    // Negated: a NaN zp_beyond (none) leaves the rule below.
+    if (w != 0.0 && std::fabs(zp) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp && (zp > 0.0) != (zp_beyond > 0.0))
+        return z + ((w > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
     double zp_in = zp;
     if (inward != 0 && !(std::fabs(zp) > p.noise_zp)) {
         const double zpp = p.zp.derivative()(u);
@@ -976,7 +986,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
-                auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false) {
+                auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
+                                    double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
@@ -998,7 +1009,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             return;
                         }
                     }
-                    double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward);
+                    double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond);
                     if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
                     } else if ((seam || (!rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)))) &&
@@ -1050,13 +1061,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // disc's (s_at, inward), not the chord end of s_at_rim (next to a stall of the hair,
                 // p' ~ (1 - 2u)^2, the ray's point lay in the middle of disc u at the cluster's
                 // edge, and the chord end of its ball was an exit 1.5 tol past the solid).
+                // A piece that begins (or ends) with a noise cluster: z' past it, for s_at's end.
                 bool edge_lo = false, edge_hi = false;
+                double beyond_lo = std::numeric_limits<double>::quiet_NaN(), beyond_hi = beyond_lo;
                 for (const RootSpan& r : roots) {
                     edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
                     edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
+                    if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi);
+                    if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo);
                 }
-                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0);
-                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1, (inner[ki] & 2) != 0);
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0,
+                         beyond_lo);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1, (inner[ki] & 2) != 0,
+                         beyond_hi);
                 // A root of N inside the piece (N between it and the next one is within noise of
                 // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:
                 // a point of the solid, and maybe its extreme. (A ray grazing the rims of discs

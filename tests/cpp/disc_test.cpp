@@ -744,3 +744,21 @@ TEST(DiscStretchSweep, ARootOfTheSlopeInsideAnUnresolvedClusterSplitsItsSweep) {
         EXPECT_TRUE(all[1].entering);
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_pole_in_cluster: an end tangent P1 - P0 of 4.7e-7,
+// the ray through P0 nearly parallel to end disc 0 (z' = 0 at u = 1.35e-17). A piece that begins
+// with the noise cluster at u = 0, where the ray's point in disc 0 lies 10 r out on one side, had
+// its start there at that side's end of the chord: the exit came out 0.2 (= r) past the exact
+// 3.93793 (the tests' reference). Past the root of z' in the cluster the piece starts from the
+// other end.
+TEST(DiscPieces, APieceBeginningWithAClusterAcrossARootOfTheSlopeStartsFromItsOtherSide) {
+    const Segment s{{Vec3{-0.7448687130295468, 6.103515625e-05, 0.0}, Vec3{-0.744868362409114, 6.134145959681592e-05, 0.0},
+                     Vec3{-0.6649829732372465, 0.284833288832232, -0.9829491616347563}, Vec3{0.0, 0.5090749566858781, 0.0766675304756379}},
+                    {0.2, 0.3333333333333333, 0.48305027601236206, 0.3883367025454594}};
+    const Ray ray{{0.8548854219285305, -1.8311513662444063, -3.0975404991549462}, {-0.4062421826303926, 0.4650187841359501, 0.7865906301580368}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        // 1e-4 r is 2e-5 of t here (|d| = 1).
+        ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {3.501091403758343, 3.937932108960987}, 1e-6));
+    }
+}

@@ -1215,6 +1215,18 @@ REGRESSIONS = {
          [-0.22807672944478358, 0.27245014311621296, 0.5, 1.2919964344137438],
          [0.0, 0.0, -0.38661532493261985, 1.2919964344137438]],
         [1.2327949452626212, 9.074412658501159e-17, -0.3866153249326196, 0.00012919964344137438, -0.4227865464948585, -1.0803095053655898e-07, 0.9062292955444219, INF]),
+    # found by the eleventh session's near_fanned strategy in its first exploration run (disc, both
+    # caps; it failed on the tenth session's code too): an end tangent P1 - P0 of 4.7e-7, the ray
+    # through P0 nearly parallel to end disc 0 (z'(0) = 5.3e-17, z' = 0 at u = 1.35e-17). The stretch
+    # [0, 1.9e-7] is re-solved; its piece begins with the noise cluster at u = 0, where the ray's
+    # point in disc 0 lies 10 r out, and s_at took the chord end on that side (an exit 0.2 = r past
+    # the exact 3.93793): past the root of z' inside the cluster W / z' comes in from the other side.
+    "near_fanned_end_pole_in_cluster": (
+        [[-0.7448687130295468, 6.103515625e-05, 0.0, 0.2],
+         [-0.744868362409114, 6.134145959681592e-05, 0.0, 0.3333333333333333],
+         [-0.6649829732372465, 0.284833288832232, -0.9829491616347563, 0.48305027601236206],
+         [0.0, 0.5090749566858781, 0.0766675304756379, 0.3883367025454594]],
+        [0.8548854219285305, -1.8311513662444063, -3.0975404991549462, 0.0, -0.4062421826303926, 0.4650187841359501, 0.7865906301580368, INF]),
 }
 
 
