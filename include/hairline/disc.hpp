@@ -103,6 +103,10 @@ using round::knobs::kMaxClusterResolves;
 // the sweep clipped to that ball's chord then differs from the stretch's solid by that much, 100
 // times below the 1e-4 r within which a crossing is judged.
 inline constexpr double kStretchSweepDrift = 1e-6;
+// add_in_plane_end_sweep shortens a sweep whose far disc drifts beyond kStretchSweepDrift of the
+// end ball by a linear estimate, then by at most this many halvings (the drift of a cubic is
+// linear in u this close to the end, so one or two do).
+inline constexpr int kSweepDriftHalvings = 8;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -634,7 +638,22 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
     const double te = end == 0 ? 0.0 : 1.0;
     if (!(tf >= 0.0)) tf = 1.0 - te;
-    const double ue = end == 0 ? 0.0 : 1.0, uf = sr.u_of(tf);  // the segment's end, the sweep's other
+    const double ue = end == 0 ? 0.0 : 1.0;  // the segment's end
+    double uf = sr.u_of(tf);                  // the sweep's other
+    // The sweep is clipped to the end ball's chord: it reaches only as far from the end as the
+    // discs stay that ball to kStretchSweepDrift (centre and radius), and the pieces of N decide
+    // beyond. (The local in-plane rule's sliver can run the whole range where W hardly moves: a ray
+    // along a near-fanned end's tangent, through P0, of a hair that tapers fast, had the end ball's
+    // chord end, 1 tol past the shrinking discs.)
+    const Segment& w = *l.world;
+    const double allowed = knobs::kStretchSweepDrift * w.radius(ue);
+    auto drift = [&](double u) { return length(w.point(u) - w.point(ue)) + std::fabs(w.radius(u) - w.radius(ue)); };
+    if (const double d0 = drift(uf); !(d0 <= allowed)) {
+        uf = ue + (uf - ue) * (0.5 * allowed / d0);  // the drift grows about linearly this close
+        for (int k = 0; k < knobs::kSweepDriftHalvings && !(drift(uf) <= allowed); ++k) uf = ue + 0.5 * (uf - ue);
+        if (!(drift(uf) <= allowed) || uf == ue) return false;  // negated: NaN too
+        tf = std::clamp((uf - sr.a) / (sr.b - sr.a), 0.0, 1.0);
+    }
     const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
     if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return false;
     const double off_e = world_disc_offset(l, ue), off_f = world_disc_offset(l, uf);

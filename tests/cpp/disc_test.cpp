@@ -762,3 +762,18 @@ TEST(DiscPieces, APieceBeginningWithAClusterAcrossARootOfTheSlopeStartsFromItsOt
         ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {3.501091403758343, 3.937932108960987}, 1e-6));
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_tapering_end_sweep: an end tangent of 6.3e-9, the ray
+// through P0 along -y, the radius falling fast (r' = -0.095, r0 = 0.0816). The local in-plane
+// rule's end sweep ran over the whole range, clipped to the end ball's chord: the exit came out at
+// P0 + r0 (2.4469166), 1.03 tol past the exact 2.4468822 (the tests' reference), where the
+// shrinking discs end. With open caps the ray starts on the open end disc: only the exit.
+TEST(DiscEndSweep, AnEndSweepReachesOnlyAsFarAsTheDiscsStayTheEndBall) {
+    const Segment s{{Vec3{0.6998635942512577, 0.0, 0.4948063864064294}, Vec3{0.699863596230668, -6.013601306326637e-09, 0.4948063864064294},
+                     Vec3{6.103515625e-05, 0.0, -0.6042861677586714}, Vec3{0.0, 0.0, 0.8188199206475644}},
+                    {0.08158665402664364, 0.05, 0.3322698334667046, 0.08158665402664364}};
+    const Ray ray{{0.6998635942512577, 2.3653299141341164, 0.4948063864064294}, {0.0, -1.0, 0.0}};
+    // 1e-4 r is 8e-6 of t here: the old exit was 3.4e-5 out.
+    ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.3653299141341164, 2.4468822264904126}, 2e-6));
+    ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.4468822264904126}, 2e-6));
+}

@@ -1227,6 +1227,18 @@ REGRESSIONS = {
          [-0.6649829732372465, 0.284833288832232, -0.9829491616347563, 0.48305027601236206],
          [0.0, 0.5090749566858781, 0.0766675304756379, 0.3883367025454594]],
         [0.8548854219285305, -1.8311513662444063, -3.0975404991549462, 0.0, -0.4062421826303926, 0.4650187841359501, 0.7865906301580368, INF]),
+    # found by the near_fanned strategy in the eleventh session's second run (disc, both caps; it
+    # failed on the tenth session's code too): an end tangent of 6.3e-9 (5e-9 of the span), the ray
+    # through P0 along -y, the radius falling from 0.0816 at r' = -0.095. The local in-plane rule's
+    # sliver reached the whole range, and its end sweep, clipped to the end ball's chord, put the
+    # exit at P0 + r0, 1.03 tol past the exact 2.44688 (the discs shrink away from the end). The
+    # end sweep now reaches only as far as the discs stay the end ball (kStretchSweepDrift).
+    "near_fanned_tapering_end_sweep": (
+        [[0.6998635942512577, 0.0, 0.4948063864064294, 0.08158665402664364],
+         [0.699863596230668, -6.013601306326637e-09, 0.4948063864064294, 0.05],
+         [6.103515625e-05, 0.0, -0.6042861677586714, 0.3322698334667046],
+         [0.0, 0.0, 0.8188199206475644, 0.08158665402664364]],
+        [0.6998635942512577, 2.3653299141341164, 0.4948063864064294, 0.0, 0.0, -1.0, 0.0, INF]),
 }
 
 
