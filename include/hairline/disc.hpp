@@ -481,13 +481,14 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         return;  // negated: NaN adds nothing
     const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     if (!(L > 0.0)) return;
-    // W0's sign says which side of the sweep's finite end is swept; within the frame's rounding it
-    // is the world segment's (a ray parallel to end disc 0's plane, 1e-17 outside it: the frame's
-    // W0, -3e-17, put it inside, and the whole end ball's chord was reported).
-    if (std::fabs(w0) <= p.noise_W) {
-        const int sign = world_w_sign(sr.l, sr.u_of(t0));
-        if (sign != 0) w0 = sign * std::fabs(w0);
-    }
+    // W0's sign says which side of the sweep's finite end is swept: the world segment's, in
+    // double-double, wherever it has one (a ray parallel to end disc 0's plane, 1e-17 outside it:
+    // the frame's W0, -3e-17, put it inside, and the whole end ball's chord was reported). Not
+    // only below noise_W: in a narrow range restricted from one far wider, x' carries the
+    // rounding of x itself, ulps of |x| (not of |x'|), which noise_W does not count (next to a
+    // near-fanned end, the ray parallel to end disc 1 and 3e-8 off it, a clipped range 1.9e-4 wide
+    // had W0 = +1.2e-19 against the world's negative sign, and swept the whole end chord).
+    if (const int sign = world_w_sign(sr.l, sr.u_of(t0)); sign != 0) w0 = sign * std::fabs(w0);
     const double sq = std::sqrt(d), z = sr.l.z(t0), wp = p.W.derivative()(t0);
     // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
     // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the

@@ -777,3 +777,21 @@ TEST(DiscEndSweep, AnEndSweepReachesOnlyAsFarAsTheDiscsStayTheEndBall) {
     ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.3653299141341164, 2.4468822264904126}, 2e-6));
     ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.4468822264904126}, 2e-6));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_parallel_end_disc_sweep_sign: an end tangent P3 - P2 of
+// 1.3e-7 along z, the ray horizontal (parallel to end disc 1) and 3e-8 above it; the discs next to
+// the end meet the ray 2.3 r from their centres, so it misses (the tests' reference). The
+// one-sided sweep from the end took W0's sign from a narrow clipped range whose W carries ulps of
+// |x| through x', and swept the whole end chord.
+TEST(DiscSweep, TheSweepsSideIsTheWorldSegmentsSignOfW) {
+    const Segment s{{Vec3{0.9843581807612733, 0.6926400059182278, 0.0}, Vec3{-0.5821156181769361, -0.7769176243486586, -0.023464849848964908},
+                     Vec3{-0.26791320420735765, 0.0, -0.8863717137816901}, Vec3{-0.26791320420735765, 0.0, -0.886371583645551}},
+                    {0.3354937469446062, 0.3354937469446062, 0.3354937469446062, 0.3354937469446062}};
+    const Ray ray{{2.649264959658645, -0.009352175277564767, -0.8863715539052762}, {-0.9965617952175903, 0.08285281113332166, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {}, 0.0));
+        EXPECT_FALSE(disc::first_hit(s, ray, caps));
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+    }
+}

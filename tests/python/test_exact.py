@@ -1239,6 +1239,18 @@ REGRESSIONS = {
          [6.103515625e-05, 0.0, -0.6042861677586714, 0.3322698334667046],
          [0.0, 0.0, 0.8188199206475644, 0.08158665402664364]],
         [0.6998635942512577, 2.3653299141341164, 0.4948063864064294, 0.0, 0.0, -1.0, 0.0, INF]),
+    # found by the near_fanned strategy in the eleventh session's third run (disc, both caps; it
+    # failed on the tenth session's code too): an end tangent P3 - P2 of 1.3e-7 along z, the ray
+    # horizontal, so parallel to end disc 1 exactly, and 3e-8 above it. The discs next to the end
+    # cross the ray 2.3 r from their centres: no hit. add_sweep took W0's sign from a clipped range
+    # 1.9e-4 wide, whose W carries ulps of |x| through x' (+1.2e-19 against the world's negative
+    # sign), and swept the whole end chord: an invented hit. The world's sign is taken now.
+    "near_fanned_parallel_end_disc_sweep_sign": (
+        [[0.9843581807612733, 0.6926400059182278, 0.0, 0.3354937469446062],
+         [-0.5821156181769361, -0.7769176243486586, -0.023464849848964908, 0.3354937469446062],
+         [-0.26791320420735765, 0.0, -0.8863717137816901, 0.3354937469446062],
+         [-0.26791320420735765, 0.0, -0.886371583645551, 0.3354937469446062]],
+        [2.649264959658645, -0.009352175277564767, -0.8863715539052762, 0.0, -0.9965617952175903, 0.08285281113332166, 0.0, INF]),
 }
 
 
