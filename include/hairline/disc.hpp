@@ -1261,6 +1261,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
             continue;
         }
+        // A root of the frame's z' that the world segment does not have: z' in double-double at
+        // u0 and at the ends of the root's uncertainty (the root tolerance, or noise_zp / |z''|),
+        // resolved and of one sign, says the ray is nowhere parallel to the discs here, and no
+        // chord or sweep belongs to it. (Next to a near-fanned end with P0 == P2, where
+        // p' ~ 3 (T + u^2 (P3 - P0)) and the ray is nearly parallel to disc 0, the frame's z' had a
+        // root at u = 9.4e-8, whose sweep toward the end invented a hit: the discs there cross the
+        // ray 1e7 away.)
+        if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
+            const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
+            const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - dt)));
+            const detail::WorldSlope wm = detail::world_slope(l, sr.u_of(t0));
+            const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + dt)));
+            if (wa.resolved && wm.resolved && wb.resolved && (wa.zp() > 0.0) == (wm.zp() > 0.0) && (wm.zp() > 0.0) == (wb.zp() > 0.0))
+                continue;
+        }
         // A near-cusp (kNearCuspRatio) well inside the segment: the discs about u0 sweep its
         // ball, whose chord stands for them.
         if (detail::near_cusp(sr, t0)) {

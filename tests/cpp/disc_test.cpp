@@ -795,3 +795,19 @@ TEST(DiscSweep, TheSweepsSideIsTheWorldSegmentsSignOfW) {
         EXPECT_FALSE(disc::any_hit(s, ray, caps));
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_spurious_slope_root: P0 == P2, P1 4.7e-7 from them, the
+// ray nearly parallel to disc 0, whose neighbours it crosses 1e7 away: no hit (the tests'
+// reference). The frame's z' had a root at u = 9.4e-8 that the world segment's z' does not have,
+// and the sweep from it toward the end had invented a hit.
+TEST(DiscSweep, ARootOfTheFramesSlopeThatTheWorldSegmentLacksHasNoSweep) {
+    const Segment s{{Vec3{0.0, 0.9979050093363946, -0.31622874308128146}, Vec3{-4.6663648397269235e-07, 0.9979039070443557, -0.3162290646341394},
+                     Vec3{0.0, 0.9979050093363946, -0.31622874308128146}, Vec3{0.8446088300972052, -0.9844332997482916, -0.9670290413960219}},
+                    {0.08354236450324382, 0.3333333333333333, 0.46947492591039813, 0.4761768953177438}};
+    const Ray ray{{-0.1629586899923016, 0.4195048407252061, 2.0005021290291234}, {0.0694634765906487, 0.2521525703981466, -0.9651911244212455}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {}, 0.0));
+        EXPECT_FALSE(disc::first_hit(s, ray, caps));
+    }
+}

@@ -1251,6 +1251,17 @@ REGRESSIONS = {
          [-0.26791320420735765, 0.0, -0.8863717137816901, 0.3354937469446062],
          [-0.26791320420735765, 0.0, -0.886371583645551, 0.3354937469446062]],
         [2.649264959658645, -0.009352175277564767, -0.8863715539052762, 0.0, -0.9965617952175903, 0.08285281113332166, 0.0, INF]),
+    # found by the near_fanned strategy in the eleventh session's fifth run (disc, both caps; it
+    # failed on the tenth session's code too): P0 == P2 and P1 4.7e-7 from them, so near u = 0
+    # p' ~ 3 (T + u^2 (P3 - P0)), and the ray nearly parallel to disc 0: its crossings with the
+    # discs there lie 1e7 away, no hit. The frame's z' had a root at u = 9.4e-8 that the world
+    # segment does not have, and its one-sided sweep toward the end invented [2.3139, 2.4726].
+    "near_fanned_spurious_slope_root": (
+        [[0.0, 0.9979050093363946, -0.31622874308128146, 0.08354236450324382],
+         [-4.6663648397269235e-07, 0.9979039070443557, -0.3162290646341394, 0.3333333333333333],
+         [0.0, 0.9979050093363946, -0.31622874308128146, 0.46947492591039813],
+         [0.8446088300972052, -0.9844332997482916, -0.9670290413960219, 0.4761768953177438]],
+        [-0.1629586899923016, 0.4195048407252061, 2.0005021290291234, 0.0, 0.0694634765906487, 0.2521525703981466, -0.9651911244212455, INF]),
 }
 
 
