@@ -1262,6 +1262,17 @@ REGRESSIONS = {
          [0.0, 0.9979050093363946, -0.31622874308128146, 0.46947492591039813],
          [0.8446088300972052, -0.9844332997482916, -0.9670290413960219, 0.4761768953177438]],
         [-0.1629586899923016, 0.4195048407252061, 2.0005021290291234, 0.0, 0.0694634765906487, 0.2521525703981466, -0.9651911244212455, INF]),
+    # found by the near_fanned strategy in the eleventh session's fourth run (disc, both caps; it
+    # failed on the tenth session's code too): P1 == P3 and P2 5.6e-13 from them (end 1 fanned,
+    # the segment stalling at its far end). The entry came out 0.29 early (1.6984 against the
+    # exact 1.98685) from a root of the frame's z' at the stalled end that the world segment's z'
+    # does not have; closed by the same rule as near_fanned_spurious_slope_root.
+    "stalled_end_spurious_slope_root": (
+        [[0.11157354169857059, 0.0, 0.0, 0.30166115063946036],
+         [0.40101457251282135, 0.0, -0.7248318100233124, 0.30166115063946036],
+         [0.4010145725133801, 0.0, -0.7248318100243223, 0.30166115063946036],
+         [0.40101457251282135, 0.0, -0.7248318100233124, 0.30166115063946036]],
+        [-1.3498206321510617, 0.0007179422639996137, -1.6915886763795505, 0.0, 0.8750116533785869, 0.0, 0.4841018554515896, INF]),
 }
 
 
