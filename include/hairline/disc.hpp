@@ -346,6 +346,7 @@ inline bool fanned_end(const Segment& seg, int end) {
 // (e.T)(e.a) <= 0 (the ray's part in two pieces, or a plane parallel to the ray) nothing is
 // decided (decided = false) and the caller keeps its own candidate. d: D at the end, in the
 // frame (the end ball's chord is z +- sqrt d).
+inline int world_w_sign(const LocalSegment& l, double u);  // below
 struct FanWedge {
     bool decided = false, empty = true;
     double lo = 0.0, hi = 0.0;
@@ -360,8 +361,30 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     const Vec3 a = seg.p[2] - seg.p[1];
     const Vec3 e = unit_direction(l.ray->d), q = P - l.ray->o;
     const double eT = dot(e, T), ea = dot(e, a);
-    if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
+    if (eT == 0.0 && ea != 0.0 && ea == ea) {
+        // The ray parallel to the end disc's plane: (x - P).T is the same all along it, -(q.T),
+        // whose sign the world segment gives in double-double (world_w_sign: with d.T = 0 the
+        // offset's numerator is (q.T)(d.d)). 0: the ray lies in the end disc's plane and that disc
+        // holds its chord. Otherwise the wedge's part is the chord on the side of s_a where
+        // (x - P).a has the other sign. (A ray along x 2.7e-9 above a fanned end's disc, z-up:
+        // the end ball's whole chord had been taken, an exit 1 r past the solid.)
+        const int qT = world_w_sign(l, end == 0 ? 0.0 : 1.0);  // the sign of q.T, q = P - o
+        const double sa = z + plane_offset(q, e, a);
+        if (!std::isfinite(sa)) return w;
+        w.decided = true;
+        double lo = z - sq, hi = z + sq;
+        if (qT != 0) {
+            // (x - P).a = (s - sa)(e.a) must have the sign of q.T (the other of (x - P).T).
+            if ((qT > 0) == (ea > 0.0)) lo = std::max(lo, sa);
+            else hi = std::min(hi, sa);
+        }
+        if (!(lo <= hi)) return w;
+        w.empty = false;
+        w.lo = lo, w.hi = hi;
+        return w;
+    }
+    if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
     const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
     if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
     w.decided = true;
@@ -1255,8 +1278,23 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (no_tangent || (!fanned && exact::ray_in_end_plane(seg, end, *l.ray))) {
                 if (!point_end) detail::add_chord(sr, p, te, kInfinity, out);
             } else if (fanned) {
-                if (!point_end)
+                // Where the fan's wedge decides the ray's part (fanned_end_wedge: the ray parallel
+                // to the end disc, off its plane, meets only the wedge's side of it), that part;
+                // otherwise the chord.
+                const detail::FanWedge fw = detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
+                if (point_end) {
+                } else if (fw.decided) {
+                    if (!fw.empty) {
+                        const double u = sr.u_of(te);
+                        const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+                        Boundary lo{fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim}, hi{fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
+                        lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
+                        hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
+                        out.push_back({lo, hi});
+                    }
+                } else {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
+                }
             } else
                 detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
             continue;

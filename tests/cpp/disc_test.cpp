@@ -811,3 +811,19 @@ TEST(DiscSweep, ARootOfTheFramesSlopeThatTheWorldSegmentLacksHasNoSweep) {
         EXPECT_FALSE(disc::first_hit(s, ray, caps));
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
+// along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
+// P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the
+// wedge's half of the end ball's chord: the exit is over P3, at x = 0 (3.1447388559431575, the
+// tests' reference), not the chord's end r = 0.307 further.
+TEST(DiscFannedEnd, ARayParallelToTheEndDiscMeetsTheWedgesHalfOfTheChord) {
+    const Segment s{{Vec3{-0.9212337834691056, -0.09380311031560118, 0.0}, Vec3{0.17423175164679594, -5.960464477539063e-08, 0.8613034252322165},
+                     Vec3{0.0, -0.46766943338239286, 0.05049624733079652}, Vec3{0.0, -0.46766943338239286, 0.05049624733448632}},
+                    {0.3333333333333333, 0.5, 0.3333333333333333, 0.30730599228656086}};
+    const Ray ray{{3.144738843413715, -0.46766943338239286, 0.05049625002699202}, {-1.0, 0.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {2.8197219814345087, 3.1447388559431575}, 1e-6));
+    }
+}

@@ -1273,6 +1273,24 @@ REGRESSIONS = {
          [0.4010145725133801, 0.0, -0.7248318100243223, 0.30166115063946036],
          [0.40101457251282135, 0.0, -0.7248318100233124, 0.30166115063946036]],
         [-1.3498206321510617, 0.0007179422639996137, -1.6915886763795505, 0.0, 0.8750116533785869, 0.0, 0.4841018554515896, INF]),
+    # found by the near_fanned strategy in the eleventh session's sixth and seventh runs (disc,
+    # both caps; both failed on the tenth session's code too): a fanned end (tangent 3.7e-12 along
+    # z; 5.5e-10 in y-z), the ray along -x exactly parallel to the end disc and 2.7e-9 (3e-11) off
+    # its plane, over the end point. The fan's discs hold only the wedge's half of the end ball's
+    # chord, up to x = 0 (exits 3.14474, 2.27439); the fanned end's chord rule had taken the whole
+    # chord, an exit 1 r past. fanned_end_wedge decides a ray parallel to the end disc now.
+    "fanned_end_parallel_ray_wedge_half": (
+        [[-0.9212337834691056, -0.09380311031560118, 0.0, 0.3333333333333333],
+         [0.17423175164679594, -5.960464477539063e-08, 0.8613034252322165, 0.5],
+         [0.0, -0.46766943338239286, 0.05049624733079652, 0.3333333333333333],
+         [0.0, -0.46766943338239286, 0.05049624733448632, 0.30730599228656086]],
+        [3.144738843413715, -0.46766943338239286, 0.05049625002699202, 0.0, -1.0, 0.0, 0.0, INF]),
+    "fanned_start_parallel_ray_wedge_half": (
+        [[0.0, 0.006, -0.6805185873696522, 0.11986551034525873],
+         [0.0, 0.006000000000007924, -0.6805185879225562, 0.11986551034525873],
+         [0.1, 0.0, 0.056350759958594177, 0.11986551034525873],
+         [0.14946540645618467, 0.550755828642973, 0.7, 0.11986551034525873]],
+        [2.27439284171035, 0.005999999999983114, -0.6805185873383301, 0.0, -1.0, 0.0, 0.0, INF]),
 }
 
 
