@@ -1298,6 +1298,34 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the near_fanned strategy in the eleventh session's eighth run (disc, both caps; it
+    # fails on the tenth session's code too, not fixed yet): a fanned end 0 (tangent 3.5e-12), the
+    # exact solid has a gap [2.7682, 3.0000]. The z'-root rule's chord at u = 4e-18 (moved off the
+    # fanned end, where the half-chord criterion is kept) and the re-solved stretch [0, 2.8e-8]
+    # (its piece from the end disc's crossing at u = 0, s -0.7433, to the stretch's end, s -0.5115:
+    # exactly the gap) both cover it. The fan's wedge (fanned_end_wedge) would have to decide the
+    # root's chord there, and the stretch's piece from the cap at u = 0 is not the wedge's part.
+    "fanned_end_gap_covered_by_stretch_piece": (
+        [[0.7046053852800771, 0.0, 0.31235073095695287, 0.5],
+         [0.7046053852767036, 0.0, 0.31235073095802646, 0.5],
+         [0.0, 0.9742833980751651, -0.8394613049094719, 0.5],
+         [0.0, 0.8, 0.8306280805696518, 0.5]],
+        [1.2212600797239204, -2.469265209274784, 1.935864590760729, 0.0, -0.17221797328949356, 0.8230884030915948, -0.5411713687661125, INF]),
+    # found by the near_fanned strategy in the eleventh session's ninth run (disc, both caps; it
+    # fails on the tenth session's code too, not fixed yet): a fanned end 0 (tangent 4.3e-11), a
+    # root of z' at u = 1.3e-10 inside the range, the ray 2.8e-11 off that disc's plane. The exact
+    # solid has a gap [2.81532, 2.81538] (3.7e-4 r) that the chord rule's chord, accepted because
+    # W(u0) is within the frame's noise (w_tol0) though one side is short, covers. Taking the world
+    # segment's distance to the plane of the world's root instead (tried: it fixes this case)
+    # loses one of CI's fixed property examples (P0 == P2, P1 1e-10 from them, the ray along z
+    # through P0: the end ball's half chord [2.0, 2.5] came out [2.0, 2.0000056]): the two sweeps
+    # do not make up the chord next to a fanned end.
+    "fanned_end_noise_chord_hides_gap": (
+        [[-0.42203592905251275, -6.103515625e-05, 0.0, 0.15],
+         [-0.4220359290173464, -6.103515625e-05, 2.3661119335903696e-11, 0.15],
+         [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
+         [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
+        [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
