@@ -1281,18 +1281,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // Where the fan's wedge decides the ray's part (fanned_end_wedge: the ray parallel
                 // to the end disc, off its plane, meets only the wedge's side of it), that part;
                 // otherwise the chord.
-                const detail::FanWedge fw = detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
-                if (point_end) {
-                } else if (fw.decided) {
-                    if (!fw.empty) {
-                        const double u = sr.u_of(te);
-                        const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
-                        Boundary lo{fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim}, hi{fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
-                        lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
-                        hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
-                        out.push_back({lo, hi});
-                    }
-                } else {
+                const detail::FanWedge fw =
+                    point_end ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
+                if (fw.decided && !fw.empty) {
+                    const double u = sr.u_of(te);
+                    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+                    Boundary lo{fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim}, hi{fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
+                    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
+                    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
+                    out.push_back({lo, hi});
+                } else if (!fw.decided && !point_end) {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
                 }
             } else
