@@ -1053,7 +1053,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         }
                     }
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond);
-                    if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
+                    const double zp_t = p.zp(t), w_t = p.W(t);
+                    const bool across_pole = w_t != 0.0 && std::fabs(zp_t) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp &&
+                                             (zp_t > 0.0) != (zp_beyond > 0.0);  // false for NaN
+                    if ((kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) && across_pole) {
+                        // The end disc's crossing lies on the far side of a root of z' in the
+                        // cluster the piece begins with: not joined to the piece, whose start is
+                        // the chord end W / z' comes in from past the root (the end's own point is
+                        // the one-sided sweep's there).
+                        const double sq = std::sqrt(std::max(d, 0.0));
+                        s = l.z(t) + ((w_t > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
+                        kind = BoundaryKind::rim;
+                    } else if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
                     } else if ((seam || (!rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)))) &&
                                d > 0.0) {

@@ -827,3 +827,41 @@ TEST(DiscFannedEnd, ARayParallelToTheEndDiscMeetsTheWedgesHalfOfTheChord) {
         ASSERT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {2.8197219814345087, 3.1447388559431575}, 1e-6));
     }
 }
+
+// test_exact.py's KNOWN_FAILURES fanned_end_gap_covered_by_stretch_piece, the part that is fixed:
+// next to a fanned end 0 (tangent 3.5e-12) the noise cluster [0, 2.8e-8] is solved again on its
+// own stretch, where z' has a root at u = 4e-18. The stretch's piece begins at u = 0 with the end
+// disc's crossing, across that root from the rest of the piece: it had run from there (s -0.7433
+// of the range's frame) to the stretch's end (s -0.5115), exactly the solid's gap [2.7682, 3.0000]
+// (the tests' reference). Now no part of the stretch's answer lies inside the gap. (The range's own
+// chord at that root still covers it: the case is open.)
+TEST(DiscStretchSweep, AStretchsPieceAcrossARootOfTheSlopeLeavesTheGap) {
+    const Segment s{{Vec3{0.7046053852800771, 0.0, 0.31235073095695287}, Vec3{0.7046053852767036, 0.0, 0.31235073095802646},
+                     Vec3{0.0, 0.9742833980751651, -0.8394613049094719}, Vec3{0.0, 0.8, 0.8306280805696518}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{1.2212600797239204, -2.469265209274784, 1.935864590760729}, {-0.17221797328949356, 0.8230884030915948, -0.5411713687661125}};
+    const Prepared p = prepare(s, ray);
+    Ranges ranges;
+    candidate_ranges(p.l, p.f, ranges);
+    ASSERT_FALSE(ranges.empty());
+    const SubRange& r = ranges[0];
+    ASSERT_EQ(r.a, 0.0);
+    const disc::Polys polys = disc::make_polys(r.l);
+    RootList<24> roots;
+    find_roots(polys.N, 0.0, 1.0, polys.noise_N, disc::knobs::kPieceClusterWidth / (r.b - r.a), roots);
+    ASSERT_FALSE(roots.empty());
+    ASSERT_TRUE(roots[0].cluster && roots[0].lo == 0.0);
+    double shift = 0.0;
+    const SubRange st = disc::detail::world_stretch(r, roots[0].lo, roots[0].hi, shift);
+    ASSERT_TRUE(disc::detail::resolvable(st.l));
+    IntervalList<24> out;
+    disc::range_intervals_clipped(st, Caps::closed, out, 1);
+    // The gap in the frame's s: t - the frame's offset (t = 2.5000000000006604 is s = -1.01148...).
+    const double to_s = -1.0114835862288267 - 2.5000000000006604;
+    const double gap_lo = 2.7681579288065574 + to_s, gap_hi = 3.000000169313632 + to_s;
+    ASSERT_FALSE(out.empty());
+    for (const Interval& iv : out) {
+        const double lo = iv.lo.s + shift, hi = iv.hi.s + shift;
+        EXPECT_FALSE(lo < gap_hi - 1e-6 && hi > gap_lo + 1e-6) << "[" << lo << ", " << hi << "] inside the gap";
+    }
+}

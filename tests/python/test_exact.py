@@ -1303,8 +1303,10 @@ KNOWN_FAILURES = {
     # exact solid has a gap [2.7682, 3.0000]. The z'-root rule's chord at u = 4e-18 (moved off the
     # fanned end, where the half-chord criterion is kept) and the re-solved stretch [0, 2.8e-8]
     # (its piece from the end disc's crossing at u = 0, s -0.7433, to the stretch's end, s -0.5115:
-    # exactly the gap) both cover it. The fan's wedge (fanned_end_wedge) would have to decide the
-    # root's chord there, and the stretch's piece from the cap at u = 0 is not the wedge's part.
+    # exactly the gap) both cover it. The stretch's piece is fixed (a cap end across a root of z'
+    # in its cluster is not joined to the piece; C++ test DiscStretchSweep.AStretchsPiece...); the
+    # range's chord at the root is open: skipping roots of z' inside a re-solved stretch (tried)
+    # loses the stationary-point cases (P0 == P2, P1 == P3) whose chord the range makes.
     "fanned_end_gap_covered_by_stretch_piece": (
         [[0.7046053852800771, 0.0, 0.31235073095695287, 0.5],
          [0.7046053852767036, 0.0, 0.31235073095802646, 0.5],
