@@ -192,15 +192,23 @@ namespace detail {
 // piece is then the chord end on the side of W zp_beyond. (Next to a near-fanned end, tangent
 // 4.7e-7, z' = 0 at u = 1.35e-17: the ray's point in disc 0 lies 10 r out on one side, and the
 // piece from the cluster at u = 0 had taken that side's chord end, 0.2 past the solid's exit.)
+// chord_end_past_pole gives that chord end (s_at, and a piece's cap end in range_intervals_clipped),
+// NaN where zp_beyond says no root of z' lies between.
+inline double chord_end_past_pole(const LocalSegment& l, const Polys& p, double u, double d, double zp_beyond) {
+    const double zp = p.zp(u), w = p.W(u);
+    // Negated: a NaN zp_beyond (none) is no pole.
+    if (!(w != 0.0 && std::fabs(zp) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp && (zp > 0.0) != (zp_beyond > 0.0)))
+        return std::numeric_limits<double>::quiet_NaN();
+    const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
+    return l.z(u) + ((w > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
+}
 inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, int inward = 0,
                    double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {  // d = D(u)
     const double z = l.z(u), zp = p.zp(u), w = p.W(u);
     const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
     const double off = w / zp;
     if (std::fabs(off) <= sq) return z + off;
-    // Negated: a NaN zp_beyond (none) leaves the rule below.
-    if (w != 0.0 && std::fabs(zp) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp && (zp > 0.0) != (zp_beyond > 0.0))
-        return z + ((w > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
+    if (const double past = chord_end_past_pole(l, p, u, d, zp_beyond); past == past) return past;
     double zp_in = zp;
     if (inward != 0 && !(std::fabs(zp) > p.noise_zp)) {
         const double zpp = p.zp.derivative()(u);
@@ -1053,18 +1061,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         }
                     }
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond);
-                    const double zp_t = p.zp(t), w_t = p.W(t);
-                    const bool across_pole = w_t != 0.0 && std::fabs(zp_t) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp &&
-                                             (zp_t > 0.0) != (zp_beyond > 0.0);  // false for NaN
-                    if ((kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) && across_pole) {
+                    const bool cap_end = kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1;
+                    const double past_pole =
+                        cap_end ? detail::chord_end_past_pole(l, p, t, d, zp_beyond) : std::numeric_limits<double>::quiet_NaN();
+                    if (past_pole == past_pole) {
                         // The end disc's crossing lies on the far side of a root of z' in the
                         // cluster the piece begins with: not joined to the piece, whose start is
                         // the chord end W / z' comes in from past the root (the end's own point is
                         // the one-sided sweep's there).
-                        const double sq = std::sqrt(std::max(d, 0.0));
-                        s = l.z(t) + ((w_t > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
+                        s = past_pole;
                         kind = BoundaryKind::rim;
-                    } else if (kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1) {
+                    } else if (cap_end) {
                         s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
                     } else if ((seam || (!rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)))) &&
                                d > 0.0) {

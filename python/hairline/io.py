@@ -1376,7 +1376,7 @@ def load_usd(path, prim=None, time=None) -> Strands:
     root = stage.GetPseudoRoot() if prim is None else stage.GetPrimAtPath(str(prim))
     if not root or not root.IsValid():
         raise _fail(path, f"no prim at {prim!r}")
-    pts, rad, nsegs, names = [], [], [], []
+    pts, rad, nsegs = [], [], []
     for p in Usd.PrimRange(root):
         if not p.IsA(UsdGeom.BasisCurves):
             continue
@@ -1389,8 +1389,7 @@ def load_usd(path, prim=None, time=None) -> Strands:
         pts.append(a)
         rad.append(b)
         nsegs.append(n)
-        names.append(str(p.GetPath()))
-    if not names:
+    if not nsegs:
         raise _fail(path, "no BasisCurves prim" + (f" under {prim}" if prim is not None else ""))
     seg_pts = np.concatenate(pts)
     seg_rad = np.concatenate(rad)
