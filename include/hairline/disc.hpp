@@ -64,6 +64,14 @@ inline constexpr double kNearCuspError = 4e-5;
 // The first-order model of a one-sided sweep (detail::add_sweep) is used over at most this much of
 // u on its side: W and z' stay linear there to about this relative error.
 inline constexpr double kSweepModelWidth = 1e-4;
+// ... and is taken, whatever kChordPlaneOffset says, where |W0| is below this many square roots of
+// N's noise floor: N next to t0 is about W0^2 there, within its own noise, so N cannot see the
+// pieces and the sweep must stand for them (a near-fanned end, tangent 1.4e-5 of the span, the
+// ray parallel to end disc 0 and 1.4e-7 r off its plane: N's cluster at the end held the discs
+// that sweep 0.88 r of the chord). Not above 1: where N resolves the pieces, their rims are exact,
+// and the sweep, clipped to ball t0's chord, would only blur them (by the drift of the discs
+// between t0 and the rim: 5.7e-8 r, at W0 = 1.85 sqrt(noise_N), in a C++ test).
+inline constexpr double kSweepNoiseReach = 1.0;
 // The world segment's z' (world_slope, in double-double) counts as resolved from 0 beyond this many
 // ulps of |d| |p'|: below it the frame's W, which the solver divides by z', is rounded more than
 // z' is large, and the ray is treated as parallel to the disc (the chord rules' case).
@@ -484,7 +492,7 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // s - z = c + W0 / (z'' side e), c = W' / z'': as e runs up to L the ray points fill
 // z + c + (W0 / (z'' side L), +-inf) on the side of W0 z'' side, of which the chord's part lies
 // in the solid. Taken where N cannot see it (|W0| within kChordPlaneOffset of the plane, as for
-// the chord) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
+// the chord, or below kSweepNoiseReach sqrt(noise_N)) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
 // pieces of N are resolved). Rays within 1e-7 r of an end disc's plane meet half its chord so.
 // Also taken, whatever W0, where the sweep runs into the segment's end disc within
 // kSweepModelWidth: there the model's one finite end is that disc's crossing, computed from the
@@ -507,10 +515,19 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     const double zppp = p.zp.derivative().derivative().c[0];
     const double to_end = side > 0 ? 1.0 - t0 : t0;
     const bool into_end = (side > 0 ? sr.b == 1.0 : sr.a == 0.0) && to_end * (sr.b - sr.a) <= knobs::kSweepModelWidth;
-    if (!(into_end || std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg)) ||
-        w0 == 0.0 || (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
+    const bool near_plane = into_end || std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg);
+    if (!(near_plane || std::fabs(w0) <= knobs::kSweepNoiseReach * std::sqrt(p.noise_N)) || w0 == 0.0 ||
+        (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
         return;  // negated: NaN adds nothing
-    const double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
+    double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
+    if (!near_plane) {
+        // Only as far as N cannot see: N ~ e^2 (W'^2 - z''^2 D) off t0, clear of kFastClearFloors
+        // noise floors from e_r on; the model's error grows with e, and past 4 e_r the pieces of
+        // N hold the rest (where W'^2 ~ z''^2 D, e_r is large and L stays kSweepModelWidth).
+        const double wp = p.W.derivative()(t0);
+        const double e_r = std::sqrt(knobs::kFastClearFloors * p.noise_N / std::fabs(zpp * zpp * d - wp * wp));
+        if (e_r == e_r) L = std::min(L, 4.0 * e_r);
+    }
     if (!(L > 0.0)) return;
     // W0's sign says which side of the sweep's finite end is swept: the world segment's, in
     // double-double, wherever it has one (a ray parallel to end disc 0's plane, 1e-17 outside it:

@@ -812,6 +812,21 @@ TEST(DiscSweep, ARootOfTheFramesSlopeThatTheWorldSegmentLacksHasNoSweep) {
     }
 }
 
+// test_exact.py's REGRESSIONS near_fanned_parallel_end_disc_sweep_in_noise: end tangent 1.4e-5 of
+// the span at u = 0 (P1 - P0 along z), the ray along (1, 1, 0) exactly parallel to end disc 0 and
+// 1.4e-7 r above its plane. The discs of u in (0, 1e-7) turn from that plane and sweep the chord
+// from the fan's hinge (x = y - 1.354, y = 1) to the ball's far end, where N, about W0^2 = 1e-24,
+// lies in its noise (2.5e-15): the one-sided sweep from the end stands for them. The exit is the
+// chord's end (2.4330127018922196, the tests' reference), not the hinge at 1.7505.
+TEST(DiscSweep, AnEndDiscParallelToTheRayWithinNsNoiseIsSwept) {
+    const Segment s{{Vec3{0.0, 1.0, 1.0}, Vec3{0.0, 1.0, 1.0000141421356237}, Vec3{0, 0, 0}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{-1.5909902576697252, -0.23743686707646483, 1.000000068901836}, {0.7071067811865475, 0.7071067811865475, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {1.5562862391685606, 2.4330127018922196}, 1e-6));
+    }
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the

@@ -1291,6 +1291,17 @@ REGRESSIONS = {
          [0.1, 0.0, 0.056350759958594177, 0.11986551034525873],
          [0.14946540645618467, 0.550755828642973, 0.7, 0.11986551034525873]],
         [2.27439284171035, 0.005999999999983114, -0.6805185873383301, 0.0, -1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy (twelfth session's first run): end tangent 1.4e-5 of the
+    # span at u = 0, the ray exactly parallel to end disc 0 and 1.4e-7 r off its plane (just past
+    # kChordPlaneOffset). The discs of u in (0, 1e-7) sweep the chord's far half, where N (~W0^2,
+    # 1e-24 against a floor of 2.5e-15) is noise: all crossings ended at the fan's hinge, 0.68 r
+    # short. add_sweep is taken wherever |W0| <= sqrt(noise_N) (kSweepNoiseReach).
+    "near_fanned_parallel_end_disc_sweep_in_noise": (
+        [[0.0, 1.0, 1.0, 0.5],
+         [0.0, 1.0, 1.0000141421356237, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [-1.5909902576697252, -0.23743686707646483, 1.000000068901836, 0.0, 0.7071067811865475, 0.7071067811865475, 0.0, INF]),
 }
 
 
