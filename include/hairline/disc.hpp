@@ -605,6 +605,16 @@ inline EndSlope end_slope(const SubRange& sr, const Polys& p, int end) {
     return {std::fabs(p.zp(te)), 2.0 * knobs::kSweepModelWidth / width * std::fabs(zpp) + p.noise_zp};
 }
 
+// The interval [lo, hi] at end `end` of the segment (at its u): a side flagged as crossing the end
+// disc's face is that cap (reportable where the end is capped), the other a rim point.
+inline Interval end_interval(double lo, double hi, bool lo_is_cap, bool hi_is_cap, double u, int end, Caps caps) {
+    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
+    Boundary b0{lo, u, lo_is_cap ? cap : BoundaryKind::rim}, b1{hi, u, hi_is_cap ? cap : BoundaryKind::rim};
+    b0.reportable = !lo_is_cap || has_cap(caps, end);
+    b1.reportable = !hi_is_cap || has_cap(caps, end);
+    return {b0, b1};
+}
+
 // The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
 // chord, the end's side a cap crossing (reported where that end is capped).
 template <int Cap>
@@ -613,15 +623,12 @@ void push_end_sweep(const SubRange& sr, const Polys& p, int end, double s_end, d
     const double d0 = p.D(te);
     if (!(d0 > 0.0)) return;  // negated: NaN adds nothing
     const double z0 = sr.l.z(te), sq = std::sqrt(d0);
-    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
-    Boundary lo{std::min(s_end, s_far), sr.u_of(te), s_end <= s_far ? cap : BoundaryKind::rim};
-    Boundary hi{std::max(s_end, s_far), sr.u_of(te), s_end <= s_far ? BoundaryKind::rim : cap};
-    if (lo.s < z0 - sq) lo.s = z0 - sq, lo.kind = BoundaryKind::rim;
-    if (hi.s > z0 + sq) hi.s = z0 + sq, hi.kind = BoundaryKind::rim;
-    if (!(lo.s <= hi.s)) return;
-    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
-    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
-    out.push_back({lo, hi});
+    double lo = std::min(s_end, s_far), hi = std::max(s_end, s_far);
+    bool lo_is_cap = s_end <= s_far, hi_is_cap = !lo_is_cap;
+    if (lo < z0 - sq) lo = z0 - sq, lo_is_cap = false;
+    if (hi > z0 + sq) hi = z0 + sq, hi_is_cap = false;
+    if (!(lo <= hi)) return;
+    out.push_back(end_interval(lo, hi, lo_is_cap, hi_is_cap, sr.u_of(te), end, caps));
 }
 
 template <int Cap>
@@ -711,6 +718,16 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     return true;
 }
 
+// The ray's part between s_a (reached by disc u_a) and s_b (by disc u_b), in either order, inside
+// the chord z +- sq, as rim points (a clipped end keeps the u of the disc it was reached by).
+template <int Cap>
+void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out) {
+    const bool a_lo = s_a <= s_b;
+    const Boundary lo{std::max(std::min(s_a, s_b), z - sq), a_lo ? u_a : u_b, BoundaryKind::rim};
+    const Boundary hi{std::min(std::max(s_a, s_b), z + sq), a_lo ? u_b : u_a, BoundaryKind::rim};
+    if (lo.s <= hi.s) out.push_back({lo, hi});
+}
+
 // A wide noise cluster of N whose stretch [t0, t1] (local t of the range) neither the range's
 // restriction nor the world segment resolves (kResolveMinSlopeRatio: the ray within a hair of the
 // normal planes there, or the hair's sideways motion below its rounding next to a fanned end):
@@ -763,10 +780,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
                 return;
             }
             // The chord's end is reached by the discs next to u0, the near end by disc u.
-            const bool near_lo = s_near <= far;
-            const Boundary lo{std::max(std::min(s_near, far), z - sq), near_lo ? u : u0, BoundaryKind::rim};
-            const Boundary hi{std::min(std::max(s_near, far), z + sq), near_lo ? u0 : u, BoundaryKind::rim};
-            if (lo.s <= hi.s) out.push_back({lo, hi});
+            push_clipped_rims(s_near, u, far, u0, z, sq, out);
         };
         side(s_a, far_a, ua, end == 0);
         side(s_b, far_b, ub, end == 1);
@@ -775,10 +789,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     if (end >= 0) return add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
     const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub), d = p.D(t0);
     if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return false;  // NaN: unresolved
-    const double sa = l.z(t0) + off_a, sb = l.z(t1) + off_b, z = l.z(t0), sq = std::sqrt(d);
-    const Boundary lo{std::max(std::min(sa, sb), z - sq), sa <= sb ? ua : ub, BoundaryKind::rim};
-    const Boundary hi{std::min(std::max(sa, sb), z + sq), sa <= sb ? ub : ua, BoundaryKind::rim};
-    if (lo.s <= hi.s) out.push_back({lo, hi});
+    push_clipped_rims(l.z(t0) + off_a, ua, l.z(t1) + off_b, ub, l.z(t0), std::sqrt(d), out);
     return true;
 }
 
@@ -1070,10 +1081,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(d, 0.0));
                         if (fw.decided) {
                             if (fw.empty) return;
-                            const BoundaryKind cap = fe == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
-                            const double u = sr.u_of(t);
-                            if (fw.lo < lo.s) lo = {fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim};
-                            if (fw.hi > hi.s) hi = {fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
+                            const Interval w = detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(t), fe, caps);
+                            if (w.lo.s < lo.s) lo = w.lo;
+                            if (w.hi.s > hi.s) hi = w.hi;
                             return;
                         }
                     }
@@ -1319,12 +1329,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const detail::FanWedge fw =
                     point_end ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
                 if (fw.decided && !fw.empty) {
-                    const double u = sr.u_of(te);
-                    const BoundaryKind cap = end == 0 ? BoundaryKind::cap0 : BoundaryKind::cap1;
-                    Boundary lo{fw.lo, u, fw.lo_is_cap ? cap : BoundaryKind::rim}, hi{fw.hi, u, fw.hi_is_cap ? cap : BoundaryKind::rim};
-                    lo.reportable = lo.kind == BoundaryKind::rim || has_cap(caps, end);
-                    hi.reportable = hi.kind == BoundaryKind::rim || has_cap(caps, end);
-                    out.push_back({lo, hi});
+                    out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
                 } else if (!fw.decided && !point_end) {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
                 }
@@ -1340,12 +1345,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // root at u = 9.4e-8, whose sweep toward the end invented a hit: the discs there cross the
         // ray 1e7 away.)
         if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
+            // The two ends first: a genuine root (the usual case) has them of opposite signs, and
+            // u0 itself is not evaluated.
             const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
-            const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - dt)));
-            const detail::WorldSlope wm = detail::world_slope(l, sr.u_of(t0));
-            const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + dt)));
-            if (wa.resolved && wm.resolved && wb.resolved && (wa.zp() > 0.0) == (wm.zp() > 0.0) && (wm.zp() > 0.0) == (wb.zp() > 0.0))
-                continue;
+            auto one_sign = [&] {
+                const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - dt)));
+                if (!wa.resolved) return false;
+                const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + dt)));
+                if (!wb.resolved || (wa.zp() > 0.0) != (wb.zp() > 0.0)) return false;
+                const detail::WorldSlope wm = detail::world_slope(l, sr.u_of(t0));
+                return wm.resolved && (wm.zp() > 0.0) == (wa.zp() > 0.0);
+            };
+            if (one_sign()) continue;
         }
         // A near-cusp (kNearCuspRatio) well inside the segment: the discs about u0 sweep its
         // ball, whose chord stands for them.
