@@ -501,13 +501,17 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // the end: N saw only the entry, as a point).
 //
 // Where z'' vanishes at t0 too (a double root of z' at an end: P0, P1, P2 in one plane normal to
-// the ray), z' = a e^2 with a = z'''/2, and the ray meets disc t0 + side e at
-// s - z = f(e) = (W0 + side W' e) / (a e^2): f runs in from sign(W0 / a) inf as e -> 0 and, where
-// side W' has the other sign, turns at e* = -2 W0 / (side W'), f(e*) = -W'^2 / (4 a W0), huge for
-// a tiny W0 (the whole chord is swept). W0's sign decides which, and the ray is then within
-// rounding of the plane, so where the frame's W0 is below its noise floor the sign is taken from
-// the world segment (world_w_sign). (A ray 1e-16 off end disc 0's plane with z' = 1.25 u^2 there:
-// the whole chord, r = 1, was missed.)
+// the ray), z' = a e^2 with a = z'''/2 (exactly: z' is a quadratic), and the ray meets disc
+// t0 + side e at s - z = f(e) = (W0 + side W' e + W'' e^2 / 2) / (a e^2), to the same order as the
+// simple root's model: f runs in from sign(W0 / a) inf as e -> 0 and, where side W' has the other
+// sign, turns at e* = -2 W0 / (side W'), f(e*) = W'' / (2 a) - W'^2 / (4 a W0), huge for a tiny
+// W0 (the whole chord is swept). W0's sign decides which, and the ray is then within rounding of
+// the plane, so where the frame's W0 is below its noise floor the sign is taken from the world
+// segment (world_w_sign). (A ray 1e-16 off end disc 0's plane with z' = 1.25 u^2 there: the whole
+// chord, r = 1, was missed. Without the W'' term the sweep's finite end is the end point's own
+// s: where W' vanishes at t0 too, P1 == P3 with a near-fanned end 1, the ray parallel to end disc
+// 1 and 2.6e-8 r off it, the sweep ran in from the chord's start to the end point, 0.26 r of the
+// chord outside the solid, where f's limit W'' / (2 a) lies beyond the chord.)
 template <int Cap>
 void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, Caps caps, IntervalList<Cap>& out) {
     double w0 = p.W(t0);
@@ -548,8 +552,8 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         last = wp / zpp + v_end;
         last_is_lo = v_end > 0.0;
     } else {
-        const double a = 0.5 * zppp, w1 = side * wp;
-        auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e); };
+        const double a = 0.5 * zppp, w1 = side * wp, c2 = 0.5 * p.W.derivative().derivative()(t0) / a;
+        auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e) + c2; };
         last_is_lo = (w0 > 0.0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
         last = f(L);
         const double es = -2.0 * w0 / w1;

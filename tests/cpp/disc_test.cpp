@@ -827,6 +827,20 @@ TEST(DiscSweep, AnEndDiscParallelToTheRayWithinNsNoiseIsSwept) {
     }
 }
 
+// test_exact.py's REGRESSIONS double_slope_root_sweep_keeps_w_curvature: P1 == P3, P2 1e-5 above
+// them, so z' = -2.12 (1 - u)^2 (a double root at u = 1) and W' = 0 there; the ray along (1, 1, 0)
+// parallel to end disc 1 (the plane z = 0) and 1.3e-8 above it. The discs next to u = 1 meet the
+// ray only where y < 0, before end ball 1's chord: the solid's entry is the body's, 1.8007359302217938
+// (the tests' reference), not the chord's start at 1.6693 that the sweep without W'' took.
+TEST(DiscSweep, ADoubleRootOfTheSlopeSweepsFromWsCurvatureLimit) {
+    const Segment s{{Vec3{0.0, 1.0, 0.0}, Vec3{0, 0, 0}, Vec3{0.0, 0.0, 1e-05}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.25, 0.5}};
+    const Ray ray{{-1.6793786053180502, -1.14904851942814, 1.2919094247258044e-08}, {0.7071067811865475, 0.7071067811865475, 0.0}};
+    const auto hit = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 1.8007359302217938, 1e-6);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.8007359302217938, 3.0392135623730954}, 1e-6));
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the

@@ -1302,6 +1302,18 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [-1.5909902576697252, -0.23743686707646483, 1.000000068901836, 0.0, 0.7071067811865475, 0.7071067811865475, 0.0, INF]),
+    # found by the near_fanned strategy (twelfth session's second run): P1 == P3, end tangent 1e-5
+    # at u = 1, z' with a double root there (the ray normal to P1 - P0) and W' = 0 there too; the
+    # ray parallel to end disc 1, 2.6e-8 r above it. The double root's sweep model lacked W''s
+    # e^2 term: its finite end was the end point's own s, and the sweep took the end ball's chord
+    # from its start to there, 0.26 r outside the solid (the discs sweep only past W'' / (2 a),
+    # beyond the chord).
+    "double_slope_root_sweep_keeps_w_curvature": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 1e-05, 0.25],
+         [0.0, 0.0, 0.0, 0.5]],
+        [-1.6793786053180502, -1.14904851942814, 1.2919094247258044e-08, 0.0, 0.7071067811865475, 0.7071067811865475, 0.0, INF]),
 }
 
 
