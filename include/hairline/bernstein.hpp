@@ -415,39 +415,79 @@ struct RootList : SmallVec<RootSpan, Cap> {
     }
 };
 
-// Refines the single root of a function in the bracket (lo, hi), given the sign of the function
-// just inside lo (the sign just inside hi is the opposite). fn(x) returns {f(x), f'(x)}. Newton
-// steps from x0, bisection whenever a step would leave the bracket (or f' is 0 or NaN).
-template <class Fn>
-double refine_bracketed(Fn&& fn, double lo, double hi, int sign_lo, double x0, double tol) {
-    double x = (x0 > lo && x0 < hi) ? x0 : 0.5 * (lo + hi);  // also rejects a NaN start
-    double last_step = hi - lo, older_step = hi - lo;
-    for (int it = 0; it < knobs::kMaxRootIterations; ++it) {
-        const auto [fx, dfx] = fn(x);
-        if (fx == 0.0) return x;
+// One refinement of the single root of a function in the bracket (lo, hi), given the sign of the
+// function just inside lo (the sign just inside hi is the opposite), stepped by the caller with
+// {f(x), f'(x)} at x until done: Newton steps from x0, bisection whenever a step would leave the
+// bracket (or f' is 0 or NaN). x is the answer once done (and after kMaxRootIterations steps).
+// refine_bracketed drives one; a caller with two independent roots steps both in one loop, so
+// that their dependency chains overlap, and gets the same answers as from two calls.
+struct BracketedNewton {
+    double lo, hi, x, last_step, older_step;
+    int sign_lo;
+    bool done = false;
+    BracketedNewton(double lo_, double hi_, int sign, double x0)
+        : lo(lo_), hi(hi_), x((x0 > lo_ && x0 < hi_) ? x0 : 0.5 * (lo_ + hi_)),  // also rejects a NaN start
+          last_step(hi_ - lo_), older_step(hi_ - lo_), sign_lo(sign) {}
+    void step(double fx, double dfx, double tol) {
+        if (fx == 0.0) {
+            done = true;
+            return;
+        }
         const int s = (fx > 0) - (fx < 0);
         if (s == sign_lo)
             lo = x;
         else
             hi = x;
-        const double step = fx / dfx;
-        double xn = x - step;
+        const double stp = fx / dfx;
+        double xn = x - stp;
         // Converged: checked before the bracket test, since x - step may round back onto x (= a
         // bracket end) and must not be taken for a step out of the bracket. But only onto a point
         // of the closed bracket: a tiny step out of it is Newton heading for a root beyond the
         // bracket's end (E of round.hpp with a near-root just outside u = 0 and its bracketed
         // root at 0.7 went to the outside one: a missed entry), and bisection takes over.
-        if (std::fabs(step) <= tol && xn >= lo && xn <= hi) return xn;
+        if (std::fabs(stp) <= tol && xn >= lo && xn <= hi) {
+            x = xn;
+            done = true;
+            return;
+        }
         // Bisect where Newton would leave the bracket (or divides by 0: inf/NaN, caught by the
         // negated comparison), or stops converging (a step not under half the one before the
         // last, as in Numerical Recipes' rtsafe).
-        if (!(xn > lo && xn < hi) || std::fabs(step) > 0.5 * older_step) xn = 0.5 * (lo + hi);
+        if (!(xn > lo && xn < hi) || std::fabs(stp) > 0.5 * older_step) xn = 0.5 * (lo + hi);
         older_step = last_step;
         last_step = std::fabs(xn - x);
-        if (last_step <= tol || hi - lo <= tol) return xn;
+        done = last_step <= tol || hi - lo <= tol;
         x = xn;
     }
-    return x;
+};
+
+// The single root in (lo, hi) by BracketedNewton. fn(x) returns {f(x), f'(x)}.
+template <class Fn>
+double refine_bracketed(Fn&& fn, double lo, double hi, int sign_lo, double x0, double tol) {
+    BracketedNewton n(lo, hi, sign_lo, x0);
+    for (int it = 0; it < knobs::kMaxRootIterations && !n.done; ++it) {
+        const auto [fx, dfx] = fn(n.x);
+        n.step(fx, dfx, tol);
+    }
+    return n.x;
+}
+
+// Two independent roots, each as refine_bracketed finds it (the same answers as two calls), with
+// their steps taken in one loop so that the two chains of dependent arithmetic overlap.
+template <class FnA, class FnB>
+std::pair<double, double> refine_bracketed_pair(FnA&& fa, BracketedNewton a, double tol_a, FnB&& fb, BracketedNewton b,
+                                                double tol_b) {
+    for (int it = 0; it < knobs::kMaxRootIterations && !(a.done && b.done); ++it) {
+        if (!a.done) {
+            const auto [fx, dfx] = fa(a.x);
+            a.step(fx, dfx, tol_a);
+        }
+        if (!b.done) {
+            const auto [fx, dfx] = fb(b.x);
+            b.step(fx, dfx, tol_b);
+        }
+    }
+    return {a.x, b.x};
 }
 
 namespace detail {

@@ -873,15 +873,24 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
     const double g1 = Np(tm), g2 = Npp(tm);
     const double disc_root = std::sqrt(std::max(g1 * g1 - 2.0 * g2 * nm, 0.0));
     auto fn = [&](double t) { return std::pair{N(t), Np(t)}; };
-    auto root = [&](int side) {  // side -1: the root below tm, +1: above
+    const double tol = ::hairline::knobs::kRootTolerance;
+    auto start = [&](int side) {  // side -1: the root below tm, +1: above
         const double guess = tm + (-g1 + side * disc_root) / g2;
-        return side < 0 ? refine_bracketed(fn, 0.0, tm, 1, guess, ::hairline::knobs::kRootTolerance)
-                        : refine_bracketed(fn, tm, 1.0, -1, guess, ::hairline::knobs::kRootTolerance);
+        return side < 0 ? BracketedNewton(0.0, tm, 1, guess) : BracketedNewton(tm, 1.0, -1, guess);
+    };
+    auto root = [&](int side) {
+        const BracketedNewton b = start(side);
+        return refine_bracketed(fn, b.lo, b.hi, b.sign_lo, b.x, tol);
     };
     // The piece's end on one side (-1: its lo in t, +1: its hi): end disc e's crossing where the
     // piece reaches it, else the rim point at the root k of N on that side (D there is
     // W^2 / z'^2 >= 0 up to rounding, which s_at_rim absorbs).
     auto piece_end = [&](int side) { return cut[side < 0 ? 0 : 1] ? (side < 0 ? 0.0 : 1.0) : root(side); };
+    // Both (lo, hi), the two roots in one loop where both are roots (the same answers).
+    auto piece_ends = [&]() -> std::pair<double, double> {
+        if (cut[0] || cut[1]) return {piece_end(-1), piece_end(1)};
+        return refine_bracketed_pair(fn, start(-1), tol, fn, start(1), tol);
+    };
     auto end_of = [&](int side, double k) {
         const int e = side < 0 ? 0 : 1;
         if (cut[e]) {
@@ -898,16 +907,24 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
         // s rises with t (S > 0): the entry is the piece's first end, the exit its last; falls:
         // the other way round.
         const int entry_side = s_sign > 0 ? -1 : 1;
+        if (need_hi) {
+            const auto [k0, k1] = piece_ends();
+            const Boundary entry = end_of(entry_side, entry_side < 0 ? k0 : k1);
+            Boundary exit = end_of(-entry_side, entry_side < 0 ? k1 : k0);
+            exit.s = std::max(exit.s, entry.s);  // a sliver of a piece: rounding may swap them
+            out.push_back({entry, exit});
+            return true;
+        }
         const Boundary entry = end_of(entry_side, piece_end(entry_side));
         Boundary exit{entry.s, entry.u, BoundaryKind::rim};
-        if (need_hi || cut[entry_side < 0 ? 1 : 0]) {
+        if (cut[entry_side < 0 ? 1 : 0]) {
             exit = end_of(-entry_side, piece_end(-entry_side));
-            exit.s = std::max(exit.s, entry.s);  // a sliver of a piece: rounding may swap them
+            exit.s = std::max(exit.s, entry.s);
         }
         out.push_back({entry, exit});
         return true;
     }
-    const double k0 = piece_end(-1), k1 = piece_end(1);
+    const auto [k0, k1] = piece_ends();
     if (sign_of(S.restrict(k0, k1)) == 0) return false;  // a fold on the piece: the general solve
     // (s_sign == 0 here, so S was built)
     const Boundary b0 = end_of(-1, k0), b1 = end_of(1, k1);

@@ -254,23 +254,36 @@ namespace detail {
 // The smallest u in [0, 1] with X(u) >= level for an increasing cubic X whose derivative's
 // coefficients are at least xp_min > 0, moved down past the root's rounding so that X < level
 // below it for certain (X and level as given; level strictly between X(0) and X(1)).
-inline double monotone_crossing(const Bernstein<3>& X, double level, double xp_min) {
-    // X - level and its derivative at v by de Casteljau (no division): the last level's two
-    // points give the value and, times 3, the slope.
-    auto fn = [&](double v) {
-        const double a0 = X.c[0] - level, a1 = X.c[1] - level, a2 = X.c[2] - level, a3 = X.c[3] - level;
-        const double b0 = a0 + v * (a1 - a0), b1 = a1 + v * (a2 - a1), b2 = a2 + v * (a3 - a2);
-        const double c0 = b0 + v * (b1 - b0), c1 = b1 + v * (b2 - b1);
-        return std::pair{c0 + v * (c1 - c0), 3.0 * (c1 - c0)};
-    };
-    const double x0 = X.c[0], x3 = X.c[3];
-    const double guess = (level - x0) / (x3 - x0);
-    const double u = refine_bracketed(fn, 0.0, 1.0, -1, guess, knobs::kMonotoneCrossingTolerance);
-    // X(v) - level is evaluated with an error below 16 ulps of the largest of |X| and |level|
-    // (the subtraction and three rounds of interpolation, each a few roundings); X' >= xp_min
-    // turns the value's distance to the level, plus that error, into a distance in u.
+// X - level and its derivative at v by de Casteljau (no division): the last level's two points
+// give the value and, times 3, the slope.
+inline std::pair<double, double> crossing_value(const Bernstein<3>& X, double level, double v) {
+    const double a0 = X.c[0] - level, a1 = X.c[1] - level, a2 = X.c[2] - level, a3 = X.c[3] - level;
+    const double b0 = a0 + v * (a1 - a0), b1 = a1 + v * (a2 - a1), b2 = a2 + v * (a3 - a2);
+    const double c0 = b0 + v * (b1 - b0), c1 = b1 + v * (b2 - b1);
+    return {c0 + v * (c1 - c0), 3.0 * (c1 - c0)};
+}
+inline BracketedNewton crossing_start(const Bernstein<3>& X, double level) {
+    return BracketedNewton(0.0, 1.0, -1, (level - X.c[0]) / (X.c[3] - X.c[0]));
+}
+// X(v) - level is evaluated with an error below 16 ulps of the largest of |X| and |level| (the
+// subtraction and three rounds of interpolation, each a few roundings); X' >= xp_min turns the
+// value's distance to the level, plus that error, into a distance in u.
+inline double crossing_below(const Bernstein<3>& X, double level, double xp_min, double u) {
     const double err = 16.0 * DBL_EPSILON * (X.max_abs_coeff() + std::fabs(level));
-    return u - (std::fabs(fn(u).first) + err) / xp_min;
+    return u - (std::fabs(crossing_value(X, level, u).first) + err) / xp_min;
+}
+inline double monotone_crossing(const Bernstein<3>& X, double level, double xp_min) {
+    const double u = refine_bracketed([&](double v) { return crossing_value(X, level, v); }, 0.0, 1.0, -1,
+                                      crossing_start(X, level).x, knobs::kMonotoneCrossingTolerance);
+    return crossing_below(X, level, xp_min, u);
+}
+// Two such crossings at once (monotone_range's two ends): the same answers as two calls of
+// monotone_crossing, their Newton steps taken in one loop so that the two chains overlap.
+inline std::pair<double, double> monotone_crossings(const Bernstein<3>& X, const Bernstein<3>& Y, double level, double xp_min) {
+    const double tol = knobs::kMonotoneCrossingTolerance;
+    const auto [ua, ub] = refine_bracketed_pair([&](double v) { return crossing_value(X, level, v); }, crossing_start(X, level), tol,
+                                                [&](double v) { return crossing_value(Y, level, v); }, crossing_start(Y, level), tol);
+    return {crossing_below(X, level, xp_min, ua), crossing_below(Y, level, xp_min, ub)};
 }
 
 }  // namespace detail
@@ -304,11 +317,20 @@ inline MonotoneClip monotone_range(SubRange& sr, const RayFrame& f, double floor
     const double band = (1.0 + knobs::kMonotoneBandMargin) * rm;
     if (X.c[0] > band || X.c[3] < -band) return MonotoneClip::empty;  // |x| > max r throughout
     double t0 = 0.0, t1 = 1.0;
-    if (X.c[0] < -band) t0 = std::max(0.0, detail::monotone_crossing(X, -band, xp_min));
-    if (X.c[3] > band) {  // the mirror image: the largest t with X(t) <= band
+    // The band's far end by the mirror image: the largest t with X(t) <= band.
+    auto mirror = [&] {
         Bernstein<3> M;
         for (int i = 0; i < 4; ++i) M.c[i] = -X.c[3 - i];
-        t1 = std::min(1.0, 1.0 - detail::monotone_crossing(M, -band, xp_min));
+        return M;
+    };
+    if (X.c[0] < -band && X.c[3] > band) {
+        const auto [c0, c1] = detail::monotone_crossings(X, mirror(), -band, xp_min);
+        t0 = std::max(0.0, c0);
+        t1 = std::min(1.0, 1.0 - c1);
+    } else if (X.c[0] < -band) {
+        t0 = std::max(0.0, detail::monotone_crossing(X, -band, xp_min));
+    } else if (X.c[3] > band) {
+        t1 = std::min(1.0, 1.0 - detail::monotone_crossing(mirror(), -band, xp_min));
     }
     const double w = sr.b - sr.a;
     const double a = sr.a + w * t0, b = t1 >= 1.0 ? sr.b : sr.a + w * t1;

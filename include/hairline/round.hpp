@@ -112,9 +112,8 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
             const double k = (zp.c[0] + zp.c[1] + zp.c[2]) / (3.0 * std::sqrt(dm));
             x_model = k / std::sqrt(4.0 + k * k);  // NaN (inf / inf) is caught below
         }
-        for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
-            if (side > 0 && !need_hi) break;
-            auto fn = [&](double t) {
+        auto newton = [&](double side) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
+            return [&, side](double t) {
                 const double d = pk.D(t), dp = Dp(t);
                 if (!(d > 0.0)) return std::pair{side * dp, std::numeric_limits<double>::quiet_NaN()};
                 const double sq = std::sqrt(d);
@@ -122,11 +121,18 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
                 const double df = zpp(t) + side * (Dpp(t) / (2.0 * sq) - dp * dp / (4.0 * d * sq));
                 return std::pair{f, df};
             };
-            double x0 = 0.5 * (1.0 + side * x_model);  // side -1: (1 - x) / 2, side +1: (1 + x) / 2
-            if (!(x0 > 0.0 && x0 < 1.0)) x0 = 0.5;      // negated: NaN too
-            const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, x0, ::hairline::knobs::kExtremumTolerance / w);
-            consider(to_range(t));
+        };
+        // side -1: (1 - x) / 2, side +1: (1 + x) / 2 (NaN: the bracket's middle)
+        auto start = [&](double side) { return BracketedNewton(0.0, 1.0, side < 0 ? -1 : 1, 0.5 * (1.0 + side * x_model)); };
+        const double tol = ::hairline::knobs::kExtremumTolerance / w;
+        if (!need_hi) {
+            consider(to_range(refine_bracketed(newton(-1.0), 0.0, 1.0, -1, start(-1.0).x, tol)));
+            return;
         }
+        // Both roots in one loop (the same answers as one at a time).
+        const auto [t_lo, t_hi] = refine_bracketed_pair(newton(-1.0), start(-1.0), tol, newton(1.0), start(1.0), tol);
+        consider(to_range(t_lo));
+        consider(to_range(t_hi));
         return;
     }
     RootList<24> ext;
@@ -189,9 +195,8 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
     const double k = zp(tp) * 2.0 * half / std::sqrt(dm);
     const double x_model = k / std::sqrt(4.0 + k * k);
     Boundary lo{kInfinity, 0.0, BoundaryKind::ball}, hi{-kInfinity, 0.0, BoundaryKind::ball};
-    for (const double side : {-1.0, 1.0}) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
-        if (side > 0 && !need_hi) break;
-        auto fn = [&](double t) {
+    auto newton = [&](double side) {  // lo' = z' - D'/(2 sqrt D), hi' = z' + D'/(2 sqrt D)
+        return [&, side](double t) {
             const double d = D(t), dp = Dp(t);
             if (!(d > 0.0)) return std::pair{side * dp, std::numeric_limits<double>::quiet_NaN()};
             const double sq = std::sqrt(d);
@@ -199,8 +204,15 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
             const double df = zpp(t) + side * (Dpp(t) / (2.0 * sq) - dp * dp / (4.0 * d * sq));
             return std::pair{f, df};
         };
-        const double t = refine_bracketed(fn, 0.0, 1.0, side < 0 ? -1 : 1, tp + side * half * x_model,
-                                          ::hairline::knobs::kExtremumTolerance);
+    };
+    auto start = [&](double side) { return BracketedNewton(0.0, 1.0, side < 0 ? -1 : 1, tp + side * half * x_model); };
+    const double tol = ::hairline::knobs::kExtremumTolerance;
+    // The two roots in one loop where both are wanted (the same answers as one at a time).
+    const auto [t_lo, t_hi] = need_hi ? refine_bracketed_pair(newton(-1.0), start(-1.0), tol, newton(1.0), start(1.0), tol)
+                                      : std::pair{refine_bracketed(newton(-1.0), 0.0, 1.0, -1, start(-1.0).x, tol), 0.0};
+    for (const double side : {-1.0, 1.0}) {
+        if (side > 0 && !need_hi) break;
+        const double t = side < 0 ? t_lo : t_hi;
         const double d = D(t);
         if (!(d > 0.0)) {
             // Landed where D rounds to <= 0: the piece is a sliver within rounding of a point.
