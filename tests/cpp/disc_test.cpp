@@ -841,6 +841,19 @@ TEST(DiscSweep, ADoubleRootOfTheSlopeSweepsFromWsCurvatureLimit) {
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.8007359302217938, 3.0392135623730954}, 1e-6));
 }
 
+// test_exact.py's REGRESSIONS in_plane_w_root_within_frame_rounding: P0 == P2 == P3 and P1 1e-6
+// above them, so every disc is horizontal; the ray passes through P0 in the plane z = 0, end disc
+// 0's own. It meets that disc in its chord [1.5, 2.5] (r = 0.5, the tests' reference), the widest
+// of the in-plane chords, which W's root at u = 0 places: the frame's W(0) is rounding there.
+TEST(DiscInPlane, ARootOfWWithinTheFramesRoundingGivesItsChord) {
+    const Segment s{{Vec3{0, 0, 0}, Vec3{0.0, 0.0, 1.0000000000000002e-06}, Vec3{0, 0, 0}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.5, 0.25}};
+    const Ray ray{{-1.872658355138089, -0.7022468831767834, 0.0}, {0.9363291775690445, 0.3511234415883917, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        SCOPED_TRACE(static_cast<int>(caps));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {1.5, 2.5}, 1e-6));
+    }
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the

@@ -1314,6 +1314,18 @@ REGRESSIONS = {
          [0.0, 0.0, 1e-05, 0.25],
          [0.0, 0.0, 0.0, 0.5]],
         [-1.6793786053180502, -1.14904851942814, 1.2919094247258044e-08, 0.0, 0.7071067811865475, 0.7071067811865475, 0.0, INF]),
+    # found by the near_fanned strategy (twelfth session's third run): P0 == P2 == P3, P1 1e-6
+    # above them (every disc horizontal, a cusp at u = 1/3), the ray through P0 in end disc 0's
+    # plane. z' = 0 throughout, and the in-plane rule's W(0) came out 5e-22 of the frame's rounding
+    # against a floor of 2.6e-26 (noise_W counts |x x'|, here 1e-22): no root of W at u = 0, and
+    # disc 0's chord [1.5, 2.5] was reported as the cusp disc's [1.509, 2.491]. The in-plane
+    # rule's floor counts the frame's rounding of x and y.
+    "in_plane_w_root_within_frame_rounding": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 1.0000000000000002e-06, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.25]],
+        [-1.872658355138089, -0.7022468831767834, 0.0, 0.0, 0.9363291775690445, 0.3511234415883917, 0.0, INF]),
 }
 
 
