@@ -428,7 +428,7 @@ struct BracketedNewton {
     BracketedNewton(double lo_, double hi_, int sign, double x0)
         : lo(lo_), hi(hi_), x((x0 > lo_ && x0 < hi_) ? x0 : 0.5 * (lo_ + hi_)),  // also rejects a NaN start
           last_step(hi_ - lo_), older_step(hi_ - lo_), sign_lo(sign) {}
-    void step(double fx, double dfx, double tol) {
+    HAIRLINE_ALWAYS_INLINE void step(double fx, double dfx, double tol) {
         if (fx == 0.0) {
             done = true;
             return;
@@ -477,15 +477,21 @@ double refine_bracketed(Fn&& fn, double lo, double hi, int sign_lo, double x0, d
 template <class FnA, class FnB>
 std::pair<double, double> refine_bracketed_pair(FnA&& fa, BracketedNewton a, double tol_a, FnB&& fb, BracketedNewton b,
                                                 double tol_b) {
-    for (int it = 0; it < knobs::kMaxRootIterations && !(a.done && b.done); ++it) {
-        if (!a.done) {
-            const auto [fx, dfx] = fa(a.x);
-            a.step(fx, dfx, tol_a);
-        }
-        if (!b.done) {
-            const auto [fx, dfx] = fb(b.x);
-            b.step(fx, dfx, tol_b);
-        }
+    int it = 0;
+    for (; it < knobs::kMaxRootIterations && !a.done && !b.done; ++it) {
+        const auto [fxa, dfxa] = fa(a.x);
+        const auto [fxb, dfxb] = fb(b.x);
+        a.step(fxa, dfxa, tol_a);
+        b.step(fxb, dfxb, tol_b);
+    }
+    // The one left, alone, within its own kMaxRootIterations.
+    for (int i = it; i < knobs::kMaxRootIterations && !a.done; ++i) {
+        const auto [fx, dfx] = fa(a.x);
+        a.step(fx, dfx, tol_a);
+    }
+    for (int i = it; i < knobs::kMaxRootIterations && !b.done; ++i) {
+        const auto [fx, dfx] = fb(b.x);
+        b.step(fx, dfx, tol_b);
     }
     return {a.x, b.x};
 }
