@@ -359,14 +359,24 @@ inline bool fanned_end(const Segment& seg, int end) {
 // Along the ray (x - P).X = (s - s_X) (e.X), with s_X where the ray crosses the plane through P
 // normal to X, so where (e.T)(e.a) > 0 the ray's part of the wedge is the chord's part between
 // s_T and s_a: its ends are returned, the s_T side a cap crossing (the end disc's face). Where
-// (e.T)(e.a) <= 0 (the ray's part in two pieces, or a plane parallel to the ray) nothing is
-// decided (decided = false) and the caller keeps its own candidate. d: D at the end, in the
-// frame (the end ball's chord is z +- sqrt d).
+// (e.T)(e.a) < 0 the discs' normal T + lambda a turns through one normal to the ray on the way
+// (e.(T + lambda a) = 0 at lambda = -(e.T) / (e.a) > 0): the ray's crossing runs from s_T away
+// from s_a, off to infinity, and back from the chord's other end to s_a, where the discs beyond
+// the fan take over. The ray's part is then the chord but for the stretch between s_a and s_T,
+// in two pieces: [lo, hi] the one that ends at s_a (it goes on into the segment's next discs, so
+// a caller merges it into the piece of N it starts), `other` the one from s_T (its own interval,
+// the s_T side the cap). (A fanned end 0 with T along the ray: the chord's 0.84 r between s_a and
+// s_T, in no disc, was covered by a re-solved stretch's piece.) Where a product is 0 (a plane
+// parallel to the ray) or NaN nothing is decided (decided = false) and the caller keeps its own
+// candidate. d: D at the end, in the frame (the end ball's chord is z +- sqrt d).
 inline int world_w_sign(const LocalSegment& l, double u);  // below
 struct FanWedge {
     bool decided = false, empty = true;
     double lo = 0.0, hi = 0.0;
     bool lo_is_cap = false, hi_is_cap = false;
+    bool has_other = false;  // the piece from s_T, where there are two
+    double other_lo = 0.0, other_hi = 0.0;
+    bool other_lo_is_cap = false, other_hi_is_cap = false;
 };
 inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     FanWedge w;
@@ -398,6 +408,27 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         if (!(lo <= hi)) return w;
         w.empty = false;
         w.lo = lo, w.hi = hi;
+        return w;
+    }
+    // The two pieces only where the fan turns to the plane normal to a within its sliver: a at
+    // least 1 / kFannedEndTangent times T (with P1 ~ P2 too, a as short as T, the discs turn on
+    // over the whole segment: a ray past P1 == P3 met none of the fan's second piece).
+    if (eT * ea < 0.0 && length(T) <= knobs::kFannedEndTangent * length(a)) {
+        const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
+        if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
+        w.decided = true;
+        // The piece that ends at s_a runs from the chord's end on s_a's side of s_T; the other
+        // from s_T to the chord's far end.
+        const bool a_below = sa < sT;
+        const double lo = a_below ? z - sq : std::max(sa, z - sq), hi = a_below ? std::min(sa, z + sq) : z + sq;
+        if (lo <= hi) w.empty = false, w.lo = lo, w.hi = hi;
+        const double olo = a_below ? std::max(sT, z - sq) : z - sq, ohi = a_below ? z + sq : std::min(sT, z + sq);
+        if (olo <= ohi) {
+            w.has_other = true;
+            w.other_lo = olo, w.other_hi = ohi;
+            w.other_lo_is_cap = a_below && olo == sT;
+            w.other_hi_is_cap = !a_below && ohi == sT;
+        }
         return w;
     }
     if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
@@ -1110,6 +1141,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         fe >= 0 && l.world != nullptr && detail::fanned_end(*l.world, fe)) {
                         const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(d, 0.0));
                         if (fw.decided) {
+                            if (fw.has_other)  // the fan's piece from the end disc's face, on its own
+                                out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
+                                                                   sr.u_of(t), fe, caps));
                             if (fw.empty) return;
                             const Interval w = detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(t), fe, caps);
                             if (w.lo.s < lo.s) lo = w.lo;
@@ -1358,9 +1392,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // otherwise the chord.
                 const detail::FanWedge fw =
                     point_end ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
-                if (fw.decided && !fw.empty) {
-                    out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
-                } else if (!fw.decided && !point_end) {
+                if (fw.decided) {
+                    if (!fw.empty) out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
+                    if (fw.has_other)
+                        out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
+                                                           sr.u_of(te), end, caps));
+                } else if (!point_end) {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
                 }
             } else

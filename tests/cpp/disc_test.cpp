@@ -854,6 +854,19 @@ TEST(DiscInPlane, ARootOfWWithinTheFramesRoundingGivesItsChord) {
     }
 }
 
+// test_exact.py's REGRESSIONS fanned_end_wedge_in_two_pieces: a fanned end 0 (P1 - P0 = 1e-11 along
+// the ray), P0 == P3 and P2 = (-1, 0, 0). The fan's normals T + lambda a turn through one normal to
+// the ray, so its discs hold the end ball's chord but for the stretch between the planes through
+// P0 normal to a and to T: two intervals (the tests' reference), the gap 0.84 r wide.
+TEST(DiscFannedEnd, AFanThatTurnsThroughTheRayLeavesAGapInTheChord) {
+    const Segment s{{Vec3{0, 0, 0}, Vec3{2.9999999999999997e-12, -5e-12, 8e-12}, Vec3{-1.0, 0.0, 0.0}, Vec3{0, 0, 0}}, {0.25, 0.25, 0.25, 0.25}};
+    const Ray ray{{-0.5371106495481697, 1.1006229607229285, -1.5606941559676062}, {0.3, -0.5, 0.8}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {1.7812782087025651, 1.7903688318272324, 2.0, 2.2187044413199266}, 1e-6));
+    // Open: the crossing at s_T is the end disc's face, not reported.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.7812782087025651, 1.7903688318272324, 2.2187044413199266}, 1e-6));
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the

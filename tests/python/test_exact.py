@@ -1326,6 +1326,17 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [-1.872658355138089, -0.7022468831767834, 0.0, 0.0, 0.9363291775690445, 0.3511234415883917, 0.0, INF]),
+    # found by the near_fanned strategy (twelfth session's fourth run): a fanned end 0 whose
+    # tangent (1e-11) points along the ray, P0 == P3, P2 one unit off. The fan's discs turn through
+    # a plane parallel to the ray: they hold the end ball's chord but for [s_a, s_T] (0.84 r), where
+    # a re-solved stretch's piece from u = 0 to a fold ran through it. fanned_end_wedge decides
+    # that case too, in two pieces.
+    "fanned_end_wedge_in_two_pieces": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [2.9999999999999997e-12, -5e-12, 8e-12, 0.25],
+         [-1.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [-0.5371106495481697, 1.1006229607229285, -1.5606941559676062, 0.0, 0.3, -0.5, 0.8, INF]),
 }
 
 
