@@ -1374,6 +1374,21 @@ KNOWN_FAILURES = {
          [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
          [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
         [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy in the twelfth session's fifth run (disc, both caps; not
+    # fixed): P0 == P2 == P3, P1 1e-6 from them, so every disc is normal to P1 (a cusp at u = 1/3);
+    # the ray through P0 is parallel to the discs but for a tilt of 4.4e-17 rad (d.P1 = -4.4e-23
+    # exactly). The discs next to each end sweep only the half chord on one side of P0: the exact
+    # solid is [1.5, 2.0]. world_slope counts that z' as unresolved (kWorldSlopeUlps: below 8 ulps
+    # of |d||p'|), the in-plane rule takes the ray for lying in disc 0's plane and reports its whole
+    # chord [1.5, 2.5]. At u = 0 and 1 the double-double z' is exact (p' there is 3 times a
+    # difference of control points), but the end sweep it would allow needs z' of one sign over the
+    # range, which the cusp's root at 1/3 breaks.
+    "near_point_segment_parallel_within_ulps": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
 }
 
 
