@@ -1040,15 +1040,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     if (p.zp.max_abs_coeff() <= std::max(p.noise_zp, knobs::kInPlaneSlope * across)) {
         // z' == 0 (or as good as, kInPlaneSlope): every normal plane contains the ray direction,
         // so the ray meets a disc only by lying in its plane, where W = 0.
-        // W's floor here also counts what x and y carry of the frame's rounding (l.rounding, a few
-        // of it each, and 6 times that in x', y'): noise_W scales with |x x'|, which is far below
-        // it where the ray passes within rounding of the centre curve, and W's root there is all
-        // that places the chord. (P0 == P2 == P3, P1 - P0 = 1e-6 z, the ray through P0 in end disc
-        // 0's plane: W(0) came out 5e-22 of rounding against a floor of 2.6e-26, and disc 0's
-        // chord, the solid's widest, was not found.)
+        // W's floor here also counts what x and y carry of the frame's rounding (kFrameRoundingUlps
+        // of l.rounding each, and 6 times that in x', y'): noise_W scales with |x x'|, which is
+        // far below it where the ray passes within rounding of the centre curve, and W's root
+        // there is all that places the chord. (P0 == P2 == P3, P1 - P0 = 1e-6 z, the ray through
+        // P0 in end disc 0's plane: W(0) came out 5e-22 of rounding against a floor of 2.6e-26,
+        // and disc 0's chord, the solid's widest, was not found.)
+        const double xy_rounding = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
         const double w_floor =
-            std::max(p.noise_W, 4.0 * l.rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff()) +
-                                    24.0 * l.rounding * (l.x.max_abs_coeff() + l.y.max_abs_coeff()));
+            std::max(p.noise_W, xy_rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff() +
+                                               6.0 * (l.x.max_abs_coeff() + l.y.max_abs_coeff())));
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
         for (const RootSpan& r : wr) {

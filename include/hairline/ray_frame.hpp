@@ -46,6 +46,11 @@ inline constexpr double kMonotoneBandMargin = 0.125;
 // left, so only the range's width depends on it): Newton's last step of 1e-4 leaves an error of
 // its square, and one step fewer than at kRootTolerance is 1-2% of a solve.
 inline constexpr double kMonotoneCrossingTolerance = 1e-4;
+// What each of the frame's x and y carries of absolute rounding, in units of LocalSegment::rounding
+// (a 3-term dot product of rounded offsets, e1 itself a few ulps off: kWitnessRadiusUlps counts a
+// few of them too): the solvers' noise floors add it where x and y are small enough for it to
+// matter (a ray within rounding of the centre curve).
+inline constexpr double kFrameRoundingUlps = 4.0;
 // Newton steps of closest_approach_guess: two bring a gently curved segment's guess to within
 // a fraction of r/L of the closest approach, which is what a witness needs; more cost more than
 // the full solve they might save.

@@ -70,6 +70,12 @@ inline Polys make_polys(const LocalSegment& l) {
     const Bernstein<6> rr = square(l.r), xx = square(l.x), yy = square(l.y);
     p.D = rr - (xx + yy);
     p.noise_D = ::hairline::knobs::kNoiseUlps * DBL_EPSILON * (rr.max_abs_coeff() + xx.max_abs_coeff() + yy.max_abs_coeff());
+    // ... and what x^2 + y^2 carry of the frame's absolute rounding of x and y (a few l.rounding
+    // each, ::hairline::knobs::kFrameRoundingUlps): far below the relative floor where the hair
+    // passes the ray at a fraction of its radius, but not where x and y are themselves that small
+    // (a ray 2e-16 from a zero-radius tip along its tangent: the frame's x of 4e-15 is rounding,
+    // and D rose above its relative floor in balls of radius 6e-16 that miss the line by 4e-15).
+    p.noise_D = std::max(p.noise_D, 2.0 * ::hairline::knobs::kFrameRoundingUlps * l.rounding * (l.x.max_abs_coeff() + l.y.max_abs_coeff()));
     return p;
 }
 

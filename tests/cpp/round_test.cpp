@@ -224,3 +224,19 @@ TEST(RoundThinRange, ARayThroughTheCentreOfASubRoundingBallIsAHit) {
     EXPECT_NEAR(h->u, 1e-5, 1e-9);
     EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
 }
+
+// test_exact.py's REGRESSIONS round_tip_along_tangent_within_rounding: the ray passes 2e-16 from a
+// zero-radius tip P0 (R0 = R1 = 0), running along the tangent P1 - P0 there. The balls next to
+// the tip (r ~ 0.23 u^2) miss the line by ~1.6 u^2 (D ~ -2.5 u^4 in 50 digits), but the frame's x
+// there, 4e-15, is its rounding: D rose above a floor relative to x^2 for u in [4.7e-8, 5.4e-8]
+// and a sliver was reported. Only the solid's interval [0.7527, 0.8706] (the tests' reference).
+TEST(RoundNoiseFloor, ARayAlongATipsTangentWithinRoundingMeetsNoBallThere) {
+    const Segment s{{Vec3{0.0, -0.4716777429111517, 0.7196241785243367}, Vec3{0, 0, 0}, Vec3{0.0, 0.0, -0.9776781296226642},
+                     Vec3{0.0, 0.21041503043284648, 0.0}},
+                    {0.0, 0.0, 0.07642822350389082, 0.263610398379243}};
+    const Ray ray{{0.0, 2.3418479575223805, -3.572885169988577}, {0.0, -2.740943715692615, 4.181773253944451}};
+    const Crossings all = round::all_crossings(s, ray);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NEAR(all[0].t, 0.7526664150048602, 1e-9);
+    EXPECT_NEAR(all[1].t, 0.8705788285232581, 1e-9);
+}

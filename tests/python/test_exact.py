@@ -1337,6 +1337,17 @@ REGRESSIONS = {
          [-1.0, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [-0.5371106495481697, 1.1006229607229285, -1.5606941559676062, 0.0, 0.3, -0.5, 0.8, INF]),
+    # found by the tapered strategy (twelfth session, general run): the ray passes 2e-16 from a
+    # zero-radius tip (R0 = R1 = 0) along its tangent. The frame's x there (4e-15) is rounding, and
+    # the round solver's D floor, relative to x^2, let a sliver of balls (u ~ 5e-8, r ~ 6e-16)
+    # through: an invented interval 3.7e-9 long. The floors now count the frame's absolute
+    # rounding of x and y (kFrameRoundingUlps).
+    "round_tip_along_tangent_within_rounding": (
+        [[0.0, -0.4716777429111517, 0.7196241785243367, 0.0],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.0, -0.9776781296226642, 0.07642822350389082],
+         [0.0, 0.21041503043284648, 0.0, 0.263610398379243]],
+        [0.0, 2.3418479575223805, -3.572885169988577, 0.0, 0.0, -2.740943715692615, 4.181773253944451, INF]),
 }
 
 
