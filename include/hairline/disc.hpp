@@ -44,6 +44,11 @@ inline constexpr double kChordSweepGap = 1e-6;
 // An end tangent (P1 - P0 or P3 - P2) shorter than this fraction of the segment's other spans is
 // taken for a fanned end, whose disc's own plane (oriented by a few ulps) decides nothing.
 inline constexpr double kFannedEndTangent = 1e-9;
+// A fanned end's discs turn from the end disc's plane to within 1e-3 rad of the plane normal to
+// a = P2 - P1 within this many |T| / |a| of u (the tangent there is ~ T + 2 u a): the fan's sliver,
+// where its wedge (fanned_end_wedge) stands for the discs. Their centres move by ~|a| u^2 there,
+// 1e6 |T|^2 / |a| <= 1e-12 of the segment: far inside the 1e-4 r tolerance.
+inline constexpr double kFanSliver = 1e3;
 // A near-cusp: where |p'(u0)| <= this times |p''(u0)| (in u), the curve turns back within a sliver
 // of u: p' ~ p'(u0) + p''(u0) (u - u0) reverses over |u - u0| ~ this, so over w = sqrt(this)
 // (2^-18) either side the discs turn through a half-turn but for 2 * 2^-18 rad, while their
@@ -378,6 +383,12 @@ struct FanWedge {
     double other_lo = 0.0, other_hi = 0.0;
     bool other_lo_is_cap = false, other_hi_is_cap = false;
 };
+// How far in u from fanned end `end` its fan reaches (kFanSliver |T| / |a|): beyond it the discs'
+// normals are within 1e-3 rad of a's (see fanned_end_wedge).
+inline double fan_sliver(const Segment& seg, int end) {
+    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+    return knobs::kFanSliver * length(T) / length(seg.p[2] - seg.p[1]);
+}
 inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     FanWedge w;
     if (l.world == nullptr || l.ray == nullptr || !(d >= 0.0)) return w;
@@ -1126,9 +1137,26 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
+                // A piece that reaches a fanned end whose wedge decides: the wedge stands for the
+                // fan's discs (fan_reach: within kFanSliver |T| / |a| of the end), so the piece's
+                // other candidates there add nothing (N's noise joins the fan's pieces across the
+                // root of z' where its normals turn through one normal to the ray: a chord end
+                // from past that root covered the gap between s_a and s_T).
+                double fan_lo = -1.0, fan_hi = 2.0;  // candidates at u in (0, fan_lo) or (fan_hi, 1) are the fan's
+                if (l.world != nullptr && l.ray != nullptr) {
+                    for (int e = 0; e < 2; ++e) {
+                        const bool reaches = e == 0 ? (k.lo == 0.0 && sr.a == 0.0) : (k.hi == 1.0 && sr.b == 1.0);
+                        if (!reaches || !detail::fanned_end(*l.world, e)) continue;
+                        if (!detail::fanned_end_wedge(l, e, std::max(p.D(e == 0 ? 0.0 : 1.0), 0.0)).decided) continue;
+                        const double reach = detail::fan_sliver(*l.world, e);
+                        if (e == 0) fan_lo = reach;
+                        else fan_hi = 1.0 - reach;
+                    }
+                }
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
+                    if (const double u = sr.u_of(t); (u > 0.0 && u < fan_lo) || (u < 1.0 && u > fan_hi)) return;
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
                     // near 0 only because z' and W both are (the ray near a normal plane that
@@ -1367,6 +1395,22 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 t0 = (u0 - sr.a) / (sr.b - sr.a);
                 if (!(t0 > 0.0 && t0 < 1.0)) continue;
                 off_fanned_end = detail::fanned_end(*l.world, end);
+                // Off a fanned end the root is where the fan's normals turn through one normal to
+                // the ray: its discs are the fan's, whose part the wedge gives where it decides
+                // (two pieces, the gap between s_a and s_T in no disc), not a chord at the root.
+                // (Tangent 1e-9 at end 0, the root at u = 1.9e-10: the chord covered a gap of
+                // 3.4e-3 r.)
+                if (off_fanned_end && l.world->r[end == 0 ? 0 : 3] != 0.0) {
+                    const double te = end == 0 ? 0.0 : 1.0;
+                    const detail::FanWedge fw = detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
+                    if (fw.decided) {
+                        if (!fw.empty) out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
+                        if (fw.has_other)
+                            out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
+                                                               sr.u_of(te), end, caps));
+                        continue;
+                    }
+                }
                 end = -1;
                 moved_off_end = true;
             }

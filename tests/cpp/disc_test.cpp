@@ -867,6 +867,32 @@ TEST(DiscFannedEnd, AFanThatTurnsThroughTheRayLeavesAGapInTheChord) {
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.7812782087025651, 1.7903688318272324, 2.2187044413199266}, 1e-6));
 }
 
+// test_exact.py's REGRESSIONS fanned_end_gap_covered_by_stretch_piece, whole: the root of z' next to
+// the fanned end (u = 4e-18, moved off the end by the world's z') is where the fan's normals turn
+// through one normal to the ray; the wedge gives the fan's part there, not a chord, and the gap
+// [2.7682, 3.0000] stays open (the tests' reference).
+TEST(DiscFannedEnd, ARootOfTheSlopeOffAFannedEndTakesTheWedgeNotAChord) {
+    const Segment s{{Vec3{0.7046053852800771, 0.0, 0.31235073095695287}, Vec3{0.7046053852767036, 0.0, 0.31235073095802646},
+                     Vec3{0.0, 0.9742833980751651, -0.8394613049094719}, Vec3{0.0, 0.8, 0.8306280805696518}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{1.2212600797239204, -2.469265209274784, 1.935864590760729}, {-0.17221797328949356, 0.8230884030915948, -0.5411713687661125}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {2.5000000000006604, 2.7681579288065574, 3.000000169313632, 4.15902570609496}, 1e-6));
+}
+
+// test_exact.py's REGRESSIONS fanned_end_sliver_candidates_are_the_wedges: a fanned end 0 (tangent
+// 1e-9 along -x), whose fan turns through one normal to the ray at u = 1.9e-10. N's noise joins
+// the piece from u = 0 across that root, and its chord end from past the root had covered the
+// wedge's gap between the planes x = 0 (s_T, t = 1.99833) and z = -1 (s_a, t = 2.0): candidates in
+// the fan's sliver are the wedge's. Crossings as the tests' reference gives them (the second
+// entry, 2.0000000135, to the wedge's s_a, within 2e-8).
+TEST(DiscFannedEnd, CandidatesInTheFansSliverAreTheWedges) {
+    const Segment s{{Vec3{0.0, 0.0, -1.0}, Vec3{-1e-09, 0.0, -1.0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{-0.5995, 1.0, -2.6}, {0.3, -0.5, 0.8}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {1.4947708958453152, 1.9983333333333335, 2.000000013520121, 2.85705143375543}, 2e-8));
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the
@@ -883,13 +909,13 @@ TEST(DiscFannedEnd, ARayParallelToTheEndDiscMeetsTheWedgesHalfOfTheChord) {
     }
 }
 
-// test_exact.py's KNOWN_FAILURES fanned_end_gap_covered_by_stretch_piece, the part that is fixed:
-// next to a fanned end 0 (tangent 3.5e-12) the noise cluster [0, 2.8e-8] is solved again on its
-// own stretch, where z' has a root at u = 4e-18. The stretch's piece begins at u = 0 with the end
-// disc's crossing, across that root from the rest of the piece: it had run from there (s -0.7433
-// of the range's frame) to the stretch's end (s -0.5115), exactly the solid's gap [2.7682, 3.0000]
-// (the tests' reference). Now no part of the stretch's answer lies inside the gap. (The range's own
-// chord at that root still covers it: the case is open.)
+// test_exact.py's REGRESSIONS fanned_end_gap_covered_by_stretch_piece, its first part: next to a
+// fanned end 0 (tangent 3.5e-12) the noise cluster [0, 2.8e-8] is solved again on its own stretch,
+// where z' has a root at u = 4e-18. The stretch's piece begins at u = 0 with the end disc's
+// crossing, across that root from the rest of the piece: it had run from there (s -0.7433 of the
+// range's frame) to the stretch's end (s -0.5115), exactly the solid's gap [2.7682, 3.0000] (the
+// tests' reference). Now no part of the stretch's answer lies inside the gap. (Its second part,
+// the range's own chord at that root, is the next test's.)
 TEST(DiscStretchSweep, AStretchsPieceAcrossARootOfTheSlopeLeavesTheGap) {
     const Segment s{{Vec3{0.7046053852800771, 0.0, 0.31235073095695287}, Vec3{0.7046053852767036, 0.0, 0.31235073095802646},
                      Vec3{0.0, 0.9742833980751651, -0.8394613049094719}, Vec3{0.0, 0.8, 0.8306280805696518}},

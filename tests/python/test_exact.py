@@ -1348,6 +1348,28 @@ REGRESSIONS = {
          [0.0, 0.0, -0.9776781296226642, 0.07642822350389082],
          [0.0, 0.21041503043284648, 0.0, 0.263610398379243]],
         [0.0, 2.3418479575223805, -3.572885169988577, 0.0, 0.0, -2.740943715692615, 4.181773253944451, INF]),
+    # found by the near_fanned strategy in the eleventh session's eighth run (KNOWN_FAILURES until
+    # the twelfth): a fanned end 0 (tangent 3.5e-12), the exact solid has a gap [2.7682, 3.0000]
+    # that a re-solved stretch's piece (fixed in the eleventh session) and the range's own chord at
+    # the root of z' next to the end (u = 4e-18) covered. Fixed with the fan's sliver: the wedge
+    # stands for the discs there, and the z'-root rule off a fanned end takes the wedge, not a chord.
+    "fanned_end_gap_covered_by_stretch_piece": (
+        [[0.7046053852800771, 0.0, 0.31235073095695287, 0.5],
+         [0.7046053852767036, 0.0, 0.31235073095802646, 0.5],
+         [0.0, 0.9742833980751651, -0.8394613049094719, 0.5],
+         [0.0, 0.8, 0.8306280805696518, 0.5]],
+        [1.2212600797239204, -2.469265209274784, 1.935864590760729, 0.0, -0.17221797328949356, 0.8230884030915948, -0.5411713687661125, INF]),
+    # found by the near_fanned strategy (twelfth session's sixth run): a fanned end 0 (tangent
+    # 1e-9 along x), the ray's direction turning the fan through one normal to it at u = 1.9e-10.
+    # The wedge decided the fan's two pieces, but N's noise joined the piece from u = 0 across that
+    # root of z', and its chord end from past the root covered the gap [1.99833, 2.0] (3.4e-3 r).
+    # Candidates within the fan's sliver (kFanSliver |T| / |a|) are the wedge's.
+    "fanned_end_sliver_candidates_are_the_wedges": (
+        [[0.0, 0.0, -1.0, 0.5],
+         [-1e-09, 0.0, -1.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [-0.5995, 1.0, -2.6, 0.0, 0.3, -0.5, 0.8, INF]),
 }
 
 
@@ -1355,21 +1377,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the near_fanned strategy in the eleventh session's eighth run (disc, both caps; it
-    # fails on the tenth session's code too, not fixed yet): a fanned end 0 (tangent 3.5e-12), the
-    # exact solid has a gap [2.7682, 3.0000]. The z'-root rule's chord at u = 4e-18 (moved off the
-    # fanned end, where the half-chord criterion is kept) and the re-solved stretch [0, 2.8e-8]
-    # (its piece from the end disc's crossing at u = 0, s -0.7433, to the stretch's end, s -0.5115:
-    # exactly the gap) both cover it. The stretch's piece is fixed (a cap end across a root of z'
-    # in its cluster is not joined to the piece; C++ test DiscStretchSweep.AStretchsPiece...); the
-    # range's chord at the root is open: skipping roots of z' inside a re-solved stretch (tried)
-    # loses the stationary-point cases (P0 == P2, P1 == P3) whose chord the range makes.
-    "fanned_end_gap_covered_by_stretch_piece": (
-        [[0.7046053852800771, 0.0, 0.31235073095695287, 0.5],
-         [0.7046053852767036, 0.0, 0.31235073095802646, 0.5],
-         [0.0, 0.9742833980751651, -0.8394613049094719, 0.5],
-         [0.0, 0.8, 0.8306280805696518, 0.5]],
-        [1.2212600797239204, -2.469265209274784, 1.935864590760729, 0.0, -0.17221797328949356, 0.8230884030915948, -0.5411713687661125, INF]),
     # found by the near_fanned strategy in the eleventh session's ninth run (disc, both caps; it
     # fails on the tenth session's code too, not fixed yet): a fanned end 0 (tangent 4.3e-11), a
     # root of z' at u = 1.3e-10 inside the range, the ray 2.8e-11 off that disc's plane. The exact
