@@ -384,10 +384,12 @@ struct FanWedge {
     bool other_lo_is_cap = false, other_hi_is_cap = false;
 };
 // How far in u from fanned end `end` its fan reaches (kFanSliver |T| / |a|): beyond it the discs'
-// normals are within 1e-3 rad of a's (see fanned_end_wedge).
+// normals are within 1e-3 rad of a's (see fanned_end_wedge). 0 where a is not at least
+// 1 / kFannedEndTangent times T: the discs then turn on over far more of the segment, and no
+// sliver is the wedge's.
 inline double fan_sliver(const Segment& seg, int end) {
-    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
-    return knobs::kFanSliver * length(T) / length(seg.p[2] - seg.p[1]);
+    const double t = length(end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2]), a = length(seg.p[2] - seg.p[1]);
+    return t <= knobs::kFannedEndTangent * a ? knobs::kFanSliver * t / a : 0.0;
 }
 inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     FanWedge w;
@@ -534,8 +536,9 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // s - z = c + W0 / (z'' side e), c = W' / z'': as e runs up to L the ray points fill
 // z + c + (W0 / (z'' side L), +-inf) on the side of W0 z'' side, of which the chord's part lies
 // in the solid. Taken where N cannot see it (|W0| within kChordPlaneOffset of the plane, as for
-// the chord, or below kSweepNoiseReach sqrt(noise_N)) and the first-order model holds (L at most kSweepModelWidth in u; beyond it the
-// pieces of N are resolved). Rays within 1e-7 r of an end disc's plane meet half its chord so.
+// the chord, or below kSweepNoiseReach sqrt(noise_N)) and the first-order model holds (L at most
+// kSweepModelWidth in u; beyond it the pieces of N are resolved). Rays within 1e-7 r of an end
+// disc's plane meet half its chord so.
 // Also taken, whatever W0, where the sweep runs into the segment's end disc within
 // kSweepModelWidth: there the model's one finite end is that disc's crossing, computed from the
 // world segment, the other the limit e -> 0 where the model is exact, and N next to a root of z'
@@ -659,6 +662,14 @@ inline Interval end_interval(double lo, double hi, bool lo_is_cap, bool hi_is_ca
     b0.reportable = !lo_is_cap || has_cap(caps, end);
     b1.reportable = !hi_is_cap || has_cap(caps, end);
     return {b0, b1};
+}
+
+// A decided wedge's intervals at end `end` (at its u): the piece [lo, hi] unless `other_only` (a
+// caller that merges it into its own piece), and the piece from s_T where there are two.
+template <int Cap>
+void push_wedge(const FanWedge& fw, double u, int end, Caps caps, IntervalList<Cap>& out, bool other_only = false) {
+    if (!other_only && !fw.empty) out.push_back(end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, u, end, caps));
+    if (fw.has_other) out.push_back(end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap, u, end, caps));
 }
 
 // The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
@@ -1138,8 +1149,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
                 // A piece that reaches a fanned end whose wedge decides: the wedge stands for the
-                // fan's discs (fan_reach: within kFanSliver |T| / |a| of the end), so the piece's
-                // other candidates there add nothing (N's noise joins the fan's pieces across the
+                // fan's discs (its sliver, fan_sliver, from the end), so the piece's other
+                // candidates there add nothing (N's noise joins the fan's pieces across the
                 // root of z' where its normals turn through one normal to the ray: a chord end
                 // from past that root covered the gap between s_a and s_T).
                 double fan_lo = -1.0, fan_hi = 2.0;  // candidates at u in (0, fan_lo) or (fan_hi, 1) are the fan's
@@ -1170,9 +1181,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         fe >= 0 && l.world != nullptr && detail::fanned_end(*l.world, fe)) {
                         const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(d, 0.0));
                         if (fw.decided) {
-                            if (fw.has_other)  // the fan's piece from the end disc's face, on its own
-                                out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
-                                                                   sr.u_of(t), fe, caps));
+                            // The fan's piece from the end disc's face on its own; the other is this piece's.
+                            detail::push_wedge(fw, sr.u_of(t), fe, caps, out, true);
                             if (fw.empty) return;
                             const Interval w = detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(t), fe, caps);
                             if (w.lo.s < lo.s) lo = w.lo;
@@ -1404,10 +1414,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const double te = end == 0 ? 0.0 : 1.0;
                     const detail::FanWedge fw = detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
                     if (fw.decided) {
-                        if (!fw.empty) out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
-                        if (fw.has_other)
-                            out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
-                                                               sr.u_of(te), end, caps));
+                        detail::push_wedge(fw, sr.u_of(te), end, caps, out);
                         continue;
                     }
                 }
@@ -1438,10 +1445,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const detail::FanWedge fw =
                     point_end ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
                 if (fw.decided) {
-                    if (!fw.empty) out.push_back(detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(te), end, caps));
-                    if (fw.has_other)
-                        out.push_back(detail::end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap,
-                                                           sr.u_of(te), end, caps));
+                    detail::push_wedge(fw, sr.u_of(te), end, caps, out);
                 } else if (!point_end) {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
                 }
