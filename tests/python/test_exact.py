@@ -1407,6 +1407,19 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the near_fanned strategy in the twelfth session's seventh run (disc, closed caps;
+    # fails on the session's starting code too): P0 == P2, so end 0's fan turns from T = P1 - P0
+    # (4.9e-10) towards b = P3 - P2 (not a = P2 - P1 = -T, which fanned_end_wedge assumes), and the
+    # ray along z through P0 lies in the plane through P0 normal to b, the fan's limit. The exact
+    # solid is the half chord [2.0, 2.5]; the library reports [2.0, 2.0000116]. Which half the
+    # discs beyond the fan hold is decided there by terms past the first order (a relative of
+    # CI's fixed example with P0 == P2 and the ray along z through P0, which passes).
+    "fanned_end_ray_in_the_fans_limit_plane": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [1.5e-10, -2.5e-10, 4.0000000000000007e-10, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.5, 0.0, 0.5]],
+        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
