@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -251,6 +254,36 @@ TEST(RefineBracketed, TinyStepOutOfTheBracketIsNotConvergence) {
     const double r = refine_bracketed(f, 0.0, 1.0, 1, 6e-14, 1e-6);
     EXPECT_GE(r, 0.0);
     EXPECT_NEAR(r, 0.7, 1e-6);
+}
+
+// refine_bracketed_pair steps two roots in one loop; each must come out bit for bit as from its own
+// refine_bracketed call (the solvers' answers may not depend on which they use), whichever of the
+// two converges first, through bisection (a zero derivative), an exact zero, a NaN start and the
+// iteration cap (a derivative of the wrong sign sends every Newton step out of the bracket, and a
+// negative tolerance never stops the bisection).
+TEST(RefineBracketed, PairsGiveTheSameAnswersAsSingleCalls) {
+    auto cosx = [](double x) { return std::pair{std::cos(x) - x, -std::sin(x) - 1.0}; };
+    auto cube = [](double x) { return std::pair{x * x * x - 0.001, 0.0 * x}; };
+    auto lin = [](double x) { return std::pair{x - 0.25, 1.0}; };
+    auto wrong = [](double x) { return std::pair{x - 0.3, -1e-300}; };
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    struct Case {
+        std::function<std::pair<double, double>(double)> f;
+        int sign;
+        double x0, tol;
+    };
+    const Case cases[] = {{cosx, 1, 0.5, 1e-15}, {cube, -1, 0.5, 1e-13}, {lin, -1, 0.25, 1e-12},
+                          {lin, -1, nan, 1e-12}, {wrong, -1, 0.9, -1.0}, {cosx, 1, 0.99, 1e-4}};
+    for (const Case& a : cases)
+        for (const Case& b : cases) {
+            const double ra = refine_bracketed(a.f, 0.0, 1.0, a.sign, a.x0, a.tol);
+            const double rb = refine_bracketed(b.f, 0.0, 1.0, b.sign, b.x0, b.tol);
+            const auto [pa, pb] =
+                refine_bracketed_pair(a.f, BracketedNewton(0.0, 1.0, a.sign, a.x0), a.tol, b.f, BracketedNewton(0.0, 1.0, b.sign, b.x0), b.tol);
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(pa), std::bit_cast<std::uint64_t>(ra));
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(pb), std::bit_cast<std::uint64_t>(rb));
+        }
+    EXPECT_NEAR(refine_bracketed(wrong, 0.0, 1.0, -1, 0.9, -1.0), 0.3, 1e-12);  // bisection to the cap
 }
 
 // SmallVec keeps every element past its inline room (a dropped interval would be a missed hit),
