@@ -426,9 +426,19 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     // The two pieces only where the fan turns to the plane normal to a within its sliver: a at
     // least 1 / kFannedEndTangent times T (with P1 ~ P2 too, a as short as T, the discs turn on
     // over the whole segment: a ray past P1 == P3 met none of the fan's second piece).
+    // And only where s_a and s_T lie clearly apart: the pieces are the first-order picture about
+    // P, which the fan's discs, their centres moving by up to ~3 kFanSliver^2 |T|^2 / |a| within
+    // the sliver, can depart from by that much, and which says nothing where the ray passes
+    // through P itself (s_a = s_T; a ray along z through P3 with the fan's normals turning through
+    // z's plane: its half chord, decided by the next order, came out whole). The rounding of the
+    // two plane offsets counts too.
     if (eT * ea < 0.0 && length(T) <= knobs::kFannedEndTangent * length(a)) {
         const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
         if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
+        const double lt = length(T), la = length(a);
+        const double drift = 3.0 * knobs::kFanSliver * knobs::kFanSliver * lt * lt / la;
+        const double rounding = 64.0 * DBL_EPSILON * (std::fabs(z) + length(q) * (lt / std::fabs(eT) + la / std::fabs(ea)));
+        if (!(std::fabs(sT - sa) > 1024.0 * (drift + rounding))) return w;  // negated: NaN decides nothing
         w.decided = true;
         // The piece that ends at s_a runs from the chord's end on s_a's side of s_T; the other
         // from s_T to the chord's far end.

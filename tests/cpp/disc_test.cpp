@@ -893,6 +893,16 @@ TEST(DiscFannedEnd, CandidatesInTheFansSliverAreTheWedges) {
                                {1.4947708958453152, 1.9983333333333335, 2.000000013520121, 2.85705143375543}, 2e-8));
 }
 
+// test_exact.py's REGRESSIONS fanned_end_wedge_ray_through_the_end_point: a fanned end 1 (tangent
+// 1e-9), the ray along z through P3, so the planes through P3 normal to T and to a both hold the
+// ray's point at P3 (s_a = s_T) and the first-order wedge says nothing: the discs hold the half
+// chord [2.0, 2.5] (the tests' reference), not the whole chord from 1.5.
+TEST(DiscFannedEnd, ARayThroughTheFannedEndPointIsNotSplitIntoTwoPieces) {
+    const Segment s{{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{3e-10, 0.9999999995, 8.000000000000001e-10}, Vec3{0.0, 1.0, 0.0}}, {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{0.0, 1.0, -2.0}, {0.0, 0.0, 1.0}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.0, 2.500000000000729}, 1e-6));
+}
+
 // test_exact.py's REGRESSIONS fanned_end_parallel_ray_wedge_half: a fanned end (P3 - P2 = 3.7e-12
 // along z), the ray along -x exactly parallel to end disc 1, 2.7e-9 above its plane, passing over
 // P3. The discs of the fan turn from that plane to the one normal to P2 - P1 and hold only the

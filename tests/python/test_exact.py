@@ -1370,6 +1370,17 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [-0.5995, 1.0, -2.6, 0.0, 0.3, -0.5, 0.8, INF]),
+    # found by the near_fanned strategy (twelfth session's eighth run; the session's two-piece
+    # wedge had broken it): P0 == P1, a fanned end 1 (tangent 1e-9), the ray along z through P3,
+    # the fan's normals turning through z's plane. s_a = s_T (both planes hold the ray's point at
+    # P3): the two pieces made the whole chord [1.5, 2.5], where the discs hold only its half
+    # [2.0, 2.5]. The two pieces are decided only where s_a and s_T lie clearly apart.
+    "fanned_end_wedge_ray_through_the_end_point": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [3e-10, 0.9999999995, 8.000000000000001e-10, 0.5],
+         [0.0, 1.0, 0.0, 0.5]],
+        [0.0, 1.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
