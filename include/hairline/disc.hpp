@@ -1155,6 +1155,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const double noise_S = fp.noise;
             // What the range's z' coefficients, 3 (c_i+1 - c_i) of z's, carry of z's rounding.
             const double zp_rounding = 8.0 * 3.0 * DBL_EPSILON * l.z.max_abs_coeff();
+            // The wedges of the fanned segment ends this range reaches, once for all its pieces
+            // (their end candidates and the sliver rule below ask them).
+            bool fan_at[2] = {false, false};
+            detail::FanWedge fan_wedge[2];
+            if (l.world != nullptr && l.ray != nullptr)
+                for (int e = 0; e < 2; ++e)
+                    if ((e == 0 ? sr.a == 0.0 : sr.b == 1.0) && detail::fanned_end(*l.world, e)) {
+                        fan_at[e] = true;
+                        fan_wedge[e] = detail::fanned_end_wedge(l, e, std::max(p.D(e == 0 ? 0.0 : 1.0), 0.0));
+                    }
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
@@ -1164,16 +1174,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // root of z' where its normals turn through one normal to the ray: a chord end
                 // from past that root covered the gap between s_a and s_T).
                 double fan_lo = -1.0, fan_hi = 2.0;  // candidates at u in (0, fan_lo) or (fan_hi, 1) are the fan's
-                if (l.world != nullptr && l.ray != nullptr) {
-                    for (int e = 0; e < 2; ++e) {
-                        const bool reaches = e == 0 ? (k.lo == 0.0 && sr.a == 0.0) : (k.hi == 1.0 && sr.b == 1.0);
-                        if (!reaches || !detail::fanned_end(*l.world, e)) continue;
-                        if (!detail::fanned_end_wedge(l, e, std::max(p.D(e == 0 ? 0.0 : 1.0), 0.0)).decided) continue;
-                        const double reach = detail::fan_sliver(*l.world, e);
-                        if (e == 0) fan_lo = reach;
-                        else fan_hi = 1.0 - reach;
-                    }
-                }
+                if (fan_at[0] && fan_wedge[0].decided && k.lo == 0.0) fan_lo = detail::fan_sliver(*l.world, 0);
+                if (fan_at[1] && fan_wedge[1].decided && k.hi == 1.0) fan_hi = 1.0 - detail::fan_sliver(*l.world, 1);
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
@@ -1187,9 +1189,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // At a fanned end of the segment the discs within a sliver of u sweep a
                     // wedge of the end ball, which the frame's W / z' there (its z' rounding)
                     // cannot see: the wedge's part of the ray stands for the end's candidate.
-                    if (const int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
-                        fe >= 0 && l.world != nullptr && detail::fanned_end(*l.world, fe)) {
-                        const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(d, 0.0));
+                    if (const int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1; fe >= 0 && fan_at[fe]) {
+                        const detail::FanWedge& fw = fan_wedge[fe];  // D there is d
                         if (fw.decided) {
                             // The fan's piece from the end disc's face on its own; the other is this piece's.
                             detail::push_wedge(fw, sr.u_of(t), fe, caps, out, true);
