@@ -579,6 +579,14 @@ HAIRLINE_ALWAYS_INLINE unsigned child_hits(const BvhNode& nd, const SlabLanes<fl
 #endif
 }
 
+// Whether Bvh::traverse_packet tests several rays per SIMD register (AVX2 with FMA), or walks them
+// one by one.
+#if defined(__AVX2__) && defined(__FMA__)
+inline constexpr bool kHasPackets = true;
+#else
+inline constexpr bool kHasPackets = false;
+#endif
+
 // A node's slab tests for one ray, in precision T, with what can be set up once per ray.
 // set_tmax is called whenever tmax may have changed (at the start and after each leaf).
 template <class T>
@@ -711,6 +719,37 @@ public:
         if (!nodes_.empty()) walk(double_lanes(rb), tmin, tmax, visit);
     }
 
+    // Whether traverse_packet can take this ray (it tests in float only).
+    bool packet_ready(const RayBox& rb) const { return kHasPackets && float_ok_ && rb.fits_float; }
+
+    // As traverse_slots for up to kPacket rays at once (lane j: ray j, where bit j of `lanes` is
+    // set; each packet_ready): every node is fetched and its children's boxes are tested once for
+    // all the rays in it (one SIMD register of lanes per child), and a subtree is entered by the
+    // lanes whose rays meet its box, nearest (by the least entry among them) first. visit(j, slot)
+    // returns false to stop ray j; it may lower *tmax[j], which culls what is left behind it for
+    // that ray. Each ray is visited on the slots of every leaf its own slab tests pass, as the
+    // single-ray walk's (the same tests, lane by lane), in an order that may differ from its own.
+    // Without AVX2 (kHasPackets false) every ray takes the single-ray walk.
+    static constexpr int kPacket = 8;
+    template <class Visit>
+    void traverse_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,
+                         Visit&& visit) const {
+        if (nodes_.empty() || lanes == 0) return;
+        unsigned ready = 0;
+        for (int j = 0; j < kPacket; ++j)
+            if (((lanes >> j) & 1u) && packet_ready(*rb[j])) ready |= 1u << j;
+        // The rest (and every ray without AVX2) one by one, as traverse_slots.
+        for (int j = 0; j < kPacket; ++j) {
+            if (!((lanes & ~ready) >> j & 1u)) continue;
+            auto one = [&](std::uint32_t k) { return visit(j, k); };
+            if (float_ok_ && rb[j]->fits_float) walk(float_lanes(*rb[j]), tmin[j], *tmax[j], one);
+            else walk(double_lanes(*rb[j]), tmin[j], *tmax[j], one);
+        }
+#if defined(__AVX2__) && defined(__FMA__)
+        if (ready != 0) walk_packet(rb, ready, tmin, tmax, visit);
+#endif
+    }
+
 private:
     // Deepest wide tree (each wide level takes at least one binary level), and so the stack: each
     // node on the current path has at most kWidth - 1 children pending.
@@ -802,6 +841,127 @@ private:
             ref = stack[top].ref, count = stack[top].count;
         }
     }
+
+#if defined(__AVX2__) && defined(__FMA__)
+    // traverse_packet's walk of the rays in `lanes` (all packet_ready). Per child, lane j holds
+    // ray j's float slab test exactly as child_hits8 makes it for that ray alone: the entered
+    // plane by the sign of its direction, a NaN entry or exit leaving the range as it is, the
+    // same widening (fused) and the ordered compare; a node is tested only for the lanes that
+    // met it, and a pending subtree keeps its lanes' entries, so that a ray whose tmax dropped
+    // below its own entry leaves it when it is popped.
+    template <class Visit>
+    void walk_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,
+                     Visit& visit) const {
+        constexpr int W = BvhNode::kWidth;
+        alignas(32) float o[3][kPacket], inv[3][kPacket], pad[kPacket], t_lo[kPacket], t_hi[kPacket];
+        for (int j = 0; j < kPacket; ++j) {
+            const bool on = (lanes >> j) & 1u;
+            // A 0 direction component as +inf whatever its sign (see below).
+            for (int k = 0; k < 3; ++k) {
+                const float iv = on ? rb[j]->invf[k] : 0.0f;
+                o[k][j] = on ? rb[j]->of[k] : 0.0f;
+                inv[k][j] = std::isinf(iv) ? std::numeric_limits<float>::infinity() : iv;
+            }
+            pad[j] = on ? rb[j]->pad : 0.0f;
+            // Rounding tmin / tmax to float is covered by the relative widening (see kFloatSlack).
+            t_lo[j] = on ? static_cast<float>(tmin[j]) : std::numeric_limits<float>::infinity();
+            t_hi[j] = on ? static_cast<float>(*tmax[j]) : -std::numeric_limits<float>::infinity();
+        }
+        __m256 O[3], INV[3];
+        for (int k = 0; k < 3; ++k) O[k] = _mm256_load_ps(o[k]), INV[k] = _mm256_load_ps(inv[k]);
+        const __m256 PAD = _mm256_load_ps(pad), TMIN = _mm256_load_ps(t_lo);
+        const __m256 REL = _mm256_set1_ps(bvh_knobs::kFloatSlack);
+        const __m256 ABS = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+        const __m256 INF = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+        __m256 TMAX = _mm256_load_ps(t_hi);
+        struct alignas(32) Entry {
+            __m256 tnear;  // per lane: a lower bound of where that ray enters (inf where not met)
+            std::uint32_t ref, count;
+            unsigned mask;
+        };
+        Entry stack[kStackSize];
+        int top = 0;
+        std::uint32_t ref = 0, count = 0;
+        unsigned mask = lanes, alive = lanes;
+        for (;;) {
+            if (count == 0) {
+                const BvhNode& nd = nodes_[ref];
+                // The node's planes, dequantised 8 at a time (lo of lanes 0-3, hi of lanes 0-3 per
+                // axis), exactly as child_hits8 does: grid points are floats (BvhNode).
+                alignas(32) float pl[3][2 * W];
+                for (int k = 0; k < 3; ++k) {
+                    const __m256 st = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_set1_epi16(static_cast<short>(nd.step[k])), 16));
+                    const __m256i q = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k])));
+                    _mm256_store_ps(pl[k], _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), st, _mm256_broadcast_ss(nd.origin + k)));
+                }
+                __m256 tn[W];
+                float key[W];
+                unsigned hit[W];
+                int idx[W], c = 0;
+                for (int i = 0; i < W; ++i) {
+                    if (!nd.used(i)) continue;
+                    __m256 t0 = TMIN, t1 = TMAX;
+                    for (int k = 0; k < 3; ++k) {
+                        const __m256 a = _mm256_mul_ps(_mm256_sub_ps(_mm256_broadcast_ss(&pl[k][i]), O[k]), INV[k]);
+                        const __m256 b = _mm256_mul_ps(_mm256_sub_ps(_mm256_broadcast_ss(&pl[k][W + i]), O[k]), INV[k]);
+                        // Entry min(a, b), exit max(a, b) where inv is finite. With d_k = 0 (inv =
+                        // +inf) a plane through the origin gives NaN, which must leave t0 and t1 as
+                        // they are (the ray lies in the closed slab): min_ps / max_ps return their
+                        // second operand where either is NaN, so the entry takes a's NaN (origin on
+                        // lo; b = +inf then is no bound) and the exit b's (origin on hi; a = -inf),
+                        // and max_ps(NaN, t0), min_ps(NaN, t1) keep t0, t1. (An inv of -inf would
+                        // put the infinities the other way round: hence +inf for both signs.)
+                        t0 = _mm256_max_ps(_mm256_min_ps(b, a), t0);
+                        t1 = _mm256_min_ps(_mm256_max_ps(a, b), t1);
+                    }
+                    t0 = _mm256_sub_ps(t0, _mm256_fmadd_ps(_mm256_and_ps(t0, ABS), REL, PAD));
+                    t1 = _mm256_add_ps(t1, _mm256_fmadd_ps(_mm256_and_ps(t1, ABS), REL, PAD));
+                    const __m256 met = _mm256_cmp_ps(t0, t1, _CMP_LE_OQ);  // ordered: false for NaN
+                    const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(met)) & mask;
+                    if (m == 0) continue;
+                    // The children are ordered by the entry of the first lane that met each.
+                    const __m256 e = _mm256_blendv_ps(INF, t0, met);
+                    alignas(32) float ev[kPacket];
+                    _mm256_store_ps(ev, e);
+                    const float kv = ev[std::countr_zero(m)];
+                    // Insertion by key, stable (ties keep the lower lane first).
+                    int p = c++;
+                    for (; p > 0 && kv < key[p - 1]; --p) key[p] = key[p - 1], hit[p] = hit[p - 1], idx[p] = idx[p - 1], tn[p] = tn[p - 1];
+                    key[p] = kv, hit[p] = m, idx[p] = i, tn[p] = e;
+                }
+                if (c > 0) {
+                    for (int q = c - 1; q > 0; --q) stack[top++] = Entry{tn[q], nd.child[idx[q]], nd.count[idx[q]], hit[q]};
+                    ref = nd.child[idx[0]], count = nd.count[idx[0]], mask = hit[0];
+                    continue;
+                }
+            } else {
+                // Ray by ray over the leaf's slots (one ray's state stays at hand).
+                for (unsigned m = mask; m != 0; m &= m - 1) {
+                    const int j = std::countr_zero(m);
+                    for (std::uint32_t k = ref, e = ref + count; k < e; ++k)
+                        if (!visit(j, k)) {
+                            alive &= ~(1u << j);
+                            break;
+                        }
+                }
+                alignas(32) float th[kPacket];
+                for (int j = 0; j < kPacket; ++j)
+                    th[j] = ((alive >> j) & 1u) ? static_cast<float>(*tmax[j]) : -std::numeric_limits<float>::infinity();
+                TMAX = _mm256_load_ps(th);  // the visits may have lowered them
+                if (alive == 0) return;
+            }
+            // Next pending subtree that some live lane's tmax has not culled since it was pushed.
+            for (;;) {
+                if (top == 0) return;
+                --top;
+                const unsigned keep = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(stack[top].tnear, TMAX, _CMP_LE_OQ)));
+                mask = stack[top].mask & alive & keep;
+                if (mask != 0) break;
+            }
+            ref = stack[top].ref, count = stack[top].count;
+        }
+    }
+#endif
 
 private:
     // A bin: raw floats (no default member initialisers), so that the bins can be left

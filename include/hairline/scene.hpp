@@ -45,9 +45,11 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -342,8 +344,7 @@ public:
         const Ctx c(ray);
         const Best b = first_impl(ray, c, scratch(), false);
         if (!b.found) return std::nullopt;
-        const Segment seg = segs_[static_cast<std::uint32_t>(b.boundary.tag)];
-        return make_hit(prepare(seg, ray, c.frame), b.boundary, b.entering);  // the frame of the solve
+        return hit_of(ray, c, b);
     }
 
     // Closed solids: whether some point x(t), t in [tmin, tmax], is inside a strand (a shadow
@@ -353,11 +354,7 @@ public:
         const Ctx c(ray);
         bool found = false;
         RecentSegments seen;
-        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) {
-            if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
-            found = segment_any_hit(slots_[k].segment, ray, c);
-            return !found;
-        });
+        bvh_.traverse_slots(c.rb, ray.tmin, ray.tmax, [&](std::uint32_t k) { return closed_any_visit(k, ray, c, seen, found); });
         return found;
     }
 
@@ -417,9 +414,19 @@ public:
     }
     void first_hits(const Ray* rays, std::size_t n, SceneHit* out, int threads, bool reference) const {
         parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t i = a; i < b; ++i) {
-                const std::optional<SceneHit> h = reference ? first_hit_reference(rays[i]) : first_hit(rays[i]);
-                out[i] = h ? *h : SceneHit{};
+            if (reference) {
+                for (std::size_t i = a; i < b; ++i) {
+                    const std::optional<SceneHit> h = first_hit_reference(rays[i]);
+                    out[i] = h ? *h : SceneHit{};
+                }
+                return;
+            }
+            // Consecutive rays in packets (first_packet): the same answers as first_hit's.
+            for (std::size_t i = a; i < b; i += Bvh::kPacket) {
+                const int m = static_cast<int>(std::min<std::size_t>(Bvh::kPacket, b - i));
+                first_packet(rays + i, m, false, [&](int j, const Ctx& c, const Best& best) {
+                    out[i + j] = best.found ? hit_of(rays[i + j], c, best) : SceneHit{};
+                });
             }
         });
     }
@@ -427,7 +434,16 @@ public:
     void any_hits(const Ray* rays, std::size_t n, bool* out, int threads) const { any_hits(rays, n, out, threads, false); }
     void any_hits(const Ray* rays, std::size_t n, bool* out, int threads, bool reference) const {
         parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t i = a; i < b; ++i) out[i] = reference ? any_hit_reference(rays[i]) : any_hit(rays[i]);
+            if (reference) {
+                for (std::size_t i = a; i < b; ++i) out[i] = any_hit_reference(rays[i]);
+                return;
+            }
+            // In packets, as first_hits; the same answers as any_hit's.
+            for (std::size_t i = a; i < b; i += Bvh::kPacket) {
+                const int m = static_cast<int>(std::min<std::size_t>(Bvh::kPacket, b - i));
+                if (all_closed()) closed_any_packet(rays + i, m, out + i);
+                else first_packet(rays + i, m, true, [&](int j, const Ctx&, const Best& best) { out[i + j] = best.found; });
+            }
         });
     }
 
@@ -1041,73 +1057,170 @@ private:
     }
 
     // stop_at_any: return as soon as any crossing in range is known (any_hit with open caps).
-    Best first_impl(const Ray& ray, const Ctx& c, Scratch& s, bool stop_at_any) const {  // c: Ctx(ray)
+    // The hit record of a first-hit walk's answer, in the frame its segment was solved in.
+    SceneHit hit_of(const Ray& ray, const Ctx& c, const Best& b) const {
+        const Segment seg = segs_[static_cast<std::uint32_t>(b.boundary.tag)];
+        return make_hit(prepare(seg, ray, c.frame), b.boundary, b.entering);
+    }
+
+    // One slot of a closed scene's any-hit walk: false once a segment holds a point of the ray.
+    bool closed_any_visit(std::uint32_t k, const Ray& ray, const Ctx& c, RecentSegments& seen, bool& found) const {
+        if (!slot_may_hit(k, c, ray.tmin, ray.tmax) || !seen.insert(slots_[k].segment)) return true;
+        found = segment_any_hit(slots_[k].segment, ray, c);
+        return !found;
+    }
+
+    // any_hit of a closed scene for n <= Bvh::kPacket rays at once, in one packet walk.
+    void closed_any_packet(const Ray* rays, int n, bool* out) const {
+        constexpr int P = Bvh::kPacket;
+        InPlace<Ctx, P> ctx;
+        RecentSegments seen[P];
+        bool found[P] = {};
+        const RayBox* rb[P];
+        double tmin[P];
+        const double* tmax[P];
+        for (int j = 0; j < n; ++j) {
+            rb[j] = &ctx.make(rays[j]).rb;
+            tmin[j] = rays[j].tmin;
+            tmax[j] = &rays[j].tmax;
+        }
+        bvh_.traverse_packet(rb, (1u << n) - 1u, tmin, tmax,
+                             [&](int j, std::uint32_t k) { return closed_any_visit(k, rays[j], ctx[j], seen[j], found[j]); });
+        for (int j = 0; j < n; ++j) out[j] = found[j];
+    }
+
+    // Uninitialised room for up to N objects of T made in place, in order (a packet's per-ray
+    // state), destroyed with it: an array of std::optional would be zeroed whole first (14 KB per
+    // packet, a quarter of a packet's instructions on straight.hair).
+    template <class T, int N>
+    struct InPlace {
+        alignas(T) unsigned char raw[N][sizeof(T)];
+        int made = 0;
+        InPlace() = default;
+        InPlace(const InPlace&) = delete;
+        InPlace& operator=(const InPlace&) = delete;
+        ~InPlace() {
+            for (int i = 0; i < made; ++i) (*this)[i].~T();
+        }
+        template <class... A>
+        T& make(A&&... a) {  // the next one
+            T* t = ::new (static_cast<void*>(raw[made])) T(std::forward<A>(a)...);
+            ++made;
+            return *t;
+        }
+        T& operator[](int i) { return *std::launder(reinterpret_cast<T*>(raw[i])); }
+    };
+
+    // One ray's first-hit walk (any hit with open caps: stop_at_any), the state its leaf visits
+    // share: the closest crossing so far and the tmax it culls with, which strands are known
+    // simple or resolved, the segments solved already.
+    struct FirstWalk {
+        const Ray& ray;
+        const Ctx& c;  // Ctx(ray)
+        bool stop_at_any;
+        double t_back;  // the capsule test's reach back from tmin (first_impl)
+        double tmax;
         Best best;
-        double tmax = ray.tmax;
         StrandCache cache;
         RecentSegments seen;
         SegIntervals sv;
-        // The window reaches back from tmin by the start window (see classify); the capsule test
-        // takes the widest strand's (rmax_all_), so that it rejects most slots before their
-        // strand is looked up (a random access of its own).
-        const double t_back = ray.tmin - 4.0 * gap_for(rmax_all_, c)(ray.tmin);
-        bvh_.traverse_slots(c.rb, ray.tmin, tmax, [&](std::uint32_t k) {
-            double near;
-            if (!capsule_may_hit(slots_[k], c, t_back, tmax, near)) return true;
-            const std::uint32_t i = slots_[k].segment;
-            const std::uint32_t st = strand_of(i);
-            StrandState* state = cache.find(st);
-            if (state && *state == StrandState::resolved) return true;
-            if (!seen.insert(i)) return true;  // solved already through its other half
-            if (stop_at_any) {
-                if (!state && witness_safe(st, ray, c, tmax)) state = cache.insert(st, StrandState::witness);
-                if (state && *state == StrandState::witness) {
-                    best.found = segment_any_hit(i, ray, c);
-                    return !best.found;
-                }
+        FirstWalk(const Scene& sc, const Ray& r, const Ctx& ctx, bool stop)
+            : ray(r), c(ctx), stop_at_any(stop),
+              // The window reaches back from tmin by the start window (see classify); the capsule
+              // test takes the widest strand's (rmax_all_), so that it rejects most slots before
+              // their strand is looked up (a random access of its own).
+              t_back(r.tmin - 4.0 * gap_for(sc.rmax_all_, ctx)(r.tmin)), tmax(r.tmax) {}
+    };
+
+    Best first_impl(const Ray& ray, const Ctx& c, Scratch& s, bool stop_at_any) const {  // c: Ctx(ray)
+        FirstWalk w(*this, ray, c, stop_at_any);
+        bvh_.traverse_slots(c.rb, ray.tmin, w.tmax, [&](std::uint32_t k) { return first_visit(w, k, s); });
+        return w.best;
+    }
+
+    // first_impl for n <= Bvh::kPacket rays at once, through one packet walk of the BVH: done(j,
+    // Ctx(ray j), answer j) gets ray j's answer, the same as first_impl's (every segment a ray's own walk would solve is
+    // solved for it, with the same solver inputs; only the order differs, and the answer does not
+    // depend on it: consider). The rays' leaf visits interleave, but each visit runs to its end
+    // before the next, so they can share the thread's Scratch (it holds nothing between visits).
+    template <class Done>
+    void first_packet(const Ray* rays, int n, bool stop_at_any, Done&& done) const {
+        constexpr int P = Bvh::kPacket;
+        InPlace<Ctx, P> ctx;
+        InPlace<FirstWalk, P> w;
+        const RayBox* rb[P];
+        double tmin[P];
+        const double* tmax[P];
+        for (int j = 0; j < n; ++j) {
+            const Ctx& c = ctx.make(rays[j]);
+            tmax[j] = &w.make(*this, rays[j], c, stop_at_any).tmax;
+            rb[j] = &c.rb;
+            tmin[j] = rays[j].tmin;
+        }
+        Scratch& s = scratch();
+        bvh_.traverse_packet(rb, (1u << n) - 1u, tmin, tmax, [&](int j, std::uint32_t k) { return first_visit(w[j], k, s); });
+        for (int j = 0; j < n; ++j) done(j, ctx[j], w[j].best);
+    }
+
+    // One slot of a first-hit walk: false once the walk may stop (an any hit found).
+    bool first_visit(FirstWalk& w, std::uint32_t k, Scratch& s) const {
+        const Ray& ray = w.ray;
+        const Ctx& c = w.c;
+        double near;
+        if (!capsule_may_hit(slots_[k], c, w.t_back, w.tmax, near)) return true;
+        const std::uint32_t i = slots_[k].segment;
+        const std::uint32_t st = strand_of(i);
+        StrandState* state = w.cache.find(st);
+        if (state && *state == StrandState::resolved) return true;
+        if (!w.seen.insert(i)) return true;  // solved already through its other half
+        if (w.stop_at_any) {
+            if (!state && witness_safe(st, ray, c, w.tmax)) state = w.cache.insert(st, StrandState::witness);
+            if (state && *state == StrandState::witness) {
+                w.best.found = segment_any_hit(i, ray, c);
+                return !w.best.found;
             }
-            // Entries first: where every interval starts after the start window (a ray from
-            // outside the strand), the exits decide nothing here, and the solvers' fast paths need
-            // not solve for them; otherwise, and before any merge, the segment is solved in full.
-            // A segment whose capsule begins before the start window's end may hold the ray's
-            // start (a secondary ray leaving this strand's surface): it is solved in full at once
-            // (the answers are the same either way: no solver decision depends on need_hi).
-            // Nothing after tmax and the merge's reach beyond it (resolve's t1) can matter, so the
-            // solvers skip the parts of the segment wholly after that (behind a hit found already).
-            const StartWindow sw = start_window(st, ray, c);
-            const double t_limit = tmax + 4.0 * gap_of(st, c)(tmax);
-            bool exact_hi = !capsule_after(near, c, sw.t0 + sw.w);
-            seg_intervals(i, ray, c, sv, exact_hi, t_limit);
-            auto full = [&] {
-                if (exact_hi) return;
-                seg_intervals(i, ray, c, sv, true, t_limit);
-                exact_hi = true;
-            };
-            for (const Interval& iv : sv)
-                if (!(iv.lo.s >= sw.t0 - sw.w)) {  // negated: NaN takes the full solve
-                    full();
-                    break;
-                }
-            bool relevant = false;
-            for (const Interval& iv : sv) relevant = relevant || (iv.hi.s >= sw.t0 - sw.w && iv.lo.s <= tmax);
-            if (!relevant) return true;
-            if (!state) state = cache.insert(st, classify(st, i, sv, ray, c, tmax, s));
-            bool simple = *state == StrandState::simple;
-            // Guard: an entry through an open cap (not expected once classified simple) needs the merge.
-            for (const Interval& iv : sv) simple = simple && iv.lo.reportable;
-            if (simple) {
-                for (const Interval& iv : sv)
-                    if (iv.lo.s >= sw.t0 && iv.lo.s <= tmax && consider(best, iv.lo, true)) tmax = iv.lo.s;
-            } else {
-                if (*state == StrandState::simple) s.computed.clear();
-                full();  // the merge needs the exits
-                const auto b = resolve(st, i, sv, ray, c, tmax, s);
-                if (b && consider(best, b->first, b->second)) tmax = b->first.s;
-                *state = StrandState::resolved;
+        }
+        // Entries first: where every interval starts after the start window (a ray from
+        // outside the strand), the exits decide nothing here, and the solvers' fast paths need
+        // not solve for them; otherwise, and before any merge, the segment is solved in full.
+        // A segment whose capsule begins before the start window's end may hold the ray's
+        // start (a secondary ray leaving this strand's surface): it is solved in full at once
+        // (the answers are the same either way: no solver decision depends on need_hi).
+        // Nothing after tmax and the merge's reach beyond it (resolve's t1) can matter, so the
+        // solvers skip the parts of the segment wholly after that (behind a hit found already).
+        const StartWindow sw = start_window(st, ray, c);
+        const double t_limit = w.tmax + 4.0 * gap_of(st, c)(w.tmax);
+        bool exact_hi = !capsule_after(near, c, sw.t0 + sw.w);
+        seg_intervals(i, ray, c, w.sv, exact_hi, t_limit);
+        auto full = [&] {
+            if (exact_hi) return;
+            seg_intervals(i, ray, c, w.sv, true, t_limit);
+            exact_hi = true;
+        };
+        for (const Interval& iv : w.sv)
+            if (!(iv.lo.s >= sw.t0 - sw.w)) {  // negated: NaN takes the full solve
+                full();
+                break;
             }
-            return !(stop_at_any && best.found);
-        });
-        return best;
+        bool relevant = false;
+        for (const Interval& iv : w.sv) relevant = relevant || (iv.hi.s >= sw.t0 - sw.w && iv.lo.s <= w.tmax);
+        if (!relevant) return true;
+        if (!state) state = w.cache.insert(st, classify(st, i, w.sv, ray, c, w.tmax, s));
+        bool simple = *state == StrandState::simple;
+        // Guard: an entry through an open cap (not expected once classified simple) needs the merge.
+        for (const Interval& iv : w.sv) simple = simple && iv.lo.reportable;
+        if (simple) {
+            for (const Interval& iv : w.sv)
+                if (iv.lo.s >= sw.t0 && iv.lo.s <= w.tmax && consider(w.best, iv.lo, true)) w.tmax = iv.lo.s;
+        } else {
+            if (*state == StrandState::simple) s.computed.clear();
+            full();  // the merge needs the exits
+            const auto b = resolve(st, i, w.sv, ray, c, w.tmax, s);
+            if (b && consider(w.best, b->first, b->second)) w.tmax = b->first.s;
+            *state = StrandState::resolved;
+        }
+        return !(w.stop_at_any && w.best.found);
+
     }
 
     SegmentStore segs_;

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
 
 file(GLOB HAIRLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hairline_tests ${HAIRLINE_TEST_SOURCES})
@@ -7,6 +8,23 @@ target_compile_options(hairline_tests PRIVATE -Wall -Wextra -Wpedantic)
 if(HAIRLINE_SANITIZE)
   target_compile_options(hairline_tests PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(hairline_tests PRIVATE -fsanitize=address,undefined)
+endif()
+# The traversal's AVX2 paths (Bvh::traverse_packet's packet walk, the 8-lane node test) are compiled
+# only where the compiler targets AVX2 and FMA, which the default flags do not: the BVH and scene
+# tests again in a binary of their own built for them. Its main skips (exit 0, saying so) on a CPU
+# without them; the plain binary above still tests the portable paths.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" HAIRLINE_CXX_HAS_AVX2)
+if(HAIRLINE_CXX_HAS_AVX2)
+  add_executable(hairline_tests_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/bvh_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/avx2_main.cpp)
+  target_link_libraries(hairline_tests_avx2 PRIVATE hairline GTest::gtest)
+  target_compile_options(hairline_tests_avx2 PRIVATE -Wall -Wextra -Wpedantic -mavx2 -mfma)
+  target_compile_definitions(hairline_tests_avx2 PRIVATE HAIRLINE_TEST_AVX2=1)
+  if(HAIRLINE_SANITIZE)
+    target_compile_options(hairline_tests_avx2 PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(hairline_tests_avx2 PRIVATE -fsanitize=address,undefined)
+  endif()
+  gtest_discover_tests(hairline_tests_avx2 TEST_PREFIX "avx2.")
 endif()
 # Every header compiles on its own: one translation unit per header that includes only it.
 file(GLOB HAIRLINE_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/hairline/*.hpp)
@@ -22,5 +40,4 @@ target_link_libraries(hairline_header_check PRIVATE hairline)
 target_compile_options(hairline_header_check PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(hairline_tests hairline_header_check)
 
-include(GoogleTest)
 gtest_discover_tests(hairline_tests)

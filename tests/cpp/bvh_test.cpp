@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -709,6 +710,123 @@ TEST(Bvh, WideTraversalWithAShrinkingTmaxVisitsEveryBoxBeforeIt) {
     EXPECT_GT(culled, 0);  // the lowered tmax did cull
 }
 
+// Packets of up to 8 rays, some of them rays the float test cannot take (they go one by one), each
+// lane's visits against its own walk's: with tmax kept, every box the ray meets (exactly), and
+// nearly the slots of its own walk (the lanes' slab tests are the single-ray float test's, lane by
+// lane; but a walk enters its nearest child without asking its entry's lower bound against tmax,
+// and culls the others on it when it pops them, so where a box's bound lies within the widening
+// past tmax the two walks' nearest children decide whether it is visited); with tmax lowered on random "hits" and some lanes
+// stopped, every box the ray meets before its final tmax seen, and nothing after a lane stops.
+namespace {
+void check_packets(const Bvh& bvh, const std::vector<Box3f>& boxes, std::mt19937_64& rng, double reach, int packets,
+                   bool unfit) {
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    constexpr int P = Bvh::kPacket;
+    long culled = 0, met = 0, differ = 0, total = 0;
+    for (int n = 0; n < packets; ++n) {
+        const int lanes = 1 + static_cast<int>(rng() % P);
+        Ray rays[P];
+        // Coherent packets (one origin, nearby directions) and scattered ones.
+        const bool coherent = rng() & 1;
+        for (int j = 0; j < lanes; ++j) {
+            rays[j] = stress_ray(rng, boxes, reach);
+            if (coherent && j > 0) {
+                rays[j].o = rays[0].o;
+                rays[j].d = rays[0].d + 0.01 * random_dir(rng, false) * length(rays[0].d);
+                if (U(rng) < 0.2) rays[j].d.y = 0.0;
+            }
+            if (unfit && U(rng) < 0.15) rays[j].d.x = 1e-30;  // |1/d| beyond kFloatRange: walked alone
+        }
+        RayBox rb[P] = {RayBox(rays[0]), RayBox(rays[1 % lanes]), RayBox(rays[2 % lanes]), RayBox(rays[3 % lanes]),
+                        RayBox(rays[4 % lanes]), RayBox(rays[5 % lanes]), RayBox(rays[6 % lanes]), RayBox(rays[7 % lanes])};
+        const RayBox* rbp[P];
+        double tmin[P], tmax[P];
+        const double* tmaxp[P];
+        for (int j = 0; j < P; ++j) rbp[j] = &rb[j], tmin[j] = rays[j % lanes].tmin, tmax[j] = rays[j % lanes].tmax, tmaxp[j] = &tmax[j];
+        const unsigned mask = (1u << lanes) - 1u;
+        // Kept tmax: the same slots as alone.
+        std::vector<std::uint32_t> seen[P];
+        bvh.traverse_packet(rbp, mask, tmin, tmaxp, [&](int j, std::uint32_t slot) {
+            EXPECT_TRUE(j >= 0 && j < lanes);
+            seen[j].push_back(slot);
+            return true;
+        });
+        for (int j = 0; j < lanes; ++j) {
+            std::vector<std::uint32_t> alone;
+            bvh.traverse_slots(rb[j], rays[j].tmin, rays[j].tmax, [&](std::uint32_t slot) {
+                alone.push_back(slot);
+                return true;
+            });
+            std::sort(alone.begin(), alone.end());
+            std::sort(seen[j].begin(), seen[j].end());
+            EXPECT_TRUE(std::adjacent_find(seen[j].begin(), seen[j].end()) == seen[j].end()) << "a slot visited twice";
+            // Slots visited by one walk and not the other differ only by the cull on an entry's
+            // lower bound (see above): a handful.
+            std::vector<std::uint32_t> only;
+            std::set_symmetric_difference(alone.begin(), alone.end(), seen[j].begin(), seen[j].end(), std::back_inserter(only));
+            differ += static_cast<long>(only.size()), total += static_cast<long>(alone.size());
+            for (std::uint32_t p = 0; p < boxes.size(); ++p) {
+                if (!meets(boxes[p], rays[j], rays[j].tmax)) continue;
+                ++met;
+                const auto& refs = bvh.refs();
+                bool found = false;
+                for (std::uint32_t slot : seen[j]) found = found || refs[slot] == p;
+                EXPECT_TRUE(found) << "packet " << n << " lane " << j << " missed box " << p;
+            }
+        }
+        // Lowered tmax and stopped lanes.
+        for (auto& v : seen) v.clear();
+        bool stopped[P] = {};
+        bvh.traverse_packet(rbp, mask, tmin, tmaxp, [&](int j, std::uint32_t slot) {
+            EXPECT_FALSE(stopped[j]) << "a stopped lane was visited again";
+            const std::uint32_t p = bvh.refs()[slot];
+            seen[j].push_back(p);
+            double tn;
+            if (slab_hit(boxes[p], rb[j], tmin[j], tmax[j], tn) && U(rng) < 0.3) {
+                const double t_hit = U(rng) < 0.2 ? tn : tn + (tmax[j] - tn) * U(rng) * 0.1;
+                if (t_hit < tmax[j] && std::isfinite(t_hit)) tmax[j] = std::max(tmin[j], t_hit);
+            }
+            if (U(rng) < 0.01) stopped[j] = true;
+            return !stopped[j];
+        });
+        for (int j = 0; j < lanes; ++j) {
+            if (stopped[j]) continue;
+            std::sort(seen[j].begin(), seen[j].end());
+            for (std::uint32_t p = 0; p < boxes.size(); ++p) {
+                double tn;
+                const bool was_seen = std::binary_search(seen[j].begin(), seen[j].end(), p);
+                if (meets(boxes[p], rays[j], tmax[j])) {
+                    EXPECT_TRUE(was_seen) << "packet " << n << " lane " << j << " culled box " << p << " before tmax " << tmax[j];
+                }
+                culled += !was_seen && slab_hit(boxes[p], rb[j], rays[j].tmin, rays[j].tmax, tn);
+            }
+        }
+    }
+    EXPECT_GT(met, packets);         // the rays do meet boxes
+    EXPECT_GT(culled, 0);            // the lowered tmax did cull
+    EXPECT_LT(differ, total / 20);   // the packet walk is the rays' own walks, but for that cull
+}
+}  // namespace
+
+TEST(Bvh, PacketTraversalVisitsWhatEachRayVisitsAlone) {
+    std::mt19937_64 rng(41);
+    const std::vector<Box3f> boxes = scattered_boxes(rng, 4000, 10.0, 0.5);
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    check_packets(bvh, boxes, rng, 30.0, 600 / kScale, true);
+}
+
+TEST(Bvh, PacketTraversalFarFromTheOriginWithTinyBoxes) {
+    std::mt19937_64 rng(43);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    const Vec3 c0{2e4, -1.4e4, 0.6e4};
+    std::vector<Box3f> boxes(3000);
+    for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{0.05 * U(rng), 0.05 * U(rng), 0.05 * U(rng)}, 1e-4);
+    Bvh bvh;
+    bvh.build(boxes, 0);
+    check_packets(bvh, boxes, rng, 0.1, 400 / kScale, false);
+}
+
 TEST(Bvh, WideTreeAndVisitsDoNotDependOnThreads) {
     std::mt19937_64 rng(37);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -1086,7 +1204,20 @@ TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
     for (const Config& cfg : kConfigs) {
         SCOPED_TRACE(cfg.name);
         const Scene sc(s.segs, s.ids, cfg.solid, cfg.caps, 2);
-        const std::vector<Ray> rays = ray_mix(rng, s, sc, 3000 / kScale);
+        std::vector<Ray> rays = ray_mix(rng, s, sc, 3000 / kScale);
+        // And a picture's rays, which the batches trace in packets of neighbours (the mix's are
+        // packets of unrelated rays), the last packet short.
+        {
+            const Box3f bb = sc.bounds();
+            const Vec3 lo{bb.lo[0], bb.lo[1], bb.lo[2]}, hi{bb.hi[0], bb.hi[1], bb.hi[2]};
+            const Vec3 mid = 0.5 * (lo + hi), eye = mid + Vec3{0.3, 0.2, 2.0} * length(hi - lo);
+            const int w = 37;
+            for (int y = 0; y < w; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const Vec3 target = mid + Vec3{(x - w / 2) * (hi.x - lo.x) / w, (y - w / 2) * (hi.y - lo.y) / w, 0.0};
+                    rays.push_back({eye, target - eye});
+                }
+        }
         std::vector<SceneHit> a(rays.size()), b(rays.size()), c(rays.size());
         sc.first_hits(rays.data(), rays.size(), a.data(), 1);
         sc.first_hits(rays.data(), rays.size(), b.data(), 0);
@@ -1101,14 +1232,28 @@ TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
                 EXPECT_EQ(x->entering, a[i].entering);
                 EXPECT_TRUE(x->u == a[i].u || (std::isnan(x->u) && std::isnan(a[i].u)));
             }
-            if (h) {
+            if (h) {  // the batch's packets give first_hit's answer, every field of it
                 EXPECT_EQ(h->t, a[i].t);
+                EXPECT_EQ(h->segment, a[i].segment);
+                EXPECT_EQ(h->strand, a[i].strand);
+                EXPECT_EQ(h->u, a[i].u);
+                EXPECT_EQ(h->v, a[i].v);
+                EXPECT_EQ(h->normal.x, a[i].normal.x);
+                EXPECT_EQ(h->normal.y, a[i].normal.y);
+                EXPECT_EQ(h->normal.z, a[i].normal.z);
+                EXPECT_EQ(h->entering, a[i].entering);
             }
         }
         std::unique_ptr<bool[]> o1(new bool[rays.size()]), o2(new bool[rays.size()]);
         sc.any_hits(rays.data(), rays.size(), o1.get(), 1);
         sc.any_hits(rays.data(), rays.size(), o2.get(), 0);
         EXPECT_TRUE(std::equal(o1.get(), o1.get() + rays.size(), o2.get()));
+        long occluded = 0;
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+            EXPECT_EQ(o1[i], sc.any_hit(rays[i])) << "ray " << i;
+            occluded += o1[i];
+        }
+        EXPECT_GT(occluded, static_cast<long>(rays.size()) / 10);
         std::vector<std::vector<SceneHit>> x1, x2;
         const std::size_t n1 = sc.all_crossings(rays.data(), rays.size(), x1, 1);
         const std::size_t n2 = sc.all_crossings(rays.data(), rays.size(), x2, 0);
