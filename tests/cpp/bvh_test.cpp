@@ -1217,6 +1217,11 @@ TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
                     const Vec3 target = mid + Vec3{(x - w / 2) * (hi.x - lo.x) / w, (y - w / 2) * (hi.y - lo.y) / w, 0.0};
                     rays.push_back({eye, target - eye});
                 }
+            // Invalid rays (no hit, whatever walk they take) inside a packet of valid ones.
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            rays[rays.size() - 5] = Ray{{nan, mid.y, mid.z}, {1, 0, 0}};
+            rays[rays.size() - 3] = Ray{mid, {0, 0, 0}};
+            rays[rays.size() - 2] = Ray{eye, mid - eye, 2.0, 1.0};  // tmin > tmax
         }
         std::vector<SceneHit> a(rays.size()), b(rays.size()), c(rays.size());
         sc.first_hits(rays.data(), rays.size(), a.data(), 1);
