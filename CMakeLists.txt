@@ -74,6 +74,13 @@ if(HAIRLINE_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE hairline)
   # -O3 but never -ffast-math: the root finders rely on IEEE semantics, NaN and inf included.
   target_compile_options(_core PRIVATE -O3 -fno-fast-math -Wall -Wextra)
+  # The module is portable by default (a wheel may run on another CPU); built for this machine it
+  # takes the AVX2 paths where the CPU has them (the scene batches' ray packets):
+  #   pip install . -C cmake.define.HAIRLINE_PYTHON_NATIVE=ON
+  option(HAIRLINE_PYTHON_NATIVE "Compile the Python module with -march=native (not portable)" OFF)
+  if(HAIRLINE_PYTHON_NATIVE)
+    target_compile_options(_core PRIVATE -march=native)
+  endif()
   install(TARGETS _core LIBRARY DESTINATION hairline)
 endif()
 
