@@ -723,13 +723,15 @@ public:
     bool packet_ready(const RayBox& rb) const { return kHasPackets && float_ok_ && rb.fits_float; }
 
     // As traverse_slots for up to kPacket rays at once (lane j: ray j, where bit j of `lanes` is
-    // set; each packet_ready): every node is fetched and its children's boxes are tested once for
-    // all the rays in it (one SIMD register of lanes per child), and a subtree is entered by the
-    // lanes whose rays meet its box, nearest (by the least entry among them) first. visit(j, slot)
+    // set): every node is fetched and its children's boxes are tested once for all the rays in it
+    // (one SIMD register of lanes per child), and a subtree is entered by the lanes whose rays meet
+    // its box, nearest first (by the entry of the first lane that meets it). visit(j, slot)
     // returns false to stop ray j; it may lower *tmax[j], which culls what is left behind it for
-    // that ray. Each ray is visited on the slots of every leaf its own slab tests pass, as the
-    // single-ray walk's (the same tests, lane by lane), in an order that may differ from its own.
-    // Without AVX2 (kHasPackets false) every ray takes the single-ray walk.
+    // that ray. Each ray's slab tests are its single-ray float test's, lane by lane, so every leaf
+    // whose box it meets before its tmax is visited for it, in an order that may differ from its
+    // own walk's (and a leaf whose entry's lower bound lies within the tests' widening past tmax
+    // may be visited by one walk and culled by the other). A ray that is not packet_ready (and
+    // every ray without AVX2 and FMA: kHasPackets false) takes the single-ray walk.
     static constexpr int kPacket = 8;
     template <class Visit>
     void traverse_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,
@@ -844,10 +846,10 @@ private:
 
 #if defined(__AVX2__) && defined(__FMA__)
     // traverse_packet's walk of the rays in `lanes` (all packet_ready). Per child, lane j holds
-    // ray j's float slab test exactly as child_hits8 makes it for that ray alone: the entered
-    // plane by the sign of its direction, a NaN entry or exit leaving the range as it is, the
-    // same widening (fused) and the ordered compare; a node is tested only for the lanes that
-    // met it, and a pending subtree keeps its lanes' entries, so that a ray whose tmax dropped
+    // ray j's float slab test with child_hits8's values for that ray alone: the entered plane by
+    // the sign of its direction, a NaN entry or exit leaving the range as it is, the same
+    // widening (fused) and the ordered compare; a node's result counts only for the lanes that
+    // reached it, and a pending subtree keeps its lanes' entries, so that a ray whose tmax dropped
     // below its own entry leaves it when it is popped.
     template <class Visit>
     void walk_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,

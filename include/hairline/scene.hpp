@@ -1056,7 +1056,6 @@ private:
         return first_boundary_of(s.iv, sw.t0, tmax);
     }
 
-    // stop_at_any: return as soon as any crossing in range is known (any_hit with open caps).
     // The hit record of a first-hit walk's answer, in the frame its segment was solved in.
     SceneHit hit_of(const Ray& ray, const Ctx& c, const Best& b) const {
         const Segment seg = segs_[static_cast<std::uint32_t>(b.boundary.tag)];
@@ -1132,6 +1131,7 @@ private:
               t_back(r.tmin - 4.0 * gap_for(sc.rmax_all_, ctx)(r.tmin)), tmax(r.tmax) {}
     };
 
+    // stop_at_any: return as soon as any crossing in range is known (any_hit with open caps).
     Best first_impl(const Ray& ray, const Ctx& c, Scratch& s, bool stop_at_any) const {  // c: Ctx(ray)
         FirstWalk w(*this, ray, c, stop_at_any);
         bvh_.traverse_slots(c.rb, ray.tmin, w.tmax, [&](std::uint32_t k) { return first_visit(w, k, s); });
@@ -1139,10 +1139,12 @@ private:
     }
 
     // first_impl for n <= Bvh::kPacket rays at once, through one packet walk of the BVH: done(j,
-    // Ctx(ray j), answer j) gets ray j's answer, the same as first_impl's (every segment a ray's own walk would solve is
-    // solved for it, with the same solver inputs; only the order differs, and the answer does not
-    // depend on it: consider). The rays' leaf visits interleave, but each visit runs to its end
-    // before the next, so they can share the thread's Scratch (it holds nothing between visits).
+    // Ctx(ray j), answer j) gets ray j's answer, the same as first_impl's: every segment whose
+    // references' boxes the ray meets before its tmax is met by it, as in its own walk, and the
+    // answer depends neither on the order nor on which other segments are solved besides (the
+    // solves take the ray as given; consider picks the least t, ties by segment index). The
+    // rays' leaf visits interleave, but each visit runs to its end before the next, so they can
+    // share the thread's Scratch (it holds nothing from one visit to the next).
     template <class Done>
     void first_packet(const Ray* rays, int n, bool stop_at_any, Done&& done) const {
         constexpr int P = Bvh::kPacket;
