@@ -725,7 +725,7 @@ public:
     // As traverse_slots for up to kPacket rays at once (lane j: ray j, where bit j of `lanes` is
     // set): every node is fetched and its children's boxes are tested once for all the rays in it
     // (one SIMD register of lanes per child), and a subtree is entered by the lanes whose rays meet
-    // its box, nearest first (by the entry of the first lane that meets it). visit(j, slot)
+    // its box, nearest first (by the least entry of the lanes that meet it). visit(j, slot)
     // returns false to stop ray j; it may lower *tmax[j], which culls what is left behind it for
     // that ray. Each ray's slab tests are its single-ray float test's, lane by lane, so every leaf
     // whose box it meets before its tmax is visited for it, in an order that may differ from its
@@ -896,6 +896,10 @@ private:
                     const __m256i q = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k])));
                     _mm256_store_ps(pl[k], _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), st, _mm256_broadcast_ss(nd.origin + k)));
                 }
+                // The lanes that reached this node, as a vector mask.
+                const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+                const __m256 here = _mm256_castsi256_ps(
+                    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(mask)), bit), bit));
                 __m256 tn[W];
                 float key[W];
                 unsigned hit[W];
@@ -918,14 +922,17 @@ private:
                     }
                     t0 = _mm256_sub_ps(t0, _mm256_fmadd_ps(_mm256_and_ps(t0, ABS), REL, PAD));
                     t1 = _mm256_add_ps(t1, _mm256_fmadd_ps(_mm256_and_ps(t1, ABS), REL, PAD));
-                    const __m256 met = _mm256_cmp_ps(t0, t1, _CMP_LE_OQ);  // ordered: false for NaN
-                    const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(met)) & mask;
+                    // Ordered: false for NaN.
+                    const __m256 met = _mm256_and_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ), here);
+                    const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(met));
                     if (m == 0) continue;
-                    // The children are ordered by the entry of the first lane that met each.
+                    // The children are ordered by the least entry of the lanes that met each (0-2%
+                    // faster than the first such lane's entry, which costs fewer instructions).
                     const __m256 e = _mm256_blendv_ps(INF, t0, met);
-                    alignas(32) float ev[kPacket];
-                    _mm256_store_ps(ev, e);
-                    const float kv = ev[std::countr_zero(m)];
+                    __m128 h = _mm_min_ps(_mm256_castps256_ps128(e), _mm256_extractf128_ps(e, 1));
+                    h = _mm_min_ps(h, _mm_movehl_ps(h, h));
+                    h = _mm_min_ss(h, _mm_shuffle_ps(h, h, 1));
+                    const float kv = _mm_cvtss_f32(h);
                     // Insertion by key, stable (ties keep the lower lane first).
                     int p = c++;
                     for (; p > 0 && kv < key[p - 1]; --p) key[p] = key[p - 1], hit[p] = hit[p - 1], idx[p] = idx[p - 1], tn[p] = tn[p - 1];
