@@ -11,11 +11,22 @@ if(HAIRLINE_SANITIZE)
 endif()
 # The traversal's AVX2 paths (Bvh::traverse_packet's packet walk, the 8-lane node test) are compiled
 # only where the compiler targets AVX2 and FMA, which the default flags do not: the BVH and scene
-# tests again in a binary of their own built for them. Its main skips (exit 0, saying so) on a CPU
-# without them; the plain binary above still tests the portable paths.
+# tests again in a binary of their own built for them, where the compiler takes the flags and the
+# build machine's CPU has both (a probe run at configure time; the tests run where they are built).
+# Its main checks the CPU again (exit 0, saying so, without them); the plain binary above tests the
+# portable paths everywhere.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" HAIRLINE_CXX_HAS_AVX2)
-if(HAIRLINE_CXX_HAS_AVX2)
+set(HAIRLINE_CPU_HAS_AVX2 OFF)
+if(HAIRLINE_CXX_HAS_AVX2 AND NOT CMAKE_CROSSCOMPILING)
+  try_run(HAIRLINE_AVX2_PROBE_RUN HAIRLINE_AVX2_PROBE_BUILD ${CMAKE_CURRENT_BINARY_DIR}/avx2_probe
+          ${CMAKE_CURRENT_SOURCE_DIR}/avx2_probe.cpp)
+  if(HAIRLINE_AVX2_PROBE_BUILD AND HAIRLINE_AVX2_PROBE_RUN EQUAL 0)
+    set(HAIRLINE_CPU_HAS_AVX2 ON)
+  endif()
+endif()
+message(STATUS "hairline tests: AVX2 paths tested (hairline_tests_avx2): ${HAIRLINE_CPU_HAS_AVX2}")
+if(HAIRLINE_CPU_HAS_AVX2)
   add_executable(hairline_tests_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/bvh_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/avx2_main.cpp)
   target_link_libraries(hairline_tests_avx2 PRIVATE hairline GTest::gtest)
   target_compile_options(hairline_tests_avx2 PRIVATE -Wall -Wextra -Wpedantic -mavx2 -mfma)
