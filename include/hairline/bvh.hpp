@@ -528,15 +528,20 @@ struct FloatLanes8 {
     }
 };
 
+// A node's 8 planes on axis k, dequantised: lo of lanes 0-3, then hi of lanes 0-3.
+HAIRLINE_ALWAYS_INLINE __m256 node_planes8(const BvhNode& nd, int k) {
+    // The grid step: its top 16 bits broadcast to both halves of each 32-bit lane, the low half
+    // shifted out.
+    const __m256 s = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_set1_epi16(static_cast<short>(nd.step[k])), 16));
+    const __m256i q = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k])));
+    // Exact (a grid point): fused or not, the same float.
+    return _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), s, _mm256_broadcast_ss(nd.origin + k));
+}
+
 HAIRLINE_ALWAYS_INLINE unsigned child_hits8(const BvhNode& nd, const FloatLanes8& L, __m256 start, float* tnear) {
     __m256 acc = start;  // [t0 | -t1] starts from [tmin | -tmax]
     for (int k = 0; k < 3; ++k) {
-        // The grid step: its top 16 bits broadcast to both halves of each 32-bit lane, the low
-        // half shifted out.
-        const __m256 s = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_set1_epi16(static_cast<short>(nd.step[k])), 16));
-        const __m256i q = _mm256_permutevar8x32_epi32(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k]))), L.perm[k]);
-        // Exact (a grid point): fused or not, the same float.
-        const __m256 p = _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), s, _mm256_broadcast_ss(nd.origin + k));
+        const __m256 p = _mm256_permutevar8x32_ps(node_planes8(nd, k), L.perm[k]);  // entered planes first
         acc = _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p, L.o[k]), L.inv8[k]), acc);  // NaN: acc
     }
     // Widened: t0 - (|t0| rel + pad), and -(t1 + (|t1| rel + pad)) the same way.
@@ -743,9 +748,7 @@ public:
         // The rest (and every ray without AVX2) one by one, as traverse_slots.
         for (int j = 0; j < kPacket; ++j) {
             if (!((lanes & ~ready) >> j & 1u)) continue;
-            auto one = [&](std::uint32_t k) { return visit(j, k); };
-            if (float_ok_ && rb[j]->fits_float) walk(float_lanes(*rb[j]), tmin[j], *tmax[j], one);
-            else walk(double_lanes(*rb[j]), tmin[j], *tmax[j], one);
+            traverse_slots(*rb[j], tmin[j], *tmax[j], [&](std::uint32_t k) { return visit(j, k); });
         }
 #if defined(__AVX2__) && defined(__FMA__)
         if (ready != 0) walk_packet(rb, ready, tmin, tmax, visit);
@@ -888,14 +891,9 @@ private:
         for (;;) {
             if (count == 0) {
                 const BvhNode& nd = nodes_[ref];
-                // The node's planes, dequantised 8 at a time (lo of lanes 0-3, hi of lanes 0-3 per
-                // axis), exactly as child_hits8 does: grid points are floats (BvhNode).
+                // The node's planes, dequantised as child_hits8 does (node_planes8).
                 alignas(32) float pl[3][2 * W];
-                for (int k = 0; k < 3; ++k) {
-                    const __m256 st = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_set1_epi16(static_cast<short>(nd.step[k])), 16));
-                    const __m256i q = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(nd.q[k])));
-                    _mm256_store_ps(pl[k], _mm256_fmadd_ps(_mm256_cvtepi32_ps(q), st, _mm256_broadcast_ss(nd.origin + k)));
-                }
+                for (int k = 0; k < 3; ++k) _mm256_store_ps(pl[k], node_planes8(nd, k));
                 // The lanes that reached this node, as a vector mask.
                 const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
                 const __m256 here = _mm256_castsi256_ps(

@@ -613,6 +613,14 @@ std::vector<Box3f> scattered_boxes(std::mt19937_64& rng, std::size_t n, double s
     return boxes;
 }
 
+// 3000 boxes of size up to 1e-4 with centres within 0.05 of c0 (a few float ulps wide far out).
+std::vector<Box3f> tiny_boxes_near(std::mt19937_64& rng, const Vec3& c0) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::vector<Box3f> boxes(3000);
+    for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{0.05 * U(rng), 0.05 * U(rng), 0.05 * U(rng)}, 1e-4);
+    return boxes;
+}
+
 }  // namespace
 
 TEST(Bvh, WideTraversalFindsGrazedBoxesZeroDirectionsAndPlaneOrigins) {
@@ -630,10 +638,7 @@ TEST(Bvh, WideTraversalFarFromTheOriginWithTinyBoxes) {
     // moves the ray by as much as the boxes are wide, which the per-ray pad has to absorb.
     for (const double far : {1e4, -3e4, 2e5}) {
         std::mt19937_64 rng(23);
-        std::uniform_real_distribution<double> U(-1.0, 1.0);
-        const Vec3 c0{far, -0.7 * far, 0.3 * far};
-        std::vector<Box3f> boxes(3000);
-        for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{0.05 * U(rng), 0.05 * U(rng), 0.05 * U(rng)}, 1e-4);
+        const std::vector<Box3f> boxes = tiny_boxes_near(rng, Vec3{far, -0.7 * far, 0.3 * far});
         Bvh bvh;
         bvh.build(boxes, 0);
         long met = 0;
@@ -818,10 +823,7 @@ TEST(Bvh, PacketTraversalVisitsWhatEachRayVisitsAlone) {
 
 TEST(Bvh, PacketTraversalFarFromTheOriginWithTinyBoxes) {
     std::mt19937_64 rng(43);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    const Vec3 c0{2e4, -1.4e4, 0.6e4};
-    std::vector<Box3f> boxes(3000);
-    for (Box3f& b : boxes) b = random_box(rng, c0 + Vec3{0.05 * U(rng), 0.05 * U(rng), 0.05 * U(rng)}, 1e-4);
+    const std::vector<Box3f> boxes = tiny_boxes_near(rng, Vec3{2e4, -1.4e4, 0.6e4});
     Bvh bvh;
     bvh.build(boxes, 0);
     check_packets(bvh, boxes, rng, 0.1, 400 / kScale, false);
