@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 import hairline
+from hairline import camera
 from hairline import io as hio
 
 SCENES = ("straight", "furball", "head")
@@ -164,11 +165,6 @@ def _f32(a: np.ndarray) -> np.ndarray:
     return np.asarray(a, dtype=np.float64).astype(np.float32).astype(np.float64)
 
 
-def _unit(v):
-    v = np.asarray(v, dtype=np.float64)
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
 def find_hair_file(name: str = "straight.hair", explicit=None, src: Path | None = None) -> Path:
     if explicit:
         p = Path(explicit)
@@ -224,40 +220,12 @@ def scene_segments(name: str, hair: str | None = None, src: Path | None = None):
     return segments, np.ascontiguousarray(seg.strand_of_segment, dtype=np.int32), desc
 
 
-def _bounds(segments):
-    p = segments[:, :, :3].reshape(-1, 3)
-    lo, hi = p.min(axis=0), p.max(axis=0)
-    centre = 0.5 * (lo + hi)
-    radius = float(np.linalg.norm(p - centre, axis=1).max() + segments[:, :, 3].max())
-    return centre, radius
-
-
-def camera_rays(segments, width: int, view, fov_deg: float = 40.0, tile: int = 8) -> np.ndarray:
-    """Pinhole primary rays (width*width, 8) framing the scene's bounding sphere, through pixel
-    centres, in tile x tile blocks (coherent neighbours for packets), unit directions, t in [0, inf]."""
-    centre, radius = _bounds(segments)
-    back = _unit(view)
-    half = np.tan(np.radians(fov_deg) / 2)
-    eye = centre + back * radius / np.sin(np.radians(fov_deg) / 2)
-    fwd = -back
-    up0 = np.array([0.0, 0.0, 1.0]) if abs(fwd[2]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    right = _unit(np.cross(fwd, up0))
-    up = np.cross(right, fwd)
-    ii, jj = np.meshgrid(np.arange(width), np.arange(width), indexing="ij")  # row, column
-    # Tile order: tiles row-major, pixels row-major inside a tile.
-    order = np.lexsort((jj.ravel() % tile, ii.ravel() % tile, jj.ravel() // tile, ii.ravel() // tile))
-    ii, jj = ii.ravel()[order], jj.ravel()[order]
-    x = ((jj + 0.5) / width * 2 - 1) * half
-    y = (1 - (ii + 0.5) / width * 2) * half
-    d = _unit(fwd[None, :] + x[:, None] * right[None, :] + y[:, None] * up[None, :])
-    n = d.shape[0]
-    rays = np.empty((n, 8))
-    rays[:, 0:3] = eye
-    rays[:, 3] = 0.0
-    rays[:, 4:7] = d
-    rays[:, 7] = np.inf
+def camera_rays(segments, width: int, view, fov_deg: float = 40.0, tile: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """Pinhole primary rays (width*width, 8) framing the scene's bounding sphere from direction
+    view (hairline.camera.framing_rays), float32-representable, and each ray's (row, column)."""
+    rays, pixel = camera.framing_rays(segments, view, width, width, fov_deg=fov_deg, tile=tile)
     rays[:, 0:7] = _f32(rays[:, 0:7])
-    return rays, (ii, jj)
+    return rays, (pixel // width, pixel % width)
 
 
 def shadow_rays(primary: np.ndarray, t: np.ndarray, light: np.ndarray, eps: float) -> np.ndarray:
@@ -317,8 +285,8 @@ def run_scene(exe: Path, name: str, width: int, threads: str, tmp: Path, args, o
         _run([str(exe), "--segments", str(seg_p), "--strands", str(str_p), "--rays", f"primary={prim_p}",
               "--hits-out", str(hits_p), "--threads", threads.split(",")[-1]], capture=True)
         hits = np.load(hits_p)
-        centre, radius = _bounds(segments)
-        light = centre + 4.0 * radius * _unit(light_dir)
+        centre, radius = camera.bounds(segments)
+        light = centre + 4.0 * radius * camera.unit(light_dir)
         # tmin relative to the scene size (--shadow-eps of its bounding radius), not to a hair.
         sh = shadow_rays(rays, hits[:, 0], light, eps=args.shadow_eps * radius)
         if sh.shape[0]:

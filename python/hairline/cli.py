@@ -5,7 +5,8 @@
     hairline demo ...      (hairline.demo.main)
     hairline trace SCENE RAYS.npy -o HITS.npy [--solid S] [--caps C] [--query Q] [--threads N] [--basis B]
                            (hairline.trace.main: every ray against every strand of a hair file)
-    hairline render ...    (hairline.render.main, needs scenes)
+    hairline render SCENE -o OUT.png [--size W[xH]] [--view X,Y,Z] ...
+                           (hairline.render.main: a picture of a hair file, exact hits and shadows)
 
 Errors print one line on stderr naming the file, argument or row, and exit with status 2. An
 output file is written to a temporary file beside it and renamed into place, so a failed run
