@@ -455,10 +455,13 @@ public:
                               bool reference) const {
         out.resize(n);
         parallel::for_chunks(n, scene_knobs::kRayGrain, threads, [&](std::size_t a, std::size_t b) {
-            for (std::size_t i = a; i < b; ++i) {
-                if (reference) all_crossings_reference(rays[i], out[i]);
-                else all_crossings(rays[i], out[i]);
+            if (reference) {
+                for (std::size_t i = a; i < b; ++i) all_crossings_reference(rays[i], out[i]);
+                return;
             }
+            // In packets (all_packet): the same answers as all_crossings'.
+            for (std::size_t i = a; i < b; i += Bvh::kPacket)
+                all_packet(rays + i, static_cast<int>(std::min<std::size_t>(Bvh::kPacket, b - i)), out.data() + i);
         });
         std::size_t total = 0;
         for (const auto& v : out) total += v.size();
@@ -518,6 +521,7 @@ private:
         std::vector<std::pair<std::uint32_t, SegIntervals>> computed;  // classify's solves, reused by resolve
         std::vector<std::pair<Boundary, bool>> reports;                 // crossings_of_ids: ends to report
         std::vector<std::uint32_t> order;                               // ... grouped by segment
+        std::vector<std::uint32_t> lane_ids[Bvh::kPacket];              // all_packet: each ray's ids
     };
     static Scratch& scratch() {
         static thread_local Scratch s;
@@ -1162,6 +1166,35 @@ private:
         Scratch& s = scratch();
         bvh_.traverse_packet(rb, (1u << n) - 1u, tmin, tmax, [&](int j, std::uint32_t k) { return first_visit(w[j], k, s); });
         for (int j = 0; j < n; ++j) done(j, ctx[j], w[j].best);
+    }
+
+    // all_crossings for n <= kPacket consecutive rays, their BVH walks in one packet. The walk
+    // never lowers a tmax, so each ray meets the leaves its own walk meets (traverse_packet:
+    // lane by lane the single-ray test) and gathers the same segments; from there each ray goes
+    // on alone, as all_crossings.
+    void all_packet(const Ray* rays, int n, std::vector<SceneHit>* out) const {
+        constexpr int P = Bvh::kPacket;
+        InPlace<Ctx, P> ctx;
+        const RayBox* rb[P];
+        double tmin[P];
+        const double* tmax[P];
+        Scratch& s = scratch();
+        for (int j = 0; j < n; ++j) {
+            rb[j] = &ctx.make(rays[j]).rb;
+            tmin[j] = rays[j].tmin;
+            tmax[j] = &rays[j].tmax;
+            s.lane_ids[j].clear();
+        }
+        bvh_.traverse_packet(rb, (1u << n) - 1u, tmin, tmax, [&](int j, std::uint32_t k) {
+            if (slot_may_hit(k, ctx[j], rays[j].tmin, rays[j].tmax)) s.lane_ids[j].push_back(slots_[k].segment);
+            return true;
+        });
+        for (int j = 0; j < n; ++j) {
+            std::swap(s.ids, s.lane_ids[j]);
+            std::sort(s.ids.begin(), s.ids.end());
+            s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());  // both halves of a segment
+            crossings_of_ids(rays[j], ctx[j], s, out[j]);
+        }
     }
 
     // One slot of a first-hit walk: false once the walk may stop (an any hit found).

@@ -1266,13 +1266,31 @@ TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
         const std::size_t n2 = sc.all_crossings(rays.data(), rays.size(), x2, 0);
         EXPECT_EQ(n1, n2);
         ASSERT_EQ(x1.size(), rays.size());
+        std::size_t crossings = 0;
         for (std::size_t i = 0; i < rays.size(); ++i) {
             ASSERT_EQ(x1[i].size(), x2[i].size());
             for (std::size_t k = 0; k < x1[i].size(); ++k) {
                 EXPECT_EQ(x1[i][k].t, x2[i][k].t);
                 EXPECT_EQ(x1[i][k].segment, x2[i][k].segment);
             }
+            // The batch's packets give all_crossings' answer, every field of every crossing.
+            std::vector<SceneHit> one;
+            sc.all_crossings(rays[i], one);
+            ASSERT_EQ(one.size(), x1[i].size()) << "ray " << i;
+            crossings += one.size();
+            for (std::size_t k = 0; k < one.size(); ++k) {
+                EXPECT_EQ(one[k].t, x1[i][k].t);
+                EXPECT_EQ(one[k].segment, x1[i][k].segment);
+                EXPECT_EQ(one[k].strand, x1[i][k].strand);
+                EXPECT_EQ(one[k].u, x1[i][k].u);
+                EXPECT_EQ(one[k].v, x1[i][k].v);
+                EXPECT_EQ(one[k].normal.x, x1[i][k].normal.x);
+                EXPECT_EQ(one[k].normal.y, x1[i][k].normal.y);
+                EXPECT_EQ(one[k].normal.z, x1[i][k].normal.z);
+                EXPECT_EQ(one[k].entering, x1[i][k].entering);
+            }
         }
+        EXPECT_GT(crossings, rays.size());  // a test with crossings to compare
         // A miss is reported as documented.
         std::vector<SceneHit> miss(1);
         const Ray away{{100, 100, 100}, {1, 0, 0}};
