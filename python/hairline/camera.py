@@ -46,24 +46,25 @@ def image_axes(fwd: np.ndarray, up=None) -> tuple[np.ndarray, np.ndarray]:
 
 
 def pinhole_rays(eye, target, width: int, height: int | None = None, fov_deg: float = 40.0, up=None,
-                 samples: int = 1, tile: int = 8) -> tuple[np.ndarray, np.ndarray]:
+                 samples: int = 1, tile: int = 8, rows=None) -> tuple[np.ndarray, np.ndarray]:
     """Rays (width * height * samples^2, 8) of a pinhole camera at eye looking at target.
 
     fov_deg is the field of view across the smaller image side; up (default world z, or y for a
     camera looking nearly along z) fixes the image's vertical; samples = n puts n x n rays in each
-    pixel, at the centres of an n x n grid of sub-pixels (1: the pixel centre). Returns the rays
-    and, per ray, the flat pixel index (row * width + column) it belongs to."""
+    pixel, at the centres of an n x n grid of sub-pixels (1: the pixel centre). rows = (r0, r1):
+    only the pixel rows r0 <= row < r1 (an image made a band at a time; default all). Returns the
+    rays and, per ray, the flat pixel index (row * width + column) it belongs to."""
     eye = np.asarray(eye, dtype=np.float64)
     target = np.asarray(target, dtype=np.float64)
     if not (eye.shape == (3,) and target.shape == (3,) and np.all(np.isfinite(eye)) and np.all(np.isfinite(target))):
         raise ValueError("the camera's eye and target must be finite 3-vectors")
     if not np.linalg.norm(target - eye) > 0.0:
         raise ValueError("the camera's eye and target are the same point")
-    return _rays(eye, unit(target - eye), width, height, fov_deg, up, samples, tile)
+    return _rays(eye, unit(target - eye), width, height, fov_deg, up, samples, tile, rows)
 
 
 def framing_rays(segments, view, width: int, height: int | None = None, fov_deg: float = 40.0, up=None,
-                 samples: int = 1, tile: int = 8) -> tuple[np.ndarray, np.ndarray]:
+                 samples: int = 1, tile: int = 8, rows=None) -> tuple[np.ndarray, np.ndarray]:
     """As pinhole_rays, for a camera that looks at the scene's bounding sphere (bounds) from
     direction `view` (from the sphere's centre towards the eye), just far enough for the sphere
     to fill the field of view across the smaller image side."""
@@ -74,7 +75,7 @@ def framing_rays(segments, view, width: int, height: int | None = None, fov_deg:
     centre, radius = bounds(segments)
     back = unit(view)
     eye = centre + back * radius / np.sin(np.radians(fov_deg) / 2)
-    return _rays(eye, -back, width, height, fov_deg, up, samples, tile)
+    return _rays(eye, -back, width, height, fov_deg, up, samples, tile, rows)
 
 
 def _check_image(width, height, fov_deg, samples) -> None:
@@ -85,13 +86,16 @@ def _check_image(width, height, fov_deg, samples) -> None:
         raise ValueError(f"the field of view must lie strictly between 0 and 180 degrees, got {fov_deg}")
 
 
-def _rays(eye, fwd, width, height, fov_deg, up, samples, tile):
+def _rays(eye, fwd, width, height, fov_deg, up, samples, tile, rows):
     _check_image(width, height, fov_deg, samples)
     height = width if height is None else height
+    r0, r1 = (0, height) if rows is None else (int(rows[0]), int(rows[1]))
+    if not 0 <= r0 <= r1 <= height:
+        raise ValueError(f"rows must satisfy 0 <= r0 <= r1 <= height ({height}), got {rows}")
     right, upv = image_axes(fwd, up)
     half = np.tan(np.radians(fov_deg) / 2)
     side = min(width, height)
-    ii, jj = np.meshgrid(np.arange(height), np.arange(width), indexing="ij")  # row, column
+    ii, jj = np.meshgrid(np.arange(r0, r1), np.arange(width), indexing="ij")  # row, column
     # Tile order: tiles row-major, pixels row-major inside a tile.
     order = np.lexsort((jj.ravel() % tile, ii.ravel() % tile, jj.ravel() // tile, ii.ravel() // tile))
     ii, jj = ii.ravel()[order], jj.ravel()[order]

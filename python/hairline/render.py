@@ -37,6 +37,9 @@ SPECULAR_EXPONENT = 40.0
 # camera's left.
 DEFAULT_VIEW = (0.3, -1.0, 0.4)
 DEFAULT_FOV = 40.0
+# Rays traced per call of the scene (a band of image rows): 2^20 rays keep the arrays of a band
+# near 200 MB at most, and are enough to keep every core busy.
+RAYS_PER_BAND = 1 << 20
 
 
 def _tangents(curves: np.ndarray, segment: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -102,22 +105,30 @@ def render(scene, width: int = 512, height: int | None = None, view=DEFAULT_VIEW
     curves = scene.curves
     if (eye is None) != (look_at is None):
         raise ValueError("give both eye and look_at, or neither (the camera then frames the scene from view)")
-    if eye is not None:
-        rays, pixel = camera.pinhole_rays(eye, look_at, width, height, fov_deg=fov, up=up, samples=samples)
-    else:
-        if len(curves) == 0:
-            raise ValueError("the scene is empty: nothing to frame (give eye and look_at)")
-        rays, pixel = camera.framing_rays(curves, view, width, height, fov_deg=fov, up=up, samples=samples)
+    if eye is None and len(curves) == 0:
+        raise ValueError("the scene is empty: nothing to frame (give eye and look_at)")
+
+    def rays_of(rows):
+        if eye is not None:
+            return camera.pinhole_rays(eye, look_at, width, height, fov_deg=fov, up=up, samples=samples, rows=rows)
+        return camera.framing_rays(curves, view, width, height, fov_deg=fov, up=up, samples=samples, rows=rows)
+
+    rays_of((0, 0))  # the camera's arguments checked before anything is traced
     if light is None:
         # Above and to the left of the camera, and a little behind it.
         fwd = camera.unit(np.subtract(look_at, eye)) if eye is not None else -camera.unit(view)
         right, upv = camera.image_axes(fwd, up)
         light = camera.unit(-0.6 * right + 0.8 * upv - 0.5 * fwd)
-    colour = shade(scene, rays, light, shadows=shadows, threads=threads)
-    img = np.zeros((height * width, 3))
-    np.add.at(img, pixel, colour)
-    img /= samples * samples
-    return img.reshape(height, width, 3).astype(np.float32)
+    img = np.empty((height * width, 3), dtype=np.float32)
+    # A band of rows at a time, about RAYS_PER_BAND rays each, so that memory stays bounded.
+    band = max(1, RAYS_PER_BAND // (width * samples * samples))
+    for r0 in range(0, height, band):
+        r1 = min(height, r0 + band)
+        rays, pixel = rays_of((r0, r1))
+        acc = np.zeros(((r1 - r0) * width, 3))
+        np.add.at(acc, pixel - r0 * width, shade(scene, rays, light, shadows=shadows, threads=threads))
+        img[r0 * width:r1 * width] = acc / (samples * samples)
+    return img.reshape(height, width, 3)
 
 
 def to_srgb8(img: np.ndarray) -> np.ndarray:
@@ -161,8 +172,8 @@ def _size(text: str) -> tuple[int, int]:
         w, h = (int(parts[0]), int(parts[0])) if len(parts) == 1 else (int(parts[0]), int(parts[1]))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected W or WxH (pixels), got {text!r}") from None
-    if len(parts) > 2 or not (1 <= w <= 16384 and 1 <= h <= 16384):
-        raise argparse.ArgumentTypeError(f"expected W or WxH with sides from 1 to 16384 pixels, got {text!r}")
+    if len(parts) > 2 or not (1 <= w <= 8192 and 1 <= h <= 8192):
+        raise argparse.ArgumentTypeError(f"expected W or WxH with sides from 1 to 8192 pixels, got {text!r}")
     return w, h
 
 

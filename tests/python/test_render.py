@@ -144,6 +144,20 @@ def test_render_does_not_depend_on_threads_and_averages_its_samples():
     assert not np.array_equal(hr.render(scene, 20, 12, samples=1), a)  # the sub-pixels see other parts
 
 
+def test_bands_of_rows_make_the_same_picture(monkeypatch):
+    seg = _small_fur()
+    scene = hairline.Scene(seg.segments, strand=seg.strand_of_segment)
+    whole = hr.render(scene, 21, 13, samples=2)
+    monkeypatch.setattr(hr, "RAYS_PER_BAND", 50)  # bands of one row (21 x 4 rays > 50)
+    assert np.array_equal(hr.render(scene, 21, 13, samples=2), whole)
+    monkeypatch.setattr(hr, "RAYS_PER_BAND", 3 * 21 * 4)  # bands of three rows, the last one short
+    assert np.array_equal(hr.render(scene, 21, 13, samples=2), whole)
+    rays, pixel = camera.framing_rays(scene.curves, hr.DEFAULT_VIEW, 21, 13, samples=2, rows=(3, 6))
+    assert set(pixel // 21) == {3, 4, 5}
+    with pytest.raises(ValueError, match="rows"):
+        camera.framing_rays(scene.curves, hr.DEFAULT_VIEW, 21, 13, rows=(5, 14))
+
+
 def test_srgb8_is_the_standard_curve():
     out = hr.to_srgb8(np.array([0.0, 0.0031308, 0.5, 1.0, 2.0, -1.0]))
     assert list(out) == [0, 10, 188, 255, 255, 0]  # 12.92 * 0.0031308 * 255 = 10.3
