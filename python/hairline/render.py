@@ -52,12 +52,13 @@ def _tangents(curves: np.ndarray, segment: np.ndarray, u: np.ndarray) -> np.ndar
     return np.divide(d, n, out=np.zeros_like(d), where=n > 0)
 
 
-def shade(scene, rays: np.ndarray, light, shadows: bool = True, threads=None) -> np.ndarray:
+def shade(scene, rays: np.ndarray, light, shadows: bool = True, threads=None, curves=None) -> np.ndarray:
     """(M, 3) float64 linear RGB of each ray's first hit (BACKGROUND where it misses).
 
     light: direction towards the (directional) light. The shadow ray of a hit starts at the hit
     point with tmin = 0 (the scene does not report the surface it starts on) and runs towards the
-    light; a hit whose normal faces away from the light is in its own strand's shadow."""
+    light; a hit whose normal faces away from the light is in its own strand's shadow. curves:
+    scene.curves, where the caller has them already."""
     light = camera.unit(np.asarray(light, dtype=np.float64))
     hits = scene.intersect(rays, threads=threads)
     out = np.empty((len(rays), 3))
@@ -68,7 +69,8 @@ def shade(scene, rays: np.ndarray, light, shadows: bool = True, threads=None) ->
     d = rays[hit, 4:7] / np.linalg.norm(rays[hit, 4:7], axis=1, keepdims=True)
     p = rays[hit, 0:3] + hits.t[hit, None] * rays[hit, 4:7]
     n = hits.normal[hit]
-    tangent = _tangents(scene.curves, hits.segment[hit], hits.u[hit])
+    # scene.curves copies the scene's segments: a caller shading many batches passes them once.
+    tangent = _tangents(scene.curves if curves is None else curves, hits.segment[hit], hits.u[hit])
     view = -d
     tl, tv = tangent @ light, np.sum(tangent * view, axis=1)
     sin_tl = np.sqrt(np.clip(1.0 - tl * tl, 0.0, 1.0))
@@ -126,7 +128,7 @@ def render(scene, width: int = 512, height: int | None = None, view=DEFAULT_VIEW
         r1 = min(height, r0 + band)
         rays, pixel = rays_of((r0, r1))
         acc = np.zeros(((r1 - r0) * width, 3))
-        np.add.at(acc, pixel - r0 * width, shade(scene, rays, light, shadows=shadows, threads=threads))
+        np.add.at(acc, pixel - r0 * width, shade(scene, rays, light, shadows=shadows, threads=threads, curves=curves))
         img[r0 * width:r1 * width] = acc / (samples * samples)
     return img.reshape(height, width, 3)
 
