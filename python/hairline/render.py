@@ -209,8 +209,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    from . import Scene
-    from .trace import _name_file
+    from .trace import load_scene
 
     try:
         args = _parser().parse_args(argv)
@@ -242,16 +241,7 @@ def main(argv: list[str]) -> int:
             raise CliError(f"{out}: writing PNG needs Pillow (pip install 'hairline[render]'), or write .npy") from None
 
     t0 = time.perf_counter()
-    try:
-        scene = Scene.load(args.scene, solid=args.solid, caps=args.caps, basis=args.basis, threads=args.threads)
-    except FileNotFoundError:
-        raise CliError(f"{args.scene}: no such file (scene)") from None
-    except IsADirectoryError:
-        raise CliError(f"{args.scene}: is a directory, expected a hair file (scene)") from None
-    except OSError as e:
-        raise CliError(f"{args.scene}: cannot read the scene: {e.strerror or e}") from None
-    except ValueError as e:
-        raise CliError(_name_file(str(e), args.scene)) from None
+    scene = load_scene(args.scene, args.solid, args.caps, args.basis, args.threads)
     t1 = time.perf_counter()
     w, h = args.size
     try:

@@ -66,8 +66,24 @@ def _name_file(msg: str, path: str) -> str:
     return msg if path in msg else f"{path}: {msg}"
 
 
-def main(argv: list[str]) -> int:
+def load_scene(path: str, solid: str, caps: str, basis, threads: int):
+    """Scene.load for a command: a file that is missing, unreadable or broken is a CliError
+    naming it (shared by trace and render)."""
     from . import Scene
+
+    try:
+        return Scene.load(path, solid=solid, caps=caps, basis=basis, threads=threads)
+    except FileNotFoundError:
+        raise CliError(f"{path}: no such file (scene)") from None
+    except IsADirectoryError:
+        raise CliError(f"{path}: is a directory, expected a hair file (scene)") from None
+    except OSError as e:
+        raise CliError(f"{path}: cannot read the scene: {e.strerror or e}") from None
+    except ValueError as e:
+        raise CliError(_name_file(str(e), path)) from None
+
+
+def main(argv: list[str]) -> int:
 
     try:
         args = _parser().parse_args(argv)
@@ -78,16 +94,7 @@ def main(argv: list[str]) -> int:
     if args.threads < 0:
         raise CliError(f"--threads must be >= 0 (0 = all cores), got {args.threads}")
 
-    try:
-        scene = Scene.load(args.scene, solid=args.solid, caps=args.caps, basis=args.basis, threads=args.threads)
-    except FileNotFoundError:
-        raise CliError(f"{args.scene}: no such file (scene)") from None
-    except IsADirectoryError:
-        raise CliError(f"{args.scene}: is a directory, expected a hair file (scene)") from None
-    except OSError as e:
-        raise CliError(f"{args.scene}: cannot read the scene: {e.strerror or e}") from None
-    except ValueError as e:
-        raise CliError(_name_file(str(e), args.scene)) from None
+    scene = load_scene(args.scene, args.solid, args.caps, args.basis, args.threads)
 
     rays = _load_npy(args.rays, "rays")
     try:
@@ -106,4 +113,4 @@ def main(argv: list[str]) -> int:
     return 0
 
 
-__all__ = ["main", "EXIT_ERROR"]
+__all__ = ["main", "load_scene", "EXIT_ERROR"]
