@@ -737,8 +737,10 @@ public:
     // own walk's (and a leaf whose entry's lower bound lies within the tests' widening past tmax
     // may be visited by one walk and culled by the other). A ray that is not packet_ready (and
     // every ray without AVX2 and FMA: kHasPackets false) takes the single-ray walk.
+    // Ordered = false enters a node's children as they lie, not nearest first: for walks that
+    // visit every leaf met (all crossings), where the order buys nothing.
     static constexpr int kPacket = 8;
-    template <class Visit>
+    template <bool Ordered = true, class Visit>
     void traverse_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,
                          Visit&& visit) const {
         if (nodes_.empty() || lanes == 0) return;
@@ -751,7 +753,7 @@ public:
             traverse_slots(*rb[j], tmin[j], *tmax[j], [&](std::uint32_t k) { return visit(j, k); });
         }
 #if defined(__AVX2__) && defined(__FMA__)
-        if (ready != 0) walk_packet(rb, ready, tmin, tmax, visit);
+        if (ready != 0) walk_packet<Ordered>(rb, ready, tmin, tmax, visit);
 #endif
     }
 
@@ -854,7 +856,7 @@ private:
     // widening (fused) and the ordered compare; a node's result counts only for the lanes that
     // reached it, and a pending subtree keeps its lanes' entries, so that a ray whose tmax dropped
     // below its own entry leaves it when it is popped.
-    template <class Visit>
+    template <bool Ordered, class Visit>
     void walk_packet(const RayBox* const* rb, unsigned lanes, const double* tmin, const double* const* tmax,
                      Visit& visit) const {
         constexpr int W = BvhNode::kWidth;
@@ -924,6 +926,11 @@ private:
                     const __m256 met = _mm256_and_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ), here);
                     const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(met));
                     if (m == 0) continue;
+                    if constexpr (!Ordered) {  // as they lie (the entries still kept per lane)
+                        key[c] = 0.0f, hit[c] = m, idx[c] = i, tn[c] = _mm256_blendv_ps(INF, t0, met);
+                        ++c;
+                        continue;
+                    }
                     // The children are ordered by the least entry of the lanes that met each (0-2%
                     // faster than the first such lane's entry, which costs fewer instructions).
                     const __m256 e = _mm256_blendv_ps(INF, t0, met);

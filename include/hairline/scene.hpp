@@ -1168,10 +1168,13 @@ private:
         for (int j = 0; j < n; ++j) done(j, ctx[j], w[j].best);
     }
 
-    // all_crossings for n <= kPacket consecutive rays, their BVH walks in one packet. The walk
-    // never lowers a tmax, so each ray meets the leaves its own walk meets (traverse_packet:
-    // lane by lane the single-ray test) and gathers the same segments; from there each ray goes
-    // on alone, as all_crossings.
+    // all_crossings for n <= kPacket consecutive rays, their BVH walks in one packet (unordered,
+    // as all_crossings' own walk), then each ray on alone, as all_crossings. Each lane visits the
+    // leaves its own walk visits (traverse_packet: lane by lane the single-ray test, and no tmax
+    // is lowered here) but for leaves whose boxes begin past tmax, inside the float tests'
+    // widening (2^-20 of t): their segments lie wholly beyond tmax, and farther beyond it than the
+    // joint gap (64 ulps of t, or 1e-9 r) wherever tmax exceeds a thousandth of a hair's radius, so
+    // that they merge with no interval that ends before it and every crossing comes out the same.
     void all_packet(const Ray* rays, int n, std::vector<SceneHit>* out) const {
         constexpr int P = Bvh::kPacket;
         InPlace<Ctx, P> ctx;
@@ -1185,7 +1188,7 @@ private:
             tmax[j] = &rays[j].tmax;
             s.lane_ids[j].clear();
         }
-        bvh_.traverse_packet(rb, (1u << n) - 1u, tmin, tmax, [&](int j, std::uint32_t k) {
+        bvh_.traverse_packet<false>(rb, (1u << n) - 1u, tmin, tmax, [&](int j, std::uint32_t k) {
             if (slot_may_hit(k, ctx[j], rays[j].tmin, rays[j].tmax)) s.lane_ids[j].push_back(slots_[k].segment);
             return true;
         });

@@ -727,7 +727,7 @@ void check_packets(const Bvh& bvh, const std::vector<Box3f>& boxes, std::mt19937
                    bool unfit) {
     std::uniform_real_distribution<double> U(0.0, 1.0);
     constexpr int P = Bvh::kPacket;
-    long culled = 0, met = 0, differ = 0, total = 0;
+    long culled = 0, met = 0, differ = 0, differ_unordered = 0, total = 0;
     for (int n = 0; n < packets; ++n) {
         const int lanes = 1 + static_cast<int>(rng() % P);
         Ray rays[P];
@@ -756,6 +756,12 @@ void check_packets(const Bvh& bvh, const std::vector<Box3f>& boxes, std::mt19937
             seen[j].push_back(slot);
             return true;
         });
+        // Unordered (the all-crossings walk): the same slots, children as they lie.
+        std::vector<std::uint32_t> seen_unordered[P];
+        bvh.traverse_packet<false>(rbp, mask, tmin, tmaxp, [&](int j, std::uint32_t slot) {
+            seen_unordered[j].push_back(slot);
+            return true;
+        });
         for (int j = 0; j < lanes; ++j) {
             std::vector<std::uint32_t> alone;
             bvh.traverse_slots(rb[j], rays[j].tmin, rays[j].tmax, [&](std::uint32_t slot) {
@@ -765,6 +771,16 @@ void check_packets(const Bvh& bvh, const std::vector<Box3f>& boxes, std::mt19937
             std::sort(alone.begin(), alone.end());
             std::sort(seen[j].begin(), seen[j].end());
             EXPECT_TRUE(std::adjacent_find(seen[j].begin(), seen[j].end()) == seen[j].end()) << "a slot visited twice";
+            // The unordered walk visits the same slots but where a box begins past tmax, inside
+            // the tests' widening (a pending child's cull on pop depends on which were pushed).
+            std::sort(seen_unordered[j].begin(), seen_unordered[j].end());
+            EXPECT_TRUE(std::adjacent_find(seen_unordered[j].begin(), seen_unordered[j].end()) == seen_unordered[j].end());
+            std::vector<std::uint32_t> reordered;
+            std::set_symmetric_difference(seen[j].begin(), seen[j].end(), seen_unordered[j].begin(), seen_unordered[j].end(),
+                                          std::back_inserter(reordered));
+            for (std::uint32_t slot : reordered)
+                EXPECT_FALSE(meets(boxes[bvh.refs()[slot]], rays[j], rays[j].tmax)) << "packet " << n << " lane " << j;
+            differ_unordered += static_cast<long>(reordered.size());
             // Slots visited by one walk and not the other differ only by the cull on an entry's
             // lower bound (see above): a handful.
             std::vector<std::uint32_t> only;
@@ -810,6 +826,7 @@ void check_packets(const Bvh& bvh, const std::vector<Box3f>& boxes, std::mt19937
     EXPECT_GT(met, packets);         // the rays do meet boxes
     EXPECT_GT(culled, 0);            // the lowered tmax did cull
     EXPECT_LT(differ, total / 20);   // the packet walk is the rays' own walks, but for that cull
+    EXPECT_LT(differ_unordered, total / 20);  // ... and so is the unordered one
 }
 }  // namespace
 

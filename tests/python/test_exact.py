@@ -1431,6 +1431,20 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.5, 0.0, 0.5]],
         [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the fourteenth session's first run (within three
+    # minutes; disc, both caps): the same configuration with an end tangent of 1e-5, far above the
+    # fanned-end rule's 1e-9 (P0 == P2, P1 - P0 = (0, 1e-5, 1e-10), the ray along z through P0 in
+    # the plane normal to P3 - P2). The exact solid is the half chord [2.0, 2.5]; the library
+    # reports [2.0, 2.000003] (closed) and only the exit at 2.000003 (open). Here p'(u) = 3((1 - u)
+    # (1 - 3u) T + u^2 b): the discs turn from T's plane to b's over u ~ sqrt(|T| / |b|) = 3e-3, not
+    # within a fan's sliver, so the fanned-end rules do not apply. Not fixed, not yet looked into
+    # beyond this.
+    "near_fanned_end_ray_in_the_limit_plane": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 9.9999999995e-06, 9.999999999500002e-11, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 1.0, 0.0, 0.5]],
+        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
