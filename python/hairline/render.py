@@ -77,9 +77,11 @@ def shade(scene, rays: np.ndarray, light, shadows: bool = True, threads=None, cu
     sin_tv = np.sqrt(np.clip(1.0 - tv * tv, 0.0, 1.0))
     nl = n @ light
     # Kajiya-Kay: diffuse sin(T, L); the diffuse part also falls off across the strand with the
-    # exact normal (a wrapped n . l), so that thick strands look round.
+    # exact normal (a wrapped n . l), so that thick strands look round. The highlight is the cone
+    # of mirror directions about T, those with R . T = -L . T: cos(angle of V to it) =
+    # sin(T, L) sin(T, V) - (T . L)(T . V).
     diffuse = sin_tl * np.clip(0.3 + 0.7 * nl, 0.0, 1.0)
-    specular = np.clip(tl * tv + sin_tl * sin_tv, 0.0, 1.0) ** SPECULAR_EXPONENT
+    specular = np.clip(sin_tl * sin_tv - tl * tv, 0.0, 1.0) ** SPECULAR_EXPONENT
     lit = nl > 0.0
     if shadows and lit.any():
         sr = np.empty((int(lit.sum()), 8))

@@ -128,6 +128,22 @@ def test_a_strand_above_shadows_the_one_below():
     assert np.allclose(hr.shade(alone, ray[1:2], light)[0], ambient)
 
 
+def test_the_highlight_is_the_mirror_cone_about_the_tangent():
+    strand = hairline.Scene(_line(-1, 1, 0.0, 0.0, 0.1)[None])  # along x, its top at z = 0.1
+    d = np.array([1.0, 0.0, -1.0]) / np.sqrt(2.0)  # down onto the top, towards +x
+    o = np.array([0.0, 0.0, 0.1]) - 10.0 * d
+    ray = np.array([[*o, 0.0, *d, np.inf]])
+    albedo, ambient = np.asarray(hr.ALBEDO), hr.AMBIENT * np.asarray(hr.ALBEDO)
+    # Light from up and +x: it reflects off the top towards the eye (up and -x): the full
+    # highlight. T.L = 1/sqrt 2, n.l = 1/sqrt 2.
+    diffuse = np.sqrt(0.5) * (0.3 + 0.7 * np.sqrt(0.5))
+    mirror = hr.shade(strand, ray, (1.0, 0.0, 1.0))[0]
+    assert np.allclose(mirror, ambient + diffuse * albedo + hr.SPECULAR, atol=1e-9)
+    # Light from up and -x (towards the eye's side): the same diffuse, no highlight.
+    back = hr.shade(strand, ray, (-1.0, 0.0, 1.0))[0]
+    assert np.allclose(back, ambient + diffuse * albedo, atol=1e-9)
+
+
 def test_render_does_not_depend_on_threads_and_averages_its_samples():
     seg = _small_fur()
     scene = hairline.Scene(seg.segments, strand=seg.strand_of_segment)
