@@ -147,8 +147,8 @@ def to_srgb8(img: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------------------------- #
 
 _EPILOG = """\
-SCENE is any hair file hairline.io.load reads (see 'hairline trace --help'); --basis overrides
-the file's default curve basis where the format does not fix it.
+SCENE is any hair file hairline.io.load reads, or builtin:head / builtin:furball (see 'hairline
+trace --help'); --basis overrides the file's default curve basis where the format does not fix it.
 
 The camera frames the scene's bounding sphere from --view (a direction from its centre towards
 the eye; default 0.3,-1,0.4, z up) unless --eye and --look-at place it. --light is the direction
@@ -190,7 +190,7 @@ def _parser() -> argparse.ArgumentParser:
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz .usd*)")
+    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz .usd*) or builtin:head")
     p.add_argument("-o", "--output", metavar="OUT.png", required=True, help="where to write the picture (.png or .npy)")
     p.add_argument("--size", type=_size, default=(512, 512), metavar="W[xH]", help="image size in pixels (default 512)")
     p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")

@@ -18,7 +18,8 @@ from .cli import EXIT_ERROR, CliError, _load_npy, _Parser, add_query_options, sa
 _EPILOG = """\
 SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
 .npy ((N, 4, 4) Bezier segments, each its own strand), .npz (hairline.io.save_npz) or
-.usd/.usda/.usdc/.usdz (USD BasisCurves, with the usd-core package). --basis
+.usd/.usda/.usdc/.usdz (USD BasisCurves, with the usd-core package), or a built-in scene:
+builtin:head (hairline.io.generate_head(): 240k curly segments) or builtin:furball. --basis
 overrides the file's default curve basis for HAIR, PLY and Mitsuba files (default: catmull_rom for
 HAIR and PLY, bspline for Mitsuba).
 
@@ -55,7 +56,7 @@ def _parser() -> argparse.ArgumentParser:
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz)")
+    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz .usd*) or builtin:head")
     add_query_options(p, rays_shape="(M, 8)", caps_of="strand-end caps")
     p.add_argument("--threads", type=int, default=0, metavar="N", help="threads (default 0: all cores)")
     p.add_argument("--basis", choices=BASES, default=None, help="curve basis of the file's strands (default: the file's)")
@@ -66,11 +67,25 @@ def _name_file(msg: str, path: str) -> str:
     return msg if path in msg else f"{path}: {msg}"
 
 
+# SCENE names of the built-in procedural scenes (hairline.io's generators, their defaults).
+BUILTIN = {"builtin:head": "generate_head", "builtin:furball": "generate_furball"}
+
+
 def load_scene(path: str, solid: str, caps: str, basis, threads: int):
     """Scene.load for a command: a file that is missing, unreadable or broken is a CliError
-    naming it (shared by trace and render)."""
+    naming it (shared by trace and render). The names in BUILTIN give the generated scenes."""
     from . import Scene
+    from . import io as hio
 
+    if path.startswith("builtin:"):
+        if path not in BUILTIN:
+            raise CliError(f"{path}: no such built-in scene (choose from {', '.join(BUILTIN)})")
+        if basis is not None:
+            raise CliError(f"{path}: a built-in scene fixes its own basis; --basis cannot override it")
+        try:
+            return Scene.from_strands(getattr(hio, BUILTIN[path])(), solid=solid, caps=caps, threads=threads)
+        except ValueError as e:
+            raise CliError(f"{path}: {e}") from None
     try:
         return Scene.load(path, solid=solid, caps=caps, basis=basis, threads=threads)
     except FileNotFoundError:
@@ -113,4 +128,4 @@ def main(argv: list[str]) -> int:
     return 0
 
 
-__all__ = ["main", "load_scene", "EXIT_ERROR"]
+__all__ = ["main", "load_scene", "BUILTIN", "EXIT_ERROR"]

@@ -262,6 +262,27 @@ def test_cli_usage_errors_and_missing_files(tmp_path, capsys):
     assert sorted(os.listdir(tmp_path)) == ["broken.hair"]
 
 
+def test_cli_builtin_scenes(tmp_path, capsys):
+    out = tmp_path / "fur.npy"
+    status, cap = run(["builtin:furball", "-o", str(out), "--size", "12", "--solid", "disc", "--caps", "open"], capsys)
+    assert status == 0, cap.err
+    assert "120000 segments" in cap.out
+    scene = hairline.Scene.from_strands(hio.generate_furball(), solid="disc", caps="open")
+    assert np.array_equal(np.load(out), hr.render(scene, 12))
+    # trace takes the same names.
+    rays = np.array([[0.0, -30.0, 0.0, 0.0, 0.0, 1.0, 0.0, np.inf], [0.0, -30.0, 0.0, 0.0, 0.0, -1.0, 0.0, np.inf]])
+    np.save(tmp_path / "rays.npy", rays)
+    status = cli.main(["trace", "builtin:head", str(tmp_path / "rays.npy"), "-o", str(tmp_path / "hits.npy")])
+    cap = capsys.readouterr()
+    assert status == 0, cap.err
+    hits = np.load(tmp_path / "hits.npy")
+    assert hits.shape == (2, 5) and hits[0, 4] == 1.0 and hits[1, 4] == 0.0  # into the head; away from it
+    for bad, message in ((["builtin:cat"], "no such built-in scene (choose from builtin:head, builtin:furball)"),
+                         (["builtin:head", "--basis", "linear"], "fixes its own basis")):
+        status, cap = run([*bad[:1], "-o", str(tmp_path / "x.npy"), *bad[1:]], capsys)
+        assert status == 2 and message in cap.err
+
+
 def test_cli_png_without_pillow_says_so_and_keeps_the_old_file(tmp_path, capsys, monkeypatch):
     path = tmp_path / "fur.npz"
     hio.save_npz(path, hio.generate_furball(n_strands=10, segments_per_strand=1, seed=2))
