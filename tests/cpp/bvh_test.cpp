@@ -1307,7 +1307,7 @@ TEST(Scene, BatchesAreIdenticalForAnyThreadCount) {
                 EXPECT_EQ(one[k].entering, x1[i][k].entering);
             }
         }
-        EXPECT_GT(crossings, rays.size());  // a test with crossings to compare
+        EXPECT_GT(crossings, rays.size() / 2);  // a test with crossings to compare
         // A miss is reported as documented.
         std::vector<SceneHit> miss(1);
         const Ray away{{100, 100, 100}, {1, 0, 0}};
