@@ -69,19 +69,32 @@ if(HAIRLINE_BUILD_PYTHON)
                     OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE HAIRLINE_NANOBIND_DIR)
     find_package(nanobind CONFIG REQUIRED PATHS "${HAIRLINE_NANOBIND_DIR}" NO_DEFAULT_PATH)
   endif()
-  # NOMINSIZE: nanobind would otherwise compile for size (-Os); the solvers want speed.
-  nanobind_add_module(_core NOMINSIZE src/python/module.cpp)
-  target_link_libraries(_core PRIVATE hairline)
-  # -O3 but never -ffast-math: the root finders rely on IEEE semantics, NaN and inf included.
-  target_compile_options(_core PRIVATE -O3 -fno-fast-math -Wall -Wextra)
-  # The module is portable by default (a wheel may run on another CPU); built for this machine it
-  # takes the AVX2 paths where the CPU has them (the scene batches' ray packets):
+  # One source, built as hairline._core (portable: a wheel may run on any x86-64 CPU) and, on
+  # x86-64, as hairline._core_avx2 (AVX2 + FMA: the scene batches trace ray packets), which the
+  # package imports instead where the CPU has AVX2 and FMA (hairline/__init__.py; HAIRLINE_ISA
+  # overrides). -ffp-contract=off keeps the AVX2 build's arithmetic the portable one's (no fused
+  # multiply-add the source does not ask for), so that the two answer bit for bit the same; its own
+  # nanobind domain lets both be imported into one process (the tests compare them).
+  function(hairline_python_module name isa)
+    # NOMINSIZE: nanobind would otherwise compile for size (-Os); the solvers want speed.
+    nanobind_add_module(${name} NOMINSIZE ${ARGN} src/python/module.cpp)
+    target_link_libraries(${name} PRIVATE hairline)
+    # -O3 but never -ffast-math: the root finders rely on IEEE semantics, NaN and inf included.
+    target_compile_options(${name} PRIVATE -O3 -fno-fast-math -Wall -Wextra)
+    target_compile_definitions(${name} PRIVATE HAIRLINE_MODULE_NAME=${name} HAIRLINE_MODULE_ISA="${isa}")
+    install(TARGETS ${name} LIBRARY DESTINATION hairline)
+  endfunction()
+  hairline_python_module(_core portable)
+  # The portable module built for this machine instead (not portable then):
   #   pip install . -C cmake.define.HAIRLINE_PYTHON_NATIVE=ON
-  option(HAIRLINE_PYTHON_NATIVE "Compile the Python module with -march=native (not portable)" OFF)
+  option(HAIRLINE_PYTHON_NATIVE "Compile the Python module _core with -march=native (not portable)" OFF)
   if(HAIRLINE_PYTHON_NATIVE)
     target_compile_options(_core PRIVATE -march=native)
   endif()
-  install(TARGETS _core LIBRARY DESTINATION hairline)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    hairline_python_module(_core_avx2 avx2 NB_DOMAIN hairline_avx2)
+    target_compile_options(_core_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off)
+  endif()
 endif()
 
 if(HAIRLINE_INSTALL AND NOT HAIRLINE_WHEEL)

@@ -52,7 +52,11 @@ stage "C++ tests (ASan+UBSan)" cpp_tests build-asan -DCMAKE_BUILD_TYPE=Debug -DH
 # The build dependencies are installed already: no isolated environment, nothing downloaded.
 if stage "pip install ." "$PY" -m pip install -q --no-build-isolation .; then
   # pytest puts tests/python, not python/, on sys.path: the installed package is the one tested.
+  # The package uses its AVX2 core where the CPU runs it; the exactness tests run again on the
+  # portable core (the two are compared bit for bit in test_scene.py as well).
   stage "Python tests" "$PY" -m pytest -q -p no:cacheprovider tests/python
+  stage "Python exactness tests, portable core" env HAIRLINE_ISA=portable "$PY" -m pytest -q -p no:cacheprovider \
+    tests/python/test_exact.py
 fi
 
 if [ ${#failed[@]} -gt 0 ]; then

@@ -23,9 +23,38 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import NamedTuple
 
+import os as _os
+
 import numpy as np
 
-from . import _core
+from . import _core as _core_portable
+
+
+def _pick_core():
+    """The compiled core this process uses: _core_avx2 (the scene batches in ray packets) where
+    the CPU has AVX2 and FMA, else the portable _core; both give the same answers bit for bit.
+    HAIRLINE_ISA=portable or avx2 forces one (auto, the default, picks)."""
+    want = (_os.environ.get("HAIRLINE_ISA") or "auto").strip().lower()
+    if want not in ("auto", "portable", "avx2"):
+        raise ImportError(f"HAIRLINE_ISA={want!r}: expected auto, portable or avx2")
+    if want == "portable":
+        return _core_portable
+    if not _core_portable.cpu_has_avx2_fma():
+        if want == "avx2":
+            raise ImportError("HAIRLINE_ISA=avx2, but this CPU does not run AVX2 and FMA code")
+        return _core_portable
+    try:
+        from . import _core_avx2
+    except ImportError:
+        if want == "avx2":
+            raise
+        return _core_portable  # a build without it (not x86-64, or another compiler)
+    return _core_avx2
+
+
+_lib = _pick_core()
+# The instruction set of the compiled core in use: "avx2" or "portable".
+ISA: str = _lib.isa
 
 __all__ = [
     "Scene",
@@ -240,7 +269,7 @@ def intersect_pairs(curves, rays, solid: str = "round", caps: str = "closed", qu
     _check_choice(solid, "solid", SOLIDS)
     _check_choice(caps, "caps", ("closed", "open", "start", "end"))
     _check_choice(query, "query", ("first", "any", "all"))
-    return _wrap(query, _core.intersect_pairs(c, r, solid, caps, query))
+    return _wrap(query, _lib.intersect_pairs(c, r, solid, caps, query))
 
 
 def _int_arg(value, name: str) -> int:
@@ -272,7 +301,7 @@ def sampling_pairs(curves, rays, n: int = 32, n1: int = 8, levels: int = 4, eps:
     c, r = _pairs(curves, rays)
     _check_choice(query, "query", ("first", "any", "all"))
     n, n1, levels, eps = _sampling_args(n, n1, levels, eps)
-    return _wrap(query, _core.sampling_pairs(c, r, n, n1, levels, eps, query))
+    return _wrap(query, _lib.sampling_pairs(c, r, n, n1, levels, eps, query))
 
 
 def time_pairs(
@@ -297,7 +326,7 @@ def time_pairs(
     _check_choice(query, "query", ("first", "any", "all"))
     repeats = _int_arg(repeats, "repeats")
     n, n1, levels, eps = _sampling_args(n, n1, levels, eps)
-    return float(_core.time_pairs(c, r, solid, caps, query, repeats, n, n1, levels, eps))
+    return float(_lib.time_pairs(c, r, solid, caps, query, repeats, n, n1, levels, eps))
 
 
 def strands_to_segments(points, radii=None, offsets=None, basis: str | None = None) -> StrandSegments:
@@ -328,7 +357,7 @@ def strands_to_segments(points, radii=None, offsets=None, basis: str | None = No
     off = _as_array(offsets, "offsets", dtype=np.int64)
     if off.ndim != 1 or off.shape[0] < 1:
         raise ValueError(f"offsets must have shape (S+1,), got {_shape_str(off.shape)}")
-    return StrandSegments(*_core.strands_to_segments(p, rad, off, basis))
+    return StrandSegments(*_lib.strands_to_segments(p, rad, off, basis))
 
 
 def slides_width_to_radii(w) -> np.ndarray:
@@ -339,7 +368,7 @@ def slides_width_to_radii(w) -> np.ndarray:
     if a.ndim < 1 or a.shape[-1] != 4:
         raise ValueError(f"w must have shape (..., 4), got {_shape_str(a.shape)}")
     flat = np.ascontiguousarray(a.reshape(-1, 4))
-    return _core.slides_width_to_radii(flat).reshape(a.shape)
+    return _lib.slides_width_to_radii(flat).reshape(a.shape)
 
 
 def diameters_to_radii(widths) -> np.ndarray:
@@ -355,13 +384,13 @@ def diameters_to_radii(widths) -> np.ndarray:
 
 def check_segments(curves) -> None:
     """Raise ValueError naming the first invalid segment (non-finite value, or r(u) < 0 somewhere)."""
-    _core.check_segments(_curves(curves))
+    _lib.check_segments(_curves(curves))
 
 
 def check_rays(rays) -> None:
     """Raise ValueError naming the first invalid ray (non-finite origin, zero/NaN/inf direction,
     tmin not finite or tmin > tmax, tmax NaN)."""
-    _core.check_rays(_rays(rays))
+    _lib.check_rays(_rays(rays))
 
 
 # --------------------------------------------------------------------------- #
@@ -455,7 +484,7 @@ class Scene:
             if a.size and (a.min() < -(2**31) or a.max() >= 2**31):
                 raise ValueError("strand ids must fit in int32")
             ids = np.ascontiguousarray(a, dtype=np.int32)
-        self._core = _core.Scene(c, solid, caps, ids, _threads_arg(threads))
+        self._core = _lib.Scene(c, solid, caps, ids, _threads_arg(threads))
 
     @classmethod
     def from_strands(cls, points, radii=None, offsets=None, basis: str | None = None, solid: str = "round",

@@ -608,10 +608,34 @@ std::string caps_name(Caps c) {
     return "closed";
 }
 
+// libgcc's CPU model checks the CPUID bits and, for AVX, that the OS saves the YMM registers.
+bool cpu_has_avx2_fma() {
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return false;
+#endif
+}
+
 }  // namespace
 
-NB_MODULE(_core, m) {
+// The module's name and instruction set, set per build by CMake (hairline_python_module): _core,
+// portable, and _core_avx2, the same source for AVX2 + FMA.
+#ifndef HAIRLINE_MODULE_NAME
+#define HAIRLINE_MODULE_NAME _core
+#endif
+#ifndef HAIRLINE_MODULE_ISA
+#define HAIRLINE_MODULE_ISA "portable"
+#endif
+// NB_MODULE pastes its first argument into PyInit_<name>: expanded here first.
+#define HAIRLINE_NB_MODULE(name, variable) NB_MODULE(name, variable)
+
+HAIRLINE_NB_MODULE(HAIRLINE_MODULE_NAME, m) {
     m.doc() = "Exact ray / hair-segment intersection (compiled core; use the hairline package).";
+    m.attr("isa") = HAIRLINE_MODULE_ISA;
+    m.def("cpu_has_avx2_fma", &cpu_has_avx2_fma,
+          "Whether this CPU (and OS) runs AVX2 and FMA code: where the package may import _core_avx2.");
 
     m.def("intersect_pairs", &intersect_pairs, "curves"_a, "rays"_a, "solid"_a = "round", "caps"_a = "closed",
           "query"_a = "first",

@@ -386,6 +386,64 @@ def test_results_do_not_depend_on_threads(random_scene_data):
         assert np.array_equal(sc2.intersect(rays).t, ref.t)
 
 
+def _same(a, b):
+    """Tuples of arrays (what the compiled cores return), equal bit for bit, NaN where NaN."""
+    a = a if isinstance(a, tuple) else (a,)
+    b = b if isinstance(b, tuple) else (b,)
+    assert len(a) == len(b)
+    for x, y in zip(a, b):
+        x, y = np.asarray(x), np.asarray(y)
+        assert x.dtype == y.dtype and x.shape == y.shape
+        if x.dtype.kind == "f":
+            assert np.array_equal(x.view(np.uint64 if x.itemsize == 8 else np.uint32),
+                                  y.view(np.uint64 if y.itemsize == 8 else np.uint32))
+        else:
+            assert np.array_equal(x, y)
+
+
+def test_the_avx2_core_answers_as_the_portable_one(random_scene_data):
+    """hairline imports _core_avx2 where the CPU has AVX2 and FMA (its scene batches trace ray
+    packets); it must give the portable core's answers, bit for bit."""
+    import importlib
+
+    portable = importlib.import_module("hairline._core")
+    if not portable.cpu_has_avx2_fma():
+        pytest.skip("this CPU does not run AVX2 and FMA code")
+    avx2 = pytest.importorskip("hairline._core_avx2", reason="built without the AVX2 module")
+    assert (portable.isa, avx2.isa) == ("portable", "avx2")
+    assert hairline.ISA == ("portable" if os.environ.get("HAIRLINE_ISA") == "portable" else "avx2")
+    pts, rad, off = random_scene_data
+    seg = hairline.strands_to_segments(pts, rad, off, "catmull_rom")
+    curves = np.ascontiguousarray(seg.segments, dtype=np.float64)
+    ids = np.ascontiguousarray(seg.strand_of_segment, dtype=np.int32)
+    from hairline import camera
+
+    picture, _ = camera.framing_rays(curves, (0.3, -1.0, 0.4), 48, 40)  # neighbours: full packets
+    for solid, caps in CONFIGS:
+        a, b = portable.Scene(curves, solid, caps, ids, 0), avx2.Scene(curves, solid, caps, ids, 0)
+        assert a.memory_bytes == b.memory_bytes and a.node_count == b.node_count
+        rays = np.ascontiguousarray(np.concatenate([ray_mix(np.random.default_rng(9), hairline.Scene(curves, solid, caps, ids), 3000), picture]))
+        hits = a.intersect(rays, 0, False)
+        assert np.isfinite(hits[0]).sum() > len(rays) // 10
+        _same(hits, b.intersect(rays, 0, False))
+        _same(a.occluded(rays, 0, False), b.occluded(rays, 0, False))
+        _same(a.intersect_all(rays, 0, False), b.intersect_all(rays, 0, False))
+        for query in ("first", "any", "all"):
+            pair_rays = rays[: len(curves)]
+            _same(portable.intersect_pairs(curves, pair_rays, solid, caps, query),
+                  avx2.intersect_pairs(curves, pair_rays, solid, caps, query))
+
+
+def test_isa_can_be_forced_and_is_checked():
+    code = "import hairline; print(hairline.ISA)"
+    env = dict(os.environ, HAIRLINE_ISA="portable")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.strip() == "portable"
+    env["HAIRLINE_ISA"] = "sse9"
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode != 0 and "HAIRLINE_ISA='sse9': expected auto, portable or avx2" in out.stderr
+
+
 def test_miss_values_and_result_types():
     sc = hairline.Scene(straight_strand(2))
     h = sc.intersect(np.stack([ray((0.5, 0, 5), (0, 0, -1)), ray((5, 5, 5), (0, 0, -1))]))
