@@ -57,6 +57,7 @@ _lib = _pick_core()
 ISA: str = _lib.isa
 
 __all__ = [
+    "ISA",
     "Scene",
     "SceneHits",
     "SceneCrossings",
