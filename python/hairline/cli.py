@@ -64,10 +64,8 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_ERROR, f"{self.prog}: error: {message}\n")
 
 
-def add_query_options(p: argparse.ArgumentParser, rays_shape: str, caps_of: str) -> None:
-    """The arguments `intersect` and `trace` share: rays, output, solid, caps, query."""
-    p.add_argument("rays", metavar="RAYS.npy", help=f"rays, {rays_shape} float64")
-    p.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
+def add_solid_options(p: argparse.ArgumentParser, caps_of: str) -> None:
+    """--solid and --caps, as every command that solves takes them (check_solid_caps checks them)."""
     p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
     p.add_argument(
         "--caps",
@@ -75,6 +73,18 @@ def add_query_options(p: argparse.ArgumentParser, rays_shape: str, caps_of: str)
         default="closed",
         help=f"{caps_of} of the disc solid (default closed); the round solid is always closed",
     )
+
+
+def check_solid_caps(args) -> None:
+    if args.solid == "round" and args.caps != "closed":
+        raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")
+
+
+def add_query_options(p: argparse.ArgumentParser, rays_shape: str, caps_of: str) -> None:
+    """The arguments `intersect` and `trace` share: rays, output, solid, caps, query."""
+    p.add_argument("rays", metavar="RAYS.npy", help=f"rays, {rays_shape} float64")
+    p.add_argument("-o", "--output", metavar="HITS.npy", required=True, help="where to write the result")
+    add_solid_options(p, caps_of)
     p.add_argument("--query", choices=("first", "any", "all"), default="first", help="what to report (default first)")
 
 
@@ -178,8 +188,7 @@ def _intersect(args) -> int:
             "unpaired tracing (every ray against every segment) needs a scene: use "
             "'hairline trace SCENE RAYS.npy -o HITS.npy'; pass --paired to intersect ray i with segment i"
         )
-    if args.solid == "round" and args.caps != "closed":
-        raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")
+    check_solid_caps(args)
     curves = _load_npy(args.curves, "curves")
     rays = _load_npy(args.rays, "rays")
     try:

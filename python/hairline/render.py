@@ -22,7 +22,7 @@ import time
 import numpy as np
 
 from . import camera
-from .cli import CliError, _atomic_write, _Parser
+from .cli import CliError, _atomic_write, _Parser, add_solid_options, check_solid_caps
 
 # The look: a brown hair under a white key light with a dim ambient fill, on a dark background.
 # Kajiya-Kay's highlight exponent 40 gives the narrow sheen of real hair; 0.3 keeps it below the
@@ -182,7 +182,7 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _parser() -> argparse.ArgumentParser:
-    from . import BASES
+    from .trace import SCENE_HELP, add_scene_options
 
     p = _Parser(
         prog="hairline render",
@@ -190,13 +190,11 @@ def _parser() -> argparse.ArgumentParser:
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz .usd*) or builtin:head")
+    p.add_argument("scene", metavar="SCENE", help=SCENE_HELP)
     p.add_argument("-o", "--output", metavar="OUT.png", required=True, help="where to write the picture (.png or .npy)")
     p.add_argument("--size", type=_size, default=(512, 512), metavar="W[xH]", help="image size in pixels (default 512)")
-    p.add_argument("--solid", choices=("round", "disc"), default="round", help="which solid (default round)")
-    p.add_argument("--caps", choices=("closed", "open"), default="closed",
-                   help="strand-end caps of the disc solid (default closed); the round solid is always closed")
-    p.add_argument("--basis", choices=BASES, default=None, help="curve basis of the file's strands (default: the file's)")
+    add_solid_options(p, caps_of="strand-end caps")
+    add_scene_options(p)
     p.add_argument("--view", type=_vector, default=DEFAULT_VIEW, metavar="X,Y,Z",
                    help="direction from the scene's centre towards the camera (default 0.3,-1,0.4)")
     p.add_argument("--eye", type=_vector, default=None, metavar="X,Y,Z", help="camera position (with --look-at)")
@@ -206,12 +204,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--light", type=_vector, default=None, metavar="X,Y,Z", help="direction towards the light")
     p.add_argument("--no-shadows", action="store_true", help="light every hit (no shadow rays)")
     p.add_argument("--samples", type=int, default=1, metavar="N", help="N x N rays per pixel (default 1)")
-    p.add_argument("--threads", type=int, default=0, metavar="N", help="threads (default 0: all cores)")
     return p
 
 
 def main(argv: list[str]) -> int:
-    from .trace import load_scene
+    from .trace import check_threads, load_scene
 
     try:
         args = _parser().parse_args(argv)
@@ -221,10 +218,8 @@ def main(argv: list[str]) -> int:
     kind = out.lower().rsplit(".", 1)[-1] if "." in out else ""
     if kind not in ("png", "npy"):
         raise CliError(f"{out}: the output must end in .png or .npy (-o)")
-    if args.solid == "round" and args.caps != "closed":
-        raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")
-    if args.threads < 0:
-        raise CliError(f"--threads must be >= 0 (0 = all cores), got {args.threads}")
+    check_solid_caps(args)
+    check_threads(args)
     if not 1 <= args.samples <= 16:
         raise CliError(f"--samples must be from 1 to 16, got {args.samples}")
     if (args.eye is None) != (args.look_at is None):

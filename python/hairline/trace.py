@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from .cli import EXIT_ERROR, CliError, _load_npy, _Parser, add_query_options, save_result
+from .cli import EXIT_ERROR, CliError, _load_npy, _Parser, add_query_options, check_solid_caps, save_result
 
 _EPILOG = """\
 SCENE is any hair file hairline.io.load reads: .hair .ply .pbrt .txt/.mitsuba (Mitsuba curves),
@@ -48,19 +48,33 @@ Exit status 0 on success, 2 on any error (nothing is written then).
 
 
 def _parser() -> argparse.ArgumentParser:
-    from . import BASES
-
     p = _Parser(
         prog="hairline trace",
         description="Trace rays against a hair scene: every ray against every strand, exactly.",
         epilog=_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scene", metavar="SCENE", help="hair file (.hair .ply .pbrt .txt .npy .npz .usd*) or builtin:head")
+    p.add_argument("scene", metavar="SCENE", help=SCENE_HELP)
     add_query_options(p, rays_shape="(M, 8)", caps_of="strand-end caps")
+    add_scene_options(p)
+    return p
+
+
+SCENE_HELP = "hair file (.hair .ply .pbrt .txt .npy .npz .usd*) or builtin:head"
+
+
+def add_scene_options(p: argparse.ArgumentParser) -> None:
+    """--threads and --basis, as the commands that load a scene (trace, render) take them
+    (check_threads checks --threads)."""
+    from . import BASES
+
     p.add_argument("--threads", type=int, default=0, metavar="N", help="threads (default 0: all cores)")
     p.add_argument("--basis", choices=BASES, default=None, help="curve basis of the file's strands (default: the file's)")
-    return p
+
+
+def check_threads(args) -> None:
+    if args.threads < 0:
+        raise CliError(f"--threads must be >= 0 (0 = all cores), got {args.threads}")
 
 
 def _name_file(msg: str, path: str) -> str:
@@ -99,15 +113,12 @@ def load_scene(path: str, solid: str, caps: str, basis, threads: int):
 
 
 def main(argv: list[str]) -> int:
-
     try:
         args = _parser().parse_args(argv)
     except SystemExit as e:  # --help and usage errors: return the status instead
         return 0 if e.code is None else int(e.code)
-    if args.solid == "round" and args.caps != "closed":
-        raise CliError("--caps open applies to the disc solid only; the round solid is closed by its end balls")
-    if args.threads < 0:
-        raise CliError(f"--threads must be >= 0 (0 = all cores), got {args.threads}")
+    check_solid_caps(args)
+    check_threads(args)
 
     scene = load_scene(args.scene, args.solid, args.caps, args.basis, args.threads)
 
