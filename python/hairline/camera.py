@@ -60,6 +60,7 @@ def pinhole_rays(eye, target, width: int, height: int | None = None, fov_deg: fl
         raise ValueError("the camera's eye and target must be finite 3-vectors")
     if not np.linalg.norm(target - eye) > 0.0:
         raise ValueError("the camera's eye and target are the same point")
+    _check_image(width, height, fov_deg, samples)
     return _rays(eye, unit(target - eye), width, height, fov_deg, up, samples, tile, rows)
 
 
@@ -86,8 +87,7 @@ def _check_image(width, height, fov_deg, samples) -> None:
         raise ValueError(f"the field of view must lie strictly between 0 and 180 degrees, got {fov_deg}")
 
 
-def _rays(eye, fwd, width, height, fov_deg, up, samples, tile, rows):
-    _check_image(width, height, fov_deg, samples)
+def _rays(eye, fwd, width, height, fov_deg, up, samples, tile, rows):  # arguments checked by the callers
     height = width if height is None else height
     r0, r1 = (0, height) if rows is None else (int(rows[0]), int(rows[1]))
     if not 0 <= r0 <= r1 <= height:
