@@ -926,14 +926,14 @@ private:
                     const __m256 met = _mm256_and_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ), here);
                     const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(met));
                     if (m == 0) continue;
-                    if constexpr (!Ordered) {  // as they lie (the entries still kept per lane)
-                        key[c] = 0.0f, hit[c] = m, idx[c] = i, tn[c] = _mm256_blendv_ps(INF, t0, met);
+                    const __m256 e = _mm256_blendv_ps(INF, t0, met);  // the lanes' entries, kept per lane
+                    if constexpr (!Ordered) {  // as they lie
+                        hit[c] = m, idx[c] = i, tn[c] = e;
                         ++c;
                         continue;
                     }
                     // The children are ordered by the least entry of the lanes that met each (0-2%
                     // faster than the first such lane's entry, which costs fewer instructions).
-                    const __m256 e = _mm256_blendv_ps(INF, t0, met);
                     __m128 h = _mm_min_ps(_mm256_castps256_ps128(e), _mm256_extractf128_ps(e, 1));
                     h = _mm_min_ps(h, _mm_movehl_ps(h, h));
                     h = _mm_min_ss(h, _mm_shuffle_ps(h, h, 1));

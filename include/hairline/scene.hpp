@@ -369,9 +369,7 @@ public:
             if (slot_may_hit(k, c, ray.tmin, ray.tmax)) s.ids.push_back(slots_[k].segment);
             return true;
         });
-        std::sort(s.ids.begin(), s.ids.end());
-        s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());  // both halves of a segment
-        crossings_of_ids(ray, c, s, out);
+        gathered_crossings(ray, c, s, out);
     }
 
     // ---- the same answers without the BVH: every segment of every strand is solved ----------
@@ -854,6 +852,14 @@ private:
         return out;
     }
 
+    // crossings_of_ids for the segment ids a walk gathered: in leaf order, a segment twice where
+    // both its halves' references were met.
+    void gathered_crossings(const Ray& ray, const Ctx& c, Scratch& s, std::vector<SceneHit>& out) const {
+        std::sort(s.ids.begin(), s.ids.end());
+        s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());
+        crossings_of_ids(ray, c, s, out);
+    }
+
     // Crossings of the strands of the sorted segment ids (every segment of those strands that the
     // ray can meet must be among them).
     void crossings_of_ids(const Ray& ray, const Ctx& c, Scratch& s, std::vector<SceneHit>& out) const {
@@ -1194,9 +1200,7 @@ private:
         });
         for (int j = 0; j < n; ++j) {
             std::swap(s.ids, s.lane_ids[j]);
-            std::sort(s.ids.begin(), s.ids.end());
-            s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());  // both halves of a segment
-            crossings_of_ids(rays[j], ctx[j], s, out[j]);
+            gathered_crossings(rays[j], ctx[j], s, out[j]);
         }
     }
 
