@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from shared_data import find_data, needs
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -21,15 +22,8 @@ except ImportError:
     _spec.loader.exec_module(hio)
 
 
-def _find_data():
-    for d in (ROOT / "shared" / "data", ROOT.parent / "shared" / "data", Path("/work/shared/data")):
-        if (d / "straight.hair").exists():
-            return d
-    return None
-
-
-DATA = _find_data()
-needs_data = pytest.mark.skipif(DATA is None, reason="shared/data hair files not found")
+DATA = find_data("straight.hair")
+needs_data = needs(DATA)
 
 
 def raises_for(path, *more):

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,19 +13,10 @@ import hairline
 from hairline import camera, cli
 from hairline import io as hio
 from hairline import render as hr
+from shared_data import find_data, needs
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _find_data():
-    for d in (ROOT / "shared" / "data", ROOT.parent / "shared" / "data", Path("/work/shared/data")):
-        if (d / "curly_100.ply").exists():
-            return d
-    return None
-
-
-DATA = _find_data()
-needs_data = pytest.mark.skipif(DATA is None, reason="shared/data hair files not found")
+DATA = find_data("curly_100.ply", "bangs_100.hair")
+needs_data = needs(DATA)
 
 
 def _small_fur():
