@@ -91,6 +91,15 @@ inline constexpr double kInPlaneSliverMargin = 8.0;
 // below 1e-8 r for |r'| up to 10 |p'|. N cannot see those pieces (N ~ -z'^2 D there, far below
 // the rounding of W^2): a ray perpendicular to a planar hair, tilted by 1e-12, found nothing.
 inline constexpr double kInPlaneSlope = 1e-9;
+// The in-plane rule measures z' against the range's largest |x'|, |y'|; next to an end whose own
+// tangent is shorter than this fraction of that (P1 close to P0), the discs there are tilted to
+// the ray far more than the range's measure says, and they sweep a chord the rule does not see
+// (P0 == P2, P1 - P0 = 1e-5 y, a ray along z through P0: the discs over u in [0, 7.5e-3] sweep
+// t in [2, 2.5], the rule saw [2, 2.000003]). Such a range is halved towards that end until the
+// end's tangent is within this fraction of its part's, each part solved on its own.
+inline constexpr double kInPlaneEndTangentRatio = 1e-3;
+// ... at most this many times (each halving quarters a quadratically growing tangent's range).
+inline constexpr int kInPlaneEndSplits = 24;
 // The local form of that rule (about a root of W inside a range that is not in-plane as a whole)
 // applies up to this slope: the chord it gives differs from the discs' sweep by the same (|z'| +
 // |r'|) r |z'| / |p'|^2, 1.1e-6 r at |r'| = 10 |p'|, and N cannot resolve the sweep's pieces well
@@ -1541,7 +1550,7 @@ inline bool needs_unclipped(const SubRange& sr) {
 // whole_polys: make_polys(whole.l).
 template <int Cap>
 void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps, IntervalList<Cap>& out,
-                     bool need_hi = true) {
+                     bool need_hi = true, int split = knobs::kInPlaneEndSplits) {
     // Every disc thinner than the frame's rounding (below_rounding): the polynomials' signs say
     // nothing there, and the world segment's witness decides (range_intervals_clipped).
     if (below_rounding(whole.l)) {
@@ -1551,6 +1560,28 @@ void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps,
     // The fast path first, on the whole range: where its bounds decide (N clear of its noise
     // floor), clipping by the disc planes has nothing to add.
     if (detail::convex_piece(whole, whole_polys, caps, out, need_hi)) return;
+    if (split > 0) {
+        // In-plane by the range's measure but not by an end's own tangent (kInPlaneEndTangentRatio):
+        // the two halves on their own.
+        const Bernstein<2> xp = whole.l.x.derivative(), yp = whole.l.y.derivative();
+        const double across = std::max(xp.max_abs_coeff(), yp.max_abs_coeff());
+        const double zmax = whole.l.z.derivative().max_abs_coeff();
+        if (zmax <= knobs::kInPlaneSlope * across) {
+            bool small_end = false;
+            for (const int i : {0, 2}) {
+                const double local = std::max(std::fabs(xp.c[i]), std::fabs(yp.c[i]));
+                small_end = small_end || (zmax > knobs::kInPlaneSlope * local && local < knobs::kInPlaneEndTangentRatio * across);
+            }
+            if (small_end) {
+                const double mid = 0.5 * (whole.a + whole.b);
+                for (const auto& [t0, t1, a, b] : {std::array<double, 4>{0.0, 0.5, whole.a, mid}, std::array<double, 4>{0.5, 1.0, mid, whole.b}}) {
+                    const SubRange part{restrict(whole.l, t0, t1), a, b};
+                    range_intervals(part, make_polys(part.l), caps, out, need_hi, split - 1);
+                }
+                return;
+            }
+        }
+    }
     SubRange sr = whole;
     bool clipped = false;
     for (int pass = 0; pass < ::hairline::knobs::kMaxClipPasses; ++pass) {

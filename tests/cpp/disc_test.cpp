@@ -919,6 +919,32 @@ TEST(DiscFannedEnd, ARayParallelToTheEndDiscMeetsTheWedgesHalfOfTheChord) {
     }
 }
 
+// test_exact.py's REGRESSIONS near_fanned_end_ray_in_the_limit_plane and
+// fanned_end_ray_in_the_fans_limit_plane: P0 == P2, an end tangent P1 - P0 of 1e-5 (and of
+// 4.9e-10), the ray along z through P0 in the plane normal to P3 - P2. Against the range's largest
+// |x'| (from P3 - P2) the ray lies in the normal planes (kInPlaneSlope); against end 0's own
+// tangent it is tilted by 1e-5 (2e-1), and the discs next to that end sweep the half chord
+// [2.0, 2.5] (the tests' reference), where the in-plane rule had found [2.0, 2.000003]. Such a
+// range is halved towards that end (kInPlaneEndTangentRatio), each part solved on its own.
+TEST(DiscInPlane, AnEndTangentFarShorterThanTheRangesIsMeasuredOnItsOwn) {
+    struct Case {
+        Vec3 p1, p3;
+        double exit;
+    };
+    const Case cases[] = {{{0.0, 9.9999999995e-06, 9.999999999500002e-11}, {0.0, 1.0, 0.0}, 2.5000000000018069},
+                          {{1.5e-10, -2.5e-10, 4.0000000000000007e-10}, {0.0, 0.5, 0.0}, 2.5000000000146166}};
+    const Ray ray{{0.0, 0.0, -2.0}, {0.0, 0.0, 1.0}};
+    for (const Case& c : cases) {
+        const Segment s{{Vec3{0, 0, 0}, c.p1, Vec3{0, 0, 0}, c.p3}, {0.5, 0.5, 0.5, 0.5}};
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.0, c.exit}, 1e-6));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {c.exit}, 1e-6));
+        const auto h = disc::first_hit(s, ray, Caps::open);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, c.exit, 1e-6);
+        EXPECT_FALSE(h->entering);
+    }
+}
+
 // test_exact.py's REGRESSIONS fanned_end_gap_covered_by_stretch_piece, its first part: next to a
 // fanned end 0 (tangent 3.5e-12) the noise cluster [0, 2.8e-8] is solved again on its own stretch,
 // where z' has a root at u = 4e-18. The stretch's piece begins at u = 0 with the end disc's

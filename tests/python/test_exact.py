@@ -1381,6 +1381,32 @@ REGRESSIONS = {
          [3e-10, 0.9999999995, 8.000000000000001e-10, 0.5],
          [0.0, 1.0, 0.0, 0.5]],
         [0.0, 1.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the twelfth session's seventh run (KNOWN_FAILURES until
+    # the fifteenth; disc, closed caps): P0 == P2, so end 0's fan turns from T = P1 - P0 (4.9e-10)
+    # towards b = P3 - P2, and the ray along z through P0 lies in the plane through P0 normal to b,
+    # the fan's limit. The exact solid is the half chord [2.0, 2.5]; the library reported [2.0,
+    # 2.0000116]. Fixed with the next case's rule.
+    "fanned_end_ray_in_the_fans_limit_plane": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [1.5e-10, -2.5e-10, 4.0000000000000007e-10, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.5, 0.0, 0.5]],
+        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the fourteenth session's first run (KNOWN_FAILURES until
+    # the fifteenth; disc, both caps): the same configuration with an end tangent of 1e-5 (P0 ==
+    # P2, P1 - P0 = (0, 1e-5, 1e-10), the ray along z through P0 in the plane normal to P3 - P2).
+    # The exact solid is the half chord [2.0, 2.5]; the library reported [2.0, 2.000003] (closed)
+    # and only the exit at 2.000003 (open). Against the range's largest |x'| (3, from P3 - P2) the
+    # ray lay in the normal planes (kInPlaneSlope), so only W's root at u = 0 placed a chord;
+    # against end 0's own tangent it is tilted by 1e-5, and the discs over u in [0, 7.5e-3] sweep
+    # the half chord. A range in-plane by its own measure but not by an end's tangent shorter than
+    # kInPlaneEndTangentRatio of it is now halved towards that end, each part solved on its own.
+    "near_fanned_end_ray_in_the_limit_plane": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 9.9999999995e-06, 9.999999999500002e-11, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 1.0, 0.0, 0.5]],
+        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -1418,33 +1444,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the twelfth session's seventh run (disc, closed caps;
-    # fails on the session's starting code too): P0 == P2, so end 0's fan turns from T = P1 - P0
-    # (4.9e-10) towards b = P3 - P2 (not a = P2 - P1 = -T, which fanned_end_wedge assumes), and the
-    # ray along z through P0 lies in the plane through P0 normal to b, the fan's limit. The exact
-    # solid is the half chord [2.0, 2.5]; the library reports [2.0, 2.0000116]. Which half the
-    # discs beyond the fan hold is decided there by terms past the first order (a relative of
-    # CI's fixed example with P0 == P2 and the ray along z through P0, which passes).
-    "fanned_end_ray_in_the_fans_limit_plane": (
-        [[0.0, 0.0, 0.0, 0.5],
-         [1.5e-10, -2.5e-10, 4.0000000000000007e-10, 0.5],
-         [0.0, 0.0, 0.0, 0.5],
-         [0.0, 0.5, 0.0, 0.5]],
-        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
-    # found by the near_fanned strategy in the fourteenth session's first run (within three
-    # minutes; disc, both caps): the same configuration with an end tangent of 1e-5, far above the
-    # fanned-end rule's 1e-9 (P0 == P2, P1 - P0 = (0, 1e-5, 1e-10), the ray along z through P0 in
-    # the plane normal to P3 - P2). The exact solid is the half chord [2.0, 2.5]; the library
-    # reports [2.0, 2.000003] (closed) and only the exit at 2.000003 (open). Here p'(u) = 3((1 - u)
-    # (1 - 3u) T + u^2 b): the discs turn from T's plane to b's over u ~ sqrt(|T| / |b|) = 3e-3, not
-    # within a fan's sliver, so the fanned-end rules do not apply. Not fixed, not yet looked into
-    # beyond this.
-    "near_fanned_end_ray_in_the_limit_plane": (
-        [[0.0, 0.0, 0.0, 0.5],
-         [0.0, 9.9999999995e-06, 9.999999999500002e-11, 0.5],
-         [0.0, 0.0, 0.0, 0.5],
-         [0.0, 1.0, 0.0, 0.5]],
-        [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
