@@ -1444,6 +1444,18 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the near_fanned strategy in the fifteenth session's first run (within five minutes):
+    # the mirror image of the case above (P0 == P1 == P3, P2 1e-6 from them, r0 = 0.25), the same
+    # ray. The discs all lie in planes normal to P2 - P1 and the ray, tilted 4.4e-17 rad from them,
+    # meets only those whose plane it reaches before P0 (t <= 2): the exact solid is [1.5, 2.0];
+    # the library takes the ray for lying in the planes and reports [1.5, 2.5]. Fails on the
+    # fourteenth session's code too.
+    "near_point_segment_parallel_within_ulps_reversed": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.5],
+         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
 }
 
 
