@@ -504,6 +504,48 @@ inline WorldSlope world_slope(const LocalSegment& l, double u) {
     return slope_of(exact::dd_eval(*l.world, u, *l.ray));
 }
 
+// The sign of the world segment's z' = d . p'(u) throughout [ua, ub] (0 <= ua <= ub <= 1): +1 or
+// -1 where double-double places it, 0 where it does not (or the world segment is unknown). z' / 3
+// is the quadratic with Bernstein coefficients d . (P1 - P0), d . (P2 - P1), d . (P3 - P2), whose
+// coefficients on [ua, ub] are its blossom at (ua, ua), (ua, ub), (ub, ub); all of one sign and
+// clear of their rounding (below 2^-96 of the terms' magnitudes, some 30 double-double roundings
+// with room to spare) certify the sign. Unlike world_slope's resolution (kWorldSlopeUlps, for the
+// frame's W divided by z'), any slope counts whose sign this places: for the end sweep, whose
+// offsets come from the world segment too. (A segment shrunk to 1e-6, P0 == P1 == P3, the ray
+// 4.4e-17 rad off its discs' planes: z' = 1.3e-22 at u = 1, of one sign there, where 8 ulps of
+// |d| |p'| are 5e-21.)
+inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
+    if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua <= ub && ub <= 1.0)) return 0;
+    const Segment& w = *l.world;
+    const Vec3& d = l.ray->d;
+    exact::DD g[3];
+    double mag = 0.0;
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+            const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);
+            g[i] = g[i] + exact::dd(d[k]) * diff;
+            mag += std::fabs(d[k]) * std::fabs(diff.hi);
+        }
+    auto one_minus = [](double u) {
+        double h, e;
+        exact::two_sum(1.0, -u, h, e);
+        return exact::DD{h, e};
+    };
+    const exact::DD a = exact::dd(ua), b = exact::dd(ub), a1 = one_minus(ua), b1 = one_minus(ub);
+    auto blossom = [&](const exact::DD& s, const exact::DD& s1, const exact::DD& t, const exact::DD& t1) {
+        return s1 * t1 * g[0] + (s1 * t + s * t1) * g[1] + s * t * g[2];
+    };
+    const exact::DD c[3] = {blossom(a, a1, a, a1), blossom(a, a1, b, b1), blossom(b, b1, b, b1)};
+    const double err = 0x1p-96 * mag;
+    int sign = 0;
+    for (const exact::DD& v : c) {
+        const int sv = v.hi > err ? 1 : (v.hi < -err ? -1 : 0);  // NaN: 0
+        if (sv == 0 || (sign != 0 && sv != sign)) return 0;
+        sign = sv;
+    }
+    return sign;
+}
+
 // d . p''(end) of the world segment at end 0 or 1 (per unit of world u squared).
 inline double world_curvature_slope(const LocalSegment& l, int end) {
     const Segment& w = *l.world;
@@ -526,11 +568,12 @@ inline exact::DD plane_offset_numerator(const exact::DDPoint& e, const exact::DD
     }
     return qt * dd2 - qd * dt;
 }
-inline double world_disc_offset(const LocalSegment& l, double u) {
+// sign_placed: world_slope_sign has placed d.T's sign at u (then any d.T != 0 will do).
+inline double world_disc_offset(const LocalSegment& l, double u, bool sign_placed = false) {
     if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
     const exact::DDPoint e = exact::dd_eval(*l.world, u, *l.ray);
     const WorldSlope ws = slope_of(e);
-    if (!ws.resolved) return std::numeric_limits<double>::quiet_NaN();
+    if (!ws.resolved && !(sign_placed && ws.dt.hi != 0.0)) return std::numeric_limits<double>::quiet_NaN();
     const exact::DD num = plane_offset_numerator(e, ws.dt);
     return (num.hi + num.lo) / (ws.zp() * ws.dlen);
 }
@@ -750,6 +793,12 @@ inline double in_plane_sliver(const Polys& p, double t0, double zp0) {
 // sweep the chord).
 inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double t0) {
     if (!(sr.a == 0.0 || sr.b == 1.0)) return false;
+    // A root at the segment's end itself reaches past it for any slope of the ray to the end
+    // disc, however small, once the world segment places its sign (world_slope_sign).
+    if ((sr.a == 0.0 && t0 == 0.0) || (sr.b == 1.0 && t0 == 1.0)) {
+        const double u = t0 == 0.0 ? 0.0 : 1.0;
+        if (world_slope_sign(sr.l, u, u) != 0) return true;
+    }
     const double need = in_plane_sliver(p, t0, world_zp_local(sr, t0));
     if (!(need == need)) return false;  // NaN (z' unresolved, or W' = 0): the chord stands
     return (sr.a == 0.0 && t0 - need < 0.0) || (sr.b == 1.0 && t0 + need > 1.0);
@@ -787,8 +836,11 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
         tf = std::clamp((uf - sr.a) / (sr.b - sr.a), 0.0, 1.0);
     }
     const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
-    if (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)) return false;
-    const double off_e = world_disc_offset(l, ue), off_f = world_disc_offset(l, uf);
+    // z' of one sign from the end to the far disc: resolved at both and of one sign there, or
+    // (however small) placed throughout by the world segment's coefficients (world_slope_sign).
+    const bool placed = world_slope_sign(l, std::min(ue, uf), std::max(ue, uf)) != 0;
+    if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0))) return false;
+    const double off_e = world_disc_offset(l, ue, placed), off_f = world_disc_offset(l, uf, placed);
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
     return true;

@@ -945,6 +945,47 @@ TEST(DiscInPlane, AnEndTangentFarShorterThanTheRangesIsMeasuredOnItsOwn) {
     }
 }
 
+// test_exact.py's REGRESSIONS near_point_segment_parallel_within_ulps and its mirror image: a
+// segment shrunk to 1e-6 (P0 == P2 == P3), all its discs normal to P1, the ray through P0 tilted
+// 4.4e-17 rad from their planes. The discs next to the ends sweep only the half chord before P0
+// ([1.5, 2.0]; the cusp's disc at u = 1/3 taken for its ball, as the near-cusp rule does, reaches
+// 2.4907: the tests' reference admits both), not disc 0's whole chord [1.5, 2.5].
+TEST(DiscInPlane, ARayTiltedBelowTheFramesRoundingSweepsOnlyTheHalfChordBeforeTheEnd) {
+    const Vec3 q{3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07};
+    const Ray ray{{0.0, -1.695996608010176, -1.0599978800063599}, {0.0, 0.847998304005088, 0.5299989400031799}};
+    const Segment a{{Vec3{0, 0, 0}, q, Vec3{0, 0, 0}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.5, 0.25}};
+    const Segment b{{Vec3{0, 0, 0}, Vec3{0, 0, 0}, q, Vec3{0, 0, 0}}, {0.25, 0.5, 0.5, 0.5}};
+    for (const Segment* s : {&a, &b})
+        for (const Caps caps : {Caps::closed, Caps::open}) {
+            const Crossings all = disc::all_crossings(*s, ray, caps);
+            ASSERT_FALSE(all.empty());
+            EXPECT_NEAR(all[0].t, 1.5, 1e-9);
+            const double exit = all[all.size() - 1].t;
+            EXPECT_TRUE(std::fabs(exit - 2.0) < 1e-6 || std::fabs(exit - 2.4907407407405433) < 1e-6) << exit;
+        }
+}
+
+// world_slope_sign: the sign of d . p'(u) over [ua, ub] from the world segment in double-double,
+// placed for slopes far below what world_slope resolves, and 0 across a root of z' or at a zero.
+TEST(DiscWorldSlope, TheSignOfTheSlopeIsPlacedFromTheControlPointsInDoubleDouble) {
+    const Vec3 q{3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07};
+    const Ray ray{{0.0, -1.695996608010176, -1.0599978800063599}, {0.0, 0.847998304005088, 0.5299989400031799}};
+    const Segment s{{Vec3{0, 0, 0}, q, Vec3{0, 0, 0}, Vec3{0, 0, 0}}, {0.5, 0.5, 0.5, 0.25}};
+    const Prepared p = prepare(s, ray);
+    // z' = 3 (1 - u)(1 - 3u) d.q, d.q < 0: negative below u = 1/3, positive above, 0 at 1/3 and 1.
+    ASSERT_LT(dot(ray.d, q), 0.0);
+    EXPECT_FALSE(disc::detail::world_slope(p.l, 0.0).resolved);
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.0, 0.0), -1);
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.0, 0.3), -1);
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.4, 0.9), 1);
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.2, 0.5), 0);   // across the root at 1/3
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.5, 1.0), 0);   // 0 at u = 1
+    EXPECT_EQ(disc::detail::world_slope_sign(p.l, 0.6, 0.5), 0);   // not an interval
+    LocalSegment unknown = p.l;
+    unknown.world = nullptr;
+    EXPECT_EQ(disc::detail::world_slope_sign(unknown, 0.0, 0.3), 0);
+}
+
 // test_exact.py's REGRESSIONS fanned_end_gap_covered_by_stretch_piece, its first part: next to a
 // fanned end 0 (tangent 3.5e-12) the noise cluster [0, 2.8e-8] is solved again on its own stretch,
 // where z' has a root at u = 4e-18. The stretch's piece begins at u = 0 with the end disc's

@@ -1407,6 +1407,30 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 1.0, 0.0, 0.5]],
         [0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the twelfth session's fifth run (KNOWN_FAILURES until
+    # the fifteenth; disc, both caps): P0 == P2 == P3, P1 1e-6 from them, so every disc is normal
+    # to P1 (a cusp at u = 1/3); the ray through P0 is parallel to the discs but for a tilt of
+    # 4.4e-17 rad (d.P1 = -4.4e-23 exactly). The discs next to each end sweep only the half chord
+    # on one side of P0: the exact solid is [1.5, 2.0] (with the cusp's disc taken for its ball,
+    # [1.5, 2.4907]). world_slope counted that z' as unresolved (kWorldSlopeUlps: below 8 ulps of
+    # |d||p'|), and the in-plane rule took the ray for lying in disc 0's plane and reported its
+    # whole chord [1.5, 2.5]. Now the world segment's z' coefficients in double-double place its
+    # sign (world_slope_sign): W's root at the segment's end reaches past it, and the end sweep
+    # runs where z' keeps one sign from the end to the far disc, not only where it is resolved.
+    "near_point_segment_parallel_within_ulps": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the near_fanned strategy in the fifteenth session's first run: the mirror image of
+    # the case above (P0 == P1 == P3, P2 1e-6 from them, r0 = 0.25), the same ray. Fixed with it.
+    "near_point_segment_parallel_within_ulps_reversed": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.5],
+         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
 }
 
 
@@ -1429,33 +1453,17 @@ KNOWN_FAILURES = {
          [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
          [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
         [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
-    # found by the near_fanned strategy in the twelfth session's fifth run (disc, both caps; not
-    # fixed): P0 == P2 == P3, P1 1e-6 from them, so every disc is normal to P1 (a cusp at u = 1/3);
-    # the ray through P0 is parallel to the discs but for a tilt of 4.4e-17 rad (d.P1 = -4.4e-23
-    # exactly). The discs next to each end sweep only the half chord on one side of P0: the exact
-    # solid is [1.5, 2.0]. world_slope counts that z' as unresolved (kWorldSlopeUlps: below 8 ulps
-    # of |d||p'|), the in-plane rule takes the ray for lying in disc 0's plane and reports its whole
-    # chord [1.5, 2.5]. At u = 0 and 1 the double-double z' is exact (p' there is 3 times a
-    # difference of control points), but the end sweep it would allow needs z' of one sign over the
-    # range, which the cusp's root at 1/3 breaks.
-    "near_point_segment_parallel_within_ulps": (
-        [[0.0, 0.0, 0.0, 0.5],
-         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
-         [0.0, 0.0, 0.0, 0.5],
+    # found by the near_fanned strategy in the fifteenth session's fourth run (disc, both caps;
+    # fails on the fourteenth session's code too, not fixed): a nearly fanned end 0 (P1 - P0 =
+    # (1.4e-6, 0, 8.6e-11)), P2 == P3, the ray along z 0.125 from P0. The exact solid's first
+    # interval ends at 1.8749999 (the rim of a disc next to end 0); the library's ends at 1.8750518
+    # (u = 2.3e-8), 2.1e-4 r too late.
+    "near_fanned_end_exit_past_tolerance": (
+        [[0.0, 1.0, 1.0, 0.25],
+         [1.4142135597389171e-06, 1.0, 1.0000000000863167, 0.25],
+         [0.0, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
-        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the fifteenth session's first run (within five minutes):
-    # the mirror image of the case above (P0 == P1 == P3, P2 1e-6 from them, r0 = 0.25), the same
-    # ray. The discs all lie in planes normal to P2 - P1 and the ray, tilted 4.4e-17 rad from them,
-    # meets only those whose plane it reaches before P0 (t <= 2): the exact solid is [1.5, 2.0];
-    # the library takes the ray for lying in the planes and reports [1.5, 2.5]. Fails on the
-    # fourteenth session's code too.
-    "near_point_segment_parallel_within_ulps_reversed": (
-        [[0.0, 0.0, 0.0, 0.25],
-         [0.0, 0.0, 0.0, 0.5],
-         [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
-         [0.0, 0.0, 0.0, 0.5]],
-        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+        [0.0, 1.125, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
