@@ -1464,6 +1464,21 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, 1.125, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the fifteenth session's fifth run (disc, both caps;
+    # fails on the fourteenth session's code too, not fixed): a segment shrunk to 1e-12 (P0 == P2
+    # == P3, P1 = 1e-12 z) 1.7 from the ray's origin, the ray 45 degrees to its discs' planes. The
+    # exact solid is a sliver 6e-13 long at t = 1.7623364621587 (and, with the cusp's disc at u =
+    # 1/3 taken for its ball, that ball's chord); the library's first interval runs on to
+    # 1.7624484 (u = 0.226). The frame keeps the segment's shape (differences of 1e-12 within
+    # coordinates of 1.7) to four digits only, so W / z' is off by 1e-4 there; computing the
+    # control points from P0 (tried) moves the error to the entry instead, since the cubics store
+    # them as values about 1.7 all the same.
+    "near_point_segment_shape_below_the_frames_digits": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 1e-12, 0.125],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.07756315349925287, -1.5822670616214762, -1.2461600631247136, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
 }
 
 
