@@ -1457,7 +1457,12 @@ KNOWN_FAILURES = {
     # fails on the fourteenth session's code too, not fixed): a nearly fanned end 0 (P1 - P0 =
     # (1.4e-6, 0, 8.6e-11)), P2 == P3, the ray along z 0.125 from P0. The exact solid's first
     # interval ends at 1.8749999 (the rim of a disc next to end 0); the library's ends at 1.8750518
-    # (u = 2.3e-8), 2.1e-4 r too late.
+    # (u = 2.3e-8), 2.1e-4 r too late: a fold of s on the re-solved stretch [0, 5.6e-8] (its
+    # world_stretch cubics), where the discs' plane crossings run to 1.87477. The stretch's y
+    # is -0.125 throughout but for 9e-15, so its coefficients, stored as values about -0.125, keep
+    # y' to two digits, and W / z' (y y' / z' here) is off by 2e-3 of itself. The near-point case
+    # below has the same cause: the derivatives would need the shape's own digits (differences
+    # taken in double-double), not the rounded values' differences.
     "near_fanned_end_exit_past_tolerance": (
         [[0.0, 1.0, 1.0, 0.25],
          [1.4142135597389171e-06, 1.0, 1.0000000000863167, 0.25],
