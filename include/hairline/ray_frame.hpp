@@ -572,6 +572,41 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     W(ub, Wb);
     for (int k = 0; k < 3; ++k) g[k] = Wb[k] - Wa[k];
     const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
+    const double w = ub - ua;
+    // r's least value on the bracket: the smaller end less the same chord bound for r, and its
+    // double-double error.
+    const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
+    const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
+                         0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
+    if (!(r_min > 0.0)) return kNone;
+    // The line through the curve itself: where two components of W vanish identically (each of
+    // their terms an exact 0: the curve and the line in one coordinate plane, a tip on an axis)
+    // and the third changes sign over the bracket beyond its own error, W is exactly 0 at some u
+    // of the bracket, whose ball and disc (of radius >= r_min > 0) hold that point of the line.
+    // (A tip with r ~ (1 - u)^3, the ray 3.3e-16 from it in the curve's plane: it crosses the
+    // curve inside a ball of radius 3e-49, far below what the chord bound resolves, ~1e-44.)
+    {
+        int zero_axes = 0, axis = -1;
+        double e_axis = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const int a = (k + 1) % 3, b = (k + 2) % 3;
+            double m = std::fabs(A0[k].hi);
+            bool zero = A0[k].hi == 0.0 && A0[k].lo == 0.0;
+            for (int j = 1; j <= 3; ++j) {
+                const double term = std::fabs(c[j][a].hi) * std::fabs(dv[b].hi) + std::fabs(c[j][b].hi) * std::fabs(dv[a].hi);
+                zero = zero && term == 0.0;
+                m += (j == 1 ? ub : (j == 2 ? ub * ub : ub * ub * ub)) * term;
+            }
+            if (zero) {
+                ++zero_axes;
+            } else {
+                axis = k;
+                e_axis = 0x1p-96 * m;
+            }
+        }
+        if (zero_axes == 2 && ((Wa[axis].hi < -e_axis && Wb[axis].hi > e_axis) || (Wa[axis].hi > e_axis && Wb[axis].hi < -e_axis)))
+            return u0;
+    }
     // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
     // other terms through a few double-double products, whose errors scale with |c_k| |d| even
     // where c_k x d cancels).
@@ -587,16 +622,9 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;
         X[k] = Wa[a] * Wb[b] - Wa[b] * Wb[a];
     }
-    const double w = ub - ua;
     const double beta = (norm(X) + errW * (na + nb) + 0x1p-96 * na * nb) / (ng - 2.0 * errW) * (1.0 + 0x1p-40);
     const double chord = w * w / 8.0 * (2.0 * cn[2] + 6.0 * ub * cn[3]) * dlen * (1.0 + 0x1p-40);
     const double reach_W = beta + chord + errW;  // some u in [ua, ub] has |W(u)| <= reach_W
-    // r's least value on the bracket: the smaller end less the same chord bound for r, and its
-    // double-double error.
-    const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
-    const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
-                         0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
-    if (!(r_min > 0.0)) return kNone;
     double dist = reach_W / dlen;  // how far from the line the curve's point passes, at most
     if (discs) {
         // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most

@@ -219,6 +219,28 @@ TEST(DoubleDouble, CrossingNextToACuspTip) {
     }
 }
 
+// test_exact.py's REGRESSIONS line_through_a_cubic_tip_in_its_plane: a tip at P3 with r ~ (1 - u)^3,
+// the curve and the ray in the plane x = 0, the ray 3.3e-16 from the tip. It crosses the centre
+// curve at 1 - u = 1.1e-16, inside a ball (and disc) of radius 3e-49, far below what the chord
+// bound of tip_crossing resolves (~1e-44): W's y and z components vanish identically and its x
+// component changes sign over the bracket, which certifies the crossing exactly.
+TEST(DoubleDouble, ALineThroughTheCurveInItsPlaneCrossesItNextToACubicTip) {
+    const Segment seg{{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 1, 0}}, {0.25, 0, 0, 0}};
+    const Ray ray{{0.0, 0.9999999999999997, -3.0}, {0.0, 0.0, 1.0}};
+    EXPECT_TRUE(round::any_hit(seg, ray));
+    EXPECT_TRUE(disc::any_hit(seg, ray, Caps::closed));
+    const auto h = round::first_hit(seg, ray);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 3.0, 1e-12);
+    // The certificate on its own, the tip at P0 of the reversed segment.
+    Segment flipped = seg;
+    std::swap(flipped.p[0], flipped.p[3]);
+    std::swap(flipped.r[0], flipped.r[3]);
+    const double u = tip_crossing(flipped, ray, false);
+    ASSERT_TRUE(u == u);
+    EXPECT_NEAR(u, 1.1102230246251565e-16, 1e-20);
+}
+
 TEST(Exact, RayInEndPlane) {
     Segment s;
     s.p[0] = {0.0, 0.0, 0.0}, s.p[1] = {0.0, 0.0, 0.0}, s.p[2] = {1.0, 0.0, 0.0}, s.p[3] = {1.0, 1.0, 0.0};

@@ -415,6 +415,54 @@ def _sign_frac(f, x):
     return (v > 0) - (v < 0)
 
 
+def _signs_on(f, lo, hi):
+    """The set of signs of f's Bernstein coefficients on [lo, hi] (exact): {1} or {-1} proves f
+    of that sign throughout."""
+    w = hi - lo
+    # f(lo + w s) in the power basis of s (Taylor shift), then to Bernstein coefficients.
+    n = len(f) - 1
+    a = [Fraction(0)] * (n + 1)
+    for i, c in enumerate(f):
+        for j in range(i + 1):
+            a[j] += c * math.comb(i, j) * lo ** (i - j) * w ** j
+    signs = set()
+    for k in range(n + 1):
+        b = sum(Fraction(math.comb(k, i), math.comb(n, i)) * a[i] for i in range(k + 1))
+        signs.add((b > 0) - (b < 0))
+    return signs
+
+
+def _sign_at_root(f, g, root, max_halvings=4000):
+    """The exact sign of f at the root of g that root isolates (g's squarefree part changes sign
+    across the bracket, or lo == hi): the bracket is halved until f's Bernstein coefficients on it
+    share one sign. 0 where f vanishes there too (f and g share the root). A root approximated to
+    2**-ROOT_BITS does not settle it where f's sign changes within that of the root: a ball of
+    radius 3e-49 about the curve's point on the line (D > 0 only within 1e-49 of the root)."""
+    lo, hi = root.lo, root.hi
+    if lo == hi:
+        return _sign_frac(f, lo)
+    h = _int_gcd(f, g)
+    if len(h) > 1:
+        sh_lo, sh_hi = _sign_frac(h, lo), _sign_frac(h, hi)
+        if sh_lo == 0 or sh_hi == 0 or sh_lo != sh_hi:
+            return 0  # a common root of f and g in the bracket (g's is the only one there)
+    q = _squarefree(g)
+    slo = _sign_frac(q, lo)
+    for _ in range(max_halvings):
+        signs = _signs_on(f, lo, hi)
+        if len(signs) == 1 and 0 not in signs:
+            return signs.pop()
+        mid = (lo + hi) / 2
+        sm = _sign_frac(q, mid)
+        if sm == 0:
+            return _sign_frac(f, mid)
+        if sm == slo:
+            lo = mid
+        else:
+            hi = mid
+    raise ArithmeticError("the sign at the root did not settle")
+
+
 # ---------------------------------------------------------------------------
 # Input handling.
 # ---------------------------------------------------------------------------
@@ -626,7 +674,8 @@ def _disc(P, R, o, d, tangent_zero):
     D = _sub(_mul(b, b), _scale(c, a))
     PE, QE, NE, bE, DE = _Ev(Pp), _Ev(Qp), _Ev(N), _Ev(b), _Ev(D)
     G = _int_gcd(Pp, Qp)
-    common = [r.u for r in _roots01(G)] if len(G) > 1 else []
+    common_roots = _roots01(G) if len(G) > 1 else []
+    common = [r.u for r in common_roots]
     wroots = [r.u for r in _roots01(W)] if W else []
 
     def near_common(u):
@@ -657,11 +706,14 @@ def _disc(P, R, o, d, tangent_zero):
                 best_lo = cand
             if _better(cand, best_hi, False):
                 best_hi = cand
-        for u in common:
+        for root in common_roots:
+            u = root.u
             if u0 - _SAME_U <= u <= u1 + _SAME_U:
                 Dv = DE(u)
                 if Dv < 0 and not point_piece:
                     Dv = 0
+                if Dv < 0 and _sign_at_root(D, G, root) >= 0:
+                    Dv = 0  # the chord at the exact root is a point here, or shorter than its bracket
                 if Dv < 0:
                     continue
                 lo, hi = _ball_chord(bE(u), Dv, a, u, "chord")

@@ -1431,6 +1431,20 @@ REGRESSIONS = {
          [3.0000000000000004e-07, -5.000000000000001e-07, 8.000000000000002e-07, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the tapered strategy in the fifteenth session's general exploration (round, both
+    # solids' reference; fails on the fourteenth session's code too): a tip at P3 with r ~ (1 -
+    # u)^3 (r0 = 0.25, r1 = r2 = r3 = 0), the curve and the ray in the plane x = 0, the ray along z
+    # 3.3e-16 from the tip. It crosses the centre curve at 1 - u = 1.1e-16, inside a ball of radius
+    # 3e-49: a touch at t = 3 that tip_crossing's chord bound (~1e-44) could not certify, and the
+    # round solid's any hit said False. Now two components of W vanishing identically and the
+    # third changing sign certify it. (The reference's disc solid had missed it too: the chord at
+    # the irrational common root of P and Q is decided by D's exact sign there, _sign_at_root.)
+    "line_through_a_cubic_tip_in_its_plane": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.0, 0.0]],
+        [0.0, 0.9999999999999997, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 

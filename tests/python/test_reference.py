@@ -198,6 +198,23 @@ def test_bad_input():
         R.crossings(seg[:3], [0, 0, 0, 0, 1, 0, 0, INF], "round")
 
 
+def test_disc_chord_at_an_irrational_common_root_below_its_bracket():
+    # A tip at P3 with r ~ (1 - u)^3, the curve and the ray in the plane x = 0, the ray along z
+    # 3.3e-16 from the tip: it lies in the plane of disc u0 (u0^3 = 1 - 3.3e-16, irrational) and
+    # passes through its centre, inside its radius of 3e-49. At the root's dyadic approximation
+    # (2^-112) the ball misses the line; the exact sign of D at the root says the chord is there.
+    seg = [[0.0, 0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]]
+    ray = [0.0, 0.9999999999999997, -3.0, 0.0, 0.0, 0.0, 1.0, INF]
+    for solid in ("round", "disc"):
+        assert fl(R.crossings(seg, ray, solid)) == pytest.approx([3.0, 3.0], rel=1e-15)
+        assert R.any_hit(seg, ray, solid)
+    # 1e-20 off that plane the line passes the curve 1e-20 away, where the balls are 3e-49 thin.
+    off = [1e-20, 0.9999999999999997, -3.0, 0.0, 0.0, 0.0, 1.0, INF]
+    for solid in ("round", "disc"):
+        assert R.crossings(seg, off, solid) == []
+        assert not R.any_hit(seg, off, solid)
+
+
 def test_root_isolation_dyadic_roots():
     from fractions import Fraction as F
     # exact roots at bisection midpoints, next to roots in the brackets they bound
