@@ -793,15 +793,20 @@ inline double in_plane_sliver(const Polys& p, double t0, double zp0) {
 // sweep the chord).
 inline bool in_plane_sliver_past_end(const SubRange& sr, const Polys& p, double t0) {
     if (!(sr.a == 0.0 || sr.b == 1.0)) return false;
-    // A root at the segment's end itself reaches past it for any slope of the ray to the end
-    // disc, however small, once the world segment places its sign (world_slope_sign).
-    if ((sr.a == 0.0 && t0 == 0.0) || (sr.b == 1.0 && t0 == 1.0)) {
-        const double u = t0 == 0.0 ? 0.0 : 1.0;
-        if (world_slope_sign(sr.l, u, u) != 0) return true;
-    }
     const double need = in_plane_sliver(p, t0, world_zp_local(sr, t0));
     if (!(need == need)) return false;  // NaN (z' unresolved, or W' = 0): the chord stands
     return (sr.a == 0.0 && t0 - need < 0.0) || (sr.b == 1.0 && t0 + need > 1.0);
+}
+
+// The end of the segment (0 or 1) that a root t0 of W lies at exactly, where the world segment
+// places the sign of the ray's slope to that end's disc (world_slope_sign) though world_slope does
+// not resolve it; -1 otherwise. The discs there sweep the chord's part on one side of the end
+// disc's crossing for any slope, however small (add_in_plane_end_sweep), not the whole chord.
+inline int end_with_placed_slope(const SubRange& sr, double t0) {
+    const int end = (sr.a == 0.0 && t0 == 0.0) ? 0 : ((sr.b == 1.0 && t0 == 1.0) ? 1 : -1);
+    if (end < 0) return -1;
+    const double u = end == 0 ? 0.0 : 1.0;
+    return world_slope_sign(sr.l, u, u) != 0 ? end : -1;
 }
 
 // The same sweep in a range whose z' the frame cannot tell from 0 (range_intervals_clipped's
@@ -1147,7 +1152,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
         for (const RootSpan& r : wr) {
             if (!r.cluster) {
-                if (!detail::in_plane_sliver_past_end(sr, p, r.lo)) detail::add_chord(sr, p, r.lo, kInfinity, out);
+                if (detail::in_plane_sliver_past_end(sr, p, r.lo)) continue;
+                // At the segment's end itself with the slope placed but not resolved: the end's
+                // sweep (made below as well) stands for the chord where it can be made, the chord
+                // where it cannot (it never drops a part of the solid).
+                if (const int end = detail::end_with_placed_slope(sr, r.lo); end >= 0 && detail::add_in_plane_end_sweep(sr, p, end, caps, out))
+                    continue;
+                detail::add_chord(sr, p, r.lo, kInfinity, out);
                 continue;
             }
             // W = 0 over a whole u-range (a segment that is a single point, or an arc about the

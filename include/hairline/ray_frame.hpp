@@ -585,16 +585,21 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     // of the bracket, whose ball and disc (of radius >= r_min > 0) hold that point of the line.
     // (A tip with r ~ (1 - u)^3, the ray 3.3e-16 from it in the curve's plane: it crosses the
     // curve inside a ball of radius 3e-49, far below what the chord bound resolves, ~1e-44.)
+    // W_k is identically 0 where A0_k (an exact sum) is 0 and each product in B_jk = c_j[a] d[b] -
+    // c_j[b] d[a] has a 0 factor: d's component, or c_j's, which is exactly 0 for every j where
+    // all four control points share that coordinate (read from the input, not from c_j's rounding).
     {
+        bool flat[3];
+        for (int k = 0; k < 3; ++k)
+            flat[k] = seg.p[0][k] == seg.p[1][k] && seg.p[0][k] == seg.p[2][k] && seg.p[0][k] == seg.p[3][k];
         int zero_axes = 0, axis = -1;
         double e_axis = 0.0;
         for (int k = 0; k < 3; ++k) {
             const int a = (k + 1) % 3, b = (k + 2) % 3;
             double m = std::fabs(A0[k].hi);
-            bool zero = A0[k].hi == 0.0 && A0[k].lo == 0.0;
+            const bool zero = A0[k].hi == 0.0 && A0[k].lo == 0.0 && (flat[a] || dv[b].hi == 0.0) && (flat[b] || dv[a].hi == 0.0);
             for (int j = 1; j <= 3; ++j) {
                 const double term = std::fabs(c[j][a].hi) * std::fabs(dv[b].hi) + std::fabs(c[j][b].hi) * std::fabs(dv[a].hi);
-                zero = zero && term == 0.0;
                 m += (j == 1 ? ub : (j == 2 ? ub * ub : ub * ub * ub)) * term;
             }
             if (zero) {
