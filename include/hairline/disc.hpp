@@ -819,7 +819,7 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
 // tf: the local t of the sweep's far end (the range's other end unless given).
 template <int Cap>
 bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
-                            double tf = -1.0) {
+                            double tf = -1.0, bool* short_of_chord = nullptr) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
     const double te = end == 0 ? 0.0 : 1.0;
@@ -832,6 +832,7 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     // along a near-fanned end's tangent, through P0, of a hair that tapers fast, had the end ball's
     // chord end, 1 tol past the shrinking discs.)
     const Segment& w = *l.world;
+    bool cut = false;  // the drift cut the sweep short of the range's far end
     const double allowed = knobs::kStretchSweepDrift * w.radius(ue);
     auto drift = [&](double u) { return length(w.point(u) - w.point(ue)) + std::fabs(w.radius(u) - w.radius(ue)); };
     if (const double d0 = drift(uf); !(d0 <= allowed)) {
@@ -839,6 +840,7 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
         for (int k = 0; k < knobs::kSweepDriftHalvings && !(drift(uf) <= allowed); ++k) uf = ue + 0.5 * (uf - ue);
         if (!(drift(uf) <= allowed) || uf == ue) return false;  // negated: NaN too
         tf = std::clamp((uf - sr.a) / (sr.b - sr.a), 0.0, 1.0);
+        cut = true;
     }
     const WorldSlope we = world_slope(l, ue), wf = world_slope(l, uf);
     // z' of one sign from the end to the far disc: resolved at both and of one sign there, or
@@ -847,6 +849,12 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0))) return false;
     const double off_e = world_disc_offset(l, ue, placed), off_f = world_disc_offset(l, uf, placed);
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
+    if (short_of_chord && cut) {
+        // Cut short with its far crossing still inside the end ball's chord: the discs beyond the
+        // cut carry it on (short_of_chord tells the caller).
+        const double d0 = p.D(te), sq = d0 > 0.0 ? std::sqrt(d0) : 0.0, s_far = l.z(tf) + off_f;
+        *short_of_chord = std::fabs(s_far - l.z(te)) < sq;
+    }
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
     return true;
 }
@@ -1155,9 +1163,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (detail::in_plane_sliver_past_end(sr, p, r.lo)) continue;
                 // At the segment's end itself with the slope placed but not resolved: the end's
                 // sweep (made below as well) stands for the chord where it can be made, the chord
-                // where it cannot (it never drops a part of the solid).
-                if (const int end = detail::end_with_placed_slope(sr, r.lo); end >= 0 && detail::add_in_plane_end_sweep(sr, p, end, caps, out))
-                    continue;
+                // where it cannot, or where the discs' drift cut it short inside the chord (the
+                // discs beyond carry it on, and no piece of N is solved here: a segment shrunk to
+                // 1e-12, its sweep cut to 1e-6 of u, reached 0.065 of the half chord's 0.5).
+                if (const int end = detail::end_with_placed_slope(sr, r.lo); end >= 0) {
+                    bool short_of_chord = false;
+                    if (detail::add_in_plane_end_sweep(sr, p, end, caps, out, -1.0, &short_of_chord) && !short_of_chord) continue;
+                }
                 detail::add_chord(sr, p, r.lo, kInfinity, out);
                 continue;
             }

@@ -1498,6 +1498,20 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [0.07756315349925287, -1.5822670616214762, -1.2461600631247136, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
+    # found by the near_fanned strategy in the fifteenth session's sixth run (disc, both caps;
+    # fails on the fourteenth session's code too): near_point_segment_parallel_within_ulps_reversed
+    # shrunk a millionfold (P2 - P1 = (3e-13, -5e-13, 8e-13)), the same ray through P0 == P1 ==
+    # P3, tilted 4.4e-17 rad from the discs. The exact solid is [1.5, 2.0] (the cusp's disc at u =
+    # 2/3 taken for its ball: [1.5, 2.4907]); the library reports disc 1's whole chord [1.5, 2.5].
+    # The end sweep that fixed the larger case is cut short by the discs' drift (kStretchSweepDrift)
+    # at 1 - u = 1e-6, where their planes' crossings have reached only 1.935, and the discs beyond
+    # (still inside the chord) are solved by nothing in the in-plane case: the chord stands instead.
+    "near_point_segment_parallel_within_ulps_shrunk": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.5],
+         [3e-13, -5e-13, 8e-13, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
 }
 
 
