@@ -1512,6 +1512,20 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the thin strategy in the fifteenth session's third general exploration (disc, both
+    # caps; fails on the fourteenth session's code too): end disc 0 (r = 1e-3) normal to P1 - P0 =
+    # (0, 1, 1.1e-16), the ray along z through P0, so 1.1e-16 rad off that disc's plane; z' has a
+    # root at u = 5.5e-17, and the discs before it sweep the half chord [1.0, 1.001] from P0 up.
+    # The library reports disc 0's whole chord [0.999, 1.001]: the slope at u = 0 is placed by
+    # world_slope_sign, but the end sweep needs z' of one sign out to the drift's limit, which the
+    # root breaks, so the chord stands (add_end_sweep's model of a root of z' next to the end is
+    # not reached from the in-plane case).
+    "end_disc_parallel_within_ulps_root_of_slope_next_to_end": (
+        [[0.0, 0.0, 0.9999999999999999, 0.0009999999999999998],
+         [0.0, 1.0, 1.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.0, 0.0009999999999999998]],
+        [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
