@@ -161,8 +161,8 @@ struct Polys {
 inline Polys make_polys(const LocalSegment& l) {
     constexpr double ulp = ::hairline::knobs::kNoiseUlps * DBL_EPSILON;
     Polys p;
-    const Bernstein<2> xp = l.x.derivative(), yp = l.y.derivative();
-    p.zp = l.z.derivative();
+    const Bernstein<2> xp = l.own ? l.own->x : l.x.derivative(), yp = l.own ? l.own->y : l.y.derivative();
+    p.zp = l.own ? l.own->z : l.z.derivative();
     const Bernstein<5> xxp = l.x * xp, yyp = l.y * yp;
     p.W = xxp + yyp;
     const Bernstein<6> rr = square(l.r), xx = square(l.x), yy = square(l.y);
@@ -1075,8 +1075,11 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
 // direction, z re-centred on Q0. Its cubics then keep the digits of their own size, where the
 // range's restriction keeps those of the range's (|z| ~ 1 about a stretch 1e-7 long: z' kept
 // two digits). The stretch's s plus `shift` (the range's z at ta) is the range's s. r is the
-// range's, restricted (its size is the stretch's own). Only with the world segment.
-inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& shift) {
+// range's, restricted (its size is the stretch's own). Only with the world segment. own, where
+// given, gets x', y', z' from the double-double control points and the stretch points at it
+// (l.own): a coordinate that barely changes over the stretch keeps its size's digits in the
+// rounded cubic, not its changes' (the caller keeps *own alive while the stretch is solved).
+inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& shift, OwnDerivatives* own = nullptr) {
     const LocalSegment& l = sr.l;
     const double ua = sr.u_of(ta), ub = sr.u_of(tb);
     const exact::DDPoint A = exact::dd_eval(*l.world, ua, *l.ray), B = exact::dd_eval(*l.world, ub, *l.ray);
@@ -1098,11 +1101,25 @@ inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& 
     SubRange out;
     out.a = ua, out.b = ub;
     const exact::DD z0 = along(f.e3, q[0]);
+    exact::DD xs[4], ys[4], zs[4];
     for (int i = 0; i < 4; ++i) {
-        const exact::DD x = along(f.e1, q[i]), y = along(f.e2, q[i]), z = along(f.e3, q[i]) - z0;
-        out.l.x.c[i] = x.hi + x.lo;
-        out.l.y.c[i] = y.hi + y.lo;
-        out.l.z.c[i] = z.hi + z.lo;
+        xs[i] = along(f.e1, q[i]), ys[i] = along(f.e2, q[i]), zs[i] = along(f.e3, q[i]) - z0;
+        out.l.x.c[i] = xs[i].hi + xs[i].lo;
+        out.l.y.c[i] = ys[i].hi + ys[i].lo;
+        out.l.z.c[i] = zs[i].hi + zs[i].lo;
+    }
+    if (own != nullptr) {
+        // 3 (c_i+1 - c_i) from the double-double values, before they were rounded: a stretch 5.6e-8
+        // long whose y stays within 9e-15 of -0.125 keeps y' to four digits in its rounded cubic,
+        // and W / z' (y y' / z') to three.
+        for (int i = 0; i < 3; ++i) {
+            const exact::DD dx = exact::dd(3.0) * (xs[i + 1] - xs[i]), dy = exact::dd(3.0) * (ys[i + 1] - ys[i]),
+                            dz = exact::dd(3.0) * (zs[i + 1] - zs[i]);
+            own->x.c[i] = dx.hi + dx.lo;
+            own->y.c[i] = dy.hi + dy.lo;
+            own->z.c[i] = dz.hi + dz.lo;
+        }
+        out.l.own = own;
     }
     out.l.r = l.r.restrict(ta, tb);
     out.l.rmax = out.l.r.max_coeff();
@@ -1206,13 +1223,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         SmallVec<Span, 12> resolved;
         SmallVec<SubRange, 12> stretches;  // the same, restricted (checked by resolvable, then solved)
         SmallVec<double, 12> shifts;        // ... their s's offset from the range's (world_stretch)
+        OwnDerivatives own[12];             // ... a world stretch's derivatives (by stretch slot)
         if (depth < knobs::kMaxClusterResolves)
             for (const RootSpan& r : roots) {
                 if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
                 SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
                 double shift = 0.0;
                 if (!detail::resolvable(q.l) && l.world != nullptr && l.ray != nullptr)
-                    q = detail::world_stretch(sr, r.lo, r.hi, shift);
+                    q = detail::world_stretch(sr, r.lo, r.hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.

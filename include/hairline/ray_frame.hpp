@@ -103,9 +103,19 @@ struct RayFrame {
     Vec3 to_world(const Vec3& v) const { return v.x * e1 + v.y * e2 + v.z * e3; }
 };
 
+// Derivatives x', y', z' of a LocalSegment's cubics with digits of their own, where the cubics'
+// coefficients are rounded values so much larger than their differences that the derivatives of
+// the stored cubics keep only a few digits (disc::detail::world_stretch).
+struct OwnDerivatives {
+    Bernstein<2> x, y, z;
+};
+
 // The segment in the ray frame: four cubics x(u), y(u), z(u) (z re-centred) and r(u).
 struct LocalSegment {
     Bernstein<3> x, y, z, r;
+    // Where set, x', y', z' with their own digits (see OwnDerivatives), for this u-range only:
+    // restrict drops it. Null: the cubics' own derivatives.
+    const OwnDerivatives* own = nullptr;
     double rmax = 0.0;  // max control radius: r(u) <= rmax on [0, 1] (convex combination)
     // A bound of what x, y, z lose to the frame: DBL_EPSILON times sqrt(3) times the largest
     // control value of |x|, |y|, |z + s0| (>= coordinate_rounding, as |P - o| is at most sqrt(3)

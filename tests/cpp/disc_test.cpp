@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
+#include <tuple>
 #include <iomanip>
 
 #include "hairline/sampling.hpp"
@@ -1022,4 +1023,46 @@ TEST(DiscStretchSweep, AStretchsPieceAcrossARootOfTheSlopeLeavesTheGap) {
         const double lo = iv.lo.s + shift, hi = iv.hi.s + shift;
         EXPECT_FALSE(lo < gap_hi - 1e-6 && hi > gap_lo + 1e-6) << "[" << lo << ", " << hi << "] inside the gap";
     }
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_stretch_keeps_its_derivatives_digits: a nearly fanned
+// end 0 (P1 - P0 = (1.4e-6, 0, 8.6e-11)), P2 == P3, the ray along z 0.125 from P0. The noise
+// cluster next to end 0 is solved again on its world stretch, whose y stays within 9e-15 of
+// -0.125: its rounded cubic keeps y' to four digits (off by 1.2e-4 of itself), W / z' (here
+// y y' / z') was off by 2e-3, and a fold of s there put the first interval's exit 2.1e-4 r past
+// the solid's (1.8749999, the tests' reference). The stretch's own derivatives, taken from its
+// double-double control points, keep their digits.
+TEST(DiscWorldStretch, ItsDerivativesKeepTheDigitsItsRoundedCubicsLose) {
+    const Segment s{{Vec3{0.0, 1.0, 1.0}, Vec3{1.4142135597389171e-06, 1.0, 1.0000000000863167}, Vec3{0, 0, 0}, Vec3{0, 0, 0}},
+                    {0.25, 0.25, 0.25, 0.25}};
+    const Ray ray{{0.0, 1.125, -1.0}, {0.0, 0.0, 1.0}};
+    const Prepared p = prepare(s, ray);
+    const SubRange whole{p.l, 0.0, 1.0};
+    const double tb = 5.6e-8;
+    double shift = 0.0;
+    OwnDerivatives own;
+    const SubRange st = disc::detail::world_stretch(whole, 0.0, tb, shift, &own);
+    ASSERT_EQ(st.l.own, &own);
+    // x', y', z' at the stretch's end, in its own t: tb e . p'(tb) (p' in double-double). y' is
+    // 1e-20 there (y within 9e-15 of -0.125 over the stretch).
+    const RayFrame f = make_frame(ray);
+    const exact::DDPoint end = exact::dd_eval(s, tb, ray);
+    auto along = [&](const Vec3& e) {
+        const exact::DD v = exact::dd(e.x) * end.dp[0] + exact::dd(e.y) * end.dp[1] + exact::dd(e.z) * end.dp[2];
+        return tb * (v.hi + v.lo);
+    };
+    const double want[3] = {along(f.e1), along(f.e2), along(f.e3)};
+    const double mine[3] = {own.x.c[2], own.y.c[2], own.z.c[2]};
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(mine[k], want[k], 1e-9 * std::fabs(want[k])) << "axis " << k;
+    ASSERT_NE(want[1], 0.0);
+    // The cause, kept in view: the rounded cubic's y' is off by 1.2e-4 of itself.
+    EXPECT_GT(std::fabs(st.l.y.derivative().c[2] - want[1]), 1e-5 * std::fabs(want[1]));
+    // make_polys takes them: W = x x' + y y' with the own derivatives.
+    const disc::Polys polys = disc::make_polys(st.l);
+    EXPECT_NEAR(polys.zp.c[0], own.z.c[0], 0.0);
+    // ... and the first interval ends where the solid's does.
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_GE(c.size(), 2);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[1].t, 1.8749998943814523, 1e-4 * 0.25);
 }

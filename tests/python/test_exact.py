@@ -1445,6 +1445,21 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.0],
          [0.0, 1.0, 0.0, 0.0]],
         [0.0, 0.9999999999999997, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the fifteenth session's fourth run (KNOWN_FAILURES until
+    # the sixteenth; disc, both caps): a nearly fanned end 0 (P1 - P0 = (1.4e-6, 0, 8.6e-11)), P2 ==
+    # P3, the ray along z 0.125 from P0. The exact solid's first interval ends at 1.8749999 (the
+    # rim of a disc next to end 0); the library's ended at 1.8750518 (u = 2.3e-8), 2.1e-4 r too
+    # late: a fold of s on the re-solved stretch [0, 5.6e-8] (its world_stretch cubics), where
+    # the discs' plane crossings run to 1.87477. The stretch's y is -0.125 throughout but for
+    # 9e-15, so its coefficients, stored as values about -0.125, kept y' to four digits and W / z'
+    # (y y' / z' here) to three. The stretch now takes x', y', z' from its double-double control
+    # points (OwnDerivatives), before they are rounded.
+    "near_fanned_end_stretch_keeps_its_derivatives_digits": (
+        [[0.0, 1.0, 1.0, 0.25],
+         [1.4142135597389171e-06, 1.0, 1.0000000000863167, 0.25],
+         [0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.0, 1.125, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -1467,22 +1482,6 @@ KNOWN_FAILURES = {
          [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
          [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
         [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
-    # found by the near_fanned strategy in the fifteenth session's fourth run (disc, both caps;
-    # fails on the fourteenth session's code too, not fixed): a nearly fanned end 0 (P1 - P0 =
-    # (1.4e-6, 0, 8.6e-11)), P2 == P3, the ray along z 0.125 from P0. The exact solid's first
-    # interval ends at 1.8749999 (the rim of a disc next to end 0); the library's ends at 1.8750518
-    # (u = 2.3e-8), 2.1e-4 r too late: a fold of s on the re-solved stretch [0, 5.6e-8] (its
-    # world_stretch cubics), where the discs' plane crossings run to 1.87477. The stretch's y
-    # is -0.125 throughout but for 9e-15, so its coefficients, stored as values about -0.125, keep
-    # y' to two digits, and W / z' (y y' / z' here) is off by 2e-3 of itself. The near-point case
-    # below has the same cause: the derivatives would need the shape's own digits (differences
-    # taken in double-double), not the rounded values' differences.
-    "near_fanned_end_exit_past_tolerance": (
-        [[0.0, 1.0, 1.0, 0.25],
-         [1.4142135597389171e-06, 1.0, 1.0000000000863167, 0.25],
-         [0.0, 0.0, 0.0, 0.25],
-         [0.0, 0.0, 0.0, 0.25]],
-        [0.0, 1.125, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
     # found by the near_fanned strategy in the fifteenth session's fifth run (disc, both caps;
     # fails on the fourteenth session's code too, not fixed): a segment shrunk to 1e-12 (P0 == P2
     # == P3, P1 = 1e-12 z) 1.7 from the ray's origin, the ray 45 degrees to its discs' planes. The
@@ -1491,7 +1490,11 @@ KNOWN_FAILURES = {
     # 1.7624484 (u = 0.226). The frame keeps the segment's shape (differences of 1e-12 within
     # coordinates of 1.7) to four digits only, so W / z' is off by 1e-4 there; computing the
     # control points from P0 (tried) moves the error to the entry instead, since the cubics store
-    # them as values about 1.7 all the same.
+    # them as values about 1.7 all the same. The cure of near_fanned_end_stretch_keeps_its_
+    # derivatives_digits (x', y', z' with digits of their own) would do here too, but the whole
+    # segment's ranges are restricted many times before a solve, and LocalSegment::own is kept
+    # only by the stretch it was made for (restrict drops it): carrying it through every
+    # restriction is the open part.
     "near_point_segment_shape_below_the_frames_digits": (
         [[0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 1e-12, 0.125],
