@@ -1,9 +1,11 @@
 // Scene storage: segments whose values are all floats are held in float, losslessly; anything
-// else stays in double. (Traversal against brute force is tested in bvh_test.cpp.)
+// else stays in double. The quick-reject capsules hold both solids. (Traversal against brute
+// force is tested in bvh_test.cpp.)
 #include "hairline/scene.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -134,4 +136,51 @@ TEST(SceneStorage, NonFiniteValuesAreStillRejected) {
     std::vector<Segment> segs = float_strands(rng, 2, ids);
     segs[3].r[1] = std::numeric_limits<double>::infinity();  // a float too: must not slip through
     EXPECT_THROW(Scene(segs, ids, Solid::round, Caps::closed), std::invalid_argument);
+}
+
+// Every ball of a segment (centre p(u), radius r(u): it holds the disc of u too) lies inside its
+// capsule: the centre's distance from the capsule's chord plus r(u) is at most the reach. Over
+// straight, bent (to one side: the moved chord; S-shaped), tapered, thick, tiny, far and
+// degenerate (P0 == P1, a single point, zero radius) segments, at 4097 values of u each.
+TEST(SceneCapsule, HoldsEveryBallOfTheSegment) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> U(-1, 1);
+    auto dist_to_chord = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+        const Vec3 ab = b - a;
+        const double l2 = dot(ab, ab);
+        const double u = l2 > 0.0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+        return length(p - (a + u * ab));
+    };
+    int moved = 0, cases = 0;
+    for (int n = 0; n < 600; ++n) {
+        const int kind = n % 6;
+        const double scale = kind == 4 ? 1e-4 : 1.0;
+        const Vec3 origin = kind == 5 ? Vec3{1e4, -3e3, 2e4} : Vec3{U(rng), U(rng), U(rng)};
+        Segment s;
+        const Vec3 dir{U(rng), U(rng), U(rng)};
+        const Vec3 side{U(rng), U(rng), U(rng)};
+        for (int i = 0; i < 4; ++i) {
+            const double t = i / 3.0;
+            Vec3 bend{0, 0, 0};
+            if (kind == 1 || kind == 4 || kind == 5) bend = (i == 1 || i == 2 ? 0.6 : 0.0) * side;  // to one side
+            if (kind == 2) bend = (i == 1 ? 0.5 : (i == 2 ? -0.5 : 0.0)) * side;                   // S-shaped
+            if (kind == 3) bend = 0.3 * Vec3{U(rng), U(rng), U(rng)};                                // anywhere
+            s.p[i] = origin + scale * (t * dir + bend);
+            s.r[i] = scale * (n % 3 == 0 ? 0.05 : 0.3 * (1.0 - 0.3 * i));  // thick, tapered
+        }
+        if (n % 50 == 7) s.p[1] = s.p[0];                             // zero tangent at an end
+        if (n % 50 == 17) s.p = {s.p[0], s.p[0], s.p[0], s.p[0]};     // a single point
+        if (n % 50 == 27) s.r = {0.1 * scale, 0.0, 0.0, 0.0};          // a tip
+        const Scene::CapsuleView c = Scene::capsule(s);
+        const Vec3 chord = s.p[3] - s.p[0];
+        moved += length((c.p0 - s.p[0])) > 1e-6 * (length(chord) + scale);
+        ++cases;
+        for (int k = 0; k <= 4096; ++k) {
+            const double u = k / 4096.0;
+            const double need = dist_to_chord(s.point(u), c.p0, c.p3) + std::max(0.0, s.radius(u));
+            ASSERT_LE(need, c.reach) << "case " << n << " u = " << u;
+        }
+    }
+    // The moved chord is taken for the bent-to-one-side kinds (most of three in six).
+    EXPECT_GT(moved, cases / 4);
 }
