@@ -1290,14 +1290,26 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     if (d < -p.noise_D) return;
                     // At a fanned end of the segment the discs within a sliver of u sweep a
                     // wedge of the end ball, which the frame's W / z' there (its z' rounding)
-                    // cannot see: the wedge's part of the ray stands for the end's candidate.
-                    if (const int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1; fe >= 0 && fan_at[fe]) {
+                    // cannot see: the wedge's part of the ray stands for the end's candidate. So
+                    // it does for a piece's new end at a re-solved stretch inside the sliver: the
+                    // stretch's discs are the fan's, whose candidates its own solve leaves to the
+                    // wedge, and the piece runs on into it. (Its own s there lay 3.3e-13 short of
+                    // the wedge's, the drift of the fan's centres from the end point: a gap.)
+                    int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
+                    if (fe < 0 && seam) {
+                        const double u = sr.u_of(t);
+                        if (fan_at[0] && u < detail::fan_sliver(*l.world, 0)) fe = 0;
+                        else if (fan_at[1] && u > 1.0 - detail::fan_sliver(*l.world, 1)) fe = 1;
+                    }
+                    if (fe >= 0 && fan_at[fe]) {
                         const detail::FanWedge& fw = fan_wedge[fe];  // D there is d
                         if (fw.decided) {
-                            // The fan's piece from the end disc's face on its own; the other is this piece's.
-                            detail::push_wedge(fw, sr.u_of(t), fe, caps, out, true);
+                            // The fan's piece from the end disc's face on its own; the other is this
+                            // piece's. (At the segment's end u, also for a seam inside the sliver.)
+                            const double ue = fe == 0 ? 0.0 : 1.0;
+                            detail::push_wedge(fw, ue, fe, caps, out, true);
                             if (fw.empty) return;
-                            const Interval w = detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, sr.u_of(t), fe, caps);
+                            const Interval w = detail::end_interval(fw.lo, fw.hi, fw.lo_is_cap, fw.hi_is_cap, ue, fe, caps);
                             if (w.lo.s < lo.s) lo = w.lo;
                             if (w.hi.s > hi.s) hi = w.hi;
                             return;

@@ -1066,3 +1066,27 @@ TEST(DiscWorldStretch, ItsDerivativesKeepTheDigitsItsRoundedCubicsLose) {
     EXPECT_FALSE(c[1].entering);
     EXPECT_NEAR(c[1].t, 1.8749998943814523, 1e-4 * 0.25);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_seam_inside_the_sliver_runs_on_into_the_wedge: a fanned
+// end 0 (P1 - P0 = (3.1e-10, -4e-16, 0)), the ray parallel to end disc 0's plane and 3.5e-15
+// from P0. The noise cluster [0, 4.2e-7] next to the end lies inside the fan's sliver and is
+// solved again, leaving its candidates to the wedge (the half chord from s_a, t 2.00001 to
+// 2.29630); the piece of N that ends at the cluster had its own s there 3.3e-13 short of s_a, a
+// gap in the solid. The solid is one interval (the tests' reference: [1.6605013, 2.2962950]).
+TEST(DiscFannedEnd, APieceEndingAtAStretchInsideTheSliverRunsOnIntoTheWedge) {
+    const Segment s{{Vec3{0.0, -5.960464477539063e-08, 0.0}, Vec3{3.145690774300296e-10, -5.960464518288894e-08, 0.0},
+                     Vec3{4.382728720208175e-11, -0.2046872018914676, -0.5639661792988829}, Vec3{0.0, -0.5812210709299367, 1.0}},
+                    {0.29628503444766724, 0.08694632769826707, 0.456048798005528, 0.2829802988800621}};
+    const Ray ray{{-2.4250277115258483e-07, -0.18720052757068076, -1.9912297669764882},
+                  {1.2125078108838342e-07, 0.09359976598418807, 0.9956099054387169}};
+    ASSERT_GT(disc::detail::fan_sliver(s, 0), 4.2e-7);
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(c.size(), 2) << (caps == Caps::closed ? "closed" : "open");
+        EXPECT_TRUE(c[0].entering);
+        EXPECT_NEAR(c[0].t, 1.6605012958471876, 1e-4 * 0.29);
+        EXPECT_FALSE(c[1].entering);
+        EXPECT_NEAR(c[1].t, 2.296295034447667, 1e-4 * 0.29);
+        EXPECT_EQ(c[1].u, 0.0);  // on the fan's discs: the end's u
+    }
+}

@@ -1460,6 +1460,22 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, 1.125, -1.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the sixteenth session's first run (disc, both caps; it
+    # failed on the fifteenth session's code too): a fanned end 0 (P1 - P0 = (3.1e-10, -4e-16, 0),
+    # its sliver u < 5.2e-7), the ray 3.5e-15 from P0 at t = 2.00001, parallel to end disc 0's
+    # plane (e.T = 0). The exact solid is one interval [1.66050, 2.29630]; the library reported a
+    # gap of 3.3e-13 (1.1e-12 r) in it at t = 2.00001: the piece of N from u = 0.384 ended at the
+    # noise cluster [0, 4.2e-7] next to the end (t = 2.0000099999996692), whose re-solve left all
+    # its candidates, inside the fan's sliver, to the wedge, the half chord from s_a
+    # (2.0000099999999996); the piece's own s at the seam lay short of s_a by the drift of the
+    # fan's centres from P0, just over seam_gap. A piece's new end at a re-solved stretch inside a
+    # decided fan's sliver now runs on into the wedge, as one reaching the end itself does.
+    "fanned_end_seam_inside_the_sliver_runs_on_into_the_wedge": (
+        [[0.0, -5.960464477539063e-08, 0.0, 0.29628503444766724],
+         [3.145690774300296e-10, -5.960464518288894e-08, 0.0, 0.08694632769826707],
+         [4.382728720208175e-11, -0.2046872018914676, -0.5639661792988829, 0.456048798005528],
+         [0.0, -0.5812210709299367, 1.0, 0.2829802988800621]],
+        [-2.4250277115258483e-07, -0.18720052757068076, -1.9912297669764882, 0.0, 1.2125078108838342e-07, 0.09359976598418807, 0.9956099054387169, INF]),
 }
 
 
@@ -1529,22 +1545,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.0009999999999999998],
          [0.0, 0.0, 0.0, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
-    # found by the near_fanned strategy in the sixteenth session's first run (disc, both caps; fails
-    # on the fifteenth session's code too): a fanned end 0 (P1 - P0 = (3.1e-10, -4e-16, 0), its
-    # sliver u < 5.2e-7), the ray 3.5e-15 from P0 at t = 2.00001, its direction turning through
-    # the fan's normals (e.T > 0 > e.a). The exact solid is one interval [1.66050, 2.29630]; the
-    # library reports a gap of 3.3e-13 (1.1e-12 r) in it at t = 2.00001: the piece of N from u =
-    # 0.384 ends at the noise cluster [0, 4.2e-7] next to the end (t = 2.0000099999996692), and
-    # the cluster's re-solve gives only the half chord of the fan's disc that holds the ray in its
-    # plane, from P0's crossing on (2.0000099999999996), not the sweep of the cluster's discs'
-    # crossings between the two (their centres drift by ~3e-13 from P0 over the cluster). The gap
-    # is 1.1 times seam_gap (kSeamUlps), so the merge keeps it.
-    "fanned_end_cluster_resolve_leaves_a_seam_gap": (
-        [[0.0, -5.960464477539063e-08, 0.0, 0.29628503444766724],
-         [3.145690774300296e-10, -5.960464518288894e-08, 0.0, 0.08694632769826707],
-         [4.382728720208175e-11, -0.2046872018914676, -0.5639661792988829, 0.456048798005528],
-         [0.0, -0.5812210709299367, 1.0, 0.2829802988800621]],
-        [-2.4250277115258483e-07, -0.18720052757068076, -1.9912297669764882, 0.0, 1.2125078108838342e-07, 0.09359976598418807, 0.9956099054387169, INF]),
 }
 
 
