@@ -1578,6 +1578,23 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
             continue;
         }
+        // A root inside a fanned end's sliver, off the end by more than the root tolerance: its
+        // discs are the fan's too, whose part the wedge gives where it decides, as for a root
+        // placed off the end above. (Tangent 1.3e-10 at end 0, the ray nearly along it and a
+        // root at u = 1.2e-10: the end ball's whole chord covered a gap of 5e-3 r.)
+        if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
+            const double u0 = sr.u_of(t0);
+            const int fe = (sr.a == 0.0 && u0 < detail::fan_sliver(*l.world, 0)) ? 0
+                           : (sr.b == 1.0 && u0 > 1.0 - detail::fan_sliver(*l.world, 1)) ? 1 : -1;
+            if (fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
+                const double te = fe == 0 ? 0.0 : 1.0;
+                const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(p.D(te), 0.0));
+                if (fw.decided) {
+                    detail::push_wedge(fw, sr.u_of(te), fe, caps, out);
+                    continue;
+                }
+            }
+        }
         // A root of the frame's z' that the world segment does not have: z' in double-double at
         // u0 and at the ends of the root's uncertainty (the root tolerance, or noise_zp / |z''|),
         // resolved and of one sign, says the ray is nowhere parallel to the discs here, and no

@@ -1090,3 +1090,29 @@ TEST(DiscFannedEnd, APieceEndingAtAStretchInsideTheSliverRunsOnIntoTheWedge) {
         EXPECT_EQ(c[1].u, 0.0);  // on the fan's discs: the end's u
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_slope_root_inside_the_sliver_takes_the_wedge (and
+// fanned_end_noise_chord_hides_gap, the same rule): a fanned end 0 (P1 - P0 = (0, 1.25e-10, 0)),
+// the ray nearly along -T. z' has a root at u = 1.2e-10, inside the fan's sliver but off the end
+// by more than the root tolerance; its chord (the end ball's, [1.8917, 2.5249]) covered the
+// solid's gap [2.21008, 2.21164] between the wedge's two pieces (the tests' reference).
+TEST(DiscFannedEnd, ARootOfTheSlopeInsideTheSliverTakesTheWedgeNotAChord) {
+    const Segment s{{Vec3{0.35748428883921535, 0.6390204932289594, -0.01259814837337836},
+                     Vec3{0.35748428883921535, 0.6390204933543129, -0.01259814837337836},
+                     Vec3{6.103515625e-05, 0.11091535469500191, -1.192092896e-07},
+                     Vec3{-0.9999999999999999, 0.8342488136928266, -0.5971436904765887}},
+                    {0.32491881690505225, 0.20376637267799674, 0.5, 0.3419646220435809}};
+    const Ray ray{{0.35748428883921535, 2.8484523030020443, -0.03219543346763831}, {0.0, -0.9997071400813607, -0.024199877486189385}};
+    const double gap_lo = 2.210079053344834, gap_hi = 2.2116440341093497;
+    ASSERT_GT(disc::detail::fan_sliver(s, 0), 1.2e-10);
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[1].t, gap_lo, 1e-4 * 0.32);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, gap_hi, 1e-4 * 0.32);
+    EXPECT_TRUE(c[2].entering);
+    // Nothing reported inside the gap by any query.
+    const std::optional<Hit> h = disc::first_hit(s, Ray{ray.o + 0.5 * (gap_lo + gap_hi) * ray.d, ray.d}, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_TRUE(h->entering);  // from inside the gap the first crossing enters the solid
+}

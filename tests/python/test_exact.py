@@ -1476,6 +1476,32 @@ REGRESSIONS = {
          [4.382728720208175e-11, -0.2046872018914676, -0.5639661792988829, 0.456048798005528],
          [0.0, -0.5812210709299367, 1.0, 0.2829802988800621]],
         [-2.4250277115258483e-07, -0.18720052757068076, -1.9912297669764882, 0.0, 1.2125078108838342e-07, 0.09359976598418807, 0.9956099054387169, INF]),
+    # found by the near_fanned strategy in the eleventh session's ninth run (KNOWN_FAILURES until
+    # the sixteenth; disc, both caps; it failed on the tenth session's code too): a fanned end 0
+    # (tangent 4.3e-11), a root of z' at u = 1.3e-10 inside the range, the ray 2.8e-11 off that
+    # disc's plane. The exact solid has a gap [2.81532, 2.81538] (3.7e-4 r) that the chord rule's
+    # chord, accepted because W(u0) is within the frame's noise (w_tol0) though one side is short,
+    # covered. The root lies inside the fan's sliver (kFanSliver |T| / |a|), off the end by more
+    # than the root tolerance: its discs are the fan's, whose part the wedge gives (as for a root
+    # placed off the end), not a chord. Fixed with the next case.
+    "fanned_end_noise_chord_hides_gap": (
+        [[-0.42203592905251275, -6.103515625e-05, 0.0, 0.15],
+         [-0.4220359290173464, -6.103515625e-05, 2.3661119335903696e-11, 0.15],
+         [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
+         [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
+        [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy in the sixteenth session's second run (disc, both caps;
+    # it failed on the session's starting code too): a fanned end 0 (P1 - P0 = (0, 1.25e-10, 0)),
+    # the ray nearly along -T through x = P0.x. The exact solid has a gap [2.21008, 2.21164] (5e-3
+    # r) between the wedge's two pieces; a root of z' at u = 1.2e-10, inside the fan's sliver
+    # (2e-7) but off the end by more than the root tolerance, took the end ball's whole chord
+    # [1.8917, 2.5249]. Such a root's discs are the fan's: the wedge's part where it decides.
+    "fanned_end_slope_root_inside_the_sliver_takes_the_wedge": (
+        [[0.35748428883921535, 0.6390204932289594, -0.01259814837337836, 0.32491881690505225],
+         [0.35748428883921535, 0.6390204933543129, -0.01259814837337836, 0.20376637267799674],
+         [6.103515625e-05, 0.11091535469500191, -1.192092896e-07, 0.5],
+         [-0.9999999999999999, 0.8342488136928266, -0.5971436904765887, 0.3419646220435809]],
+        [0.35748428883921535, 2.8484523030020443, -0.03219543346763831, 0.0, 0.0, -0.9997071400813607, -0.024199877486189385, INF]),
 }
 
 
@@ -1483,21 +1509,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the near_fanned strategy in the eleventh session's ninth run (disc, both caps; it
-    # fails on the tenth session's code too, not fixed yet): a fanned end 0 (tangent 4.3e-11), a
-    # root of z' at u = 1.3e-10 inside the range, the ray 2.8e-11 off that disc's plane. The exact
-    # solid has a gap [2.81532, 2.81538] (3.7e-4 r) that the chord rule's chord, accepted because
-    # W(u0) is within the frame's noise (w_tol0) though one side is short, covers. Taking the world
-    # segment's distance to the plane of the world's root instead (tried: it fixes this case)
-    # loses one of CI's fixed property examples (P0 == P2, P1 1e-10 from them, the ray along z
-    # through P0: the end ball's half chord [2.0, 2.5] came out [2.0, 2.0000056]): the two sweeps
-    # do not make up the chord next to a fanned end.
-    "fanned_end_noise_chord_hides_gap": (
-        [[-0.42203592905251275, -6.103515625e-05, 0.0, 0.15],
-         [-0.4220359290173464, -6.103515625e-05, 2.3661119335903696e-11, 0.15],
-         [-0.5601656956752165, 0.0, -0.9086770139658369, 0.15],
-         [0.0, 0.706322325363987, 0.4991987801904727, 0.15]],
-        [-3.2374146599964426, -0.12705273690945798, -5.1108187351908455e-11, 0.0, 1.0, 0.0, 0.0, INF]),
     # found by the near_fanned strategy in the fifteenth session's fifth run (disc, both caps;
     # fails on the fourteenth session's code too, not fixed): a segment shrunk to 1e-12 (P0 == P2
     # == P3, P1 = 1e-12 z) 1.7 from the ray's origin, the ray 45 degrees to its discs' planes. The
