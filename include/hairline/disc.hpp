@@ -1296,10 +1296,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // wedge, and the piece runs on into it. (Its own s there lay 3.3e-13 short of
                     // the wedge's, the drift of the fan's centres from the end point: a gap.)
                     int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
-                    if (fe < 0 && seam) {
+                    if (fe < 0 && seam) {  // (where the end ball meets the ray, as below)
                         const double u = sr.u_of(t);
-                        if (fan_at[0] && u < detail::fan_sliver(*l.world, 0)) fe = 0;
-                        else if (fan_at[1] && u > 1.0 - detail::fan_sliver(*l.world, 1)) fe = 1;
+                        if (fan_at[0] && u < detail::fan_sliver(*l.world, 0) && p.D(0.0) > 0.0) fe = 0;
+                        else if (fan_at[1] && u > 1.0 - detail::fan_sliver(*l.world, 1) && p.D(1.0) > 0.0) fe = 1;
                     }
                     if (fe >= 0 && fan_at[fe]) {
                         const detail::FanWedge& fw = fan_wedge[fe];  // D there is d
@@ -1586,9 +1586,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             const double u0 = sr.u_of(t0);
             const int fe = (sr.a == 0.0 && u0 < detail::fan_sliver(*l.world, 0)) ? 0
                            : (sr.b == 1.0 && u0 > 1.0 - detail::fan_sliver(*l.world, 1)) ? 1 : -1;
-            if (fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
+            // (Only where the end ball meets the ray: the fan's discs lie in it but for their
+            // centres' drift, and a wedge of a ball the ray misses is its chord's single point.)
+            if (fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0 && p.D(fe == 0 ? 0.0 : 1.0) > 0.0) {
                 const double te = fe == 0 ? 0.0 : 1.0;
-                const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, std::max(p.D(te), 0.0));
+                const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, p.D(te));
                 if (fw.decided) {
                     detail::push_wedge(fw, sr.u_of(te), fe, caps, out);
                     continue;

@@ -1502,6 +1502,18 @@ REGRESSIONS = {
          [6.103515625e-05, 0.11091535469500191, -1.192092896e-07, 0.5],
          [-0.9999999999999999, 0.8342488136928266, -0.5971436904765887, 0.3419646220435809]],
         [0.35748428883921535, 2.8484523030020443, -0.03219543346763831, 0.0, 0.0, -0.9997071400813607, -0.024199877486189385, INF]),
+    # found by the near_fanned strategy in the sixteenth session's third run, against that
+    # session's first version of the rule above (the session's starting code passed it): a
+    # fanned end 0 (tangent 3.5e-10), the ray nearly along -y passing 0.366 from P0, outside the
+    # end ball (r0 = 0.333). A root of z' inside the fan's sliver took the wedge, whose chord of a
+    # ball the ray misses is a single point: a touch at t = 2.27288 that no solid has. The rule now
+    # asks that the end ball meet the ray (D > 0 at the end), as does the seam rule before it.
+    "fanned_end_slope_root_inside_the_sliver_off_the_end_ball": (
+        [[-0.5694707821191533, -0.4261145469575055, -0.4261145469575055, 0.3333333333333333],
+         [-0.5694707818678445, -0.4261145472037598, -0.4261145469575055, 0.05],
+         [-0.5694707821191533, 0.0, -0.4261145469575055, 0.37535938161250276],
+         [0.07528359839485721, 0.412790698406319, 0.0, 0.5]],
+        [-0.5695772399868891, 1.846765419646738, -0.059701737778883456, 0.0, 2.0856529198568982e-07, -0.9999999999999728, 1.0428264594978902e-07, INF]),
 }
 
 
