@@ -1525,8 +1525,29 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // the far side of the root sweep half of it). The root is then placed by a Newton
             // step on the world's z' and treated as an interior one, or dropped if outside.
             if (const detail::WorldSlope ws = detail::world_slope(l, end == 0 ? 0.0 : 1.0); ws.resolved) {
-                const double u0 = (end == 0 ? 0.0 : 1.0) - ws.zp() / detail::world_curvature_slope(l, end);
-                if (!(u0 > 0.0 && u0 < 1.0)) continue;  // no root of z' on the segment (NaN too)
+                const double du = ws.zp() / detail::world_curvature_slope(l, end);
+                const double u0 = (end == 0 ? 0.0 : 1.0) - du;
+                if (!(u0 > 0.0 && u0 < 1.0)) {
+                    // No root of z' on the segment (NaN too), or one inside it by less than u's
+                    // resolution at the end (end 1: 1 - du rounds to 1). The discs between that
+                    // root and the end, parallel to the ray at the root, carry its point from the
+                    // end disc's crossing out to the chord's end on the side of W / z' (W's sign
+                    // from the world segment, z''s the end's); the discs beyond the root are the
+                    // pieces of N. (A nearly fanned end 1, tangent 3e-8, the ray through P3 and
+                    // 9.6e-10 rad off its disc, the root 1.8e-17 of u inside: the half chord
+                    // before P3, a whole radius, was missed.)
+                    const double te = end == 0 ? 0.0 : 1.0;
+                    const bool inside = end == 0 ? du < 0.0 : du > 0.0;  // false for NaN
+                    if (inside && u0 == te && p.D(te) > 0.0) {
+                        const int w_sign = detail::world_w_sign(l, te);
+                        const double off = detail::end_disc_offset(l, end);
+                        if (w_sign != 0 && std::isfinite(off)) {
+                            const double s_far = (w_sign > 0) == (ws.zp() > 0.0) ? kInfinity : -kInfinity;
+                            detail::push_end_sweep(sr, p, end, l.z(te) + off, s_far, caps, out);
+                        }
+                    }
+                    continue;
+                }
                 t0 = (u0 - sr.a) / (sr.b - sr.a);
                 if (!(t0 > 0.0 && t0 < 1.0)) continue;
                 off_fanned_end = detail::fanned_end(*l.world, end);

@@ -1116,3 +1116,26 @@ TEST(DiscFannedEnd, ARootOfTheSlopeInsideTheSliverTakesTheWedgeNotAChord) {
     ASSERT_TRUE(h.has_value());
     EXPECT_TRUE(h->entering);  // from inside the gap the first crossing enters the solid
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_root_of_slope_below_us_resolution: a nearly fanned
+// end 1 (tangent 3e-8), the ray through P3 and 9.6e-10 rad off end disc 1's plane. z' has its
+// root 1.8e-17 of u inside the end, where 1 - 1.8e-17 rounds to 1; the discs between it and the
+// end sweep the half chord before P3 ([2.8011040, 2.8511040], the tests' reference), which was
+// missed when the root was dropped as off the segment.
+TEST(DiscEndSweep, ARootOfTheSlopeInsideTheEndBelowUsResolutionSweepsFromTheEndDisc) {
+    const Segment s{{Vec3{0.0, -0.4150658128298853, 0.0}, Vec3{-0.410109118815022, 0.37329997683913274, 0.526155028516849},
+                     Vec3{-0.500379181973379, -0.4610724125728608, 6.616795042242753e-09},
+                     Vec3{-0.5003791522648225, -0.4610724125728608, 0.0}},
+                    {0.05, 0.05, 0.05, 0.05}};
+    const Ray ray{{-0.5003791549404091, -3.3121764445833115, 5.959161285230178e-10}, {9.384387753463409e-10, 1.0, -2.0901241127382107e-10}};
+    const Prepared p = prepare(s, ray);
+    const double du = disc::detail::world_slope(p.l, 1.0).zp() / disc::detail::world_curvature_slope(p.l, 1);
+    ASSERT_GT(du, 0.0);          // the root inside the segment ...
+    ASSERT_EQ(1.0 - du, 1.0);    // ... by less than u's resolution at 1
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const std::optional<Hit> h = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, 2.8011040320104508, 1e-4 * 0.05);
+        EXPECT_TRUE(h->entering);
+    }
+}

@@ -1514,6 +1514,20 @@ REGRESSIONS = {
          [-0.5694707821191533, 0.0, -0.4261145469575055, 0.37535938161250276],
          [0.07528359839485721, 0.412790698406319, 0.0, 0.5]],
         [-0.5695772399868891, 1.846765419646738, -0.059701737778883456, 0.0, 2.0856529198568982e-07, -0.9999999999999728, 1.0428264594978902e-07, INF]),
+    # found by the near_fanned strategy in the sixteenth session's fourth run (disc, both caps; it
+    # failed on the session's starting code too): a nearly fanned end 1 (P3 - P2 = (3e-8, 0,
+    # -6.6e-9), 3.1e-8 of P2 - P1), the ray through P3 (4.6e-17 off it) and 9.6e-10 rad off end
+    # disc 1's plane. z' = 3 d.T + 6 (1 - u) d.a has its root 1.8e-17 of u from the end, where
+    # 1 - 1.8e-17 rounds to 1: the root was dropped as off the segment, and the half chord
+    # [2.8011, 2.8511] before P3 that the discs between it and the end sweep was missed (a whole
+    # radius). Such a root now gives that sweep: from the end disc's crossing to the chord's end
+    # on the side of W / z' (W's sign from the world segment).
+    "near_fanned_end_root_of_slope_below_us_resolution": (
+        [[0.0, -0.4150658128298853, 0.0, 0.05000000000000001],
+         [-0.410109118815022, 0.37329997683913274, 0.526155028516849, 0.05000000000000001],
+         [-0.500379181973379, -0.4610724125728608, 6.616795042242753e-09, 0.05000000000000001],
+         [-0.5003791522648225, -0.4610724125728608, 0.0, 0.05000000000000001]],
+        [-0.5003791549404091, -3.3121764445833115, 5.959161285230178e-10, 0.0, 9.384387753463409e-10, 1.0, -2.0901241127382107e-10, INF]),
 }
 
 
@@ -1568,21 +1582,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.0009999999999999998],
          [0.0, 0.0, 0.0, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
-    # found by the near_fanned strategy in the sixteenth session's fourth run (disc, both caps;
-    # fails on the session's starting code too): a nearly fanned end 1 (P3 - P2 = (3e-8, 0,
-    # -6.6e-9), 3.1e-8 of P2 - P1), the ray through P3 (4.6e-17 off it) and 9.6e-10 rad off end
-    # disc 1's plane. z' = 3 d.T + 6 (1 - u) d.a has its root 1.8e-17 of u from the end, below
-    # the resolution of u there: the discs beyond it sweep the half chord [2.8011, 2.8511] before
-    # P3, which the library misses (it reports the half chord after P3, inside the solid's next
-    # interval anyway, from a piece of N ending in a fold at u = 1). The family of
-    # end_disc_parallel_within_ulps_root_of_slope_next_to_end: a root of z' within ulps of the end
-    # that no rule models from the piece of N that reaches it.
-    "near_fanned_end_root_of_slope_below_us_resolution": (
-        [[0.0, -0.4150658128298853, 0.0, 0.05000000000000001],
-         [-0.410109118815022, 0.37329997683913274, 0.526155028516849, 0.05000000000000001],
-         [-0.500379181973379, -0.4610724125728608, 6.616795042242753e-09, 0.05000000000000001],
-         [-0.5003791522648225, -0.4610724125728608, 0.0, 0.05000000000000001]],
-        [-0.5003791549404091, -3.3121764445833115, 5.959161285230178e-10, 0.0, 9.384387753463409e-10, 1.0, -2.0901241127382107e-10, INF]),
 }
 
 
