@@ -1582,6 +1582,21 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.0009999999999999998],
          [0.0, 0.0, 0.0, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the sixteenth session's fifth run (disc, both caps;
+    # fails on the session's starting code too): a fanned end 0 (tangent 4.4e-10), the curve in
+    # the plane z = 0, the ray along x at z = 0.116 over P0. z' = p'_x has a root at u = 3.6e-5
+    # (from P3's x, outside the fan's sliver, 6.2e-7), where |p'| is only 1.5e-4; the ray lies
+    # 2.7e-9 from that disc's plane, within kChordPlaneOffset r, and the chord rule took the ball's
+    # whole chord [2.25832, 2.74390] for swept by the discs on both sides. The exact solid ends at
+    # 2.7435375 (a fold at u = 6.2e-5): the discs there, their planes turning 1e4 times as fast as
+    # u moves, sweep less than the first-order model (W and z' linear about the root) says; the
+    # exit is 7.3e-4 r late, inside a gap of the solid.
+    "fanned_end_chord_rule_model_too_coarse": (
+        [[0.0, 0.0, 0.0, 0.49999999999999994],
+         [3.4262733072769253e-10, -2.6966569611332996e-10, 0.0, 0.49999999999999994],
+         [0.0, 0.7070800700791744, 0.0, 0.49999999999999994],
+         [-0.26952770435551254, 0.7580572456662815, 0.0, 0.49999999999999994]],
+        [-2.7445682519878587, 0.0, 0.11647223172557901, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
