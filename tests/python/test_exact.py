@@ -1586,11 +1586,12 @@ KNOWN_FAILURES = {
     # fails on the session's starting code too): a fanned end 0 (tangent 4.4e-10), the curve in
     # the plane z = 0, the ray along x at z = 0.116 over P0. z' = p'_x has a root at u = 3.6e-5
     # (from P3's x, outside the fan's sliver, 6.2e-7), where |p'| is only 1.5e-4; the ray lies
-    # 2.7e-9 from that disc's plane, within kChordPlaneOffset r, and the chord rule took the ball's
-    # whole chord [2.25832, 2.74390] for swept by the discs on both sides. The exact solid ends at
-    # 2.7435375 (a fold at u = 6.2e-5): the discs there, their planes turning 1e4 times as fast as
-    # u moves, sweep less than the first-order model (W and z' linear about the root) says; the
-    # exit is 7.3e-4 r late, inside a gap of the solid.
+    # 2.7e-9 from that disc's plane, and the library reports the ball's whole chord there
+    # [2.25832, 2.74390] (both ends at u = 3.57e-5: one of the rules for a root of z' where the
+    # ray is as good as in the disc's plane, the chord rule's or the local in-plane rule's; which
+    # is not pinned down yet). The exact solid ends at 2.7435375 (a fold at u = 6.2e-5): the discs
+    # there, their planes turning 1e4 times as fast as u moves, sweep less than a first-order model
+    # (W and z' linear about the root) says; the exit is 7.3e-4 r late, inside a gap of the solid.
     "fanned_end_chord_rule_model_too_coarse": (
         [[0.0, 0.0, 0.0, 0.49999999999999994],
          [3.4262733072769253e-10, -2.6966569611332996e-10, 0.0, 0.49999999999999994],
