@@ -631,6 +631,11 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
         return;  // negated: NaN adds nothing
     double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
+    // ... and z' linear to that relative error in its own scale: |z'''| L / |z''| at most
+    // kSweepModelWidth. (Next to a fanned end z'' may be 1e5 times below z''': a root of z' at u =
+    // 3.6e-5 where |p'| is 1.5e-4, its discs turning 1e4 times as fast as u moves, and the model's
+    // sweep over 1e-4 of u reached the chord's end where the discs stop 7e-4 r short of it.)
+    if (zpp != 0.0 && zppp != 0.0) L = std::min(L, knobs::kSweepModelWidth * std::fabs(zpp / zppp));
     if (!near_plane) {
         // Only as far as N cannot see: N ~ e^2 (W'^2 - z''^2 D) off t0, clear of kFastClearFloors
         // noise floors from e_r on; the model's error grows with e, and past 4 e_r the pieces of

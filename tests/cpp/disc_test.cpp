@@ -1139,3 +1139,21 @@ TEST(DiscEndSweep, ARootOfTheSlopeInsideTheEndBelowUsResolutionSweepsFromTheEndD
         EXPECT_TRUE(h->entering);
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_sweep_model_in_the_slopes_own_scale: a fanned end 0
+// (tangent 4.4e-10), the curve in z = 0, the ray along x at z = 0.116 over P0. z' = p'_x has a root
+// at u = 3.6e-5 where z'' is 1e5 times below z'''; the one-sided sweep's first-order model, used
+// over 1e-4 of u, reached the ball's chord end 2.74390 where the discs stop at 2.7435375 (the
+// tests' reference), 7.3e-4 r before it, inside a gap of the solid [2.7435375, 2.7445683].
+TEST(DiscSweep, TheFirstOrderModelReachesOnlyAsFarAsTheSlopeStaysLinearInItsOwnScale) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{3.4262733072769253e-10, -2.6966569611332996e-10, 0.0},
+                     Vec3{0.0, 0.7070800700791744, 0.0}, Vec3{-0.26952770435551254, 0.7580572456662815, 0.0}},
+                    {0.49999999999999994, 0.49999999999999994, 0.49999999999999994, 0.49999999999999994}};
+    const Ray ray{{-2.7445682519878587, 0.0, 0.11647223172557901}, {1.0, 0.0, 0.0}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[1].t, 2.7435375206865182, 1e-4 * 0.5);
+    EXPECT_TRUE(c[2].entering);
+    EXPECT_NEAR(c[2].t, 2.7445682519878587, 1e-4 * 0.5);
+}

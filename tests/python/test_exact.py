@@ -1528,6 +1528,21 @@ REGRESSIONS = {
          [-0.500379181973379, -0.4610724125728608, 6.616795042242753e-09, 0.05000000000000001],
          [-0.5003791522648225, -0.4610724125728608, 0.0, 0.05000000000000001]],
         [-0.5003791549404091, -3.3121764445833115, 5.959161285230178e-10, 0.0, 9.384387753463409e-10, 1.0, -2.0901241127382107e-10, INF]),
+    # found by the near_fanned strategy in the sixteenth session's fifth run (disc, both caps; it
+    # failed on the session's starting code too): a fanned end 0 (tangent 4.4e-10), the curve in
+    # the plane z = 0, the ray along x at z = 0.116 over P0. z' = p'_x has a root at u = 3.6e-5
+    # (from P3's x, outside the fan's sliver, 6.2e-7), where |p'| is only 1.5e-4 and z'' 1e5 times
+    # below z'''; the ray lies 2.7e-9 from that disc's plane. The one-sided sweep's first-order
+    # model (add_sweep), used over 1e-4 of u (kSweepModelWidth), reached the ball's chord end
+    # 2.74390 where the discs, their planes turning 1e4 times as fast as u moves, stop at 2.7435375
+    # (a fold at u = 6.2e-5): an exit 7.3e-4 r late, inside a gap of the solid. The model's reach
+    # is now also kept within kSweepModelWidth of z''s own scale, |z'' / z'''|.
+    "fanned_end_sweep_model_in_the_slopes_own_scale": (
+        [[0.0, 0.0, 0.0, 0.49999999999999994],
+         [3.4262733072769253e-10, -2.6966569611332996e-10, 0.0, 0.49999999999999994],
+         [0.0, 0.7070800700791744, 0.0, 0.49999999999999994],
+         [-0.26952770435551254, 0.7580572456662815, 0.0, 0.49999999999999994]],
+        [-2.7445682519878587, 0.0, 0.11647223172557901, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -1582,22 +1597,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.0009999999999999998],
          [0.0, 0.0, 0.0, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
-    # found by the near_fanned strategy in the sixteenth session's fifth run (disc, both caps;
-    # fails on the session's starting code too): a fanned end 0 (tangent 4.4e-10), the curve in
-    # the plane z = 0, the ray along x at z = 0.116 over P0. z' = p'_x has a root at u = 3.6e-5
-    # (from P3's x, outside the fan's sliver, 6.2e-7), where |p'| is only 1.5e-4; the ray lies
-    # 2.7e-9 from that disc's plane, and the library reports the ball's whole chord there
-    # [2.25832, 2.74390] (both ends at u = 3.57e-5: one of the rules for a root of z' where the
-    # ray is as good as in the disc's plane, the chord rule's or the local in-plane rule's; which
-    # is not pinned down yet). The exact solid ends at 2.7435375 (a fold at u = 6.2e-5): the discs
-    # there, their planes turning 1e4 times as fast as u moves, sweep less than a first-order model
-    # (W and z' linear about the root) says; the exit is 7.3e-4 r late, inside a gap of the solid.
-    "fanned_end_chord_rule_model_too_coarse": (
-        [[0.0, 0.0, 0.0, 0.49999999999999994],
-         [3.4262733072769253e-10, -2.6966569611332996e-10, 0.0, 0.49999999999999994],
-         [0.0, 0.7070800700791744, 0.0, 0.49999999999999994],
-         [-0.26952770435551254, 0.7580572456662815, 0.0, 0.49999999999999994]],
-        [-2.7445682519878587, 0.0, 0.11647223172557901, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
