@@ -1597,6 +1597,20 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.0009999999999999998],
          [0.0, 0.0, 0.0, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the sixteenth session's sixth run (disc, both caps;
+    # fails on the session's starting code too): a nearly fanned end 0 (P1 - P0 = (0, -9.1e-6,
+    # 4e-6), 1.1e-5 of P2 - P1), the ray 1e-4 rad off end disc 0's plane (d.T = 1e-9 of |d||T|
+    # 1e-5), so z' has a root at u ~ 3e-10. The exact solid has a gap [2.71884, 2.82538] (0.44 r);
+    # the library covers it with a piece of N over u in [6.4e-12, 1.6e-8], from 2.70679 to a fold
+    # at 2.87275, which runs across that root of z' (where s runs off to infinity, N = W^2 > 0 in
+    # exact terms) inside N's noise: the cluster about the root is narrower than
+    # kResolveClusterWidth, so it is not solved again, and the piece is not cut at the root.
+    "near_fanned_end_piece_across_a_root_of_the_slope": (
+        [[0.0646479425638653, 0.3860631845252891, 0.5, 0.24519337359958748],
+         [0.0646479425638653, 0.386054041823343, 0.5000040118007592, 0.0759939909917369],
+         [0.6898290169485723, 0.4567327946172337, 0.0, 0.3167763792560847],
+         [1.0, -0.48961975390053813, 0.25, 0.2688668180121215]],
+        [2.349243370615439, -0.30342284518336826, -1.0713056663868161, 0.0, -0.7558598148831427, 0.2630826303664449, 0.5995527248243426, INF]),
 }
 
 
