@@ -501,8 +501,9 @@ public:
     }
 
 private:
-    // A segment's quick-reject capsule: the chord P0 P3 in float and a reach that holds both
-    // solids around it (reach_of, grown by the float rounding of the ends).
+    // A segment's quick-reject capsule: its chord P0 P3, or that chord moved towards its bend, in
+    // float, and a reach that holds both solids around it (capsule_of, grown by the float rounding
+    // of the ends).
     struct Capsule {
         float p0[3];
         float reach;
@@ -639,9 +640,9 @@ private:
         return mag;
     }
     // capsule_of bounds a cubic by its Bernstein coefficients on 2^this equal parts of [0, 1]:
-    // the bound converges on the cubic's maximum quadratically with the parts' width, and 8 parts
-    // leave it within 1% of it on the capsule's cubics (3u (1 - u)^2: 0.449 for 4/9) for a dozen
-    // additions per level.
+    // the bound converges on the cubic's maximum quadratically with the parts' width; 4 parts
+    // leave it within 6% of it on the capsule's cubics (3u (1 - u)^2: 0.469 for 4/9), 8 within 1%
+    // (0.449) for 5% more build instructions and no fewer traced ones.
     static constexpr int kCapsuleBoundDepth = 2;
     // That bound for the cubic with Bernstein coefficients c0..c3 (de Casteljau at the
     // midpoints: halving and adding values >= 0 rounds by ulps, which reach_holding's relative
@@ -669,8 +670,8 @@ private:
     // is within the rounding (sqrt(3) 2^-24 of the largest coordinate) of the stored one, which
     // reach_holding adds, rounding the whole up with room for the rounding of its computation.
     // (Against the chord with the largest radius added whole, the moved and tapered bounds cut
-    // first-hit instructions by 0.8% on straight.hair, 1.7% on the fur ball, 4.3% on the curly
-    // head, callgrind.)
+    // first-hit instructions by 0.8% on straight.hair, 1.7% on the fur ball, 4.2% on the curly
+    // head, callgrind; the build's by +3.6%.)
     static Capsule capsule_of(const Segment& s, std::uint32_t index) {
         const Vec3 a = s.p[0], ab = s.p[3] - s.p[0];
         const double l2 = dot(ab, ab);
