@@ -1209,19 +1209,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     continue;
                 }
             }
-            // The part reaching a segment end whose disc the ray is parallel to exactly (the
-            // world's d.T is 0) but not in (W's world sign there is not 0): the discs next to the
-            // end, tilted by z'', cross the ray on one side only, the one-sided sweep's (add_sweep),
-            // not the balls' chords. (A ray leaving end disc 1's rim, 5e-18 off its plane: the
-            // ball's chord gave an exit where the solid is missed.)
-            if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
-                const double te = end == 0 ? 0.0 : 1.0;
-                const detail::WorldSlope we = detail::world_slope(l, te);
-                if (we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
-                    detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
-                    continue;
-                }
-            }
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

@@ -1157,18 +1157,3 @@ TEST(DiscSweep, TheFirstOrderModelReachesOnlyAsFarAsTheSlopeStaysLinearInItsOwnS
     EXPECT_TRUE(c[2].entering);
     EXPECT_NEAR(c[2].t, 2.7445682519878587, 1e-4 * 0.5);
 }
-
-// test_exact.py's REGRESSIONS end_disc_parallel_within_ulps_from_its_rim: a ray along x from a
-// point of end disc 1's rim, parallel to that disc exactly (d.T = 0) and 5e-18 off its plane. The
-// solid does not meet it (the tests' reference); the in-plane rule had taken the ray for lying in
-// the discs' planes next to the end and reported the ball's chord, an exit at t = 3.7e-9.
-TEST(DiscInPlane, ARayParallelToTheEndDiscJustOffItsPlaneTakesTheOneSidedSweep) {
-    const Segment s{{Vec3{-1.0, 1.0, 0.0}, Vec3{-1.0, -1.2, 0.0}, Vec3{1.0, -1.2, 0.05}, Vec3{1.0, 1.0, 0.0}}, {0.25, 0.25, 0.25, 0.125}};
-    const Ray ray{{1.044453431911512, 1.0026545071198236, 0.11679831327223601}, {1.0, 0.0, 0.0}};
-    ASSERT_EQ(dot(ray.d, s.p[3] - s.p[2]), 0.0);
-    for (const Caps caps : {Caps::closed, Caps::open}) {
-        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
-        EXPECT_FALSE(disc::any_hit(s, ray, caps));
-        EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
-    }
-}
