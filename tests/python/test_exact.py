@@ -1620,7 +1620,11 @@ KNOWN_FAILURES = {
     # in-plane case (z' = 12 u (1 - u) below kInPlaneSlope of |p'| next to u = 1) W's cluster
     # reaching the end, whose z' the world segment cannot resolve (it is exactly 0), is taken for
     # the ray lying in the discs' planes, and the ball's chord [-0.089, 0] stands. The side is W's
-    # sign at the end (world_w_sign), with the discs' tilt next to it (z'').
+    # sign at the end (world_w_sign), with the discs' tilt next to it (z''). Tried: that part
+    # taking add_sweep instead fixes this case, but only because the frame's W at the end is
+    # exactly 0 here and add_sweep then adds nothing: with the other world sign it would miss the
+    # chord. add_sweep would need to take the world's sign where the frame's W is 0 (its limit
+    # W0 -> 0 with that sign) first.
     "end_disc_parallel_within_ulps_from_its_rim": (
         [[-1.0, 1.0, 0.0, 0.25],
          [-1.0, -1.2, 0.0, 0.25],
