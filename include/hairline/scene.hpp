@@ -646,7 +646,8 @@ private:
     static constexpr int kCapsuleBoundDepth = 2;
     // That bound for the cubic with Bernstein coefficients c0..c3 (de Casteljau at the
     // midpoints: halving and adding values >= 0 rounds by ulps, which reach_holding's relative
-    // slack covers).
+    // slack covers). Written out rather than through Bernstein::split(0.5), whose general-t steps
+    // cost the scene's build 1.8% more instructions (the head, callgrind).
     template <int Depth = kCapsuleBoundDepth>
     static double cubic_bound(double c0, double c1, double c2, double c3) {
         if constexpr (Depth == 0) {
