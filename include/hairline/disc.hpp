@@ -400,6 +400,16 @@ inline double fan_sliver(const Segment& seg, int end) {
     const double t = length(end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2]), a = length(seg.p[2] - seg.p[1]);
     return t <= knobs::kFannedEndTangent * a ? knobs::kFanSliver * t / a : 0.0;
 }
+// The end (0 or 1) of the segment whose fan's sliver (fan_sliver) holds u, for a range that
+// reaches that end, where the end ball meets the ray (D > 0 there: the fan's discs lie in that ball
+// but for their centres' drift, and a wedge of a ball the ray misses is its chord's single point);
+// -1 otherwise. A fan's sliver is a fanned end's (fanned_end) by construction.
+inline int sliver_end(const SubRange& sr, const Polys& p, double u) {
+    if (sr.l.world == nullptr) return -1;
+    if (sr.a == 0.0 && u < fan_sliver(*sr.l.world, 0) && p.D(0.0) > 0.0) return 0;
+    if (sr.b == 1.0 && u > 1.0 - fan_sliver(*sr.l.world, 1) && p.D(1.0) > 0.0) return 1;
+    return -1;
+}
 inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     FanWedge w;
     if (l.world == nullptr || l.ray == nullptr || !(d >= 0.0)) return w;
@@ -1301,11 +1311,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // wedge, and the piece runs on into it. (Its own s there lay 3.3e-13 short of
                     // the wedge's, the drift of the fan's centres from the end point: a gap.)
                     int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
-                    if (fe < 0 && seam) {  // (where the end ball meets the ray, as below)
-                        const double u = sr.u_of(t);
-                        if (fan_at[0] && u < detail::fan_sliver(*l.world, 0) && p.D(0.0) > 0.0) fe = 0;
-                        else if (fan_at[1] && u > 1.0 - detail::fan_sliver(*l.world, 1) && p.D(1.0) > 0.0) fe = 1;
-                    }
+                    if (fe < 0 && seam) fe = detail::sliver_end(sr, p, sr.u_of(t));
                     if (fe >= 0 && fan_at[fe]) {
                         const detail::FanWedge& fw = fan_wedge[fe];  // D there is d
                         if (fw.decided) {
@@ -1609,12 +1615,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // placed off the end above. (Tangent 1.3e-10 at end 0, the ray nearly along it and a
         // root at u = 1.2e-10: the end ball's whole chord covered a gap of 5e-3 r.)
         if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
-            const double u0 = sr.u_of(t0);
-            const int fe = (sr.a == 0.0 && u0 < detail::fan_sliver(*l.world, 0)) ? 0
-                           : (sr.b == 1.0 && u0 > 1.0 - detail::fan_sliver(*l.world, 1)) ? 1 : -1;
-            // (Only where the end ball meets the ray: the fan's discs lie in it but for their
-            // centres' drift, and a wedge of a ball the ray misses is its chord's single point.)
-            if (fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0 && p.D(fe == 0 ? 0.0 : 1.0) > 0.0) {
+            if (const int fe = detail::sliver_end(sr, p, sr.u_of(t0)); fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
                 const double te = fe == 0 ? 0.0 : 1.0;
                 const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, p.D(te));
                 if (fw.decided) {
