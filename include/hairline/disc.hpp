@@ -637,9 +637,21 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     const double to_end = side > 0 ? 1.0 - t0 : t0;
     const bool into_end = (side > 0 ? sr.b == 1.0 : sr.a == 0.0) && to_end * (sr.b - sr.a) <= knobs::kSweepModelWidth;
     const bool near_plane = into_end || std::fabs(w0) <= knobs::kChordPlaneOffset * std::max(sr.l.r(t0), 0.0) * length(tg);
-    if (!(near_plane || std::fabs(w0) <= knobs::kSweepNoiseReach * std::sqrt(p.noise_N)) || w0 == 0.0 ||
+    // W0's sign says which side of the sweep's finite end is swept: the world segment's, in
+    // double-double, wherever it has one (a ray parallel to end disc 0's plane, 1e-17 outside it:
+    // the frame's W0, -3e-17, put it inside, and the whole end ball's chord was reported). Not
+    // only below noise_W: in a narrow range restricted from one far wider, x' carries the
+    // rounding of x itself, ulps of |x| (not of |x'|), which noise_W does not count (next to a
+    // near-fanned end, the ray parallel to end disc 1 and 3e-8 off it, a clipped range 1.9e-4 wide
+    // had W0 = +1.2e-19 against the world's negative sign, and swept the whole end chord). Where
+    // the frame's W0 is 0 and the world's sign is not, the sweep is the limit W0 -> 0 with that
+    // sign (a ray 8e-17 off end disc 1's plane, exactly parallel to it, whose frame W there is 0).
+    const int world_sign = world_w_sign(sr.l, sr.u_of(t0));
+    const int w0_sign = world_sign != 0 ? world_sign : (w0 > 0.0 ? 1 : (w0 < 0.0 ? -1 : 0));
+    if (!(near_plane || std::fabs(w0) <= knobs::kSweepNoiseReach * std::sqrt(p.noise_N)) || w0_sign == 0 ||
         (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
         return;  // negated: NaN adds nothing
+    w0 = w0_sign * std::fabs(w0);
     double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
     // ... and z' linear to that relative error in its own scale: |z'''| L / |z''| at most
     // kSweepModelWidth. (Next to a fanned end z'' may be 1e5 times below z''': a root of z' at u =
@@ -655,14 +667,6 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         if (e_r == e_r) L = std::min(L, 4.0 * e_r);
     }
     if (!(L > 0.0)) return;
-    // W0's sign says which side of the sweep's finite end is swept: the world segment's, in
-    // double-double, wherever it has one (a ray parallel to end disc 0's plane, 1e-17 outside it:
-    // the frame's W0, -3e-17, put it inside, and the whole end ball's chord was reported). Not
-    // only below noise_W: in a narrow range restricted from one far wider, x' carries the
-    // rounding of x itself, ulps of |x| (not of |x'|), which noise_W does not count (next to a
-    // near-fanned end, the ray parallel to end disc 1 and 3e-8 off it, a clipped range 1.9e-4 wide
-    // had W0 = +1.2e-19 against the world's negative sign, and swept the whole end chord).
-    if (const int sign = world_w_sign(sr.l, sr.u_of(t0)); sign != 0) w0 = sign * std::fabs(w0);
     const double sq = std::sqrt(d), z = sr.l.z(t0), wp = p.W.derivative()(t0);
     // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
     // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the
@@ -670,16 +674,20 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     double last;
     bool last_is_lo, at_last_disc = true;
     if (zpp != 0.0) {
-        const double v_end = w0 / (zpp * side * L);
+        const double v_end = w0 / (zpp * side * L);  // 0 in the limit W0 -> 0
         last = wp / zpp + v_end;
-        last_is_lo = v_end > 0.0;
+        last_is_lo = (w0_sign > 0) == (zpp * side > 0.0);  // v_end's sign, by signs (W0 may be 0)
     } else {
         const double a = 0.5 * zppp, w1 = side * wp, c2 = 0.5 * p.W.derivative().derivative()(t0) / a;
         auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e) + c2; };
-        last_is_lo = (w0 > 0.0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
+        last_is_lo = (w0_sign > 0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
         last = f(L);
         const double es = -2.0 * w0 / w1;
-        if (es > 0.0 && es < L) {  // false for NaN
+        if (w0 == 0.0) {
+            // The limit W0 -> 0: f turns at e* -> 0+ where side W' has the other sign than W0,
+            // f(e*) -> -sign(a W0) inf: the whole chord is swept.
+            if (w1 != 0.0 && (w1 > 0.0) != (w0_sign > 0)) last = last_is_lo ? -kInfinity : kInfinity, at_last_disc = false;
+        } else if (es > 0.0 && es < L) {  // false for NaN
             const double fe = f(es);
             if (last_is_lo ? fe < last : fe > last) last = fe, at_last_disc = false;
         }
@@ -1216,6 +1224,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(r.lo)), wb = detail::world_slope(l, sr.u_of(r.hi));
                 if (wa.resolved && wb.resolved && (wa.zp() > 0.0) == (wb.zp() > 0.0)) {
                     detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    continue;
+                }
+            }
+            // The part reaching a segment end whose disc the ray is parallel to exactly (the
+            // world's d.T is 0) but not in (W's world sign there is not 0): the discs next to the
+            // end, tilted by z'', cross the ray on one side only, the one-sided sweep's (add_sweep),
+            // not the balls' chords. (A ray leaving end disc 1's rim, 8e-17 off its plane: the
+            // ball's chord gave an exit where the solid is missed.)
+            if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
+                const double te = end == 0 ? 0.0 : 1.0;
+                const detail::WorldSlope we = detail::world_slope(l, te);
+                if (we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
+                    detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
                     continue;
                 }
             }

@@ -1157,3 +1157,28 @@ TEST(DiscSweep, TheFirstOrderModelReachesOnlyAsFarAsTheSlopeStaysLinearInItsOwnS
     EXPECT_TRUE(c[2].entering);
     EXPECT_NEAR(c[2].t, 2.7445682519878587, 1e-4 * 0.5);
 }
+
+// test_exact.py's REGRESSIONS end_disc_parallel_within_ulps_from_its_rim: a ray along x from a
+// point of end disc 1's rim, parallel to that disc exactly (d.T = 0) and ~1e-16 off its plane.
+// The solid does not meet it (the tests' reference); the in-plane rule had taken the ray for lying
+// in the discs' planes next to the end and reported the ball's chord, an exit at t = 3.7e-9. One
+// ulp lower in y the origin is on the plane's other side, where the discs next to the end sweep
+// it: the ray starts on the surface and leaves at once (the frame's W at the end is 0 for both:
+// add_sweep takes the world's sign).
+TEST(DiscInPlane, ARayParallelToTheEndDiscJustOffItsPlaneTakesTheOneSidedSweep) {
+    const Segment s{{Vec3{-1.0, 1.0, 0.0}, Vec3{-1.0, -1.2, 0.0}, Vec3{1.0, -1.2, 0.05}, Vec3{1.0, 1.0, 0.0}}, {0.25, 0.25, 0.25, 0.125}};
+    const Ray ray{{1.044453431911512, 1.0026545071198236, 0.11679831327223601}, {1.0, 0.0, 0.0}};
+    ASSERT_EQ(dot(ray.d, s.p[3] - s.p[2]), 0.0);
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
+    }
+    const Ray other{{1.044453431911512, 1.0026545071198234, 0.11679831327223601}, {1.0, 0.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const auto h = disc::first_hit(s, other, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_FALSE(h->entering);
+        EXPECT_NEAR(h->t, 0.0, 1e-4 * 0.125);
+    }
+}

@@ -1543,6 +1543,35 @@ REGRESSIONS = {
          [0.0, 0.7070800700791744, 0.0, 0.49999999999999994],
          [-0.26952770435551254, 0.7580572456662815, 0.0, 0.49999999999999994]],
         [-2.7445682519878587, 0.0, 0.11647223172557901, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the secondary strategy in the sixteenth session's last general exploration (disc,
+    # both caps; KNOWN until the seventeenth session): a ray along x from a point of end disc 1's
+    # rim (0.125 from P3), parallel to that disc (d.T = 0 exactly: T = P3 - P2 = (0, 2.2, -0.05))
+    # and within 1e-16 of its plane. The exact solid does not meet it: the discs next to the end
+    # sweep the chord only on the other side of the plane. The library reported an exit at t =
+    # 3.7e-9: in the in-plane case W's cluster reaching the end was taken for the ray lying in the
+    # discs' planes, and the ball's chord stood. That part now takes the one-sided sweep
+    # (add_sweep), which, the frame's W there being exactly 0, takes the limit W0 -> 0 with the
+    # world's sign (world_w_sign). The two after it: the origin one ulp lower in y, on the other
+    # side of the plane (inside the sweep: an exit at 0, and going -x an exit at 0.0889 the old
+    # chord had 2e-10 late), both failing before the fix too.
+    "end_disc_parallel_within_ulps_from_its_rim": (
+        [[-1.0, 1.0, 0.0, 0.25],
+         [-1.0, -1.2, 0.0, 0.25],
+         [1.0, -1.2, 0.05, 0.25],
+         [1.0, 1.0, 0.0, 0.125]],
+        [1.044453431911512, 1.0026545071198236, 0.11679831327223601, 0.0, 1.0, 0.0, 0.0, INF]),
+    "end_disc_parallel_within_ulps_from_its_rim_other_side": (
+        [[-1.0, 1.0, 0.0, 0.25],
+         [-1.0, -1.2, 0.0, 0.25],
+         [1.0, -1.2, 0.05, 0.25],
+         [1.0, 1.0, 0.0, 0.125]],
+        [1.044453431911512, 1.0026545071198234, 0.11679831327223601, 0.0, 1.0, 0.0, 0.0, INF]),
+    "end_disc_parallel_within_ulps_from_its_rim_other_side_backwards": (
+        [[-1.0, 1.0, 0.0, 0.25],
+         [-1.0, -1.2, 0.0, 0.25],
+         [1.0, -1.2, 0.05, 0.25],
+         [1.0, 1.0, 0.0, 0.125]],
+        [1.044453431911512, 1.0026545071198234, 0.11679831327223601, 0.0, -1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -1611,26 +1640,6 @@ KNOWN_FAILURES = {
          [0.6898290169485723, 0.4567327946172337, 0.0, 0.3167763792560847],
          [1.0, -0.48961975390053813, 0.25, 0.2688668180121215]],
         [2.349243370615439, -0.30342284518336826, -1.0713056663868161, 0.0, -0.7558598148831427, 0.2630826303664449, 0.5995527248243426, INF]),
-    # found by the secondary strategy in the sixteenth session's last general exploration (disc,
-    # both caps; fails on the session's starting code too): a ray along x from a point of end disc
-    # 1's rim (0.125 from P3), parallel to that disc (d.T = 0 exactly: T = P3 - P2 = (0, 2.2,
-    # -0.05)) and within 5e-18 of its plane. The exact solid does not meet it: the discs next to
-    # the end cross it 3.7 away but for those within ~1e-19 of u of the end, which sweep the chord
-    # only on the other side of the plane. The library reports an exit at t = 3.7e-9: in the
-    # in-plane case (z' = 12 u (1 - u) below kInPlaneSlope of |p'| next to u = 1) W's cluster
-    # reaching the end, whose z' the world segment cannot resolve (it is exactly 0), is taken for
-    # the ray lying in the discs' planes, and the ball's chord [-0.089, 0] stands. The side is W's
-    # sign at the end (world_w_sign), with the discs' tilt next to it (z''). Tried: that part
-    # taking add_sweep instead fixes this case, but only because the frame's W at the end is
-    # exactly 0 here and add_sweep then adds nothing: with the other world sign it would miss the
-    # chord. add_sweep would need to take the world's sign where the frame's W is 0 (its limit
-    # W0 -> 0 with that sign) first.
-    "end_disc_parallel_within_ulps_from_its_rim": (
-        [[-1.0, 1.0, 0.0, 0.25],
-         [-1.0, -1.2, 0.0, 0.25],
-         [1.0, -1.2, 0.05, 0.25],
-         [1.0, 1.0, 0.0, 0.125]],
-        [1.044453431911512, 1.0026545071198236, 0.11679831327223601, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
