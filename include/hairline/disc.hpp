@@ -129,6 +129,11 @@ inline constexpr double kStretchSweepDrift = 1e-6;
 // end ball by a linear estimate, then by at most this many halvings (the drift of a cubic is
 // linear in u this close to the end, so one or two do).
 inline constexpr int kSweepDriftHalvings = 8;
+// ... and where the world's z' changes sign between the end and the sweep's far disc, brackets its
+// root by at most this many halvings, each placing z''s sign at the midpoint (world_slope_sign):
+// they stop once that sign is no longer placed (the root within ~2^-96 of the slope's scale), which
+// any range inside [0, 1] reaches in well under 128.
+inline constexpr int kSlopeRootHalvings = 128;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -832,6 +837,51 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
     return world_slope_sign(sr.l, u, u) != 0 ? end : -1;
 }
 
+// add_in_plane_end_sweep's sweep where the world's z' has opposite signs at the end (ue) and at
+// the far disc (uf, local tf), each placed by world_slope_sign: its root u0 lies between, and as in
+// add_stretch_sweep each side's discs carry the ray's point from their far disc's crossing off
+// towards sign(W(u0) z') infinity, clipped to the end ball's chord (the discs are that ball to the
+// drift, as there): the end's side from the end disc's crossing (a cap), the far side from disc
+// uf's as rim points. u0 is bracketed (kSlopeRootHalvings) by points a and b where z''s sign is
+// placed, one sign from the end to a and the other from b to uf, and W's sign (world_w_sign) must
+// be one and the same at a and b (or a the end, and W 0 there). (End disc 0 1.1e-16 rad off the ray's direction, the ray
+// through P0, z' = 0 at u = 5.5e-17: the end's discs sweep half the chord, from P0 on; disc 0's
+// whole chord was reported.) Returns false, adding nothing, where a condition fails.
+template <int Cap>
+void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out);  // below
+template <int Cap>
+bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int end, double tf, bool cut, Caps caps,
+                                        IntervalList<Cap>& out, bool* short_of_chord) {
+    const LocalSegment& l = sr.l;
+    const double te = end == 0 ? 0.0 : 1.0, ue = te, uf = sr.u_of(tf);
+    const int se = world_slope_sign(l, ue, ue), sf = world_slope_sign(l, uf, uf);
+    if (se == 0 || sf != -se) return false;
+    double a = ue, b = uf;  // z' has se's sign at a, sf's at b
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const int sm = world_slope_sign(l, m, m);
+        if (sm == 0) break;
+        (sm == se ? a : b) = m;
+    }
+    if (world_slope_sign(l, std::min(ue, a), std::max(ue, a)) != se || world_slope_sign(l, std::min(b, uf), std::max(b, uf)) != sf)
+        return false;
+    // W(u0)'s sign, one at a and b; or b's where a is still the end itself, whose W is 0 (the ray
+    // through the end point): u0 lies within an ulp of u of the end there, where W is linear.
+    const int wb = world_w_sign(l, b);
+    int w0 = world_w_sign(l, a);
+    if (w0 == 0 && a == ue) w0 = wb;
+    if (w0 == 0 || wb != w0) return false;
+    const double off_e = world_disc_offset(l, ue, true), off_f = world_disc_offset(l, uf, true), d0 = p.D(te);
+    if (!(off_e == off_e) || !(off_f == off_f) || !(d0 > 0.0)) return false;  // NaN: unresolved
+    const double z = l.z(te), sq = std::sqrt(d0), s_far = l.z(tf) + off_f;
+    const double far_e = (w0 > 0) == (se > 0) ? kInfinity : -kInfinity;
+    push_end_sweep(sr, p, end, z + off_e, far_e, caps, out);
+    push_clipped_rims(s_far, uf, -far_e, 0.5 * (a + b), z, sq, out);
+    if (short_of_chord && cut) *short_of_chord = std::fabs(s_far - z) < sq;  // as add_in_plane_end_sweep
+    return true;
+}
+
 // The same sweep in a range whose z' the frame cannot tell from 0 (range_intervals_clipped's
 // in-plane case, which otherwise looks only at W's roots), at an end of the segment: the world
 // segment still resolves z' at both ends of the range, of one sign (no root of z' between, so s =
@@ -869,7 +919,8 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     // z' of one sign from the end to the far disc: resolved at both and of one sign there, or
     // (however small) placed throughout by the world segment's coefficients (world_slope_sign).
     const bool placed = world_slope_sign(l, std::min(ue, uf), std::max(ue, uf)) != 0;
-    if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0))) return false;
+    if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)))
+        return add_in_plane_end_sweep_across_root(sr, p, end, tf, cut, caps, out, short_of_chord);
     const double off_e = world_disc_offset(l, ue, placed), off_f = world_disc_offset(l, uf, placed);
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     if (short_of_chord && cut) {

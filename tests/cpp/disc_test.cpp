@@ -1182,3 +1182,23 @@ TEST(DiscInPlane, ARayParallelToTheEndDiscJustOffItsPlaneTakesTheOneSidedSweep) 
         EXPECT_NEAR(h->t, 0.0, 1e-4 * 0.125);
     }
 }
+
+// test_exact.py's REGRESSIONS end_disc_parallel_within_ulps_root_of_slope_next_to_end (and its
+// reversed twin): end disc 0 (r = 1e-3) 1.1e-16 rad off the direction of a ray through P0, z' = 0
+// at u = 5.5e-17. The discs before that root sweep the half chord from P0 on, [1.0, 1.001] (the
+// tests' reference); the whole chord [0.999, 1.001] had been reported. Reversed, the root lies at
+// 1 - 5.5e-17 (rounds to 1) and W is 0 at the end itself: the same half.
+TEST(DiscInPlane, AnEndSweepAcrossARootOfTheSlopeNextToTheEndTakesOneHalfOfTheChord) {
+    const double r = 0.0009999999999999998;
+    const Segment fwd{{Vec3{0.0, 0.0, 0.9999999999999999}, Vec3{0.0, 1.0, 1.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}}, {r, r, r, r}};
+    const Segment rev{{fwd.p[3], fwd.p[2], fwd.p[1], fwd.p[0]}, {r, r, r, r}};
+    const Ray ray{{0.0, 0.0, -1.1102230246251565e-16}, {0.0, 0.0, 1.0}};
+    for (const Segment& s : {fwd, rev}) {
+        const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+        ASSERT_EQ(c.size(), 3);  // the exit near the origin (the hair's far end), then the half chord
+        EXPECT_TRUE(c[1].entering);
+        EXPECT_NEAR(c[1].t, 1.0, 1e-4 * r);
+        EXPECT_FALSE(c[2].entering);
+        EXPECT_NEAR(c[2].t, 1.001, 1e-4 * r);
+    }
+}

@@ -1572,6 +1572,26 @@ REGRESSIONS = {
          [1.0, -1.2, 0.05, 0.25],
          [1.0, 1.0, 0.0, 0.125]],
         [1.044453431911512, 1.0026545071198234, 0.11679831327223601, 0.0, -1.0, 0.0, 0.0, INF]),
+    # found by the thin strategy in the fifteenth session's third general exploration (disc, both
+    # caps; KNOWN until the seventeenth session): end disc 0 (r = 1e-3) normal to P1 - P0 = (0, 1,
+    # 1.1e-16), the ray along z through P0, so 1.1e-16 rad off that disc's plane; z' has a root at
+    # u = 5.5e-17, and the discs before it sweep the half chord [1.0, 1.001] from P0 up. The
+    # library reported disc 0's whole chord [0.999, 1.001]: the in-plane end sweep needs z' of one
+    # sign out to the drift's limit, which the root breaks. It now sweeps both sides of that root
+    # (add_in_plane_end_sweep_across_root). The one after it: the same segment reversed (the root
+    # at 1 - 5.5e-17, which rounds to 1; the ray through P3, where W is 0), failing before too.
+    "end_disc_parallel_within_ulps_root_of_slope_next_to_end": (
+        [[0.0, 0.0, 0.9999999999999999, 0.0009999999999999998],
+         [0.0, 1.0, 1.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.0, 0.0009999999999999998]],
+        [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
+    "end_disc_parallel_within_ulps_root_of_slope_next_to_end_reversed": (
+        [[0.0, 0.0, 0.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.0, 0.0009999999999999998],
+         [0.0, 1.0, 1.0, 0.0009999999999999998],
+         [0.0, 0.0, 0.9999999999999999, 0.0009999999999999998]],
+        [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -1612,20 +1632,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the thin strategy in the fifteenth session's third general exploration (disc, both
-    # caps; fails on the fourteenth session's code too): end disc 0 (r = 1e-3) normal to P1 - P0 =
-    # (0, 1, 1.1e-16), the ray along z through P0, so 1.1e-16 rad off that disc's plane; z' has a
-    # root at u = 5.5e-17, and the discs before it sweep the half chord [1.0, 1.001] from P0 up.
-    # The library reports disc 0's whole chord [0.999, 1.001]: the slope at u = 0 is placed by
-    # world_slope_sign, but the end sweep needs z' of one sign out to the drift's limit, which the
-    # root breaks, so the chord stands (add_end_sweep's model of a root of z' next to the end is
-    # not reached from the in-plane case).
-    "end_disc_parallel_within_ulps_root_of_slope_next_to_end": (
-        [[0.0, 0.0, 0.9999999999999999, 0.0009999999999999998],
-         [0.0, 1.0, 1.0, 0.0009999999999999998],
-         [0.0, 0.0, 0.0, 0.0009999999999999998],
-         [0.0, 0.0, 0.0, 0.0009999999999999998]],
-        [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
     # found by the near_fanned strategy in the sixteenth session's sixth run (disc, both caps;
     # fails on the session's starting code too): a nearly fanned end 0 (P1 - P0 = (0, -9.1e-6,
     # 4e-6), 1.1e-5 of P2 - P1), the ray 1e-4 rad off end disc 0's plane (d.T = 1e-9 of |d||T|
