@@ -1739,9 +1739,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
+        // One-sided, the chord needs the ray in disc u0's plane, which the frame's W(u0) within
+        // its noise does not prove: where the world segment gives W one sign, not 0, at both ends
+        // of u0's uncertainty (as one_sign's), the ray is in none of those planes and the chord
+        // is no part of the solid. (Next to a nearly fanned end 1, tangent 1.4e-9, a root of z' at
+        // 1 - u = 2.7e-5, W(u0) = -2.3e-13 against a noise of 3.6e-13: the chord covered a gap of
+        // 8e-4 r.)
+        bool in_plane = true;
+        if (!both_sides && l.world != nullptr && l.ray != nullptr) {
+            const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
+            const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - dt)));
+            in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + dt))) != wa;
+        }
         // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
         // for: its chord only where the discs on both sides sweep it.
-        if ((both_sides || !moved_off_end) && detail::add_chord(sr, p, t0, w_tol, out)) continue;
+        if ((both_sides || !moved_off_end) && in_plane && detail::add_chord(sr, p, t0, w_tol, out)) continue;
         // Not the chord: each side's own sweep (add_sweep) where N cannot resolve it.
         detail::add_sweep(sr, p, t0, -1, tg, caps, out);
         detail::add_sweep(sr, p, t0, +1, tg, caps, out);

@@ -1202,3 +1202,26 @@ TEST(DiscInPlane, AnEndSweepAcrossARootOfTheSlopeNextToTheEndTakesOneHalfOfTheCh
         EXPECT_NEAR(c[2].t, 1.001, 1e-4 * r);
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_one_sided_root_of_slope_within_ws_noise: next to a
+// nearly fanned end 1 (tangent 1.4e-9) a root of z' 2.7e-5 of u from the end, where the frame's W
+// lies within its noise; the ray along y through P3 leaves the solid at P3 (t = 2) and re-enters
+// at t = 2.00041 (the tests' reference). The root's chord, one-sided, had covered that gap.
+TEST(DiscChord, AOneSidedRootOfTheSlopeTakesNoChordWhereTheWorldPutsTheRayOffItsPlane) {
+    const Segment s{{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{4.242640687119286e-10, -7.071067811865477e-10, 1.0000000011313708}, Vec3{0.0, 0.0, 1.0}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{0.0, -2.0, 1.0}, {0.0, 1.0, 0.0}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[0].t, 1.5, 1e-4 * 0.5);
+    EXPECT_NEAR(c[1].t, 2.0, 1e-4 * 0.5);  // through end disc 1's face
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, 2.0004144348755313, 1e-4 * 0.5);
+    EXPECT_TRUE(c[2].entering);
+    EXPECT_NEAR(c[3].t, 2.5002155484341615, 1e-4 * 0.5);
+    // Open, the face's crossing is not reported; the re-entry is.
+    const Crossings o = disc::all_crossings(s, ray, Caps::open);
+    ASSERT_EQ(o.size(), 3);
+    EXPECT_NEAR(o[1].t, 2.0004144348755313, 1e-4 * 0.5);
+    EXPECT_TRUE(o[1].entering);
+}

@@ -1592,6 +1592,21 @@ REGRESSIONS = {
          [0.0, 1.0, 1.0, 0.0009999999999999998],
          [0.0, 0.0, 0.9999999999999999, 0.0009999999999999998]],
         [0.0, 0.0, -1.1102230246251565e-16, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the near_fanned strategy in the seventeenth session (a developer's random run; disc,
+    # both caps; fails on the sixteenth session's code too): a nearly fanned end 1 (P3 - P2 =
+    # (-4.2e-10, 7.1e-10, -1.1e-9), just over kFannedEndTangent), the ray along y through P3. The
+    # exact solid has a gap (2.0, 2.00041) (8e-4 r); z' has a root at 1 - u = 2.7e-5, too close to
+    # the end for discs on both sides to sweep its chord, where the frame's W, -2.3e-13, lay within
+    # its noise (3.6e-13), so the ray was taken for lying in that disc's plane and the chord
+    # covered the gap. The world segment's W, of one sign across the root's uncertainty, now says
+    # it is not. Of 150 variations of it (tests' reference), 38 failed before, 14 after (all among
+    # the 38).
+    "near_fanned_end_one_sided_root_of_slope_within_ws_noise": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [4.242640687119286e-10, -7.071067811865477e-10, 1.0000000011313708, 0.5],
+         [0.0, 0.0, 1.0, 0.5]],
+        [0.0, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, INF]),
 }
 
 
