@@ -728,21 +728,27 @@ SmallVec<Span, A + B> joined_spans(const SmallVec<Span, A>& a, const SmallVec<Sp
 }
 
 // Cuts the spans at the given stretches (sorted, disjoint, within [0, 1]): what remains of each
-// span outside them, in order. inner[i] flags the new ends of piece i (bit 0: its lo, bit 1: its
-// hi is a stretch's edge, not a root). False, leaving the spans and flags as they were, where
-// the parts would not fit in the list's inline room (never seen: a stretch is a wide cluster).
+// span outside them, in order. inner[i] flags the ends of piece i that are a stretch's edge, not
+// a root (bit 0: its lo, bit 1: its hi): its new ends, and the ends of a span that a stretch
+// begins or ends at (a piece ending where a re-solved cluster begins: both sides then place that
+// point alike). False, leaving the spans and flags as they were, where the parts would not fit in
+// the list's inline room (never seen: a stretch is a wide cluster).
 template <int P, int R>
 bool cut_spans(SmallVec<Span, P>& spans, const SmallVec<Span, R>& stretches, std::uint8_t (&inner)[P]) {
     SmallVec<Span, P> cut;
     std::uint8_t flags_out[P] = {};
     for (const Span& k : spans) {
         double a = k.lo;
-        std::uint8_t flags = 0;
+        std::uint8_t flags = 0, touch = 0;  // touch: a stretch ends at k.lo (bit 0), begins at k.hi (bit 1)
+        for (const Span& c : stretches) {
+            if (c.hi == k.lo) touch |= 1;
+            if (c.lo == k.hi) touch |= 2;
+        }
         for (const Span& c : stretches) {
             if (c.hi <= a || c.lo >= k.hi) continue;
             if (c.lo > a) {
                 if (cut.full()) return false;
-                flags_out[cut.size()] = flags | 2;
+                flags_out[cut.size()] = flags | 2 | (a == k.lo ? (touch & 1) : 0);
                 cut.push_back({a, c.lo});
             }
             a = c.hi;
@@ -750,7 +756,7 @@ bool cut_spans(SmallVec<Span, P>& spans, const SmallVec<Span, R>& stretches, std
         }
         if (a < k.hi || (a == k.hi && flags == 0)) {
             if (cut.full()) return false;
-            flags_out[cut.size()] = flags;
+            flags_out[cut.size()] = flags | (touch & 2) | (a == k.lo ? (touch & 1) : 0);
             cut.push_back({a, k.hi});
         }
     }

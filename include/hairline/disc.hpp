@@ -882,6 +882,58 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
     return true;
 }
 
+// A root u0 of the world's z' inside a piece [t0, t1] of N (local t of the range) that the
+// frame's z' cannot show (its coefficients on the piece not clear of their rounding, zp_rounding
+// plus noise_zp): the world's z' placed (world_slope_sign) of opposite signs at the piece's two
+// ends, u0 bracketed by halving (kSlopeRootHalvings), and W's world sign one and the same, not 0,
+// on both sides of it. Then s = z + W / z' runs off to sign(W z') infinity as u nears u0 from
+// either side, with the two signs on the two sides: the piece is two, which N's noise had joined
+// across u0 (next to a nearly fanned end, tangent 1.3e-9, the ray through P3: a piece from a
+// re-solved cluster's edge to the end was one interval across a gap of 1.4e-4 r). far: the sign
+// of the infinity the part below u0 runs to; z and sq: disc u0's centre and chord half length.
+struct SlopeRoot {
+    bool found = false;
+    double u = 0.0, z = 0.0, sq = 0.0;
+    int far = 0;
+};
+inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double t0, double t1, double zp_rounding) {
+    const LocalSegment& l = sr.l;
+    SlopeRoot out;
+    if (l.world == nullptr || l.ray == nullptr || !(t1 > t0)) return out;
+    const Bernstein<2> zk = p.zp.restrict(t0, t1);
+    const double floor = zp_rounding + p.noise_zp;
+    if (zk.min_coeff() > floor || zk.max_coeff() < -floor) return out;  // the frame's z' has one sign: no root
+    const double ua = sr.u_of(t0), ub = sr.u_of(t1);
+    const int sa = world_slope_sign(l, ua, ua), sb = world_slope_sign(l, ub, ub);
+    if (sa == 0 || sb != -sa) return out;
+    // Both ends' discs hold the ray's point (the world's offsets inside their chords): each part
+    // then runs from a point of the solid out to the chord's end. (Where an end's point lies off
+    // its disc, that part may hold no point at all: the piece is left to the rules that know it.)
+    for (const double t : {t0, t1}) {
+        const double off = world_disc_offset(l, sr.u_of(t)), d = p.D(t);
+        if (!(off == off) || !(d > 0.0) || !(std::fabs(off) < std::sqrt(d))) return out;  // negated: NaN too
+    }
+    double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const int sm = world_slope_sign(l, m, m);
+        if (sm == 0) break;
+        (sm == sa ? a : b) = m;
+    }
+    const int w0 = world_w_sign(l, a);
+    if (w0 == 0 || world_w_sign(l, b) != w0) return out;
+    const double u0 = 0.5 * (a + b), tm = std::clamp((u0 - sr.a) / (sr.b - sr.a), t0, t1);
+    const double d = p.D(tm);
+    if (!(d > 0.0)) return out;  // the ray misses ball u0 (NaN too): left as it was
+    out.found = true;
+    out.u = u0;
+    out.z = l.z(tm);
+    out.sq = std::sqrt(d);
+    out.far = (w0 > 0) == (sa > 0) ? 1 : -1;
+    return out;
+}
+
 // The same sweep in a range whose z' the frame cannot tell from 0 (range_intervals_clipped's
 // in-plane case, which otherwise looks only at W's roots), at an end of the segment: the world
 // segment still resolves z' at both ends of the range, of one sign (no root of z' between, so s =
@@ -1357,6 +1409,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
+                Boundary &lo_ = lo, &hi_ = hi;  // the candidates' part below a root of z' (see split)
                 // A piece that reaches a fanned end whose wedge decides: the wedge stands for the
                 // fan's discs (its sliver, fan_sliver, from the end), so the piece's other
                 // candidates there add nothing (N's noise joins the fan's pieces across the
@@ -1365,9 +1418,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 double fan_lo = -1.0, fan_hi = 2.0;  // candidates at u in (0, fan_lo) or (fan_hi, 1) are the fan's
                 if (fan_at[0] && fan_wedge[0].decided && k.lo == 0.0) fan_lo = detail::fan_sliver(*l.world, 0);
                 if (fan_at[1] && fan_wedge[1].decided && k.hi == 1.0) fan_hi = 1.0 - detail::fan_sliver(*l.world, 1);
+                // A root of the world's z' inside the piece, which the frame's z' (within its
+                // rounding there) does not show: s = z + W / z' runs off to sign(W z') infinity
+                // on either side of it, so the piece is two, each reaching out to the end of disc
+                // u0's chord on its side (detail::slope_root_in_piece). Candidates above u0 go to
+                // the second (lo2, hi2).
+                // (Not where a decided fan's wedge stands for the discs at an end of the piece.)
+                const detail::SlopeRoot split = fan_lo < 0.0 && fan_hi > 1.0 ? detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding)
+                                                                             : detail::SlopeRoot{};
+                Boundary lo2 = lo, hi2 = hi;
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
+                    const bool upper = split.found && sr.u_of(t) > split.u;
+                    Boundary& lo = upper ? lo2 : lo_;
+                    Boundary& hi = upper ? hi2 : hi_;
                     if (const double u = sr.u_of(t); (u > 0.0 && u < fan_lo) || (u < 1.0 && u > fan_hi)) return;
                     // Every point of a piece has D >= W^2/z'^2 >= 0 (disc u lies in ball u). A
                     // candidate with D clearly negative is an artefact of a cluster where N is
@@ -1445,6 +1510,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             s = l.z(t) + std::clamp(off, -sq, sq);
                         }
                     }
+                    if (split.found && kind != BoundaryKind::cap0 && kind != BoundaryKind::cap1) {
+                        // About a root of z' that the frame's z' cannot show, its W / z' says
+                        // nothing: the world segment's offset places the candidate (a rim root
+                        // 1e-15 of u past that root had the chord's far end, where the world
+                        // puts the point 0.2 r inside it).
+                        const double off = detail::world_disc_offset(l, sr.u_of(t));
+                        const double sq = std::sqrt(std::max(d, 0.0));
+                        if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
+                    }
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};
                     if (s > hi.s) hi = {s, sr.u_of(t), kind};
                 };
@@ -1492,12 +1566,29 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         }
                     }
                 }
-                if (!(lo.s <= hi.s)) continue;  // no candidate survived: not a piece of the solid
-                lo.reportable = !(lo.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
-                                !(lo.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
-                hi.reportable = !(hi.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
-                                !(hi.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
-                out.push_back({lo, hi});
+                auto push_piece = [&](Boundary plo, Boundary phi) {
+                    if (!(plo.s <= phi.s)) return;  // no candidate survived: not a piece of the solid
+                    plo.reportable = !(plo.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
+                                     !(plo.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
+                    phi.reportable = !(phi.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
+                                     !(phi.kind == BoundaryKind::cap1 && !has_cap(caps, 1));
+                    out.push_back({plo, phi});
+                };
+                if (split.found) {
+                    // Each part runs out to disc u0's chord end on its side (its discs' crossings
+                    // leave the discs there): below u0 towards split.far, above it the other way.
+                    const Boundary chord_lo{split.z - split.sq, split.u, BoundaryKind::rim}, chord_hi{split.z + split.sq, split.u, BoundaryKind::rim};
+                    if (lo.s <= hi.s) {
+                        if (split.far > 0 && chord_hi.s > hi.s) hi = chord_hi;
+                        if (split.far < 0 && chord_lo.s < lo.s) lo = chord_lo;
+                    }
+                    if (lo2.s <= hi2.s) {
+                        if (split.far < 0 && chord_hi.s > hi2.s) hi2 = chord_hi;
+                        if (split.far > 0 && chord_lo.s < lo2.s) lo2 = chord_lo;
+                    }
+                    push_piece(lo2, hi2);
+                }
+                push_piece(lo, hi);
             }
         }
         for (int i = 0; i < stretches.size(); ++i) {

@@ -1225,3 +1225,38 @@ TEST(DiscChord, AOneSidedRootOfTheSlopeTakesNoChordWhereTheWorldPutsTheRayOffIts
     EXPECT_NEAR(o[1].t, 2.0004144348755313, 1e-4 * 0.5);
     EXPECT_TRUE(o[1].entering);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_piece_across_world_slope_root: next to a nearly
+// fanned end 1 the world's z' has a root at 1 - u ~ 5e-6 that the frame's z' (~1e-17) does not
+// show; the ray through P3's neighbourhood along y leaves at t = 2 - 6e-10 and re-enters at
+// 2.0000688 (the tests' reference). A piece of N across that root had covered the gap.
+TEST(DiscPieces, APieceAcrossARootOfTheWorldsSlopeIsTwo) {
+    const Segment s{{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{1.808604012244431e-11, -1.950760618484028e-11, 1.0000000011313708}, Vec3{0.0, 0.0, 1.0}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{-6.724727509386108e-10, -2.0, 1.0}, {0.0, 1.0, 0.0}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[1].t, 1.999999999376532, 1e-4 * 0.5);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, 2.0000688332951997, 1e-4 * 0.5);
+    EXPECT_TRUE(c[2].entering);
+}
+
+// cut_spans flags a span's end where a stretch begins or ends at it, as well as its new ends.
+TEST(CutSpans, FlagsEndsThatTouchAStretch) {
+    SmallVec<Span, 8> spans;
+    spans.push_back({0.0, 0.25});
+    spans.push_back({0.5, 0.9});
+    SmallVec<Span, 4> stretches;
+    stretches.push_back({0.25, 0.5});
+    stretches.push_back({0.6, 0.7});
+    std::uint8_t inner[8] = {};
+    ASSERT_TRUE(cut_spans(spans, stretches, inner));
+    ASSERT_EQ(spans.size(), 3);
+    EXPECT_EQ(inner[0], 2);  // [0, 0.25]: its hi is where the first stretch begins
+    EXPECT_EQ(spans[1].lo, 0.5);
+    EXPECT_EQ(spans[1].hi, 0.6);
+    EXPECT_EQ(inner[1], 3);  // [0.5, 0.6]: its lo touches the first stretch, its hi is cut by the second
+    EXPECT_EQ(spans[2].lo, 0.7);
+    EXPECT_EQ(inner[2], 1);  // [0.7, 0.9]: cut at its lo
+}

@@ -1552,8 +1552,9 @@ REGRESSIONS = {
     # discs' planes, and the ball's chord stood. That part now takes the one-sided sweep
     # (add_sweep), which, the frame's W there being exactly 0, takes the limit W0 -> 0 with the
     # world's sign (world_w_sign). The two after it: the origin one ulp lower in y, on the other
-    # side of the plane (inside the sweep: an exit at 0, and going -x an exit at 0.0889 the old
-    # chord had 2e-10 late), both failing before the fix too.
+    # side of the plane (inside the sweep: an exit at 0, and going -x an exit at 0.0889), which
+    # the old chord got within the tolerance too (3.7e-9 and 2e-10 off): they guard the limit's
+    # other sign, where a sweep to the wrong side would miss the ray's part.
     "end_disc_parallel_within_ulps_from_its_rim": (
         [[-1.0, 1.0, 0.0, 0.25],
          [-1.0, -1.2, 0.0, 0.25],
@@ -1605,6 +1606,35 @@ REGRESSIONS = {
         [[0.0, 1.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.5],
          [4.242640687119286e-10, -7.071067811865477e-10, 1.0000000011313708, 0.5],
+         [0.0, 0.0, 1.0, 0.5]],
+        [0.0, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found in the seventeenth session among 150 random variations of the case above (disc, both
+    # caps; all three fail on the sixteenth session's code). The first: a piece of N ending where a
+    # re-solved noise cluster begins took its s there from the frame's W / z' (z' = -6e-7, s off by
+    # 1.4e-10) while the cluster's solve took the world segment's, and the two left a gap of 1.4e-10
+    # that is not in the solid (two crossings reported): such an end now counts as a seam
+    # (cut_spans flags it) and both sides place it alike. The other two: a piece of N in a
+    # re-solved cluster next to the end runs across a root of the world's z' (1 - u ~ 5e-6) that
+    # the frame's z' (~1e-17) does not show; s = z + W / z' runs off to opposite infinities on its
+    # two sides, and the piece as one interval covered gaps of 1.4e-4 r and 1.8e-4 r. Such a piece
+    # is now two, each out to that disc's chord end on its side, its candidates placed by the
+    # world segment (detail::slope_root_in_piece).
+    "near_fanned_end_piece_ends_at_resolved_cluster": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [1.702020253048307e-10, -4.959207057687411e-10, 1.0000000011313708, 0.5],
+         [0.0, 0.0, 1.0, 0.5]],
+        [0.0019724738539297917, -2.0, 0.9998740208100133, 0.0, 0.0, 1.0, 0.0, INF]),
+    "near_fanned_end_piece_across_world_slope_root": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [1.808604012244431e-11, -1.950760618484028e-11, 1.0000000011313708, 0.5],
+         [0.0, 0.0, 1.0, 0.5]],
+        [-6.724727509386108e-10, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, INF]),
+    "near_fanned_end_piece_across_world_slope_root_rim_past_it": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [1.720849793919613e-11, -3.158622639926793e-11, 1.0000000011313708, 0.5],
          [0.0, 0.0, 1.0, 0.5]],
         [0.0, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, INF]),
 }
