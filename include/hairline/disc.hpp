@@ -1490,7 +1490,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(d);
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
-                    } else if ((kind == BoundaryKind::fold || (kind == BoundaryKind::rim && !rim_root && (t == 0.0 || t == 1.0))) &&
+                    } else if ((kind == BoundaryKind::fold || (kind == BoundaryKind::rim && (rim_root || t == 0.0 || t == 1.0))) &&
                                !(std::fabs(p.zp(t)) > zp_rounding)) {
                         // A fold candidate, or a piece's end at an end of the segment that is no
                         // root of N, where the range's z' is below its own rounding (a re-solved
@@ -1502,10 +1502,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // 0's whole chord was reported, where the discs sweep half of it; a ray
                         // parallel to end disc 1, 7e-7 off it, next to an end tangent of 6e-8: a
                         // stretch's end at u = 1, where N is within noise of 0, took the end ball's
-                        // chord end, 0.19 r before the solid.)
+                        // chord end, 0.19 r before the solid.) So for the side of a root of N
+                        // there: the frame's W / z' took the wrong one (a re-solved stretch next to
+                        // a nearly fanned end whose W, 1e-20, had the wrong sign: a gap of 0.44 r
+                        // covered).
                         const double off = detail::world_disc_offset(l, sr.u_of(t));
                         const double sq = std::sqrt(std::max(d, 0.0));
-                        if (off == off) {
+                        if (rim_root) {
+                            // A root of N is a rim point, the chord end on the side of W / z'
+                            // (s_at_rim): the world's offset gives only that side (W / z' at a
+                            // root placed to N's noise moves fast; the chord end does not).
+                            // Only where that offset lies inside the disc: the frame's root is
+                            // then N's noise, and the rim its piece ends at lies on that side.
+                            if (off != 0.0 && std::fabs(off) < sq) s = l.z(t) + (off > 0.0 ? sq : -sq);
+                        } else if (off == off) {
                             if (!detail::offset_in_disc(off, sq)) return;
                             s = l.z(t) + std::clamp(off, -sq, sq);
                         }

@@ -1260,3 +1260,21 @@ TEST(CutSpans, FlagsEndsThatTouchAStretch) {
     EXPECT_EQ(spans[2].lo, 0.7);
     EXPECT_EQ(inner[2], 1);  // [0.7, 0.9]: cut at its lo
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_piece_across_a_root_of_the_slope: next to a nearly
+// fanned end 0 a root of N in a re-solved cluster is N's noise, and the frame's W there (1e-20, of
+// the wrong sign) put its rim point at the chord's far end, covering the gap [2.71884, 2.82538] of
+// the exact solid (the tests' reference).
+TEST(DiscPieces, ANoiseRootOfNTakesItsRimSideFromTheWorldSegment) {
+    const Segment s{{Vec3{0.0646479425638653, 0.3860631845252891, 0.5}, Vec3{0.0646479425638653, 0.386054041823343, 0.5000040118007592},
+                     Vec3{0.6898290169485723, 0.4567327946172337, 0.0}, Vec3{1.0, -0.48961975390053813, 0.25}},
+                    {0.24519337359958748, 0.0759939909917369, 0.3167763792560847, 0.2688668180121215}};
+    const Ray ray{{2.349243370615439, -0.30342284518336826, -1.0713056663868161}, {-0.7558598148831427, 0.2630826303664449, 0.5995527248243426}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    const double tol = 1e-4 * 0.0759939909917369;  // the segment's smallest radius
+    EXPECT_NEAR(c[1].t, 2.71884, 1e-5 + tol);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, 2.82538, 1e-5 + tol);
+    EXPECT_TRUE(c[2].entering);
+}

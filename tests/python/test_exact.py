@@ -1637,6 +1637,22 @@ REGRESSIONS = {
          [1.720849793919613e-11, -3.158622639926793e-11, 1.0000000011313708, 0.5],
          [0.0, 0.0, 1.0, 0.5]],
         [0.0, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found by the near_fanned strategy in the sixteenth session's sixth run (disc, both caps;
+    # KNOWN until the seventeenth session): a nearly fanned end 0 (P1 - P0 = (0, -9.1e-6, 4e-6)),
+    # the ray 1e-4 rad off end disc 0's plane. The exact solid has a gap [2.71884, 2.82538] (0.44
+    # r), which the library covered. (The sixteenth session's note put a root of z' at u ~ 3e-10
+    # inside the piece: the world's z' has none there, its roots are at -1.9e-17 and 1.28.) The
+    # re-solved cluster [0, 8.4e-8] has a root of N at u = 6.4e-12 that is N's noise (N ~ 1e-24
+    # there; the true rim point is at u ~ 6e-16), where the frame's W (1e-20 against the world's,
+    # of the other sign) put the rim point at the chord's far end. At a root of N whose z' is below
+    # the range's rounding the side now comes from the world segment's offset where that lies
+    # inside the disc.
+    "near_fanned_end_piece_across_a_root_of_the_slope": (
+        [[0.0646479425638653, 0.3860631845252891, 0.5, 0.24519337359958748],
+         [0.0646479425638653, 0.386054041823343, 0.5000040118007592, 0.0759939909917369],
+         [0.6898290169485723, 0.4567327946172337, 0.0, 0.3167763792560847],
+         [1.0, -0.48961975390053813, 0.25, 0.2688668180121215]],
+        [2.349243370615439, -0.30342284518336826, -1.0713056663868161, 0.0, -0.7558598148831427, 0.2630826303664449, 0.5995527248243426, INF]),
 }
 
 
@@ -1677,20 +1693,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the sixteenth session's sixth run (disc, both caps;
-    # fails on the session's starting code too): a nearly fanned end 0 (P1 - P0 = (0, -9.1e-6,
-    # 4e-6), 1.1e-5 of P2 - P1), the ray 1e-4 rad off end disc 0's plane (d.T = 1e-9 of |d||T|
-    # 1e-5), so z' has a root at u ~ 3e-10. The exact solid has a gap [2.71884, 2.82538] (0.44 r);
-    # the library covers it with a piece of N over u in [6.4e-12, 1.6e-8], from 2.70679 to a fold
-    # at 2.87275, which runs across that root of z' (where s runs off to infinity, N = W^2 > 0 in
-    # exact terms) inside N's noise: the cluster about the root is narrower than
-    # kResolveClusterWidth, so it is not solved again, and the piece is not cut at the root.
-    "near_fanned_end_piece_across_a_root_of_the_slope": (
-        [[0.0646479425638653, 0.3860631845252891, 0.5, 0.24519337359958748],
-         [0.0646479425638653, 0.386054041823343, 0.5000040118007592, 0.0759939909917369],
-         [0.6898290169485723, 0.4567327946172337, 0.0, 0.3167763792560847],
-         [1.0, -0.48961975390053813, 0.25, 0.2688668180121215]],
-        [2.349243370615439, -0.30342284518336826, -1.0713056663868161, 0.0, -0.7558598148831427, 0.2630826303664449, 0.5995527248243426, INF]),
 }
 
 
