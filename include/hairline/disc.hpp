@@ -792,6 +792,11 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     const double width = sr.b - sr.a;
     const double te = end == 0 ? 0.0 : 1.0;
     const double tl = end == 0 ? std::min(1.0, knobs::kSweepModelWidth / width) : std::max(0.0, 1.0 - knobs::kSweepModelWidth / width);
+    // The model has z' of one sign over [end, tl]: the quadratic's other root not between (the
+    // world's z' at tl of the end's sign). (z' = 0 at u = -2.1e-6 and at 8.3e-6, next to a nearly
+    // fanned end 0: the sweep from the end disc's crossing to tl's crossing ran across the second
+    // root's pole and covered a gap of 0.034 r.)
+    if (const WorldSlope wl = world_slope(l, sr.u_of(tl)); wl.resolved && (wl.zp() > 0.0) != (ws.zp() > 0.0)) return;
     const double zp_l = p.zp(tl);
     const double off = end_disc_offset(l, end);
     if (!(off == off) || zp_l == 0.0) return;

@@ -1278,3 +1278,19 @@ TEST(DiscPieces, ANoiseRootOfNTakesItsRimSideFromTheWorldSegment) {
     EXPECT_NEAR(c[2].t, 2.82538, 1e-5 + tol);
     EXPECT_TRUE(c[2].entering);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_sweep_across_an_inner_root_of_the_slope: z' = 0 at
+// u = -2.1e-6 and at 8.3e-6 next to a nearly fanned end 0; the end sweep for the first root ran
+// across the second's pole and covered the gap (2.00040, 2.01730) of the exact solid (the tests'
+// reference).
+TEST(DiscEndSweep, StopsShortOfAnInnerRootOfTheSlope) {
+    const Segment s{{Vec3{0.0, 0.0, 1.0}, Vec3{1.2648699651390365e-11, -1.7669580359550773e-11, 1.0000000011313708}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 1.0, 0.0}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray ray{{0.0, -2.0, 1.0000000008987397}, {3.331816847010001e-07, 0.9999975424364098, 3.100042298914584e-06}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[1].t, 2.0004025177150844, 1e-4 * 0.5);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, 2.017298590273132, 1e-4 * 0.5);
+    EXPECT_TRUE(c[2].entering);
+}

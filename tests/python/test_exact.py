@@ -1653,6 +1653,19 @@ REGRESSIONS = {
          [0.6898290169485723, 0.4567327946172337, 0.0, 0.3167763792560847],
          [1.0, -0.48961975390053813, 0.25, 0.2688668180121215]],
         [2.349243370615439, -0.30342284518336826, -1.0713056663868161, 0.0, -0.7558598148831427, 0.2630826303664449, 0.5995527248243426, INF]),
+    # found in the seventeenth session among random variations of near_fanned cases (disc, both
+    # caps; fails on the session's starting code): next to a nearly fanned end 0, z' has roots at
+    # u = -2.1e-6 (just before the end) and 8.3e-6 (inside). add_end_sweep, for a root of z' just
+    # beyond an end, swept from the end disc's crossing to its far disc's at u = 1e-4 as if s were
+    # monotone there, across the inner root's pole, and covered a gap of 0.034 r; it now needs
+    # the world's z' at the far disc of the end's sign. (Over five sets of 150 variations the
+    # failures went 12, 10, 11, 4, 6 -> 1, 2, 1, 0, 1.)
+    "near_fanned_end_sweep_across_an_inner_root_of_the_slope": (
+        [[0.0, 0.0, 1.0, 0.5],
+         [1.2648699651390365e-11, -1.7669580359550773e-11, 1.0000000011313708, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 1.0, 0.0, 0.5]],
+        [0.0, -2.0, 1.0000000008987397, 0.0, 3.331816847010001e-07, 0.9999975424364098, 3.100042298914584e-06, INF]),
 }
 
 
