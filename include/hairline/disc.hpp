@@ -49,6 +49,11 @@ inline constexpr double kFannedEndTangent = 1e-9;
 // where its wedge (fanned_end_wedge) stands for the discs. Their centres move by ~|a| u^2 there,
 // 1e6 |T|^2 / |a| <= 1e-12 of the segment: far inside the 1e-4 r tolerance.
 inline constexpr double kFanSliver = 1e3;
+// ... and the wedge's picture, the fan's last discs in the plane normal to a, holds only for a ray
+// clearly off parallel to that plane: at least this angle (rad) from it, ten times the 1e-3 rad
+// the fan's last normals keep from a (a ray 1.7e-10 rad from it met those discs nowhere near
+// where it crosses the plane, and the wedge covered a gap of 4e-4 r). Nearer, no wedge decides.
+inline constexpr double kFanPlaneAngle = 10.0 / kFanSliver;
 // A near-cusp: where |p'(u0)| <= this times |p''(u0)| (in u), the curve turns back within a sliver
 // of u: p' ~ p'(u0) + p''(u0) (u - u0) reverses over |u - u0| ~ this, so over w = sqrt(this)
 // (2^-18) either side the discs turn through a half-turn but for 2 * 2^-18 rad, while their
@@ -424,6 +429,7 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     const Vec3 a = seg.p[2] - seg.p[1];
     const Vec3 e = unit_direction(l.ray->d), q = P - l.ray->o;
     const double eT = dot(e, T), ea = dot(e, a);
+    if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) return w;  // negated: NaN decides nothing
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
     if (eT == 0.0 && ea != 0.0 && ea == ea) {
         // The ray parallel to the end disc's plane: (x - P).T is the same all along it, -(q.T),

@@ -1294,3 +1294,19 @@ TEST(DiscEndSweep, StopsShortOfAnInnerRootOfTheSlope) {
     EXPECT_NEAR(c[2].t, 2.017298590273132, 1e-4 * 0.5);
     EXPECT_TRUE(c[2].entering);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_wedge_ray_nearly_parallel_to_the_last_plane: a fanned
+// end 1 whose wedge, for a ray 1.7e-10 rad from parallel to the plane normal to P2 - P1, covered
+// the exact solid's gap (2.0000013, 2.0001949) (the tests' reference).
+TEST(DiscFannedEnd, NoWedgeForARayNearlyParallelToTheFansLastPlane) {
+    const Segment s{{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{1.0185997217405933e-10, -1.6976662029009892e-10, 1.0000000002716265}, Vec3{0.0, 0.0, 1.0}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    ASSERT_TRUE(disc::detail::fanned_end(s, 1));
+    const Ray ray{{-1.0498944700864375e-09, -2.0, 0.9999999999400826}, {0.0, 1.0, 0.0}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[1].t, 2.000001264564797, 1e-4 * 0.5);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, 2.000194903127923, 1e-4 * 0.5);
+    EXPECT_TRUE(c[2].entering);
+}

@@ -1666,6 +1666,20 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 1.0, 0.0, 0.5]],
         [0.0, -2.0, 1.0000000008987397, 0.0, 3.331816847010001e-07, 0.9999975424364098, 3.100042298914584e-06, INF]),
+    # found in the seventeenth session among random variations of near_fanned cases (disc, both
+    # caps; fails on the session's starting code): a fanned end 1 (tangent 3.2e-10), the ray along
+    # y 1e-9 from P3, 1.7e-10 rad from parallel to the plane normal to a = P2 - P1. The fan's wedge
+    # took its discs' last plane for that one; they keep ~1e-3 rad from it, which for so flat a ray
+    # moves their crossings by far more than the wedge's picture allows, and the wedge's second
+    # piece covered the gap (2.0000013, 2.0001949) (4e-4 r). A wedge now decides only for a ray at
+    # least kFanPlaneAngle from that plane. (With it the five sets of 150 variations have no
+    # failure left.)
+    "fanned_end_wedge_ray_nearly_parallel_to_the_last_plane": (
+        [[0.0, 1.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [1.0185997217405933e-10, -1.6976662029009892e-10, 1.0000000002716265, 0.5],
+         [0.0, 0.0, 1.0, 0.5]],
+        [-1.0498944700864375e-09, -2.0, 0.9999999999400826, 0.0, 0.0, 1.0, 0.0, INF]),
 }
 
 
