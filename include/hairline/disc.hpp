@@ -1345,11 +1345,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // world's d.T is 0) but not in (W's world sign there is not 0): the discs next to the
             // end, tilted by z'', cross the ray on one side only, the one-sided sweep's (add_sweep),
             // not the balls' chords. (A ray leaving end disc 1's rim, 8e-17 off its plane: the
-            // ball's chord gave an exit where the solid is missed.)
+            // ball's chord gave an exit where the solid is missed.) Only where they are tilted: the
+            // world's d.p'' or d.p''' not 0 (a planar segment and a ray normal to its plane: every
+            // disc contains the ray's direction, and the balls' chords at W's roots stand).
             if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
                 const double te = end == 0 ? 0.0 : 1.0;
                 const detail::WorldSlope we = detail::world_slope(l, te);
-                if (we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
+                auto tilted_next_to_end = [&] {
+                    if (l.world == nullptr || l.ray == nullptr) return false;
+                    const Segment& ws = *l.world;
+                    const Vec3 p3 = ws.p[3] - 3.0 * ws.p[2] + 3.0 * ws.p[1] - ws.p[0];
+                    return detail::world_curvature_slope(l, end) != 0.0 || dot(l.ray->d, p3) != 0.0;
+                };
+                const bool tilted = tilted_next_to_end();
+                if (tilted && we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
                     detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
                     continue;
                 }

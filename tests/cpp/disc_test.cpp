@@ -1310,3 +1310,17 @@ TEST(DiscFannedEnd, NoWedgeForARayNearlyParallelToTheFansLastPlane) {
     EXPECT_NEAR(c[2].t, 2.000194903127923, 1e-4 * 0.5);
     EXPECT_TRUE(c[2].entering);
 }
+
+// test_exact.py's REGRESSIONS in_plane_end_parallel_untilted_discs_keep_their_chords: a planar
+// segment and a ray normal to its plane from inside the solid; its exit is at t = 0.8915 (the
+// tests' reference), which the rule for an end disc exactly parallel to the ray (add_sweep for
+// tilted discs) had moved to 0.687 by dropping end 1's ball chords.
+TEST(DiscInPlane, UntiltedDiscsAtAnExactlyParallelEndKeepTheirChords) {
+    const double r = 0.9021238207535377;
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.3125}, Vec3{0.0, 0.5, 0.0}}, {r, r, r, r}};
+    const Ray ray{{0.0, 0.5732421874999999, 0.1171875}, {1.0, 0.0, 0.0}};
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_FALSE(h->entering);
+    EXPECT_NEAR(h->t, 0.8914763371985405, 1e-4 * r);
+}

@@ -1680,6 +1680,20 @@ REGRESSIONS = {
          [1.0185997217405933e-10, -1.6976662029009892e-10, 1.0000000002716265, 0.5],
          [0.0, 0.0, 1.0, 0.5]],
         [-1.0498944700864375e-09, -2.0, 0.9999999999400826, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found by the secondary strategy in the seventeenth session's general exploration (disc,
+    # both caps): a regression of that session's own first fix, passing on its starting code. A
+    # planar segment (x = 0, P0 == P1) and a ray along x from inside it: every disc contains the
+    # ray's direction (d.T = 0 at end 1 exactly), so the ray meets the discs where it lies in
+    # their planes, at W's roots, in their balls' chords. The in-plane case's new rule for an end
+    # disc exactly parallel to the ray sent W's cluster at end 1 to add_sweep, which adds nothing
+    # for discs that are not tilted (z'' = z''' = 0), and the exit came out at 0.687 for 0.891; the
+    # rule now asks the world's d.p'' or d.p''' at that end to be nonzero.
+    "in_plane_end_parallel_untilted_discs_keep_their_chords": (
+        [[0.0, 0.0, 0.0, 0.9021238207535377],
+         [0.0, 0.0, 0.0, 0.9021238207535377],
+         [0.0, 0.0, 0.3125, 0.9021238207535377],
+         [0.0, 0.5, 0.0, 0.9021238207535377]],
+        [0.0, 0.5732421874999999, 0.1171875, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
