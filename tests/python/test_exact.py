@@ -1734,6 +1734,34 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the degenerate strategy in the seventeenth session's general exploration (disc,
+    # both caps; fails on the session's starting code too, not fixed): a straight segment along
+    # (2, 0, 1) whose parameter turns back at u = 1/2 (P0 == P1, P2 = -P3: p' = 0 there, a cusp),
+    # the ray along y through the cusp point, tilted 1.1e-9 rad towards z. The exact solid is the
+    # half chord [2.0, 2.125] of the cusp's ball; the library reports [2.0, 2.0000735] and a
+    # sliver at 2.00008, missing the rest of it (found, not yet looked into).
+    "cusp_point_ray_tilted_within_1e9": (
+        [[0.0, 0.0, 0.0, 0.125],
+         [0.0, 0.0, 0.0, 0.125],
+         [-0.5, 0.0, -0.25, 0.125],
+         [0.5, 0.0, 0.25, 0.125]],
+        [-0.125, -2.0, -0.06250000215049256, 0.0, 0.0, 1.0, 1.075246281495776e-09, INF]),
+    # found by the near_fanned strategy in the seventeenth session's own random run (disc, both
+    # caps; fails on the session's starting code too, not fixed): a nearly fanned end 0 (P1 - P0
+    # = (0, 1.4e-8, 0), above kFannedEndTangent), the ray along -z through end disc 0's
+    # neighbourhood. The exact solid is [2.18102, 2.78011]; the library enters at 2.11835: a root of
+    # N at u = 1.4e-11 inside the re-solved cluster [0, 4.7e-7] is N's noise (the world puts the
+    # ray's point there inside disc u, 0.25 of its radius from the rim), and its rim point took the
+    # chord's near end. The seventeenth session's rule for such roots takes only the side from the
+    # world's offset, which here is that end's; taking the world's point itself instead fixes this
+    # case but fails many of its near_fanned variations (the true rim point lies elsewhere in the
+    # cluster, which nothing else then covers).
+    "near_fanned_end_noise_root_of_N_inside_its_disc": (
+        [[-0.563234971200702, 0.3929171220430725, 0.0, 0.4273657651771313],
+         [-0.563234971200702, 0.39291713638415615, 0.0, 0.15035871428337366],
+         [-0.34908117450533493, -0.9707414393090374, -0.22504063841596778, 0.3920050232369969],
+         [1.0, 0.5345346903358594, 0.13172039336174657, 0.5]],
+        [-0.29275361397867866, 0.3929150896909863, 2.4492330461657463, 0.0, 0.0, 0.0, -1.0, INF]),
 }
 
 
