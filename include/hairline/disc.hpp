@@ -848,6 +848,18 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
     return world_slope_sign(sr.l, u, u) != 0 ? end : -1;
 }
 
+// Narrows [a, b] (either order) about a root of the world's z', whose sign is sa at a and the
+// other at b, by halving (kSlopeRootHalvings) while world_slope_sign places the midpoint's sign.
+inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b) {
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const int sm = world_slope_sign(l, m, m);
+        if (sm == 0) break;
+        (sm == sa ? a : b) = m;
+    }
+}
+
 // add_in_plane_end_sweep's sweep where the world's z' has opposite signs at the end (ue) and at
 // the far disc (uf, local tf), each placed by world_slope_sign: its root u0 lies between, and as in
 // add_stretch_sweep each side's discs carry the ray's point from their far disc's crossing off
@@ -855,9 +867,10 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
 // drift, as there): the end's side from the end disc's crossing (a cap), the far side from disc
 // uf's as rim points. u0 is bracketed (kSlopeRootHalvings) by points a and b where z''s sign is
 // placed, one sign from the end to a and the other from b to uf, and W's sign (world_w_sign) must
-// be one and the same at a and b (or a the end, and W 0 there). (End disc 0 1.1e-16 rad off the ray's direction, the ray
-// through P0, z' = 0 at u = 5.5e-17: the end's discs sweep half the chord, from P0 on; disc 0's
-// whole chord was reported.) Returns false, adding nothing, where a condition fails.
+// be one and the same at a and b (or a the end, and W 0 there). (End disc 0 1.1e-16 rad off the
+// ray's direction, the ray through P0, z' = 0 at u = 5.5e-17: the end's discs sweep half the
+// chord, from P0 on; disc 0's whole chord was reported.) Returns false, adding nothing, where a
+// condition fails.
 template <int Cap>
 void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out);  // below
 template <int Cap>
@@ -868,13 +881,7 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
     const int se = world_slope_sign(l, ue, ue), sf = world_slope_sign(l, uf, uf);
     if (se == 0 || sf != -se) return false;
     double a = ue, b = uf;  // z' has se's sign at a, sf's at b
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
-        const int sm = world_slope_sign(l, m, m);
-        if (sm == 0) break;
-        (sm == se ? a : b) = m;
-    }
+    bracket_slope_root(l, se, a, b);
     if (world_slope_sign(l, std::min(ue, a), std::max(ue, a)) != se || world_slope_sign(l, std::min(b, uf), std::max(b, uf)) != sf)
         return false;
     // W(u0)'s sign, one at a and b; or b's where a is still the end itself, whose W is 0 (the ray
@@ -925,13 +932,7 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
         if (!(off == off) || !(d > 0.0) || !(std::fabs(off) < std::sqrt(d))) return out;  // negated: NaN too
     }
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
-        const int sm = world_slope_sign(l, m, m);
-        if (sm == 0) break;
-        (sm == sa ? a : b) = m;
-    }
+    bracket_slope_root(l, sa, a, b);
     const int w0 = world_w_sign(l, a);
     if (w0 == 0 || world_w_sign(l, b) != w0) return out;
     const double u0 = 0.5 * (a + b), tm = std::clamp((u0 - sr.a) / (sr.b - sr.a), t0, t1);
@@ -1444,8 +1445,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // u0's chord on its side (detail::slope_root_in_piece). Candidates above u0 go to
                 // the second (lo2, hi2).
                 // (Not where a decided fan's wedge stands for the discs at an end of the piece.)
-                const detail::SlopeRoot split = fan_lo < 0.0 && fan_hi > 1.0 ? detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding)
-                                                                             : detail::SlopeRoot{};
+                const bool fan_decides = fan_lo >= 0.0 || fan_hi <= 1.0;
+                const detail::SlopeRoot split =
+                    fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding);
                 Boundary lo2 = lo, hi2 = hi;
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
@@ -1607,7 +1609,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (split.found) {
                     // Each part runs out to disc u0's chord end on its side (its discs' crossings
                     // leave the discs there): below u0 towards split.far, above it the other way.
-                    const Boundary chord_lo{split.z - split.sq, split.u, BoundaryKind::rim}, chord_hi{split.z + split.sq, split.u, BoundaryKind::rim};
+                    const Boundary chord_lo{split.z - split.sq, split.u, BoundaryKind::rim};
+                    const Boundary chord_hi{split.z + split.sq, split.u, BoundaryKind::rim};
                     if (lo.s <= hi.s) {
                         if (split.far > 0 && chord_hi.s > hi.s) hi = chord_hi;
                         if (split.far < 0 && chord_lo.s < lo.s) lo = chord_lo;
