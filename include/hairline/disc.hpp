@@ -1762,8 +1762,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // the ray: its discs are the fan's, whose part the wedge gives where it decides
                 // (two pieces, the gap between s_a and s_T in no disc), not a chord at the root.
                 // (Tangent 1e-9 at end 0, the root at u = 1.9e-10: the chord covered a gap of
-                // 3.4e-3 r.)
-                if (off_fanned_end && l.world->r[end == 0 ? 0 : 3] != 0.0) {
+                // 3.4e-3 r.) Only where the end ball meets the ray, as for the sliver rules: a
+                // wedge of a ball the ray misses is its chord's single point (next to a fanned
+                // end 0, tangent 8e-10, a touch was invented where the ray misses the solid).
+                if (off_fanned_end && l.world->r[end == 0 ? 0 : 3] != 0.0 && p.D(end == 0 ? 0.0 : 1.0) > 0.0) {
                     const double te = end == 0 ? 0.0 : 1.0;
                     const detail::FanWedge fw = detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
                     if (fw.decided) {

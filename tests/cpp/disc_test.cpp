@@ -1324,3 +1324,18 @@ TEST(DiscInPlane, UntiltedDiscsAtAnExactlyParallelEndKeepTheirChords) {
     EXPECT_FALSE(h->entering);
     EXPECT_NEAR(h->t, 0.8914763371985405, 1e-4 * r);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_root_off_the_end_wedge_of_a_missed_ball: next to a
+// fanned end 0 whose ball the ray misses, the wedge of that ball had been reported as a touch.
+TEST(DiscFannedEnd, NoWedgeOfAnEndBallTheRayMisses) {
+    const Segment s{{Vec3{-0.4328427388316193, -0.5477380330182972, 0.903124052437557}, Vec3{-0.4328427386837697, -0.547738032613225, 0.9031240530884752},
+                     Vec3{0.1, 0.0, -0.10850606138484742}, Vec3{0.8069714055061787, -0.8043630786239597, -0.9196292668861314}},
+                    {0.05, 0.2643852410858735, 0.34484366287899226, 0.07430711329083489}};
+    ASSERT_TRUE(disc::detail::fanned_end(s, 0));
+    const Ray ray{{1.0108018123805416, -3.2726243135793616, 2.3355914814171332}, {-0.4216327229258381, 0.8097257587309353, -0.4081299334841229}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
+    }
+}

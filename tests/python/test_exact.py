@@ -1694,6 +1694,18 @@ REGRESSIONS = {
          [0.0, 0.0, 0.3125, 0.9021238207535377],
          [0.0, 0.5, 0.0, 0.9021238207535377]],
         [0.0, 0.5732421874999999, 0.1171875, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy in the seventeenth session's second random run (disc, both
+    # caps; fails on the session's starting code too): a fanned end 0 (tangent 8e-10), the ray
+    # missing the end ball. A root of z' placed off the end took the fan's wedge, computed with
+    # the end ball's D clamped to 0: the single point of a chord the ray does not have, a touch at
+    # t = 3.39973 where the solid is missed. That rule now needs the end ball to meet the ray, as
+    # the sliver rules do.
+    "fanned_end_root_off_the_end_wedge_of_a_missed_ball": (
+        [[-0.4328427388316193, -0.5477380330182972, 0.903124052437557, 0.05],
+         [-0.4328427386837697, -0.547738032613225, 0.9031240530884752, 0.2643852410858735],
+         [0.1, 0.0, -0.10850606138484742, 0.34484366287899226],
+         [0.8069714055061787, -0.8043630786239597, -0.9196292668861314, 0.07430711329083489]],
+        [1.0108018123805416, -3.2726243135793616, 2.3355914814171332, 0.0, -0.4216327229258381, 0.8097257587309353, -0.4081299334841229, INF]),
 }
 
 
