@@ -1341,6 +1341,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
                     continue;
                 }
+                // Of opposite signs there, z' has a root inside the part, on either side of which
+                // the discs sweep out to one end of the chord (add_stretch_sweep's two sides),
+                // where the sweep can be made; the balls' chords otherwise. (Next to a fanned
+                // end 0, z' = 0 at u = 1.5e-9 and the ray through P0: the discs before the root
+                // sweep half the chord; the ball's whole chord was reported.)
+                if (wa.resolved && wb.resolved && detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) continue;
             }
             // The part reaching a segment end whose disc the ray is parallel to exactly (the
             // world's d.T is 0) but not in (W's world sign there is not 0): the discs next to the

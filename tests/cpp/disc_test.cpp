@@ -1339,3 +1339,17 @@ TEST(DiscFannedEnd, NoWedgeOfAnEndBallTheRayMisses) {
         EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_in_plane_cluster_across_a_root_of_the_slope: next to a
+// fanned end 0 the discs before a root of z' at u = 1.5e-9 sweep half the end ball's chord, from
+// t = 4.0 (the tests' reference); the whole chord, from 3.78245, had been reported.
+TEST(DiscInPlane, AClusterAcrossARootOfTheSlopeSweepsEachSide) {
+    const Segment s{{Vec3{0.7805434692219677, -0.31515483353818696, 0.12340981680248775}, Vec3{0.7805434691973614, -0.31515483355787816, 0.12340981683294928},
+                     Vec3{0.8039040067856891, -0.5026791147371944, 0.0}, Vec3{-0.29666092930331034, -1.192092896e-07, -0.3329436909807443}},
+                    {0.3325295612506371, 0.3101835581928384, 0.1706304644123785, 0.4436473801817616}};
+    const Ray ray{{3.0261249354028155, 1.6930791455008103, -2.519998552034435}, {-0.5613953665452119, -0.44925725651679943, 0.6949842875120027}};
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_TRUE(h->entering);
+    EXPECT_NEAR(h->t, 4.000000025629107, 1e-4 * 0.3101835581928384);
+}

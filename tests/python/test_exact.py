@@ -1706,6 +1706,18 @@ REGRESSIONS = {
          [0.1, 0.0, -0.10850606138484742, 0.34484366287899226],
          [0.8069714055061787, -0.8043630786239597, -0.9196292668861314, 0.07430711329083489]],
         [1.0108018123805416, -3.2726243135793616, 2.3355914814171332, 0.0, -0.4216327229258381, 0.8097257587309353, -0.4081299334841229, INF]),
+    # found by the near_fanned strategy in the seventeenth session's third random run (disc, both
+    # caps; fails on the session's starting code too): a fanned end 0 (tangent 4.5e-11), the ray
+    # through P0's neighbourhood, z' = 0 at u = 1.5e-9. In the in-plane case W's cluster [0,
+    # 6.6e-9] has the world's z' resolved at both ends but of opposite signs, so it fell to the
+    # balls' chords: the end ball's whole chord, an entry at 3.78245 for 4.0. Such a part now takes
+    # add_stretch_sweep's two sides about the root where it can.
+    "fanned_end_in_plane_cluster_across_a_root_of_the_slope": (
+        [[0.7805434692219677, -0.31515483353818696, 0.12340981680248775, 0.3325295612506371],
+         [0.7805434691973614, -0.31515483355787816, 0.12340981683294928, 0.3101835581928384],
+         [0.8039040067856891, -0.5026791147371944, 0.0, 0.1706304644123785],
+         [-0.29666092930331034, -1.192092896e-07, -0.3329436909807443, 0.4436473801817616]],
+        [3.0261249354028155, 1.6930791455008103, -2.519998552034435, 0.0, -0.5613953665452119, -0.44925725651679943, 0.6949842875120027, INF]),
 }
 
 
