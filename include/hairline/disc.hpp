@@ -1877,11 +1877,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // is no part of the solid. (Next to a nearly fanned end 1, tangent 1.4e-9, a root of z' at
         // 1 - u = 2.7e-5, W(u0) = -2.3e-13 against a noise of 3.6e-13: the chord covered a gap of
         // 8e-4 r.)
+        // Only where u0 is placed to within kSweepModelWidth of u: where z'' vanishes with z' (p' = 0
+        // to second order at u = 1/2 of a thick symmetric segment) its uncertainty is the whole
+        // range, and W's signs at the range's ends say nothing of W at u0 (a ray in the plane of
+        // such a segment lost that chord, a gap of 1e-11 reported).
         bool in_plane = true;
         if (!both_sides && l.world != nullptr && l.ray != nullptr) {
             const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
-            const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - dt)));
-            in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + dt))) != wa;
+            if (dt * width <= knobs::kSweepModelWidth) {
+                const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - dt)));
+                in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + dt))) != wa;
+            }
         }
         // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
         // for: its chord only where the discs on both sides sweep it.

@@ -1353,3 +1353,14 @@ TEST(DiscInPlane, AClusterAcrossARootOfTheSlopeSweepsEachSide) {
     EXPECT_TRUE(h->entering);
     EXPECT_NEAR(h->t, 4.000000025629107, 1e-4 * 0.3101835581928384);
 }
+
+// test_exact.py's REGRESSIONS thick_symmetric_in_its_plane_keeps_the_stationary_chord: a ray in the
+// plane of a thick symmetric segment (p' = 0 to second order at u = 1/2) crosses the solid once
+// in, once out (the tests' reference); a rule for one-sided roots of z' had dropped the chord at
+// the stationary point and left a gap of 1.3e-11 there.
+TEST(DiscChord, TheStationaryPointsChordStandsWhereItsRootSpansTheRange) {
+    const Segment s{{Vec3{0.0, 0.40946088594790175, 0.0}, Vec3{0.5, 0.0, 0.0}, Vec3{0.0, 0.40946088594790175, 0.0}, Vec3{0.5, 0.0, 0.0}},
+                    {0.25, 0.25, 0.25, 0.2421875}};
+    const Ray ray{{-0.3868383244723087, 0.7262512120619686, 0.0}, {0.7736766489446174, -0.6335806522281336, 0.0}};
+    EXPECT_EQ(disc::all_crossings(s, ray, Caps::closed).size(), 2);
+}

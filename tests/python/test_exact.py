@@ -1718,6 +1718,19 @@ REGRESSIONS = {
          [0.8039040067856891, -0.5026791147371944, 0.0, 0.1706304644123785],
          [-0.29666092930331034, -1.192092896e-07, -0.3329436909807443, 0.4436473801817616]],
         [3.0261249354028155, 1.6930791455008103, -2.519998552034435, 0.0, -0.5613953665452119, -0.44925725651679943, 0.6949842875120027, INF]),
+    # found by the end_on strategy in the seventeenth session's second general exploration (disc,
+    # both caps): a regression of that session's rule for a one-sided root of z' (passing on its
+    # starting code). A thick symmetric segment (P0 == P2, P1 == P3: p' = 0 to second order at u =
+    # 1/2) and a ray in its plane: z'' vanishes with z' at u = 1/2, so the root's uncertainty
+    # spanned the range, and W's world signs at the range's ends (alike) dropped the chord at the
+    # stationary point: a gap of 1.3e-11 reported at t = 0.82313. The rule now applies only where
+    # the root is placed to within kSweepModelWidth of u.
+    "thick_symmetric_in_its_plane_keeps_the_stationary_chord": (
+        [[0.0, 0.40946088594790175, 0.0, 0.25],
+         [0.5, 0.0, 0.0, 0.25],
+         [0.0, 0.40946088594790175, 0.0, 0.25],
+         [0.5, 0.0, 0.0, 0.2421875]],
+        [-0.3868383244723087, 0.7262512120619686, 0.0, 0.0, 0.7736766489446174, -0.6335806522281336, 0.0, INF]),
 }
 
 
@@ -1786,6 +1799,17 @@ KNOWN_FAILURES = {
          [-0.34908117450533493, -0.9707414393090374, -0.22504063841596778, 0.3920050232369969],
          [1.0, 0.5345346903358594, 0.13172039336174657, 0.5]],
         [-0.29275361397867866, 0.3929150896909863, 2.4492330461657463, 0.0, 0.0, 0.0, -1.0, INF]),
+    # found by the degenerate strategy in the seventeenth session's second general exploration
+    # (round, both solids' reference; fails on the session's starting code too, not looked into):
+    # a zero-radius tip at P0 (r0 = 0, P1 - P0 = (0, 1, 0.23)), the ray along x 4.5e-10 from the
+    # tip's axis point; the round solid misses a touch-sized crossing at t = 1.99999999909 that
+    # every solid between shrunk and grown has.
+    "round_tip_ray_4e10_from_zero_radius_end": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.23046875, 0.234375],
+         [0.0, 0.0, 0.0, 0.234375],
+         [0.0, 1.0, 0.0, 0.234375]],
+        [-1.9999999991055728, 4.47213595499958e-10, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
