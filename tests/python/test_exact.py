@@ -1810,6 +1810,17 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.0, 0.234375],
          [0.0, 1.0, 0.0, 0.234375]],
         [-1.9999999991055728, 4.47213595499958e-10, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy in the seventeenth session's last random run, on its final
+    # code (disc, both caps; fails on the session's starting code too, not looked into): a fanned
+    # end 0 (P1 - P0 = (0, 0, -3.9e-12)), the ray along y through P0's neighbourhood, 2.3e-13 rad
+    # off end disc 0's plane. The exact solid has a gap (2.01923, 2.01929) (1.8e-4 r), which the
+    # library covers.
+    "fanned_end_ray_nearly_in_end_plane_gap_covered": (
+        [[-0.5783224504220751, -0.10287401459492362, -0.3218258064853846, 0.3],
+         [-0.5783224504220751, -0.10287401459492362, -0.3218258064892726, 0.3],
+         [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
+         [-1.192092896e-07, 0.0, 0.0, 0.3]],
+        [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
 }
 
 
