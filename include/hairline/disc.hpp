@@ -574,6 +574,16 @@ inline double world_curvature_slope(const LocalSegment& l, int end) {
     return dot(l.ray->d, pp);
 }
 
+// Whether the discs next to end `end` turn against the ray's direction at all: the world's
+// d . p''(end) or d . p''' not 0 (false where the world segment is unknown). Both 0: a planar
+// segment and a ray normal to its plane, every disc containing the ray's direction.
+inline bool discs_tilted_next_to_end(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return false;
+    const Segment& w = *l.world;
+    const Vec3 p3 = w.p[3] - 3.0 * w.p[2] + 3.0 * w.p[1] - w.p[0];
+    return world_curvature_slope(l, end) != 0.0 || dot(l.ray->d, p3) != 0.0;
+}
+
 // Where the ray crosses the plane of disc u (of the segment), as the offset s - z of the crossing
 // from p(u) along the ray, from the world segment in double-double: with q = p(u) - o, T = p'(u)
 // and d the ray's direction as given, the offset is ((q.T)(d.d) - (q.d)(d.T)) / ((d.T) |d|), free
@@ -1337,16 +1347,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // end disc 0's plane, had the end ball's whole chord).
             {
                 const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(r.lo)), wb = detail::world_slope(l, sr.u_of(r.hi));
-                if (wa.resolved && wb.resolved && (wa.zp() > 0.0) == (wb.zp() > 0.0)) {
-                    detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
-                    continue;
-                }
                 // Of opposite signs there, z' has a root inside the part, on either side of which
                 // the discs sweep out to one end of the chord (add_stretch_sweep's two sides),
                 // where the sweep can be made; the balls' chords otherwise. (Next to a fanned
                 // end 0, z' = 0 at u = 1.5e-9 and the ray through P0: the discs before the root
                 // sweep half the chord; the ball's whole chord was reported.)
-                if (wa.resolved && wb.resolved && detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) continue;
+                if (wa.resolved && wb.resolved) {
+                    const bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    if (swept || (wa.zp() > 0.0) == (wb.zp() > 0.0)) continue;
+                }
             }
             // The part reaching a segment end whose disc the ray is parallel to exactly (the
             // world's d.T is 0) but not in (W's world sign there is not 0): the discs next to the
@@ -1358,14 +1367,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
                 const double te = end == 0 ? 0.0 : 1.0;
                 const detail::WorldSlope we = detail::world_slope(l, te);
-                auto tilted_next_to_end = [&] {
-                    if (l.world == nullptr || l.ray == nullptr) return false;
-                    const Segment& ws = *l.world;
-                    const Vec3 p3 = ws.p[3] - 3.0 * ws.p[2] + 3.0 * ws.p[1] - ws.p[0];
-                    return detail::world_curvature_slope(l, end) != 0.0 || dot(l.ray->d, p3) != 0.0;
-                };
-                const bool tilted = tilted_next_to_end();
-                if (tilted && we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
+                if (detail::discs_tilted_next_to_end(l, end) && we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
                     detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
                     continue;
                 }

@@ -1091,6 +1091,19 @@ TEST(DiscFannedEnd, APieceEndingAtAStretchInsideTheSliverRunsOnIntoTheWedge) {
     }
 }
 
+namespace {
+// Four crossings, in, out at exit_t, in again at entry_t, out: a ray across a gap of the solid,
+// its two sides checked against the tests' reference to tol. (ASSERT inside: callers that check
+// more wrap the call in ASSERT_NO_FATAL_FAILURE.)
+void expect_gap(const Crossings& c, double exit_t, double entry_t, double tol) {
+    ASSERT_EQ(c.size(), 4);
+    EXPECT_NEAR(c[1].t, exit_t, tol);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[2].t, entry_t, tol);
+    EXPECT_TRUE(c[2].entering);
+}
+}  // namespace
+
 // test_exact.py's REGRESSIONS fanned_end_slope_root_inside_the_sliver_takes_the_wedge (and
 // fanned_end_noise_chord_hides_gap, the same rule): a fanned end 0 (P1 - P0 = (0, 1.25e-10, 0)),
 // the ray nearly along -T. z' has a root at u = 1.2e-10, inside the fan's sliver but off the end
@@ -1106,11 +1119,7 @@ TEST(DiscFannedEnd, ARootOfTheSlopeInsideTheSliverTakesTheWedgeNotAChord) {
     const double gap_lo = 2.210079053344834, gap_hi = 2.2116440341093497;
     ASSERT_GT(disc::detail::fan_sliver(s, 0), 1.2e-10);
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
-    EXPECT_NEAR(c[1].t, gap_lo, 1e-4 * 0.32);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, gap_hi, 1e-4 * 0.32);
-    EXPECT_TRUE(c[2].entering);
+    ASSERT_NO_FATAL_FAILURE(expect_gap(c, gap_lo, gap_hi, 1e-4 * 0.32));
     // Nothing reported inside the gap by any query.
     const std::optional<Hit> h = disc::first_hit(s, Ray{ray.o + 0.5 * (gap_lo + gap_hi) * ray.d, ray.d}, Caps::closed);
     ASSERT_TRUE(h.has_value());
@@ -1151,11 +1160,7 @@ TEST(DiscSweep, TheFirstOrderModelReachesOnlyAsFarAsTheSlopeStaysLinearInItsOwnS
                     {0.49999999999999994, 0.49999999999999994, 0.49999999999999994, 0.49999999999999994}};
     const Ray ray{{-2.7445682519878587, 0.0, 0.11647223172557901}, {1.0, 0.0, 0.0}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[1].t, 2.7435375206865182, 1e-4 * 0.5);
-    EXPECT_TRUE(c[2].entering);
-    EXPECT_NEAR(c[2].t, 2.7445682519878587, 1e-4 * 0.5);
+    expect_gap(c, 2.7435375206865182, 2.7445682519878587, 1e-4 * 0.5);
 }
 
 // test_exact.py's REGRESSIONS end_disc_parallel_within_ulps_from_its_rim: a ray along x from a
@@ -1212,12 +1217,8 @@ TEST(DiscChord, AOneSidedRootOfTheSlopeTakesNoChordWhereTheWorldPutsTheRayOffIts
                     {0.5, 0.5, 0.5, 0.5}};
     const Ray ray{{0.0, -2.0, 1.0}, {0.0, 1.0, 0.0}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
+    ASSERT_NO_FATAL_FAILURE(expect_gap(c, 2.0, 2.0004144348755313, 1e-4 * 0.5));  // out through end disc 1's face
     EXPECT_NEAR(c[0].t, 1.5, 1e-4 * 0.5);
-    EXPECT_NEAR(c[1].t, 2.0, 1e-4 * 0.5);  // through end disc 1's face
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, 2.0004144348755313, 1e-4 * 0.5);
-    EXPECT_TRUE(c[2].entering);
     EXPECT_NEAR(c[3].t, 2.5002155484341615, 1e-4 * 0.5);
     // Open, the face's crossing is not reported; the re-entry is.
     const Crossings o = disc::all_crossings(s, ray, Caps::open);
@@ -1235,11 +1236,7 @@ TEST(DiscPieces, APieceAcrossARootOfTheWorldsSlopeIsTwo) {
                     {0.5, 0.5, 0.5, 0.5}};
     const Ray ray{{-6.724727509386108e-10, -2.0, 1.0}, {0.0, 1.0, 0.0}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
-    EXPECT_NEAR(c[1].t, 1.999999999376532, 1e-4 * 0.5);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, 2.0000688332951997, 1e-4 * 0.5);
-    EXPECT_TRUE(c[2].entering);
+    expect_gap(c, 1.999999999376532, 2.0000688332951997, 1e-4 * 0.5);
 }
 
 // cut_spans flags a span's end where a stretch begins or ends at it, as well as its new ends.
@@ -1271,12 +1268,8 @@ TEST(DiscPieces, ANoiseRootOfNTakesItsRimSideFromTheWorldSegment) {
                     {0.24519337359958748, 0.0759939909917369, 0.3167763792560847, 0.2688668180121215}};
     const Ray ray{{2.349243370615439, -0.30342284518336826, -1.0713056663868161}, {-0.7558598148831427, 0.2630826303664449, 0.5995527248243426}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
     const double tol = 1e-4 * 0.0759939909917369;  // the segment's smallest radius
-    EXPECT_NEAR(c[1].t, 2.71884, 1e-5 + tol);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, 2.82538, 1e-5 + tol);
-    EXPECT_TRUE(c[2].entering);
+    expect_gap(c, 2.71884, 2.82538, 1e-5 + tol);
 }
 
 // test_exact.py's REGRESSIONS near_fanned_end_sweep_across_an_inner_root_of_the_slope: z' = 0 at
@@ -1288,11 +1281,7 @@ TEST(DiscEndSweep, StopsShortOfAnInnerRootOfTheSlope) {
                     {0.5, 0.5, 0.5, 0.5}};
     const Ray ray{{0.0, -2.0, 1.0000000008987397}, {3.331816847010001e-07, 0.9999975424364098, 3.100042298914584e-06}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
-    EXPECT_NEAR(c[1].t, 2.0004025177150844, 1e-4 * 0.5);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, 2.017298590273132, 1e-4 * 0.5);
-    EXPECT_TRUE(c[2].entering);
+    expect_gap(c, 2.0004025177150844, 2.017298590273132, 1e-4 * 0.5);
 }
 
 // test_exact.py's REGRESSIONS fanned_end_wedge_ray_nearly_parallel_to_the_last_plane: a fanned
@@ -1304,11 +1293,7 @@ TEST(DiscFannedEnd, NoWedgeForARayNearlyParallelToTheFansLastPlane) {
     ASSERT_TRUE(disc::detail::fanned_end(s, 1));
     const Ray ray{{-1.0498944700864375e-09, -2.0, 0.9999999999400826}, {0.0, 1.0, 0.0}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), 4);
-    EXPECT_NEAR(c[1].t, 2.000001264564797, 1e-4 * 0.5);
-    EXPECT_FALSE(c[1].entering);
-    EXPECT_NEAR(c[2].t, 2.000194903127923, 1e-4 * 0.5);
-    EXPECT_TRUE(c[2].entering);
+    expect_gap(c, 2.000001264564797, 2.000194903127923, 1e-4 * 0.5);
 }
 
 // test_exact.py's REGRESSIONS in_plane_end_parallel_untilted_discs_keep_their_chords: a planar
