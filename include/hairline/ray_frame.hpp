@@ -88,6 +88,11 @@ inline constexpr double kTipCrossingReach = 1e-6;
 // and still so narrow that the chord bound ((u_b - u_a)^2 / 8 |W''|, ~1e-30 u0^2 |W''|) stays far
 // below a radius that grows like u0 or u0^2 from the tip.
 inline constexpr double kTipCrossingBracketUlps = 4.0;
+// The disc search of tip_crossing runs over the u's whose balls meet the line by the linear parts
+// of W and r about the tip, grown by this fraction of their width either side: the cubic terms
+// move that range by ~u of itself (u <= kTipCrossingReach), far less than the pad. A wider range
+// only slows the golden-section search a little (a witness is proven wherever it is found).
+inline constexpr double kTipCrossingBallRangePad = 0.01;
 }  // namespace knobs
 
 struct RayFrame {
@@ -501,6 +506,23 @@ Prepared prepare(Segment&&, const Ray&) = delete;
 Prepared prepare(const Segment&, Ray&&) = delete;
 Prepared prepare(Segment&&, Ray&&) = delete;
 
+// The u in [ua, ub] where the world segment's margin (exact::ball_margin or disc_margin) is
+// largest, if the ray's line meets the ball or disc there (double-double); NaN otherwise.
+// A range nearer u = 1 is searched on the reversed segment (P3 .. P0, u' = 1 - u): doubles are
+// spaced 1.1e-16 just below 1 but densely above 0, and next to a zero-radius tip at P3 the balls
+// or discs that meet the line may all lie within 1e-16 of it in u (a cone's apex passed at 1e-16).
+// The witness is proven at the u' evaluated; the u returned (1 - u', rounded) only places it.
+template <class Margin>
+double world_witness(const Segment& seg, const Ray& ray, double ua, double ub, Margin&& margin) {
+    if (ua + ub > 1.0) {
+        const Segment rev = seg.reversed();
+        const double v = exact::witness_in([&](double w) { return margin(rev, w, ray); }, 1.0 - ub, 1.0 - ua);
+        return exact::dd_nonnegative(margin(rev, v, ray)) ? 1.0 - v : std::numeric_limits<double>::quiet_NaN();
+    }
+    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, ua, ub);
+    return exact::dd_nonnegative(margin(seg, u, ray)) ? u : std::numeric_limits<double>::quiet_NaN();
+}
+
 // The certificate of a crossing next to a zero-radius tip that no point witness can give. A ray
 // passing ~1e-16 from a tip where r ~ u^2 (r0 = r1 = 0) may still cross the centre curve at some
 // u0 ~ 1e-17, inside balls and discs of radius ~1e-34: the u's whose ball meets the line span
@@ -515,7 +537,9 @@ Prepared prepare(Segment&&, Ray&&) = delete;
 // bracket times |d| the line meets ball u (round), or, allowing for the angle phi between the line
 // and the tangent, disc u (its plane is crossed within dist (1 + 1 / |cos phi|) of p(u)). Every
 // bound is rounded outward with room (2^-96 of each term's size for the double-double errors,
-// 2^-40 relative on the comparisons). seg has its tip at P0 (r0 = 0; the caller reverses a segment
+// 2^-40 relative on the comparisons). Where the ball (disc) of the closest approach is too small for
+// that, the u where r most exceeds the line's distance is tried as a point witness (|W(u)| itself
+// bounds the distance there). seg has its tip at P0 (r0 = 0; the caller reverses a segment
 // whose tip is P3). Returns the crossing's u (to a few ulps) where it is proven, NaN where it is not
 // or cannot be decided: no crossing in reach, a tangent that vanishes at the tip (B1 = 0), values
 // near underflow.
@@ -563,94 +587,157 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
         return uu * rho[1] + uu * uu * rho[2] + uu * uu * uu * rho[3];
     };
     auto ddot = [](const DD* x, const DD* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-    // The closest approach of W's linear part, then Newton steps on W . W' = 0 for the rest.
-    double u0 = -(A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi) / (b1 * b1);
-    for (int it = 0; it < 3 && u0 > 0.0 && u0 <= knobs::kTipCrossingReach; ++it) {
-        DD w[3], wp[3];
-        W(u0, w);
-        const DD uu = dd(u0);
-        for (int k = 0; k < 3; ++k) wp[k] = B[1][k] + dd(2.0) * uu * B[2][k] + dd(3.0) * uu * uu * B[3][k];
-        const DD f = ddot(w, wp), fp = ddot(wp, wp);
-        u0 -= f.hi / fp.hi;
-    }
-    // Negated: NaN (B1 = 0) does not pass. Below 1e-140 the products below could underflow.
-    if (!(u0 > 1e-140 && u0 <= knobs::kTipCrossingReach)) return kNone;
-    const double h = knobs::kTipCrossingBracketUlps * (std::nextafter(u0, 1.0) - u0);
-    const double ua = u0 - h, ub = u0 + h;
-    DD Wa[3], Wb[3], g[3];
-    W(ua, Wa);
-    W(ub, Wb);
-    for (int k = 0; k < 3; ++k) g[k] = Wb[k] - Wa[k];
-    const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
-    const double w = ub - ua;
-    // r's least value on the bracket: the smaller end less the same chord bound for r, and its
-    // double-double error.
-    const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
-    const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
-                         0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
-    if (!(r_min > 0.0)) return kNone;
-    // The line through the curve itself: where two components of W vanish identically (each of
-    // their terms an exact 0: the curve and the line in one coordinate plane, a tip on an axis)
-    // and the third changes sign over the bracket beyond its own error, W is exactly 0 at some u
-    // of the bracket, whose ball and disc (of radius >= r_min > 0) hold that point of the line.
-    // (A tip with r ~ (1 - u)^3, the ray 3.3e-16 from it in the curve's plane: it crosses the
-    // curve inside a ball of radius 3e-49, far below what the chord bound resolves, ~1e-44.)
-    // W_k is identically 0 where A0_k (an exact sum) is 0 and each product in B_jk = c_j[a] d[b] -
-    // c_j[b] d[a] has a 0 factor: d's component, or c_j's, which is exactly 0 for every j where
-    // all four control points share that coordinate (read from the input, not from c_j's rounding).
-    {
-        bool flat[3];
-        for (int k = 0; k < 3; ++k)
-            flat[k] = seg.p[0][k] == seg.p[1][k] && seg.p[0][k] == seg.p[2][k] && seg.p[0][k] == seg.p[3][k];
-        int zero_axes = 0, axis = -1;
-        double e_axis = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            const int a = (k + 1) % 3, b = (k + 2) % 3;
-            double m = std::fabs(A0[k].hi);
-            const bool zero = A0[k].hi == 0.0 && A0[k].lo == 0.0 && (flat[a] || dv[b].hi == 0.0) && (flat[b] || dv[a].hi == 0.0);
-            for (int j = 1; j <= 3; ++j) {
-                const double term = std::fabs(c[j][a].hi) * std::fabs(dv[b].hi) + std::fabs(c[j][b].hi) * std::fabs(dv[a].hi);
-                m += (j == 1 ? ub : (j == 2 ? ub * ub : ub * ub * ub)) * term;
+    auto r_prime = [&](double u) {
+        const DD uu = dd(u);
+        return rho[1] + dd(2.0) * uu * rho[2] + dd(3.0) * uu * uu * rho[3];
+    };
+    // Where to try the certificate (certify_at, below). First the closest approach of the curve to
+    // the line: W's linear part's, then Newton steps on W . W' = 0 for the rest. Failing that, the
+    // u where r most exceeds the distance as the certificate weighs it (k = 1 round, k ~ 1 +
+    // 1 / |cos phi| discs): the root of W . W' - kappa^2 |d|^2 r r' (kappa = 1 / k), from the
+    // linear parts' -(A0 . B1) / (|B1|^2 - kappa^2 |d|^2 rho1^2), then Newton steps. Where r grows
+    // nearly as fast as the distance from the line (a ray nearly along the tip's cone) that point
+    // lies well past the closest approach, where the ball is widest for its distance: a ray 4.5e-10
+    // from a tip with r = 0.70 u and |p'| = 3.08 misses the ball of the closest approach (distance
+    // 0.2246 of the offset, r 0.2226) and crosses those at 1.055 times its u. Each candidate is only
+    // a place to try: the certificate proves or declines on its own.
+    auto closest_approach = [&](double kappa2) {
+        const double ab = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;
+        const double dl2 = kappa2 * dlen * dlen;
+        double u = -ab / (b1 * b1 - dl2 * rho[1].hi * rho[1].hi);
+        for (int it = 0; it < 3 && u > 0.0 && u <= knobs::kTipCrossingReach; ++it) {
+            DD w[3], wp[3];
+            W(u, w);
+            const DD uu = dd(u);
+            for (int k = 0; k < 3; ++k) wp[k] = B[1][k] + dd(2.0) * uu * B[2][k] + dd(3.0) * uu * uu * B[3][k];
+            DD f = ddot(w, wp), fp = ddot(wp, wp);
+            if (kappa2 > 0.0) {
+                const DD ru = r_at(u), rp = r_prime(u), rpp = dd(2.0) * rho[2] + dd(6.0) * uu * rho[3];
+                f = f - dd(dl2) * ru * rp;
+                fp = fp - dd(dl2) * (rp * rp + ru * rpp);
             }
-            if (zero) {
-                ++zero_axes;
-            } else {
-                axis = k;
-                e_axis = 0x1p-96 * m;
-            }
+            u -= f.hi / fp.hi;
         }
-        if (zero_axes == 2 && ((Wa[axis].hi < -e_axis && Wb[axis].hi > e_axis) || (Wa[axis].hi > e_axis && Wb[axis].hi < -e_axis)))
-            return u0;
-    }
-    // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
-    // other terms through a few double-double products, whose errors scale with |c_k| |d| even
-    // where c_k x d cancels).
-    const double errW = 0x1p-96 * (a0 + (ub * cn[1] + ub * ub * cn[2] + ub * ub * ub * cn[3]) * dlen);
-    if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return kNone;
-    // The origin's projection on the chord lies between W_a and W_b.
-    const double ea = 4.0 * errW * ng + 0x1p-96 * (na + nb) * ng;
-    if (!(ddot(Wa, g).hi < -ea && ddot(Wb, g).hi > ea)) return kNone;
-    // Its distance from the chord, |W_a x W_b| / |g|, rounded up, and the chord's distance from the
-    // curve, (u_b - u_a)^2 / 8 max|W''| with |W''| <= |p''| |d| <= (2 |c2| + 6 u |c3|) |d|.
-    DD X[3];
-    for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, b = (k + 2) % 3;
-        X[k] = Wa[a] * Wb[b] - Wa[b] * Wb[a];
-    }
-    const double beta = (norm(X) + errW * (na + nb) + 0x1p-96 * na * nb) / (ng - 2.0 * errW) * (1.0 + 0x1p-40);
-    const double chord = w * w / 8.0 * (2.0 * cn[2] + 6.0 * ub * cn[3]) * dlen * (1.0 + 0x1p-40);
-    const double reach_W = beta + chord + errW;  // some u in [ua, ub] has |W(u)| <= reach_W
-    double dist = reach_W / dlen;  // how far from the line the curve's point passes, at most
+        return u;
+    };
+    // point = false: the chord bracket about the closest approach below; true: u0 alone, a point
+    // witness (|W(u0)| itself bounds the distance: away from the closest approach, where the
+    // bracket would not hold the origin's projection).
+    auto certify_at = [&](const double u0, const bool point) -> double {
+        // Negated: NaN (B1 = 0) does not pass. Below 1e-140 the products below could underflow.
+        if (!(u0 > 1e-140 && u0 <= knobs::kTipCrossingReach)) return kNone;
+        const double h = point ? 0.0 : knobs::kTipCrossingBracketUlps * (std::nextafter(u0, 1.0) - u0);
+        const double ua = u0 - h, ub = u0 + h;
+        DD Wa[3], Wb[3], g[3];
+        W(ua, Wa);
+        W(ub, Wb);
+        for (int k = 0; k < 3; ++k) g[k] = Wb[k] - Wa[k];
+        const double na = norm(Wa), nb = norm(Wb), ng = norm(g);
+        const double w = ub - ua;
+        // r's least value on the bracket: the smaller end less the same chord bound for r, and its
+        // double-double error.
+        const double rn2 = std::fabs(rho[2].hi), rn3 = std::fabs(rho[3].hi);
+        const double r_min = std::min(r_at(ua).hi, r_at(ub).hi) - w * w / 8.0 * (2.0 * rn2 + 6.0 * ub * rn3) -
+                             0x1p-96 * (ub * std::fabs(rho[1].hi) + ub * ub * rn2 + ub * ub * ub * rn3);
+        if (!(r_min > 0.0)) return kNone;
+        // The line through the curve itself: where two components of W vanish identically (each of
+        // their terms an exact 0: the curve and the line in one coordinate plane, a tip on an axis)
+        // and the third changes sign over the bracket beyond its own error, W is exactly 0 at some u
+        // of the bracket, whose ball and disc (of radius >= r_min > 0) hold that point of the line.
+        // (A tip with r ~ (1 - u)^3, the ray 3.3e-16 from it in the curve's plane: it crosses the
+        // curve inside a ball of radius 3e-49, far below what the chord bound resolves, ~1e-44.)
+        // W_k is identically 0 where A0_k (an exact sum) is 0 and each product in B_jk = c_j[a] d[b] -
+        // c_j[b] d[a] has a 0 factor: d's component, or c_j's, which is exactly 0 for every j where
+        // all four control points share that coordinate (read from the input, not from c_j's rounding).
+        if (!point) {
+            bool flat[3];
+            for (int k = 0; k < 3; ++k)
+                flat[k] = seg.p[0][k] == seg.p[1][k] && seg.p[0][k] == seg.p[2][k] && seg.p[0][k] == seg.p[3][k];
+            int zero_axes = 0, axis = -1;
+            double e_axis = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                const int a = (k + 1) % 3, b = (k + 2) % 3;
+                double m = std::fabs(A0[k].hi);
+                const bool zero = A0[k].hi == 0.0 && A0[k].lo == 0.0 && (flat[a] || dv[b].hi == 0.0) && (flat[b] || dv[a].hi == 0.0);
+                for (int j = 1; j <= 3; ++j) {
+                    const double term = std::fabs(c[j][a].hi) * std::fabs(dv[b].hi) + std::fabs(c[j][b].hi) * std::fabs(dv[a].hi);
+                    m += (j == 1 ? ub : (j == 2 ? ub * ub : ub * ub * ub)) * term;
+                }
+                if (zero) {
+                    ++zero_axes;
+                } else {
+                    axis = k;
+                    e_axis = 0x1p-96 * m;
+                }
+            }
+            if (zero_axes == 2 && ((Wa[axis].hi < -e_axis && Wb[axis].hi > e_axis) || (Wa[axis].hi > e_axis && Wb[axis].hi < -e_axis)))
+                return u0;
+        }
+        // What W carries in error at u <= ub: 2^-96 of each term's size (A0 from its exact sum, the
+        // other terms through a few double-double products, whose errors scale with |c_k| |d| even
+        // where c_k x d cancels).
+        const double errW = 0x1p-96 * (a0 + (ub * cn[1] + ub * ub * cn[2] + ub * ub * ub * cn[3]) * dlen);
+        double reach_W;  // some u in [ua, ub] has |W(u)| <= reach_W
+        if (point) {
+            // |W(u0)| from its double-double value: the norm of the high parts, within a few ulps.
+            if (!(na > 1e-140)) return kNone;
+            reach_W = na * (1.0 + 0x1p-40) + errW;
+        } else {
+            if (!(ng > 8.0 * errW && na > 1e-140 && nb > 1e-140)) return kNone;
+            // The origin's projection on the chord lies between W_a and W_b.
+            const double ea = 4.0 * errW * ng + 0x1p-96 * (na + nb) * ng;
+            if (!(ddot(Wa, g).hi < -ea && ddot(Wb, g).hi > ea)) return kNone;
+            // Its distance from the chord, |W_a x W_b| / |g|, rounded up, and the chord's distance from
+            // the curve, (u_b - u_a)^2 / 8 max|W''| with |W''| <= |p''| |d| <= (2 |c2| + 6 u |c3|) |d|.
+            DD X[3];
+            for (int k = 0; k < 3; ++k) {
+                const int a = (k + 1) % 3, b = (k + 2) % 3;
+                X[k] = Wa[a] * Wb[b] - Wa[b] * Wb[a];
+            }
+            const double beta = (norm(X) + errW * (na + nb) + 0x1p-96 * na * nb) / (ng - 2.0 * errW) * (1.0 + 0x1p-40);
+            const double chord = w * w / 8.0 * (2.0 * cn[2] + 6.0 * ub * cn[3]) * dlen * (1.0 + 0x1p-40);
+            reach_W = beta + chord + errW;
+        }
+        double dist = reach_W / dlen;  // how far from the line the curve's point passes, at most
+        if (discs) {
+            // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most
+            // w |p''|, which the lower bound allows for.
+            const Vec3 T = seg.tangent(u0);
+            const double tn = length(T);
+            const double cos_lo = std::fabs(dot(ray.d, T)) / (dlen * tn) * (1.0 - 0x1p-30) - w * (2.0 * cn[2] + 6.0 * cn[3]) / tn;
+            if (!(cos_lo > 0x1p-20)) return kNone;
+            dist *= 1.0 + 1.0 / cos_lo;
+        }
+        return dist * (1.0 + 0x1p-40) <= r_min * (1.0 - 0x1p-40) ? u0 : kNone;
+    };
+    const double at_closest = certify_at(closest_approach(0.0), false);
+    if (at_closest == at_closest) return at_closest;
+    double k = 1.0;
     if (discs) {
-        // |cos phi| = |d . T| / (|d| |T|) at u0, T = p'(u0); over the bracket T moves by at most
-        // w |p''|, which the lower bound allows for.
-        const Vec3 T = seg.tangent(u0);
-        const double tn = length(T);
-        const double cos_lo = std::fabs(dot(ray.d, T)) / (dlen * tn) * (1.0 - 0x1p-30) - w * (2.0 * cn[2] + 6.0 * cn[3]) / tn;
-        if (!(cos_lo > 0x1p-20)) return kNone;
-        dist *= 1.0 + 1.0 / cos_lo;
+        const Vec3 T = seg.tangent(0.0);
+        const double c = std::fabs(dot(ray.d, T)) / (dlen * length(T));
+        if (!(c > 0x1p-20)) return kNone;  // as certify_at's own test
+        k = 1.0 + 1.0 / c;
     }
-    return dist * (1.0 + 0x1p-40) <= r_min * (1.0 - 0x1p-40) ? u0 : kNone;
+    if (!(rho[1].hi > 0.0)) return kNone;  // r does not grow linearly from the tip: no better point
+    const double at_widest = certify_at(closest_approach(1.0 / (k * k)), true);
+    if (at_widest == at_widest || !discs) return at_widest;
+    // Discs, last: the bound dist (1 + 1 / |cos phi|) is loose for a line nearly in the discs'
+    // planes (it assumes the worst side of the offset), where a disc may still hold a point of
+    // the line (a tip passed at 5e-14, cos phi = 5.6e-4: every disc fails that bound and one holds a
+    // chord 1.2e-14 long). Search the balls that meet the line by the linear parts, |A0 + u B1|^2 <
+    // (rho1 u |d|)^2, for the disc of largest margin in double-double (world_witness).
+    const double qa = b1 * b1 - rho[1].hi * rho[1].hi * dlen * dlen;
+    const double qb = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;
+    const double disc = qb * qb - qa * a0 * a0;
+    if (!(qa > 0.0 && disc > 0.0)) return kNone;  // negated: NaN too
+    const double sq = std::sqrt(disc);
+    double lo = (-qb - sq) / qa, hi = (-qb + sq) / qa;
+    const double pad = knobs::kTipCrossingBallRangePad * (hi - lo);
+    lo = std::max(lo - pad, 0.0);
+    hi = std::min(hi + pad, knobs::kTipCrossingReach);
+    if (!(hi > lo && lo > 1e-140)) return kNone;
+    return world_witness(seg, ray, lo, hi, exact::disc_margin);
 }
 
 // Both solids touch the ray in a zero-radius end tip that lies exactly on its line (ball and disc
@@ -741,23 +828,6 @@ inline double closest_approach_in(const LocalSegment& l, double a, double b) {
 // and the frame decides as before; else the u in the cluster [lo, hi] where the world segment's
 // ball or disc (margin: exact::ball_margin or disc_margin) comes nearest to holding a point of the
 // line, in double-double, if it holds one there, and no witness (NaN) if not.
-// The u in [ua, ub] where the world segment's margin (exact::ball_margin or disc_margin) is
-// largest, if the ray's line meets the ball or disc there (double-double); NaN otherwise.
-// A range nearer u = 1 is searched on the reversed segment (P3 .. P0, u' = 1 - u): doubles are
-// spaced 1.1e-16 just below 1 but densely above 0, and next to a zero-radius tip at P3 the balls
-// or discs that meet the line may all lie within 1e-16 of it in u (a cone's apex passed at 1e-16).
-// The witness is proven at the u' evaluated; the u returned (1 - u', rounded) only places it.
-template <class Margin>
-double world_witness(const Segment& seg, const Ray& ray, double ua, double ub, Margin&& margin) {
-    if (ua + ub > 1.0) {
-        const Segment rev = seg.reversed();
-        const double v = exact::witness_in([&](double w) { return margin(rev, w, ray); }, 1.0 - ub, 1.0 - ua);
-        return exact::dd_nonnegative(margin(rev, v, ray)) ? 1.0 - v : std::numeric_limits<double>::quiet_NaN();
-    }
-    const double u = exact::witness_in([&](double v) { return margin(seg, v, ray); }, ua, ub);
-    return exact::dd_nonnegative(margin(seg, u, ray)) ? u : std::numeric_limits<double>::quiet_NaN();
-}
-
 template <class Margin>
 double cluster_witness(const SubRange& sr, double t, double lo, double hi, Margin&& margin) {
     const LocalSegment& l = sr.l;

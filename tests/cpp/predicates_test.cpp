@@ -219,6 +219,58 @@ TEST(DoubleDouble, CrossingNextToACuspTip) {
     }
 }
 
+// test_exact.py's REGRESSIONS round_tip_ray_4e10_from_zero_radius_end: a tip with r = 0.70 u,
+// |p'| = 3.08, the ray 4.5e-10 from it nearly along its cone. The ball of the closest approach
+// (u = 1.416e-10) misses the line (distance 1.0044e-10, radius 0.9953e-10); those a little
+// further out (u = 1.493e-10) meet it, and tip_crossing proves that point instead. With r1 a
+// little smaller (r = 0.68 u) the cone no longer reaches the line: no crossing (the reference
+// agrees), and none proven.
+TEST(DoubleDouble, CrossingPastTheClosestApproachNextToALinearTip) {
+    const Ray ray{{-1.9999999991055728, 4.47213595499958e-10, 0.0}, {1.0, 0.0, 0.0}};
+    for (const double r1 : {0.234375, 0.2265625}) {
+        const Segment seg{{Vec3{0, 0, 0}, Vec3{0, 1, 0.23046875}, Vec3{0, 0, 0}, Vec3{0, 1, 0}}, {0.0, r1, 0.234375, 0.234375}};
+        const bool inside = r1 == 0.234375;
+        EXPECT_EQ(round::any_hit(seg, ray), inside) << "r1 " << r1;
+        const auto h = round::first_hit(seg, ray);
+        EXPECT_EQ(h.has_value(), inside) << "r1 " << r1;
+        if (h) {
+            EXPECT_NEAR(h->t, 1.99999999909, 1e-10);
+        }
+        const double u = tip_crossing(seg, ray, false);
+        EXPECT_EQ(u == u, inside) << "r1 " << r1;
+        if (inside) {
+            // Where the balls meet the line: |A0 + u B1|^2 < (rho1 u)^2 for u in (0.32971, 0.34817)
+            // times the offset (the linear parts; the rest is 1e-10 smaller).
+            EXPECT_GT(u, 1.4746e-10);
+            EXPECT_LT(u, 1.5570e-10);
+        }
+    }
+}
+
+// test_exact.py's REGRESSIONS tip_crossing_disc_nearly_in_the_line: a tip 82 from the origin
+// (r = 0.71 u), the ray 5.4e-14 from it and 5.6e-4 rad from its discs' planes. The bound
+// dist (1 + 1 / |cos phi|) fails every disc, and one disc holds a chord 1.2e-14 long at t = 2
+// (the reference: [1.9999999999999948, 2.0000000000000069]), found by the disc search. With r1
+// 0.85 times as large neither solid meets the line (the reference agrees).
+TEST(DoubleDouble, DiscCrossingNextToATipForALineNearlyInItsDiscs) {
+    const Ray ray{{49.84384660667225, -48.65586447259491, 82.48873612331754}, {-0.3706537677322748, -0.8912625557195772, -0.26127923996765695}};
+    for (const double r1 : {0.23741874341665187, 0.20180593190415408}) {
+        const Segment seg{{Vec3{49.10253907120765, -50.43838958403404, 81.96617764338222}, Vec3{50.01800626611767, -50.868950892536226, 82.13837700282072},
+                           Vec3{49.10253907120765, -50.43838958403404, 81.96617764338222}, Vec3{50.030117393523625, -50.80866899637256, 81.91626158616884}},
+                          {0.0, r1, 0.24028201860820403, 0.24482504686544368}};
+        const bool inside = r1 > 0.21;
+        EXPECT_EQ(disc::any_hit(seg, ray, Caps::closed), inside) << "r1 " << r1;
+        EXPECT_EQ(round::any_hit(seg, ray), inside) << "r1 " << r1;
+        const auto h = disc::first_hit(seg, ray, Caps::closed);
+        EXPECT_EQ(h.has_value(), inside) << "r1 " << r1;
+        if (h) {
+            EXPECT_NEAR(h->t, 2.0, 1e-12);
+        }
+        const double u = tip_crossing(seg, ray, true);
+        EXPECT_EQ(u == u, inside) << "r1 " << r1;
+    }
+}
+
 // test_exact.py's REGRESSIONS line_through_a_cubic_tip_in_its_plane: a tip at P3 with r ~ (1 - u)^3,
 // the curve and the ray in the plane x = 0, the ray 3.3e-16 from the tip. It crosses the centre
 // curve at 1 - u = 1.1e-16, inside a ball (and disc) of radius 3e-49, far below what the chord

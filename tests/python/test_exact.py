@@ -1731,6 +1731,46 @@ REGRESSIONS = {
          [0.0, 0.40946088594790175, 0.0, 0.25],
          [0.5, 0.0, 0.0, 0.2421875]],
         [-0.3868383244723087, 0.7262512120619686, 0.0, 0.0, 0.7736766489446174, -0.6335806522281336, 0.0, INF]),
+    # found by the degenerate strategy in the seventeenth session's second general exploration
+    # (round; KNOWN_FAILURES until the eighteenth session): a zero-radius tip at P0 (r = 0.70 u,
+    # |p'| = 3.08), the ray along x 4.5e-10 from it, nearly along the tip's cone. The balls that
+    # meet the line (u in (1.475, 1.557) e-10, radius 1e-10) are far below the frame's rounding, and
+    # tip_crossing tried only the ball of the closest approach (u = 1.416e-10), which misses it by
+    # 0.9%: a touch-sized crossing at t = 1.99999999909 missed. It now tries, failing that, the
+    # point where r most exceeds the distance. The same segment with r1 = 0.2265625 (a narrower
+    # cone) misses the line: the second entry.
+    "tip_crossing_past_the_closest_approach": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.23046875, 0.234375],
+         [0.0, 0.0, 0.0, 0.234375],
+         [0.0, 1.0, 0.0, 0.234375]],
+        [-1.9999999991055728, 4.47213595499958e-10, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    "tip_cone_narrower_than_the_line_misses": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.23046875, 0.2265625],
+         [0.0, 0.0, 0.0, 0.234375],
+         [0.0, 1.0, 0.0, 0.234375]],
+        [-1.9999999991055728, 4.47213595499958e-10, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the eighteenth session's variations of the case above (disc, both caps; failing on
+    # its starting code too): a zero-radius tip 82 from the origin (r = 0.71 u), the ray 5.4e-14
+    # from it and 5.6e-4 rad from its discs' planes. The candidate range next to the tip held no
+    # piece the solver found, and tip_crossing's disc bound (the line's distance times 1 + 1 /
+    # |cos phi|, 1800 here) failed every disc, while one holds a chord 1.2e-14 long at t = 2: it
+    # now searches, failing that, the discs of the balls that meet the line for one that holds a
+    # point of it, in double-double (world_witness). With r1 0.85 times as large the cone misses
+    # the line: the second entry.
+    "tip_crossing_disc_nearly_in_the_line": (
+        [[49.10253907120765, -50.43838958403404, 81.96617764338222, 0.0],
+         [50.01800626611767, -50.868950892536226, 82.13837700282072, 0.23741874341665187],
+         [49.10253907120765, -50.43838958403404, 81.96617764338222, 0.24028201860820403],
+         [50.030117393523625, -50.80866899637256, 81.91626158616884, 0.24482504686544368]],
+        [49.84384660667225, -48.65586447259491, 82.48873612331754, 0.0, -0.3706537677322748, -0.8912625557195772, -0.26127923996765695, INF]),
+    "tip_crossing_disc_nearly_in_the_line_narrower_cone_misses": (
+        [[49.10253907120765, -50.43838958403404, 81.96617764338222, 0.0],
+         [50.01800626611767, -50.868950892536226, 82.13837700282072, 0.20180593190415408],
+         [49.10253907120765, -50.43838958403404, 81.96617764338222, 0.24028201860820403],
+         [50.030117393523625, -50.80866899637256, 81.91626158616884, 0.24482504686544368]],
+        [49.84384660667225, -48.65586447259491, 82.48873612331754, 0.0, -0.3706537677322748, -0.8912625557195772, -0.26127923996765695, INF]),
 }
 
 
@@ -1799,17 +1839,6 @@ KNOWN_FAILURES = {
          [-0.34908117450533493, -0.9707414393090374, -0.22504063841596778, 0.3920050232369969],
          [1.0, 0.5345346903358594, 0.13172039336174657, 0.5]],
         [-0.29275361397867866, 0.3929150896909863, 2.4492330461657463, 0.0, 0.0, 0.0, -1.0, INF]),
-    # found by the degenerate strategy in the seventeenth session's second general exploration
-    # (round, both solids' reference; fails on the session's starting code too, not looked into):
-    # a zero-radius tip at P0 (r0 = 0, P1 - P0 = (0, 1, 0.23)), the ray along x 4.5e-10 from the
-    # tip's axis point; the round solid misses a touch-sized crossing at t = 1.99999999909 that
-    # every solid between shrunk and grown has.
-    "round_tip_ray_4e10_from_zero_radius_end": (
-        [[0.0, 0.0, 0.0, 0.0],
-         [0.0, 1.0, 0.23046875, 0.234375],
-         [0.0, 0.0, 0.0, 0.234375],
-         [0.0, 1.0, 0.0, 0.234375]],
-        [-1.9999999991055728, 4.47213595499958e-10, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
     # found by the near_fanned strategy in the seventeenth session's last random run, on its final
     # code (disc, both caps; fails on the session's starting code too, not looked into): a fanned
     # end 0 (P1 - P0 = (0, 0, -3.9e-12)), the ray along y through P0's neighbourhood, 2.3e-13 rad
