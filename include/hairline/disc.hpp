@@ -96,6 +96,13 @@ inline constexpr double kInPlaneSliverMargin = 8.0;
 // below 1e-8 r for |r'| up to 10 |p'|. N cannot see those pieces (N ~ -z'^2 D there, far below
 // the rounding of W^2): a ray perpendicular to a planar hair, tilted by 1e-12, found nothing.
 inline constexpr double kInPlaneSlope = 1e-9;
+// ... unless N itself is clearly negative somewhere on the range (below this many noise floors):
+// then N sees its pieces, and the in-plane picture (pieces only next to roots of W) need not
+// hold. (Next to a cusp, p' = 0 at u = 1/2 of a straight segment, the ray through the cusp point
+// 1.1e-9 rad off the discs' planes: W has no root beside the cusp, but the discs there, folded to
+// one side of the cusp's plane, hold the ray's half chord, where N is -1e-42 against a floor of
+// 1e-54; the in-plane rule found 1e-4 of it.) 1024 as kFastClearFloors: far past N's rounding.
+inline constexpr double kInPlaneClearFloors = 1024.0;
 // The in-plane rule measures z' against the range's largest |x'|, |y'|; next to an end whose own
 // tangent is shorter than this fraction of that (P1 close to P0), the discs there are tilted to
 // the ray far more than the range's measure says, and they sweep a chord the rule does not see
@@ -523,6 +530,13 @@ inline WorldSlope slope_of(const exact::DDPoint& e) {
 inline WorldSlope world_slope(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return {{std::numeric_limits<double>::quiet_NaN(), 0.0}, 1.0, false};
     return slope_of(exact::dd_eval(*l.world, u, *l.ray));
+}
+// Whether the world's slope ws at u (world_slope(l, u)) is within kInPlaneSlope of the hair's
+// |p'(u)| |d|: the ray as good as in disc u's plane (false where the world segment is unknown).
+inline bool world_slope_in_plane(const LocalSegment& l, double u, const WorldSlope& ws) {
+    if (l.world == nullptr) return false;
+    // Negated: NaN is not in plane.
+    return !(std::fabs(ws.zp()) > knobs::kInPlaneSlope * length(l.world->tangent(u)) * ws.dlen);
 }
 
 // The sign of the world segment's z' = d . p'(u) throughout [ua, ub] (0 <= ua <= ub <= 1): +1 or
@@ -1308,7 +1322,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
-    if (p.zp.max_abs_coeff() <= std::max(p.noise_zp, knobs::kInPlaneSlope * across)) {
+    const double zp_max = p.zp.max_abs_coeff();
+    if (zp_max <= p.noise_zp || (zp_max <= knobs::kInPlaneSlope * across && !(p.N.min_coeff() < -knobs::kInPlaneClearFloors * p.noise_N))) {
         // z' == 0 (or as good as, kInPlaneSlope): every normal plane contains the ray direction,
         // so the ray meets a disc only by lying in its plane, where W = 0.
         // W's floor here also counts what x and y carry of the frame's rounding (kFrameRoundingUlps
@@ -1352,9 +1367,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // where the sweep can be made; the balls' chords otherwise. (Next to a fanned
                 // end 0, z' = 0 at u = 1.5e-9 and the ray through P0: the discs before the root
                 // sweep half the chord; the ball's whole chord was reported.)
+                // Where the sweep cannot be made (its discs drift) and the world's z' is of one
+                // sign but within kInPlaneSlope of |p'| at both ends, the in-plane picture holds
+                // after all: the balls' chords, below. (A straight segment whose parameter turns
+                // back at u0, the ray perpendicular to it through the fold's plane: W's cluster
+                // about u0 spans 2.7e-5 of u, d . p' = 1.2e-17 there, 3.6e-13 of |p'|; the part
+                // was dropped, and with it the whole chord.)
                 if (wa.resolved && wb.resolved) {
                     const bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
-                    if (swept || (wa.zp() > 0.0) == (wb.zp() > 0.0)) continue;
+                    if (swept) continue;
+                    if ((wa.zp() > 0.0) == (wb.zp() > 0.0) &&
+                        !(detail::world_slope_in_plane(l, sr.u_of(r.lo), wa) && detail::world_slope_in_plane(l, sr.u_of(r.hi), wb)))
+                        continue;
                 }
             }
             // The part reaching a segment end whose disc the ray is parallel to exactly (the

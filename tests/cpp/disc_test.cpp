@@ -1349,3 +1349,36 @@ TEST(DiscChord, TheStationaryPointsChordStandsWhereItsRootSpansTheRange) {
     const Ray ray{{-0.3868383244723087, 0.7262512120619686, 0.0}, {0.7736766489446174, -0.6335806522281336, 0.0}};
     EXPECT_EQ(disc::all_crossings(s, ray, Caps::closed).size(), 2);
 }
+
+// test_exact.py's REGRESSIONS cusp_fold_ray_through_the_cusp_tilted_1e9: a straight segment whose
+// parameter turns back at u = 1/2 (p' = 0 there), the ray through the cusp point 1.1e-9 rad off
+// the discs' planes. The discs next to the cusp, folded to one side of its plane, hold the half
+// chord [2.0, 2.125] (the tests' reference: entry 1.9999999988948272); the in-plane rule had found
+// 1e-4 of it, where N (clearly negative there) sees it all.
+TEST(DiscInPlane, DiscsFoldedAtACuspHoldTheHalfChordThatNSees) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{-0.5, 0.0, -0.25}, Vec3{0.5, 0.0, 0.25}}, {0.125, 0.125, 0.125, 0.125}};
+    const Ray ray{{-0.125, -2.0, -0.06250000215049256}, {0.0, 1.0, 1.075246281495776e-09}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 2);
+    EXPECT_TRUE(c[0].entering);
+    EXPECT_NEAR(c[0].t, 1.9999999988948272, 1e-4 * 0.125);
+    EXPECT_FALSE(c[1].entering);
+    EXPECT_NEAR(c[1].t, 2.125, 1e-4 * 0.125);
+}
+
+// test_exact.py's REGRESSIONS straight_fold_ray_perpendicular_in_the_folds_plane: a straight
+// segment folding back at u0 = 0.68675 (p' = 0), the ray perpendicular to it in the plane of the
+// discs next to the fold. The in-plane cluster of W about u0 (2.7e-5 of u) is too long for the
+// stretch sweep, and the world's d . p' there (3.6e-13 of |p'|) of one sign had dropped it: the
+// whole chord [1.70788, 2.29212] (the tests' reference) was missed.
+TEST(DiscInPlane, AFoldsClusterTooLongToSweepKeepsTheBallsChords) {
+    const Segment s{{Vec3{-0.2019858903871234, -0.08934100074299128, -0.04229696697256863}, Vec3{-0.17317771522676575, -0.07659876813717455, -0.036264375136761395},
+                     Vec3{0.20001256470612716, 0.0884681729885667, 0.04188374161808844}, Vec3{-0.146435496990525, -0.06477033529597875, -0.030664406152078248}},
+                    {0.3127575607147721, 0.2904792880366478, 0.321678233085704, 0.250738184523205}};
+    const Ray ray{{0.8272055781844276, -1.2379918751595118, -1.3353303143643347}, {-0.41360278909185333, 0.618995937580175, 0.6676651571818616}};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), 2);
+    EXPECT_NEAR(c[0].t, 1.707879690291553, 1e-4 * 0.25);
+    EXPECT_NEAR(c[1].t, 2.292120200886809, 1e-4 * 0.25);
+    EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
+}

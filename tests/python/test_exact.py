@@ -1771,6 +1771,33 @@ REGRESSIONS = {
          [49.10253907120765, -50.43838958403404, 81.96617764338222, 0.24028201860820403],
          [50.030117393523625, -50.80866899637256, 81.91626158616884, 0.24482504686544368]],
         [49.84384660667225, -48.65586447259491, 82.48873612331754, 0.0, -0.3706537677322748, -0.8912625557195772, -0.26127923996765695, INF]),
+    # found by the degenerate strategy in the seventeenth session's general exploration (disc, both
+    # caps; KNOWN_FAILURES until the eighteenth session): a straight segment along (2, 0, 1) whose
+    # parameter turns back at u = 1/2 (P0 == P1, P2 = -P3: p' = 0 there, a cusp), the ray along y
+    # through the cusp point, tilted 1.1e-9 rad towards z. The exact solid is the half chord [2.0,
+    # 2.125] that the discs next to the cusp, folded to one side of its plane, hold; the ray's slope
+    # (below kInPlaneSlope of the hair's) sent every range to the in-plane rule, which finds pieces
+    # only next to roots of W (1e-4 of the chord here), while N, -1e-42 against a floor of 1e-54,
+    # sees them all. The in-plane rule now leaves a range whose N is clearly negative to N.
+    "cusp_fold_ray_through_the_cusp_tilted_1e9": (
+        [[0.0, 0.0, 0.0, 0.125],
+         [0.0, 0.0, 0.0, 0.125],
+         [-0.5, 0.0, -0.25, 0.125],
+         [0.5, 0.0, 0.25, 0.125]],
+        [-0.125, -2.0, -0.06250000215049256, 0.0, 0.0, 1.0, 1.075246281495776e-09, INF]),
+    # found by the eighteenth session's variations of the case above (disc, both caps; failing on
+    # its starting code too): a straight segment folding back at u0 = 0.68675 (p' = 0), the ray
+    # perpendicular to it (to rounding) in the plane of the discs next to the fold. W's cluster
+    # about u0 spans 2.7e-5 of u, too long for the stretch sweep (kStretchSweepDrift), and the
+    # world's d . p' there, 3.6e-13 of |p'| and of one sign, dropped the part: the whole chord
+    # [1.70788, 2.29212] missed. Where the world's slope is within kInPlaneSlope, the balls' chords
+    # now stand for such a part.
+    "straight_fold_ray_perpendicular_in_the_folds_plane": (
+        [[-0.2019858903871234, -0.08934100074299128, -0.04229696697256863, 0.3127575607147721],
+         [-0.17317771522676575, -0.07659876813717455, -0.036264375136761395, 0.2904792880366478],
+         [0.20001256470612716, 0.0884681729885667, 0.04188374161808844, 0.321678233085704],
+         [-0.146435496990525, -0.06477033529597875, -0.030664406152078248, 0.250738184523205]],
+        [0.8272055781844276, -1.2379918751595118, -1.3353303143643347, 0.0, -0.41360278909185333, 0.618995937580175, 0.6676651571818616, INF]),
 }
 
 
@@ -1811,18 +1838,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the degenerate strategy in the seventeenth session's general exploration (disc,
-    # both caps; fails on the session's starting code too, not fixed): a straight segment along
-    # (2, 0, 1) whose parameter turns back at u = 1/2 (P0 == P1, P2 = -P3: p' = 0 there, a cusp),
-    # the ray along y through the cusp point, tilted 1.1e-9 rad towards z. The exact solid is the
-    # half chord [2.0, 2.125] of the cusp's ball; the library reports [2.0, 2.0000735] and a
-    # sliver at 2.00008, missing the rest of it (found, not yet looked into).
-    "cusp_point_ray_tilted_within_1e9": (
-        [[0.0, 0.0, 0.0, 0.125],
-         [0.0, 0.0, 0.0, 0.125],
-         [-0.5, 0.0, -0.25, 0.125],
-         [0.5, 0.0, 0.25, 0.125]],
-        [-0.125, -2.0, -0.06250000215049256, 0.0, 0.0, 1.0, 1.075246281495776e-09, INF]),
     # found by the near_fanned strategy in the seventeenth session's own random run (disc, both
     # caps; fails on the session's starting code too, not fixed): a nearly fanned end 0 (P1 - P0
     # = (0, 1.4e-8, 0), above kFannedEndTangent), the ray along -z through end disc 0's
