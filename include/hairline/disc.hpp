@@ -96,13 +96,6 @@ inline constexpr double kInPlaneSliverMargin = 8.0;
 // below 1e-8 r for |r'| up to 10 |p'|. N cannot see those pieces (N ~ -z'^2 D there, far below
 // the rounding of W^2): a ray perpendicular to a planar hair, tilted by 1e-12, found nothing.
 inline constexpr double kInPlaneSlope = 1e-9;
-// ... unless N itself is clearly negative somewhere on the range (below this many noise floors):
-// then N sees its pieces, and the in-plane picture (pieces only next to roots of W) need not
-// hold. (Next to a cusp, p' = 0 at u = 1/2 of a straight segment, the ray through the cusp point
-// 1.1e-9 rad off the discs' planes: W has no root beside the cusp, but the discs there, folded to
-// one side of the cusp's plane, hold the ray's half chord, where N is -1e-42 against a floor of
-// 1e-54; the in-plane rule found 1e-4 of it.) 1024 as kFastClearFloors: far past N's rounding.
-inline constexpr double kInPlaneClearFloors = 1024.0;
 // The in-plane rule measures z' against the range's largest |x'|, |y'|; next to an end whose own
 // tangent is shorter than this fraction of that (P1 close to P0), the discs there are tilted to
 // the ray far more than the range's measure says, and they sweep a chord the rule does not see
@@ -1322,8 +1315,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());
-    const double zp_max = p.zp.max_abs_coeff();
-    if (zp_max <= p.noise_zp || (zp_max <= knobs::kInPlaneSlope * across && !(p.N.min_coeff() < -knobs::kInPlaneClearFloors * p.noise_N))) {
+    if (p.zp.max_abs_coeff() <= std::max(p.noise_zp, knobs::kInPlaneSlope * across)) {
         // z' == 0 (or as good as, kInPlaneSlope): every normal plane contains the ray direction,
         // so the ray meets a disc only by lying in its plane, where W = 0.
         // W's floor here also counts what x and y carry of the frame's rounding (kFrameRoundingUlps
@@ -1969,7 +1961,16 @@ void range_intervals(const SubRange& whole, const Polys& whole_polys, Caps caps,
             bool small_end = false;
             for (const int i : {0, 2}) {
                 const double local = std::max(std::fabs(xp.c[i]), std::fabs(yp.c[i]));
-                small_end = small_end || (zmax > knobs::kInPlaneSlope * local && local < knobs::kInPlaneEndTangentRatio * across);
+                const bool small = zmax > knobs::kInPlaneSlope * local && local < knobs::kInPlaneEndTangentRatio * across;
+                // A small end inside the segment may be a near-cusp at the seam of two candidate
+                // ranges (their splits halve [0, 1]: a cusp at u = 1/2), where neither range sees
+                // the turn: its ball's chord stands for the discs about it, as for a near-cusp
+                // inside a range. (A straight segment folding back at u = 1/2 up to its
+                // coordinates' rounding, the ray near the fold's plane: the halving towards the
+                // cusp from both sides made a touch of the ball's chord [1.889, 2.134].)
+                if (small && split == knobs::kInPlaneEndSplits && detail::near_cusp(whole, 0.5 * i))
+                    detail::add_chord(whole, whole_polys, 0.5 * i, kInfinity, out);
+                small_end = small_end || small;
             }
             if (small_end) {
                 const double mid = 0.5 * (whole.a + whole.b);

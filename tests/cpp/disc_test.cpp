@@ -1352,18 +1352,30 @@ TEST(DiscChord, TheStationaryPointsChordStandsWhereItsRootSpansTheRange) {
 
 // test_exact.py's REGRESSIONS cusp_fold_ray_through_the_cusp_tilted_1e9: a straight segment whose
 // parameter turns back at u = 1/2 (p' = 0 there), the ray through the cusp point 1.1e-9 rad off
-// the discs' planes. The discs next to the cusp, folded to one side of its plane, hold the half
-// chord [2.0, 2.125] (the tests' reference: entry 1.9999999988948272); the in-plane rule had found
-// 1e-4 of it, where N (clearly negative there) sees it all.
-TEST(DiscInPlane, DiscsFoldedAtACuspHoldTheHalfChordThatNSees) {
+// the discs' planes. The cusp lies at the seam of two candidate ranges (their splits halve [0, 1]),
+// where neither range saw the turn: 1e-4 of the half chord [2.0, 2.125] had been found. The
+// cusp's disc is now its ball, as for a near-cusp inside a range: [1.875, 2.125] (SOLIDS.md's
+// literal reading at p' = 0, which the tests accept as they accept the limit plane's [2.0, 2.125]);
+// and so for the same segment with its fold rounded (shifted 30 units out: P2 - P0 no longer
+// exact), whose discs turn through a half-turn about u = 1/2 and sweep that ball.
+TEST(DiscInPlane, ACuspAtTheSeamOfTwoRangesHoldsItsBall) {
     const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{-0.5, 0.0, -0.25}, Vec3{0.5, 0.0, 0.25}}, {0.125, 0.125, 0.125, 0.125}};
     const Ray ray{{-0.125, -2.0, -0.06250000215049256}, {0.0, 1.0, 1.075246281495776e-09}};
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
     ASSERT_EQ(c.size(), 2);
     EXPECT_TRUE(c[0].entering);
-    EXPECT_NEAR(c[0].t, 1.9999999988948272, 1e-4 * 0.125);
+    EXPECT_NEAR(c[0].t, 1.875, 1e-4 * 0.125);
     EXPECT_FALSE(c[1].entering);
     EXPECT_NEAR(c[1].t, 2.125, 1e-4 * 0.125);
+    // test_exact.py's REGRESSIONS near_cusp_at_the_seam_of_two_ranges (the reference's chord).
+    const Segment r{{Vec3{30.78793842684256, 38.21902508132332, -31.865279639401482}, Vec3{30.78793842684256, 38.21902508132332, -31.865279639401482},
+                     Vec3{30.28793842684256, 38.21902508132332, -32.11527963940148}, Vec3{31.28793842684256, 38.21902508132332, -31.615279639401482}},
+                    {0.11705120671138575, 0.12734598372967462, 0.1268653705799373, 0.10358848500452122}};
+    const Ray by{{31.49602137544897, 37.467804136574465, -33.597454058333895}, {-0.4154937552779178, 0.36989822468018474, 0.8309875105580717}};
+    const Crossings d = disc::all_crossings(r, by, Caps::closed);
+    ASSERT_EQ(d.size(), 2);
+    EXPECT_NEAR(d[0].t, 1.8888381641823746, 1e-4 * 0.12);
+    EXPECT_NEAR(d[1].t, 2.1341511266392088, 1e-4 * 0.12);
 }
 
 // test_exact.py's REGRESSIONS straight_fold_ray_perpendicular_in_the_folds_plane: a straight

@@ -1775,10 +1775,11 @@ REGRESSIONS = {
     # caps; KNOWN_FAILURES until the eighteenth session): a straight segment along (2, 0, 1) whose
     # parameter turns back at u = 1/2 (P0 == P1, P2 = -P3: p' = 0 there, a cusp), the ray along y
     # through the cusp point, tilted 1.1e-9 rad towards z. The exact solid is the half chord [2.0,
-    # 2.125] that the discs next to the cusp, folded to one side of its plane, hold; the ray's slope
-    # (below kInPlaneSlope of the hair's) sent every range to the in-plane rule, which finds pieces
-    # only next to roots of W (1e-4 of the chord here), while N, -1e-42 against a floor of 1e-54,
-    # sees them all. The in-plane rule now leaves a range whose N is clearly negative to N.
+    # 2.125] that the discs next to the cusp, folded to one side of its plane, hold (the limit
+    # plane's reading), or the ball's chord [1.875, 2.125] (the literal one). The cusp lay at the
+    # seam of two candidate ranges (their splits halve [0, 1]), where the in-plane halving towards
+    # it from both sides found 1e-4 of the chord and neither range saw the turn; the cusp's ball now
+    # stands for it there, as for a near-cusp inside a range (`near_cusp`).
     "cusp_fold_ray_through_the_cusp_tilted_1e9": (
         [[0.0, 0.0, 0.0, 0.125],
          [0.0, 0.0, 0.0, 0.125],
@@ -1798,6 +1799,18 @@ REGRESSIONS = {
          [0.20001256470612716, 0.0884681729885667, 0.04188374161808844, 0.321678233085704],
          [-0.146435496990525, -0.06477033529597875, -0.030664406152078248, 0.250738184523205]],
         [0.8272055781844276, -1.2379918751595118, -1.3353303143643347, 0.0, -0.41360278909185333, 0.618995937580175, 0.6676651571818616, INF]),
+    # found by the same variations (disc, both caps; failing on the session's starting code too):
+    # the first case's segment shifted 30 units out, where P2 - P0 is no longer exact, so that p'
+    # nearly vanishes at u = 1/2 (a near-cusp: its discs turn through a half-turn there and sweep
+    # its ball), the ray in the fold's plane to within 1.6e-3 and 1e-12 rad. The near-cusp lay at
+    # the seam of two candidate ranges, each halved towards it: a touch at t = 2.0093 reported for
+    # the ball's chord [1.88884, 2.13415].
+    "near_cusp_at_the_seam_of_two_ranges": (
+        [[30.78793842684256, 38.21902508132332, -31.865279639401482, 0.11705120671138575],
+         [30.78793842684256, 38.21902508132332, -31.865279639401482, 0.12734598372967462],
+         [30.28793842684256, 38.21902508132332, -32.11527963940148, 0.1268653705799373],
+         [31.28793842684256, 38.21902508132332, -31.615279639401482, 0.10358848500452122]],
+        [31.49602137544897, 37.467804136574465, -33.597454058333895, 0.0, -0.4154937552779178, 0.36989822468018474, 0.8309875105580717, INF]),
 }
 
 
