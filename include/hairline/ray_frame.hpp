@@ -712,16 +712,22 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     };
     const double at_closest = certify_at(closest_approach(0.0), false);
     if (at_closest == at_closest) return at_closest;
+    // The widest point: only where r grows linearly from the tip (else there is no better point)
+    // and, for discs, where the tip's tangent is not nearly normal to the line (certify_at's own
+    // test, 2^-20, would fail).
     double k = 1.0;
+    bool widest = rho[1].hi > 0.0;
     if (discs) {
         const Vec3 T = seg.tangent(0.0);
         const double c = std::fabs(dot(ray.d, T)) / (dlen * length(T));
-        if (!(c > 0x1p-20)) return kNone;  // as certify_at's own test
+        widest = widest && c > 0x1p-20;  // false for NaN
         k = 1.0 + 1.0 / c;
     }
-    if (!(rho[1].hi > 0.0)) return kNone;  // r does not grow linearly from the tip: no better point
-    const double at_widest = certify_at(closest_approach(1.0 / (k * k)), true);
-    if (at_widest == at_widest || !discs) return at_widest;
+    if (widest) {
+        const double at_widest = certify_at(closest_approach(1.0 / (k * k)), true);
+        if (at_widest == at_widest) return at_widest;
+    }
+    if (!discs) return kNone;
     // Discs, last: the bound dist (1 + 1 / |cos phi|) is loose for a line nearly in the discs'
     // planes (it assumes the worst side of the offset), where a disc may still hold a point of
     // the line (a tip passed at 5e-14, cos phi = 5.6e-4: every disc fails that bound and one holds a
@@ -729,9 +735,9 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     // (rho1 u |d|)^2, for the disc of largest margin in double-double (world_witness).
     const double qa = b1 * b1 - rho[1].hi * rho[1].hi * dlen * dlen;
     const double qb = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;
-    const double disc = qb * qb - qa * a0 * a0;
-    if (!(qa > 0.0 && disc > 0.0)) return kNone;  // negated: NaN too
-    const double sq = std::sqrt(disc);
+    const double discriminant = qb * qb - qa * a0 * a0;
+    if (!(qa > 0.0 && discriminant > 0.0)) return kNone;  // negated: NaN too
+    const double sq = std::sqrt(discriminant);
     double lo = (-qb - sq) / qa, hi = (-qb + sq) / qa;
     const double pad = knobs::kTipCrossingBallRangePad * (hi - lo);
     lo = std::max(lo - pad, 0.0);

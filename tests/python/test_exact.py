@@ -1878,6 +1878,20 @@ KNOWN_FAILURES = {
          [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
          [-1.192092896e-07, 0.0, 0.0, 0.3]],
         [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
+    # found by the near_fanned strategy in the eighteenth session's random run, on its final code
+    # (disc, both caps; fails on the session's starting code too, not fixed): a fanned end 1 (P3 -
+    # P2 = (5.6e-10, 0, 6.4e-10)), the ray in the plane y = 0.5 through the end point P3. The exact
+    # solid is one interval [2.51939, 2.70514]; the library has a gap of 1.6e-10 at t = 2.6122649,
+    # between the fold of N's piece at u = 1 - 3.5e-6 (just outside the fan's sliver, 8.8e-7) and
+    # the start of the sweep at u = 1 - 4e-8, which begins 4.1e-9 past end disc 1's plane, where the
+    # plane normal to P2 - P1 is crossed. The fan's discs between those planes should carry the
+    # interval across; not looked into further.
+    "fanned_end_ray_through_the_end_point_gap_invented": (
+        [[0.07022928405453244, 0.0, 0.3358451104553277, 0.25586575036187226],
+         [0.0, -0.3828606212974107, 0.26369031733789394, 0.39496367790589526],
+         [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
+         [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
+        [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
 }
 
 
