@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Variation sets: random perturbations of the hard configurations the explorations found, each
+judged by the tests' exact reference (tests/python/test_exact.py's assert_passes).
+
+A fix for one degenerate case is kept only where the variation sets around it fail no case that
+passed before: run a family on the code before and after a change and compare the failing
+indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
+takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
+
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned
+    PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
+
+Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
+and, last, the failing indices.
+"""
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests" / "python"))
+import test_exact as te  # noqa: E402
+
+
+def bezier(P, u):
+    return np.array([(1 - u) ** 3, 3 * u * (1 - u) ** 2, 3 * u * u * (1 - u), u ** 3]) @ P
+
+
+def second_derivative(P, u):
+    return 6 * ((1 - u) * (P[2] - 2 * P[1] + P[0]) + u * (P[3] - 2 * P[2] + P[1]))
+
+
+def rotate_and_shift(rng, seg, o, d, p_rotate, shifts):
+    """The same configuration in a random orthonormal frame (with probability p_rotate: rounded
+    coordinates) and moved off the origin."""
+    Q = np.linalg.qr(rng.normal(size=(3, 3)))[0] if rng.random() < p_rotate else np.eye(3)
+    sh = rng.normal(size=3) * rng.choice(shifts)
+    seg = seg.copy()
+    seg[:, :3] = seg[:, :3] @ Q.T + sh
+    return seg, o @ Q.T + sh, d @ Q.T
+
+
+def tip(rng):
+    """A zero-radius tip (r = 0.70 u, |p'| = 3.08) passed at 1e-14 .. 3e-9 by a ray nearly along
+    its cone (test_exact's tip_crossing_past_the_closest_approach and its kin)."""
+    P = np.array([[0, 0, 0], [0, 1, 0.23046875], [0, 0, 0], [0, 1, 0]], float)
+    P[1:] += rng.normal(size=(3, 3)) * rng.choice([0, 0.01, 0.3])
+    r = np.array([0, 0.234375, 0.234375, 0.234375]) * (1 + rng.normal() * 0.03)
+    r[1:] *= 1 + rng.normal(size=3) * 0.02
+    eps = 10 ** rng.uniform(-14, -8.5)
+    d = np.array([1.0, 0, 0]) + rng.normal(size=3) * rng.choice([0, 1e-3, 0.05])
+    d /= np.linalg.norm(d)
+    o = np.array([0, eps, 0]) + rng.normal(size=3) * eps * 0.1 - 2 * d
+    return rotate_and_shift(rng, np.concatenate([P, r[:, None]], 1), o, d, 0.6, [0, 1, 100])
+
+
+def cusp(rng):
+    """A cusp (p' = 0 inside the segment: straight and folding back, or a planar cubic cusp), the
+    ray through or near the cusp point, nearly in its disc's plane (test_exact's
+    cusp_fold_ray_through_the_cusp_tilted_1e9 and its kin)."""
+    kind = rng.integers(3)
+    if kind == 0:  # straight, the parameter turning back at u = 1/2
+        v = np.array([0.5, 0, 0.25])
+        P, u0 = np.array([[0, 0, 0], [0, 0, 0], -v, v], float), 0.5
+    elif kind == 1:  # planar cubic cusp at u = 1/2
+        P, u0 = np.array([[0, 0, 0], [1, 1, 0], [0, 1, 0], [1, 0, 0]], float), 0.5
+    else:  # straight, along v, turning back at u0: g(u) = (u - u0)^2 (u - c) in Bernstein form
+        u0, c = rng.uniform(0.2, 0.8), rng.uniform(-1, 2)
+        p0, p1, p2 = -u0 * u0 * c, u0 * u0 + 2 * u0 * c, -(2 * u0 + c)
+        a = [p0, p0 + p1 / 3, p0 + 2 * p1 / 3 + p2 / 3, p0 + p1 + p2 + 1.0]
+        v = rng.normal(size=3)
+        P = np.array([ai * v for ai in a])
+    if rng.random() < 0.5 and kind != 2:
+        P = np.round(P * 64) / 64
+    r = np.full(4, rng.choice([0.125, 0.05, 0.3])) * (1 + rng.normal(size=4) * rng.choice([0, 0.1]))
+    q, T = bezier(P, u0), second_derivative(P, u0)
+    T /= np.linalg.norm(T)  # the cusp's limit tangent
+    a = rng.normal(size=3)
+    a -= np.dot(a, T) * T
+    a /= np.linalg.norm(a)
+    tilt = rng.choice([0.0, 1e-12, 1e-10, 1e-9, 2e-9, 1e-8, 1e-6, 1e-3]) * rng.choice([-1, 1])
+    d = a + tilt * T
+    d /= np.linalg.norm(d)
+    o = q + rng.normal(size=3) * rng.choice([0, 1e-12, 1e-6, 1e-2, 0.1]) - 2 * d
+    return rotate_and_shift(rng, np.concatenate([P, r[:, None]], 1), o, d, 0.4, [0, 0, 1, 30])
+
+
+def fanned(rng):
+    """A nearly fanned end (P2 - P3 ~ 1e-9) and a ray through P3's neighbourhood, along y, with
+    its origin, direction and the end's span perturbed (the seventeenth session's sets)."""
+    base = np.array([[0.0, 1.0, 0.0, 0.5], [0.0, 0.0, 0.0, 0.5],
+                     [4.242640687119286e-10, -7.071067811865477e-10, 1.0000000011313708, 0.5], [0.0, 0.0, 1.0, 0.5]])
+    seg, ray = base.copy(), np.array([0.0, -2.0, 1.0, 0.0, 0.0, 1.0, 0.0, np.inf])
+    sc = 10 ** rng.uniform(-2, 1)
+    if rng.random() < 0.5:
+        seg[2][:3] = seg[3][:3] + (seg[2][:3] - seg[3][:3]) * np.array([sc * rng.uniform(0.5, 2), sc * rng.uniform(0.5, 2), 1.0])
+    else:
+        seg[2][:3] = seg[2][:3] + (seg[2][:3] - seg[3][:3]) * (sc - 1)
+    ray[0] = rng.choice([0.0, rng.normal() * 1e-9, rng.normal() * 1e-3])
+    ray[2] = 1.0 + rng.choice([0.0, rng.normal() * 1e-9, rng.normal() * 1e-3])
+    if rng.random() < 0.3:
+        ray[4:7] = ray[4:7] + rng.normal(size=3) * 1e-6
+    if rng.random() < 0.3:
+        seg = seg[::-1].copy()
+    if rng.random() < 0.3:
+        ray[0:3] = ray[0:3] + 4 * ray[4:7]
+        ray[4:7] = -ray[4:7]
+    return seg, ray[0:3], ray[4:7]
+
+
+FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150)}
+
+
+def main(argv):
+    if len(argv) < 3 or argv[1] not in FAMILIES:
+        sys.exit(f"usage: {argv[0]} {{{','.join(FAMILIES)}}} SEED [N]")
+    make, default_n = FAMILIES[argv[1]]
+    seed = int(argv[2])
+    n = int(argv[3]) if len(argv) > 3 else default_n
+    rng = np.random.default_rng(seed)
+    fails = []
+    for i in range(n):
+        seg, o, d = make(rng)
+        ray = np.array([o[0], o[1], o[2], 0.0, d[0], d[1], d[2], np.inf])
+        try:
+            te.assert_passes(seg, ray)
+        except AssertionError:
+            fails.append(i)
+            print("FAIL", i, repr(seg.tolist()), repr(ray.tolist()).replace("inf", "INF"), flush=True)
+    print(f"{argv[1]} seed {seed}: {len(fails)} of {n} fail", fails)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
