@@ -1394,3 +1394,18 @@ TEST(DiscInPlane, AFoldsClusterTooLongToSweepKeepsTheBallsChords) {
     EXPECT_NEAR(c[1].t, 2.292120200886809, 1e-4 * 0.25);
     EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
 }
+
+// test_exact.py's REGRESSIONS near_cusp_stretch_from_the_world_segment: a planar cubic cusp rotated
+// (|p'(1/2)| ~ 1e-16, below the frame's rounding), the ray near the cusp point nearly in the plane
+// across p''. Solved from the frame's restrictions, the stretches about the cusp had their discs
+// turned the wrong way by the rounding: the entry came 3.8e-5 (6.5e-4 r) before the reference's.
+TEST(DiscNearCusp, AStretchWhoseTangentIsWithinRoundingComesFromTheWorldSegment) {
+    const Segment s{{Vec3{0.3475897860032843, -1.4453568064866562, 0.9417096667024065}, Vec3{0.5360685998443322, -2.8066458979344056, 1.2754277307001947},
+                     Vec3{1.0229199830049995, -1.9559970492461214, 1.4738521922462486}, Vec3{-0.13926159715738307, -2.2960056551749406, 0.7432852051563527}},
+                    {0.05867468765237732, 0.0506064663879507, 0.055435286473028235, 0.047985662920640194}};
+    const Ray ray{{-0.7028065142364658, -2.429738091341465, 2.739535617801025}, {0.6567341282055585, 0.08803833921993262, -0.7489656438565665}};
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_TRUE(h->entering);
+    EXPECT_NEAR(h->t, 1.9469398228001347, 1e-4 * 0.05867468765237732);
+}

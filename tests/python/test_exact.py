@@ -1811,6 +1811,18 @@ REGRESSIONS = {
          [30.28793842684256, 38.21902508132332, -32.11527963940148, 0.1268653705799373],
          [31.28793842684256, 38.21902508132332, -31.615279639401482, 0.10358848500452122]],
         [31.49602137544897, 37.467804136574465, -33.597454058333895, 0.0, -0.4154937552779178, 0.36989822468018474, 0.8309875105580717, INF]),
+    # found by the same variations (disc, both caps; failing on the session's starting code too):
+    # the planar cubic cusp (0, 0), (1, 1), (0, 1), (1, 0) rotated and so rounded (|p'(1/2)| ~
+    # 1e-16, against the frame's rounding of 8e-16), the ray near the cusp point nearly in the
+    # plane across p''. The re-solved stretches about the cusp were the frame's restrictions, whose
+    # rounding turned the discs about the fold the wrong way: an entry 6.5e-4 r early. A stretch
+    # where p' comes within the frame's rounding of 0 is now taken from the world segment.
+    "near_cusp_stretch_from_the_world_segment": (
+        [[0.3475897860032843, -1.4453568064866562, 0.9417096667024065, 0.05867468765237732],
+         [0.5360685998443322, -2.8066458979344056, 1.2754277307001947, 0.0506064663879507],
+         [1.0229199830049995, -1.9559970492461214, 1.4738521922462486, 0.055435286473028235],
+         [-0.13926159715738307, -2.2960056551749406, 0.7432852051563527, 0.047985662920640194]],
+        [-0.7028065142364658, -2.429738091341465, 2.739535617801025, 0.0, 0.6567341282055585, 0.08803833921993262, -0.7489656438565665, INF]),
 }
 
 
