@@ -1405,9 +1405,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
                 const double te = end == 0 ? 0.0 : 1.0;
                 const detail::WorldSlope we = detail::world_slope(l, te);
-                if (detail::discs_tilted_next_to_end(l, end) && we.dt.hi == 0.0 && we.dt.lo == 0.0 && detail::world_w_sign(l, te) != 0) {
-                    detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
-                    continue;
+                if (we.dt.hi == 0.0 && we.dt.lo == 0.0) {
+                    const int w_end = detail::world_w_sign(l, te);
+                    if (detail::discs_tilted_next_to_end(l, end) && w_end != 0) {
+                        detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
+                        continue;
+                    }
+                    // Untilted (every disc there contains the ray's direction), the ray meets a
+                    // disc only in its plane, at an exact root of W: where the world gives W one
+                    // nonzero sign at the end and at the part's other end, the part holds none,
+                    // and no chord. (A planar segment, the ray normal to its plane from 1.1e-16 off
+                    // P3, 6e-17 off end disc 1's plane: disc 1's chord gave an exit at 0.25.)
+                    if (w_end != 0 && detail::world_w_sign(l, sr.u_of(end == 0 ? r.hi : r.lo)) == w_end) continue;
                 }
             }
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};

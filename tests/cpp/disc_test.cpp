@@ -1409,3 +1409,20 @@ TEST(DiscNearCusp, AStretchWhoseTangentIsWithinRoundingComesFromTheWorldSegment)
     EXPECT_TRUE(h->entering);
     EXPECT_NEAR(h->t, 1.9469398228001347, 1e-4 * 0.05867468765237732);
 }
+
+// test_exact.py's REGRESSIONS untilted_end_disc_parallel_ray_just_outside and _just_inside: a
+// planar segment and a ray normal to its plane (parallel to every disc) from 1.1e-16 off P3, on
+// either side of end disc 1's plane. Outside, W has one sign from the end inwards and no disc
+// holds a point of the ray (disc 1's chord had given an exit at 0.25); inside, the ray lies in
+// the plane of a disc 2e-17 of u from the end and leaves it at 0.25 (the tests' reference).
+TEST(DiscInPlane, AnUntiltedEndDiscsChordNeedsARootOfWInTheWorld) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.5, 0.0, 0.0}, Vec3{0.0, 0.0, 0.75}}, {0.25, 0.25, 0.25, 0.25}};
+    const Ray outside{{-1.1102230246251565e-16, 0.0, 0.75}, {0.0, 1.0, 0.0}};
+    EXPECT_FALSE(disc::first_hit(s, outside, Caps::closed).has_value());
+    EXPECT_FALSE(disc::any_hit(s, outside, Caps::closed));
+    const Ray inside{{1.1102230246251565e-16, 0.0, 0.75}, {0.0, 1.0, 0.0}};
+    const auto h = disc::first_hit(s, inside, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_FALSE(h->entering);
+    EXPECT_NEAR(h->t, 0.25, 1e-4 * 0.25);
+}

@@ -1823,6 +1823,25 @@ REGRESSIONS = {
          [1.0229199830049995, -1.9559970492461214, 1.4738521922462486, 0.055435286473028235],
          [-0.13926159715738307, -2.2960056551749406, 0.7432852051563527, 0.047985662920640194]],
         [-0.7028065142364658, -2.429738091341465, 2.739535617801025, 0.0, 0.6567341282055585, 0.08803833921993262, -0.7489656438565665, INF]),
+    # found by the secondary strategy in the eighteenth session's last general exploration (disc,
+    # both caps; failing on the session's starting code too): a planar segment (y = 0), the ray
+    # along y from 1.1e-16 off P3, 6e-17 outside end disc 1's plane and parallel to every disc.
+    # It meets a disc only in that disc's plane, where W = 0 exactly, and the world gives W one
+    # sign from the end inwards: no disc holds a point of it. The frame's W, within its noise at
+    # the end, gave disc 1's chord (an exit at 0.25). The mirror image (the origin 1.1e-16 on the
+    # other side, inside the plane of a disc 2e-17 of u from the end) exits at 0.25: the second.
+    "untilted_end_disc_parallel_ray_just_outside": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25],
+         [0.5, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.75, 0.25]],
+        [-1.1102230246251565e-16, 0.0, 0.75, 0.0, 0.0, 1.0, 0.0, INF]),
+    "untilted_end_disc_parallel_ray_just_inside": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25],
+         [0.5, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.75, 0.25]],
+        [1.1102230246251565e-16, 0.0, 0.75, 0.0, 0.0, 1.0, 0.0, INF]),
 }
 
 
