@@ -7,7 +7,7 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -108,7 +108,26 @@ def fanned(rng):
     return seg, ray[0:3], ray[4:7]
 
 
-FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150)}
+def untilted(rng):
+    """A planar segment (y = 0) and a ray normal to its plane, so parallel to every disc, from next
+    to an end point, 0 to 1e-12 off it on either side of the end disc's plane (test_exact's
+    untilted_end_disc_parallel_ray_just_outside and _inside)."""
+    P = np.array([[0, 0, 0], [0, 0, 0], [0.5, 0, 0], [0, 0, 0.75]], float)
+    if rng.random() < 0.7:
+        P[1:3, [0, 2]] += rng.normal(size=(2, 2)) * rng.choice([0.1, 0.5])
+    if rng.random() < 0.5:
+        P = P[::-1].copy()
+    r = np.full(4, 0.25) * (1 + rng.normal(size=4) * rng.choice([0, 0.2]))
+    end = P[0] if rng.random() < 0.5 else P[3]
+    off = np.array([rng.choice([1, -1]) * rng.choice([1.1102230246251565e-16, 2.220446049250313e-16, 1e-15, 1e-12, 0.0]), 0,
+                    rng.choice([0, 1e-16, -1e-16])])
+    d = np.array([0, 1.0, 0])
+    if rng.random() < 0.3:
+        d = d + np.array([rng.normal() * 1e-17, 0, 0])
+    return np.concatenate([P, r[:, None]], 1), end + off - rng.choice([0, 0, 1.0]) * d, d
+
+
+FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80)}
 
 
 def main(argv):

@@ -1413,7 +1413,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     }
                     // Untilted (every disc there contains the ray's direction), the ray meets a
                     // disc only in its plane, at an exact root of W: where the world gives W one
-                    // nonzero sign at the end and at the part's other end, the part holds none,
+                    // nonzero sign at the end and at the part's other end, the part (a cluster of
+                    // W's roots within its noise, over which W is as good as affine) holds none,
                     // and no chord. (A planar segment, the ray normal to its plane from 1.1e-16 off
                     // P3, 6e-17 off end disc 1's plane: disc 1's chord gave an exit at 0.25.)
                     if (w_end != 0 && detail::world_w_sign(l, sr.u_of(end == 0 ? r.hi : r.lo)) == w_end) continue;
