@@ -1923,6 +1923,16 @@ KNOWN_FAILURES = {
          [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
          [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
         [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
+    # found by the secondary strategy in the eighteenth session's last general exploration, on its
+    # final code (disc, both caps; fails on the session's starting code too, not looked into): a
+    # thick segment (r = 0.74 throughout, P0 = (0, 0.3125, 0)), the ray along x from inside the
+    # solid; the exact exit is 0.52687 (the library's u 3.9e-10 exit, 0.66154, is 0.135 late).
+    "secondary_thick_exit_late_next_to_end_0": (
+        [[0.0, 0.3125, 0.0, 0.7410812976333803],
+         [0.0, 0.0, 0.125, 0.7410812976333803],
+         [0.25, 0.0, 0.0, 0.7410812976333803],
+         [0.375, 0.0, 0.0, 0.7410812976333803]],
+        [0.03372713414634146, 0.21722560975609756, -0.23818597560975607, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
