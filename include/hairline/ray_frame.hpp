@@ -578,6 +578,7 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
         cn[j] = norm(c[j]);
     }
     const double b1 = norm(B[1]);
+    const double a0b1 = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;  // A0 . B1, of the linear parts
     auto W = [&](double u, DD* out) {
         const DD uu = dd(u), u2 = uu * uu, u3 = u2 * uu;
         for (int k = 0; k < 3; ++k) out[k] = A0[k] + uu * B[1][k] + u2 * B[2][k] + u3 * B[3][k];
@@ -602,9 +603,8 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     // 0.2246 of the offset, r 0.2226) and crosses those at 1.055 times its u. Each candidate is only
     // a place to try: the certificate proves or declines on its own.
     auto closest_approach = [&](double kappa2) {
-        const double ab = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;
         const double dl2 = kappa2 * dlen * dlen;
-        double u = -ab / (b1 * b1 - dl2 * rho[1].hi * rho[1].hi);
+        double u = -a0b1 / (b1 * b1 - dl2 * rho[1].hi * rho[1].hi);
         for (int it = 0; it < 3 && u > 0.0 && u <= knobs::kTipCrossingReach; ++it) {
             DD w[3], wp[3];
             W(u, w);
@@ -734,11 +734,10 @@ inline double tip_crossing(const Segment& seg, const Ray& ray, bool discs) {
     // chord 1.2e-14 long). Search the balls that meet the line by the linear parts, |A0 + u B1|^2 <
     // (rho1 u |d|)^2, for the disc of largest margin in double-double (world_witness).
     const double qa = b1 * b1 - rho[1].hi * rho[1].hi * dlen * dlen;
-    const double qb = A0[0].hi * B[1][0].hi + A0[1].hi * B[1][1].hi + A0[2].hi * B[1][2].hi;
-    const double discriminant = qb * qb - qa * a0 * a0;
+    const double discriminant = a0b1 * a0b1 - qa * a0 * a0;
     if (!(qa > 0.0 && discriminant > 0.0)) return kNone;  // negated: NaN too
     const double sq = std::sqrt(discriminant);
-    double lo = (-qb - sq) / qa, hi = (-qb + sq) / qa;
+    double lo = (-a0b1 - sq) / qa, hi = (-a0b1 + sq) / qa;
     const double pad = knobs::kTipCrossingBallRangePad * (hi - lo);
     lo = std::max(lo - pad, 0.0);
     hi = std::min(hi + pad, knobs::kTipCrossingReach);
