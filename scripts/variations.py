@@ -7,7 +7,7 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -127,7 +127,33 @@ def untilted(rng):
     return np.concatenate([P, r[:, None]], 1), end + off - rng.choice([0, 0, 1.0]) * d, d
 
 
-FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80)}
+def parallel(rng):
+    """A curved segment whose end tangent has no component along the ray (d along x, P1 - P0 in
+    the y-z plane: the ray exactly parallel to end disc 0, or 1 reversed), the ray in that disc's
+    plane to its rounding or 1e-17 .. 1e-9 off it, through the disc or by its rim, starting in
+    the solid or before it, radii thick to thin (test_exact's secondary_thick_exit_late_next_to_end_0)."""
+    P = np.array([[0.0, 0.3125, 0.0], [0.0, 0.0, 0.125], [0.25, 0.0, 0.0], [0.375, 0.0, 0.0]])
+    if rng.random() < 0.7:
+        P[1, 1:] += rng.normal(size=2) * 0.1
+        P[2:] += rng.normal(size=(2, 3)) * rng.choice([0.05, 0.2])
+    r = np.full(4, rng.choice([0.7410812976333803, 0.2, 0.03])) * (1 + rng.normal(size=4) * rng.choice([0, 0.2]))
+    t = P[1] - P[0]
+    n = np.cross(t, [1.0, 0.0, 0.0])
+    n /= np.linalg.norm(n)
+    a = rng.uniform(-1.2, 1.2) * r[0] if rng.random() < 0.7 else rng.choice([-1, 1]) * r[0] * (1 + rng.normal() * 1e-6)
+    b = rng.uniform(-1, 1) * r[0]
+    off = rng.choice([0.0, 1e-17, 1e-15, 1e-12, 1e-9]) * rng.choice([1, -1])
+    o = P[0] + a * n + off * t / np.linalg.norm(t) + np.array([b, 0.0, 0.0])
+    d = np.array([1.0, 0.0, 0.0])
+    if rng.random() < 0.5:
+        o = o - rng.uniform(1, 2) * d
+    if rng.random() < 0.5:
+        P, r = P[::-1].copy(), r[::-1].copy()
+    return np.concatenate([P, r[:, None]], 1), o, d
+
+
+FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80),
+            "parallel": (parallel, 100)}
 
 
 def main(argv):

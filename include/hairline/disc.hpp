@@ -635,6 +635,20 @@ inline int world_w_sign(const LocalSegment& l, double u) {
     return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
 }
 
+// The segment end (0 or 1) that the range's [ta, tb] reaches where the ray is exactly parallel to
+// the end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
+// next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end.
+// -1 otherwise (and where the world segment is unknown).
+inline int parallel_sweep_end(const SubRange& sr, double ta, double tb) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr) return -1;
+    const int end = (ta == 0.0 && sr.a == 0.0) ? 0 : ((tb == 1.0 && sr.b == 1.0) ? 1 : -1);
+    if (end < 0) return -1;
+    const WorldSlope we = world_slope(l, end == 0 ? 0.0 : 1.0);
+    if (!(we.dt.hi == 0.0 && we.dt.lo == 0.0) || !discs_tilted_next_to_end(l, end)) return -1;
+    return world_w_sign(l, end == 0 ? 0.0 : 1.0) != 0 ? end : -1;
+}
+
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
 // plane but not in it (W(t0) = W0 != 0). For the discs at t0 + side * e, 0 < e <= L, to first
 // order z' = z'' side e and W = W0 + W' side e, so the ray meets disc t0 + side e at
@@ -662,8 +676,12 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // s: where W' vanishes at t0 too, P1 == P3 with a near-fanned end 1, the ray parallel to end disc
 // 1 and 2.6e-8 r off it, the sweep ran in from the chord's start to the end point, 0.26 r of the
 // chord outside the solid, where f's limit W'' / (2 a) lies beyond the chord.)
+// Sweeps at most max_width of the range's t (the discs of a cluster of N's roots, whose far edge
+// a piece's end holds); returns the width L of the discs the model stood for, 0 where it was not
+// made.
 template <int Cap>
-void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, Caps caps, IntervalList<Cap>& out) {
+double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Vec3& tg, Caps caps, IntervalList<Cap>& out,
+                 double max_width = kInfinity) {
     double w0 = p.W(t0);
     const double zpp = p.zp.derivative()(t0), d = p.D(t0);
     const double zppp = p.zp.derivative().derivative().c[0];
@@ -683,9 +701,9 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     const int w0_sign = world_sign != 0 ? world_sign : (w0 > 0.0 ? 1 : (w0 < 0.0 ? -1 : 0));
     if (!(near_plane || std::fabs(w0) <= knobs::kSweepNoiseReach * std::sqrt(p.noise_N)) || w0_sign == 0 ||
         (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
-        return;  // negated: NaN adds nothing
+        return 0.0;  // negated: NaN adds nothing
     w0 = w0_sign * std::fabs(w0);
-    double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
+    double L = std::min(std::min(to_end, max_width), knobs::kSweepModelWidth / (sr.b - sr.a));
     // ... and z' linear to that relative error in its own scale: |z'''| L / |z''| at most
     // kSweepModelWidth. (Next to a fanned end z'' may be 1e5 times below z''': a root of z' at u =
     // 3.6e-5 where |p'| is 1.5e-4, its discs turning 1e4 times as fast as u moves, and the model's
@@ -699,7 +717,7 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
         const double e_r = std::sqrt(knobs::kFastClearFloors * p.noise_N / std::fabs(zpp * zpp * d - wp * wp));
         if (e_r == e_r) L = std::min(L, 4.0 * e_r);
     }
-    if (!(L > 0.0)) return;
+    if (!(L > 0.0)) return 0.0;
     const double sq = std::sqrt(d), z = sr.l.z(t0), wp = p.W.derivative()(t0);
     // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
     // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the
@@ -724,7 +742,21 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
             const double fe = f(es);
             if (last_is_lo ? fe < last : fe > last) last = fe, at_last_disc = false;
         }
-        if (!(last == last)) return;  // negated: a NaN end adds nothing
+        if (!(last == last)) return 0.0;  // negated: a NaN end adds nothing
+    }
+    // Cut at a cluster's far edge (max_width), the sweep's finite end reaches that edge disc's
+    // crossing, where the piece beyond the cluster ends: the model drops the O(e) drift of W / z',
+    // and the discs between them meet the ray at every s between (a thick segment, the cluster
+    // 3.3e-7 of u wide: the model's end lay 1e-7 past the piece's, a gap). The crossing as the
+    // piece's end at a seam takes it (from the world segment), so that the two meet; only where it
+    // lies in that disc (outside it no piece ends there, and the bridge would invent a touch).
+    if (L == max_width) {
+        const double te = t0 + side * L, de = p.D(te);
+        const double off = world_disc_offset(sr.l, sr.u_of(te));
+        if (de > 0.0 && off == off && offset_in_disc(off, std::sqrt(de))) {
+            const double edge = sr.l.z(te) + off - z;
+            last = last_is_lo ? std::min(last, edge) : std::max(last, edge);
+        }
     }
     BoundaryKind last_kind = BoundaryKind::rim;
     // Where the last disc is the segment's end disc its crossing is taken from the world segment
@@ -743,7 +775,7 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
     else if (last_is_lo) blo.kind = last_kind;
     if (hi > sq) hi = sq;
     else if (!last_is_lo) bhi.kind = last_kind;
-    if (!(lo <= hi)) return;
+    if (!(lo <= hi)) return L;  // the swept part misses the chord
     blo.s = z + lo, bhi.s = z + hi;
     for (Boundary* b : {&blo, &bhi})
         if (b->kind != BoundaryKind::rim) {
@@ -751,6 +783,7 @@ void add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const Ve
             b->reportable = has_cap(caps, b->kind == BoundaryKind::cap0 ? 0 : 1);
         }
     out.push_back({blo, bhi});
+    return L;
 }
 
 // The sweep of the discs next to an end whose z' vanishes just beyond it (the ray parallel, to a
@@ -1443,14 +1476,35 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (depth < knobs::kMaxClusterResolves)
             for (const RootSpan& r : roots) {
                 if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
-                SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+                // A cluster at an end disc the ray is exactly parallel to (parallel_sweep_end) and
+                // within the one-sided sweep's model width there: the sweep (add_sweep) over the
+                // cluster's discs stands for them, and it is not solved again. Re-solved, the
+                // restricted W at the end is the restriction's rounding (ulps of |x| against an
+                // |x'| scaled by the stretch's width), whose sign may be the other side's (a thick
+                // segment, the ray exactly parallel to end disc 0 and 1e-17 off its plane: W / z'
+                // ran the discs next to the end out to that disc's rim, an exit 0.135 late, where
+                // they run to -inf). The sweep ends at the cluster's far edge, where the piece
+                // beyond takes over (the sweep's model width, 1e-4 of u, put its first-order end
+                // 1e-7 past that piece's: a gap). A wider cluster is solved again whole.
+                if (const int end = detail::parallel_sweep_end(sr, r.lo, r.hi); end >= 0) {
+                    const double te = end == 0 ? 0.0 : 1.0;
+                    const double L = detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out, r.hi - r.lo);
+                    if (r.hi - r.lo <= L) {  // the pieces are cut at the cluster, no solve (shift NaN)
+                        resolved.push_back({r.lo, r.hi});
+                        stretches.push_back(sr);
+                        shifts.push_back(std::numeric_limits<double>::quiet_NaN());
+                        continue;
+                    }
+                }
+                const double lo = r.lo, hi = r.hi;
+                SubRange q{restrict(l, lo, hi), sr.u_of(lo), sr.u_of(hi)};
                 double shift = 0.0;
                 if ((!detail::resolvable(q.l) || detail::tangent_within_rounding(q)) && l.world != nullptr && l.ray != nullptr)
-                    q = detail::world_stretch(sr, r.lo, r.hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
+                    q = detail::world_stretch(sr, lo, hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.
-                    if (detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) {
+                    if (detail::add_stretch_sweep(sr, p, lo, hi, caps, out)) {
                         resolved.push_back({r.lo, r.hi});
                         stretches.push_back(q);
                         shifts.push_back(std::numeric_limits<double>::quiet_NaN());

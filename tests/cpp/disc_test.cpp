@@ -1426,3 +1426,30 @@ TEST(DiscInPlane, AnUntiltedEndDiscsChordNeedsARootOfWInTheWorld) {
     EXPECT_FALSE(h->entering);
     EXPECT_NEAR(h->t, 0.25, 1e-4 * 0.25);
 }
+
+// test_exact.py's REGRESSIONS secondary_thick_exit_late_next_to_end_0 and
+// parallel_end_ray_past_the_rim_no_touch: a segment whose end disc 0 the ray (along x) is exactly
+// parallel to, 1e-17 off its plane. From inside the thick segment it exits at 0.52687 (the tests'
+// reference), where the discs next to end 0 run to -inf: a re-solve of N's noise cluster there ran
+// them out to disc 0's rim instead (0.135 late). Past the rim of a thinner one it misses (a touch
+// was invented at u = 1.6e-17).
+TEST(DiscParallelEnd, AClusterAtAnExactlyParallelEndDiscIsTheSweeps) {
+    const Segment thick{{Vec3{0.0, 0.3125, 0.0}, Vec3{0.0, 0.0, 0.125}, Vec3{0.25, 0.0, 0.0}, Vec3{0.375, 0.0, 0.0}},
+                        {0.7410812976333803, 0.7410812976333803, 0.7410812976333803, 0.7410812976333803}};
+    const Ray inside{{0.03372713414634146, 0.21722560975609756, -0.23818597560975607}, {1.0, 0.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const auto h = disc::first_hit(thick, inside, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_FALSE(h->entering);
+        EXPECT_NEAR(h->t, 0.5268673710183895, 1e-4 * 0.7410812976333803);
+        const Crossings all = disc::all_crossings(thick, inside, caps);
+        ASSERT_EQ(all.size(), 1u);
+        EXPECT_NEAR(all[0].t, 0.5268673710183895, 1e-4 * 0.7410812976333803);
+    }
+    const Segment thin{{Vec3{0.0, 0.3125, 0.0}, Vec3{0.0, 0.0, 0.125}, Vec3{0.25, 0.0, 0.0}, Vec3{0.375, 0.0, 0.0}},
+                       {0.2, 0.2, 0.2, 0.2}};
+    const Ray past{{-0.0754095717515328, 0.23822190366246768, -0.18569524084383085}, {1.0, 0.0, 0.0}};
+    EXPECT_FALSE(disc::first_hit(thin, past, Caps::closed).has_value());
+    EXPECT_FALSE(disc::any_hit(thin, past, Caps::closed));
+    EXPECT_TRUE(disc::all_crossings(thin, past, Caps::closed).empty());
+}

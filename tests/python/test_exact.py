@@ -1842,6 +1842,59 @@ REGRESSIONS = {
          [0.5, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.75, 0.25]],
         [1.1102230246251565e-16, 0.0, 0.75, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found by the secondary strategy in the eighteenth session's last general exploration (disc,
+    # both caps; failing on the session's starting code too, fixed in the nineteenth): a thick
+    # segment (r = 0.74 throughout, P0 = (0, 0.3125, 0)), the ray along x from inside the solid,
+    # exactly parallel to end disc 0 (P1 - P0 has no x) and 1e-17 off its plane. The exact exit is
+    # 0.52687: the discs next to end 0 meet the ray at 0.52687 - 6.9e-18 / u, running to -inf. N's
+    # noise cluster [0, 1.0e-7] was solved again, where the restricted W at the end, +7.9e-18, is
+    # the restriction's rounding with the wrong sign: W / z' ran the discs out to disc 0's rim, an
+    # exit at 0.66154 (0.135 late). Such a cluster within the one-sided sweep's model width is now
+    # the sweep's (add_sweep, whose sign of W comes from the world segment), not solved again.
+    "secondary_thick_exit_late_next_to_end_0": (
+        [[0.0, 0.3125, 0.0, 0.7410812976333803],
+         [0.0, 0.0, 0.125, 0.7410812976333803],
+         [0.25, 0.0, 0.0, 0.7410812976333803],
+         [0.375, 0.0, 0.0, 0.7410812976333803]],
+        [0.03372713414634146, 0.21722560975609756, -0.23818597560975607, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the near_fanned strategy in the seventeenth session's own random run (disc, both
+    # caps; failing from then on, fixed in the nineteenth by the rule above): a nearly fanned end 0
+    # (P1 - P0 = (0, 1.4e-8, 0), above kFannedEndTangent), the ray along -z, exactly parallel to end
+    # disc 0, through its neighbourhood. The exact solid is [2.18102, 2.78011]; the library entered
+    # at 2.11835 from a root of N at u = 1.4e-11 inside the re-solved cluster [0, 4.7e-7], N's
+    # noise there (the world puts the ray's point inside disc u, 0.25 of its radius from the rim).
+    "near_fanned_end_noise_root_of_N_inside_its_disc": (
+        [[-0.563234971200702, 0.3929171220430725, 0.0, 0.4273657651771313],
+         [-0.563234971200702, 0.39291713638415615, 0.0, 0.15035871428337366],
+         [-0.34908117450533493, -0.9707414393090374, -0.22504063841596778, 0.3920050232369969],
+         [1.0, 0.5345346903358594, 0.13172039336174657, 0.5]],
+        [-0.29275361397867866, 0.3929150896909863, 2.4492330461657463, 0.0, 0.0, 0.0, -1.0, INF]),
+    # The nineteenth session's variations of that case (scripts/variations.py parallel 1; disc,
+    # both caps). The first failed on the session's starting code: the ray along x passes end disc
+    # 0's rim, exactly parallel to it, and misses the solid; a touch was invented at u = 1.6e-17.
+    # The second passed there and failed on a first version of the rule: the ray parallel to end
+    # disc 1, whose noise cluster [1 - 3.3e-7, 1] the sweep stood for with its first-order end,
+    # 1e-7 past the crossing where the piece beyond the cluster ends (a gap); the sweep now
+    # reaches that disc's crossing (taken from the world segment, as the piece's end is).
+    "parallel_end_ray_past_the_rim_no_touch": (
+        [[0.0, 0.3125, 0.0, 0.2],
+         [0.0, 0.0, 0.125, 0.2],
+         [0.25, 0.0, 0.0, 0.2],
+         [0.375, 0.0, 0.0, 0.2]],
+        [-0.0754095717515328, 0.23822190366246768, -0.18569524084383085, 0.0, 1.0, 0.0, 0.0, INF]),
+    "parallel_end_cluster_swept_to_the_piece_beyond": (
+        [[0.31093075020999433, -0.029620762701006775, -0.004834082669670605, 0.9333716777220182],
+         [0.3829033857097287, -0.09491290798297394, 0.05476908236074895, 0.4611179596883494],
+         [0.0, 0.04642535154497454, 0.1329946831229466, 0.6279915045441948],
+         [0.0, 0.3125, 0.0, 0.6789791383790373]],
+        [-2.23777730270113, 0.5045407958528494, 0.3842047369542852, 0.0, 1.0, 0.0, 0.0, INF]),
+    # ... and one failing on the starting code at end 1 (an exit 0.028 late, 380 tol).
+    "parallel_end_1_thick_exit_late": (
+        [[0.34815233823198577, 0.029055905209817656, 0.01822861980930379, 0.7410812976333803],
+         [0.18484213841978195, 0.04526779333365589, 0.022318728618200567, 0.7410812976333803],
+         [0.0, 0.08216181435011584, 0.15804370761833872, 0.7410812976333803],
+         [0.0, 0.3125, 0.0, 0.7410812976333803]],
+        [-1.8939669800852212, -0.05575222927474432, -0.5367031160614667, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -1882,22 +1935,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the seventeenth session's own random run (disc, both
-    # caps; fails on the session's starting code too, not fixed): a nearly fanned end 0 (P1 - P0
-    # = (0, 1.4e-8, 0), above kFannedEndTangent), the ray along -z through end disc 0's
-    # neighbourhood. The exact solid is [2.18102, 2.78011]; the library enters at 2.11835: a root of
-    # N at u = 1.4e-11 inside the re-solved cluster [0, 4.7e-7] is N's noise (the world puts the
-    # ray's point there inside disc u, 0.25 of its radius from the rim), and its rim point took the
-    # chord's near end. The seventeenth session's rule for such roots takes only the side from the
-    # world's offset, which here is that end's; taking the world's point itself instead fixes this
-    # case but fails many of its near_fanned variations (the true rim point lies elsewhere in the
-    # cluster, which nothing else then covers).
-    "near_fanned_end_noise_root_of_N_inside_its_disc": (
-        [[-0.563234971200702, 0.3929171220430725, 0.0, 0.4273657651771313],
-         [-0.563234971200702, 0.39291713638415615, 0.0, 0.15035871428337366],
-         [-0.34908117450533493, -0.9707414393090374, -0.22504063841596778, 0.3920050232369969],
-         [1.0, 0.5345346903358594, 0.13172039336174657, 0.5]],
-        [-0.29275361397867866, 0.3929150896909863, 2.4492330461657463, 0.0, 0.0, 0.0, -1.0, INF]),
     # found by the near_fanned strategy in the seventeenth session's last random run, on its final
     # code (disc, both caps; fails on the session's starting code too, not looked into): a fanned
     # end 0 (P1 - P0 = (0, 0, -3.9e-12)), the ray along y through P0's neighbourhood, 2.3e-13 rad
@@ -1923,16 +1960,6 @@ KNOWN_FAILURES = {
          [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
          [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
         [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
-    # found by the secondary strategy in the eighteenth session's last general exploration, on its
-    # final code (disc, both caps; fails on the session's starting code too, not looked into): a
-    # thick segment (r = 0.74 throughout, P0 = (0, 0.3125, 0)), the ray along x from inside the
-    # solid; the exact exit is 0.52687 (the library's u 3.9e-10 exit, 0.66154, is 0.135 late).
-    "secondary_thick_exit_late_next_to_end_0": (
-        [[0.0, 0.3125, 0.0, 0.7410812976333803],
-         [0.0, 0.0, 0.125, 0.7410812976333803],
-         [0.25, 0.0, 0.0, 0.7410812976333803],
-         [0.375, 0.0, 0.0, 0.7410812976333803]],
-        [0.03372713414634146, 0.21722560975609756, -0.23818597560975607, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
