@@ -216,6 +216,24 @@ inline Bernstein<6> fold_poly(const Polys& p, const FoldParts& f) { return f.A *
 
 namespace detail {
 
+// Whether the frame's values at one u (x, y, r, x', y', z', W = x x' + y y', D = r^2 - x^2 - y^2)
+// prove the ray's point z + W / z' to lie in disc u against their rounding, for a witness: x and y
+// carry kFrameRoundingUlps l.rounding each (x', y', z' six times that), their products a few ulps
+// more; |W| plus its error must stay within (|z'| less its error) times sqrt(D less its error).
+// (A ray exactly parallel to end disc 1, 1e-17 off its plane, whose closest approach fell at u = 1
+// - 1e-16: z' = -1.5e-16 and W = -1.4e-17 there are rounding, and "N <= 0" was a hit invented.)
+inline bool frame_point_in_disc(const LocalSegment& l, double x, double y, double r, double xp, double yp, double zp,
+                                double w, double d) {
+    constexpr double ulp = ::hairline::knobs::kNoiseUlps * DBL_EPSILON;
+    const double xy = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
+    const double ax = std::fabs(x), ay = std::fabs(y), axp = std::fabs(xp), ayp = std::fabs(yp);
+    const double werr = ulp * (ax * axp + ay * ayp) + xy * (axp + ayp + 6.0 * (ax + ay));
+    const double za = std::fabs(zp) - (ulp * (axp + ayp + std::fabs(zp)) + 6.0 * xy);
+    const double da = d - (ulp * (r * r + x * x + y * y) + 2.0 * xy * (ax + ay));
+    const double wa = std::fabs(w) + werr;
+    return za > 0.0 && da > 0.0 && wa * wa <= za * za * da;  // false for NaN
+}
+
 // s(u) = z + W/z', kept inside the ball chord [z - sqrt D, z + sqrt D] that contains disc u's
 // chord (it is exact there; the clamp only absorbs rounding where z' is tiny). inward: for the end
 // of a piece of {N <= 0} that is no root of N (the edge of a cluster where N is only within noise
@@ -246,6 +264,15 @@ inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, in
     const double off = w / zp;
     if (std::fabs(off) <= sq) return z + off;
     if (const double past = chord_end_past_pole(l, p, u, d, zp_beyond); past == past) return past;
+    // 0 / 0: the ray in disc u's plane and parallel to it, to the frame's digits (an end disc the
+    // ray is exactly parallel to). The discs about u meet the ray about the limit W' / z''
+    // (l'Hopital, from either side; the one-sided sweep's finite end in the limit W -> 0,
+    // add_sweep), not at the centre (a thick segment, the ray along end disc 1, 1e-18 off its
+    // plane: the piece's fold candidate at the end took the centre, an entry 0.098 early).
+    if (w == 0.0 && zp == 0.0) {
+        const double lim = p.W.derivative()(u) / p.zp.derivative()(u);
+        if (std::fabs(lim) <= sq) return z + lim;  // false for NaN
+    }
     double zp_in = zp;
     if (inward != 0 && !(std::fabs(zp) > p.noise_zp)) {
         const double zpp = p.zp.derivative()(u);
@@ -2253,7 +2280,8 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, C
         const double xp = p.l.x.derivative()(u), yp = p.l.y.derivative()(u), zp = p.l.z.derivative()(u);
         const double w = x * xp + y * yp, d = r * r - x * x - y * y;
         if (zp != 0.0 && r > 0.0 && w * w - zp * zp * d <= 0.0 &&
-            r > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) {  // see round::any_hit
+            r > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) &&  // see round::any_hit
+            detail::frame_point_in_disc(p.l, x, y, r, xp, yp, zp, w, d)) {
             const double s = z + w / zp;
             if (s >= p.f.smin && s <= p.f.smax) return true;
         }
@@ -2275,7 +2303,9 @@ inline bool any_hit(const Segment& seg, const Ray& ray, const RayFrame& frame, C
                 if (polys.N.c[k] > 0.0) continue;
                 const double t = k / 10.0;
                 if (polys.N(t) <= 0.0 && std::fabs(polys.zp(t)) > polys.noise_zp && r.l.r(t) > 0.0 &&
-                    r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray)) {
+                    r.l.r(t) > ::hairline::knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) &&
+                    detail::frame_point_in_disc(r.l, r.l.x(t), r.l.y(t), r.l.r(t), r.l.x.derivative()(t), r.l.y.derivative()(t),
+                                                polys.zp(t), polys.W(t), polys.D(t))) {
                     const double s = detail::s_at(r.l, polys, t, polys.D(t));
                     if (s >= p.f.smin && s <= p.f.smax) return true;
                 }

@@ -1453,3 +1453,46 @@ TEST(DiscParallelEnd, AClusterAtAnExactlyParallelEndDiscIsTheSweeps) {
     EXPECT_FALSE(disc::any_hit(thin, past, Caps::closed));
     EXPECT_TRUE(disc::all_crossings(thin, past, Caps::closed).empty());
 }
+
+// test_exact.py's REGRESSIONS parallel_end_1_zero_over_zero_takes_the_limit: the same segment
+// reversed, the ray exactly parallel to end disc 1 and 1e-18 off its plane, where the frame's W
+// and z' are both 0. The solid is [2.52238, 3.00859] (the tests' reference): W / z' = 0 / 0 at the
+// end had been read as the disc's centre, an entry 0.098 early.
+TEST(DiscParallelEnd, ZeroOverZeroAtTheEndTakesTheLimit) {
+    const Segment s{{Vec3{0.375, 0.0, 0.0}, Vec3{0.25, 0.0, 0.0}, Vec3{0.0, 0.0, 0.125}, Vec3{0.0, 0.3125, 0.0}},
+                    {0.7410812976333803, 0.7410812976333803, 0.7410812976333803, 0.7410812976333803}};
+    const Ray ray{{-2.424339684620226, 0.14318176771188665, -0.4232955807202834}, {1.0, 0.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2u);
+        EXPECT_TRUE(all[0].entering);
+        EXPECT_NEAR(all[0].t, 2.5223757294046933, 1e-4 * 0.7410812976333803);
+        EXPECT_NEAR(all[1].t, 3.008594489700579, 1e-4 * 0.7410812976333803);
+    }
+}
+
+// test_exact.py's REGRESSIONS parallel_end_1_miss_no_witness_from_rounding: the ray exactly
+// parallel to end disc 1 misses the solid; any_hit's closest-approach witness at u = 1 - 1e-16
+// (z' and W there the frame's rounding) had said it hit. The helper itself: a witness needs its
+// point clear of the rim by more than the values' rounding.
+TEST(DiscParallelEnd, AWitnessHoldsOnlyAgainstTheFramesRounding) {
+    const Segment s{{Vec3{0.35985211220373875, 0.011693737920216834, 0.03433933267240183},
+                     Vec3{0.22508380703784153, 0.046018204347022834, 0.061423585011679084},
+                     Vec3{0.0, -0.21742207012083756, 0.011881380183961718}, Vec3{0.0, 0.3125, 0.0}},
+                    {0.7410812976333803, 0.7410812976333803, 0.7410812976333803, 0.7410812976333803}};
+    const Ray ray{{-1.1637836715998717, 0.2976625615376573, -0.6617653827683051}, {1.0, 0.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+    }
+    LocalSegment l{};
+    l.rounding = 1e-16;
+    // z' of 1e-16 against |p'| ~ 1: rounding, whatever W says.
+    EXPECT_FALSE(disc::detail::frame_point_in_disc(l, 0.3, 0.1, 0.74, 1.0, 0.5, -1.5e-16, -1.4e-17, 0.44));
+    // x = 0.3, y = 0.1, x' = 1, y' = 0.5: W = 0.35, D = 0.74^2 - 0.1 = 0.4476. With z' = 1 the
+    // point W / z' lies well inside the disc (sqrt D = 0.669): a witness.
+    const double w = 0.35, d = 0.4476;
+    EXPECT_TRUE(disc::detail::frame_point_in_disc(l, 0.3, 0.1, 0.74, 1.0, 0.5, 1.0, w, d));
+    // With z' = W / sqrt D the point is on the rim, within the values' rounding of it: none.
+    EXPECT_FALSE(disc::detail::frame_point_in_disc(l, 0.3, 0.1, 0.74, 1.0, 0.5, w / std::sqrt(d), w, d));
+}

@@ -1895,6 +1895,27 @@ REGRESSIONS = {
          [0.0, 0.08216181435011584, 0.15804370761833872, 0.7410812976333803],
          [0.0, 0.3125, 0.0, 0.7410812976333803]],
         [-1.8939669800852212, -0.05575222927474432, -0.5367031160614667, 0.0, 1.0, 0.0, 0.0, INF]),
+    # ... the reversed base segment (scripts/variations.py parallel 6, case 51; failing on the
+    # starting code): the ray along x exactly parallel to end disc 1, 1e-18 off its plane, whose
+    # frame W and z' there are both 0. The exact solid is [2.52238, 3.00859]; the piece's fold
+    # candidate at u = 1 took W / z' = 0 / 0 for the centre, an entry 0.098 early (and a gap of
+    # 6.7e-8 where the piece met the end's sweep). s_at now takes the limit W' / z'' there.
+    "parallel_end_1_zero_over_zero_takes_the_limit": (
+        [[0.375, 0.0, 0.0, 0.7410812976333803],
+         [0.25, 0.0, 0.0, 0.7410812976333803],
+         [0.0, 0.0, 0.125, 0.7410812976333803],
+         [0.0, 0.3125, 0.0, 0.7410812976333803]],
+        [-2.424339684620226, 0.14318176771188665, -0.4232955807202834, 0.0, 1.0, 0.0, 0.0, INF]),
+    # ... (parallel 4, case 28; failing on the starting code): the ray exactly parallel to end disc
+    # 1 misses the solid, and any_hit said it hit: its closest-approach witness fell at u = 1 -
+    # 1e-16, where z' = -1.5e-16 and W = -1.4e-17 are the frame's rounding. Witnesses in the frame
+    # now hold only against their rounding (frame_point_in_disc).
+    "parallel_end_1_miss_no_witness_from_rounding": (
+        [[0.35985211220373875, 0.011693737920216834, 0.03433933267240183, 0.7410812976333803],
+         [0.22508380703784153, 0.046018204347022834, 0.061423585011679084, 0.7410812976333803],
+         [0.0, -0.21742207012083756, 0.011881380183961718, 0.7410812976333803],
+         [0.0, 0.3125, 0.0, 0.7410812976333803]],
+        [-1.1637836715998717, 0.2976625615376573, -0.6617653827683051, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
