@@ -665,15 +665,29 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // The segment end (0 or 1) that the range's [ta, tb] reaches where the ray is exactly parallel to
 // the end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
 // next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end.
-// -1 otherwise (and where the world segment is unknown).
-inline int parallel_sweep_end(const SubRange& sr, double ta, double tb) {
+// -1 otherwise (and where the world segment is unknown). The frame's z' there within its noise
+// first, so that the world is asked only where the ray is as good as parallel.
+inline int parallel_sweep_end(const SubRange& sr, const Polys& p, double ta, double tb) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return -1;
     const int end = (ta == 0.0 && sr.a == 0.0) ? 0 : ((tb == 1.0 && sr.b == 1.0) ? 1 : -1);
-    if (end < 0) return -1;
+    if (end < 0 || std::fabs(p.zp(end == 0 ? 0.0 : 1.0)) > p.noise_zp) return -1;
     const WorldSlope we = world_slope(l, end == 0 ? 0.0 : 1.0);
     if (!(we.dt.hi == 0.0 && we.dt.lo == 0.0) || !discs_tilted_next_to_end(l, end)) return -1;
     return world_w_sign(l, end == 0 ? 0.0 : 1.0) != 0 ? end : -1;
+}
+
+// How far (in the range's t, at most to_end) the one-sided sweep's first-order model holds from a
+// root t0 of z': kSweepModelWidth of u, and z' linear to that relative error in its own scale,
+// |z'''| L / |z''| at most kSweepModelWidth. (Next to a fanned end z'' may be 1e5 times below
+// z''': a root of z' at u = 3.6e-5 where |p'| is 1.5e-4, its discs turning 1e4 times as fast as u
+// moves, and the model's sweep over 1e-4 of u reached the chord's end where the discs stop 7e-4 r
+// short of it.)
+inline double sweep_reach(const SubRange& sr, const Polys& p, double t0, double to_end) {
+    const double zpp = p.zp.derivative()(t0), zppp = p.zp.derivative().derivative().c[0];
+    double L = std::min(to_end, knobs::kSweepModelWidth / (sr.b - sr.a));
+    if (zpp != 0.0 && zppp != 0.0) L = std::min(L, knobs::kSweepModelWidth * std::fabs(zpp / zppp));
+    return L;
 }
 
 // One side's sweep of the chord of disc t0, a root of z' where the ray is parallel to disc t0's
@@ -730,12 +744,7 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
         (zpp == 0.0 && zppp == 0.0) || !(d > 0.0))
         return 0.0;  // negated: NaN adds nothing
     w0 = w0_sign * std::fabs(w0);
-    double L = std::min(std::min(to_end, max_width), knobs::kSweepModelWidth / (sr.b - sr.a));
-    // ... and z' linear to that relative error in its own scale: |z'''| L / |z''| at most
-    // kSweepModelWidth. (Next to a fanned end z'' may be 1e5 times below z''': a root of z' at u =
-    // 3.6e-5 where |p'| is 1.5e-4, its discs turning 1e4 times as fast as u moves, and the model's
-    // sweep over 1e-4 of u reached the chord's end where the discs stop 7e-4 r short of it.)
-    if (zpp != 0.0 && zppp != 0.0) L = std::min(L, knobs::kSweepModelWidth * std::fabs(zpp / zppp));
+    double L = std::min(sweep_reach(sr, p, t0, to_end), max_width);
     if (!near_plane) {
         // Only as far as N cannot see: N ~ e^2 (W'^2 - z''^2 D) off t0, clear of kFastClearFloors
         // noise floors from e_r on; the model's error grows with e, and past 4 e_r the pieces of
@@ -1488,6 +1497,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         return;
     }
 
+    // At an end disc the ray is exactly parallel to (parallel_sweep_end), the discs within the
+    // one-sided sweep's model width are the sweep's (add_sweep, its side from the world's W): N
+    // and W there are W's rounding over a z' that vanishes at the end, and a piece of N or a root
+    // of W wholly inside that width is dropped. (A ray along x past end disc 0's rim, 1e-17 off
+    // its plane: the restricted range's W at the end, -1.6e-18 against the world's positive sign,
+    // and the discs about u = 1.28e-11 met the ray 1.25 early, a touch invented where they cross
+    // it outside their rims, by N's piece there and by the chord at W's root.)
+    double swept_to[2] = {-1.0, 2.0};  // within [0, swept_to[0]] or [swept_to[1], 1]
+    for (int e = 0; e < 2; ++e)
+        if (detail::parallel_sweep_end(sr, p, e == 0 ? 0.0 : 0.5, e == 0 ? 0.5 : 1.0) == e) {
+            const double te = e == 0 ? 0.0 : 1.0;
+            const double L = detail::add_sweep(sr, p, te, e == 0 ? +1 : -1, l.tangent(te), caps, out);
+            if (L > 0.0) swept_to[e] = e == 0 ? L : 1.0 - L;
+        }
+
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
@@ -1513,7 +1537,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // they run to -inf). The sweep ends at the cluster's far edge, where the piece
                 // beyond takes over (the sweep's model width, 1e-4 of u, put its first-order end
                 // 1e-7 past that piece's: a gap). A wider cluster is solved again whole.
-                if (const int end = detail::parallel_sweep_end(sr, r.lo, r.hi); end >= 0) {
+                if (const int end = detail::parallel_sweep_end(sr, p, r.lo, r.hi); end >= 0) {
                     const double te = end == 0 ? 0.0 : 1.0;
                     const double L = detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out, r.hi - r.lo);
                     if (r.hi - r.lo <= L) {  // the pieces are cut at the cluster, no solve (shift NaN)
@@ -1566,6 +1590,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     }
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
+                if (k.hi <= swept_to[0] || k.lo >= swept_to[1]) continue;  // the sweep's
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
                 Boundary &lo_ = lo, &hi_ = hi;  // the candidates' part below a root of z' (see split)
                 // A piece that reaches a fanned end whose wedge decides: the wedge stands for the
@@ -1814,6 +1839,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             RootList<8> wr;
             find_roots(p.W.restrict(b0, b1), b0, b1, p.noise_W, knobs::kPieceClusterWidth / width, wr);
             for (const RootSpan& r : wr) {
+                if (r.hi <= swept_to[0] || r.lo >= swept_to[1]) continue;  // the end's sweep
                 const double t0 = 0.5 * (r.lo + r.hi);
                 const double zp0 = detail::world_zp_local(sr, t0);  // NaN where unresolved
                 const double d0 = p.D(t0);

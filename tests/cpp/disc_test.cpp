@@ -1496,3 +1496,20 @@ TEST(DiscParallelEnd, AWitnessHoldsOnlyAgainstTheFramesRounding) {
     // With z' = W / sqrt D the point is on the rim, within the values' rounding of it: none.
     EXPECT_FALSE(disc::detail::frame_point_in_disc(l, 0.3, 0.1, 0.74, 1.0, 0.5, w / std::sqrt(d), w, d));
 }
+
+// test_exact.py's REGRESSIONS parallel_end_0_rim_no_piece_from_rounding: the ray past end disc
+// 0's rim, exactly parallel to it and 1e-17 off its plane, misses the solid (the tests'
+// reference). A candidate range 5.9e-8 wide at the end kept W there as rounding of the other sign,
+// and a piece of N and a chord at W's root about u = 1.28e-11 had invented a touch.
+TEST(DiscParallelEnd, NoPieceOrChordFromRoundingWithinTheEndsSweep) {
+    const Segment s{{Vec3{0.0, 0.3125, 0.0}, Vec3{0.0, -0.17528836619311272, 0.05353307342937565},
+                     Vec3{0.2844250723986461, -0.020412915599429513, 0.06404132122624519},
+                     Vec3{0.32062861756809913, -0.0218001966811533, -0.03905013896836816}},
+                    {0.18113680765674525, 0.17826478545155605, 0.19679100933424032, 0.23752863555579606}};
+    const Ray ray{{-1.267857759836971, 0.3322604794260966, 0.1800556433055274}, {1.0, 0.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+    }
+}

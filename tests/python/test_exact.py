@@ -1916,6 +1916,34 @@ REGRESSIONS = {
          [0.0, -0.21742207012083756, 0.011881380183961718, 0.7410812976333803],
          [0.0, 0.3125, 0.0, 0.7410812976333803]],
         [-1.1637836715998717, 0.2976625615376573, -0.6617653827683051, 0.0, 1.0, 0.0, 0.0, INF]),
+    # ... (parallel 4, case 48, and parallel 6, case 0, the thin end-1 analogue; both failing on the
+    # starting code): the ray along x past end disc 0's rim, exactly parallel to it and 1e-17 off
+    # its plane, misses the solid. A candidate range 5.9e-8 wide at the end kept W there as
+    # -1.6e-18 (rounding, a million times the world's and of the other sign), and the discs about
+    # u = 1.28e-11 met the ray 1.25 early, inside their rims: a piece of N and a chord at W's root
+    # there invented a touch. Within the one-sided sweep's model width of such an end both are
+    # now the sweep's.
+    "parallel_end_0_rim_no_piece_from_rounding": (
+        [[0.0, 0.3125, 0.0, 0.18113680765674525],
+         [0.0, -0.17528836619311272, 0.05353307342937565, 0.17826478545155605],
+         [0.2844250723986461, -0.020412915599429513, 0.06404132122624519, 0.19679100933424032],
+         [0.32062861756809913, -0.0218001966811533, -0.03905013896836816, 0.23752863555579606]],
+        [-1.267857759836971, 0.3322604794260966, 0.1800556433055274, 0.0, 1.0, 0.0, 0.0, INF]),
+    "parallel_end_1_thin_no_piece_from_rounding": (
+        [[0.5057576768832411, 0.29942357051756757, 0.05799151827326961, 0.03],
+         [0.22240698772431838, 0.20274388181065534, 0.2704283650763983, 0.03],
+         [0.0, 0.1776491303816993, -0.13032918384570136, 0.03],
+         [0.0, 0.3125, 0.0, 0.03]],
+        [-1.1903866299785277, 0.29499401824155635, 0.01811334034319666, 0.0, 1.0, 0.0, 0.0, INF]),
+    # ... (parallel 6, case 66; failing on the starting code): the ray from inside end disc 1's
+    # neighbourhood, exactly parallel to it, misses the solid; an exit was invented at u = 1 -
+    # 1.2e-12, by the same rounding.
+    "parallel_end_1_origin_by_the_disc_no_exit": (
+        [[0.000509536512460218, -0.08293800223867592, 0.10030580989011723, 0.19656009723756118],
+         [0.1798769889662339, 0.10952252465704533, 0.2906406223795642, 0.17827414163874986],
+         [0.0, -0.023103153368111445, 0.009617444677874287, 0.15717783139597402],
+         [0.0, 0.3125, 0.0, 0.21345561561579435]],
+        [0.037030997132721344, 0.31022720396662573, -0.07930978979455243, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
