@@ -110,8 +110,8 @@ def fanned(rng):
 
 def untilted(rng):
     """A planar segment (y = 0) and a ray normal to its plane, so parallel to every disc, from next
-    to an end point, 0 to 1e-12 off it on either side of the end disc's plane (test_exact's
-    untilted_end_disc_parallel_ray_just_outside and _inside)."""
+    to an end point, 0 to 1e-12 off it on either side of the end disc's plane, some tilted by
+    1e-17 (test_exact's untilted_end_disc_parallel_ray_just_outside and _inside)."""
     P = np.array([[0, 0, 0], [0, 0, 0], [0.5, 0, 0], [0, 0, 0.75]], float)
     if rng.random() < 0.7:
         P[1:3, [0, 2]] += rng.normal(size=(2, 2)) * rng.choice([0.1, 0.5])
@@ -119,7 +119,7 @@ def untilted(rng):
         P = P[::-1].copy()
     r = np.full(4, 0.25) * (1 + rng.normal(size=4) * rng.choice([0, 0.2]))
     end = P[0] if rng.random() < 0.5 else P[3]
-    off = np.array([rng.choice([1, -1]) * rng.choice([1.1102230246251565e-16, 2.220446049250313e-16, 1e-15, 1e-12, 0.0]), 0,
+    off = np.array([rng.choice([1, -1]) * rng.choice([1e-17, 1.1102230246251565e-16, 2.220446049250313e-16, 1e-15, 1e-12, 0.0]), 0,
                     rng.choice([0, 1e-16, -1e-16])])
     d = np.array([0, 1.0, 0])
     if rng.random() < 0.3:
@@ -131,7 +131,8 @@ def parallel(rng):
     """A curved segment whose end tangent has no component along the ray (d along x, P1 - P0 in
     the y-z plane: the ray exactly parallel to end disc 0, or 1 reversed), the ray in that disc's
     plane to its rounding or 1e-17 .. 1e-9 off it, through the disc or by its rim, starting in
-    the solid or before it, radii thick to thin (test_exact's secondary_thick_exit_late_next_to_end_0)."""
+    the solid or before it, radii thick to thin, moved off the origin some of the time (test_exact's
+    secondary_thick_exit_late_next_to_end_0)."""
     P = np.array([[0.0, 0.3125, 0.0], [0.0, 0.0, 0.125], [0.25, 0.0, 0.0], [0.375, 0.0, 0.0]])
     if rng.random() < 0.7:
         P[1, 1:] += rng.normal(size=2) * 0.1
@@ -149,7 +150,10 @@ def parallel(rng):
         o = o - rng.uniform(1, 2) * d
     if rng.random() < 0.5:
         P, r = P[::-1].copy(), r[::-1].copy()
-    return np.concatenate([P, r[:, None]], 1), o, d
+    seg = np.concatenate([P, r[:, None]], 1)
+    # moved off the origin (a shift keeps P1 - P0's x exactly 0), some of the time
+    seg, o, d = rotate_and_shift(rng, seg, o, d, 0.0, [0.0, 0.0, 3.0, 100.0])
+    return seg, o, d
 
 
 FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80),

@@ -1127,8 +1127,11 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return false;
     const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
     const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
-    if (!wa.resolved || !wb.resolved) return false;
-    if ((wa.zp() > 0.0) != (wb.zp() > 0.0)) {
+    // z''s sign placed over the whole stretch (world_slope_sign) will do for the one-sided case, as
+    // for add_in_plane_end_sweep: the offsets come from the world segment too.
+    const bool placed = world_slope_sign(l, ua, ub) != 0;
+    if (!placed && (!wa.resolved || !wb.resolved)) return false;
+    if (!placed && (wa.zp() > 0.0) != (wb.zp() > 0.0)) {
         const double d = p.D(t0), z = l.z(t0);
         const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub);
         if (!(d > 0.0) || !(off_a == off_a) || !(off_b == off_b)) return false;  // NaN: unresolved
@@ -1157,7 +1160,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
         return true;
     }
     if (end >= 0) return add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
-    const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub), d = p.D(t0);
+    const double off_a = world_disc_offset(l, ua, placed), off_b = world_disc_offset(l, ub, placed), d = p.D(t0);
     if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return false;  // NaN: unresolved
     push_clipped_rims(l.z(t0) + off_a, ua, l.z(t1) + off_b, ub, l.z(t0), std::sqrt(d), out);
     return true;
@@ -1456,7 +1459,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // back at u0, the ray perpendicular to it through the fold's plane: W's cluster
                 // about u0 spans 2.7e-5 of u, d . p' = 1.2e-17 there, 3.6e-13 of |p'|; the part
                 // was dropped, and with it the whole chord.)
-                if (wa.resolved && wb.resolved) {
+                // (Also where the world places z''s sign over the part without resolving it at
+                // the ends: the ray tilted from the discs by less than world_slope resolves; a
+                // planar segment, the ray tilted 9.5e-18 rad from normal to its plane, 1e-15 from
+                // P3, had ball 1's chord, where the discs there cross the ray 1774 radii away.)
+                if ((wa.resolved && wb.resolved) || detail::world_slope_sign(l, sr.u_of(r.lo), sr.u_of(r.hi)) != 0) {
                     const bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
                     if (swept) continue;
                     if ((wa.zp() > 0.0) == (wb.zp() > 0.0) &&

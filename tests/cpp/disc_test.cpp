@@ -1513,3 +1513,22 @@ TEST(DiscParallelEnd, NoPieceOrChordFromRoundingWithinTheEndsSweep) {
         EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
     }
 }
+
+// test_exact.py's REGRESSIONS untilted_tilted_1e-17_from_normal_misses and _part_of_the_chord: a
+// planar segment, the ray tilted 9.5e-18 rad from normal to its plane (below what world_slope
+// resolves, but of a sign world_slope_sign places), next to P3. From 1e-15 off the plane x = 0
+// the discs there cross the ray 1774 radii away: a miss (ball 1's chord had stood); from 1e-17
+// off it they sweep the chord from t = 1.04962 to its end, 1.25 (the tests' reference).
+TEST(DiscInPlane, ATiltBelowResolutionButPlacedIsSwept) {
+    const Segment s{{Vec3{0.0, 0.0, 0.75}, Vec3{0.5810270147407661, 0.0, 0.021852618490827865},
+                     Vec3{-0.027232719561969085, 0.0, -0.03159642205021737}, Vec3{0.0, 0.0, 0.0}},
+                    {0.25, 0.25, 0.25, 0.25}};
+    const Ray miss{{1.0095272491842563e-15, -1.0, -1e-16}, {-9.527249184256126e-18, 1.0, 0.0}};
+    EXPECT_FALSE(disc::first_hit(s, miss, Caps::closed).has_value());
+    EXPECT_FALSE(disc::any_hit(s, miss, Caps::closed));
+    const Ray part{{1e-17, -1.0, 0.0}, {-9.527249184256126e-18, 1.0, 0.0}};
+    const Crossings all = disc::all_crossings(s, part, Caps::closed);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NEAR(all[0].t, 1.049620914347984, 1e-4 * 0.25);
+    EXPECT_NEAR(all[1].t, 1.25, 1e-4 * 0.25);
+}

@@ -1944,6 +1944,36 @@ REGRESSIONS = {
          [0.0, -0.023103153368111445, 0.009617444677874287, 0.15717783139597402],
          [0.0, 0.3125, 0.0, 0.21345561561579435]],
         [0.037030997132721344, 0.31022720396662573, -0.07930978979455243, 0.0, 1.0, 0.0, 0.0, INF]),
+    # The eighteenth session's untilted variations (scripts/variations.py untilted 1, cases 59 and
+    # 32; failing on the session's starting code; fixed in the nineteenth): a planar segment
+    # (y = 0), the ray tilted 9.5e-18 (9.4e-20) rad from normal to its plane, 1e-15 (1.1e-16)
+    # from P3, misses the solid: the discs there cross it 1774 radii away or more. The ray's tilt
+    # is below what world_slope resolves, so the in-plane part at the end fell to the balls'
+    # chords (ball 1's, an interval of 0.5); the stretch sweep now takes z''s sign where the world
+    # places it over the part, and its discs' crossings lie outside the chord.
+    "untilted_tilted_1e-17_from_normal_misses": (
+        [[0.0, 0.0, 0.75, 0.25],
+         [0.5810270147407661, 0.0, 0.021852618490827865, 0.25],
+         [-0.027232719561969085, 0.0, -0.03159642205021737, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [1.0095272491842563e-15, -1.0, -1e-16, 0.0, -9.527249184256126e-18, 1.0, 0.0, INF]),
+    "untilted_tilted_1e-19_from_normal_misses": (
+        [[0.0, 0.0, 0.0, 0.22912323525201922],
+         [0.0, 0.0, 0.0, 0.2632590012424439],
+         [0.5, 0.0, 0.0, 0.25114389090224654],
+         [0.0, 0.0, 0.75, 0.23838304850275244]],
+        [9.387661996193953e-20, -1.0, 0.7500000000000001, 0.0, -9.387661996193953e-20, 1.0, 0.0, INF]),
+    # ... and its hit control (the first with the origin 1e-17 off the plane x = 0; failing on the
+    # starting code, where the balls' chord [0.75, 1.25] stood): the discs next to P3 cross the
+    # ray from t = 1.04962 on, to the chord's end, 1.25. The stretch sweep (add_stretch_sweep)
+    # takes z''s sign where the world places it over the part (world_slope_sign), not only where
+    # world_slope resolves it at both ends.
+    "untilted_tilted_1e-17_part_of_the_chord": (
+        [[0.0, 0.0, 0.75, 0.25],
+         [0.5810270147407661, 0.0, 0.021852618490827865, 0.25],
+         [-0.027232719561969085, 0.0, -0.03159642205021737, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [1e-17, -1.0, 0.0, 0.0, -9.527249184256126e-18, 1.0, 0.0, INF]),
 }
 
 
