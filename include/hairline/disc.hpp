@@ -161,6 +161,12 @@ inline constexpr double kFastTroughTolerance = 1e-7;
 // must lie in disc u to this relative slack (the world offset is good to ~1e-30 of |P - o|; the
 // slack only keeps a candidate on the rim itself).
 inline constexpr double kFoldWorldSlack = 1e-9;
+// ... and so is a fold candidate (or a piece's end that is no root of N) whose W / z' the frame's
+// rounding may move by more than this fraction of its ball's half chord (frame_offset_error): x
+// and y carry kFrameRoundingUlps of l.rounding each, x' and y' six times that, which next to a
+// tangent of 1e-12 is 1e-4 of W / z' (an entry 23 tol early). 1e-6 keeps it 100 times below the
+// 1e-4 r within which a crossing is judged; it costs a double-double evaluation only there.
+inline constexpr double kFrameOffsetPrecision = 1e-6;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -215,6 +221,21 @@ inline FoldParts fold_parts(const Polys& p) {
 inline Bernstein<6> fold_poly(const Polys& p, const FoldParts& f) { return f.A * p.zp - p.W * f.zpp; }
 
 namespace detail {
+
+// What the frame's W / z' at local t may carry of the frame's rounding (x and y off by
+// kFrameRoundingUlps l.rounding, x', y' and z' by six times that; where the range has derivatives
+// of its own, LocalSegment::own, their rounding is their own and only x and y count): the bound
+// (dW + |W / z'| dz') / |z'|. Infinite where z' is within its error of 0.
+inline double frame_offset_error(const LocalSegment& l, const Polys& p, double t) {
+    const double xy = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
+    const double x = std::fabs(l.x(t)), y = std::fabs(l.y(t));
+    const double xp = std::fabs(l.own ? l.own->x(t) : l.x.derivative()(t)), yp = std::fabs(l.own ? l.own->y(t) : l.y.derivative()(t));
+    const double zp = std::fabs(p.zp(t)), w = std::fabs(p.W(t));
+    const double dd = l.own ? 0.0 : 6.0 * xy;
+    const double dw = xy * (xp + yp) + dd * (x + y), dz = dd;
+    if (!(zp > dz)) return kInfinity;  // negated: NaN too
+    return (dw + (w / zp) * dz) / (zp - dz);
+}
 
 // Whether the frame's values at one u (x, y, r, x', y', z', W = x x' + y y', D = r^2 - x^2 - y^2)
 // prove the ray's point z + W / z' to lie in disc u against their rounding, for a witness: x and y
@@ -1003,6 +1024,7 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
 struct SlopeRoot {
     bool found = false;
     double u = 0.0, z = 0.0, sq = 0.0;
+    double b = 0.0;  // the end of the root's bracket on the piece's upper side
     int far = 0;
 };
 inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double t0, double t1, double zp_rounding) {
@@ -1031,6 +1053,7 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     if (!(d > 0.0)) return out;  // the ray misses ball u0 (NaN too): left as it was
     out.found = true;
     out.u = u0;
+    out.b = b;
     out.z = l.z(tm);
     out.sq = std::sqrt(d);
     out.far = (w0 > 0) == (sa > 0) ? 1 : -1;
@@ -1621,7 +1644,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
-                    const bool upper = split.found && sr.u_of(t) > split.u;
+                    // Above u0, or at it where u0 rounds to the bracket's upper end (a root of z'
+                    // within 1e-16 of a fanned end 1: u0 rounded to 1, and the end disc's
+                    // crossing joined the lower part, covering a gap of 0.5 r between the two).
+                    const double ut = sr.u_of(t);
+                    const bool upper = split.found && (ut > split.u || (ut == split.u && ut >= split.b));
                     Boundary& lo = upper ? lo2 : lo_;
                     Boundary& hi = upper ? hi2 : hi_;
                     if (const double u = sr.u_of(t); (u > 0.0 && u < fan_lo) || (u < 1.0 && u > fan_hi)) return;
@@ -1682,7 +1709,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double sq = std::sqrt(d);
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
                     } else if ((kind == BoundaryKind::fold || (kind == BoundaryKind::rim && (rim_root || t == 0.0 || t == 1.0))) &&
-                               !(std::fabs(p.zp(t)) > zp_rounding)) {
+                               (!(std::fabs(p.zp(t)) > zp_rounding) ||
+                                (l.world != nullptr && detail::frame_offset_error(l, p, t) >
+                                                           knobs::kFrameOffsetPrecision * std::sqrt(std::max(d, 0.0))))) {
                         // A fold candidate, or a piece's end at an end of the segment that is no
                         // root of N, where the range's z' is below its own rounding (a re-solved
                         // stretch next to an end disc's plane: its restricted z keeps |z|'s ulps,

@@ -1532,3 +1532,52 @@ TEST(DiscInPlane, ATiltBelowResolutionButPlacedIsSwept) {
     EXPECT_NEAR(all[0].t, 1.049620914347984, 1e-4 * 0.25);
     EXPECT_NEAR(all[1].t, 1.25, 1e-4 * 0.25);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_slope_root_rounded_to_the_end: a fanned end 1 (tangent
+// 1.1e-11) and a generic ray through its ball. The solid is [2.45587, 2.54874] and [2.64715,
+// 2.95431] (the tests' reference): the root of the world's z' lies within 1e-16 of u = 1, u0
+// rounded to 1, and the end disc's crossing had joined the part below it, covering the gap.
+TEST(DiscFannedEnd, ASlopeRootRoundedToTheEndKeepsTheEndsSide) {
+    const Segment s{{Vec3{-0.6855122814175538, 0.2216185960551751, 0.3563583712942415},
+                     Vec3{-0.09022744117819825, 0.9550514074894525, -0.27939577993204245},
+                     Vec3{0.00010000000249361422, -0.6262793770671831, -1.0947006062970562e-11},
+                     Vec3{0.0001, -0.6262793770671831, 0.0}},
+                    {0.19127297918968, 0.19127297918968, 0.19127297918968, 0.19127297918968}};
+    const Ray ray{{-1.3174529039160556, -2.902539386730064, -0.30012485950528206},
+                  {0.49772587773644605, 0.8598922349928595, 0.11337678259004048}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    const double tol = 1e-4 * 0.19127297918968;
+    ASSERT_EQ(all.size(), 4u);
+    EXPECT_NEAR(all[0].t, 2.4558726944560214, tol);
+    EXPECT_NEAR(all[1].t, 2.548743987732998, tol);
+    EXPECT_NEAR(all[2].t, 2.647145673649705, tol);
+    EXPECT_NEAR(all[3].t, 2.954305800712427, tol);
+}
+
+// test_exact.py's REGRESSIONS fanned_end_fold_offset_below_the_frames_digits: P0 == P2, P1 - P0
+// ~ 1.2e-12, a generic ray. The second interval enters at 3.467055 through end disc 0 (the tests'
+// reference); fold candidates at u = 0 .. 1.1e-11, whose W / z' the frame's rounding moves by
+// 1e-4, had entered 23 tol early. frame_offset_error bounds that rounding.
+TEST(DiscFannedEnd, AFoldBelowTheFramesDigitsTakesTheWorldsOffset) {
+    const Segment s{{Vec3{-0.08628188884759846, -1.0, 0.7180766603271347},
+                     Vec3{-0.08628188884858967, -1.0000000000004754, 0.7180766603275658},
+                     Vec3{-0.08628188884759846, -1.0, 0.7180766603271347}, Vec3{0.2914582924670832, 0.0, 0.21630165373589016}},
+                    {0.05, 0.08308499026410843, 0.5, 0.13588341252274527}};
+    const Ray ray{{2.990282258281672, -1.0237736843710334, -0.9036795577502278}, {-0.8851534584601766, 0.0, 0.4652992101605038}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 4u);
+    EXPECT_NEAR(all[2].t, 3.4670547331344626, 1e-4 * 0.05);
+    EXPECT_TRUE(all[2].entering);
+    // The bound itself: a frame whose rounding is 1e-16 and a z' of 1e-12 at W / z' ~ 1 carries
+    // ~1e-3 of error; a z' of 1 next to nothing.
+    LocalSegment l{};
+    l.rounding = 1e-16;
+    l.x = Bernstein<3>{{0.1, 0.1, 0.1, 0.1}};
+    l.y = Bernstein<3>{{0.0, 0.0, 0.0, 0.0}};
+    disc::Polys p{};
+    p.zp = Bernstein<2>{{1e-12, 1e-12, 1e-12}};
+    p.W = Bernstein<5>{{1e-12, 1e-12, 1e-12, 1e-12, 1e-12, 1e-12}};
+    EXPECT_GT(disc::detail::frame_offset_error(l, p, 0.5), 1e-4);
+    p.zp = Bernstein<2>{{1.0, 1.0, 1.0}};
+    EXPECT_LT(disc::detail::frame_offset_error(l, p, 0.5), 1e-14);
+}

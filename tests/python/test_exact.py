@@ -1974,6 +1974,33 @@ REGRESSIONS = {
          [-0.027232719561969085, 0.0, -0.03159642205021737, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [1e-17, -1.0, 0.0, 0.0, -9.527249184256126e-18, 1.0, 0.0, INF]),
+    # found by the near_fanned strategy in the nineteenth session's first run (disc, both caps;
+    # failing on the session's starting code): a fanned end 1 (P3 - P2 = (-2.5e-12, 0, 1.1e-11)),
+    # a generic ray through end ball 1. The exact solid is [2.45587, 2.54874] and [2.64715,
+    # 2.95431]; the library covered the gap (but for 2e-7): the re-solved stretch at the end holds
+    # a root of the world's z' (the fan's normals turning through one normal to the ray) within
+    # 1e-16 of u = 1, where u0 rounded to 1, and the end disc's crossing joined the part below u0
+    # instead of the part above it (slope_root_in_piece; a candidate at u0 itself now goes by the
+    # bracket's side).
+    "fanned_end_slope_root_rounded_to_the_end": (
+        [[-0.6855122814175538, 0.2216185960551751, 0.3563583712942415, 0.19127297918968],
+         [-0.09022744117819825, 0.9550514074894525, -0.27939577993204245, 0.19127297918968],
+         [0.00010000000249361422, -0.6262793770671831, -1.0947006062970562e-11, 0.19127297918968],
+         [0.0001, -0.6262793770671831, 0.0, 0.19127297918968]],
+        [-1.3174529039160556, -2.902539386730064, -0.30012485950528206, 0.0, 0.49772587773644605, 0.8598922349928595, 0.11337678259004048, INF]),
+    # found by the near_fanned strategy in the nineteenth session's second run (disc, both caps;
+    # failing on the session's starting code): P0 == P2 and P1 - P0 ~ 1.2e-12 (a fanned end 0 whose
+    # discs turn on over ~1e-6 of u), a generic ray. The exact second interval enters at 3.467055
+    # through end disc 0; the library entered at 3.466938 (23 tol early) from fold candidates of
+    # S at u = 0 .. 1.1e-11 in the re-solved stretch, whose W / z' the frame's rounding moves by
+    # 1e-4 there (x' and y' carry six times the rounding of x and y, against a tangent of 1e-12).
+    # Such candidates now take the world's offset (frame_offset_error, kFrameOffsetPrecision).
+    "fanned_end_fold_offset_below_the_frames_digits": (
+        [[-0.08628188884759846, -1.0, 0.7180766603271347, 0.05],
+         [-0.08628188884858967, -1.0000000000004754, 0.7180766603275658, 0.08308499026410843],
+         [-0.08628188884759846, -1.0, 0.7180766603271347, 0.5],
+         [0.2914582924670832, 0.0, 0.21630165373589016, 0.13588341252274527]],
+        [2.990282258281672, -1.0237736843710334, -0.9036795577502278, 0.0, -0.8851534584601766, 0.0, 0.4652992101605038, INF]),
 }
 
 
