@@ -2066,6 +2066,23 @@ KNOWN_FAILURES = {
          [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
          [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
         [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
+    # found by the near_fanned strategy in the nineteenth session's third run (disc, both caps;
+    # failing on the session's starting code too, not fixed): a near-fanned end 1 (P3 - P2 ~
+    # 7e-12), the ray with d.z = 0. The exact solid is [2.48919, 3.40287]; the library exits at
+    # 3.44231 (0.04 late): a root of N at u = 1 - 6.9e-13 inside the re-solved stretch [1 -
+    # 7.2e-7, 1] is N's noise (the world puts the ray's point there inside disc u, whose discs
+    # run on inside to the end disc's crossing), and as a rim point it took the chord end on the
+    # side of the world's offset. Tried, both fixing this case: the world's point there with a
+    # march (steps doubling) and bisection for the rim beyond it in the world (failed 4 of 150 of
+    # scripts/variations.py fanned 2, none of fanned 1: the march crossed gaps where the discs
+    # between leave the ray); the world's point with the end disc's, where the world puts that
+    # inside too (58-72 of 150 of fanned 1..3 failed).
+    "near_fanned_end_noise_rim_root_chord_end_late": (
+        [[0.0, 0.0, 0.0, 0.16167851782010145],
+         [0.9724414705400473, 0.4555986987424825, 0.0, 0.3333333333333333],
+         [-0.6914512094464922, -0.12783520958711134, 0.7876262569691014, 0.34117221764892847],
+         [-0.6914512094536982, -0.12783520958448613, 0.7876262569650851, 0.5]],
+        [-2.249071252832977, 2.3959008889786895, 0.6451297890157955, 0.0, 0.5385871552734591, -0.8425698049268338, 0.0, INF]),
 }
 
 
