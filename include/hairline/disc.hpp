@@ -1577,15 +1577,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         continue;
                     }
                 }
-                const double lo = r.lo, hi = r.hi;
-                SubRange q{restrict(l, lo, hi), sr.u_of(lo), sr.u_of(hi)};
+                SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
                 double shift = 0.0;
                 if ((!detail::resolvable(q.l) || detail::tangent_within_rounding(q)) && l.world != nullptr && l.ray != nullptr)
-                    q = detail::world_stretch(sr, lo, hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
+                    q = detail::world_stretch(sr, r.lo, r.hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.
-                    if (detail::add_stretch_sweep(sr, p, lo, hi, caps, out)) {
+                    if (detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) {
                         resolved.push_back({r.lo, r.hi});
                         stretches.push_back(q);
                         shifts.push_back(std::numeric_limits<double>::quiet_NaN());
