@@ -1037,12 +1037,16 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     const double ua = sr.u_of(t0), ub = sr.u_of(t1);
     const int sa = world_slope_sign(l, ua, ua), sb = world_slope_sign(l, ub, ub);
     if (sa == 0 || sb != -sa) return out;
-    // Both ends' discs hold the ray's point (the world's offsets inside their chords): each part
-    // then runs from a point of the solid out to the chord's end. (Where an end's point lies off
-    // its disc, that part may hold no point at all: the piece is left to the rules that know it.)
+    // Both ends' discs hold the ray's point (the world's offsets inside their chords, to
+    // offset_in_disc's slack: a piece's end at a root of N is a rim point, whose offset is its half
+    // chord to rounding; next to a fanned end 1, the root of z' 2.9e-18 of u before it, such an end
+    // 2.8e-16 past its rim had the split dropped, and with it the sweep out to the chord's end, an
+    // entry 0.0028 late): each part then runs from a point of the solid out to the chord's end.
+    // (Where an end's point lies off its disc, that part may hold no point at all: the piece is
+    // left to the rules that know it.)
     for (const double t : {t0, t1}) {
         const double off = world_disc_offset(l, sr.u_of(t)), d = p.D(t);
-        if (!(off == off) || !(d > 0.0) || !(std::fabs(off) < std::sqrt(d))) return out;  // negated: NaN too
+        if (!(off == off) || !(d > 0.0) || !offset_in_disc(off, std::sqrt(d))) return out;  // negated: NaN too
     }
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
     bracket_slope_root(l, sa, a, b);

@@ -1581,3 +1581,25 @@ TEST(DiscFannedEnd, AFoldBelowTheFramesDigitsTakesTheWorldsOffset) {
     p.zp = Bernstein<2>{{1.0, 1.0, 1.0}};
     EXPECT_LT(disc::detail::frame_offset_error(l, p, 0.5), 1e-14);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_slope_root_split_at_a_rim_end: a near-fanned end 1,
+// the ray within 1.4e-17 of parallel to end disc 1, z''s root 2.9e-18 of u before the end. The
+// solid is [3.393938, 3.643471] and [3.643693, 3.893004] (the tests' reference): the piece of N
+// reaching the end splits at that root although its other end, a root of N, lies 2.8e-16 past its
+// rim in the world.
+TEST(DiscFannedEnd, APieceSplitsAtASlopeRootThoughItsEndIsARimPoint) {
+    const Segment s{{Vec3{-0.6339378450937274, 0.9827062034147986, 0.8123084584800431},
+                     Vec3{0.0, -0.3333333333333333, 0.6316792306253358},
+                     Vec3{-0.08805052202740282, 0.9999912869944875, -4.460632533689731e-06},
+                     Vec3{-0.08805052202740282, 0.9999999999999999, 0.0}},
+                    {0.31651879178095926, 0.22433999797822224, 0.14753468121579588, 0.24953324260590787}};
+    const Ray ray{{2.785563266119568, -0.020738334693283123, 1.9938200848788754},
+                  {-0.7887022370001407, 0.2801554653186457, -0.5472309353491147}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    const double tol = 1e-4 * 0.14753468121579588;
+    ASSERT_EQ(all.size(), 4u);
+    EXPECT_NEAR(all[0].t, 3.393937833470751, tol);
+    EXPECT_NEAR(all[1].t, 3.643471075894068, tol);
+    EXPECT_NEAR(all[2].t, 3.6436931488416056, tol);
+    EXPECT_NEAR(all[3].t, 3.8930043186825665, tol);
+}

@@ -2001,6 +2001,35 @@ REGRESSIONS = {
          [-0.08628188884759846, -1.0, 0.7180766603271347, 0.5],
          [0.2914582924670832, 0.0, 0.21630165373589016, 0.13588341252274527]],
         [2.990282258281672, -1.0237736843710334, -0.9036795577502278, 0.0, -0.8851534584601766, 0.0, 0.4652992101605038, INF]),
+    # found by the near_fanned strategy in the nineteenth session's fourth run (disc, both caps;
+    # failing on the session's starting code): a near-fanned end 1 (P3 - P2 ~ 9.8e-6), the ray
+    # within 1.4e-17 of parallel to end disc 1, so that z' has its root 2.9e-18 of u before the end
+    # (u0 rounds to 1). The exact solid is [3.393938, 3.643471] and [3.643693, 3.893004]: the discs
+    # before the root sweep out to ball 1's near chord end, those after it from the end disc's
+    # crossing to the far one. slope_root_in_piece split the piece only where both its ends' points
+    # lie strictly inside their discs, and its lower end, a root of N, lay 2.8e-16 past its rim:
+    # no split, an entry 0.0028 late and the gap covered. The ends now go by offset_in_disc.
+    "near_fanned_end_slope_root_split_at_a_rim_end": (
+        [[-0.6339378450937274, 0.9827062034147986, 0.8123084584800431, 0.31651879178095926],
+         [0.0, -0.3333333333333333, 0.6316792306253358, 0.22433999797822224],
+         [-0.08805052202740282, 0.9999912869944875, -4.460632533689731e-06, 0.14753468121579588],
+         [-0.08805052202740282, 0.9999999999999999, 0.0, 0.24953324260590787]],
+        [2.785563266119568, -0.020738334693283123, 1.9938200848788754, 0.0, -0.7887022370001407, 0.2801554653186457, -0.5472309353491147, INF]),
+    # found by the near_fanned strategy in the eighteenth session's random run, on its final code
+    # (disc, both caps; failing on that session's starting code too; fixed in the nineteenth by the
+    # split rule above, its cause not traced further): a fanned end 1 (P3 -
+    # P2 = (5.6e-10, 0, 6.4e-10)), the ray in the plane y = 0.5 through the end point P3. The exact
+    # solid is one interval [2.51939, 2.70514]; the library has a gap of 1.6e-10 at t = 2.6122649,
+    # between the fold of N's piece at u = 1 - 3.5e-6 (just outside the fan's sliver, 8.8e-7) and
+    # the start of the sweep at u = 1 - 4e-8, which begins 4.1e-9 past end disc 1's plane, where the
+    # plane normal to P2 - P1 is crossed. The fan's discs between those planes should carry the
+    # interval across; not looked into further.
+    "fanned_end_ray_through_the_end_point_gap_invented": (
+        [[0.07022928405453244, 0.0, 0.3358451104553277, 0.25586575036187226],
+         [0.0, -0.3828606212974107, 0.26369031733789394, 0.39496367790589526],
+         [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
+         [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
+        [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
 }
 
 
@@ -2052,20 +2081,6 @@ KNOWN_FAILURES = {
          [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
          [-1.192092896e-07, 0.0, 0.0, 0.3]],
         [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
-    # found by the near_fanned strategy in the eighteenth session's random run, on its final code
-    # (disc, both caps; fails on the session's starting code too, not fixed): a fanned end 1 (P3 -
-    # P2 = (5.6e-10, 0, 6.4e-10)), the ray in the plane y = 0.5 through the end point P3. The exact
-    # solid is one interval [2.51939, 2.70514]; the library has a gap of 1.6e-10 at t = 2.6122649,
-    # between the fold of N's piece at u = 1 - 3.5e-6 (just outside the fan's sliver, 8.8e-7) and
-    # the start of the sweep at u = 1 - 4e-8, which begins 4.1e-9 past end disc 1's plane, where the
-    # plane normal to P2 - P1 is crossed. The fan's discs between those planes should carry the
-    # interval across; not looked into further.
-    "fanned_end_ray_through_the_end_point_gap_invented": (
-        [[0.07022928405453244, 0.0, 0.3358451104553277, 0.25586575036187226],
-         [0.0, -0.3828606212974107, 0.26369031733789394, 0.39496367790589526],
-         [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
-         [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
-        [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
     # found by the near_fanned strategy in the nineteenth session's third run (disc, both caps;
     # failing on the session's starting code too, not fixed): a near-fanned end 1 (P3 - P2 ~
     # 7e-12), the ray with d.z = 0. The exact solid is [2.48919, 3.40287]; the library exits at
