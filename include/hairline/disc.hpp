@@ -167,6 +167,11 @@ inline constexpr double kFoldWorldSlack = 1e-9;
 // tangent of 1e-12 is 1e-4 of W / z' (an entry 23 tol early). 1e-6 keeps it 100 times below the
 // 1e-4 r within which a crossing is judged; it costs a double-double evaluation only there.
 inline constexpr double kFrameOffsetPrecision = 1e-6;
+// s_at_end_disc computes an end disc's crossing in double where the ray is at least this far
+// (rad) from parallel to that disc, in double-double within it: the double's error is ~1e-16 |q|
+// / sin, so 1e-3 keeps it near 1e-13 of |q|, and the usual crossing (the fast path's, z' clear of
+// 0) never pays for double-double.
+inline constexpr double kEndPlaneSlope = 1e-3;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -387,12 +392,6 @@ bool add_chord(const SubRange& sr, const Polys& p, double t0, double w_tol, Inte
     return true;
 }
 
-// s where the ray crosses the plane of an end disc (a piece that reaches u = 0 or 1 with N < 0
-// there): z + W / z' at the end, with W and z' from the world segment's end tangent (P1 - P0 or
-// P3 - P2) rather than from the sub-range's cubics, whose derivatives a narrow restriction has
-// rounded away (a ray nearly parallel to the end disc, clipped to 4e-10 of u next to it, put the
-// crossing 1.4e-4 off). Falls back to s_frame where the world segment is unknown or the tangent
-// is not resolved.
 // Where, along the unit direction e from the ray's origin, the ray crosses the plane through a
 // point q (relative to the origin) normal to X, less q's own position along e: ((q.X) - (q.e)(e.X))
 // / (e.X). Not finite where the plane is parallel to the ray (e.X = 0).
@@ -400,19 +399,6 @@ inline double plane_offset(const Vec3& q, const Vec3& e, const Vec3& X) {
     const double zp = dot(e, X);
     return (dot(q, X) - dot(q, e) * zp) / zp;
 }
-inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
-    if (l.world == nullptr || l.ray == nullptr) return s_frame;
-    const Segment& seg = *l.world;
-    const Ray& ray = *l.ray;
-    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
-    const Vec3 q = (end == 0 ? seg.p[0] : seg.p[3]) - ray.o;
-    const double off = plane_offset(q, unit_direction(ray.d), T);
-    // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0,
-    // e.T = 0 gives no finite offset) or a NaN.
-    if (!std::isfinite(off)) return s_frame;
-    return l.z(end == 0 ? 0.0 : 1.0) + off;
-}
-
 // Whether a world disc offset `off` (world_disc_offset) puts the ray's point inside disc u, whose
 // ball's half chord is sq, within kFoldWorldSlack of the larger (NaN: not inside).
 inline bool offset_in_disc(double off, double sq) {
@@ -670,6 +656,33 @@ inline double world_disc_offset(const LocalSegment& l, double u, bool sign_place
 }
 // The same for end disc `end` (0: u = 0, 1: u = 1).
 inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
+
+// s where the ray crosses the plane of an end disc (a piece that reaches u = 0 or 1 with N < 0
+// there): z + W / z' at the end, with W and z' from the world segment's end tangent (P1 - P0 or
+// P3 - P2) rather than from the sub-range's cubics, whose derivatives a narrow restriction has
+// rounded away (a ray nearly parallel to the end disc, clipped to 4e-10 of u next to it, put the
+// crossing 1.4e-4 off). Falls back to s_frame where the world segment is unknown or the tangent
+// is not resolved. In double (plane_offset) where the ray is clearly off parallel to the end disc
+// (kEndPlaneSlope), in double-double (end_disc_offset) within it, where the double's
+// cancellation in e.T and in its numerator grows as 1 / |e.T| (next to a near-fanned end 0, the
+// ray within 1e-12 of parallel to its disc: 1.2e-3 off, an exit 50 tol late).
+inline double s_at_end_disc(const LocalSegment& l, int end, double s_frame) {
+    if (l.world == nullptr || l.ray == nullptr) return s_frame;
+    const Segment& seg = *l.world;
+    const Ray& ray = *l.ray;
+    const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
+    const Vec3 q = (end == 0 ? seg.p[0] : seg.p[3]) - ray.o;
+    const Vec3 e = unit_direction(ray.d);
+    double off = plane_offset(q, e, T);
+    if (!(std::fabs(dot(e, T)) > knobs::kEndPlaneSlope * length(T))) {  // negated: NaN too
+        const double dd = end_disc_offset(l, end);
+        if (dd == dd) off = dd;
+    }
+    // The frame's s stands where the world's is no better: a tangent too short to tell (T ~ 0,
+    // e.T = 0 gives no finite offset) or a NaN.
+    if (!std::isfinite(off)) return s_frame;
+    return l.z(end == 0 ? 0.0 : 1.0) + off;
+}
 
 // The sign of W at u (the side of disc u's plane the ray line passes, as the frame's W counts
 // it) from the world segment in double-double: the numerator of world_disc_offset, which has W's

@@ -1603,3 +1603,19 @@ TEST(DiscFannedEnd, APieceSplitsAtASlopeRootThoughItsEndIsARimPoint) {
     EXPECT_NEAR(all[2].t, 3.6436931488416056, tol);
     EXPECT_NEAR(all[3].t, 3.8930043186825665, tol);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_disc_crossing_in_double_double: a near-fanned end 0,
+// the ray within 1e-12 of parallel to end disc 0. The exit is 3.915130 (the tests' reference), at
+// the discs next to the end; the end disc's crossing computed in double had put it 1.2e-3 late.
+TEST(DiscEndDisc, ACrossingNearlyParallelToTheEndDiscIsComputedInDoubleDouble) {
+    const Segment s{{Vec3{-0.6189686810604339, 0.0, -0.6543490337299906},
+                     Vec3{-0.6189686810604339, 1.9325299450022652e-05, -0.6543594385976765},
+                     Vec3{0.0, 0.5856216437551542, 0.0}, Vec3{0.8612559465318479, 0.946927243237536, 0.6607739840227844}},
+                    {0.23528488628623456, 0.23528488628623456, 0.23528488628623456, 0.23528488628623456}};
+    const Ray ray{{2.246797237536715, 1.2645674064623051, 1.6943731742190975},
+                  {-0.7319721425451778, -0.32299501780456863, -0.5999091606328816}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NEAR(all[0].t, 2.5458869125257126, 1e-4 * 0.23528488628623456);
+    EXPECT_NEAR(all[1].t, 3.91512975906604, 1e-4 * 0.23528488628623456);
+}

@@ -2030,6 +2030,19 @@ REGRESSIONS = {
          [-0.5866373590450785, 0.5, -6.390035032989941e-10, 0.05],
          [-0.586637358488156, 0.5, 0.0, 0.09287364573654994]],
         [1.382657133679709, 0.5, -1.7163354423231898, 0.0, -0.7538647621773964, 0.0, 0.6570296190790927, INF]),
+    # found by the near_fanned strategy in the nineteenth session's fifth run (disc, both caps;
+    # failing on the session's starting code): a near-fanned end 0 (P1 - P0 ~ 2.2e-5), the ray
+    # within 1e-12 of parallel to end disc 0. The exact exit is 3.915130 (the discs next to the end,
+    # u = 5.4e-8); the library exited at 3.916318 (50 tol late) through the end disc's crossing as a
+    # re-solved stretch computed it in double (s_at_end_disc's plane_offset, whose cancellation
+    # grows as 1 / |e.T|), 1.2e-3 past the true 3.915071. Within kEndPlaneSlope of parallel it is
+    # now computed in double-double.
+    "near_fanned_end_disc_crossing_in_double_double": (
+        [[-0.6189686810604339, 0.0, -0.6543490337299906, 0.23528488628623456],
+         [-0.6189686810604339, 1.9325299450022652e-05, -0.6543594385976765, 0.23528488628623456],
+         [0.0, 0.5856216437551542, 0.0, 0.23528488628623456],
+         [0.8612559465318479, 0.946927243237536, 0.6607739840227844, 0.23528488628623456]],
+        [2.246797237536715, 1.2645674064623051, 1.6943731742190975, 0.0, -0.7319721425451778, -0.32299501780456863, -0.5999091606328816, INF]),
 }
 
 
