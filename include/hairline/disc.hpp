@@ -1637,6 +1637,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             for (int ki = 0; ki < pieces.size(); ++ki) {
                 const Span& k = pieces[ki];
                 if (k.hi <= swept_to[0] || k.lo >= swept_to[1]) continue;  // the sweep's
+                // A piece whose middle the world segment puts outside its disc, where the frame's W
+                // / z' there is not to be trusted (frame_offset_error beyond kFrameOffsetPrecision
+                // of the half chord): every disc of a piece holds the ray's point, so this one is
+                // N's noise. (Inside a fanned end 1's sliver, tangent 4e-11, two roots of N 3.6e-13
+                // of u apart bounded a piece where the world has the ray cross those discs 20 radii
+                // out: a touch of 1.6 r invented.)
+                if (l.world != nullptr && l.ray != nullptr) {
+                    const double tm = 0.5 * (k.lo + k.hi), dm = p.D(tm), sqm = std::sqrt(std::max(dm, 0.0));
+                    if (detail::frame_offset_error(l, p, tm) > knobs::kFrameOffsetPrecision * sqm) {
+                        const double off = detail::world_disc_offset(l, sr.u_of(tm));
+                        if (off == off && !detail::offset_in_disc(off, sqm)) continue;
+                    }
+                }
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
                 Boundary &lo_ = lo, &hi_ = hi;  // the candidates' part below a root of z' (see split)
                 // A piece that reaches a fanned end whose wedge decides: the wedge stands for the

@@ -1619,3 +1619,20 @@ TEST(DiscEndDisc, ACrossingNearlyParallelToTheEndDiscIsComputedInDoubleDouble) {
     EXPECT_NEAR(all[0].t, 2.5458869125257126, 1e-4 * 0.23528488628623456);
     EXPECT_NEAR(all[1].t, 3.91512975906604, 1e-4 * 0.23528488628623456);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_noise_piece_outside_its_discs: a fanned end 1 (tangent
+// 4e-11) and a ray that misses the solid (the tests' reference); two roots of N inside the fan's
+// sliver had bounded a piece whose discs the world has the ray cross 20 radii out.
+TEST(DiscFannedEnd, APieceOfNoiseOutsideItsDiscsIsDropped) {
+    const Segment s{{Vec3{-0.4825462791747118, -0.3220983831980687, 0.43017652913061855},
+                     Vec3{-0.6287468549356241, -0.6772935286631885, 0.8171453400129614},
+                     Vec3{0.4377191435864166, 0.7, 0.6338927248294998}, Vec3{0.4377191436134995, 0.7, 0.6338927248003907}},
+                    {0.06764361176727601, 0.06764361176727601, 0.06764361176727601, 0.06764361176727601}};
+    const Ray ray{{2.5073754846103045, -0.3295686111214031, 2.546541404238146},
+                  {-0.6842347302618312, 0.35574387821915937, -0.6366075141035574}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+    }
+}

@@ -2043,6 +2043,18 @@ REGRESSIONS = {
          [0.0, 0.5856216437551542, 0.0, 0.23528488628623456],
          [0.8612559465318479, 0.946927243237536, 0.6607739840227844, 0.23528488628623456]],
         [2.246797237536715, 1.2645674064623051, 1.6943731742190975, 0.0, -0.7319721425451778, -0.32299501780456863, -0.5999091606328816, INF]),
+    # found by the near_fanned strategy in the nineteenth session's sixth run (disc, both caps;
+    # failing on the session's starting code): a fanned end 1 (P3 - P2 ~ 4e-11), the ray misses
+    # the solid. Two roots of N 3.6e-13 of u apart inside the fan's sliver bounded a piece (a touch
+    # of 0.107, 1.6 r) where the world has the ray cross those discs 20 radii out. A piece whose
+    # middle the world puts outside its disc, where the frame's W / z' is not to be trusted there,
+    # is now dropped as N's noise.
+    "fanned_end_noise_piece_outside_its_discs": (
+        [[-0.4825462791747118, -0.3220983831980687, 0.43017652913061855, 0.06764361176727601],
+         [-0.6287468549356241, -0.6772935286631885, 0.8171453400129614, 0.06764361176727601],
+         [0.4377191435864166, 0.7, 0.6338927248294998, 0.06764361176727601],
+         [0.4377191436134995, 0.7, 0.6338927248003907, 0.06764361176727601]],
+        [2.5073754846103045, -0.3295686111214031, 2.546541404238146, 0.0, -0.6842347302618312, 0.35574387821915937, -0.6366075141035574, INF]),
 }
 
 
