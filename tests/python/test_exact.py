@@ -2123,6 +2123,18 @@ KNOWN_FAILURES = {
          [-0.6914512094464922, -0.12783520958711134, 0.7876262569691014, 0.34117221764892847],
          [-0.6914512094536982, -0.12783520958448613, 0.7876262569650851, 0.5]],
         [-2.249071252832977, 2.3959008889786895, 0.6451297890157955, 0.0, 0.5385871552734591, -0.8425698049268338, 0.0, INF]),
+    # found by the near_fanned strategy in the nineteenth session's seventh run (disc, both caps;
+    # failing on the session's starting code too, not fixed): the same cause as the case above,
+    # at a near-fanned end 0 (P1 - P0 ~ 9.5e-11): the exit is 2.412108, where the discs next to the
+    # end cross the ray; a root of N at u = 8.0e-11 inside the re-solved stretch [0, 4.4e-7], whose
+    # point the world puts inside its disc, took the chord end, an exit 0.0041 late. The world's
+    # point there instead (tried again) fails 16 and 27 of 150 of scripts/variations.py fanned 1, 2.
+    "near_fanned_end_0_noise_rim_root_chord_end_late": (
+        [[0.2, 0.0, 0.16583599329542387, 0.06969224680326364],
+         [0.2, 0.0, 0.16583599320019546, 0.3794505261619196],
+         [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
+         [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
+        [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
 }
 
 
