@@ -162,7 +162,9 @@ inline constexpr double kFastTroughTolerance = 1e-7;
 // slack only keeps a candidate on the rim itself).
 inline constexpr double kFoldWorldSlack = 1e-9;
 // ... and so is a fold candidate (or a piece's end that is no root of N) whose W / z' the frame's
-// rounding may move by more than this fraction of its ball's half chord (frame_offset_error): x
+// rounding may move by more than this fraction of its disc's radius (frame_offset_error; of the
+// radius, not of the half chord, which vanishes where the ray grazes the disc's rim: a ray along
+// a straight segment's axis grazing end disc 1 lost that end's candidate, and the whole solid): x
 // and y carry kFrameRoundingUlps of l.rounding each, x' and y' six times that, which next to a
 // tangent of 1e-12 is 1e-4 of W / z' (an entry 23 tol early). 1e-6 keeps it 100 times below the
 // 1e-4 r within which a crossing is judged; it costs a double-double evaluation only there.
@@ -1645,7 +1647,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // out: a touch of 1.6 r invented.)
                 if (l.world != nullptr && l.ray != nullptr) {
                     const double tm = 0.5 * (k.lo + k.hi), dm = p.D(tm), sqm = std::sqrt(std::max(dm, 0.0));
-                    if (detail::frame_offset_error(l, p, tm) > knobs::kFrameOffsetPrecision * sqm) {
+                    if (detail::frame_offset_error(l, p, tm) > knobs::kFrameOffsetPrecision * std::max(l.r(tm), 0.0)) {
                         const double off = detail::world_disc_offset(l, sr.u_of(tm));
                         if (off == off && !detail::offset_in_disc(off, sqm)) continue;
                     }
@@ -1739,8 +1741,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
                     } else if ((kind == BoundaryKind::fold || (kind == BoundaryKind::rim && (rim_root || t == 0.0 || t == 1.0))) &&
                                (!(std::fabs(p.zp(t)) > zp_rounding) ||
-                                (l.world != nullptr && detail::frame_offset_error(l, p, t) >
-                                                           knobs::kFrameOffsetPrecision * std::sqrt(std::max(d, 0.0))))) {
+                                (l.world != nullptr &&
+                                 detail::frame_offset_error(l, p, t) > knobs::kFrameOffsetPrecision * std::max(l.r(t), 0.0)))) {
                         // A fold candidate, or a piece's end at an end of the segment that is no
                         // root of N, where the range's z' is below its own rounding (a re-solved
                         // stretch next to an end disc's plane: its restricted z keeps |z|'s ulps,

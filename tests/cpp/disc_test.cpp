@@ -1636,3 +1636,17 @@ TEST(DiscFannedEnd, APieceOfNoiseOutsideItsDiscsIsDropped) {
         EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
     }
 }
+
+// test_exact.py's REGRESSIONS end_on_axis_grazing_end_disc_keeps_its_candidate: a straight tapered
+// segment, the ray along its axis grazing end disc 1's rim: the solid is [1.0, 3.136] (the tests'
+// reference). The frame-offset rule must not drop the end's candidate where the half chord is 0.
+TEST(DiscEndDisc, ARayAlongTheAxisGrazingAnEndDiscKeepsThatEnd) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.6666666666666666, 0.0, 0.25}, Vec3{1.3333333333333333, 0.0, 0.5},
+                     Vec3{2.0, 0.0, 0.75}},
+                    {0.25, 0.25, 0.25, 0.125}};
+    const Ray ray{{2.9016665358781246, -0.07667796495264041, 1.1935571527641775}, {-0.9363291775690445, -0.0, -0.3511234415883917}};
+    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NEAR(all[0].t, 1.0, 1e-4 * 0.125);
+    EXPECT_NEAR(all[1].t, 3.1360009363293826, 1e-4 * 0.125);
+}

@@ -2055,6 +2055,18 @@ REGRESSIONS = {
          [0.4377191435864166, 0.7, 0.6338927248294998, 0.06764361176727601],
          [0.4377191436134995, 0.7, 0.6338927248003907, 0.06764361176727601]],
         [2.5073754846103045, -0.3295686111214031, 2.546541404238146, 0.0, -0.6842347302618312, 0.35574387821915937, -0.6366075141035574, INF]),
+    # found by the end_on strategy in the nineteenth session's general run on b7fd8dc (disc, both
+    # caps; passing on the session's starting code, failing from 64625d4 on): a straight tapered
+    # segment and a ray along its axis, 0.077 off it, grazing end disc 1's rim. The exact solid is
+    # [1.0, 3.136]; the end's candidate was dropped (a touch at 3.136 left) because the
+    # frame-offset rule compared its error with the half chord, 0 at the rim; it is now compared
+    # with the disc's radius.
+    "end_on_axis_grazing_end_disc_keeps_its_candidate": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.6666666666666666, 0.0, 0.25, 0.25],
+         [1.3333333333333333, 0.0, 0.5, 0.25],
+         [2.0, 0.0, 0.75, 0.125]],
+        [2.9016665358781246, -0.07667796495264041, 1.1935571527641775, 0.0, -0.9363291775690445, -0.0, -0.3511234415883917, INF]),
 }
 
 
