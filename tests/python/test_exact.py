@@ -2147,6 +2147,18 @@ KNOWN_FAILURES = {
          [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
          [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
         [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
+    # found by the thick strategy in the nineteenth session's general run on b7fd8dc (disc, both
+    # caps; failing on the session's starting code too, not looked into): a straight segment along
+    # z folding back at u = 1/2 (P0 == P3 = 0, P1 == P2 = (0, 0, 0.5)), r = 1, the ray along y
+    # tilted 1e-12 so that it crosses the plane z = 0 (discs 0 and 1) at t = 1. The exact solid is
+    # [1.0, 2.0] (the ray in the discs next to the ends, z > 0 and tiny, |y| <= 1); the library
+    # reports [0.073, 1.927].
+    "thick_fold_ray_tilted_1e-12_through_the_end_plane": (
+        [[0.0, 0.0, 0.0, 1.0],
+         [0.0, 0.0, 0.5, 1.0],
+         [0.0, 0.0, 0.5, 1.0],
+         [0.0, 0.0, 0.0, 1.0]],
+        [0.0, -1.0, -1e-12, 0.0, 0.0, 1.0, 1e-12, INF]),
 }
 
 
