@@ -698,19 +698,19 @@ inline int world_w_sign(const LocalSegment& l, double u) {
     return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
 }
 
-// The segment end (0 or 1) that the range's [ta, tb] reaches where the ray is exactly parallel to
-// the end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
-// next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end.
-// -1 otherwise (and where the world segment is unknown). The frame's z' there within its noise
-// first, so that the world is asked only where the ray is as good as parallel.
-inline int parallel_sweep_end(const SubRange& sr, const Polys& p, double ta, double tb) {
+// Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
+// end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
+// next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end
+// (false where the world segment is unknown). The frame's z' there within its noise first, so
+// that the world is asked only where the ray is as good as parallel.
+inline bool parallel_sweep_at(const SubRange& sr, const Polys& p, int end) {
     const LocalSegment& l = sr.l;
-    if (l.world == nullptr || l.ray == nullptr) return -1;
-    const int end = (ta == 0.0 && sr.a == 0.0) ? 0 : ((tb == 1.0 && sr.b == 1.0) ? 1 : -1);
-    if (end < 0 || std::fabs(p.zp(end == 0 ? 0.0 : 1.0)) > p.noise_zp) return -1;
-    const WorldSlope we = world_slope(l, end == 0 ? 0.0 : 1.0);
-    if (!(we.dt.hi == 0.0 && we.dt.lo == 0.0) || !discs_tilted_next_to_end(l, end)) return -1;
-    return world_w_sign(l, end == 0 ? 0.0 : 1.0) != 0 ? end : -1;
+    if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
+    const double te = end == 0 ? 0.0 : 1.0;
+    if (std::fabs(p.zp(te)) > p.noise_zp) return false;
+    const WorldSlope we = world_slope(l, te);
+    if (!(we.dt.hi == 0.0 && we.dt.lo == 0.0) || !discs_tilted_next_to_end(l, end)) return false;
+    return world_w_sign(l, te) != 0;
 }
 
 // How far (in the range's t, at most to_end) the one-sided sweep's first-order model holds from a
@@ -1546,7 +1546,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         return;
     }
 
-    // At an end disc the ray is exactly parallel to (parallel_sweep_end), the discs within the
+    // At an end disc the ray is exactly parallel to (parallel_sweep_at), the discs within the
     // one-sided sweep's model width are the sweep's (add_sweep, its side from the world's W): N
     // and W there are W's rounding over a z' that vanishes at the end, and a piece of N or a root
     // of W wholly inside that width is dropped. (A ray along x past end disc 0's rim, 1e-17 off
@@ -1554,12 +1554,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     // and the discs about u = 1.28e-11 met the ray 1.25 early, a touch invented where they cross
     // it outside their rims, by N's piece there and by the chord at W's root.)
     double swept_to[2] = {-1.0, 2.0};  // within [0, swept_to[0]] or [swept_to[1], 1]
-    for (int e = 0; e < 2; ++e)
-        if (detail::parallel_sweep_end(sr, p, e == 0 ? 0.0 : 0.5, e == 0 ? 0.5 : 1.0) == e) {
+    bool parallel_at[2] = {false, false};  // parallel_sweep_at, once per end (the cluster rule too)
+    for (int e = 0; e < 2; ++e) {
+        parallel_at[e] = detail::parallel_sweep_at(sr, p, e);
+        if (parallel_at[e]) {
             const double te = e == 0 ? 0.0 : 1.0;
             const double L = detail::add_sweep(sr, p, te, e == 0 ? +1 : -1, l.tangent(te), caps, out);
             if (L > 0.0) swept_to[e] = e == 0 ? L : 1.0 - L;
         }
+    }
 
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
@@ -1576,7 +1579,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (depth < knobs::kMaxClusterResolves)
             for (const RootSpan& r : roots) {
                 if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
-                // A cluster at an end disc the ray is exactly parallel to (parallel_sweep_end) and
+                // A cluster at an end disc the ray is exactly parallel to (parallel_sweep_at) and
                 // within the one-sided sweep's model width there: the sweep (add_sweep) over the
                 // cluster's discs stands for them, and it is not solved again. Re-solved, the
                 // restricted W at the end is the restriction's rounding (ulps of |x| against an
@@ -1586,7 +1589,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // they run to -inf). The sweep ends at the cluster's far edge, where the piece
                 // beyond takes over (the sweep's model width, 1e-4 of u, put its first-order end
                 // 1e-7 past that piece's: a gap). A wider cluster is solved again whole.
-                if (const int end = detail::parallel_sweep_end(sr, p, r.lo, r.hi); end >= 0) {
+                if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+                    end >= 0 && parallel_at[end]) {
                     const double te = end == 0 ? 0.0 : 1.0;
                     const double L = detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out, r.hi - r.lo);
                     if (r.hi - r.lo <= L) {  // the pieces are cut at the cluster, no solve (shift NaN)

@@ -1442,9 +1442,7 @@ TEST(DiscParallelEnd, AClusterAtAnExactlyParallelEndDiscIsTheSweeps) {
         ASSERT_TRUE(h.has_value());
         EXPECT_FALSE(h->entering);
         EXPECT_NEAR(h->t, 0.5268673710183895, 1e-4 * 0.7410812976333803);
-        const Crossings all = disc::all_crossings(thick, inside, caps);
-        ASSERT_EQ(all.size(), 1u);
-        EXPECT_NEAR(all[0].t, 0.5268673710183895, 1e-4 * 0.7410812976333803);
+        EXPECT_TRUE(crossings_near(disc::all_crossings(thick, inside, caps), {0.5268673710183895}, 1e-4 * 0.7410812976333803));
     }
     const Segment thin{{Vec3{0.0, 0.3125, 0.0}, Vec3{0.0, 0.0, 0.125}, Vec3{0.25, 0.0, 0.0}, Vec3{0.375, 0.0, 0.0}},
                        {0.2, 0.2, 0.2, 0.2}};
@@ -1464,10 +1462,8 @@ TEST(DiscParallelEnd, ZeroOverZeroAtTheEndTakesTheLimit) {
     const Ray ray{{-2.424339684620226, 0.14318176771188665, -0.4232955807202834}, {1.0, 0.0, 0.0}};
     for (Caps caps : {Caps::closed, Caps::open}) {
         const Crossings all = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(all.size(), 2u);
+        ASSERT_TRUE(crossings_near(all, {2.5223757294046933, 3.008594489700579}, 1e-4 * 0.7410812976333803));
         EXPECT_TRUE(all[0].entering);
-        EXPECT_NEAR(all[0].t, 2.5223757294046933, 1e-4 * 0.7410812976333803);
-        EXPECT_NEAR(all[1].t, 3.008594489700579, 1e-4 * 0.7410812976333803);
     }
 }
 
@@ -1527,10 +1523,7 @@ TEST(DiscInPlane, ATiltBelowResolutionButPlacedIsSwept) {
     EXPECT_FALSE(disc::first_hit(s, miss, Caps::closed).has_value());
     EXPECT_FALSE(disc::any_hit(s, miss, Caps::closed));
     const Ray part{{1e-17, -1.0, 0.0}, {-9.527249184256126e-18, 1.0, 0.0}};
-    const Crossings all = disc::all_crossings(s, part, Caps::closed);
-    ASSERT_EQ(all.size(), 2u);
-    EXPECT_NEAR(all[0].t, 1.049620914347984, 1e-4 * 0.25);
-    EXPECT_NEAR(all[1].t, 1.25, 1e-4 * 0.25);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, part, Caps::closed), {1.049620914347984, 1.25}, 1e-4 * 0.25));
 }
 
 // test_exact.py's REGRESSIONS fanned_end_slope_root_rounded_to_the_end: a fanned end 1 (tangent
@@ -1545,13 +1538,9 @@ TEST(DiscFannedEnd, ASlopeRootRoundedToTheEndKeepsTheEndsSide) {
                     {0.19127297918968, 0.19127297918968, 0.19127297918968, 0.19127297918968}};
     const Ray ray{{-1.3174529039160556, -2.902539386730064, -0.30012485950528206},
                   {0.49772587773644605, 0.8598922349928595, 0.11337678259004048}};
-    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    const double tol = 1e-4 * 0.19127297918968;
-    ASSERT_EQ(all.size(), 4u);
-    EXPECT_NEAR(all[0].t, 2.4558726944560214, tol);
-    EXPECT_NEAR(all[1].t, 2.548743987732998, tol);
-    EXPECT_NEAR(all[2].t, 2.647145673649705, tol);
-    EXPECT_NEAR(all[3].t, 2.954305800712427, tol);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {2.4558726944560214, 2.548743987732998, 2.647145673649705, 2.954305800712427},
+                               1e-4 * 0.19127297918968));
 }
 
 // test_exact.py's REGRESSIONS fanned_end_fold_offset_below_the_frames_digits: P0 == P2, P1 - P0
@@ -1595,13 +1584,9 @@ TEST(DiscFannedEnd, APieceSplitsAtASlopeRootThoughItsEndIsARimPoint) {
                     {0.31651879178095926, 0.22433999797822224, 0.14753468121579588, 0.24953324260590787}};
     const Ray ray{{2.785563266119568, -0.020738334693283123, 1.9938200848788754},
                   {-0.7887022370001407, 0.2801554653186457, -0.5472309353491147}};
-    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    const double tol = 1e-4 * 0.14753468121579588;
-    ASSERT_EQ(all.size(), 4u);
-    EXPECT_NEAR(all[0].t, 3.393937833470751, tol);
-    EXPECT_NEAR(all[1].t, 3.643471075894068, tol);
-    EXPECT_NEAR(all[2].t, 3.6436931488416056, tol);
-    EXPECT_NEAR(all[3].t, 3.8930043186825665, tol);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {3.393937833470751, 3.643471075894068, 3.6436931488416056, 3.8930043186825665},
+                               1e-4 * 0.14753468121579588));
 }
 
 // test_exact.py's REGRESSIONS near_fanned_end_disc_crossing_in_double_double: a near-fanned end 0,
@@ -1614,10 +1599,8 @@ TEST(DiscEndDisc, ACrossingNearlyParallelToTheEndDiscIsComputedInDoubleDouble) {
                     {0.23528488628623456, 0.23528488628623456, 0.23528488628623456, 0.23528488628623456}};
     const Ray ray{{2.246797237536715, 1.2645674064623051, 1.6943731742190975},
                   {-0.7319721425451778, -0.32299501780456863, -0.5999091606328816}};
-    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2u);
-    EXPECT_NEAR(all[0].t, 2.5458869125257126, 1e-4 * 0.23528488628623456);
-    EXPECT_NEAR(all[1].t, 3.91512975906604, 1e-4 * 0.23528488628623456);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.5458869125257126, 3.91512975906604},
+                               1e-4 * 0.23528488628623456));
 }
 
 // test_exact.py's REGRESSIONS fanned_end_noise_piece_outside_its_discs: a fanned end 1 (tangent
@@ -1645,8 +1628,5 @@ TEST(DiscEndDisc, ARayAlongTheAxisGrazingAnEndDiscKeepsThatEnd) {
                      Vec3{2.0, 0.0, 0.75}},
                     {0.25, 0.25, 0.25, 0.125}};
     const Ray ray{{2.9016665358781246, -0.07667796495264041, 1.1935571527641775}, {-0.9363291775690445, -0.0, -0.3511234415883917}};
-    const Crossings all = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(all.size(), 2u);
-    EXPECT_NEAR(all[0].t, 1.0, 1e-4 * 0.125);
-    EXPECT_NEAR(all[1].t, 3.1360009363293826, 1e-4 * 0.125);
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.0, 3.1360009363293826}, 1e-4 * 0.125));
 }
