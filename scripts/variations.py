@@ -7,7 +7,7 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel, fold
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -156,8 +156,33 @@ def parallel(rng):
     return seg, o, d
 
 
+def fold(rng):
+    """A straight segment folding back onto itself (P1 == P2, P3 at or next to P0: the parameter
+    turns at u = 1/2), thick, and a ray across its axis near the ends' plane: in it, tilted
+    1e-15 .. 1e-3 through it, or offset from it (test_exact's thick_fold_ray_tilted_1e-12_through_
+    the_end_plane)."""
+    h = rng.choice([0.5, 0.25, 1.0]) * (1 + rng.normal() * rng.choice([0, 0.1]))
+    P = np.array([[0, 0, 0], [0, 0, h], [0, 0, h], [0, 0, 0]], float)
+    if rng.random() < 0.3:  # P3 next to P0, along the axis or across it
+        P[3] += rng.normal(size=3) * rng.choice([1e-15, 1e-9, 1e-4]) * np.array([rng.choice([0, 1]), rng.choice([0, 1]), 1.0])
+    if rng.random() < 0.3:  # P1 and P2 apart along the axis: the fold off u = 1/2
+        P[2, 2] *= rng.choice([0.5, 0.9, 1.2])
+    r = np.full(4, rng.choice([1.0, 0.3, 0.05])) * (1 + rng.normal(size=4) * rng.choice([0, 0.2]))
+    tilt = rng.choice([0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3]) * rng.choice([-1, 1])
+    ang = rng.uniform(0, 2 * np.pi)
+    a = np.array([np.cos(ang), np.sin(ang), 0.0])
+    d = a + tilt * np.array([0, 0, 1.0])
+    d /= np.linalg.norm(d)
+    # The ray passes through c: on the axis or across it, in the ends' plane or off it.
+    across = (0.0 if rng.random() < 0.4 else rng.uniform(-1.2, 1.2)) * r[0] * np.array([-a[1], a[0], 0.0])
+    dz = rng.choice([0.0, 0.0, 1e-15, 1e-9, 0.3 * h, h * 0.75]) * rng.choice([1, -1])
+    c = across + np.array([0, 0, dz])
+    o = c - rng.choice([rng.uniform(1, 2), rng.uniform(0, 0.5)]) * r[0] * d
+    return rotate_and_shift(rng, np.concatenate([P, r[:, None]], 1), o, d, 0.4, [0, 0, 1, 30])
+
+
 FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80),
-            "parallel": (parallel, 100)}
+            "parallel": (parallel, 100), "fold": (fold, 100)}
 
 
 def main(argv):

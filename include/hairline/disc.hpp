@@ -625,11 +625,26 @@ inline double world_curvature_slope(const LocalSegment& l, int end) {
 // Whether the discs next to end `end` turn against the ray's direction at all: the world's
 // d . p''(end) or d . p''' not 0 (false where the world segment is unknown). Both 0: a planar
 // segment and a ray normal to its plane, every disc containing the ray's direction.
+// From the control points' differences in double-double (exact) and their dot products with d
+// (to 2^-104 of their terms): in double, P3 - 3 P2 + 3 P1 - P0 rounds 3 P2 and 3 P1, and a
+// straight segment along z folding back (P1 == P2, P3 == P0 at x = -29.87) had d . p''' of
+// rounding for a ray across it, "tilted" discs, and its ends' chords were dropped.
 inline bool discs_tilted_next_to_end(const LocalSegment& l, int end) {
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
-    const Vec3 p3 = w.p[3] - 3.0 * w.p[2] + 3.0 * w.p[1] - w.p[0];
-    return world_curvature_slope(l, end) != 0.0 || dot(l.ray->d, p3) != 0.0;
+    const Vec3& d = l.ray->d;
+    exact::DD second = exact::dd(0.0), third = exact::dd(0.0);
+    double mag = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const auto c = [&](int i) { return exact::dd(k == 0 ? w.p[i].x : k == 1 ? w.p[i].y : w.p[i].z); };
+        const exact::DD b01 = c(1) - c(0), b12 = c(2) - c(1), b23 = c(3) - c(2);  // exact
+        const exact::DD dk = exact::dd(k == 0 ? d.x : k == 1 ? d.y : d.z);
+        second = second + dk * (end == 0 ? b12 - b01 : b23 - b12);
+        third = third + dk * ((b23 - b12) - (b12 - b01));
+        mag += std::fabs(dk.hi) * (std::fabs(b01.hi) + std::fabs(b12.hi) + std::fabs(b23.hi));
+    }
+    const double tiny = 0x1p-104 * mag;  // the double-double rounding of the sums
+    return !(std::fabs(second.hi) <= tiny) || !(std::fabs(third.hi) <= tiny);  // NaN: tilted, as before
 }
 
 // Where the ray crosses the plane of disc u (of the segment), as the offset s - z of the crossing
@@ -856,6 +871,40 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
         }
     out.push_back({blo, bhi});
     return L;
+}
+
+// How far the world segment's discs over [ua, ub] move from disc ua: a bound of |p(u) - p(ua)| +
+// |r(u) - r(ua)| over the whole stretch, by the hull of the differences' restriction to it (the
+// differences first, so that the rounding is relative to them, not to |P|). The two ends alone do
+// not bound it: a segment folding back onto itself (P0 == P3, P1 == P2) has p(1) = p(0) while its
+// discs run half its length away and back (the end sweep from disc 0 to disc 1 then spanned 1.2%
+// of the chord where the discs next to the end carry the ray's crossing across all of it).
+inline double world_drift(const Segment& w, double ua, double ub) {
+    if (!(ua >= 0.0 && ua <= 1.0 && ub >= 0.0 && ub <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
+    // About the end nearer ua's side: [ua, ub] as a part of the segment read from ua (reversed where
+    // ub < ua, so that the restriction always runs forward from the reference disc).
+    const Segment s = ub >= ua ? w : w.reversed();
+    const double a = ub >= ua ? ua : 1.0 - ua, b = ub >= ua ? ub : 1.0 - ub;
+    const Vec3 q = s.point(a);
+    const double rq = s.radius(a);
+    double m = 0.0, mr = 0.0;
+    Bernstein<3> c[4];
+    for (int i = 0; i < 4; ++i) c[3].c[i] = s.r[i] - rq;
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) c[k].c[i] = (k == 0 ? s.p[i].x - q.x : k == 1 ? s.p[i].y - q.y : s.p[i].z - q.z);
+    Bernstein<3> part[4];
+    for (int k = 0; k < 4; ++k) part[k] = c[k].restrict(a, b);
+    for (int i = 0; i < 4; ++i) {
+        m = std::max(m, length(Vec3{part[0].c[i], part[1].c[i], part[2].c[i]}));
+        mr = std::max(mr, std::fabs(part[3].c[i]));
+    }
+    // The restriction's rounding: a few ulps of the differences it combined.
+    double scale = 0.0, rscale = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        scale = std::max(scale, length(Vec3{c[0].c[i], c[1].c[i], c[2].c[i]}));
+        rscale = std::max(rscale, std::fabs(c[3].c[i]));
+    }
+    return (m + mr) + 32.0 * DBL_EPSILON * (scale + rscale);
 }
 
 // The sweep of the discs next to an end whose z' vanishes just beyond it (the ray parallel, to a
@@ -1104,7 +1153,7 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     const Segment& w = *l.world;
     bool cut = false;  // the drift cut the sweep short of the range's far end
     const double allowed = knobs::kStretchSweepDrift * w.radius(ue);
-    auto drift = [&](double u) { return length(w.point(u) - w.point(ue)) + std::fabs(w.radius(u) - w.radius(ue)); };
+    auto drift = [&](double u) { return world_drift(w, ue, u); };
     if (const double d0 = drift(uf); !(d0 <= allowed)) {
         uf = ue + (uf - ue) * (0.5 * allowed / d0);  // the drift grows about linearly this close
         for (int k = 0; k < knobs::kSweepDriftHalvings && !(drift(uf) <= allowed); ++k) uf = ue + 0.5 * (uf - ue);
@@ -1164,7 +1213,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
     const double ua = sr.u_of(t0), ub = sr.u_of(t1);
-    const double drift = length(w.point(ub) - w.point(ua)) + std::fabs(w.radius(ub) - w.radius(ua));
+    const double drift = world_drift(w, ua, ub);
     // Negated: NaN adds nothing.
     if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return false;
     const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;

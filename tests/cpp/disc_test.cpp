@@ -1630,3 +1630,35 @@ TEST(DiscEndDisc, ARayAlongTheAxisGrazingAnEndDiscKeepsThatEnd) {
     const Ray ray{{2.9016665358781246, -0.07667796495264041, 1.1935571527641775}, {-0.9363291775690445, -0.0, -0.3511234415883917}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.0, 3.1360009363293826}, 1e-4 * 0.125));
 }
+
+// test_exact.py's REGRESSIONS thick_fold_ray_tilted_1e-12_through_the_end_plane: a straight
+// segment folding back at u = 1/2 (P0 == P3, P1 == P2, r = 1), the ray across it tilted 1e-12
+// through the ends' plane at its centre. The discs next to the ends carry the ray's crossing out
+// to the rim at t = 2; the ball at the fold (zero tangent, SOLIDS.md's "ball formula at that u")
+// adds [0.073, 1.927]. The end sweep had stopped at 1.2% of the chord: its drift was checked at
+// disc 1 only, where the fold has come back to P0.
+TEST(DiscFold, TheEndSweepOfAFoldedSegmentReachesTheRim) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.5}, Vec3{0.0, 0.0, 0.5}, Vec3{0.0, 0.0, 0.0}}, {1.0, 1.0, 1.0, 1.0}};
+    const Ray ray{{0.0, -1.0, -1e-12}, {0.0, 1.0, 1e-12}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.0 - std::sqrt(1.0 - 0.375 * 0.375), 2.0}, 1e-4));
+    // world_drift bounds the discs' motion over the stretch, not at its far end alone.
+    EXPECT_GE(disc::detail::world_drift(s, 0.0, 1.0), 0.375);
+    EXPECT_GE(disc::detail::world_drift(s, 1.0, 0.0), 0.375);
+    EXPECT_NEAR(disc::detail::world_drift(s, 0.0, 1e-6), 1.5e-6, 1e-8);
+}
+
+// test_exact.py's REGRESSIONS fold_ray_parallel_1e-15_off_the_ends_plane: the same fold moved to
+// x = -29.87, the ray across it parallel to the discs, 1e-15 above the ends' plane from inside.
+// The ray lies in the plane of the discs 7e-16 from either end: their chord's exit is 1.7646 (the
+// tests' reference). d . p''' in double was rounding (3 P2 and 3 P1 rounded), which called the
+// discs tilted and dropped the ends' chords: only the fold's ball was left (exit 1.570).
+TEST(DiscFold, DiscsOfAStraightFoldAreUntiltedForARayAcrossIt) {
+    const double x = -29.870334240002837, y = 20.80022663817018, z0 = -0.5867826855933087, z1 = -0.10608893075284587;
+    const Segment s{{Vec3{x, y, z0}, Vec3{x, y, z1}, Vec3{x, y, z1}, Vec3{x, y, z0}},
+                    {0.704151963330989, 1.0102615323704174, 0.9941675356585249, 1.089028993350488}};
+    const Ray ray{{-29.108400472885965, 20.53223822285794, -0.5867826855933077}, {-0.9949212505431652, -0.1006563719673248, 0.0}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.7645858167352166}, 1e-4 * 1.089028993350488));
+    Prepared p = prepare(s, ray);
+    EXPECT_FALSE(disc::detail::discs_tilted_next_to_end(p.l, 0));
+    EXPECT_FALSE(disc::detail::discs_tilted_next_to_end(p.l, 1));
+}

@@ -2067,6 +2067,32 @@ REGRESSIONS = {
          [1.3333333333333333, 0.0, 0.5, 0.25],
          [2.0, 0.0, 0.75, 0.125]],
         [2.9016665358781246, -0.07667796495264041, 1.1935571527641775, 0.0, -0.9363291775690445, -0.0, -0.3511234415883917, INF]),
+    # found by the thick strategy in the nineteenth session's general run on b7fd8dc (KNOWN until the
+    # twentieth session): a straight segment along z folding back at u = 1/2 (P0 == P3 = 0,
+    # P1 == P2 = (0, 0, 0.5)), r = 1, the ray along y tilted 1e-12 so that it crosses the plane
+    # z = 0 (discs 0 and 1) at t = 1. The solid is [1.0, 2.0] by the limit planes at the fold and
+    # [0.073, 2.0] by the ball there (SOLIDS.md's reading); the library reported [0.073, 1.927]: the
+    # in-plane end sweep checked its discs' drift at disc 1 only, where the fold is back at P0,
+    # and swept from disc 0 to disc 1 (1.2% of the chord). The drift is now bounded over the stretch
+    # (world_drift); the fold's ball stays (the "ball" reading).
+    "thick_fold_ray_tilted_1e-12_through_the_end_plane": (
+        [[0.0, 0.0, 0.0, 1.0],
+         [0.0, 0.0, 0.5, 1.0],
+         [0.0, 0.0, 0.5, 1.0],
+         [0.0, 0.0, 0.0, 1.0]],
+        [0.0, -1.0, -1e-12, 0.0, 0.0, 1.0, 1e-12, INF]),
+    # found by scripts/variations.py fold 2 (case 73; failing on the twentieth session's starting
+    # code too): the same fold at x = -29.87, tapered, the ray across it parallel to every disc,
+    # 1e-15 above the ends' plane from inside. The ray lies in the planes of the discs 7e-16 from
+    # either end: exit 1.7646. The library gave only the fold's ball (exit 1.570): the third
+    # derivative's d . p3 in double (3 P2 and 3 P1 rounded) called the end discs tilted, and the
+    # ends' chords were dropped.
+    "fold_ray_parallel_1e-15_off_the_ends_plane": (
+        [[-29.870334240002837, 20.80022663817018, -0.5867826855933087, 0.704151963330989],
+         [-29.870334240002837, 20.80022663817018, -0.10608893075284587, 1.0102615323704174],
+         [-29.870334240002837, 20.80022663817018, -0.10608893075284587, 0.9941675356585249],
+         [-29.870334240002837, 20.80022663817018, -0.5867826855933087, 1.089028993350488]],
+        [-29.108400472885965, 20.53223822285794, -0.5867826855933077, 0.0, -0.9949212505431652, -0.1006563719673248, 0.0, INF]),
 }
 
 
@@ -2147,18 +2173,6 @@ KNOWN_FAILURES = {
          [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
          [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
         [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
-    # found by the thick strategy in the nineteenth session's general run on b7fd8dc (disc, both
-    # caps; failing on the session's starting code too, not looked into): a straight segment along
-    # z folding back at u = 1/2 (P0 == P3 = 0, P1 == P2 = (0, 0, 0.5)), r = 1, the ray along y
-    # tilted 1e-12 so that it crosses the plane z = 0 (discs 0 and 1) at t = 1. The exact solid is
-    # [1.0, 2.0] (the ray in the discs next to the ends, z > 0 and tiny, |y| <= 1); the library
-    # reports [0.073, 1.927].
-    "thick_fold_ray_tilted_1e-12_through_the_end_plane": (
-        [[0.0, 0.0, 0.0, 1.0],
-         [0.0, 0.0, 0.5, 1.0],
-         [0.0, 0.0, 0.5, 1.0],
-         [0.0, 0.0, 0.0, 1.0]],
-        [0.0, -1.0, -1e-12, 0.0, 0.0, 1.0, 1e-12, INF]),
 }
 
 
