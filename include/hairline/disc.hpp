@@ -875,14 +875,15 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
 
 // How far the world segment's discs over [ua, ub] move from disc ua: a bound of |p(u) - p(ua)| +
 // |r(u) - r(ua)| over the whole stretch, by the hull of the differences' restriction to it (the
-// differences first, so that the rounding is relative to them, not to |P|). The two ends alone do
+// differences from disc ua first, so that the restriction rounds relative to them, not to |P|;
+// disc ua itself is exact at a segment end, and elsewhere rounded as the ends' formula had it
+// rounded). The two ends alone do
 // not bound it: a segment folding back onto itself (P0 == P3, P1 == P2) has p(1) = p(0) while its
 // discs run half its length away and back (the end sweep from disc 0 to disc 1 then spanned 1.2%
 // of the chord where the discs next to the end carry the ray's crossing across all of it).
 inline double world_drift(const Segment& w, double ua, double ub) {
     if (!(ua >= 0.0 && ua <= 1.0 && ub >= 0.0 && ub <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
-    // About the end nearer ua's side: [ua, ub] as a part of the segment read from ua (reversed where
-    // ub < ua, so that the restriction always runs forward from the reference disc).
+    // Read from ua towards ub: the segment reversed where ub < ua.
     const Segment s = ub >= ua ? w : w.reversed();
     const double a = ub >= ua ? ua : 1.0 - ua, b = ub >= ua ? ub : 1.0 - ub;
     const Vec3 q = s.point(a);
