@@ -1965,6 +1965,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const double zp0 = detail::world_zp_local(sr, t0);  // NaN where unresolved
                 const double d0 = p.D(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
+                // The sliver needs W' resolved: a narrow range's W carries what its x and y inherit
+                // of the frame's rounding (kFrameRoundingUlps of l.rounding each, six times that in
+                // x' and y', as the in-plane case's floor counts), which noise_W does not, and its
+                // derivative 10 times that. (A straight segment folding back, the ray 1e-9 rad off
+                // its discs: in a stretch of 4.6e-12 of u next to end 1 the frame's W' was 1500
+                // times the world's, the sliver came out 1e-3 of the range where it runs past the
+                // end, and the chord reached 0.045 before the end discs' plane, where no disc lies.)
+                const double xy_rounding = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
+                const double w_err = std::max(p.noise_W, xy_rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff() +
+                                                                        6.0 * (l.x.max_abs_coeff() + l.y.max_abs_coeff())));
+                if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * w_err)) continue;  // negated: NaN adds nothing
                 const double need = detail::in_plane_sliver(p, t0, zp0);
                 // W's root is placed only to its noise (noise_W / |W'|): where the sliver and that
                 // reach past an end of the segment, the root may be the end itself (a ray through

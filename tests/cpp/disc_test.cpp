@@ -1662,3 +1662,17 @@ TEST(DiscFold, DiscsOfAStraightFoldAreUntiltedForARayAcrossIt) {
     EXPECT_FALSE(disc::detail::discs_tilted_next_to_end(p.l, 0));
     EXPECT_FALSE(disc::detail::discs_tilted_next_to_end(p.l, 1));
 }
+
+// test_exact.py's REGRESSIONS fold_local_in_plane_chord_from_unresolved_slope: the fold at the
+// origin, r = 0.05, the ray 1e-9 rad off its discs through the ends' plane at t = 0.0733. Exact
+// [0.0733, 0.1183] (the tests' reference); the local in-plane rule had taken a chord at W's root in
+// a stretch next to end 1 whose W' was the frame's rounding, an entry at 0.0284.
+TEST(DiscFold, TheLocalInPlaneChordNeedsItsSlopeResolved) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 1.0664417240439796}, Vec3{0.0, 0.0, 1.0664417240439796}, Vec3{0.0, 0.0, 0.0}},
+                    {0.05, 0.05, 0.05, 0.05}};
+    const Ray ray{{0.043648562355223124, -0.0628564977361181, -7.331616434117053e-11}, {-0.7818326536450966, 0.6234883332463138, 1e-09}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {0.07331616434117053, 0.11825082413039231}, 1e-4 * 0.05));
+    const auto h = disc::first_hit(s, ray, Caps::open);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 0.11825082413039231, 1e-4 * 0.05);  // open caps: the entry is a cap's, the rim's exit is first
+}

@@ -2093,6 +2093,19 @@ REGRESSIONS = {
          [-29.870334240002837, 20.80022663817018, -0.10608893075284587, 0.9941675356585249],
          [-29.870334240002837, 20.80022663817018, -0.5867826855933087, 1.089028993350488]],
         [-29.108400472885965, 20.53223822285794, -0.5867826855933077, 0.0, -0.9949212505431652, -0.1006563719673248, 0.0, INF]),
+    # found by scripts/variations.py fold 6 (case 82; failing on the twentieth session's starting
+    # code too): the fold at the origin, r = 0.05, the ray across it 1e-9 rad off its discs, through
+    # the ends' plane at t = 0.0733 inside the discs. Exact [0.0733, 0.1183]; the library entered at
+    # 0.0284: in a re-solved stretch of 4.6e-12 of u next to end 1 the local in-plane rule took the
+    # chord of W's root, whose sliver it had from the frame's W', 1500 times the world's (what x and
+    # y inherit of the frame's rounding, which noise_W does not count); the chord reached before the
+    # ends' plane, where no disc lies. The rule now needs W' above that rounding.
+    "fold_local_in_plane_chord_from_unresolved_slope": (
+        [[0.0, 0.0, 0.0, 0.05],
+         [0.0, 0.0, 1.0664417240439796, 0.05],
+         [0.0, 0.0, 1.0664417240439796, 0.05],
+         [0.0, 0.0, 0.0, 0.05]],
+        [0.043648562355223124, -0.0628564977361181, -7.331616434117053e-11, 0.0, -0.7818326536450966, 0.6234883332463138, 1e-09, INF]),
 }
 
 
