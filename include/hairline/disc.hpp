@@ -1726,6 +1726,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const detail::SlopeRoot split =
                     fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding);
                 Boundary lo2 = lo, hi2 = hi;
+                bool off_disc = false;  // set where the world puts a candidate's point outside its disc
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
@@ -1821,7 +1822,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             // then N's noise, and the rim its piece ends at lies on that side.
                             if (off != 0.0 && std::fabs(off) < sq) s = l.z(t) + (off > 0.0 ? sq : -sq);
                         } else if (off == off) {
-                            if (!detail::offset_in_disc(off, sq)) return;
+                            if (!detail::offset_in_disc(off, sq)) {
+                                off_disc = true;
+                                return;
+                            }
                             s = l.z(t) + std::clamp(off, -sq, sq);
                         }
                     }
@@ -1852,16 +1856,34 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // A piece that begins (or ends) with a noise cluster: z' past it, for s_at's end.
                 bool edge_lo = false, edge_hi = false;
                 double beyond_lo = std::numeric_limits<double>::quiet_NaN(), beyond_hi = beyond_lo;
+                double inner_lo = beyond_lo, inner_hi = beyond_lo;  // those clusters' inner edges
                 for (const RootSpan& r : roots) {
                     edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
                     edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
-                    if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi);
-                    if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo);
+                    if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi), inner_lo = r.hi;
+                    if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo), inner_hi = r.lo;
                 }
+                // A piece that ends (or begins) with a noise cluster of N at an end of the segment,
+                // where the world puts that end's point outside its disc (the ray nearly parallel to
+                // the end disc, crossing its plane far out): the end is no candidate, but the piece's
+                // discs run on through the cluster towards it, carrying the ray's point on from
+                // the cluster's inner edge, whose point (the world's) is the piece's candidate
+                // there where it lies in its disc. Beyond it the end's one-sided sweep holds the
+                // discs (a near-fanned end 1, the ray 1e-7 rad off its tangent: the piece was left
+                // with its other end alone, and a gap of 8e-6 opened between it and the sweep).
+                auto at_inner_edge = [&](double te) {
+                    const double d = p.D(te), off = detail::world_disc_offset(l, sr.u_of(te));
+                    if (d > 0.0 && off == off && detail::offset_in_disc(off, std::sqrt(d)))
+                        consider(te, BoundaryKind::rim, false, 0, true);
+                };
+                off_disc = false;
                 consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0,
                          beyond_lo);
+                if (off_disc && k.lo == 0.0 && sr.a == 0.0 && inner_lo == inner_lo) at_inner_edge(inner_lo);
+                off_disc = false;
                 consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1, (inner[ki] & 2) != 0,
                          beyond_hi);
+                if (off_disc && k.hi == 1.0 && sr.b == 1.0 && inner_hi == inner_hi) at_inner_edge(inner_hi);
                 // A root of N inside the piece (N between it and the next one is within noise of
                 // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:
                 // a point of the solid, and maybe its extreme. (A ray grazing the rims of discs

@@ -1676,3 +1676,16 @@ TEST(DiscFold, TheLocalInPlaneChordNeedsItsSlopeResolved) {
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 0.11825082413039231, 1e-4 * 0.05);  // open caps: the entry is a cap's, the rim's exit is first
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_piece_into_the_end_cluster_gap: a near-fanned end
+// 1 (P3 - P2 ~ 4e-10), the ray along -z 1e-7 rad off it. The solid is one interval [2.5344, 2.9035]
+// (the tests' reference); a piece running into N's noise cluster at u = 1, whose end point the
+// world puts outside disc 1, had kept only its other end, leaving a gap of 8e-6 before the sweep.
+TEST(DiscFannedEnd, APieceIntoTheEndsNoiseClusterReachesItsInnerEdge) {
+    const Segment s{{Vec3{0.47988152329598166, 0.0, 0.9999999999999999}, Vec3{-0.3246952959105939, 0.33524130907257743, 0.45961413241227445},
+                     Vec3{-0.2967480024210011, 0.3352413095032254, 0.47238751369649795},
+                     Vec3{-0.2967480024210011, 0.33524130907257743, 0.4723875136964979}},
+                    {0.45961413241227445, 0.05376572513751572, 0.31313628316822373, 0.09495989537837174}};
+    const Ray ray{{-0.29674799925746903, 0.33524104149477446, 3.2541713239805037}, {0.0, 1.0068710136998267e-07, -0.999999999999995}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.5343927912040374, 2.903485910170175}, 1e-4 * 0.0949));
+}

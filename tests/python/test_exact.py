@@ -2106,6 +2106,19 @@ REGRESSIONS = {
          [0.0, 0.0, 1.0664417240439796, 0.05],
          [0.0, 0.0, 0.0, 0.05]],
         [0.043648562355223124, -0.0628564977361181, -7.331616434117053e-11, 0.0, -0.7818326536450966, 0.6234883332463138, 1e-09, INF]),
+    # found by the twentieth session's first near_fanned run (failing on its starting code and on
+    # the nineteenth's too): a near-fanned end 1 (P3 - P2 ~ 4e-10), the ray along -z 1e-7 rad off
+    # it. Exact [2.5344, 2.9035]; the library had a gap [2.781776, 2.781784] inside: the piece of
+    # a re-solved stretch at the end ran into N's noise cluster at u = 1, whose end candidate the
+    # world puts outside disc 1 (the ray crosses its plane far out), so the piece kept only its
+    # other end, and the end's one-sided sweep stopped 8e-6 short of it. The piece's candidate is
+    # now the cluster's inner edge (the world's point there, inside its disc).
+    "near_fanned_end_1_piece_into_the_end_cluster_gap": (
+        [[0.47988152329598166, 0.0, 0.9999999999999999, 0.45961413241227445],
+         [-0.3246952959105939, 0.33524130907257743, 0.45961413241227445, 0.05376572513751572],
+         [-0.2967480024210011, 0.3352413095032254, 0.47238751369649795, 0.31313628316822373],
+         [-0.2967480024210011, 0.33524130907257743, 0.4723875136964979, 0.09495989537837174]],
+        [-0.29674799925746903, 0.33524104149477446, 3.2541713239805037, 0.0, 0.0, 1.0068710136998267e-07, -0.999999999999995, INF]),
 }
 
 
