@@ -1575,10 +1575,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const detail::WorldSlope we = detail::world_slope(l, te);
                 if (we.dt.hi == 0.0 && we.dt.lo == 0.0) {
                     const int w_end = detail::world_w_sign(l, te);
-                    if (detail::discs_tilted_next_to_end(l, end) && w_end != 0) {
-                        detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out);
+                    // Where the sweep declines (returns 0: the ray too far off the end disc's
+                    // plane for its model, which leaves such a ray to N's pieces, and an in-plane
+                    // range has none), the part is taken as untilted, below. (A near-fanned end 1,
+                    // tangent 6e-9, the ray across the segment's plane 2e-7 r off disc 1's: the
+                    // fan's discs turn through the ray's plane 1.2e-9 of u from the end, and the
+                    // whole chord, the solid's only interval, was lost.)
+                    if (detail::discs_tilted_next_to_end(l, end) && w_end != 0 &&
+                        detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out) > 0.0)
                         continue;
-                    }
                     // Untilted (every disc there contains the ray's direction), the ray meets a
                     // disc only in its plane, at an exact root of W: where the world gives W one
                     // nonzero sign at the end and at the part's other end, the part (a cluster of

@@ -1689,3 +1689,18 @@ TEST(DiscFannedEnd, APieceIntoTheEndsNoiseClusterReachesItsInnerEdge) {
     const Ray ray{{-0.29674799925746903, 0.33524104149477446, 3.2541713239805037}, {0.0, 1.0068710136998267e-07, -0.999999999999995}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.5343927912040374, 2.903485910170175}, 1e-4 * 0.0949));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_in_plane_fan_chord_lost: a segment in the plane
+// x = 0 (to 1e-12), near-fanned end 1 (tangent 6.3e-9), the ray along x 2e-7 r off end disc 1's
+// plane. The fan's discs turn through the ray's plane next to the end: the solid is that disc's
+// chord [1.6238, 2.3762] (the tests' reference). The one-sided sweep declined it and nothing was
+// left: every query missed.
+TEST(DiscFannedEnd, ADeclinedEndSweepInAnInPlaneRangeLeavesThePartToTheChords) {
+    const Segment s{{Vec3{0.0, 0.0, 0.9553406569583562}, Vec3{0.0, 0.0, 0.9553406569583562},
+                     Vec3{1e-12, 0.8801340481332409, 0.23937778576449742}, Vec3{1e-12, 0.8801340460203835, 0.23937778576449742}},
+                    {0.37614992988737794, 0.37614992988737794, 0.37614992988737794, 0.37614992988737794}};
+    const Ray ray{{-1.999999999999, 0.8801341195953456, 0.23937778576449742}, {1.0, 0.0, 0.0}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.62385, 2.37615}, 1e-4 * 0.37614992988737794));
+    EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
+    EXPECT_TRUE(disc::first_hit(s, ray, Caps::open).has_value());
+}

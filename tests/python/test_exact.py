@@ -2119,6 +2119,20 @@ REGRESSIONS = {
          [-0.2967480024210011, 0.3352413095032254, 0.47238751369649795, 0.31313628316822373],
          [-0.2967480024210011, 0.33524130907257743, 0.4723875136964979, 0.09495989537837174]],
         [-0.29674799925746903, 0.33524104149477446, 3.2541713239805037, 0.0, 0.0, 1.0068710136998267e-07, -0.999999999999995, INF]),
+    # found by the twentieth session's fourth near_fanned run (failing on its starting code and on
+    # the nineteenth's too): a segment in the plane x = 0 (to 1e-12) with a near-fanned end 1
+    # (tangent 6.3e-9) and the ray along x, 2e-7 r off end disc 1's plane and parallel to it. The
+    # fan's discs turn through the ray's plane 1.2e-9 of u from the end: the solid is that disc's
+    # chord [1.6238, 2.3762]; the library reported nothing (any hit False). In the in-plane range
+    # the end rule handed the part at the end to the one-sided sweep, which declined (the ray too
+    # far off the end disc's plane for its model) and added nothing; a declined sweep now leaves the
+    # part to the untilted rule (the balls' chords where the world's W changes sign over it).
+    "near_fanned_end_1_in_plane_fan_chord_lost": (
+        [[0.0, 0.0, 0.9553406569583562, 0.37614992988737794],
+         [0.0, 0.0, 0.9553406569583562, 0.37614992988737794],
+         [1e-12, 0.8801340481332409, 0.23937778576449742, 0.37614992988737794],
+         [1e-12, 0.8801340460203835, 0.23937778576449742, 0.37614992988737794]],
+        [-1.999999999999, 0.8801341195953456, 0.23937778576449742, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
