@@ -1108,13 +1108,21 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     // 2.8e-16 past its rim had the split dropped, and with it the sweep out to the chord's end, an
     // entry 0.0028 late): each part then runs from a point of the solid out to the chord's end.
     // (Where an end's point lies off its disc, that part may hold no point at all: the piece is
-    // left to the rules that know it.)
-    for (const double t : {t0, t1}) {
-        const double off = world_disc_offset(l, sr.u_of(t)), d = p.D(t);
-        if (!(off == off) || !(d > 0.0) || !offset_in_disc(off, std::sqrt(d))) return out;  // negated: NaN too
+    // left to the rules that know it. Unless that end lies within the root's final bracket, where
+    // its part is the root's own neighbourhood, no stretch of its own: the other part still runs
+    // from its end out to the chord's, and that end, off its disc, is no candidate of the piece.
+    // (Next to a near-fanned end 1, the root of z' 1.2e-17 of u before it, disc 1's crossing 0.45
+    // off its centre, outside it: the split was dropped, and the exit was the piece's other end,
+    // 0.30 early.))
+    bool off_disc[2];
+    for (int i = 0; i < 2; ++i) {
+        const double t = i == 0 ? t0 : t1, off = world_disc_offset(l, sr.u_of(t)), d = p.D(t);
+        off_disc[i] = !(off == off) || !(d > 0.0) || !offset_in_disc(off, std::sqrt(d));  // negated: NaN too
     }
+    if (off_disc[0] && off_disc[1]) return out;
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
     bracket_slope_root(l, sa, a, b);
+    if ((off_disc[0] && a != ua) || (off_disc[1] && b != ub)) return out;
     const int w0 = world_w_sign(l, a);
     if (w0 == 0 || world_w_sign(l, b) != w0) return out;
     const double u0 = 0.5 * (a + b), tm = std::clamp((u0 - sr.a) / (sr.b - sr.a), t0, t1);

@@ -1704,3 +1704,16 @@ TEST(DiscFannedEnd, ADeclinedEndSweepInAnInPlaneRangeLeavesThePartToTheChords) {
     EXPECT_TRUE(disc::any_hit(s, ray, Caps::closed));
     EXPECT_TRUE(disc::first_hit(s, ray, Caps::open).has_value());
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_slope_root_next_to_an_end_off_its_disc: a
+// near-fanned end 1 (tangent 1e-7), the ray in end disc 1's plane within 6e-17 of parallel to it;
+// the world's z' has a root 1.2e-17 of u before the end, where disc 1's crossing lies outside it.
+// The piece below the root runs out to the chord's end: exit 2.4982 (the tests' reference), not
+// the piece's other end (2.1938).
+TEST(DiscFannedEnd, ASlopeRootNextToAnEndOffItsDiscStillSplitsThePiece) {
+    const Segment s{{Vec3{0.4298285233881851, 0.47490669775393735, 0.8434101350383836}, Vec3{0.15624925885558416, -1.192092896e-07, -0.7618649826912365},
+                     Vec3{3.126578754266701e-08, 0.9999999840667849, 0.1604041799116509}, Vec3{0.0, 1.0, 0.1604041799116509}},
+                    {0.49999999999999994, 0.5, 0.3788353190304502, 0.3044486468832481}};
+    const Ray ray{{-0.9960793449170913, -0.9546089714171472, 0.1604041799116509}, {0.4540470722249453, 0.8909776968050073, 0.0}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.6852754460655295, 2.4982285566542486}, 1e-4 * 0.3));
+}

@@ -2133,6 +2133,20 @@ REGRESSIONS = {
          [1e-12, 0.8801340481332409, 0.23937778576449742, 0.37614992988737794],
          [1e-12, 0.8801340460203835, 0.23937778576449742, 0.37614992988737794]],
         [-1.999999999999, 0.8801341195953456, 0.23937778576449742, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twentieth session's sixth near_fanned run (passing on the nineteenth session's
+    # starting code, failing from 64625d4 on): a near-fanned end 1 (tangent 1e-7), the ray in end
+    # disc 1's plane through P3's neighbourhood, within 6e-17 of parallel to it. The world's z' has
+    # a root 1.2e-17 of u before the end, and disc 1's crossing lies 0.45 off its centre, outside
+    # it: the piece below the root runs out to the chord's end, exit 2.4982. slope_root_in_piece
+    # dropped the split because that end lies off its disc (and the frame-offset rule of 64625d4 had
+    # dropped the end's own candidate, which had stood in for the chord end): exit 2.1938. An end
+    # off its disc that lies within the root's final bracket now keeps the split.
+    "near_fanned_end_1_slope_root_next_to_an_end_off_its_disc": (
+        [[0.4298285233881851, 0.47490669775393735, 0.8434101350383836, 0.49999999999999994],
+         [0.15624925885558416, -1.192092896e-07, -0.7618649826912365, 0.5],
+         [3.126578754266701e-08, 0.9999999840667849, 0.1604041799116509, 0.3788353190304502],
+         [0.0, 1.0, 0.1604041799116509, 0.3044486468832481]],
+        [-0.9960793449170913, -0.9546089714171472, 0.1604041799116509, 0.0, 0.4540470722249453, 0.8909776968050073, 0.0, INF]),
 }
 
 
