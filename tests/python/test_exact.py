@@ -2227,6 +2227,17 @@ KNOWN_FAILURES = {
          [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
          [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
         [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
+    # found by the twentieth session's fifth near_fanned run (failing on the nineteenth session's
+    # starting code too), the same cause as the two above: a near-fanned end 0 (tangent 6e-12), the
+    # ray crossing end disc 0 steeply; the exit is through end disc 0 at 3.402095. A root of N at
+    # u = 1.5e-13 inside the re-solved stretch [0, 6.3e-7], whose point the world puts inside its
+    # disc, took the chord end (exit 3.44385, 0.042 late): the piece runs on to the end disc.
+    "near_fanned_end_0_noise_rim_root_chord_end_past_the_cap": (
+        [[0.0, 0.3510059078376757, 0.7378786222028153, 0.05],
+         [0.0, 0.3510059078376757, 0.7378786222007927, 0.42400935150254776],
+         [-0.2618740455982803, -0.5254189323715422, -0.6145825637894226, 0.44299630161249853],
+         [0.3840583775363353, -0.8143080737026103, -0.7538528673493752, 0.5]],
+        [-1.501132366207427, 1.3008489593492145, -2.1547791703447614, 0.0, 0.44398784756986553, -0.2809337680428961, 0.8508531067014434, INF]),
 }
 
 
