@@ -2238,6 +2238,28 @@ KNOWN_FAILURES = {
          [-0.2618740455982803, -0.5254189323715422, -0.6145825637894226, 0.44299630161249853],
          [0.3840583775363353, -0.8143080737026103, -0.7538528673493752, 0.5]],
         [-1.501132366207427, 1.3008489593492145, -2.1547791703447614, 0.0, 0.44398784756986553, -0.2809337680428961, 0.8508531067014434, INF]),
+    # found by the twentieth session's seventh near_fanned run (failing on the nineteenth session's
+    # starting code too), the same cause again: a near-fanned end 1 (P3 - P2 ~ 7e-13), the ray
+    # entering through end disc 1 at 3.003565. A root of N 1.6e-13 of u before the end, inside the
+    # re-solved stretch [1 - 8e-7, 1], whose frame z' there is its rounding, took the chord end:
+    # an entry 0.056 early.
+    "near_fanned_end_1_noise_rim_root_chord_end_before_the_cap": (
+        [[0.9545559705984492, 0.16264048216814397, -0.0036133167015897083, 0.05964725435160963],
+         [0.5954176804604265, -0.9999999999999999, 0.0, 0.05964725435160963],
+         [0.4356408913887293, -1.1750464430225454e-12, 1e-07, 0.05964725435160963],
+         [0.43564089138802964, 0.0, 1e-07, 0.05964725435160963]],
+        [-2.0835838360499057, -2.682806457776533e-05, -1.6412730497980197, 0.0, 0.8386924754135101, 5.620316540354791e-07, 0.5446052989867459, INF]),
+    # found by the twentieth session's eighth near_fanned run (failing on the nineteenth session's
+    # starting code too): a near-fanned end 0 (P1 - P0 ~ 2e-10 along z), the ray 1.5e-13 rad off end
+    # disc 0's plane. The solid has a gap [3.519269, 3.519407]; the chord of the ball at the
+    # world's root of z' (u = 4.8e-23, where the two parts of the split piece meet) covers it, as in
+    # fanned_end_ray_nearly_in_end_plane_gap_covered above.
+    "near_fanned_end_0_slope_root_chord_covers_a_gap": (
+        [[-0.7165221396359884, -0.0852073314795947, -0.42325816333127475, 0.15040261662652715],
+         [-0.7165221396359884, -0.0852073314795947, -0.42325816313308856, 0.15040261662652715],
+         [0.0, 0.0, -0.5371403327554595, 0.15040261662652715],
+         [0.41133035044229094, -0.9387122686115625, -0.3460845629048367, 0.15040261662652715]],
+        [0.4222326967142225, 3.244730905340325, -0.42325816333180266, 0.0, -0.32357713401333094, -0.9462017957833936, 1.5e-13, INF]),
 }
 
 
