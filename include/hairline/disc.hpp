@@ -873,14 +873,24 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     return L;
 }
 
+// W's floor in a range counting what its x and y inherit of the frame's rounding
+// (kFrameRoundingUlps of l.rounding each, six times that in x' and y'), which noise_W (the
+// rounding of the products alone) does not: far above it where the ray passes within a fraction
+// of the radius of the centre curve in a narrow range restricted from a far wider one.
+inline double frame_w_floor(const LocalSegment& l, const Polys& p) {
+    const double xy_rounding = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
+    return std::max(p.noise_W, xy_rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff() +
+                                              6.0 * (l.x.max_abs_coeff() + l.y.max_abs_coeff())));
+}
+
 // How far the world segment's discs over [ua, ub] move from disc ua: a bound of |p(u) - p(ua)| +
 // |r(u) - r(ua)| over the whole stretch, by the hull of the differences' restriction to it (the
 // differences from disc ua first, so that the restriction rounds relative to them, not to |P|;
 // disc ua itself is exact at a segment end, and elsewhere rounded as the ends' formula had it
-// rounded). The two ends alone do
-// not bound it: a segment folding back onto itself (P0 == P3, P1 == P2) has p(1) = p(0) while its
-// discs run half its length away and back (the end sweep from disc 0 to disc 1 then spanned 1.2%
-// of the chord where the discs next to the end carry the ray's crossing across all of it).
+// rounded). The two ends alone do not bound it: a segment folding back onto itself (P0 == P3,
+// P1 == P2) has p(1) = p(0) while its discs run half its length away and back (the end sweep from
+// disc 0 to disc 1 then spanned 1.2% of the chord where the discs next to the end carry the ray's
+// crossing across all of it).
 inline double world_drift(const Segment& w, double ua, double ub) {
     if (!(ua >= 0.0 && ua <= 1.0 && ub >= 0.0 && ub <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
     // Read from ua towards ub: the segment reversed where ub < ua.
@@ -1518,10 +1528,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // there is all that places the chord. (P0 == P2 == P3, P1 - P0 = 1e-6 z, the ray through
         // P0 in end disc 0's plane: W(0) came out 5e-22 of rounding against a floor of 2.6e-26,
         // and disc 0's chord, the solid's widest, was not found.)
-        const double xy_rounding = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
-        const double w_floor =
-            std::max(p.noise_W, xy_rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff() +
-                                               6.0 * (l.x.max_abs_coeff() + l.y.max_abs_coeff())));
+        const double w_floor = detail::frame_w_floor(l, p);
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
         for (const RootSpan& r : wr) {
@@ -2001,16 +2008,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const double d0 = p.D(t0);
                 if (!(std::fabs(zp0) <= lim && d0 > 0.0)) continue;  // negated: NaN adds nothing
                 // The sliver needs W' resolved: a narrow range's W carries what its x and y inherit
-                // of the frame's rounding (kFrameRoundingUlps of l.rounding each, six times that in
-                // x' and y', as the in-plane case's floor counts), which noise_W does not, and its
-                // derivative 10 times that. (A straight segment folding back, the ray 1e-9 rad off
-                // its discs: in a stretch of 4.6e-12 of u next to end 1 the frame's W' was 1500
-                // times the world's, the sliver came out 1e-3 of the range where it runs past the
-                // end, and the chord reached 0.045 before the end discs' plane, where no disc lies.)
-                const double xy_rounding = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
-                const double w_err = std::max(p.noise_W, xy_rounding * (l.x.derivative().max_abs_coeff() + l.y.derivative().max_abs_coeff() +
-                                                                        6.0 * (l.x.max_abs_coeff() + l.y.max_abs_coeff())));
-                if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * w_err)) continue;  // negated: NaN adds nothing
+                // of the frame's rounding (frame_w_floor, as the in-plane case's floor counts it),
+                // and its derivative (degree 5: differences of coefficients, times 5) 10 times that.
+                // (A straight segment folding back, the ray 1e-9 rad off its discs: in a stretch of
+                // 4.6e-12 of u next to end 1 the frame's W' was 1500 times the world's, the sliver
+                // came out 1e-3 of the range where it runs past the end, and the chord reached 0.045
+                // before the end discs' plane, where no disc lies.)
+                if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * detail::frame_w_floor(l, p))) continue;  // negated: NaN adds nothing
                 const double need = detail::in_plane_sliver(p, t0, zp0);
                 // W's root is placed only to its noise (noise_W / |W'|): where the sliver and that
                 // reach past an end of the segment, the root may be the end itself (a ray through
