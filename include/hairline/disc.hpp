@@ -1840,7 +1840,25 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             // root placed to N's noise moves fast; the chord end does not).
                             // Only where that offset lies inside the disc: the frame's root is
                             // then N's noise, and the rim its piece ends at lies on that side.
-                            if (off != 0.0 && std::fabs(off) < sq) s = l.z(t) + (off > 0.0 ? sq : -sq);
+                            // Except where the piece, going on past the root (away from its inside,
+                            // `inward`), reaches an end of the segment whose end disc the world has
+                            // the ray cross inside it: N there is < 0 as at the root's point, and
+                            // the piece runs on to that end disc (whose crossing the end's own
+                            // candidates give); the root's point is then the world's, not a chord end.
+                            // (Next to near-fanned ends, roots of N in re-solved stretches 1e-13 of
+                            // u from the end: an exit 0.042 late past end disc 0's crossing, an
+                            // entry 0.056 early before end disc 1's, an exit 0.35 late.)
+                            if (off != 0.0 && std::fabs(off) < sq) {
+                                const int toward = inward > 0 ? 0 : (inward < 0 ? 1 : -1);
+                                bool on_to_end = false;
+                                if (toward >= 0 && (toward == 0 ? sr.a == 0.0 : sr.b == 1.0)) {
+                                    const double te = toward == 0 ? 0.0 : 1.0, de = p.D(te);
+                                    const double off_e = detail::end_disc_offset(l, toward);
+                                    on_to_end = de > 0.0 && off_e == off_e && detail::offset_in_disc(off_e, std::sqrt(de)) &&
+                                                detail::world_slope_sign(l, std::min(sr.u_of(t), sr.u_of(te)), std::max(sr.u_of(t), sr.u_of(te))) != 0;
+                                }
+                                s = on_to_end ? l.z(t) + off : l.z(t) + (off > 0.0 ? sq : -sq);
+                            }
                         } else if (off == off) {
                             if (!detail::offset_in_disc(off, sq)) {
                                 off_disc = true;

@@ -1717,3 +1717,22 @@ TEST(DiscFannedEnd, ASlopeRootNextToAnEndOffItsDiscStillSplitsThePiece) {
     const Ray ray{{-0.9960793449170913, -0.9546089714171472, 0.1604041799116509}, {0.4540470722249453, 0.8909776968050073, 0.0}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.6852754460655295, 2.4982285566542486}, 1e-4 * 0.3));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_noise_rim_root_runs_on_to_the_cap and
+// near_fanned_end_0_noise_rim_root_fan_sweeps_to_the_rim: a root of N (N's noise) in a re-solved
+// stretch next to a near-fanned end 0, whose point the world puts inside its disc. Where the piece
+// runs on to end disc 0, crossed inside it, the world's z' of one sign on the way, the exit is that
+// disc's crossing (2.064998), not the chord end (2.4148); where the fan's discs turn through the
+// ray's direction on the way, the crossings run out to the rim first: the chord end (2.5).
+TEST(DiscFannedEnd, ANoiseRootOfNRunsOnToTheEndDiscUnlessTheFanTurnsThroughTheRay) {
+    const Segment a{{Vec3{0.5872906956241581, 0.0, 0.1}, Vec3{0.5872906955934266, -1.3733898299364611e-11, 0.09999999997809238},
+                     Vec3{-0.05984650622629695, -1.6214620913310223e-10, 0.0}, Vec3{-0.052743497597749434, 0.0, -0.8065558290966743}},
+                    {0.41553801035655574, 0.41553801035655574, 0.41553801035655574, 0.41553801035655574}};
+    const Ray ra{{0.5959277678172711, 1.4448499678045723, -1.2831059049914335}, {0.0, -0.7303095792414991, 0.68311632864989}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(a, ra, Caps::closed), {1.5797594668946646, 2.0649979518930404}, 1e-4 * 0.4155));
+    const Segment b{{Vec3{0.0, 0.0, 1.0}, Vec3{1.1415265398298387e-10, -1.9025442330497313e-10, 1.0000000003044072}, Vec3{0.0, 0.0, 0.0},
+                     Vec3{0.0, 1.0, 0.0}},
+                    {0.5, 0.5, 0.5, 0.5}};
+    const Ray rb{{0.001139107947485225, 2.0, 0.9999999992482469}, {-0.0, -1.0, -0.0}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(b, rb, Caps::closed), {1.4997857509297587, 2.4999987024314057}, 1e-4 * 0.5));
+}

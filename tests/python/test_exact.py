@@ -2147,6 +2147,75 @@ REGRESSIONS = {
          [3.126578754266701e-08, 0.9999999840667849, 0.1604041799116509, 0.3788353190304502],
          [0.0, 1.0, 0.1604041799116509, 0.3044486468832481]],
         [-0.9960793449170913, -0.9546089714171472, 0.1604041799116509, 0.0, 0.4540470722249453, 0.8909776968050073, 0.0, INF]),
+    # found by the near_fanned strategy in the nineteenth session's third run (disc, both caps;
+    # failing on the session's starting code too, not fixed): a near-fanned end 1 (P3 - P2 ~
+    # 7e-12), the ray with d.z = 0. The exact solid is [2.48919, 3.40287]; the library exits at
+    # 3.44231 (0.04 late): a root of N at u = 1 - 6.9e-13 inside the re-solved stretch [1 -
+    # 7.2e-7, 1] is N's noise (the world puts the ray's point there inside disc u, whose discs
+    # run on inside to the end disc's crossing), and as a rim point it took the chord end on the
+    # side of the world's offset. Tried, both fixing this case: the world's point there with a
+    # march (steps doubling) and bisection for the rim beyond it in the world (failed 4 of 150 of
+    # scripts/variations.py fanned 2, none of fanned 1: the march crossed gaps where the discs
+    # between leave the ray); the world's point with the end disc's, where the world puts that
+    # inside too (58-72 of 150 of fanned 1..3 failed).
+    # (KNOWN until the twentieth session's last fix: the root's point is the world's where the piece,
+    # going on past the root, reaches an end disc the world has the ray cross inside it, the world's
+    # z' of one sign on the way; passing on its final code.)
+    "near_fanned_end_noise_rim_root_chord_end_late": (
+        [[0.0, 0.0, 0.0, 0.16167851782010145],
+         [0.9724414705400473, 0.4555986987424825, 0.0, 0.3333333333333333],
+         [-0.6914512094464922, -0.12783520958711134, 0.7876262569691014, 0.34117221764892847],
+         [-0.6914512094536982, -0.12783520958448613, 0.7876262569650851, 0.5]],
+        [-2.249071252832977, 2.3959008889786895, 0.6451297890157955, 0.0, 0.5385871552734591, -0.8425698049268338, 0.0, INF]),
+    # found by the twentieth session's fifth near_fanned run (failing on the nineteenth session's
+    # starting code too), the same cause as the two above: a near-fanned end 0 (tangent 6e-12), the
+    # ray crossing end disc 0 steeply; the exit is through end disc 0 at 3.402095. A root of N at
+    # u = 1.5e-13 inside the re-solved stretch [0, 6.3e-7], whose point the world puts inside its
+    # disc, took the chord end (exit 3.44385, 0.042 late): the piece runs on to the end disc.
+    # (KNOWN until the twentieth session's last fix: the root's point is the world's where the piece,
+    # going on past the root, reaches an end disc the world has the ray cross inside it, the world's
+    # z' of one sign on the way; passing on its final code.)
+    "near_fanned_end_0_noise_rim_root_chord_end_past_the_cap": (
+        [[0.0, 0.3510059078376757, 0.7378786222028153, 0.05],
+         [0.0, 0.3510059078376757, 0.7378786222007927, 0.42400935150254776],
+         [-0.2618740455982803, -0.5254189323715422, -0.6145825637894226, 0.44299630161249853],
+         [0.3840583775363353, -0.8143080737026103, -0.7538528673493752, 0.5]],
+        [-1.501132366207427, 1.3008489593492145, -2.1547791703447614, 0.0, 0.44398784756986553, -0.2809337680428961, 0.8508531067014434, INF]),
+    # found by the twentieth session's seventh near_fanned run (failing on the nineteenth session's
+    # starting code too), the same cause again: a near-fanned end 1 (P3 - P2 ~ 7e-13), the ray
+    # entering through end disc 1 at 3.003565. A root of N 1.6e-13 of u before the end, inside the
+    # re-solved stretch [1 - 8e-7, 1], whose frame z' there is its rounding, took the chord end:
+    # an entry 0.056 early.
+    # (KNOWN until the twentieth session's last fix: the root's point is the world's where the piece,
+    # going on past the root, reaches an end disc the world has the ray cross inside it, the world's
+    # z' of one sign on the way; passing on its final code.)
+    "near_fanned_end_1_noise_rim_root_chord_end_before_the_cap": (
+        [[0.9545559705984492, 0.16264048216814397, -0.0036133167015897083, 0.05964725435160963],
+         [0.5954176804604265, -0.9999999999999999, 0.0, 0.05964725435160963],
+         [0.4356408913887293, -1.1750464430225454e-12, 1e-07, 0.05964725435160963],
+         [0.43564089138802964, 0.0, 1e-07, 0.05964725435160963]],
+        [-2.0835838360499057, -2.682806457776533e-05, -1.6412730497980197, 0.0, 0.8386924754135101, 5.620316540354791e-07, 0.5446052989867459, INF]),
+    # found by the twentieth session's ninth near_fanned run (failing on the nineteenth session's
+    # starting code too), the same cause: a near-fanned end 0 (P1 - P0 ~ 3e-11), the ray crossing
+    # end disc 0 steeply, exit through it at 2.064998; a root of N 4.8e-12 of u from the end took
+    # the chord end (exit 0.35 late). Fixed by the same rule.
+    "near_fanned_end_0_noise_rim_root_runs_on_to_the_cap": (
+        [[0.5872906956241581, 0.0, 0.1, 0.41553801035655574],
+         [0.5872906955934266, -1.3733898299364611e-11, 0.09999999997809238, 0.41553801035655574],
+         [-0.05984650622629695, -1.6214620913310223e-10, 0.0, 0.41553801035655574],
+         [-0.052743497597749434, 0.0, -0.8065558290966743, 0.41553801035655574]],
+        [0.5959277678172711, 1.4448499678045723, -1.2831059049914335, 0.0, 0.0, -0.7303095792414991, 0.68311632864989, INF]),
+    # scripts/variations.py fanned 1, case 32, which the rule above broke until it asked for the
+    # world's z' of one sign between the root and the end: the ray nearly in end disc 0's plane,
+    # the fan's discs turning through the ray's direction between, so that the piece's crossings
+    # run out to the rim (exit 2.5, the chord end) before the end disc's; the world's point there
+    # gave an exit 0.013 early.
+    "near_fanned_end_0_noise_rim_root_fan_sweeps_to_the_rim": (
+        [[0.0, 0.0, 1.0, 0.5],
+         [1.1415265398298387e-10, -1.9025442330497313e-10, 1.0000000003044072, 0.5],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 1.0, 0.0, 0.5]],
+        [0.001139107947485225, 2.0, 0.9999999992482469, 0.0, -0.0, -1.0, -0.0, INF]),
 }
 
 
@@ -2198,23 +2267,6 @@ KNOWN_FAILURES = {
          [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
          [-1.192092896e-07, 0.0, 0.0, 0.3]],
         [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
-    # found by the near_fanned strategy in the nineteenth session's third run (disc, both caps;
-    # failing on the session's starting code too, not fixed): a near-fanned end 1 (P3 - P2 ~
-    # 7e-12), the ray with d.z = 0. The exact solid is [2.48919, 3.40287]; the library exits at
-    # 3.44231 (0.04 late): a root of N at u = 1 - 6.9e-13 inside the re-solved stretch [1 -
-    # 7.2e-7, 1] is N's noise (the world puts the ray's point there inside disc u, whose discs
-    # run on inside to the end disc's crossing), and as a rim point it took the chord end on the
-    # side of the world's offset. Tried, both fixing this case: the world's point there with a
-    # march (steps doubling) and bisection for the rim beyond it in the world (failed 4 of 150 of
-    # scripts/variations.py fanned 2, none of fanned 1: the march crossed gaps where the discs
-    # between leave the ray); the world's point with the end disc's, where the world puts that
-    # inside too (58-72 of 150 of fanned 1..3 failed).
-    "near_fanned_end_noise_rim_root_chord_end_late": (
-        [[0.0, 0.0, 0.0, 0.16167851782010145],
-         [0.9724414705400473, 0.4555986987424825, 0.0, 0.3333333333333333],
-         [-0.6914512094464922, -0.12783520958711134, 0.7876262569691014, 0.34117221764892847],
-         [-0.6914512094536982, -0.12783520958448613, 0.7876262569650851, 0.5]],
-        [-2.249071252832977, 2.3959008889786895, 0.6451297890157955, 0.0, 0.5385871552734591, -0.8425698049268338, 0.0, INF]),
     # found by the near_fanned strategy in the nineteenth session's seventh run (disc, both caps;
     # failing on the session's starting code too, not fixed): the same cause as the case above,
     # at a near-fanned end 0 (P1 - P0 ~ 9.5e-11): the exit is 2.412108, where the discs next to the
@@ -2227,28 +2279,6 @@ KNOWN_FAILURES = {
          [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
          [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
         [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
-    # found by the twentieth session's fifth near_fanned run (failing on the nineteenth session's
-    # starting code too), the same cause as the two above: a near-fanned end 0 (tangent 6e-12), the
-    # ray crossing end disc 0 steeply; the exit is through end disc 0 at 3.402095. A root of N at
-    # u = 1.5e-13 inside the re-solved stretch [0, 6.3e-7], whose point the world puts inside its
-    # disc, took the chord end (exit 3.44385, 0.042 late): the piece runs on to the end disc.
-    "near_fanned_end_0_noise_rim_root_chord_end_past_the_cap": (
-        [[0.0, 0.3510059078376757, 0.7378786222028153, 0.05],
-         [0.0, 0.3510059078376757, 0.7378786222007927, 0.42400935150254776],
-         [-0.2618740455982803, -0.5254189323715422, -0.6145825637894226, 0.44299630161249853],
-         [0.3840583775363353, -0.8143080737026103, -0.7538528673493752, 0.5]],
-        [-1.501132366207427, 1.3008489593492145, -2.1547791703447614, 0.0, 0.44398784756986553, -0.2809337680428961, 0.8508531067014434, INF]),
-    # found by the twentieth session's seventh near_fanned run (failing on the nineteenth session's
-    # starting code too), the same cause again: a near-fanned end 1 (P3 - P2 ~ 7e-13), the ray
-    # entering through end disc 1 at 3.003565. A root of N 1.6e-13 of u before the end, inside the
-    # re-solved stretch [1 - 8e-7, 1], whose frame z' there is its rounding, took the chord end:
-    # an entry 0.056 early.
-    "near_fanned_end_1_noise_rim_root_chord_end_before_the_cap": (
-        [[0.9545559705984492, 0.16264048216814397, -0.0036133167015897083, 0.05964725435160963],
-         [0.5954176804604265, -0.9999999999999999, 0.0, 0.05964725435160963],
-         [0.4356408913887293, -1.1750464430225454e-12, 1e-07, 0.05964725435160963],
-         [0.43564089138802964, 0.0, 1e-07, 0.05964725435160963]],
-        [-2.0835838360499057, -2.682806457776533e-05, -1.6412730497980197, 0.0, 0.8386924754135101, 5.620316540354791e-07, 0.5446052989867459, INF]),
     # found by the twentieth session's eighth near_fanned run (failing on the nineteenth session's
     # starting code too): a near-fanned end 0 (P1 - P0 ~ 2e-10 along z), the ray 1.5e-13 rad off end
     # disc 0's plane. The solid has a gap [3.519269, 3.519407]; the chord of the ball at the
