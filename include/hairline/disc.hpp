@@ -673,6 +673,13 @@ inline double world_disc_offset(const LocalSegment& l, double u, bool sign_place
 }
 // The same for end disc `end` (0: u = 0, 1: u = 1).
 inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
+// Whether the world segment has the ray cross the plane of disc t (local t of the range) inside
+// that disc (offset_in_disc against the frame's D there): false where the offset is unresolved
+// (NaN) or the ray misses ball t.
+inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t) {
+    const double d = p.D(t), off = world_disc_offset(sr.l, sr.u_of(t));
+    return d > 0.0 && off == off && offset_in_disc(off, std::sqrt(d));
+}
 
 // s where the ray crosses the plane of an end disc (a piece that reaches u = 0 or 1 with N < 0
 // there): z + W / z' at the end, with W and z' from the world segment's end tangent (P1 - P0 or
@@ -1125,10 +1132,7 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     // off its centre, outside it: the split was dropped, and the exit was the piece's other end,
     // 0.30 early.))
     bool off_disc[2];
-    for (int i = 0; i < 2; ++i) {
-        const double t = i == 0 ? t0 : t1, off = world_disc_offset(l, sr.u_of(t)), d = p.D(t);
-        off_disc[i] = !(off == off) || !(d > 0.0) || !offset_in_disc(off, std::sqrt(d));  // negated: NaN too
-    }
+    for (int i = 0; i < 2; ++i) off_disc[i] = !world_point_in_disc(sr, p, i == 0 ? t0 : t1);
     if (off_disc[0] && off_disc[1]) return out;
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
     bracket_slope_root(l, sa, a, b);
@@ -1852,9 +1856,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 const int toward = inward > 0 ? 0 : (inward < 0 ? 1 : -1);
                                 bool on_to_end = false;
                                 if (toward >= 0 && (toward == 0 ? sr.a == 0.0 : sr.b == 1.0)) {
-                                    const double te = toward == 0 ? 0.0 : 1.0, de = p.D(te);
-                                    const double off_e = detail::end_disc_offset(l, toward);
-                                    on_to_end = de > 0.0 && off_e == off_e && detail::offset_in_disc(off_e, std::sqrt(de)) &&
+                                    const double te = toward == 0 ? 0.0 : 1.0;
+                                    on_to_end = detail::world_point_in_disc(sr, p, te) &&
                                                 detail::world_slope_sign(l, std::min(sr.u_of(t), sr.u_of(te)), std::max(sr.u_of(t), sr.u_of(te))) != 0;
                                 }
                                 s = on_to_end ? l.z(t) + off : l.z(t) + (off > 0.0 ? sq : -sq);
@@ -1910,9 +1913,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // discs (a near-fanned end 1, the ray 1e-7 rad off its tangent: the piece was left
                 // with its other end alone, and a gap of 8e-6 opened between it and the sweep).
                 auto at_inner_edge = [&](double te) {
-                    const double d = p.D(te), off = detail::world_disc_offset(l, sr.u_of(te));
-                    if (d > 0.0 && off == off && detail::offset_in_disc(off, std::sqrt(d)))
-                        consider(te, BoundaryKind::rim, false, 0, true);
+                    if (detail::world_point_in_disc(sr, p, te)) consider(te, BoundaryKind::rim, false, 0, true);
                 };
                 off_disc = false;
                 consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0,
@@ -2019,6 +2020,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (b1 > b0) {
             RootList<8> wr;
             find_roots(p.W.restrict(b0, b1), b0, b1, p.noise_W, knobs::kPieceClusterWidth / width, wr);
+            const double w_floor = detail::frame_w_floor(l, p);  // for the W' check below, once per range
             for (const RootSpan& r : wr) {
                 if (r.hi <= swept_to[0] || r.lo >= swept_to[1]) continue;  // the end's sweep
                 const double t0 = 0.5 * (r.lo + r.hi);
@@ -2032,7 +2034,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // 4.6e-12 of u next to end 1 the frame's W' was 1500 times the world's, the sliver
                 // came out 1e-3 of the range where it runs past the end, and the chord reached 0.045
                 // before the end discs' plane, where no disc lies.)
-                if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * detail::frame_w_floor(l, p))) continue;  // negated: NaN adds nothing
+                if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * w_floor)) continue;  // negated: NaN adds nothing
                 const double need = detail::in_plane_sliver(p, t0, zp0);
                 // W's root is placed only to its noise (noise_W / |W'|): where the sliver and that
                 // reach past an end of the segment, the root may be the end itself (a ray through
