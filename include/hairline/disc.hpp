@@ -720,6 +720,45 @@ inline int world_w_sign(const LocalSegment& l, double u) {
     return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
 }
 
+// The sign of W at the root of the world's z' = d . p'(u) next to u, a double within a small step
+// of that root (which u's resolution may not hold: a root 2.7e-17 inside end 1 rounds to u = 1):
+// W and z' at u from the world segment (world_w_sign's numerator and d . p'(u), in
+// double-double), moved to the root by Newton's step on z' to first order, W(u0) = W(u) - du W'(u)
+// with du = z'(u) / z''(u). Where W has a root of its own between u and that of z' (the ray in
+// an end disc's plane to 1e-18 and parallel to a disc 1e-17 of u inside the end), W(u)'s sign is
+// the other one: the sweeps about the root of z' ran towards the wrong end of the chord (an exit
+// 2.8e-3 late next to a near-fanned end 1). 0 where the step's remainder and roundings leave the
+// sign open; world_w_sign's where z'' is 0 or not finite (no step to make).
+inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return 0;
+    const Segment& w = *l.world;
+    const Vec3& d = l.ray->d;
+    const exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
+    const exact::DD dt = slope_of(e).dt;
+    const exact::DD num = plane_offset_numerator(e, dt);
+    const Vec3 q{e.w[0].hi, e.w[1].hi, e.w[2].hi}, T{e.dp[0].hi, e.dp[1].hi, e.dp[2].hi};
+    const Vec3 a = w.p[2] - 2.0 * w.p[1] + w.p[0], b = w.p[3] - 2.0 * w.p[2] + w.p[1];
+    const Vec3 Tp = 6.0 * ((1.0 - u) * a + u * b), Tpp = 6.0 * (b - a);  // p''(u), p'''
+    const double zp = dt.hi + dt.lo, zpp = dot(d, Tp), dd2 = dot(d, d);
+    if (!(std::isfinite(zpp) && zpp != 0.0)) return world_w_sign(l, u);
+    const double du = zp / zpp;
+    // W's numerator (q.T)(d.d) - (q.d)(d.T) and its derivative in u.
+    const double num_p = (dot(T, T) + dot(q, Tp)) * dd2 - zp * zp - dot(q, d) * zpp;
+    const double v = (num.hi + num.lo) - du * num_p;
+    // What v may be off by: the numerator's second derivative over the step (|num''| <= (6 |T|
+    // |T'| + 2 |q| |T''|) |d|^2, doubled for T and q moving by the step), the root's own
+    // second-order place (du^2 |z'''| / |z''| of u, times |num'|), the double-double numerator's
+    // rounding, and the step's (du off by a few ulps of |d| |T'| / |z''| relative, the product
+    // rounded).
+    const double nq = length(q), nT = length(T), nTp = length(Tp), nTpp = length(Tpp), nd = std::sqrt(dd2);
+    const double rem = du * du * ((6.0 * nT * nTp + 2.0 * nq * nTpp) * dd2 + std::fabs(num_p) * nd * nTpp / std::fabs(zpp));
+    const double rounding = 0x1p-96 * 4.0 * nq * nT * dd2 +
+                            16.0 * DBL_EPSILON * std::fabs(du) *
+                                (((nT * nT + nq * nTp) * dd2 + zp * zp + nq * nd * std::fabs(zpp)) + std::fabs(num_p) * nd * nTp / std::fabs(zpp));
+    const double err = rem + rounding;
+    return v > err ? 1 : (v < -err ? -1 : 0);  // NaN: 0
+}
+
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
 // end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
 // next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end
@@ -1251,7 +1290,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
         if (!(d > 0.0) || !(off_a == off_a) || !(off_b == off_b)) return false;  // NaN: unresolved
         const double sq = std::sqrt(d);
         const double u0 = ua + (ub - ua) * (wa.zp() / (wa.zp() - wb.zp()));
-        const int w0 = world_w_sign(l, u0);
+        const int w0 = world_w_sign_at_slope_root(l, u0);
         if (w0 == 0) {
             const Boundary lo{z - sq, u0, BoundaryKind::rim}, hi{z + sq, u0, BoundaryKind::rim};
             out.push_back({lo, hi});
@@ -2100,7 +2139,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const double te = end == 0 ? 0.0 : 1.0;
                     const bool inside = end == 0 ? du < 0.0 : du > 0.0;  // false for NaN
                     if (inside && u0 == te && p.D(te) > 0.0) {
-                        const int w_sign = detail::world_w_sign(l, te);
+                        const int w_sign = detail::world_w_sign_at_slope_root(l, te);
                         const double off = detail::end_disc_offset(l, end);
                         if (w_sign != 0 && std::isfinite(off)) {
                             const double s_far = (w_sign > 0) == (ws.zp() > 0.0) ? kInfinity : -kInfinity;

@@ -1736,3 +1736,21 @@ TEST(DiscFannedEnd, ANoiseRootOfNRunsOnToTheEndDiscUnlessTheFanTurnsThroughTheRa
     const Ray rb{{0.001139107947485225, 2.0, 0.9999999992482469}, {-0.0, -1.0, -0.0}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(b, rb, Caps::closed), {1.4997857509297587, 2.4999987024314057}, 1e-4 * 0.5));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_slope_root_w_turns_before_the_end: a near-fanned
+// end 1 (P3 - P2 ~ 7e-12), the ray within 1e-18 of end disc 1's plane and 1.7e-3 rad off parallel
+// to it. The world's z' has a root 2.7e-17 of u inside the end (u rounds it to 1), and W changes
+// sign between that root and the end: the discs between them carry the ray's point from disc 1's
+// crossing (2.7481) down the chord, not up it, and the exit is the rim's at u = 0.848 (2.912944),
+// not the end ball's chord end (2.915705). (W's sign at the end, not at the root, had sent both
+// the end rule's and the stretch sweep's half chords the wrong way.)
+TEST(DiscFannedEnd, TheSweepAboutASlopeRootWithinAnUlpOfTheEndTakesWsSignAtTheRoot) {
+    const Segment s{{Vec3{0.24505726829325325, -0.3046015258338025, -0.1}, Vec3{-0.888121897115909, 0.0, 0.0},
+                     Vec3{0.0, 0.926761557239313, -0.8627507328001351}, Vec3{0.0, 0.9267615572438932, -0.8627507327949218}},
+                    {0.3845068116250382, 0.37, 0.46017658383620286, 0.4781263302756025}};
+    const Ray ray{{-0.39199130176341385, -1.1373477777337027, 0.9507096590926528}, {-0.019137891995287096, 0.751109214831706, -0.659900514081384}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.2129554896369399, 2.912943753201908}, 1e-4 * 0.37));
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 1.2129554896369399, 1e-4 * 0.37);
+}

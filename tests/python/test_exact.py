@@ -2216,6 +2216,18 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 1.0, 0.0, 0.5]],
         [0.001139107947485225, 2.0, 0.9999999992482469, 0.0, -0.0, -1.0, -0.0, INF]),
+    # found by the twentieth session's tenth near_fanned run (KNOWN until the twenty-first): a
+    # near-fanned end 1 (P3 - P2 ~ 7e-12), the ray within 1e-18 of end disc 1's plane and 1.7e-3
+    # rad off parallel to it. The world's z' vanishes 2.7e-17 of u inside the end (u = 1 in
+    # double), and W changes sign between that root and the end; W's sign at the end, not at the
+    # root, sent the discs' sweeps about the root up the end ball's chord (to 2.915705) where they
+    # run down it: an exit 2.8e-3 late (58 tol). The exit is the rim's at u = 0.848, 2.912944.
+    "near_fanned_end_1_slope_root_w_turns_before_the_end": (
+        [[0.24505726829325325, -0.3046015258338025, -0.1, 0.3845068116250382],
+         [-0.888121897115909, 0.0, 0.0, 0.37],
+         [0.0, 0.926761557239313, -0.8627507328001351, 0.46017658383620286],
+         [0.0, 0.9267615572438932, -0.8627507327949218, 0.4781263302756025]],
+        [-0.39199130176341385, -1.1373477777337027, 0.9507096590926528, 0.0, -0.019137891995287096, 0.751109214831706, -0.659900514081384, INF]),
 }
 
 
@@ -2290,17 +2302,6 @@ KNOWN_FAILURES = {
          [0.0, 0.0, -0.5371403327554595, 0.15040261662652715],
          [0.41133035044229094, -0.9387122686115625, -0.3460845629048367, 0.15040261662652715]],
         [0.4222326967142225, 3.244730905340325, -0.42325816333180266, 0.0, -0.32357713401333094, -0.9462017957833936, 1.5e-13, INF]),
-    # found by the twentieth session's tenth near_fanned run (failing on the nineteenth session's
-    # starting code too, not looked into beyond this): a near-fanned end 1 (P3 - P2 ~ 7e-12), the
-    # ray crossing the segment; the exit is 2.912944 (a rim root of N at u = 0.848). End 1's sweeps
-    # (the end disc's crossing at 0.6788 and a part from u = 1 - 8e-8) reach the end ball's chord
-    # end, 2.915705: an exit 2.8e-3 late (58 tol).
-    "near_fanned_end_1_end_sweep_past_the_exit": (
-        [[0.24505726829325325, -0.3046015258338025, -0.1, 0.3845068116250382],
-         [-0.888121897115909, 0.0, 0.0, 0.37],
-         [0.0, 0.926761557239313, -0.8627507328001351, 0.46017658383620286],
-         [0.0, 0.9267615572438932, -0.8627507327949218, 0.4781263302756025]],
-        [-0.39199130176341385, -1.1373477777337027, 0.9507096590926528, 0.0, -0.019137891995287096, 0.751109214831706, -0.659900514081384, INF]),
 }
 
 
