@@ -729,8 +729,14 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // the other one: the sweeps about the root of z' ran towards the wrong end of the chord (an exit
 // 2.8e-3 late next to a near-fanned end 1). 0 where the step's remainder and roundings leave the
 // sign open; world_w_sign's where z'' is 0 or not finite (no step to make).
-inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
-    if (l.world == nullptr || l.ray == nullptr) return 0;
+// world_w_at_slope_root gives the value: W's world numerator at the root, (q.T)(d.d) - (q.d)(d.T)
+// (|d|^2 times the frame's W per unit of world u), and what it may be off by (err; infinite where
+// the world segment is unknown).
+struct RootW {
+    double v, err;
+};
+inline RootW world_w_at_slope_root(const LocalSegment& l, double u) {
+    if (l.world == nullptr || l.ray == nullptr) return {0.0, kInfinity};
     const Segment& w = *l.world;
     const Vec3& d = l.ray->d;
     const exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
@@ -740,7 +746,7 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
     const Vec3 a = w.p[2] - 2.0 * w.p[1] + w.p[0], b = w.p[3] - 2.0 * w.p[2] + w.p[1];
     const Vec3 Tp = 6.0 * ((1.0 - u) * a + u * b), Tpp = 6.0 * (b - a);  // p''(u), p'''
     const double zp = dt.hi + dt.lo, zpp = dot(d, Tp), dd2 = dot(d, d);
-    if (!(std::isfinite(zpp) && zpp != 0.0)) return world_w_sign(l, u);
+    if (!(std::isfinite(zpp) && zpp != 0.0)) return {num.hi + num.lo, 0.0};  // world_w_sign's
     const double du = zp / zpp;
     // W's numerator (q.T)(d.d) - (q.d)(d.T) and its derivative in u.
     const double num_p = (dot(T, T) + dot(q, Tp)) * dd2 - zp * zp - dot(q, d) * zpp;
@@ -755,8 +761,11 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
     const double rounding = 0x1p-96 * 4.0 * nq * nT * dd2 +
                             16.0 * DBL_EPSILON * std::fabs(du) *
                                 (((nT * nT + nq * nTp) * dd2 + zp * zp + nq * nd * std::fabs(zpp)) + std::fabs(num_p) * nd * nTp / std::fabs(zpp));
-    const double err = rem + rounding;
-    return v > err ? 1 : (v < -err ? -1 : 0);  // NaN: 0
+    return {v, rem + rounding};
+}
+inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
+    const RootW w = world_w_at_slope_root(l, u);
+    return w.v > w.err ? 1 : (w.v < -w.err ? -1 : 0);  // NaN: 0
 }
 
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
@@ -2254,7 +2263,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // W(u0) is its rounding, as the tangent is, and the discs there fan through every
         // orientation within the sliver: the half length is asked for there.
         const double gap = off_fanned_end ? std::sqrt(std::max(p.D(t0), 0.0)) : knobs::kChordSweepGap * std::max(l.r(t0), 0.0);
-        const double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * gap);
+        double need = std::fabs(p.W(t0)) / (std::fabs(p.zp.derivative()(t0)) * gap);
+        // Where the world segment places W at the root of z' (world_w_at_slope_root, clear of its
+        // error) the frame's W(u0) may still be its rounding (near a fanned end above all), but
+        // the world's is not: the discs must reach far enough on both sides for the world's W to
+        // leave at most kChordSweepGap r (next to a near-fanned end 0, tangent 2e-10, the root of
+        // z' 4.8e-23 of u inside it, the world's W there 1.2e-26: the discs between the root and
+        // the end leave a gap of 1.4e-4 in the chord, which the half length's measure hid).
+        if (l.world != nullptr && l.ray != nullptr) {
+            const detail::RootW rw = detail::world_w_at_slope_root(l, sr.u_of(t0));
+            if (std::fabs(rw.v) > rw.err) {  // false for NaN
+                const double w_local = std::fabs(rw.v) / dot(l.ray->d, l.ray->d) * width;  // the frame's W at u0
+                const double need_world = w_local / (std::fabs(p.zp.derivative()(t0)) * knobs::kChordSweepGap * std::max(l.r(t0), 0.0));
+                if (need_world > need || !(need == need)) need = need_world;
+            }
+        }
         const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;

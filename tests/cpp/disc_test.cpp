@@ -1754,3 +1754,23 @@ TEST(DiscFannedEnd, TheSweepAboutASlopeRootWithinAnUlpOfTheEndTakesWsSignAtTheRo
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 1.2129554896369399, 1e-4 * 0.37);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_ray_nearly_in_end_plane_gap_covered and
+// near_fanned_end_0_slope_root_chord_covers_a_gap: a fanned and a near-fanned end 0, the ray
+// within 1e-13 rad of end disc 0's plane, the world's z' vanishing 1.2e-24 and 4.8e-23 of u inside
+// the end. The discs between that root and the end, and those past it, leave a gap in the chord
+// (2.01923 to 2.01929, 3.519269 to 3.519407) that the chord at the root covered: the chord rule
+// asked the discs on both sides to reach as far as the frame's W at the root needs, its rounding,
+// and the world's W there asks for more than the end leaves.
+TEST(DiscFannedEnd, TheChordAtASlopeRootNextToAFannedEndLeavesTheGapTheWorldsWOpens) {
+    const Segment a{{Vec3{-0.5783224504220751, -0.10287401459492362, -0.3218258064853846}, Vec3{-0.5783224504220751, -0.10287401459492362, -0.3218258064892726},
+                     Vec3{-0.22386233932339805, -0.46686278259057257, 0.32706390225721305}, Vec3{-1.192092896e-07, 0.0, 0.0}},
+                    {0.3, 0.3, 0.3, 0.3}};
+    const Ray ra{{-0.5783224504220751, -2.12210845411313, -0.32182580648491543}, {0.0, 1.0, -2.323491959707986e-13}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(a, ra, Caps::closed), {1.691691667, 2.01923444, 2.019289321, 2.31923444}, 1e-4 * 0.3));
+    const Segment b{{Vec3{-0.7165221396359884, -0.0852073314795947, -0.42325816333127475}, Vec3{-0.7165221396359884, -0.0852073314795947, -0.42325816313308856},
+                     Vec3{0.0, 0.0, -0.5371403327554595}, Vec3{0.41133035044229094, -0.9387122686115625, -0.3460845629048367}},
+                    {0.15040261662652715, 0.15040261662652715, 0.15040261662652715, 0.15040261662652715}};
+    const Ray rb{{0.4222326967142225, 3.244730905340325, -0.42325816333180266}, {-0.32357713401333094, -0.9462017957833936, 1.5e-13}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(b, rb, Caps::closed), {3.358378033, 3.519268566, 3.519406988, 3.669671182}, 1e-4 * 0.15));
+}

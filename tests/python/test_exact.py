@@ -2228,6 +2228,29 @@ REGRESSIONS = {
          [0.0, 0.926761557239313, -0.8627507328001351, 0.46017658383620286],
          [0.0, 0.9267615572438932, -0.8627507327949218, 0.4781263302756025]],
         [-0.39199130176341385, -1.1373477777337027, 0.9507096590926528, 0.0, -0.019137891995287096, 0.751109214831706, -0.659900514081384, INF]),
+    # found by the near_fanned strategy in the seventeenth session's last random run (KNOWN until
+    # the twenty-first): a fanned end 0 (P1 - P0 = (0, 0, -3.9e-12)), the ray along y through P0's
+    # neighbourhood, 2.3e-13 rad off end disc 0's plane. The exact solid has a gap (2.01923,
+    # 2.01929) (1.8e-4 r), which the chord of the ball at the world's root of z' (u = 1.2e-24)
+    # covered: off a fanned end the chord rule asked the discs on both sides to reach only as far
+    # as the frame's W(u0) (its rounding) needs for the half length. The world's W at the root asks
+    # for more than the 1.2e-24 of u between the root and the end.
+    "fanned_end_ray_nearly_in_end_plane_gap_covered": (
+        [[-0.5783224504220751, -0.10287401459492362, -0.3218258064853846, 0.3],
+         [-0.5783224504220751, -0.10287401459492362, -0.3218258064892726, 0.3],
+         [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
+         [-1.192092896e-07, 0.0, 0.0, 0.3]],
+        [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
+    # found by the twentieth session's eighth near_fanned run (KNOWN until the twenty-first): a
+    # near-fanned end 0 (P1 - P0 ~ 2e-10 along z), the ray 1.5e-13 rad off end disc 0's plane. The
+    # solid has a gap [3.519269, 3.519407] between the discs before and after the world's root of
+    # z' (u = 4.8e-23, W there 1.2e-26), which the chord at that root covered, as in the case above.
+    "near_fanned_end_0_slope_root_chord_covers_a_gap": (
+        [[-0.7165221396359884, -0.0852073314795947, -0.42325816333127475, 0.15040261662652715],
+         [-0.7165221396359884, -0.0852073314795947, -0.42325816313308856, 0.15040261662652715],
+         [0.0, 0.0, -0.5371403327554595, 0.15040261662652715],
+         [0.41133035044229094, -0.9387122686115625, -0.3460845629048367, 0.15040261662652715]],
+        [0.4222326967142225, 3.244730905340325, -0.42325816333180266, 0.0, -0.32357713401333094, -0.9462017957833936, 1.5e-13, INF]),
 }
 
 
@@ -2268,20 +2291,10 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the seventeenth session's last random run, on its final
-    # code (disc, both caps; fails on the session's starting code too, not looked into): a fanned
-    # end 0 (P1 - P0 = (0, 0, -3.9e-12)), the ray along y through P0's neighbourhood, 2.3e-13 rad
-    # off end disc 0's plane. The exact solid has a gap (2.01923, 2.01929) (1.8e-4 r), which the
-    # library covers.
-    "fanned_end_ray_nearly_in_end_plane_gap_covered": (
-        [[-0.5783224504220751, -0.10287401459492362, -0.3218258064853846, 0.3],
-         [-0.5783224504220751, -0.10287401459492362, -0.3218258064892726, 0.3],
-         [-0.22386233932339805, -0.46686278259057257, 0.32706390225721305, 0.3],
-         [-1.192092896e-07, 0.0, 0.0, 0.3]],
-        [-0.5783224504220751, -2.12210845411313, -0.32182580648491543, 0.0, 0.0, 1.0, -2.323491959707986e-13, INF]),
     # found by the near_fanned strategy in the nineteenth session's seventh run (disc, both caps;
-    # failing on the session's starting code too, not fixed): the same cause as the case above,
-    # at a near-fanned end 0 (P1 - P0 ~ 9.5e-11): the exit is 2.412108, where the discs next to the
+    # failing on the session's starting code too, not fixed): the cause of REGRESSIONS
+    # near_fanned_end_0_noise_rim_root_runs_on_to_the_cap where the piece does not run on to an end
+    # disc, at a near-fanned end 0 (P1 - P0 ~ 9.5e-11): the exit is 2.412108, where the discs next to the
     # end cross the ray; a root of N at u = 8.0e-11 inside the re-solved stretch [0, 4.4e-7], whose
     # point the world puts inside its disc, took the chord end, an exit 0.0041 late. The world's
     # point there instead (tried again) fails 16 and 27 of 150 of scripts/variations.py fanned 1, 2.
@@ -2291,17 +2304,6 @@ KNOWN_FAILURES = {
          [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
          [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
         [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
-    # found by the twentieth session's eighth near_fanned run (failing on the nineteenth session's
-    # starting code too): a near-fanned end 0 (P1 - P0 ~ 2e-10 along z), the ray 1.5e-13 rad off end
-    # disc 0's plane. The solid has a gap [3.519269, 3.519407]; the chord of the ball at the
-    # world's root of z' (u = 4.8e-23, where the two parts of the split piece meet) covers it, as in
-    # fanned_end_ray_nearly_in_end_plane_gap_covered above.
-    "near_fanned_end_0_slope_root_chord_covers_a_gap": (
-        [[-0.7165221396359884, -0.0852073314795947, -0.42325816333127475, 0.15040261662652715],
-         [-0.7165221396359884, -0.0852073314795947, -0.42325816313308856, 0.15040261662652715],
-         [0.0, 0.0, -0.5371403327554595, 0.15040261662652715],
-         [0.41133035044229094, -0.9387122686115625, -0.3460845629048367, 0.15040261662652715]],
-        [0.4222326967142225, 3.244730905340325, -0.42325816333180266, 0.0, -0.32357713401333094, -0.9462017957833936, 1.5e-13, INF]),
 }
 
 
