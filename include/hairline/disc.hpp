@@ -435,6 +435,8 @@ inline bool fanned_end(const Segment& seg, int end) {
 // parallel to the ray) or NaN nothing is decided (decided = false) and the caller keeps its own
 // candidate. d: D at the end, in the frame (the end ball's chord is z +- sqrt d).
 inline int world_w_sign(const LocalSegment& l, double u);  // below
+inline double world_unit_end_slope(const LocalSegment& l, int end);
+inline double world_disc_offset(const LocalSegment& l, double u, bool sign_placed);
 struct FanWedge {
     bool decided = false, empty = true;
     double lo = 0.0, hi = 0.0;
@@ -469,7 +471,17 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     const Vec3 T = end == 0 ? seg.p[1] - seg.p[0] : seg.p[3] - seg.p[2];
     const Vec3 a = seg.p[2] - seg.p[1];
     const Vec3 e = unit_direction(l.ray->d), q = P - l.ray->o;
-    const double eT = dot(e, T), ea = dot(e, a);
+    // e.T from the world segment in double-double: in double it cancels to its rounding where the
+    // ray is within ~1e-16 rad of the end disc's plane, and its sign (the side of s_T the fan's
+    // wedge takes) is then the rounding's (a ray through P3 within 5e-17, 2.5e-17 rad off end disc
+    // 1's plane: e.T = 1.6e-29, the wedge taken past P3 where the fan's discs sweep the chord
+    // before it, an exit 1 r late). 0 where double-double does not place it either. s_T likewise
+    // (the end disc's crossing: world_disc_offset).
+    const double eT = world_unit_end_slope(l, end), ea = dot(e, a);
+    auto offset_T = [&] {
+        const double off = world_disc_offset(l, end == 0 ? 0.0 : 1.0, true);
+        return off == off ? off : plane_offset(q, e, T);
+    };
     if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) return w;  // negated: NaN decides nothing
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
     if (eT == 0.0 && ea != 0.0 && ea == ea) {
@@ -504,7 +516,7 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     // z's plane: its half chord, decided by the next order, came out whole). The rounding of the
     // two plane offsets counts too.
     if (eT * ea < 0.0 && length(T) <= knobs::kFannedEndTangent * length(a)) {
-        const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
+        const double sT = z + offset_T(), sa = z + plane_offset(q, e, a);
         if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
         const double lt = length(T), la = length(a);
         const double drift = 3.0 * knobs::kFanSliver * knobs::kFanSliver * lt * lt / la;
@@ -526,7 +538,7 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         return w;
     }
     if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
-    const double sT = z + plane_offset(q, e, T), sa = z + plane_offset(q, e, a);
+    const double sT = z + offset_T(), sa = z + plane_offset(q, e, a);
     if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
     w.decided = true;
     const double lo = std::max(std::min(sT, sa), z - sq), hi = std::min(std::max(sT, sa), z + sq);
@@ -564,6 +576,26 @@ inline WorldSlope slope_of(const exact::DDPoint& e) {
 inline WorldSlope world_slope(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return {{std::numeric_limits<double>::quiet_NaN(), 0.0}, 1.0, false};
     return slope_of(exact::dd_eval(*l.world, u, *l.ray));
+}
+// e . T at end `end` of the world segment (T = P1 - P0 or P3 - P2, e the ray's unit direction),
+// from T's exact differences and their products with d in double-double: 0 where that does not
+// place its sign (within 2^-96 of |d| |T|, the sums' rounding), NaN where the world segment is
+// unknown.
+inline double world_unit_end_slope(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    const Segment& w = *l.world;
+    const Vec3& d = l.ray->d;
+    const int i = end == 0 ? 0 : 2;
+    exact::DD v;
+    double mag = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);  // exact
+        v = v + exact::dd(d[k]) * diff;
+        mag += std::fabs(d[k]) * std::fabs(diff.hi);
+    }
+    const double dt = v.hi + v.lo;
+    if (!(std::fabs(dt) > 0x1p-96 * mag)) return dt == dt ? 0.0 : dt;  // NaN stays NaN
+    return dt / length(d);
 }
 // Whether the world's slope ws at u (world_slope(l, u)) is within kInPlaneSlope of the hair's
 // |p'(u)| |d|: the ray as good as in disc u's plane (false where the world segment is unknown).

@@ -1774,3 +1774,16 @@ TEST(DiscFannedEnd, TheChordAtASlopeRootNextToAFannedEndLeavesTheGapTheWorldsWOp
     const Ray rb{{0.4222326967142225, 3.244730905340325, -0.42325816333180266}, {-0.32357713401333094, -0.9462017957833936, 1.5e-13}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(b, rb, Caps::closed), {3.358378033, 3.519268566, 3.519406988, 3.669671182}, 1e-4 * 0.15));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_wedge_side_from_the_worlds_slope: a near-fanned
+// end 1 (P3 - P2 ~ 6.5e-13), the ray through P3 within 5e-17 and 2.5e-17 rad off end disc 1's
+// plane. e.T is 1.6e-29, which double rounds away; from the world segment in double-double the
+// fan's wedge is the chord's part before P3, and the exit is P3 (3.212257), not the end ball's
+// chord end (3.712257).
+TEST(DiscFannedEnd, TheWedgesSideComesFromTheWorldsSlopeAtTheEnd) {
+    const Segment s{{Vec3{0.0, -0.47930647030864193, 0.0}, Vec3{0.0, 0.0, -0.32213749705599104},
+                     Vec3{0.0, 1.626276075780307e-13, -6.277308076771852e-13}, Vec3{0.0, 0.0, 0.0}},
+                    {0.4810568304698606, 0.28267473994410197, 0.20257357511981844, 0.5}};
+    const Ray ray{{-2.7817505571489183, -1.555041232749086, -0.40286796868065655}, {0.8659802022054645, 0.48409621693545596, 0.12541587673401983}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.7981737700729057, 3.212256527417602}, 1e-4 * 0.2));
+}

@@ -2251,6 +2251,17 @@ REGRESSIONS = {
          [0.0, 0.0, -0.5371403327554595, 0.15040261662652715],
          [0.41133035044229094, -0.9387122686115625, -0.3460845629048367, 0.15040261662652715]],
         [0.4222326967142225, 3.244730905340325, -0.42325816333180266, 0.0, -0.32357713401333094, -0.9462017957833936, 1.5e-13, INF]),
+    # found by the twenty-first session's first near_fanned run (failing on its starting code too):
+    # a near-fanned end 1 (P3 - P2 ~ 6.5e-13), the ray through P3 within 5e-17 and 2.5e-17 rad off
+    # end disc 1's plane. e.T (1.6e-29) cancelled to its rounding in double, and the fan's wedge
+    # was taken on the wrong side of s_T: the half chord past P3 (exit 3.7123, 1 r late) where the
+    # fan's discs sweep the ray's part before it. The exit is P3 itself, 3.212257.
+    "near_fanned_end_1_wedge_side_from_the_worlds_slope": (
+        [[0.0, -0.47930647030864193, 0.0, 0.4810568304698606],
+         [0.0, 0.0, -0.32213749705599104, 0.28267473994410197],
+         [0.0, 1.626276075780307e-13, -6.277308076771852e-13, 0.20257357511981844],
+         [0.0, 0.0, 0.0, 0.5]],
+        [-2.7817505571489183, -1.555041232749086, -0.40286796868065655, 0.0, 0.8659802022054645, 0.48409621693545596, 0.12541587673401983, INF]),
 }
 
 
