@@ -478,9 +478,11 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     // before it, an exit 1 r late). 0 where double-double does not place it either. s_T likewise
     // (the end disc's crossing: world_disc_offset).
     const double eT = world_unit_end_slope(l, end), ea = dot(e, a);
+    bool t_in_dd = false;
     auto offset_T = [&] {
         const double off = world_disc_offset(l, end == 0 ? 0.0 : 1.0, true);
-        return off == off ? off : plane_offset(q, e, T);
+        t_in_dd = off == off;
+        return t_in_dd ? off : plane_offset(q, e, T);
     };
     if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) return w;  // negated: NaN decides nothing
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
@@ -520,7 +522,9 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
         const double lt = length(T), la = length(a);
         const double drift = 3.0 * knobs::kFanSliver * knobs::kFanSliver * lt * lt / la;
-        const double rounding = 64.0 * DBL_EPSILON * (std::fabs(z) + length(q) * (lt / std::fabs(eT) + la / std::fabs(ea)));
+        // (s_T's part: in double-double, 2^-96 of what double's division by e.T would leave.)
+        const double t_part = (t_in_dd ? 0x1p-96 / (64.0 * DBL_EPSILON) : 1.0) * lt / std::fabs(eT);
+        const double rounding = 64.0 * DBL_EPSILON * (std::fabs(z) + length(q) * (t_part + la / std::fabs(ea)));
         if (!(std::fabs(sT - sa) > 1024.0 * (drift + rounding))) return w;  // negated: NaN decides nothing
         w.decided = true;
         // The piece that ends at s_a runs from the chord's end on s_a's side of s_T; the other

@@ -1787,3 +1787,16 @@ TEST(DiscFannedEnd, TheWedgesSideComesFromTheWorldsSlopeAtTheEnd) {
     const Ray ray{{-2.7817505571489183, -1.555041232749086, -0.40286796868065655}, {0.8659802022054645, 0.48409621693545596, 0.12541587673401983}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.7981737700729057, 3.212256527417602}, 1e-4 * 0.2));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_wedge_gap_with_s_t_in_double_double: a near-fanned
+// end 0 (P1 - P0 ~ 1.8e-12), the ray 4e-17 rad off end disc 0's plane and turning through the
+// fan's normals: the wedge's two pieces leave the gap between s_a and s_T (2.865316 to 2.869300),
+// which the end ball's chord had covered where the wedge counted s_T's rounding as double's.
+TEST(DiscFannedEnd, TheWedgeDecidesWithItsEndDiscCrossingInDoubleDouble) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, -1.7788357658265277e-12, 1.6400675604354677e-13},
+                     Vec3{0.3674047864687877, -0.38691928822069854, -0.911699498644563}, Vec3{0.8960862138671097, 0.3417672560818692, -1.0}},
+                    {0.0507888905997774, 0.5, 0.2504968641678363, 0.25244133367992266}};
+    const Ray ray{{-2.860604769207034, 0.020493125712147585, 0.22227075182603082}, {0.9969694782998539, -0.007142203309559826, -0.0774651422925305}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                               {2.818511355266589, 2.8653157791127497, 2.8693002458663663, 3.1648879555603555}, 1e-4 * 0.05));
+}

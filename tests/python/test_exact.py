@@ -2262,6 +2262,18 @@ REGRESSIONS = {
          [0.0, 1.626276075780307e-13, -6.277308076771852e-13, 0.20257357511981844],
          [0.0, 0.0, 0.0, 0.5]],
         [-2.7817505571489183, -1.555041232749086, -0.40286796868065655, 0.0, 0.8659802022054645, 0.48409621693545596, 0.12541587673401983, INF]),
+    # found by the twenty-first session's second near_fanned run (failing on its starting code
+    # too): a near-fanned end 0 (P1 - P0 ~ 1.8e-12), the ray 4e-17 rad off end disc 0's plane,
+    # turning through the fan's normals. The wedge (two pieces, the gap between s_a and s_T in no
+    # disc) declined to decide on the rounding of s_T in double (|P1 - P0| / |e.T| ~ 2.5e16),
+    # though s_T now comes from double-double, and the end ball's chord covered the gap
+    # (2.865316, 2.869300).
+    "near_fanned_end_0_wedge_gap_with_s_t_in_double_double": (
+        [[0.0, 0.0, 0.0, 0.0507888905997774],
+         [0.0, -1.7788357658265277e-12, 1.6400675604354677e-13, 0.5],
+         [0.3674047864687877, -0.38691928822069854, -0.911699498644563, 0.2504968641678363],
+         [0.8960862138671097, 0.3417672560818692, -1.0, 0.25244133367992266]],
+        [-2.860604769207034, 0.020493125712147585, 0.22227075182603082, 0.0, 0.9969694782998539, -0.007142203309559826, -0.0774651422925305, INF]),
 }
 
 
