@@ -1047,11 +1047,13 @@ void push_wedge(const FanWedge& fw, double u, int end, Caps caps, IntervalList<C
 }
 
 // The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
-// chord, the end's side a cap crossing (reported where that end is capped).
+// chord (or to the chord of D = d_end where given: a ball about the end point that the swept discs
+// hold), the end's side a cap crossing (reported where that end is capped).
 template <int Cap>
-void push_end_sweep(const SubRange& sr, const Polys& p, int end, double s_end, double s_far, Caps caps, IntervalList<Cap>& out) {
+void push_end_sweep(const SubRange& sr, const Polys& p, int end, double s_end, double s_far, Caps caps, IntervalList<Cap>& out,
+                    double d_end = std::numeric_limits<double>::quiet_NaN()) {
     const double te = end == 0 ? 0.0 : 1.0;
-    const double d0 = p.D(te);
+    const double d0 = d_end == d_end ? d_end : p.D(te);
     if (!(d0 > 0.0)) return;  // negated: NaN adds nothing
     const double z0 = sr.l.z(te), sq = std::sqrt(d0);
     double lo = std::min(s_end, s_far), hi = std::max(s_end, s_far);
@@ -1085,7 +1087,16 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     const double off = end_disc_offset(l, end);
     if (!(off == off) || zp_l == 0.0) return;
     const double s_end = l.z(te) + off, s_far = l.z(tl) + p.W(tl) / zp_l;
-    push_end_sweep(sr, p, end, s_end, s_far, caps, out);
+    // The swept points lie in their discs' planes; a disc holds its point where it lies within the
+    // disc's radius, so the chord they fill is that of the least radius over [end, tl] (the
+    // restricted cubic's least coefficient), not the end disc's. (A tapering end, r' = -0.47 r
+    // per unit u: the end ball's chord ran 4.7e-5 past the discs' rim, 1.6 tol.) The discs'
+    // centres move along their normals to first order, which moves no crossing off its disc; their
+    // second-order part (u^2 |p''| / 2, 5e-9 |p''| over the sweep) is not counted.
+    const Bernstein<3> radii = l.r.restrict(std::min(te, tl), std::max(te, tl));
+    const double r_end = l.r(te), r_least = std::max(radii.min_coeff(), 0.0);
+    const double d_end = r_least < r_end ? p.D(te) - (r_end - r_least) * (r_end + r_least) : p.D(te);
+    push_end_sweep(sr, p, end, s_end, s_far, caps, out, d_end);
 }
 
 // z' at local t0 of the range from the world segment, in the range's local t (as p.zp); NaN where

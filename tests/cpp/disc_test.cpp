@@ -1800,3 +1800,14 @@ TEST(DiscFannedEnd, TheWedgeDecidesWithItsEndDiscCrossingInDoubleDouble) {
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                {2.818511355266589, 2.8653157791127497, 2.8693002458663663, 3.1648879555603555}, 1e-4 * 0.05));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_end_sweep_clipped_to_the_least_radius: the end
+// sweep next to a tapering end 0 (r' = -0.47 per unit u) fills the chord of its discs' least
+// radius, not the end ball's: exit 2.333178, not 2.333225.
+TEST(DiscEndSweep, IsClippedToTheLeastRadiusOfTheDiscsItSweeps) {
+    const Segment s{{Vec3{0.0, -0.2296784047800362, 0.004251296376798885}, Vec3{7.102194835315507e-06, -0.22968523968119484, 0.004260048573448754},
+                     Vec3{0.4470816683497343, -0.9999999999999999, -0.7411452161010761}, Vec3{0.1911405268534121, 0.0, 0.0}},
+                    {0.25644317324226884, 0.1, 0.21769050714233962, 0.3007797831620749}};
+    const Ray ray{{-1.2301155972892535, 0.823169214259365, -1.343936364325593}, {0.5387908208490143, -0.5185132330313185, 0.663964214803972}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.103838776786751, 2.3331783665587293}, 1e-4 * 0.1));
+}
