@@ -1970,8 +1970,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // nothing: the world segment's offset places the candidate (a rim root
                         // 1e-15 of u past that root had the chord's far end, where the world
                         // puts the point 0.2 r inside it).
-                        const double off = detail::world_disc_offset(l, sr.u_of(t));
+                        // Except where that point lies outside its disc, off a root of N (whose
+                        // point is the rim, to the root's placement): then the candidate is no point
+                        // of the solid, and clamped to the chord it invented one (next to a
+                        // near-fanned end 1, the root of z' 1.2e-23 of u before it, the end's
+                        // crossing 3.8e13 off its centre stood as the chord's near end: an entry
+                        // 0.09 early).
+                        // (The offset wherever double-double places z''s sign: here, next to the
+                        // root, z' is below world_slope's resolution as a rule.)
+                        const double ut = sr.u_of(t);
+                        const double off = detail::world_disc_offset(l, ut, detail::world_slope_sign(l, ut, ut) != 0);
                         const double sq = std::sqrt(std::max(d, 0.0));
+                        if (off == off && !rim_root && !detail::offset_in_disc(off, sq)) {
+                            off_disc = true;
+                            return;
+                        }
                         if (off == off) s = l.z(t) + std::clamp(off, -sq, sq);
                     }
                     if (s < lo.s) lo = {s, sr.u_of(t), kind};

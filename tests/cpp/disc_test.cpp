@@ -1811,3 +1811,15 @@ TEST(DiscEndSweep, IsClippedToTheLeastRadiusOfTheDiscsItSweeps) {
     const Ray ray{{-1.2301155972892535, 0.823169214259365, -1.343936364325593}, {0.5387908208490143, -0.5185132330313185, 0.663964214803972}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.103838776786751, 2.3331783665587293}, 1e-4 * 0.1));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_split_part_past_the_root_holds_no_disc: the
+// world's z' vanishes 1.2e-23 of u before a near-fanned end 1; the piece through that root splits
+// there, and its part beyond the root holds only end disc 1, which the ray crosses 3.8e13 off its
+// centre: no point of the solid (entry 3.848485, not the chord's near end 3.759039).
+TEST(DiscFannedEnd, ASplitPartPastTheSlopeRootWhoseDiscMissesTheRayIsNoPiece) {
+    const Segment s{{Vec3{0.0, 0.7973450368234114, 0.006}, Vec3{-0.5464409494338404, -0.3770230375917122, 0.9186370825160481},
+                     Vec3{0.0, -6.675997218382936e-08, -3.811908745582113e-08}, Vec3{0.0, 0.0, 0.0}},
+                    {0.16185474724861626, 0.16185474724861626, 0.16185474724861626, 0.16185474724861626}};
+    const Ray ray{{3.7770290244245763, 0.5092743428513569, -0.872779498628357}, {-0.962009138126216, -0.13537558859249313, 0.23709042193832094}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.848484938188033, 4.197407653748017}, 1e-4 * 0.16));
+}

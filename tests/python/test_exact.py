@@ -2285,6 +2285,19 @@ REGRESSIONS = {
          [0.4470816683497343, -0.9999999999999999, -0.7411452161010761, 0.21769050714233962],
          [0.1911405268534121, 0.0, 0.0, 0.3007797831620749]],
         [-1.2301155972892535, 0.823169214259365, -1.343936364325593, 0.0, 0.5387908208490143, -0.5185132330313185, 0.663964214803972, INF]),
+    # found by the twenty-first session's fourth near_fanned run (failing on its starting code
+    # too): a near-fanned end 1 (P3 - P2 ~ 7.7e-8), the ray 2.5e-16 rad off end disc 1's plane;
+    # the world's z' vanishes 1.2e-23 of u before the end, and the piece through it splits there
+    # (slope_root_in_piece). Its part beyond the root holds only the end disc, whose crossing the
+    # world puts 3.8e13 off its centre; the frame's clamp to the chord (the world's offset was
+    # asked only where world_slope resolves z', not where its sign is placed) made it the chord,
+    # and that part ran out to the chord's near end: an entry at 3.759039 for 3.848485.
+    "near_fanned_end_1_split_part_past_the_root_holds_no_disc": (
+        [[0.0, 0.7973450368234114, 0.006, 0.16185474724861626],
+         [-0.5464409494338404, -0.3770230375917122, 0.9186370825160481, 0.16185474724861626],
+         [0.0, -6.675997218382936e-08, -3.811908745582113e-08, 0.16185474724861626],
+         [0.0, 0.0, 0.0, 0.16185474724861626]],
+        [3.7770290244245763, 0.5092743428513569, -0.872779498628357, 0.0, -0.962009138126216, -0.13537558859249313, 0.23709042193832094, INF]),
 }
 
 
