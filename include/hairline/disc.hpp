@@ -717,6 +717,30 @@ inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t) {
     return d > 0.0 && off == off && offset_in_disc(off, std::sqrt(d));
 }
 
+// The side of the discs' centres (+1: s above the centre, -1: below; 0 undecided) on which the
+// world's crossing of the discs leaves them, going from local t_in of the range, whose point the
+// world puts inside its disc, towards t_out: the offset at the last point found inside by halving
+// between them (at most kSlopeRootHalvings; the offsets wherever double-double places z''s sign).
+// Where the crossing runs across the centre on the way (the discs turning through the ray's
+// direction), that side is not the one t_in's offset lies on.
+inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
+    auto offset_inside = [&](double t, double& off) {
+        const double u = sr.u_of(t), d = p.D(t);
+        off = world_disc_offset(sr.l, u, world_slope_sign(sr.l, u, u) != 0);
+        return d > 0.0 && off == off && offset_in_disc(off, std::sqrt(d));
+    };
+    double off_in = 0.0, off = 0.0;
+    if (!offset_inside(t_in, off_in) || offset_inside(t_out, off)) return 0;
+    double a = t_in, b = t_out;
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        if (offset_inside(m, off)) a = m, off_in = off;
+        else b = m;
+    }
+    return off_in > 0.0 ? 1 : (off_in < 0.0 ? -1 : 0);
+}
+
 // s where the ray crosses the plane of an end disc (a piece that reaches u = 0 or 1 with N < 0
 // there): z + W / z' at the end, with W and z' from the world segment's end tangent (P1 - P0 or
 // P3 - P2) rather than from the sub-range's cubics, whose derivatives a narrow restriction has
@@ -1955,7 +1979,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                     on_to_end = detail::world_point_in_disc(sr, p, te) &&
                                                 detail::world_slope_sign(l, std::min(sr.u_of(t), sr.u_of(te)), std::max(sr.u_of(t), sr.u_of(te))) != 0;
                                 }
-                                s = on_to_end ? l.z(t) + off : l.z(t) + (off > 0.0 ? sq : -sq);
+                                // Not on to an end disc: the rim the piece ends at is where the
+                                // world's crossing leaves the discs on the way out, on the side it
+                                // leaves them (world_exit_side), not necessarily the side of the
+                                // root's own offset (next to a near-fanned end 0, the root 1.4e-11
+                                // of u from it, the crossing ran up across the centre towards a root
+                                // of z' at 8e-17 of u and left through the chord's far end: the
+                                // near end, off's side, was an entry 0.0049 early).
+                                int side = off > 0.0 ? 1 : -1;
+                                if (!on_to_end && toward >= 0)
+                                    if (const int ws = detail::world_exit_side(sr, p, t, toward == 0 ? 0.0 : 1.0); ws != 0) side = ws;
+                                s = on_to_end ? l.z(t) + off : l.z(t) + side * sq;
                             }
                         } else if (off == off) {
                             if (!detail::offset_in_disc(off, sq)) {

@@ -1823,3 +1823,24 @@ TEST(DiscFannedEnd, ASplitPartPastTheSlopeRootWhoseDiscMissesTheRayIsNoPiece) {
     const Ray ray{{3.7770290244245763, 0.5092743428513569, -0.872779498628357}, {-0.962009138126216, -0.13537558859249313, 0.23709042193832094}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.848484938188033, 4.197407653748017}, 1e-4 * 0.16));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_noise_rim_root_leaves_across_the_centre and
+// near_fanned_end_0_noise_rim_root_chord_end_late: a root of N (its noise) in a re-solved stretch
+// next to a near-fanned end 0, whose point the world puts inside its disc, the piece not running
+// on to end disc 0. Its rim is the chord end on the side where the world's crossing leaves the
+// discs going out: across the centre in the first (entry 1.543063, not 1.538148), the exit
+// 2.412108 in the second (not the chord end 0.0041 past it).
+TEST(DiscFannedEnd, ANoiseRootOfNTakesTheSideWhereTheWorldsCrossingLeavesTheDiscs) {
+    const Segment a{{Vec3{0.20501958179216673, 0.7499492910110668, 0.0}, Vec3{0.2050195818241952, 0.7499492910110668, 0.0},
+                     Vec3{0.0, -0.8287608495814425, -0.6625192109683598}, Vec3{0.8508351366499647, -0.6, -0.7088416573388594}},
+                    {0.5, 0.3116598538092431, 0.45121296672223, 0.05528138588895262}};
+    const Ray ra{{0.20501471930523793, 0.9415037278098464, -1.9999999999949027}, {3.3333333333148146e-06, 0.0, 0.9999999999944444}};
+    EXPECT_TRUE(crossings_near(disc::all_crossings(a, ra, Caps::closed), {1.5430627174014664, 2.461851597095265}, 1e-4 * 0.05));
+    const Segment b{{Vec3{0.2, 0.0, 0.16583599329542387}, Vec3{0.2, 0.0, 0.16583599320019546},
+                     Vec3{0.0, -0.3502482099211023, 0.05341670667729059}, Vec3{0.22373443896158363, 0.0, 0.6958151448142793}},
+                    {0.06969224680326364, 0.3794505261619196, 0.27434115613025484, 0.2327991171858268}};
+    const Ray rb{{-0.002415657415664657, -2.374264731482525, 0.16797608430504551}, {0.05949902759242654, 0.9982280377081, -0.0008065041795461634}};
+    const Crossings c = disc::all_crossings(b, rb, Caps::closed);
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_NEAR(c[1].t, 2.412108, 1e-4 * 0.07);
+}

@@ -2298,6 +2298,30 @@ REGRESSIONS = {
          [0.0, -6.675997218382936e-08, -3.811908745582113e-08, 0.16185474724861626],
          [0.0, 0.0, 0.0, 0.16185474724861626]],
         [3.7770290244245763, 0.5092743428513569, -0.872779498628357, 0.0, -0.962009138126216, -0.13537558859249313, 0.23709042193832094, INF]),
+    # found by the near_fanned strategy in the nineteenth session's seventh run (KNOWN until the
+    # twenty-first): a near-fanned end 0 (P1 - P0 ~ 9.5e-11); the exit is 2.412108, where the discs
+    # next to the end cross the ray. A root of N at u = 8.0e-11 inside the re-solved stretch [0,
+    # 4.4e-7] (N's noise), whose point the world puts inside its disc, took the chord end on its
+    # offset's side, an exit 0.0041 late; the chord end on the side where the world's crossing
+    # leaves the discs on the way out (world_exit_side) is the exit.
+    "near_fanned_end_0_noise_rim_root_chord_end_late": (
+        [[0.2, 0.0, 0.16583599329542387, 0.06969224680326364],
+         [0.2, 0.0, 0.16583599320019546, 0.3794505261619196],
+         [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
+         [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
+        [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
+    # found by the twenty-first session's fifth near_fanned run (failing on its starting code
+    # too): a near-fanned end 0 (P1 - P0 = (3.2e-11, 0, 0)), the ray nearly along z. A root of N
+    # (N's noise) at u = 1.4e-11 in the re-solved stretch [0, 2e-6], its point inside its disc:
+    # going out towards the end the world's crossing runs up across the centre (towards a root of
+    # z' at 8e-17 of u) and leaves the discs through the chord's far end, not the near end on its
+    # offset's side (an entry 0.0049 early, 1.538148 for 1.543063).
+    "near_fanned_end_0_noise_rim_root_leaves_across_the_centre": (
+        [[0.20501958179216673, 0.7499492910110668, 0.0, 0.5],
+         [0.2050195818241952, 0.7499492910110668, 0.0, 0.3116598538092431],
+         [0.0, -0.8287608495814425, -0.6625192109683598, 0.45121296672223],
+         [0.8508351366499647, -0.6, -0.7088416573388594, 0.05528138588895262]],
+        [0.20501471930523793, 0.9415037278098464, -1.9999999999949027, 0.0, 3.3333333333148146e-06, 0.0, 0.9999999999944444, INF]),
 }
 
 
@@ -2338,19 +2362,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the near_fanned strategy in the nineteenth session's seventh run (disc, both caps;
-    # failing on the session's starting code too, not fixed): the cause of REGRESSIONS
-    # near_fanned_end_0_noise_rim_root_runs_on_to_the_cap where the piece does not run on to an end
-    # disc, at a near-fanned end 0 (P1 - P0 ~ 9.5e-11): the exit is 2.412108, where the discs next to the
-    # end cross the ray; a root of N at u = 8.0e-11 inside the re-solved stretch [0, 4.4e-7], whose
-    # point the world puts inside its disc, took the chord end, an exit 0.0041 late. The world's
-    # point there instead (tried again) fails 16 and 27 of 150 of scripts/variations.py fanned 1, 2.
-    "near_fanned_end_0_noise_rim_root_chord_end_late": (
-        [[0.2, 0.0, 0.16583599329542387, 0.06969224680326364],
-         [0.2, 0.0, 0.16583599320019546, 0.3794505261619196],
-         [0.0, -0.3502482099211023, 0.05341670667729059, 0.27434115613025484],
-         [0.22373443896158363, 0.0, 0.6958151448142793, 0.2327991171858268]],
-        [-0.002415657415664657, -2.374264731482525, 0.16797608430504551, 0.0, 0.05949902759242654, 0.9982280377081, -0.0008065041795461634, INF]),
 }
 
 
