@@ -2293,8 +2293,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // Where the fan's wedge decides the ray's part (fanned_end_wedge: the ray parallel
                 // to the end disc, off its plane, meets only the wedge's side of it), that part;
                 // otherwise the chord.
+                // Only where the end ball meets the ray, as for the sliver rules: a wedge of a ball
+                // the ray misses is its chord's single point (next to a near-fanned end 0, tangent
+                // 1e-10, the ray 0.011 outside ball 0: a touch was invented).
                 const detail::FanWedge fw =
-                    point_end ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, std::max(p.D(te), 0.0));
+                    (point_end || !(p.D(te) > 0.0)) ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, p.D(te));
                 if (fw.decided) {
                     detail::push_wedge(fw, sr.u_of(te), end, caps, out);
                 } else if (!point_end) {

@@ -1844,3 +1844,16 @@ TEST(DiscFannedEnd, ANoiseRootOfNTakesTheSideWhereTheWorldsCrossingLeavesTheDisc
     ASSERT_EQ(c.size(), 2u);
     EXPECT_NEAR(c[1].t, 2.412108, 1e-4 * 0.07);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_wedge_of_a_missed_end_ball: the ray passes 0.011
+// outside end ball 0 of a near-fanned end (and misses the solid): no wedge of that ball, and no
+// touch.
+TEST(DiscFannedEnd, NoWedgeOfAnEndBallTheRayMisses) {
+    const Segment s{{Vec3{-0.9303537536518833, 0.0, 0.04191399180012545}, Vec3{-0.9303537535893339, -7.47919356146278e-11, 0.04191399180012545},
+                     Vec3{0.9335120391065006, -0.9605859048587564, 0.0}, Vec3{0.7120148242209514, 0.55, 0.5562047348107391}},
+                    {0.05, 0.3507646886041458, 0.3507646886041458, 0.13231054529192698}};
+    const Ray ray{{-0.9664597117915957, -0.049394466157332804, -2.4870502708644784}, {0.0, 0.0, 1.0}};
+    EXPECT_TRUE(disc::all_crossings(s, ray, Caps::closed).empty());
+    EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
+    EXPECT_FALSE(disc::first_hit(s, ray, Caps::open).has_value());
+}

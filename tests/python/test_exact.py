@@ -2322,6 +2322,16 @@ REGRESSIONS = {
          [0.0, -0.8287608495814425, -0.6625192109683598, 0.45121296672223],
          [0.8508351366499647, -0.6, -0.7088416573388594, 0.05528138588895262]],
         [0.20501471930523793, 0.9415037278098464, -1.9999999999949027, 0.0, 3.3333333333148146e-06, 0.0, 0.9999999999944444, INF]),
+    # found by the twenty-first session's sixth near_fanned run (failing on its starting code
+    # too): a near-fanned end 0 (P1 - P0 ~ 1e-10), the ray along z 0.011 outside ball 0 (and every
+    # other: the solid is missed). The end rule's fan wedge was asked with D clamped to 0, and
+    # its chord of a ball the ray misses was a single point: a touch at 2.528964 invented.
+    "near_fanned_end_0_wedge_of_a_missed_end_ball": (
+        [[-0.9303537536518833, 0.0, 0.04191399180012545, 0.05],
+         [-0.9303537535893339, -7.47919356146278e-11, 0.04191399180012545, 0.3507646886041458],
+         [0.9335120391065006, -0.9605859048587564, 0.0, 0.3507646886041458],
+         [0.7120148242209514, 0.55, 0.5562047348107391, 0.13231054529192698]],
+        [-0.9664597117915957, -0.049394466157332804, -2.4870502708644784, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
