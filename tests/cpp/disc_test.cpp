@@ -1846,9 +1846,9 @@ TEST(DiscFannedEnd, ANoiseRootOfNTakesTheSideWhereTheWorldsCrossingLeavesTheDisc
 }
 
 // test_exact.py's REGRESSIONS near_fanned_end_0_wedge_of_a_missed_end_ball: the ray passes 0.011
-// outside end ball 0 of a near-fanned end (and misses the solid): no wedge of that ball, and no
-// touch.
-TEST(DiscFannedEnd, NoWedgeOfAnEndBallTheRayMisses) {
+// outside end ball 0 of a near-fanned end (and misses the solid), the root of z' at the end
+// itself: the end rule's wedge of that ball is no touch either.
+TEST(DiscFannedEnd, TheEndRuleMakesNoWedgeOfAnEndBallTheRayMisses) {
     const Segment s{{Vec3{-0.9303537536518833, 0.0, 0.04191399180012545}, Vec3{-0.9303537535893339, -7.47919356146278e-11, 0.04191399180012545},
                      Vec3{0.9335120391065006, -0.9605859048587564, 0.0}, Vec3{0.7120148242209514, 0.55, 0.5562047348107391}},
                     {0.05, 0.3507646886041458, 0.3507646886041458, 0.13231054529192698}};
