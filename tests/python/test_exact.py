@@ -2372,6 +2372,18 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too,
+    # not looked into beyond this): P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from
+    # u ~ 0.77 on, its end tangent 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc
+    # 1's plane. The exact exit is P3 (3.999999998); a piece of a twice re-solved stretch (u from
+    # 1 - 1e-8 to 1 - 1.6e-10) and a stretch sweep at a root of z' at u = 1 - 1.2e-7 reach past it
+    # to the end ball's chord end, 4.099114 (10 r late).
+    "stalled_end_1_sweeps_past_the_end_point": (
+        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
+         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
+        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
 }
 
 
