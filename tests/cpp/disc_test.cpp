@@ -1857,3 +1857,19 @@ TEST(DiscFannedEnd, TheEndRuleMakesNoWedgeOfAnEndBallTheRayMisses) {
     EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
     EXPECT_FALSE(disc::first_hit(s, ray, Caps::open).has_value());
 }
+
+// test_exact.py's KNOWN_FAILURES near_fanned_end_0_root_within_1e_22_piece_across_it_covers_a_gap,
+// the part that is fixed: the root of the world's z' 1.2e-22 of u inside end 0, which world_slope
+// does not resolve but double-double places, is taken off the end, and the discs between it and
+// the end sweep the chord's near half: the entry is 1.836143 (the end's one-sided sweep alone
+// missed that half: 1.999991).
+TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) {
+    const Segment s{{Vec3{0.48753388522298713, -1e-05, 0.0}, Vec3{0.48753388522298713, -3.304767645380182e-05, -9.741261592190613e-12},
+                     Vec3{-0.6238213209063969, -1.0, 0.6632906990784462}, Vec3{0.6, 0.85, 0.0}},
+                    {0.16386740453806214, 0.16386740453806214, 0.16386740453806214, 0.16386740453806214}};
+    const Ray ray{{2.463676318191472, -9.869796204118102e-06, -0.30806019658725936}, {-0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894}};
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 1.836142595461938, 1e-4 * 0.16);
+    EXPECT_TRUE(h->entering);
+}
