@@ -2397,6 +2397,16 @@ KNOWN_FAILURES = {
          [-0.6238213209063969, -1.0, 0.6632906990784462, 0.16386740453806214],
          [0.6, 0.85, 0.0, 0.16386740453806214]],
         [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
+    # found by the twenty-first session's general run (strategy secondary, on 135fc02; failing on
+    # the session's starting code too, not looked into): a thick planar segment (x = 0, r = 1.23)
+    # and a ray along x, normal to its plane, so parallel to every disc. The ray meets no disc's
+    # chord (the exact solid misses it); the library reports a lone exit at 1.282249 (u = 0.832).
+    "planar_thick_segment_ray_normal_to_its_plane_lone_exit": (
+        [[0.0, 0.0, -0.25, 1.2310239953229094],
+         [0.0, 0.0, 0.0, 1.2310239953229094],
+         [0.0, -0.375, -0.25, 1.2310239953229094],
+         [0.0, 0.0, 0.125, 1.2310239953229094]],
+        [-0.1802041241387681, 0.3003402068979468, -0.355544331036715, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
