@@ -789,9 +789,9 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 // the other one: the sweeps about the root of z' ran towards the wrong end of the chord (an exit
 // 2.8e-3 late next to a near-fanned end 1). 0 where the step's remainder and roundings leave the
 // sign open; world_w_sign's where z'' is 0 or not finite (no step to make).
-// world_w_at_slope_root gives the value: W's world numerator at the root, (q.T)(d.d) - (q.d)(d.T)
-// (|d|^2 times the frame's W per unit of world u), and what it may be off by (err; infinite where
-// the world segment is unknown).
+// world_w_at_slope_root gives the value behind that sign: W's world numerator at the root, (q.T)(d.d)
+// - (q.d)(d.T) (|d|^2 times the frame's W per unit of world u), and what it may be off by (err;
+// infinite where the world segment is unknown); world_w_sign_at_slope_root, below it, the sign.
 struct RootW {
     double v, err;
 };
@@ -2233,7 +2233,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // and the root sweep the chord's other half, which the end's one-sided sweep missed).
             const double te_root = end == 0 ? 0.0 : 1.0;
             if (const detail::WorldSlope ws = detail::world_slope(l, te_root);
-                ws.resolved || (end >= 0 && ws.dt.hi != 0.0 && detail::world_slope_sign(l, te_root, te_root) != 0)) {
+                ws.resolved || (ws.dt.hi != 0.0 && detail::world_slope_sign(l, te_root, te_root) != 0)) {
                 const double du = ws.zp() / detail::world_curvature_slope(l, end);
                 const double u0 = (end == 0 ? 0.0 : 1.0) - du;
                 if (!(u0 > 0.0 && u0 < 1.0)) {
