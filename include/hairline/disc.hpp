@@ -2228,12 +2228,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // the far side of the root sweep half of it). The root is then placed by a Newton
             // step on the world's z' and treated as an interior one, or dropped if outside.
             // Also where world_slope does not resolve z' there but double-double places its sign
-            // (world_slope_sign): the step to the root is then as good (a ray 1.2e-22 of u from
-            // parallel to a disc inside end 0, z' = -8e-22 at the end: the discs between the end
-            // and the root sweep the chord's other half, which the end's one-sided sweep missed).
+            // (world_slope_sign) and z'' is not 0 (a step to make): the step to the root is then as
+            // good (a ray 1.2e-22 of u from parallel to a disc inside end 0, z' = -8e-22 at the
+            // end: the discs between the end and the root sweep the chord's other half, which the
+            // end's one-sided sweep missed).
             const double te_root = end == 0 ? 0.0 : 1.0;
             if (const detail::WorldSlope ws = detail::world_slope(l, te_root);
-                ws.resolved || (ws.dt.hi != 0.0 && detail::world_slope_sign(l, te_root, te_root) != 0)) {
+                ws.resolved || (ws.dt.hi != 0.0 && detail::world_curvature_slope(l, end) != 0.0 &&
+                                detail::world_slope_sign(l, te_root, te_root) != 0)) {
                 const double du = ws.zp() / detail::world_curvature_slope(l, end);
                 const double u0 = (end == 0 ? 0.0 : 1.0) - du;
                 if (!(u0 > 0.0 && u0 < 1.0)) {
