@@ -2398,9 +2398,13 @@ KNOWN_FAILURES = {
          [0.6, 0.85, 0.0, 0.16386740453806214]],
         [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
     # found by the twenty-first session's general run (strategy secondary, on 135fc02; failing on
-    # the session's starting code too, not looked into): a thick planar segment (x = 0, r = 1.23)
-    # and a ray along x, normal to its plane, so parallel to every disc. The ray meets no disc's
-    # chord (the exact solid misses it); the library reports a lone exit at 1.282249 (u = 0.832).
+    # the session's starting code too): a thick planar segment (x = 0, r = 1.23) and a ray along
+    # x, normal to its plane, so parallel to every disc (Q = d.p' = 0 for all u). P = (p - o).p'
+    # comes within 2.3e-17 of 0 at u = 0.8320253 but stays positive (exact), so the ray lies in
+    # no disc's plane and misses the solid; the frame's W there is a double root to its noise,
+    # and the library takes disc 0.832's whole chord [-0.92, 1.28] (a lone exit at 1.282249 after
+    # tmin = 0). The cure: W's sign from the world segment over the frame root's whole bracket
+    # (two close roots give two chords, none gives none), not at one point.
     "planar_thick_segment_ray_normal_to_its_plane_lone_exit": (
         [[0.0, 0.0, -0.25, 1.2310239953229094],
          [0.0, 0.0, 0.0, 1.2310239953229094],
