@@ -828,6 +828,64 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
     return w.v > w.err ? 1 : (w.v < -w.err ? -1 : 0);  // NaN: 0
 }
 
+// Whether the world segment keeps W clear of 0, of one sign, over [ua, ub] where the ray's direction
+// lies in every disc's plane there (the world's d . p' exactly 0 at both ends: a planar segment and a
+// ray normal to its plane), so that the ray lies in none of those discs' planes: W's least size,
+// found by golden-section search on its double-double value (the part is a cluster of the frame's
+// W, within its noise), less what W can dip below that over the part where it is certainly convex
+// there (its slope at the least point times the part's width), and the rounding. False where the
+// world segment is unknown or W's ends differ in sign or are 0. (A planar segment, r = 1.23, the ray along its normal: (p - o).p'
+// comes within 2.3e-17 of 0 at u = 0.832 without reaching it, and the cluster's ball chord was
+// reported, a lone exit where the solid is missed.)
+inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
+    if (l.world == nullptr || l.ray == nullptr || !(ua < ub)) return false;
+    const Segment& w = *l.world;
+    const Vec3& d = l.ray->d;
+    auto num_at = [&](double u, exact::DDPoint* out = nullptr) {
+        const exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
+        if (out) *out = e;
+        const exact::DD n = plane_offset_numerator(e, slope_of(e).dt);
+        return n.hi + n.lo;
+    };
+    const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
+    if (!(wa.dt.hi == 0.0 && wa.dt.lo == 0.0 && wb.dt.hi == 0.0 && wb.dt.lo == 0.0)) return false;
+    const double fa = num_at(ua), fb = num_at(ub);
+    const int sign = fa > 0.0 ? 1 : (fa < 0.0 ? -1 : 0);
+    if (sign == 0 || !(sign * fb > 0.0)) return false;  // NaN: false
+    constexpr double kGolden = 0.6180339887498949;
+    double a = ua, b = ub, least = std::min(sign * fa, sign * fb), u_least = sign * fa <= sign * fb ? ua : ub;
+    double c = b - kGolden * (b - a), e = a + kGolden * (b - a), fc = sign * num_at(c), fe = sign * num_at(e);
+    for (int k = 0; k < 80 && c < e; ++k) {
+        if (fc < least) least = fc, u_least = c;
+        if (fe < least) least = fe, u_least = e;
+        if (fc <= fe) b = e, e = c, fe = fc, c = b - kGolden * (b - a), fc = sign * num_at(c);
+        else a = c, c = e, fc = fe, e = a + kGolden * (b - a), fe = sign * num_at(e);
+    }
+    if (fc < least) least = fc, u_least = c;
+    if (fe < least) least = fe, u_least = e;
+    // Below the least value found, W can dip only by its slope there times the part's width where
+    // it is convex over the part (then it lies above its tangent): num' = (T.T + q.T') |d|^2 -
+    // (d.T)^2 - (q.d)(d.T'), num'' = (3 T.T' + q.T'') |d|^2 - 3 (d.T)(d.T') - (q.d)(d.T''), and
+    // the third derivative at most (6 |T'|^2 + 8 |T| |T''|) |d|^2 (p is cubic), doubled for T
+    // moving over the part; in double, with a few ulps of their terms for their rounding, plus
+    // the double-double rounding of the values.
+    exact::DDPoint ep;
+    num_at(u_least, &ep);
+    const Vec3 q{ep.w[0].hi, ep.w[1].hi, ep.w[2].hi}, T{ep.dp[0].hi, ep.dp[1].hi, ep.dp[2].hi};
+    const Vec3 a2 = w.p[2] - 2.0 * w.p[1] + w.p[0], b2 = w.p[3] - 2.0 * w.p[2] + w.p[1];
+    const Vec3 Tp = 6.0 * ((1.0 - u_least) * a2 + u_least * b2), Tpp = 6.0 * (b2 - a2);
+    const double dd2 = dot(d, d), dT = dot(d, T), nq = length(q), nT = length(T), nTp = length(Tp), nTpp = length(Tpp);
+    const double slope = std::fabs((dot(T, T) + dot(q, Tp)) * dd2 - dT * dT - dot(q, d) * dot(d, Tp)) +
+                         16.0 * DBL_EPSILON * (nT * nT + nq * nTp) * dd2;
+    const double curv = sign * ((3.0 * dot(T, Tp) + dot(q, Tpp)) * dd2 - 3.0 * dT * dot(d, Tp) - dot(q, d) * dot(d, Tpp));
+    const double curv_err = 32.0 * DBL_EPSILON * (3.0 * nT * nTp + nq * nTpp) * dd2;
+    const double width = ub - ua;
+    const double third = 2.0 * (6.0 * nTp * nTp + 8.0 * nT * nTpp) * dd2;
+    if (!(curv - curv_err - third * width > 0.0)) return false;  // not certainly convex (NaN too)
+    const double dip = slope * width + 0x1p-90 * nq * nT * dd2;
+    return least > dip;  // false for NaN
+}
+
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
 // end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
 // next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end
@@ -1731,6 +1789,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     if (w_end != 0 && detail::world_w_sign(l, sr.u_of(end == 0 ? r.hi : r.lo)) == w_end) continue;
                 }
             }
+            // Inside the segment the same: untilted over the part (the world's d.p' exactly 0 at
+            // both its ends), the ray meets a disc only at an exact root of W, and where the world's
+            // W stays clear of 0 over the part (world_w_clear_over) it holds none.
+            if (detail::world_w_clear_over(l, sr.u_of(r.lo), sr.u_of(r.hi))) continue;
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

@@ -1873,3 +1873,16 @@ TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) 
     EXPECT_NEAR(h->t, 1.836142595461938, 1e-4 * 0.16);
     EXPECT_TRUE(h->entering);
 }
+
+// test_exact.py's REGRESSIONS planar_thick_segment_ray_normal_to_its_plane_lone_exit: a planar
+// segment, the ray normal to its plane (parallel to every disc); (p - o).p' comes within 2.3e-17
+// of 0 without reaching it, so the ray lies in no disc's plane: no crossing, though the frame's W
+// has a cluster there.
+TEST(DiscInPlane, AClusterOfWThatTheWorldKeepsClearOfZeroHoldsNoChord) {
+    const Segment s{{Vec3{0.0, 0.0, -0.25}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, -0.375, -0.25}, Vec3{0.0, 0.0, 0.125}},
+                    {1.2310239953229094, 1.2310239953229094, 1.2310239953229094, 1.2310239953229094}};
+    const Ray ray{{-0.1802041241387681, 0.3003402068979468, -0.355544331036715}, {1.0, 0.0, 0.0}};
+    EXPECT_TRUE(disc::all_crossings(s, ray, Caps::closed).empty());
+    EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
+    EXPECT_FALSE(disc::first_hit(s, ray, Caps::closed).has_value());
+}

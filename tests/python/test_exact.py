@@ -2332,6 +2332,19 @@ REGRESSIONS = {
          [0.9335120391065006, -0.9605859048587564, 0.0, 0.3507646886041458],
          [0.7120148242209514, 0.55, 0.5562047348107391, 0.13231054529192698]],
         [-0.9664597117915957, -0.049394466157332804, -2.4870502708644784, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the twenty-first session's general run (strategy secondary, on 135fc02; failing on
+    # the session's starting code too; KNOWN until the session's last commit): a thick planar
+    # segment (x = 0, r = 1.23) and a ray along x, normal to its plane, so parallel to every disc.
+    # P = (p - o).p' comes within 2.3e-17 of 0 at u = 0.8320253 but stays positive, so the ray lies
+    # in no disc's plane and misses the solid; the frame's W there is a cluster within its noise,
+    # which was taken for the round solid over it (a lone exit at 1.282249 after tmin = 0). The
+    # world's W, minimised over the cluster (world_w_clear_over), stays clear of 0.
+    "planar_thick_segment_ray_normal_to_its_plane_lone_exit": (
+        [[0.0, 0.0, -0.25, 1.2310239953229094],
+         [0.0, 0.0, 0.0, 1.2310239953229094],
+         [0.0, -0.375, -0.25, 1.2310239953229094],
+         [0.0, 0.0, 0.125, 1.2310239953229094]],
+        [-0.1802041241387681, 0.3003402068979468, -0.355544331036715, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -2397,20 +2410,6 @@ KNOWN_FAILURES = {
          [-0.6238213209063969, -1.0, 0.6632906990784462, 0.16386740453806214],
          [0.6, 0.85, 0.0, 0.16386740453806214]],
         [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
-    # found by the twenty-first session's general run (strategy secondary, on 135fc02; failing on
-    # the session's starting code too): a thick planar segment (x = 0, r = 1.23) and a ray along
-    # x, normal to its plane, so parallel to every disc (Q = d.p' = 0 for all u). P = (p - o).p'
-    # comes within 2.3e-17 of 0 at u = 0.8320253 but stays positive (exact), so the ray lies in
-    # no disc's plane and misses the solid; the frame's W there is a double root to its noise,
-    # and the library takes disc 0.832's whole chord [-0.92, 1.28] (a lone exit at 1.282249 after
-    # tmin = 0). The cure: W's sign from the world segment over the frame root's whole bracket
-    # (two close roots give two chords, none gives none), not at one point.
-    "planar_thick_segment_ray_normal_to_its_plane_lone_exit": (
-        [[0.0, 0.0, -0.25, 1.2310239953229094],
-         [0.0, 0.0, 0.0, 1.2310239953229094],
-         [0.0, -0.375, -0.25, 1.2310239953229094],
-         [0.0, 0.0, 0.125, 1.2310239953229094]],
-        [-0.1802041241387681, 0.3003402068979468, -0.355544331036715, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
