@@ -711,10 +711,13 @@ inline double world_disc_offset(const LocalSegment& l, double u, bool sign_place
 inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset(l, end == 0 ? 0.0 : 1.0); }
 // Whether the world segment has the ray cross the plane of disc t (local t of the range) inside
 // that disc (offset_in_disc against the frame's D there): false where the offset is unresolved
-// (NaN) or the ray misses ball t.
-inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t) {
-    const double d = p.D(t), off = world_disc_offset(sr.l, sr.u_of(t));
-    return d > 0.0 && off == off && offset_in_disc(off, std::sqrt(d));
+// (NaN) or the ray misses ball t. sign_placed: as world_disc_offset's (world_slope_sign has
+// placed z''s sign there); off: the offset, where wanted.
+inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t, bool sign_placed = false,
+                                double* off = nullptr) {
+    const double d = p.D(t), o = world_disc_offset(sr.l, sr.u_of(t), sign_placed);
+    if (off) *off = o;
+    return d > 0.0 && o == o && offset_in_disc(o, std::sqrt(d));
 }
 
 // The side of the discs' centres (+1: s above the centre, -1: below; 0 undecided) on which the
@@ -725,9 +728,8 @@ inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t) {
 // direction), that side is not the one t_in's offset lies on.
 inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
     auto offset_inside = [&](double t, double& off) {
-        const double u = sr.u_of(t), d = p.D(t);
-        off = world_disc_offset(sr.l, u, world_slope_sign(sr.l, u, u) != 0);
-        return d > 0.0 && off == off && offset_in_disc(off, std::sqrt(d));
+        const double u = sr.u_of(t);
+        return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0, &off);
     };
     double off_in = 0.0, off = 0.0;
     if (!offset_inside(t_in, off_in) || offset_inside(t_out, off)) return 0;
@@ -1307,9 +1309,13 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     // from its end out to the chord's, and that end, off its disc, is no candidate of the piece.
     // (Next to a near-fanned end 1, the root of z' 1.2e-17 of u before it, disc 1's crossing 0.45
     // off its centre, outside it: the split was dropped, and the exit was the piece's other end,
-    // 0.30 early.))
+    // 0.30 early.)) The offsets are taken where z''s sign is placed, as it is at both ends here
+    // (next to a near-fanned end 0, tangent 6.9e-5, the root of z' 1.2e-22 of u after it, z'(0)
+    // was -8.3e-22: placed in double-double to 1e-19 of itself, but below kWorldSlopeUlps of
+    // |d| |p'|; disc 0's crossing, 1e-4 r from its centre, counted as off its disc, and the piece
+    // ran across the root unsplit, covering a gap of 1.03 tol).
     bool off_disc[2];
-    for (int i = 0; i < 2; ++i) off_disc[i] = !world_point_in_disc(sr, p, i == 0 ? t0 : t1);
+    for (int i = 0; i < 2; ++i) off_disc[i] = !world_point_in_disc(sr, p, i == 0 ? t0 : t1, true);
     if (off_disc[0] && off_disc[1]) return out;
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
     bracket_slope_root(l, sa, a, b);

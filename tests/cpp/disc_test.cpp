@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <tuple>
+#include <vector>
 #include <iomanip>
 
 #include "hairline/sampling.hpp"
@@ -1858,11 +1859,12 @@ TEST(DiscFannedEnd, TheEndRuleMakesNoWedgeOfAnEndBallTheRayMisses) {
     EXPECT_FALSE(disc::first_hit(s, ray, Caps::open).has_value());
 }
 
-// test_exact.py's KNOWN_FAILURES near_fanned_end_0_root_within_1e_22_piece_across_it_covers_a_gap,
-// the part that is fixed: the root of the world's z' 1.2e-22 of u inside end 0, which world_slope
-// does not resolve but double-double places, is taken off the end, and the discs between it and
-// the end sweep the chord's near half: the entry is 1.836143 (the end's one-sided sweep alone
-// missed that half: 1.999991).
+// test_exact.py's REGRESSIONS near_fanned_end_0_root_within_1e_22_piece_across_it_split: the root
+// of the world's z' 1.2e-22 of u inside end 0, which world_slope does not resolve but double-double
+// places, is taken off the end, and the discs between it and the end sweep the chord's near half:
+// the entry is 1.836143 (the end's one-sided sweep alone missed that half: 1.999991). Past the
+// root the discs run back from the chord's far end to 2.0000100, leaving a gap (1.9999931,
+// 2.0000100) in no disc, 1.03 tol wide, which a piece across the root had covered.
 TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) {
     const Segment s{{Vec3{0.48753388522298713, -1e-05, 0.0}, Vec3{0.48753388522298713, -3.304767645380182e-05, -9.741261592190613e-12},
                      Vec3{-0.6238213209063969, -1.0, 0.6632906990784462}, Vec3{0.6, 0.85, 0.0}},
@@ -1872,6 +1874,16 @@ TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) 
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 1.836142595461938, 1e-4 * 0.16);
     EXPECT_TRUE(h->entering);
+    const double tol = 1e-4 * 0.16386740453806214;
+    const std::vector<double> exact{1.836142595461938, 1.9999931237782582, 2.0000100006638517, 2.2493171068910724};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(c.size(), exact.size());
+        for (std::size_t i = 0; i < exact.size(); ++i) {
+            EXPECT_NEAR(c[i].t, exact[i], tol) << i;
+            EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
+        }
+    }
 }
 
 // test_exact.py's REGRESSIONS planar_thick_segment_ray_normal_to_its_plane_lone_exit: a planar

@@ -2345,6 +2345,22 @@ REGRESSIONS = {
          [0.0, -0.375, -0.25, 1.2310239953229094],
          [0.0, 0.0, 0.125, 1.2310239953229094]],
         [-0.1802041241387681, 0.3003402068979468, -0.355544331036715, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-first session's ninth near_fanned run (failing on its starting code too;
+    # the entry fixed in that session, the gap in the twenty-second): end 0's tangent 2.3e-5, the
+    # ray 1.2e-22 of u from parallel to a disc inside end 0 (z' = -8e-22 there, which world_slope
+    # does not resolve). The end's one-sided sweep missed the half chord that the discs between
+    # the end and the root sweep (the entry 1 r late); with the root placed off the end by the
+    # world's placed sign, the entry was right, but a piece of N in the re-solved stretch
+    # [0, 3.7e-8] ran from end disc 0's crossing across the root unsplit and covered the gap
+    # (1.9999931, 2.0000100), 1.03 tol wide: slope_root_in_piece took disc 0's crossing (1e-4 r
+    # from its centre) for off its disc, its offset unresolved by world_slope's kWorldSlopeUlps;
+    # it is taken where z''s sign is placed, as it is at both ends there.
+    "near_fanned_end_0_root_within_1e_22_piece_across_it_split": (
+        [[0.48753388522298713, -1e-05, 0.0, 0.16386740453806214],
+         [0.48753388522298713, -3.304767645380182e-05, -9.741261592190613e-12, 0.16386740453806214],
+         [-0.6238213209063969, -1.0, 0.6632906990784462, 0.16386740453806214],
+         [0.6, 0.85, 0.0, 0.16386740453806214]],
+        [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
 }
 
 
@@ -2397,19 +2413,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-first session's ninth near_fanned run (failing on its starting code too,
-    # partly fixed): end 0's tangent 2.3e-5, the ray 1.2e-22 of u from parallel to a disc inside
-    # end 0 (z' = -8e-22 there, which world_slope does not resolve). The end's one-sided sweep
-    # missed the half chord that the discs between the end and the root sweep (the entry 1 r
-    # late); with the root now placed off the end by the world's placed sign, the entry is right,
-    # but a piece of N in the re-solved stretch [0, 3.7e-8] runs from end disc 0's crossing across
-    # the root unsplit and covers the gap (1.9999931, 2.0000100), 1.03 tol wide.
-    "near_fanned_end_0_root_within_1e_22_piece_across_it_covers_a_gap": (
-        [[0.48753388522298713, -1e-05, 0.0, 0.16386740453806214],
-         [0.48753388522298713, -3.304767645380182e-05, -9.741261592190613e-12, 0.16386740453806214],
-         [-0.6238213209063969, -1.0, 0.6632906990784462, 0.16386740453806214],
-         [0.6, 0.85, 0.0, 0.16386740453806214]],
-        [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
 }
 
 
