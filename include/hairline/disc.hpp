@@ -34,6 +34,11 @@ inline constexpr double kExtremumClusterWidth = 0x1p-24;
 // |z'|, is below this fraction of the hair's sideways |x'|, |y'|: about 14 degrees from the
 // normal planes. Steeper rays gain nothing from it (their pieces are as wide as the ball's).
 inline constexpr double kPlaneClipSlope = 0.25;
+// A root of N whose world offset lies within this fraction of its half chord of the rim is a rim
+// point (range_intervals_clipped's world rule: no search for where the crossing leaves the discs):
+// its chord end is then within 1e-6 sq of the point, far inside the 1e-4 r tolerance. The noise
+// roots that need the search have had their points 1.2e-2 and 0.13 of sq inside the rim.
+inline constexpr double kRimPointPrecision = 1e-6;
 // A ray parallel to a normal plane (z' = 0 at u0) and this close to it, relative to r(u0), is taken
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
@@ -2054,8 +2059,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 // of u from it, the crossing ran up across the centre towards a root
                                 // of z' at 8e-17 of u and left through the chord's far end: the
                                 // near end, off's side, was an entry 0.0049 early).
+                                // (Not where off puts the point on the rim itself, to
+                                // kRimPointPrecision of the half chord: the crossing leaves the
+                                // disc there, on off's side, and the halving, which assumes one
+                                // way out, can land past a root of z' beyond it; next to a fanned
+                                // end 0, tangent 8.7e-6, the ray through P0: a rim root 3.3e-6 of
+                                // u before a root of z', its point 6.4e-9 of sq inside, took the
+                                // other chord end, and an interval of 0.27 was lost.)
+                                const bool on_rim = std::fabs(off) >= (1.0 - knobs::kRimPointPrecision) * sq;
                                 int side = off > 0.0 ? 1 : -1;
-                                if (!on_to_end && toward >= 0)
+                                if (!on_to_end && !on_rim && toward >= 0)
                                     if (const int ws = detail::world_exit_side(sr, p, t, toward == 0 ? 0.0 : 1.0); ws != 0) side = ws;
                                 s = on_to_end ? l.z(t) + off : l.z(t) + side * sq;
                             }
@@ -2066,6 +2079,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             }
                             s = l.z(t) + std::clamp(off, -sq, sq);
                         }
+                    } else if (kind == BoundaryKind::rim && !rim_root && d > 0.0 && l.world != nullptr &&
+                               detail::frame_offset_error(l, p, t) > knobs::kFrameOffsetPrecision * std::max(l.r(t), 0.0)) {
+                        // A piece's end at the edge of a noise cluster of N inside the range, where
+                        // the frame's W / z' is not to be trusted either: the world's point, where
+                        // it lies in its disc (a point of the solid, the candidate the frame's
+                        // stands for); otherwise the frame's, as before. (A segment stalling at P3,
+                        // end tangent 1.1e-7, the ray through P3 and a root of the world's z' 2.1e-13
+                        // of u inside end 1: in a twice re-solved stretch, whose x and y inherit the
+                        // frame's rounding, the edge 1.6e-10 of u before the end had W / z' 0.46 r
+                        // off, past P3 where the world's point lies 0.017 r before it: an exit late.)
+                        const double ut = sr.u_of(t);
+                        const double off = detail::world_disc_offset(l, ut, detail::world_slope_sign(l, ut, ut) != 0);
+                        const double sq = std::sqrt(d);
+                        if (off == off && detail::offset_in_disc(off, sq)) s = l.z(t) + std::clamp(off, -sq, sq);
                     }
                     if (split.found && kind != BoundaryKind::cap0 && kind != BoundaryKind::cap1) {
                         // About a root of z' that the frame's z' cannot show, its W / z' says

@@ -1898,3 +1898,42 @@ TEST(DiscInPlane, AClusterOfWThatTheWorldKeepsClearOfZeroHoldsNoChord) {
     EXPECT_FALSE(disc::any_hit(s, ray, Caps::closed));
     EXPECT_FALSE(disc::first_hit(s, ray, Caps::closed).has_value());
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_rim_root_before_a_root_of_the_slope_on_its_own_side:
+// P0 == P2, end 0's tangent 8.7e-6, the ray through P0. The discs next to end 0 carry the ray's
+// point from disc 0's centre up to their rim at the chord's far end, just before a root of z'; that
+// rim root is a rim point (its world offset on the rim to 6.4e-9 of the half chord), not N's noise.
+TEST(DiscFannedEnd, ARimRootWhosePointIsOnTheRimKeepsItsOwnSide) {
+    const Segment s{{Vec3{0.028320703860306606, -0.8415172117018126, 0.03}, Vec3{0.028329444046857645, -0.8415172117028652, 0.030000586215403243},
+                     Vec3{0.028320703860306606, -0.8415172117018126, 0.03}, Vec3{0.0, 0.03349274943720437, -1e-05}},
+                    {0.27606808045857584, 0.14887791204521317, 0.42637984988416566, 0.27075339524938574}};
+    const Ray ray{{-1.9671958620883219, -0.8415169713761892, -0.1038418283816207}, {0.9977582829743142, -1.20162811694109e-07, 0.06692091419081035}};
+    const double tol = 1e-4 * 0.14887791204521317;
+    const std::vector<double> exact{1.7298855673022535, 1.999411401231062, 2.0, 2.2701172718840272};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
+        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
+    }
+}
+
+// test_exact.py's KNOWN_FAILURES stalled_end_1_sweeps_past_the_end_point, the part that is fixed:
+// P1 == P3, P2 1.1e-7 off them, the ray through P3. The edge of a noise cluster of N in a twice
+// re-solved stretch, 1.6e-10 of u before end 1, takes the world's point (0.017 r before P3, inside
+// its disc), not the frame's W / z' there, 0.46 r off past P3: the first interval ends at P3. (The
+// sweep at the frame's root of z' 1.2e-7 of u before the end, which the world does not have there,
+// still adds a second interval: known.)
+TEST(DiscStalledEnd, AClusterEdgeInAReSolvedStretchTakesTheWorldsPoint) {
+    const Segment s{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
+                     Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
+                    {0.09911385001407474, 0.09911385001407474, 0.09911385001407474, 0.09911385001407474}};
+    const Ray ray{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
+    const double tol = 1e-4 * 0.09911385001407474;
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_GE(c.size(), 2u);
+    EXPECT_NEAR(c[0].t, 3.899938350135121, tol);
+    EXPECT_TRUE(c[0].entering);
+    EXPECT_NEAR(c[1].t, 3.999999998085596, tol);
+    EXPECT_FALSE(c[1].entering);
+}

@@ -2361,6 +2361,19 @@ REGRESSIONS = {
          [-0.6238213209063969, -1.0, 0.6632906990784462, 0.16386740453806214],
          [0.6, 0.85, 0.0, 0.16386740453806214]],
         [2.463676318191472, -9.869796204118102e-06, -0.30806019658725936, 0.0, -0.9880662761528616, -6.510157243308717e-08, 0.15402932814698894, INF]),
+    # found by the twenty-second session's first near_fanned run (failing on its starting code
+    # too): P0 == P2, end 0's tangent 8.7e-6, the ray through P0 (t = 2). The discs of [0, 0.016447]
+    # carry the ray's point from disc 0's centre up to their rim at the chord's far end (2.270117),
+    # 3.3e-6 of u before a root of z'; that rim root, its world offset 6.4e-9 of the half chord
+    # inside the rim, was taken for N's noise, and the search for where the crossing leaves the
+    # discs (world_exit_side) landed past the root of z', on the other side: the exit 2.270117 and
+    # the gap (1.999411, 2.0) were lost. A root whose point is on the rim (kRimPointPrecision) is one.
+    "near_fanned_end_0_rim_root_before_a_root_of_the_slope_on_its_own_side": (
+        [[0.028320703860306606, -0.8415172117018126, 0.03, 0.27606808045857584],
+         [0.028329444046857645, -0.8415172117028652, 0.030000586215403243, 0.14887791204521317],
+         [0.028320703860306606, -0.8415172117018126, 0.03, 0.42637984988416566],
+         [0.0, 0.03349274943720437, -1e-05, 0.27075339524938574]],
+        [-1.9671958620883219, -0.8415169713761892, -0.1038418283816207, 0.0, 0.9977582829743142, -1.20162811694109e-07, 0.06692091419081035, INF]),
 }
 
 
@@ -2401,12 +2414,18 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too,
-    # not looked into beyond this): P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from
-    # u ~ 0.77 on, its end tangent 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc
-    # 1's plane. The exact exit is P3 (3.999999998); a piece of a twice re-solved stretch (u from
-    # 1 - 1e-8 to 1 - 1.6e-10) and a stretch sweep at a root of z' at u = 1 - 1.2e-7 reach past it
-    # to the end ball's chord end, 4.099114 (10 r late).
+    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
+    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
+    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
+    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
+    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
+    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
+    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
+    # off), so the first exit is P3; the sweep stays and invents (4.010529, 4.099114). The frame's z'
+    # falls into its noise 1.2e-7 of u before the end; the world's root lies 2.1e-13 inside it, where
+    # the discs on both sides cross the ray outside their rims. Moving the frame's root to the
+    # world's (bracketed in double-double) was tried: the chord rule then took the whole chord
+    # there (in_plane is assumed where z'' vanishes with z'), and the sweeps there are the frame's.
     "stalled_end_1_sweeps_past_the_end_point": (
         [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
