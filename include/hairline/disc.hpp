@@ -1293,7 +1293,8 @@ struct SlopeRoot {
     double b = 0.0;  // the end of the root's bracket on the piece's upper side
     int far = 0;
 };
-inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double t0, double t1, double zp_rounding) {
+inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double t0, double t1, double zp_rounding,
+                                     const bool (&rim_end)[2]) {
     const LocalSegment& l = sr.l;
     SlopeRoot out;
     if (l.world == nullptr || l.ray == nullptr || !(t1 > t0)) return out;
@@ -1319,8 +1320,13 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     // was -8.3e-22: placed in double-double to 1e-19 of itself, but below kWorldSlopeUlps of
     // |d| |p'|; disc 0's crossing, 1e-4 r from its centre, counted as off its disc, and the piece
     // ran across the root unsplit, covering a gap of 1.03 tol).
+    // An end that is an isolated root of N (rim_end) is a rim point, in its disc whatever its
+    // offset says: that is the half chord only to the root's placement, which W / z' magnifies next
+    // to the root of z' (7.2e-8 of it past the rim next to a fanned end 1, tangent 3.3e-6, the root
+    // of z' 1.5e-11 of u before the end: the split was dropped, and the piece covered a gap of 14 tol
+    // between end disc 1's crossing and the far part's trough).
     bool off_disc[2];
-    for (int i = 0; i < 2; ++i) off_disc[i] = !world_point_in_disc(sr, p, i == 0 ? t0 : t1, true);
+    for (int i = 0; i < 2; ++i) off_disc[i] = !rim_end[i] && !world_point_in_disc(sr, p, i == 0 ? t0 : t1, true);
     if (off_disc[0] && off_disc[1]) return out;
     double a = ua, b = ub;  // z' has sa's sign at a, sb's at b
     bracket_slope_root(l, sa, a, b);
@@ -1939,8 +1945,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // the second (lo2, hi2).
                 // (Not where a decided fan's wedge stands for the discs at an end of the piece.)
                 const bool fan_decides = fan_lo >= 0.0 || fan_hi <= 1.0;
+                // Which of the piece's ends are isolated roots of N inside the range (rim points;
+                // not a cluster's edge, nor a re-solved stretch's seam).
+                bool rim_end[2] = {false, false};
+                for (const RootSpan& r : roots)
+                    if (!r.cluster) {
+                        rim_end[0] = rim_end[0] || (r.hi == k.lo && k.lo > 0.0 && !(inner[ki] & 1));
+                        rim_end[1] = rim_end[1] || (r.lo == k.hi && k.hi < 1.0 && !(inner[ki] & 2));
+                    }
                 const detail::SlopeRoot split =
-                    fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding);
+                    fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding, rim_end);
                 Boundary lo2 = lo, hi2 = hi;
                 bool off_disc = false;  // set where the world puts a candidate's point outside its disc
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).

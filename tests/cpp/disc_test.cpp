@@ -1937,3 +1937,22 @@ TEST(DiscStalledEnd, AClusterEdgeInAReSolvedStretchTakesTheWorldsPoint) {
     EXPECT_NEAR(c[1].t, 3.999999998085596, tol);
     EXPECT_FALSE(c[1].entering);
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_rim_end_past_its_rim_by_placement_split_kept: a
+// piece of N from a rim root across a root of z' 1.5e-11 of u before a fanned end 1 (tangent
+// 3.3e-6) is split there, though the rim end's world offset lies 7.2e-8 of the half chord past the
+// rim: the gap between end disc 1's crossing and the far part's trough stays open.
+TEST(DiscFannedEnd, ARimEndOfAPieceIsInItsDiscForTheSplitAtARootOfZp) {
+    const Segment s{{Vec3{5.960464477539063e-08, -0.9999999999999999, 0.0}, Vec3{0.0, -0.40239812237974293, 0.0},
+                     Vec3{-2.7323108361455148e-06, -0.041648278687235196, -1.909909797895999e-06}, Vec3{1e-07, -0.041648278687235196, 0.0}},
+                    {0.11057899995797102, 0.4153908956652713, 0.1, 0.3611325276667073}};
+    const Ray ray{{1.7577018110247296, -0.041648278687235196, -2.6065930487065394}, {-0.559090695341705, 0.0, 0.829106503642523}};
+    const double tol = 1e-4 * 0.1;
+    const std::vector<double> exact{2.782725393197343, 3.143592814729386, 3.144171165800853, 3.504990448506826};
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
+        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
+    }
+}

@@ -2374,6 +2374,19 @@ REGRESSIONS = {
          [0.028320703860306606, -0.8415172117018126, 0.03, 0.42637984988416566],
          [0.0, 0.03349274943720437, -1e-05, 0.27075339524938574]],
         [-1.9671958620883219, -0.8415169713761892, -0.1038418283816207, 0.0, 0.9977582829743142, -1.20162811694109e-07, 0.06692091419081035, INF]),
+    # found by the twenty-second session's third near_fanned run (failing on its starting code
+    # too): end 1's tangent 3.3e-6, the ray in the plane y = P3.y, a root of z' 1.5e-11 of u before
+    # the end. A piece of N ran from a rim root at u = 0.99977 across that root to end disc 1's
+    # crossing, unsplit: its rim end's world offset lay 7.2e-8 of the half chord past the rim (the
+    # root's placement, magnified next to the root of z'), counted as off its disc, and the gap
+    # (3.143593, 3.144171), 14 tol, between end disc 1's crossing and the far part's trough was
+    # covered. An isolated root of N is a rim point, in its disc.
+    "near_fanned_end_1_rim_end_past_its_rim_by_placement_split_kept": (
+        [[5.960464477539063e-08, -0.9999999999999999, 0.0, 0.11057899995797102],
+         [0.0, -0.40239812237974293, 0.0, 0.4153908956652713],
+         [-2.7323108361455148e-06, -0.041648278687235196, -1.909909797895999e-06, 0.1],
+         [1e-07, -0.041648278687235196, 0.0, 0.3611325276667073]],
+        [1.7577018110247296, -0.041648278687235196, -2.6065930487065394, 0.0, -0.559090695341705, 0.0, 0.829106503642523, INF]),
 }
 
 
