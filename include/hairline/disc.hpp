@@ -590,18 +590,23 @@ inline WorldSlope world_slope(const LocalSegment& l, double u) {
 // from T's exact differences and their products with d in double-double: 0 where that does not
 // place its sign (within 2^-96 of |d| |T|, the sums' rounding), NaN where the world segment is
 // unknown.
-inline double world_unit_end_slope(const LocalSegment& l, int end) {
-    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
-    const Segment& w = *l.world;
-    const Vec3& d = l.ray->d;
-    const int i = end == 0 ? 0 : 2;
+// d . (P_i+1 - P_i) of segment w in double-double (the difference exact, the products and their
+// sum to 2^-104 of their terms), adding sum |d_k| |P_i+1 - P_i|_k to mag: the three of them are the
+// Bernstein coefficients of d . p' / 3.
+inline exact::DD control_slope(const Segment& w, const Vec3& d, int i, double& mag) {
     exact::DD v;
-    double mag = 0.0;
     for (int k = 0; k < 3; ++k) {
         const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);  // exact
         v = v + exact::dd(d[k]) * diff;
         mag += std::fabs(d[k]) * std::fabs(diff.hi);
     }
+    return v;
+}
+inline double world_unit_end_slope(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    double mag = 0.0;
+    const exact::DD v = control_slope(*l.world, l.ray->d, end == 0 ? 0 : 2, mag);
+    const Vec3& d = l.ray->d;
     const double dt = v.hi + v.lo;
     if (!(std::fabs(dt) > 0x1p-96 * mag)) return dt == dt ? 0.0 : dt;  // NaN stays NaN
     return dt / length(d);
@@ -626,16 +631,9 @@ inline bool world_slope_in_plane(const LocalSegment& l, double u, const WorldSlo
 // |d| |p'| are 5e-21.)
 inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
     if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua <= ub && ub <= 1.0)) return 0;
-    const Segment& w = *l.world;
-    const Vec3& d = l.ray->d;
-    exact::DD g[3];
     double mag = 0.0;
-    for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) {
-            const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);
-            g[i] = g[i] + exact::dd(d[k]) * diff;
-            mag += std::fabs(d[k]) * std::fabs(diff.hi);
-        }
+    exact::DD g[3];
+    for (int i = 0; i < 3; ++i) g[i] = control_slope(*l.world, l.ray->d, i, mag);
     auto one_minus = [](double u) {
         double h, e;
         exact::two_sum(1.0, -u, h, e);
@@ -802,6 +800,15 @@ inline int world_w_sign(const LocalSegment& l, double u) {
 struct RootW {
     double v, err;
 };
+// p(u) - o, p'(u) (from a double-double evaluation e at u, rounded), p''(u) and p''' of the world
+// segment w, in double: for the bounds on W's numerator's derivatives below.
+struct WorldJet {
+    Vec3 q, T, Tp, Tpp;
+};
+inline WorldJet world_jet(const Segment& w, const exact::DDPoint& e, double u) {
+    const Vec3 a = w.p[2] - 2.0 * w.p[1] + w.p[0], b = w.p[3] - 2.0 * w.p[2] + w.p[1];
+    return {{e.w[0].hi, e.w[1].hi, e.w[2].hi}, {e.dp[0].hi, e.dp[1].hi, e.dp[2].hi}, 6.0 * ((1.0 - u) * a + u * b), 6.0 * (b - a)};
+}
 inline RootW world_w_at_slope_root(const LocalSegment& l, double u) {
     if (l.world == nullptr || l.ray == nullptr) return {0.0, kInfinity};
     const Segment& w = *l.world;
@@ -809,9 +816,7 @@ inline RootW world_w_at_slope_root(const LocalSegment& l, double u) {
     const exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
     const exact::DD dt = slope_of(e).dt;
     const exact::DD num = plane_offset_numerator(e, dt);
-    const Vec3 q{e.w[0].hi, e.w[1].hi, e.w[2].hi}, T{e.dp[0].hi, e.dp[1].hi, e.dp[2].hi};
-    const Vec3 a = w.p[2] - 2.0 * w.p[1] + w.p[0], b = w.p[3] - 2.0 * w.p[2] + w.p[1];
-    const Vec3 Tp = 6.0 * ((1.0 - u) * a + u * b), Tpp = 6.0 * (b - a);  // p''(u), p'''
+    const auto [q, T, Tp, Tpp] = world_jet(w, e, u);
     const double zp = dt.hi + dt.lo, zpp = dot(d, Tp), dd2 = dot(d, d);
     if (!(std::isfinite(zpp) && zpp != 0.0)) return {num.hi + num.lo, 0.0};  // world_w_sign's
     const double du = zp / zpp;
@@ -878,9 +883,7 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     // the double-double rounding of the values.
     exact::DDPoint ep;
     num_at(u_least, &ep);
-    const Vec3 q{ep.w[0].hi, ep.w[1].hi, ep.w[2].hi}, T{ep.dp[0].hi, ep.dp[1].hi, ep.dp[2].hi};
-    const Vec3 a2 = w.p[2] - 2.0 * w.p[1] + w.p[0], b2 = w.p[3] - 2.0 * w.p[2] + w.p[1];
-    const Vec3 Tp = 6.0 * ((1.0 - u_least) * a2 + u_least * b2), Tpp = 6.0 * (b2 - a2);
+    const auto [q, T, Tp, Tpp] = world_jet(w, ep, u_least);
     const double dd2 = dot(d, d), dT = dot(d, T), nq = length(q), nT = length(T), nTp = length(Tp), nTpp = length(Tpp);
     const double slope = std::fabs((dot(T, T) + dot(q, Tp)) * dd2 - dT * dT - dot(q, d) * dot(d, Tp)) +
                          16.0 * DBL_EPSILON * (nT * nT + nq * nTp) * dd2;
