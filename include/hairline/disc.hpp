@@ -849,19 +849,132 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
 // world segment is unknown or W's ends differ in sign or are 0. (A planar segment, r = 1.23, the ray along its normal: (p - o).p'
 // comes within 2.3e-17 of 0 at u = 0.832 without reaching it, and the cluster's ball chord was
 // reported, a lone exit where the solid is missed.)
+// Whether (p - o) . M, M = R |d|^2 - d (d . R), R = p' / (u^k0 (1 - u)^k1) (world_w_clear_over's
+// numerator), has all its Bernstein coefficients on [ua, ub] of sign `sign` and clear of their
+// rounding (2^-96 of their terms, some dozens of double-double roundings with room): then it has
+// that sign throughout. From the blossoms of p - o and of M at ua and ub, in double-double.
+inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, double ub, int k0, int k1, int sign) {
+    using exact::DD;
+    const Vec3& d = ray.d;
+    DD P[4][3], Rc[3][3];  // p - o's control points; R's (degree m)
+    for (int k = 0; k < 3; ++k) {
+        for (int i = 0; i < 4; ++i) P[i][k] = exact::dd(w.p[i][k]) - exact::dd(ray.o[k]);
+        const DD a = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]), b = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]),
+                 c = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);
+        const DD three = exact::dd(3.0), six = exact::dd(6.0);
+        if (k0 == 0 && k1 == 0) Rc[0][k] = three * a, Rc[1][k] = three * b, Rc[2][k] = three * c;
+        else if (k0 == 1 && k1 == 0) Rc[0][k] = six * b, Rc[1][k] = three * c;
+        else if (k0 == 0 && k1 == 1) Rc[0][k] = three * a, Rc[1][k] = six * b;
+        else if (k0 == 2) Rc[0][k] = three * c;
+        else if (k1 == 2) Rc[0][k] = three * a;
+        else Rc[0][k] = six * b;
+    }
+    const int m = 2 - k0 - k1;
+    // Blossom of a Bernstein polynomial of degree n (control points c) at n arguments.
+    auto blossom = [](const DD (*c)[3], int n, const double* args, DD* out) {
+        DD v[4][3];
+        for (int i = 0; i <= n; ++i)
+            for (int k = 0; k < 3; ++k) v[i][k] = c[i][k];
+        for (int level = 0; level < n; ++level) {
+            double oh, ol;
+            exact::two_sum(1.0, -args[level], oh, ol);
+            const DD om{oh, ol}, t = exact::dd(args[level]);
+            for (int i = 0; i < n - level; ++i)
+                for (int k = 0; k < 3; ++k) v[i][k] = om * v[i][k] + t * v[i + 1][k];
+        }
+        for (int k = 0; k < 3; ++k) out[k] = v[0][k];
+    };
+    DD Q[4][3], M[3][3];
+    for (int i = 0; i <= 3; ++i) {
+        const double args[3] = {i >= 3 ? ub : ua, i >= 2 ? ub : ua, i >= 1 ? ub : ua};
+        blossom(P, 3, args, Q[i]);
+    }
+    DD dd2;
+    for (int k = 0; k < 3; ++k) dd2 = dd2 + exact::dd(d[k]) * exact::dd(d[k]);
+    double mag_m = 0.0;
+    for (int j = 0; j <= m; ++j) {
+        const double args[2] = {j >= 2 ? ub : ua, j >= 1 ? ub : ua};
+        DD Rj[3];
+        blossom(Rc, m, args, Rj);
+        DD dR;
+        for (int k = 0; k < 3; ++k) dR = dR + exact::dd(d[k]) * Rj[k];
+        for (int k = 0; k < 3; ++k) {
+            M[j][k] = Rj[k] * dd2 - exact::dd(d[k]) * dR;
+            mag_m = std::max(mag_m, std::fabs(Rj[k].hi) * 2.0 * dd2.hi);
+        }
+    }
+    // The blossoms' rounding is that of the unrestricted control points' sizes.
+    double mag_q = 0.0;
+    for (int i = 0; i <= 3; ++i)
+        for (int k = 0; k < 3; ++k) mag_q = std::max(mag_q, std::max(std::fabs(Q[i][k].hi), std::fabs(P[i][k].hi)));
+    for (int j = 0; j <= m; ++j)
+        for (int k = 0; k < 3; ++k) mag_m = std::max(mag_m, std::fabs(Rc[j][k].hi) * 2.0 * dd2.hi);
+    const double err = 0x1p-96 * 64.0 * mag_q * mag_m;
+    static constexpr double kBinom[6][6] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1}, {1, 5, 10, 10, 5, 1}};
+    for (int l = 0; l <= 3 + m; ++l) {
+        DD c;
+        for (int i = std::max(0, l - m); i <= std::min(3, l); ++i) {
+            const int j = l - i;
+            DD qm;
+            for (int k = 0; k < 3; ++k) qm = qm + Q[i][k] * M[j][k];
+            const double weight = kBinom[3][i] * kBinom[m][j];  // over C(3 + m, l), below
+            c = c + exact::dd(weight) * qm;
+        }
+        const double cl = (c.hi + c.lo) / kBinom[3 + m][l];
+        if (!(sign * cl > err)) return false;  // NaN: false
+    }
+    return true;
+}
 inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     if (l.world == nullptr || l.ray == nullptr || !(ua < ub)) return false;
     const Segment& w = *l.world;
     const Vec3& d = l.ray->d;
+    // Where the part begins at end 0 with P1 == P0 (or ends at end 1 with P2 == P3), p' vanishes
+    // there with W's numerator, and the discs' planes are those of p' with that factor divided out
+    // (the limit reading: disc 0's plane is normal to the first nonzero difference): the search
+    // and its bound are made on R = p' / (u^k0 (1 - u)^k1) instead, whose numerator keeps its size
+    // at the end. (A straight segment, P0 == P1 == P2, the ray along its discs 1.1e-16 past end
+    // disc 0's plane: the numerator's 0 at u = 0 declined the part, and a chord of 0.25 was
+    // invented.) R = 3 (a (1 - u)^2 + 2 b u (1 - u) + c u^2) with the factors divided out of it.
+    int k0 = 0, k1 = 0;
+    if (ua == 0.0 && w.p[1] == w.p[0]) k0 = w.p[2] == w.p[1] ? 2 : 1;
+    if (ub == 1.0 && w.p[3] == w.p[2]) k1 = w.p[2] == w.p[1] ? 2 : 1;
+    if (k0 + k1 > 2) return false;  // all four points one: no plane at all
+    const bool reduced = k0 + k1 > 0;
+    exact::DD da[3], db[3], dc[3];  // P1 - P0, P2 - P1, P3 - P2, exact
+    for (int k = 0; k < 3; ++k) {
+        da[k] = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]);
+        db[k] = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]);
+        dc[k] = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);
+    }
+    // R at u in double-double, from the exact differences (p' / 3 = a (1 - u)^2 + 2 b u (1 - u) +
+    // c u^2, with a = 0 where k0 > 0 and c = 0 where k1 > 0).
+    auto R_at = [&](double u, exact::DD* out) {
+        double oh, ol;
+        exact::two_sum(1.0, -u, oh, ol);
+        const exact::DD om{oh, ol}, uu = exact::dd(u);
+        for (int k = 0; k < 3; ++k) {
+            exact::DD v;
+            if (k0 == 0 && k1 == 0) v = om * om * da[k] + exact::dd(2.0) * om * uu * db[k] + uu * uu * dc[k];
+            else if (k0 == 1 && k1 == 0) v = exact::dd(2.0) * om * db[k] + uu * dc[k];
+            else if (k0 == 0 && k1 == 1) v = om * da[k] + exact::dd(2.0) * uu * db[k];
+            else if (k0 == 2) v = dc[k];
+            else if (k1 == 2) v = da[k];
+            else v = exact::dd(2.0) * db[k];  // k0 == k1 == 1
+            out[k] = exact::dd(3.0) * v;
+        }
+    };
     auto num_at = [&](double u, exact::DDPoint* out = nullptr) {
-        const exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
+        exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
+        if (reduced) R_at(u, e.dp);
         if (out) *out = e;
         const exact::DD n = plane_offset_numerator(e, slope_of(e).dt);
         return n.hi + n.lo;
     };
-    const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
+    exact::DDPoint ea, eb;
+    const double fa = num_at(ua, &ea), fb = num_at(ub, &eb);
+    const WorldSlope wa = slope_of(ea), wb = slope_of(eb);
     if (!(wa.dt.hi == 0.0 && wa.dt.lo == 0.0 && wb.dt.hi == 0.0 && wb.dt.lo == 0.0)) return false;
-    const double fa = num_at(ua), fb = num_at(ub);
     const int sign = fa > 0.0 ? 1 : (fa < 0.0 ? -1 : 0);
     if (sign == 0 || !(sign * fb > 0.0)) return false;  // NaN: false
     constexpr double kGolden = 0.6180339887498949;
@@ -876,24 +989,39 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     if (fc < least) least = fc, u_least = c;
     if (fe < least) least = fe, u_least = e;
     // Below the least value found, W can dip only by its slope there times the part's width where
-    // it is convex over the part (then it lies above its tangent): num' = (T.T + q.T') |d|^2 -
-    // (d.T)^2 - (q.d)(d.T'), num'' = (3 T.T' + q.T'') |d|^2 - 3 (d.T)(d.T') - (q.d)(d.T''), and
-    // the third derivative at most (6 |T'|^2 + 8 |T| |T''|) |d|^2 (p is cubic), doubled for T
-    // moving over the part; in double, with a few ulps of their terms for their rounding, plus
-    // the double-double rounding of the values.
+    // it is convex over the part (then it lies above its tangent). With q = p - o, T = p' and R
+    // the planes' normal (R = T unless reduced): num = (q.R) |d|^2 - (q.d)(d.R), num' = (T.R +
+    // q.R') |d|^2 - (d.T)(d.R) - (q.d)(d.R'), num'' = (T'.R + 2 T.R' + q.R'') |d|^2 - (d.T')(d.R)
+    // - 2 (d.T)(d.R') - (q.d)(d.R''), and the third derivative at most 2 (|T''| |R| + 3 |T'| |R'|
+    // + 3 |T| |R''|) |d|^2 (p is cubic, R at most quadratic), doubled for T and R moving over the
+    // part; in double, with a few ulps of their terms for their rounding, plus the double-double
+    // rounding of the values.
     exact::DDPoint ep;
     num_at(u_least, &ep);
-    const auto [q, T, Tp, Tpp] = world_jet(w, ep, u_least);
-    const double dd2 = dot(d, d), dT = dot(d, T), nq = length(q), nT = length(T), nTp = length(Tp), nTpp = length(Tpp);
-    const double slope = std::fabs((dot(T, T) + dot(q, Tp)) * dd2 - dT * dT - dot(q, d) * dot(d, Tp)) +
-                         16.0 * DBL_EPSILON * (nT * nT + nq * nTp) * dd2;
-    const double curv = sign * ((3.0 * dot(T, Tp) + dot(q, Tpp)) * dd2 - 3.0 * dT * dot(d, Tp) - dot(q, d) * dot(d, Tpp));
-    const double curv_err = 32.0 * DBL_EPSILON * (3.0 * nT * nTp + nq * nTpp) * dd2;
+    const auto [q, T, Tp, Tpp] = world_jet(w, reduced ? exact::dd_eval(w, u_least, *l.ray) : ep, u_least);
+    Vec3 R = T, Rp = Tp, Rpp = Tpp;
+    if (reduced) {  // R is linear or constant: R'' = 0
+        const Vec3 A = w.p[1] - w.p[0], B = w.p[2] - w.p[1], C = w.p[3] - w.p[2];
+        R = Vec3{ep.dp[0].hi, ep.dp[1].hi, ep.dp[2].hi};
+        Rp = k0 == 1 && k1 == 0 ? 3.0 * (C - 2.0 * B) : (k0 == 0 && k1 == 1 ? 3.0 * (2.0 * B - A) : Vec3{0, 0, 0});
+        Rpp = Vec3{0, 0, 0};
+    }
+    const double dd2 = dot(d, d), dT = dot(d, T), dR = dot(d, R), nq = length(q), nT = length(T), nTp = length(Tp),
+                 nTpp = length(Tpp), nR = length(R), nRp = length(Rp), nRpp = length(Rpp);
+    const double slope = std::fabs((dot(T, R) + dot(q, Rp)) * dd2 - dT * dR - dot(q, d) * dot(d, Rp)) +
+                         16.0 * DBL_EPSILON * (nT * nR + nq * nRp) * dd2;
+    const double curv = sign * ((dot(Tp, R) + 2.0 * dot(T, Rp) + dot(q, Rpp)) * dd2 - dot(d, Tp) * dR - 2.0 * dT * dot(d, Rp) -
+                                dot(q, d) * dot(d, Rpp));
+    const double curv_err = 32.0 * DBL_EPSILON * (nTp * nR + 2.0 * nT * nRp + nq * nRpp) * dd2;
     const double width = ub - ua;
-    const double third = 2.0 * (6.0 * nTp * nTp + 8.0 * nT * nTpp) * dd2;
-    if (!(curv - curv_err - third * width > 0.0)) return false;  // not certainly convex (NaN too)
-    const double dip = slope * width + 0x1p-90 * nq * nT * dd2;
-    return least > dip;  // false for NaN
+    const double third = 4.0 * (nTpp * nR + 3.0 * nTp * nRp + 3.0 * nT * nRpp) * dd2;
+    const double dip = slope * width + 0x1p-90 * nq * nR * dd2;
+    if (curv - curv_err - third * width > 0.0 && least > dip) return true;  // false for NaN
+    // Not certainly convex there (the numerator monotone up from an end, say: a straight segment's
+    // is a + b u^3 next to its zero tangent), or not clear by that bound: the numerator's own
+    // Bernstein coefficients on the part, q . M with M = R |d|^2 - d (d . R) (degree 3 + that of
+    // R), all of its sign and clear of their rounding.
+    return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
@@ -2487,8 +2615,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // leave at most kChordSweepGap r (next to a near-fanned end 0, tangent 2e-10, the root of
         // z' 4.8e-23 of u inside it, the world's W there 1.2e-26: the discs between the root and
         // the end leave a gap of 1.4e-4 in the chord, which the half length's measure hid).
+        detail::RootW rw{0.0, kInfinity};  // none unless the world segment is known
         if (l.world != nullptr && l.ray != nullptr) {
-            const detail::RootW rw = detail::world_w_at_slope_root(l, sr.u_of(t0));
+            rw = detail::world_w_at_slope_root(l, sr.u_of(t0));
             if (std::fabs(rw.v) > rw.err) {  // false for NaN
                 const double w_local = std::fabs(rw.v) / dot(l.ray->d, l.ray->d) * width;  // the frame's W at u0
                 const double need_world = w_local / (std::fabs(p.zp.derivative()(t0)) * knobs::kChordSweepGap * std::max(l.r(t0), 0.0));
@@ -2508,6 +2637,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // to second order at u = 1/2 of a thick symmetric segment) its uncertainty is the whole
         // range, and W's signs at the range's ends say nothing of W at u0 (a ray in the plane of
         // such a segment lost that chord, a gap of 1e-11 reported).
+        // Nor where the world places W at the root itself clear of 0 (world_w_at_slope_root, as for
+        // `need` above): the ray then lies off disc u0's plane, whatever the frame's W within its
+        // tolerance says. (Next to a fanned end 1, tangent 1.7e-12, the ray 1e-12 rad off its
+        // tangent, the root 2.3e-10 of u before the end: the frame's W there, 4.6e-21 against a
+        // tolerance of 1.2e-17, took the ball's whole chord, an exit 0.0092 late.)
         bool in_plane = true;
         if (!both_sides && l.world != nullptr && l.ray != nullptr) {
             const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
@@ -2515,6 +2649,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - dt)));
                 in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + dt))) != wa;
             }
+            if (std::fabs(rw.v) > rw.err) in_plane = false;  // false for NaN
         }
         // A root moved off the end is placed far inside the root tolerance that w_tol0 allows
         // for: its chord only where the discs on both sides sweep it.

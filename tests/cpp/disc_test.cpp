@@ -1956,3 +1956,53 @@ TEST(DiscFannedEnd, ARimEndOfAPieceIsInItsDiscForTheSplitAtARootOfZp) {
         EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_chord_at_a_root_of_the_slope_off_its_plane: a
+// root of z' 2.3e-10 of u before a fanned end 1 (tangent 1.7e-12), the ray 1e-12 rad off the end's
+// tangent: the frame's W at the root is within its tolerance of 0, the world's is not, so the ray
+// lies off disc u0's plane and ball u0's chord is no part of the solid.
+TEST(DiscFannedEnd, NoChordAtARootOfZpWhereTheWorldsWIsClearOfZero) {
+    const Segment s{{Vec3{-0.25526672792394034, 0.3936944193876497, 0.75}, Vec3{0.0, 0.539194629854002, -0.8056965263090023},
+                     Vec3{-2.879984743516787e-11, -0.38731674125503657, 0.19223329275150383},
+                     Vec3{-2.879984743516787e-11, -0.38731674125503657, 0.19223329275319645}},
+                    {0.3053664727857558, 0.3770827883476974, 0.05, 0.39433201035650295}};
+    const Ray ray{{3.108020246735752, -0.38731674125503823, 0.1922332926324352}, {-1.0, 1.3184687398665729e-17, 9.635762586011026e-13}};
+    const double tol = 1e-4 * 0.05;
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(c.size(), 2u);
+        EXPECT_NEAR(c[0].t, 2.713688239061782, tol);
+        EXPECT_NEAR(c[1].t, 3.4931838854384667, tol);
+    }
+}
+
+// test_exact.py's REGRESSIONS straight_segment_zero_end_tangent_ray_past_its_end_plane: P0 == P1 ==
+// P2, a straight segment along z, the ray along y 1.1e-16 beyond end disc 0's plane. Every disc is
+// parallel to the ray and none contains it: no crossing (the frame's W cluster next to u = 0 had
+// been taken for the round solid there).
+TEST(DiscInPlane, AStraightSegmentWithAZeroEndTangentIsMissedPastItsEndPlane) {
+    const Segment s{{Vec3{0.0, 0.0, 0.875}, Vec3{0.0, 0.0, 0.875}, Vec3{0.0, 0.0, 0.875}, Vec3{0.0, 0.0, 0.0}}, {0.125, 0.25, 0.25, 0.25}};
+    const Ray ray{{0.0, -0.875, 0.8750000000000001}, {0.0, 1.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+    }
+}
+
+// world_numerator_clear on a straight segment from (0, 0, 1) to the origin (P0 == P1 == P2: R = 3
+// (P3 - P2), reduced twice at u = 0) and a ray along y at height h: the numerator is 3 (h - (1 -
+// u^3)), of one sign on [ua, ub] exactly where 1 - u^3 stays on one side of h there.
+TEST(DiscInPlane, WorldNumeratorClearCertifiesTheSignOfThePlaneOffset) {
+    const Segment s{{Vec3{0.0, 0.0, 1.0}, Vec3{0.0, 0.0, 1.0}, Vec3{0.0, 0.0, 1.0}, Vec3{0.0, 0.0, 0.0}}, {0.1, 0.1, 0.1, 0.1}};
+    const Ray above{{0.0, -1.0, 1.0 + 1e-15}, {0.0, 1.0, 0.0}}, middle{{0.0, -1.0, 0.5}, {0.0, 1.0, 0.0}};
+    EXPECT_TRUE(disc::detail::world_numerator_clear(s, above, 0.0, 1.0, 2, 0, +1));
+    EXPECT_FALSE(disc::detail::world_numerator_clear(s, above, 0.0, 1.0, 2, 0, -1));
+    EXPECT_FALSE(disc::detail::world_numerator_clear(s, middle, 0.0, 1.0, 2, 0, +1));  // a root at 0.5^(1/3)
+    EXPECT_FALSE(disc::detail::world_numerator_clear(s, middle, 0.0, 1.0, 2, 0, -1));
+    EXPECT_TRUE(disc::detail::world_numerator_clear(s, middle, 0.0, 0.75, 2, 0, -1));  // 1 - 0.75^3 > 0.5
+    EXPECT_TRUE(disc::detail::world_numerator_clear(s, middle, 0.85, 1.0, 2, 0, +1));  // 1 - 0.85^3 < 0.5
+    // Unreduced (k0 = k1 = 0) on a part away from the end, where p' = 3 u^2 (P3 - P2) is not 0.
+    EXPECT_TRUE(disc::detail::world_numerator_clear(s, middle, 0.1, 0.75, 0, 0, -1));
+    EXPECT_FALSE(disc::detail::world_numerator_clear(s, middle, 0.1, 0.9, 0, 0, -1));
+}

@@ -2387,6 +2387,34 @@ REGRESSIONS = {
          [-2.7323108361455148e-06, -0.041648278687235196, -1.909909797895999e-06, 0.1],
          [1e-07, -0.041648278687235196, 0.0, 0.3611325276667073]],
         [1.7577018110247296, -0.041648278687235196, -2.6065930487065394, 0.0, -0.559090695341705, 0.0, 0.829106503642523, INF]),
+    # found by the twenty-second session's sixth near_fanned run (failing on its starting code
+    # too): P2 and P3 1.7e-12 apart (a fanned end 1), the ray along -x 1e-12 rad off, through
+    # P3's y and 1.2e-10 from its z. The chord rule at the root of z' 2.3e-10 of u before the end
+    # took the frame's W there (4.6e-21, inside its tolerance of 1.2e-17) for the ray in disc u0's
+    # plane and reported ball u0's whole chord: an exit 0.0092 late (233 tol). The world's W at the
+    # root (world_w_at_slope_root) is clear of 0: no chord.
+    "near_fanned_end_1_chord_at_a_root_of_the_slope_off_its_plane": (
+        [[-0.25526672792394034, 0.3936944193876497, 0.75, 0.3053664727857558],
+         [0.0, 0.539194629854002, -0.8056965263090023, 0.3770827883476974],
+         [-2.879984743516787e-11, -0.38731674125503657, 0.19223329275150383, 0.05],
+         [-2.879984743516787e-11, -0.38731674125503657, 0.19223329275319645, 0.39433201035650295]],
+        [3.108020246735752, -0.38731674125503823, 0.1922332926324352, 0.0, -1.0, 1.3184687398665729e-17, 9.635762586011026e-13, INF]),
+    # found by the twenty-second session's general run (strategy random, on 14e5c19; failing on
+    # the twenty-first session's starting code too): P0 == P1 == P2, a straight segment along z, the
+    # ray along y, exactly perpendicular to it and 1.1e-16 beyond end disc 0's plane (z = 0.875):
+    # every disc is parallel to the ray, none contains it, and the exact (limit) solid is missed.
+    # The frame's W is a cluster within its noise next to u = 0, taken for the round solid over it
+    # (a chord of 0.25 invented). world_w_clear_over, which keeps such a part clear where the world's
+    # W stays off 0, declined because W's numerator vanishes at u = 0 with p' (p'(0) = 0); it now
+    # asks it of p' with that factor divided out (the limit reading's disc 0), and where its
+    # convexity bound does not hold (the numerator is a + b u^3 here), of the numerator's
+    # Bernstein coefficients on the part (world_numerator_clear).
+    "straight_segment_zero_end_tangent_ray_past_its_end_plane": (
+        [[0.0, 0.0, 0.875, 0.125],
+         [0.0, 0.0, 0.875, 0.25],
+         [0.0, 0.0, 0.875, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.0, -0.875, 0.8750000000000001, 0.0, 0.0, 1.0, 0.0, INF]),
 }
 
 
