@@ -1876,14 +1876,20 @@ TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) 
     EXPECT_TRUE(h->entering);
     const double tol = 1e-4 * 0.16386740453806214;
     const std::vector<double> exact{1.836142595461938, 1.9999931237782582, 2.0000100006638517, 2.2493171068910724};
-    for (Caps caps : {Caps::closed, Caps::open}) {
-        const Crossings c = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(c.size(), exact.size());
-        for (std::size_t i = 0; i < exact.size(); ++i) {
-            EXPECT_NEAR(c[i].t, exact[i], tol) << i;
-            EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
-        }
+    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
+    ASSERT_EQ(c.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
+        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
     }
+    // Open caps: the exit at 1.9999931 is through end disc 0's face, no surface, and not reported.
+    const Crossings o = disc::all_crossings(s, ray, Caps::open);
+    ASSERT_EQ(o.size(), 3u);
+    EXPECT_NEAR(o[0].t, exact[0], tol);
+    EXPECT_NEAR(o[1].t, exact[2], tol);
+    EXPECT_NEAR(o[2].t, exact[3], tol);
+    EXPECT_TRUE(o[1].entering);
+    EXPECT_FALSE(o[2].entering);
 }
 
 // test_exact.py's REGRESSIONS planar_thick_segment_ray_normal_to_its_plane_lone_exit: a planar
@@ -1918,12 +1924,11 @@ TEST(DiscFannedEnd, ARimRootWhosePointIsOnTheRimKeepsItsOwnSide) {
     }
 }
 
-// test_exact.py's KNOWN_FAILURES stalled_end_1_sweeps_past_the_end_point, the part that is fixed:
-// P1 == P3, P2 1.1e-7 off them, the ray through P3. The edge of a noise cluster of N in a twice
-// re-solved stretch, 1.6e-10 of u before end 1, takes the world's point (0.017 r before P3, inside
-// its disc), not the frame's W / z' there, 0.46 r off past P3: the first interval ends at P3. (The
-// sweep at the frame's root of z' 1.2e-7 of u before the end, which the world does not have there,
-// still adds a second interval: known.)
+// test_exact.py's REGRESSIONS stalled_end_1_sweeps_past_the_end_point: P1 == P3, P2 1.1e-7 off
+// them, the ray through P3. The edge of a noise cluster of N in a twice re-solved stretch, 1.6e-10
+// of u before end 1, takes the world's point (0.017 r before P3, inside its disc), not the frame's
+// W / z' there, 0.46 r off past P3; and the frame's root of z' 1.2e-7 of u before the end, inside
+// that stretch and where the world resolves z', is dropped: one interval, ending at P3.
 TEST(DiscStalledEnd, AClusterEdgeInAReSolvedStretchTakesTheWorldsPoint) {
     const Segment s{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
                      Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
@@ -1931,7 +1936,7 @@ TEST(DiscStalledEnd, AClusterEdgeInAReSolvedStretchTakesTheWorldsPoint) {
     const Ray ray{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
     const double tol = 1e-4 * 0.09911385001407474;
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_GE(c.size(), 2u);
+    ASSERT_EQ(c.size(), 2u);
     EXPECT_NEAR(c[0].t, 3.899938350135121, tol);
     EXPECT_TRUE(c[0].entering);
     EXPECT_NEAR(c[1].t, 3.999999998085596, tol);
@@ -2005,4 +2010,23 @@ TEST(DiscInPlane, WorldNumeratorClearCertifiesTheSignOfThePlaneOffset) {
     // Unreduced (k0 = k1 = 0) on a part away from the end, where p' = 3 u^2 (P3 - P2) is not 0.
     EXPECT_TRUE(disc::detail::world_numerator_clear(s, middle, 0.1, 0.75, 0, 0, -1));
     EXPECT_FALSE(disc::detail::world_numerator_clear(s, middle, 0.1, 0.9, 0, 0, -1));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_sweep_to_the_end_takes_the_worlds_end_crossing:
+// a root of z' 6.9e-22 of u inside a near-fanned end 0 (tangent 1.1e-5). The discs between the end
+// and the root cross the ray outside their rims (end disc 0's crossing 14 r out, where
+// double-double places z''s sign though world_slope does not resolve it): their one-sided sweep
+// adds nothing, and the solid is one interval.
+TEST(DiscFannedEnd, TheSweepToTheEndTakesTheWorldsEndCrossingWhereZpsSignIsPlaced) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{-4.3292656586550325e-06, 3.2141852850345077e-06, 9.8502277660065e-06},
+                     Vec3{0.9999999999999999, 0.0, 0.0}, Vec3{0.0, -0.7697360999696827, -1.0}},
+                    {0.1207381346269382, 0.1207381346269382, 0.1207381346269382, 0.1207381346269382}};
+    const Ray ray{{2.028800994959996, 2.5560877191831923, 0.05761074311680648}, {-0.6215910774723745, -0.7831430107871737, -0.017650979064442955}};
+    const double tol = 1e-4 * 0.1207381346269382;
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(c.size(), 2u);
+        EXPECT_NEAR(c[0].t, 3.116566416930076, tol);
+        EXPECT_NEAR(c[1].t, 3.2638837144386805, tol);
+    }
 }

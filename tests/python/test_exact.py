@@ -2415,6 +2415,35 @@ REGRESSIONS = {
          [0.0, 0.0, 0.875, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, -0.875, 0.8750000000000001, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
+    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
+    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
+    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
+    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
+    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
+    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
+    # off) and the sweep: the frame's z' falls into its noise 1.2e-7 of u before the end, where the
+    # world's is 6.4e-15, resolved; the world's root lies 2.1e-13 inside the end, in a twice
+    # re-solved stretch whose own solve finds nothing there, and a root of the frame's z' inside a
+    # stretch solved apart is dropped where the world resolves z' at it.
+    "stalled_end_1_sweeps_past_the_end_point": (
+        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
+         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
+        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
+    # found by the twenty-second session's seventh near_fanned run (failing on its starting code
+    # too): end 0's tangent 1.1e-5, a root of z' 6.9e-22 of u inside it. The one-sided sweep of the
+    # discs between the end and the root took end disc 0's crossing from the frame's W / z' (inside
+    # the chord, 0.28 r out) because world_slope does not resolve z' at the end; double-double
+    # places its sign, and the world's crossing lies 14 r out: the discs there cross the ray
+    # outside their rims, and an interval (3.298088, 3.384622) had been invented.
+    "near_fanned_end_0_sweep_to_the_end_takes_the_worlds_end_crossing": (
+        [[0.0, 0.0, 0.0, 0.1207381346269382],
+         [-4.3292656586550325e-06, 3.2141852850345077e-06, 9.8502277660065e-06, 0.1207381346269382],
+         [0.9999999999999999, 0.0, 0.0, 0.1207381346269382],
+         [0.0, -0.7697360999696827, -1.0, 0.1207381346269382]],
+        [2.028800994959996, 2.5560877191831923, 0.05761074311680648, 0.0, -0.6215910774723745, -0.7831430107871737, -0.017650979064442955, INF]),
 }
 
 
@@ -2455,24 +2484,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
-    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
-    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
-    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
-    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
-    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
-    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
-    # off), so the first exit is P3; the sweep stays and invents (4.010529, 4.099114). The frame's z'
-    # falls into its noise 1.2e-7 of u before the end; the world's root lies 2.1e-13 inside it, where
-    # the discs on both sides cross the ray outside their rims. Moving the frame's root to the
-    # world's (bracketed in double-double) was tried: the chord rule then took the whole chord
-    # there (in_plane is assumed where z'' vanishes with z'), and the sweeps there are the frame's.
-    "stalled_end_1_sweeps_past_the_end_point": (
-        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
-         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
-        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
 }
 
 
