@@ -2484,6 +2484,32 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the twenty-second session's eighth near_fanned run (on 28a74c1; failing on its
+    # starting code too; not fixed): P3 - P2 = 3.1e-13 along y (a fanned end 1), the ray through P3
+    # 3.3e-13 rad off end disc 1's plane. The fan's discs, within 4.3e-13 of u of the end, sweep
+    # the end ball's chord from P3 down to its near end (2.057848); the depth-1 re-solve of the
+    # cluster [1 - 9.4e-8, 1] saw a point there, its own cluster at the end (9.4e-14 of u, too
+    # narrow to re-solve) left to rules that added nothing, so the entry is end disc 0's crossing
+    # (2.157070), 0.0992 late. Not looked into further: why the end's fan wedge did not decide.
+    "fanned_end_1_fan_sweep_below_the_resolve_width_entry_late": (
+        [[-0.18488607362406184, 0.09273770558959504, 0.0, 0.44136813828901744],
+         [0.0, 0.0, 0.0, 0.44136813828901744],
+         [0.1, 9.996893775158885e-10, 0.08201201642534905, 0.44136813828901744],
+         [0.1, 1e-09, 0.08201201642534905, 0.44136813828901744]],
+        [-2.320746507426635, 1.000834548092636e-09, -0.5393294029997562, 0.0, 0.9686024963867713, -3.3392400377405253e-13, 0.24861456914934593, INF]),
+    # found by the twenty-second session's second general run (strategy grazing, on 114036c;
+    # failing on its starting code too; not fixed): P and Q = d . p' share an exact root at
+    # u0 = 0.3619436586 (the ray lies in disc u0's plane), and the discs' crossings fold at W's
+    # roots 1.2e-8 of u on either side of it, leaving a gap of 3.7e-9 (1e-4 tol) between the exact
+    # solid's two intervals at 1.000970; the shrunk solid has only the second, so every solid
+    # between shrunk and grown enters within [1.0009701, 1.0009795], and the library, which
+    # reports the two as one interval from 0.998645, reports no entry there.
+    "grazing_common_root_of_slope_and_offset_gap_of_1e_4_tol": (
+        [[-0.34375, 1.0, -0.4375, 0.26436176718292126],
+         [0.8, 0.0, 0.22202468093895722, 0.21748231734897844],
+         [-0.34375, 1.0, -0.4375, 0.1366502548189509],
+         [0.0, -0.0625, 1.0, 0.16005396060202617]],
+        [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
 }
 
 
