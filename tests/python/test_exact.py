@@ -2490,7 +2490,10 @@ KNOWN_FAILURES = {
     # the end ball's chord from P3 down to its near end (2.057848); the depth-1 re-solve of the
     # cluster [1 - 9.4e-8, 1] saw a point there, its own cluster at the end (9.4e-14 of u, too
     # narrow to re-solve) left to rules that added nothing, so the entry is end disc 0's crossing
-    # (2.157070), 0.0992 late. Not looked into further: why the end's fan wedge did not decide.
+    # (2.157070), 0.0992 late. The fan's wedge (fanned_end_wedge: e.T e.a < 0, two pieces) declines
+    # because the ray passes through P3 (s_T = s_a, where its first-order picture says nothing):
+    # which half chords the fan covers is the next order's (the crossing about the root of e.n,
+    # (c - P).n / (e.n) with the centres' drift c - P), here both.
     "fanned_end_1_fan_sweep_below_the_resolve_width_entry_late": (
         [[-0.18488607362406184, 0.09273770558959504, 0.0, 0.44136813828901744],
          [0.0, 0.0, 0.0, 0.44136813828901744],
