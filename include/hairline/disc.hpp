@@ -1975,8 +1975,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
     }
 
-    // The stretches of N's wide noise clusters solved again (or swept) below.
-    SmallVec<Span, 12> solved_apart;
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
@@ -2037,7 +2035,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             resolved.clear();
             stretches.clear();
         }
-        for (const Span& q : resolved) solved_apart.push_back(q);
         if (!pieces.empty()) {
             const FoldParts fp = fold_parts(p);
             const Bernstein<6> S = fold_poly(p, fp);
@@ -2600,16 +2597,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 return wm.resolved && (wm.zp() > 0.0) == (wa.zp() > 0.0);
             };
             if (one_sign()) continue;
-            // Inside a stretch solved apart, whose own solve (its z' keeping its own digits) finds
-            // any root of the world's z' there, z' resolved at u0 itself will do: the root's
-            // uncertainty may reach an end of the segment, past a root of the world's close to it,
-            // which is the stretch's. (A segment stalling at P3, end tangent 1.1e-7: the frame's z'
-            // fell into its noise 1.2e-7 of u before end 1, where the world's is 6.4e-15, and that
-            // root's sweep invented an interval 0.9 r long past P3; the world's root lies 2.1e-13
-            // inside the end, in the twice re-solved stretch, whose solve adds nothing there.)
-            bool apart = false;
-            for (const Span& q : solved_apart) apart = apart || (q.lo <= t0 && t0 <= q.hi);
-            if (apart && detail::world_slope(l, sr.u_of(t0)).resolved) continue;
         }
         // A near-cusp (kNearCuspRatio) well inside the segment: the discs about u0 sweep its
         // ball, whose chord stands for them.

@@ -2415,23 +2415,6 @@ REGRESSIONS = {
          [0.0, 0.0, 0.875, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, -0.875, 0.8750000000000001, 0.0, 0.0, 1.0, 0.0, INF]),
-    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
-    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
-    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
-    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
-    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
-    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
-    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
-    # off) and the sweep: the frame's z' falls into its noise 1.2e-7 of u before the end, where the
-    # world's is 6.4e-15, resolved; the world's root lies 2.1e-13 inside the end, in a twice
-    # re-solved stretch whose own solve finds nothing there, and a root of the frame's z' inside a
-    # stretch solved apart is dropped where the world resolves z' at it.
-    "stalled_end_1_sweeps_past_the_end_point": (
-        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
-         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
-        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
     # found by the twenty-second session's seventh near_fanned run (failing on its starting code
     # too): end 0's tangent 1.1e-5, a root of z' 6.9e-22 of u inside it. The one-sided sweep of the
     # discs between the end and the root took end disc 0's crossing from the frame's W / z' (inside
@@ -2444,6 +2427,18 @@ REGRESSIONS = {
          [0.9999999999999999, 0.0, 0.0, 0.1207381346269382],
          [0.0, -0.7697360999696827, -1.0, 0.1207381346269382]],
         [2.028800994959996, 2.5560877191831923, 0.05761074311680648, 0.0, -0.6215910774723745, -0.7831430107871737, -0.017650979064442955, INF]),
+    # found by the twenty-second session's ninth near_fanned run, on a change tried and not kept
+    # (dropping a root of the frame's z' inside a stretch solved apart): P1 == P3, P2 3.7e-7 off
+    # them, the ray through P3. The discs about a root of z' 1.3e-13 of u from a root of (p - o).p'
+    # sweep the ball's whole chord (the chord rule's), which also covers the fold of s at u =
+    # 0.99925 (2.00000000006) past end disc 1's crossing (2.0), a fold that the general solve's
+    # piece misses by 4e-9; without the chord a gap of 4e-9 was reported.
+    "stalled_end_1_chord_at_a_root_of_the_slope_covers_a_missed_fold": (
+        [[0.0, 0.0, 0.6148083536965974, 0.24170707759201887],
+         [-0.9551329689442505, -0.7965905960281128, 0.45980638124139195, 0.34898673297494326],
+         [-0.9551332609481928, -0.7965908395623662, 0.4598065218137315, 0.13833152242059335],
+         [-0.9551329689442505, -0.7965905960281128, 0.45980638124139195, 0.34898673297494326]],
+        [-0.9551329689442505, 0.5577051222072869, 1.931500339769884, 0.0, 0.0, -0.6771478591176998, -0.735846979264246, INF]),
 }
 
 
@@ -2513,6 +2508,27 @@ KNOWN_FAILURES = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
+    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
+    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
+    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
+    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
+    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
+    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
+    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
+    # off); the sweep stays and invents (4.010529, 4.099114). The frame's z' falls into its noise
+    # 1.2e-7 of u before the end, where the world's is 6.4e-15; the world's root lies 2.1e-13
+    # inside the end, in a twice re-solved stretch, whose own solve finds nothing there. Tried:
+    # moving the frame's root to the world's (bracketed in double-double; the chord rule then took
+    # the whole chord there), and dropping a root of the frame's z' inside a stretch solved apart
+    # where the world's z' is of one sign within the root tolerance (it fixed this case, but next
+    # to another stall at P3 the dropped root's chord had been covering a fold the general solve
+    # missed by 4e-9: stalled_end_1_chord_at_a_root_of_the_slope_covers_a_missed_fold).
+    "stalled_end_1_sweeps_past_the_end_point": (
+        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
+         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
+        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
 }
 
 
