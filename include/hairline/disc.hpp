@@ -439,6 +439,18 @@ inline bool fanned_end(const Segment& seg, int end) {
 // s_T, in no disc, was covered by a re-solved stretch's piece.) Where a product is 0 (a plane
 // parallel to the ray) or NaN nothing is decided (decided = false) and the caller keeps its own
 // candidate. d: D at the end, in the frame (the end ball's chord is z +- sqrt d).
+// d . (P_i+1 - P_i) of segment w in double-double (the difference exact, the products and their
+// sum to 2^-104 of their terms), adding sum |d_k| |P_i+1 - P_i|_k to mag: the three of them are the
+// Bernstein coefficients of d . p' / 3.
+inline exact::DD control_slope(const Segment& w, const Vec3& d, int i, double& mag) {
+    exact::DD v;
+    for (int k = 0; k < 3; ++k) {
+        const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);  // exact
+        v = v + exact::dd(d[k]) * diff;
+        mag += std::fabs(d[k]) * std::fabs(diff.hi);
+    }
+    return v;
+}
 inline int world_w_sign(const LocalSegment& l, double u);  // below
 inline double world_unit_end_slope(const LocalSegment& l, int end);
 inline double world_disc_offset(const LocalSegment& l, double u, bool sign_placed);
@@ -489,7 +501,35 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         t_in_dd = off == off;
         return t_in_dd ? off : plane_offset(q, e, T);
     };
-    if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) return w;  // negated: NaN decides nothing
+    // The ray parallel to the end disc and to the plane normal to a (d . T and d . a exactly 0 in
+    // double-double): parallel to every disc of the fan (normals T + lambda a, lambda >= 0), it
+    // meets one only in its plane, where (P - o) . (T + lambda a) = 0: nowhere where (P - o) . T and
+    // (P - o) . a have one sign and the ray keeps clear of both planes by far more than the fan's
+    // centres drift (as below). (Next to an end 1 fanned to 2.3e-12, the ray along -y, exactly
+    // parallel to both, 4e-3 off end disc 1's plane: the end ball's chord had been taken, a hit
+    // of 2 r invented.)
+    if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) {
+        double mag = 0.0;
+        const exact::DD dT = control_slope(seg, l.ray->d, end == 0 ? 0 : 2, mag), da = control_slope(seg, l.ray->d, 1, mag);
+        if (!(dT.hi == 0.0 && dT.lo == 0.0 && da.hi == 0.0 && da.lo == 0.0)) return w;
+        exact::DD qT, qa;
+        double mq = 0.0;
+        const int i = end == 0 ? 0 : 2;
+        for (int k = 0; k < 3; ++k) {
+            const exact::DD qk = exact::dd(P[k]) - exact::dd(l.ray->o[k]);  // exact
+            qT = qT + qk * (exact::dd(seg.p[i + 1][k]) - exact::dd(seg.p[i][k]));
+            qa = qa + qk * (exact::dd(seg.p[2][k]) - exact::dd(seg.p[1][k]));
+            mq = std::max(mq, std::fabs(qk.hi));
+        }
+        const double lt = length(T), la = length(a);
+        const double drift = 3.0 * knobs::kFanSliver * knobs::kFanSliver * lt * lt / la;
+        const double vT = qT.hi + qT.lo, va = qa.hi + qa.lo;
+        const double clear = 1024.0 * drift + 0x1p-90 * mq;  // the drift, and the sums' rounding
+        if (std::fabs(vT) > clear * lt && std::fabs(va) > clear * la && (vT > 0.0) == (va > 0.0)) {
+            w.decided = true;  // empty: no disc of the fan holds a point of the ray
+        }
+        return w;
+    }
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
     if (eT == 0.0 && ea != 0.0 && ea == ea) {
         // The ray parallel to the end disc's plane: (x - P).T is the same all along it, -(q.T),
@@ -590,18 +630,6 @@ inline WorldSlope world_slope(const LocalSegment& l, double u) {
 // from T's exact differences and their products with d in double-double: 0 where that does not
 // place its sign (within 2^-96 of |d| |T|, the sums' rounding), NaN where the world segment is
 // unknown.
-// d . (P_i+1 - P_i) of segment w in double-double (the difference exact, the products and their
-// sum to 2^-104 of their terms), adding sum |d_k| |P_i+1 - P_i|_k to mag: the three of them are the
-// Bernstein coefficients of d . p' / 3.
-inline exact::DD control_slope(const Segment& w, const Vec3& d, int i, double& mag) {
-    exact::DD v;
-    for (int k = 0; k < 3; ++k) {
-        const exact::DD diff = exact::dd(w.p[i + 1][k]) - exact::dd(w.p[i][k]);  // exact
-        v = v + exact::dd(d[k]) * diff;
-        mag += std::fabs(d[k]) * std::fabs(diff.hi);
-    }
-    return v;
-}
 inline double world_unit_end_slope(const LocalSegment& l, int end) {
     if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
     double mag = 0.0;

@@ -2031,3 +2031,18 @@ TEST(DiscFannedEnd, TheSweepToTheEndTakesTheWorldsEndCrossingWhereZpsSignIsPlace
         EXPECT_NEAR(c[1].t, 3.2638837144386805, tol);
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_1_ray_parallel_to_the_whole_fan_misses_it: the ray exactly
+// parallel to end disc 1 (fanned to 2.3e-12) and to the plane normal to P2 - P1, off both planes on
+// the same side: no disc of the fan holds it, and the solid is missed.
+TEST(DiscFannedEnd, ARayParallelToTheWholeFanOffItsPlanesMissesIt) {
+    const Segment s{{Vec3{0.0, -0.4368964303500297, 0.9739868981935835}, Vec3{1.192092896e-07, 0.0, -0.6926800173430219},
+                     Vec3{-0.7545221838266427, 0.0, -0.33333333333425885}, Vec3{-0.7545221838245477, 0.0, -0.3333333333333333}},
+                    {0.3155315251004738, 0.3, 0.22367997244419074, 0.38880784032074067}};
+    const Ray ray{{-0.7540434212773006, 3.3081395068470414, -0.3240586816492653}, {0.0, -1.0, -0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+    }
+}

@@ -2439,6 +2439,18 @@ REGRESSIONS = {
          [-0.9551332609481928, -0.7965908395623662, 0.4598065218137315, 0.13833152242059335],
          [-0.9551329689442505, -0.7965905960281128, 0.45980638124139195, 0.34898673297494326]],
         [-0.9551329689442505, 0.5577051222072869, 1.931500339769884, 0.0, 0.0, -0.6771478591176998, -0.735846979264246, INF]),
+    # found by the twenty-second session's tenth near_fanned run (failing on its starting code
+    # too): an end 1 fanned to 2.3e-12, P1, P2, P3 in the plane y = 0, the ray along -y exactly
+    # parallel to end disc 1 and to the plane normal to a = P2 - P1, 4e-3 off end disc 1's plane.
+    # Every disc of the fan is parallel to the ray and none holds it ((P - o) . T and (P - o) . a
+    # of one sign): the exact solid is missed, where the end ball's chord had been taken (the
+    # fan's wedge declined, e . a being 0).
+    "fanned_end_1_ray_parallel_to_the_whole_fan_misses_it": (
+        [[0.0, -0.4368964303500297, 0.9739868981935835, 0.3155315251004738],
+         [1.192092896e-07, 0.0, -0.6926800173430219, 0.3],
+         [-0.7545221838266427, 0.0, -0.33333333333425885, 0.22367997244419074],
+         [-0.7545221838245477, 0.0, -0.3333333333333333, 0.38880784032074067]],
+        [-0.7540434212773006, 3.3081395068470414, -0.3240586816492653, 0.0, 0.0, -1.0, -0.0, INF]),
 }
 
 
