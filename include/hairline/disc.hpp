@@ -2316,9 +2316,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 bool edge_lo = false, edge_hi = false;
                 double beyond_lo = std::numeric_limits<double>::quiet_NaN(), beyond_hi = beyond_lo;
                 double inner_lo = beyond_lo, inner_hi = beyond_lo;  // those clusters' inner edges
+                // An end at the edge of a noise cluster that runs on to a fanned segment end whose
+                // wedge decides: the cluster's discs are the fan's, inside its sliver, and the end
+                // is taken as a seam there (the wedge stands for it, as for a re-solved stretch's
+                // end inside the sliver). (Next to an end 1 fanned to 1.3e-12, a cluster of N the
+                // last 1.45e-12 of u held the rim where the ray enters: the entry was the
+                // cluster's edge, 1.6e-3 late, where the wedge has it.)
+                bool fan_edge_lo = false, fan_edge_hi = false;
                 for (const RootSpan& r : roots) {
                     edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
                     edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
+                    fan_edge_lo = fan_edge_lo || (r.cluster && r.hi == k.lo && r.lo == 0.0 && sr.a == 0.0 && fan_at[0] && fan_wedge[0].decided);
+                    fan_edge_hi = fan_edge_hi || (r.cluster && r.lo == k.hi && r.hi == 1.0 && sr.b == 1.0 && fan_at[1] && fan_wedge[1].decided);
                     if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi), inner_lo = r.hi;
                     if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo), inner_hi = r.lo;
                 }
@@ -2334,12 +2343,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     if (detail::world_point_in_disc(sr, p, te)) consider(te, BoundaryKind::rim, false, 0, true);
                 };
                 off_disc = false;
-                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1, (inner[ki] & 1) != 0,
-                         beyond_lo);
+                consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1,
+                         (inner[ki] & 1) != 0 || fan_edge_lo, beyond_lo);
                 if (off_disc && k.lo == 0.0 && sr.a == 0.0 && inner_lo == inner_lo) at_inner_edge(inner_lo);
                 off_disc = false;
-                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1, (inner[ki] & 2) != 0,
-                         beyond_hi);
+                consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1,
+                         (inner[ki] & 2) != 0 || fan_edge_hi, beyond_hi);
                 if (off_disc && k.hi == 1.0 && sr.b == 1.0 && inner_hi == inner_hi) at_inner_edge(inner_hi);
                 // A root of N inside the piece (N between it and the next one is within noise of
                 // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:

@@ -2046,3 +2046,20 @@ TEST(DiscFannedEnd, ARayParallelToTheWholeFanOffItsPlanesMissesIt) {
         EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
     }
 }
+
+// test_exact.py's REGRESSIONS fanned_end_1_cluster_edge_in_the_sliver_takes_the_wedge: next to an
+// end 1 fanned to 1.3e-12 the entry's rim lies inside a noise cluster of N at the end, too narrow to
+// re-solve; the fan's wedge gives it (the cluster's edge had been the entry, 1.6e-3 late).
+TEST(DiscFannedEnd, AClusterEdgeInsideTheFansSliverTakesTheWedge) {
+    const Segment s{{Vec3{-0.3784632152873669, 0.0, 0.30234330311470603}, Vec3{-0.8695923059755719, 0.22105015426044106, -0.7691528773416554},
+                     Vec3{-0.536924057064284, 0.9999999999991299, -0.8829655821158544}, Vec3{-0.5369240570655774, 1.0, -0.882965582115848}},
+                    {0.05000000000000001, 0.05000000000000001, 0.05000000000000001, 0.05000000000000001}};
+    const Ray ray{{0.09518860377922178, 1.933810402162994, -2.5349944588031854}, {-0.31781476366666606, -0.47846049735339846, 0.8185776251937502}};
+    const double tol = 1e-4 * 0.05;
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(c.size(), 2u);
+        EXPECT_NEAR(c[0].t, 1.9583790028583052, tol);
+        EXPECT_NEAR(c[1].t, 2.102908951897037, tol);
+    }
+}

@@ -2451,6 +2451,18 @@ REGRESSIONS = {
          [-0.7545221838266427, 0.0, -0.33333333333425885, 0.22367997244419074],
          [-0.7545221838245477, 0.0, -0.3333333333333333, 0.38880784032074067]],
         [-0.7540434212773006, 3.3081395068470414, -0.3240586816492653, 0.0, 0.0, -1.0, -0.0, INF]),
+    # found by the twenty-second session's eleventh near_fanned run (failing on its starting code
+    # too): an end 1 fanned to 1.3e-12, the ray 3.6e-17 rad off its disc's plane. The rim where the
+    # ray enters lies 1.24e-12 of u before the end, inside a noise cluster of N the last 1.45e-12 of
+    # u (too narrow to re-solve), and the piece's end at the cluster's edge was the entry, 1.6e-3
+    # late (4.7e-3 on the starting code); the fan's wedge, which decides there, has it: the edge of
+    # a cluster that runs on into a decided fan's sliver is taken as the wedge's seam.
+    "fanned_end_1_cluster_edge_in_the_sliver_takes_the_wedge": (
+        [[-0.3784632152873669, 0.0, 0.30234330311470603, 0.05000000000000001],
+         [-0.8695923059755719, 0.22105015426044106, -0.7691528773416554, 0.05000000000000001],
+         [-0.536924057064284, 0.9999999999991299, -0.8829655821158544, 0.05000000000000001],
+         [-0.5369240570655774, 1.0, -0.882965582115848, 0.05000000000000001]],
+        [0.09518860377922178, 1.933810402162994, -2.5349944588031854, 0.0, -0.31781476366666606, -0.47846049735339846, 0.8185776251937502, INF]),
 }
 
 
