@@ -2553,6 +2553,26 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
+    # found by the twenty-second session's third general run (strategy degenerate, on a69db98;
+    # failing on its starting code too; not looked into): P0 == P1 at the origin, P2 and P3 on the
+    # z axis either side of it (a straight segment whose parameter turns back), the ray along z
+    # 0.104 off the axis, through the discs end-on. The exact solid is [0.656295, 0.760200]; the
+    # library reports a touch at 0.760200 alone (an interval of 0.10 missed).
+    "straight_folding_segment_end_on_ray_interval_missed": (
+        [[0.0, 0.0, 0.0, 0.06920243277770133],
+         [0.0, 0.0, 0.0, 0.047901709977770275],
+         [0.0, 0.0, -0.375, 0.19140625],
+         [0.0, 0.0, 0.375, 0.0390625]],
+        [0.0, 0.10380364916655199, -0.75, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the twenty-second session's twelfth near_fanned run (on 1620bba; failing on its
+    # starting code too; not looked into): end 0 fanned to 6.7e-12; the exit is 2.721338 (a root
+    # of z' 1.7e-12 of u from the end), where the exact exit is 2.643474 (0.078 late).
+    "fanned_end_0_exit_late_at_a_root_of_the_slope": (
+        [[0.8813884822413436, 0.0, 0.0, 0.12720998840233022],
+         [0.8813884822402177, -4.73473415711458e-12, 4.696847475485493e-12, 0.12720998840233022],
+         [-0.2, -0.8410727748301641, 0.834342627922338, 0.12720998840233022],
+         [0.8916736090573769, 0.24278290047589723, 0.0, 0.12720998840233022]],
+        [-1.405014019004943, 1.2341346051032955, 0.6242005786568355, 0.0, 0.8392061350429466, -0.4703411740898095, -0.2729693075459204, INF]),
 }
 
 
