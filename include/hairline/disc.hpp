@@ -2317,7 +2317,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 double beyond_lo = std::numeric_limits<double>::quiet_NaN(), beyond_hi = beyond_lo;
                 double inner_lo = beyond_lo, inner_hi = beyond_lo;  // those clusters' inner edges
                 // An end at the edge of a noise cluster that runs on to a fanned segment end whose
-                // wedge decides: the cluster's discs are the fan's, inside its sliver, and the end
+                // wedge decides, inside its sliver: the cluster's discs are the fan's, and the end
                 // is taken as a seam there (the wedge stands for it, as for a re-solved stretch's
                 // end inside the sliver). (Next to an end 1 fanned to 1.3e-12, a cluster of N the
                 // last 1.45e-12 of u held the rim where the ray enters: the entry was the
@@ -2326,8 +2326,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 for (const RootSpan& r : roots) {
                     edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
                     edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
-                    fan_edge_lo = fan_edge_lo || (r.cluster && r.hi == k.lo && r.lo == 0.0 && sr.a == 0.0 && fan_at[0] && fan_wedge[0].decided);
-                    fan_edge_hi = fan_edge_hi || (r.cluster && r.lo == k.hi && r.hi == 1.0 && sr.b == 1.0 && fan_at[1] && fan_wedge[1].decided);
+                    fan_edge_lo = fan_edge_lo || (r.cluster && r.hi == k.lo && r.lo == 0.0 && sr.a == 0.0 && fan_at[0] &&
+                                                  fan_wedge[0].decided && detail::sliver_end(sr, p, sr.u_of(k.lo)) == 0);
+                    fan_edge_hi = fan_edge_hi || (r.cluster && r.lo == k.hi && r.hi == 1.0 && sr.b == 1.0 && fan_at[1] &&
+                                                  fan_wedge[1].decided && detail::sliver_end(sr, p, sr.u_of(k.hi)) == 1);
                     if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi), inner_lo = r.hi;
                     if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo), inner_hi = r.lo;
                 }
