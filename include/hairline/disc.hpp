@@ -738,16 +738,18 @@ inline double world_disc_offset(const LocalSegment& l, double u, bool sign_place
     const exact::DD num = plane_offset_numerator(e, ws.dt);
     return (num.hi + num.lo) / (ws.zp() * ws.dlen);
 }
+// The offset wherever double-double places z''s sign at u (world_slope_sign), not only where
+// world_slope resolves it.
+inline double world_disc_offset_placed(const LocalSegment& l, double u) {
+    return world_disc_offset(l, u, world_slope_sign(l, u, u) != 0);
+}
 // The same for end disc `end` (0: u = 0, 1: u = 1).
 // Wherever double-double places z''s sign there (world_slope_sign), not only where world_slope
 // resolves it: the offset is the world's either way. (Next to a near-fanned end 0, tangent 1.1e-5,
 // a root of z' 6.9e-22 of u inside it: end disc 0's crossing, 14 r out, unresolved, left the
 // one-sided sweep of the discs between the end and the root to the frame's W / z' there, which
 // put it inside the chord: an interval of 0.7 r invented.)
-inline double end_disc_offset(const LocalSegment& l, int end) {
-    const double u = end == 0 ? 0.0 : 1.0;
-    return world_disc_offset(l, u, world_slope_sign(l, u, u) != 0);
-}
+inline double end_disc_offset(const LocalSegment& l, int end) { return world_disc_offset_placed(l, end == 0 ? 0.0 : 1.0); }
 // Whether the world segment has the ray cross the plane of disc t (local t of the range) inside
 // that disc (offset_in_disc against the frame's D there): false where the offset is unresolved
 // (NaN) or the ray misses ball t. sign_placed: as world_disc_offset's (world_slope_sign has
@@ -889,41 +891,58 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u) {
 // numerator), has all its Bernstein coefficients on [ua, ub] of sign `sign` and clear of their
 // rounding (2^-96 of their terms, some dozens of double-double roundings with room): then it has
 // that sign throughout. From the blossoms of p - o and of M at ua and ub, in double-double.
+// The blossom of a vector Bernstein polynomial of degree n <= 3 (control points c) at the n
+// arguments args, in double-double (de Casteljau with one argument per level).
+inline void dd_blossom(const exact::DD (*c)[3], int n, const double* args, exact::DD* out) {
+    exact::DD v[4][3];
+    for (int i = 0; i <= n; ++i)
+        for (int k = 0; k < 3; ++k) v[i][k] = c[i][k];
+    for (int level = 0; level < n; ++level) {
+        double oh, ol;
+        exact::two_sum(1.0, -args[level], oh, ol);
+        const exact::DD om{oh, ol}, t = exact::dd(args[level]);
+        for (int i = 0; i < n - level; ++i)
+            for (int k = 0; k < 3; ++k) v[i][k] = om * v[i][k] + t * v[i + 1][k];
+    }
+    for (int k = 0; k < 3; ++k) out[k] = v[0][k];
+}
+// R = p' / (u^k0 (1 - u)^k1) of segment w (k0 + k1 <= 2): p' = 3 (a (1 - u)^2 + 2 b u (1 - u) +
+// c u^2) with a = P1 - P0, b = P2 - P1, c = P3 - P2, where a = 0 for k0 > 0 and c = 0 for k1 > 0;
+// its Bernstein control points (degree 2 - k0 - k1) in double-double from the exact differences.
+struct ReducedSlope {
+    exact::DD c[3][3];
+    int degree;
+};
+inline ReducedSlope reduced_slope(const Segment& w, int k0, int k1) {
+    using exact::DD;
+    ReducedSlope R{};
+    R.degree = 2 - k0 - k1;
+    const DD three = exact::dd(3.0), six = exact::dd(6.0);
+    for (int k = 0; k < 3; ++k) {
+        const DD a = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]), b = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]),
+                 c = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);
+        if (k0 == 0 && k1 == 0) R.c[0][k] = three * a, R.c[1][k] = three * b, R.c[2][k] = three * c;
+        else if (k0 == 1 && k1 == 0) R.c[0][k] = six * b, R.c[1][k] = three * c;
+        else if (k0 == 0 && k1 == 1) R.c[0][k] = three * a, R.c[1][k] = six * b;
+        else if (k0 == 2) R.c[0][k] = three * c;
+        else if (k1 == 2) R.c[0][k] = three * a;
+        else R.c[0][k] = six * b;
+    }
+    return R;
+}
 inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, double ub, int k0, int k1, int sign) {
     using exact::DD;
     const Vec3& d = ray.d;
-    DD P[4][3], Rc[3][3];  // p - o's control points; R's (degree m)
-    for (int k = 0; k < 3; ++k) {
+    DD P[4][3];  // p - o's control points
+    for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 4; ++i) P[i][k] = exact::dd(w.p[i][k]) - exact::dd(ray.o[k]);
-        const DD a = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]), b = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]),
-                 c = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);
-        const DD three = exact::dd(3.0), six = exact::dd(6.0);
-        if (k0 == 0 && k1 == 0) Rc[0][k] = three * a, Rc[1][k] = three * b, Rc[2][k] = three * c;
-        else if (k0 == 1 && k1 == 0) Rc[0][k] = six * b, Rc[1][k] = three * c;
-        else if (k0 == 0 && k1 == 1) Rc[0][k] = three * a, Rc[1][k] = six * b;
-        else if (k0 == 2) Rc[0][k] = three * c;
-        else if (k1 == 2) Rc[0][k] = three * a;
-        else Rc[0][k] = six * b;
-    }
-    const int m = 2 - k0 - k1;
-    // Blossom of a Bernstein polynomial of degree n (control points c) at n arguments.
-    auto blossom = [](const DD (*c)[3], int n, const double* args, DD* out) {
-        DD v[4][3];
-        for (int i = 0; i <= n; ++i)
-            for (int k = 0; k < 3; ++k) v[i][k] = c[i][k];
-        for (int level = 0; level < n; ++level) {
-            double oh, ol;
-            exact::two_sum(1.0, -args[level], oh, ol);
-            const DD om{oh, ol}, t = exact::dd(args[level]);
-            for (int i = 0; i < n - level; ++i)
-                for (int k = 0; k < 3; ++k) v[i][k] = om * v[i][k] + t * v[i + 1][k];
-        }
-        for (int k = 0; k < 3; ++k) out[k] = v[0][k];
-    };
+    const ReducedSlope R = reduced_slope(w, k0, k1);
+    const auto& Rc = R.c;
+    const int m = R.degree;
     DD Q[4][3], M[3][3];
     for (int i = 0; i <= 3; ++i) {
         const double args[3] = {i >= 3 ? ub : ua, i >= 2 ? ub : ua, i >= 1 ? ub : ua};
-        blossom(P, 3, args, Q[i]);
+        dd_blossom(P, 3, args, Q[i]);
     }
     DD dd2;
     for (int k = 0; k < 3; ++k) dd2 = dd2 + exact::dd(d[k]) * exact::dd(d[k]);
@@ -931,7 +950,7 @@ inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, d
     for (int j = 0; j <= m; ++j) {
         const double args[2] = {j >= 2 ? ub : ua, j >= 1 ? ub : ua};
         DD Rj[3];
-        blossom(Rc, m, args, Rj);
+        dd_blossom(Rc, m, args, Rj);
         DD dR;
         for (int k = 0; k < 3; ++k) dR = dR + exact::dd(d[k]) * Rj[k];
         for (int k = 0; k < 3; ++k) {
@@ -977,32 +996,13 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     if (ub == 1.0 && w.p[3] == w.p[2]) k1 = w.p[2] == w.p[1] ? 2 : 1;
     if (k0 + k1 > 2) return false;  // all four points one: no plane at all
     const bool reduced = k0 + k1 > 0;
-    exact::DD da[3], db[3], dc[3];  // P1 - P0, P2 - P1, P3 - P2, exact
-    for (int k = 0; k < 3; ++k) {
-        da[k] = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]);
-        db[k] = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]);
-        dc[k] = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);
-    }
-    // R at u in double-double, from the exact differences (p' / 3 = a (1 - u)^2 + 2 b u (1 - u) +
-    // c u^2, with a = 0 where k0 > 0 and c = 0 where k1 > 0).
-    auto R_at = [&](double u, exact::DD* out) {
-        double oh, ol;
-        exact::two_sum(1.0, -u, oh, ol);
-        const exact::DD om{oh, ol}, uu = exact::dd(u);
-        for (int k = 0; k < 3; ++k) {
-            exact::DD v;
-            if (k0 == 0 && k1 == 0) v = om * om * da[k] + exact::dd(2.0) * om * uu * db[k] + uu * uu * dc[k];
-            else if (k0 == 1 && k1 == 0) v = exact::dd(2.0) * om * db[k] + uu * dc[k];
-            else if (k0 == 0 && k1 == 1) v = om * da[k] + exact::dd(2.0) * uu * db[k];
-            else if (k0 == 2) v = dc[k];
-            else if (k1 == 2) v = da[k];
-            else v = exact::dd(2.0) * db[k];  // k0 == k1 == 1
-            out[k] = exact::dd(3.0) * v;
-        }
-    };
+    const ReducedSlope Rs = reduced_slope(w, k0, k1);  // R's control points (reduced_slope)
     auto num_at = [&](double u, exact::DDPoint* out = nullptr) {
         exact::DDPoint e = exact::dd_eval(w, u, *l.ray);
-        if (reduced) R_at(u, e.dp);
+        if (reduced) {  // R(u): its blossom at (u, ..., u)
+            const double args[2] = {u, u};
+            dd_blossom(Rs.c, Rs.degree, args, e.dp);
+        }
         if (out) *out = e;
         const exact::DD n = plane_offset_numerator(e, slope_of(e).dt);
         return n.hi + n.lo;
@@ -1036,10 +1036,10 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     num_at(u_least, &ep);
     const auto [q, T, Tp, Tpp] = world_jet(w, reduced ? exact::dd_eval(w, u_least, *l.ray) : ep, u_least);
     Vec3 R = T, Rp = Tp, Rpp = Tpp;
-    if (reduced) {  // R is linear or constant: R'' = 0
-        const Vec3 A = w.p[1] - w.p[0], B = w.p[2] - w.p[1], C = w.p[3] - w.p[2];
+    if (reduced) {  // R is linear or constant: R' its control points' difference, R'' = 0
         R = Vec3{ep.dp[0].hi, ep.dp[1].hi, ep.dp[2].hi};
-        Rp = k0 == 1 && k1 == 0 ? 3.0 * (C - 2.0 * B) : (k0 == 0 && k1 == 1 ? 3.0 * (2.0 * B - A) : Vec3{0, 0, 0});
+        Rp = Rs.degree == 1 ? Vec3{Rs.c[1][0].hi - Rs.c[0][0].hi, Rs.c[1][1].hi - Rs.c[0][1].hi, Rs.c[1][2].hi - Rs.c[0][2].hi}
+                            : Vec3{0, 0, 0};
         Rpp = Vec3{0, 0, 0};
     }
     const double dd2 = dot(d, d), dT = dot(d, T), dR = dot(d, R), nq = length(q), nT = length(T), nTp = length(Tp),
@@ -2271,7 +2271,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // frame's rounding, the edge 1.6e-10 of u before the end had W / z' 0.46 r
                         // off, past P3 where the world's point lies 0.017 r before it: an exit late.)
                         const double ut = sr.u_of(t);
-                        const double off = detail::world_disc_offset(l, ut, detail::world_slope_sign(l, ut, ut) != 0);
+                        const double off = detail::world_disc_offset_placed(l, ut);
                         const double sq = std::sqrt(d);
                         if (off == off && detail::offset_in_disc(off, sq)) s = l.z(t) + std::clamp(off, -sq, sq);
                     }
@@ -2289,7 +2289,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // (The offset wherever double-double places z''s sign: here, next to the
                         // root, z' is below world_slope's resolution as a rule.)
                         const double ut = sr.u_of(t);
-                        const double off = detail::world_disc_offset(l, ut, detail::world_slope_sign(l, ut, ut) != 0);
+                        const double off = detail::world_disc_offset_placed(l, ut);
                         const double sq = std::sqrt(std::max(d, 0.0));
                         if (off == off && !rim_root && !detail::offset_in_disc(off, sq)) {
                             off_disc = true;

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <initializer_list>
 #include <tuple>
-#include <vector>
 #include <iomanip>
 
 #include "hairline/sampling.hpp"
@@ -28,6 +27,14 @@ testing::AssertionResult crossings_near(const Crossings& all, std::initializer_l
                                                << ", expected " << t << " within " << tol;
         ++i;
     }
+    return testing::AssertionSuccess();
+}
+
+// crossings_near, and the crossings alternate in and out, the first entering.
+testing::AssertionResult alternating_crossings_near(const Crossings& all, std::initializer_list<double> want, double tol) {
+    if (testing::AssertionResult near = crossings_near(all, want, tol); !near) return near;
+    for (int i = 0; i < all.size(); ++i)
+        if (all[i].entering != (i % 2 == 0)) return testing::AssertionFailure() << "crossing " << i << " the wrong way";
     return testing::AssertionSuccess();
 }
 
@@ -1875,19 +1882,10 @@ TEST(DiscEndRoot, ARootOfZpWithinResolutionOfAnEndIsPlacedOffItByThePlacedSign) 
     EXPECT_NEAR(h->t, 1.836142595461938, 1e-4 * 0.16);
     EXPECT_TRUE(h->entering);
     const double tol = 1e-4 * 0.16386740453806214;
-    const std::vector<double> exact{1.836142595461938, 1.9999931237782582, 2.0000100006638517, 2.2493171068910724};
-    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), exact.size());
-    for (std::size_t i = 0; i < exact.size(); ++i) {
-        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
-        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
-    }
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.836142595461938, 1.9999931237782582, 2.0000100006638517, 2.2493171068910724}, tol));
     // Open caps: the exit at 1.9999931 is through end disc 0's face, no surface, and not reported.
     const Crossings o = disc::all_crossings(s, ray, Caps::open);
-    ASSERT_EQ(o.size(), 3u);
-    EXPECT_NEAR(o[0].t, exact[0], tol);
-    EXPECT_NEAR(o[1].t, exact[2], tol);
-    EXPECT_NEAR(o[2].t, exact[3], tol);
+    ASSERT_TRUE(crossings_near(o, {1.836142595461938, 2.0000100006638517, 2.2493171068910724}, tol));
     EXPECT_TRUE(o[1].entering);
     EXPECT_FALSE(o[2].entering);
 }
@@ -1915,13 +1913,7 @@ TEST(DiscFannedEnd, ARimRootWhosePointIsOnTheRimKeepsItsOwnSide) {
                     {0.27606808045857584, 0.14887791204521317, 0.42637984988416566, 0.27075339524938574}};
     const Ray ray{{-1.9671958620883219, -0.8415169713761892, -0.1038418283816207}, {0.9977582829743142, -1.20162811694109e-07, 0.06692091419081035}};
     const double tol = 1e-4 * 0.14887791204521317;
-    const std::vector<double> exact{1.7298855673022535, 1.999411401231062, 2.0, 2.2701172718840272};
-    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), exact.size());
-    for (std::size_t i = 0; i < exact.size(); ++i) {
-        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
-        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
-    }
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.7298855673022535, 1.999411401231062, 2.0, 2.2701172718840272}, tol));
 }
 
 // test_exact.py's KNOWN_FAILURES stalled_end_1_sweeps_past_the_end_point, the part that is fixed:
@@ -1954,13 +1946,7 @@ TEST(DiscFannedEnd, ARimEndOfAPieceIsInItsDiscForTheSplitAtARootOfZp) {
                     {0.11057899995797102, 0.4153908956652713, 0.1, 0.3611325276667073}};
     const Ray ray{{1.7577018110247296, -0.041648278687235196, -2.6065930487065394}, {-0.559090695341705, 0.0, 0.829106503642523}};
     const double tol = 1e-4 * 0.1;
-    const std::vector<double> exact{2.782725393197343, 3.143592814729386, 3.144171165800853, 3.504990448506826};
-    const Crossings c = disc::all_crossings(s, ray, Caps::closed);
-    ASSERT_EQ(c.size(), exact.size());
-    for (std::size_t i = 0; i < exact.size(); ++i) {
-        EXPECT_NEAR(c[i].t, exact[i], tol) << i;
-        EXPECT_EQ(c[i].entering, i % 2 == 0) << i;
-    }
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.782725393197343, 3.143592814729386, 3.144171165800853, 3.504990448506826}, tol));
 }
 
 // test_exact.py's REGRESSIONS near_fanned_end_1_chord_at_a_root_of_the_slope_off_its_plane: a
@@ -1975,10 +1961,7 @@ TEST(DiscFannedEnd, NoChordAtARootOfZpWhereTheWorldsWIsClearOfZero) {
     const Ray ray{{3.108020246735752, -0.38731674125503823, 0.1922332926324352}, {-1.0, 1.3184687398665729e-17, 9.635762586011026e-13}};
     const double tol = 1e-4 * 0.05;
     for (Caps caps : {Caps::closed, Caps::open}) {
-        const Crossings c = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(c.size(), 2u);
-        EXPECT_NEAR(c[0].t, 2.713688239061782, tol);
-        EXPECT_NEAR(c[1].t, 3.4931838854384667, tol);
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {2.713688239061782, 3.4931838854384667}, tol));
     }
 }
 
@@ -2025,10 +2008,7 @@ TEST(DiscFannedEnd, TheSweepToTheEndTakesTheWorldsEndCrossingWhereZpsSignIsPlace
     const Ray ray{{2.028800994959996, 2.5560877191831923, 0.05761074311680648}, {-0.6215910774723745, -0.7831430107871737, -0.017650979064442955}};
     const double tol = 1e-4 * 0.1207381346269382;
     for (Caps caps : {Caps::closed, Caps::open}) {
-        const Crossings c = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(c.size(), 2u);
-        EXPECT_NEAR(c[0].t, 3.116566416930076, tol);
-        EXPECT_NEAR(c[1].t, 3.2638837144386805, tol);
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {3.116566416930076, 3.2638837144386805}, tol));
     }
 }
 
@@ -2057,9 +2037,6 @@ TEST(DiscFannedEnd, AClusterEdgeInsideTheFansSliverTakesTheWedge) {
     const Ray ray{{0.09518860377922178, 1.933810402162994, -2.5349944588031854}, {-0.31781476366666606, -0.47846049735339846, 0.8185776251937502}};
     const double tol = 1e-4 * 0.05;
     for (Caps caps : {Caps::closed, Caps::open}) {
-        const Crossings c = disc::all_crossings(s, ray, caps);
-        ASSERT_EQ(c.size(), 2u);
-        EXPECT_NEAR(c[0].t, 1.9583790028583052, tol);
-        EXPECT_NEAR(c[1].t, 2.102908951897037, tol);
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {1.9583790028583052, 2.102908951897037}, tol));
     }
 }
