@@ -179,6 +179,12 @@ inline constexpr double kFrameOffsetPrecision = 1e-6;
 // / sin, so 1e-3 keeps it near 1e-13 of |q|, and the usual crossing (the fast path's, z' clear of
 // 0) never pays for double-double.
 inline constexpr double kEndPlaneSlope = 1e-3;
+// A candidate at an isolated root of N whose D is negative by no more than N's noise over z'^2
+// allows is kept (its point lies outside ball u by the root's placement alone), up to this
+// fraction of r^2: 5e-9 r in distance, 2e4 times below the 1e-4 r a crossing is judged by, and
+// far above what a placed root lacks where z' is clear of its rounding (1.6e-13 of r^2 in the
+// case that needed it).
+inline constexpr double kRimRootBallSlack = 1e-8;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -2125,6 +2131,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 Boundary lo2 = lo, hi2 = hi;
                 bool off_disc = false;  // set where the world puts a candidate's point outside its disc
                 // seam: t is a piece's new end at a re-solved stretch's edge (see below).
+                // What D may lack of 0 at an isolated root of N from the root's placement alone: N
+                // = D z'^2 - W^2 is within its noise there, so D >= -(noise_N + |N|) / z'^2 where z'
+                // is clear of its rounding (kRimRootBallSlack caps it; elsewhere 0: such a root
+                // says nothing of D). (A straight segment met end-on, x and y constant: N = D z'^2,
+                // its root placed to noise_N / |N'| had D = -1.7e-15, 3.5 noise_D, and the piece's
+                // entry was dropped: an interval of 0.10 reported as a touch at its exit.)
+                auto rim_root_d_slack = [&](double t) {
+                    const double zp = p.zp(t);
+                    if (!(std::fabs(zp) > zp_rounding + p.noise_zp)) return 0.0;
+                    const double slack = (p.noise_N + std::fabs(p.N(t))) / (zp * zp);
+                    const double r = l.r(t);
+                    return slack <= knobs::kRimRootBallSlack * r * r ? slack : 0.0;
+                };
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
                     // Above u0, or at it where u0 rounds to the bracket's upper end (a root of z'
@@ -2140,7 +2159,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // near 0 only because z' and W both are (the ray near a normal plane that
                     // it does not meet): it bounds nothing.
                     const double d = p.D(t);
-                    if (d < -p.noise_D) return;
+                    if (d < -p.noise_D && !(rim_root && d >= -rim_root_d_slack(t))) return;
                     // At a fanned end of the segment the discs within a sliver of u sweep a
                     // wedge of the end ball, which the frame's W / z' there (its z' rounding)
                     // cannot see: the wedge's part of the ray stands for the end's candidate. So

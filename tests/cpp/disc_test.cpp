@@ -2040,3 +2040,17 @@ TEST(DiscFannedEnd, AClusterEdgeInsideTheFansSliverTakesTheWedge) {
         EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {1.9583790028583052, 2.102908951897037}, tol));
     }
 }
+
+// test_exact.py's REGRESSIONS straight_folding_segment_end_on_ray_interval_missed: a straight
+// segment whose parameter turns back (P0 == P1, P2 and P3 on the z axis either side), met end-on
+// off the axis. x and y are constant, N = D z'^2, and the entry's root of N, placed to N's noise,
+// has D a little below -noise_D: the rim root is kept (kRimRootBallSlack), not dropped as off
+// every ball (the interval had been reported as a touch at its exit).
+TEST(DiscRimRoot, ARootOfNPlacedToItsNoiseKeepsItsCandidate) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, -0.375}, Vec3{0.0, 0.0, 0.375}},
+                    {0.06920243277770133, 0.047901709977770275, 0.19140625, 0.0390625}};
+    const Ray ray{{0.0, 0.10380364916655199, -0.75}, {0.0, 0.0, 1.0}};
+    const double tol = 1e-4 * 0.0390625;
+    for (Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {0.6562954303542675, 0.7601997737332751}, tol));
+}

@@ -2463,6 +2463,18 @@ REGRESSIONS = {
          [-0.536924057064284, 0.9999999999991299, -0.8829655821158544, 0.05000000000000001],
          [-0.5369240570655774, 1.0, -0.882965582115848, 0.05000000000000001]],
         [0.09518860377922178, 1.933810402162994, -2.5349944588031854, 0.0, -0.31781476366666606, -0.47846049735339846, 0.8185776251937502, INF]),
+    # found by the twenty-second session's third general run (strategy degenerate; failing on its
+    # starting code too): P0 == P1 at the origin, P2 and P3 on the z axis either side of it (a
+    # straight segment whose parameter turns back), the ray along z 0.104 off the axis, through the
+    # discs end-on. The exact solid is [0.656295, 0.760200]; a touch at 0.760200 had been reported
+    # alone: the piece's entry, a root of N = D z'^2 placed to N's noise, had D = -1.7e-15 (3.5
+    # noise_D) and was dropped as off every ball (kRimRootBallSlack).
+    "straight_folding_segment_end_on_ray_interval_missed": (
+        [[0.0, 0.0, 0.0, 0.06920243277770133],
+         [0.0, 0.0, 0.0, 0.047901709977770275],
+         [0.0, 0.0, -0.375, 0.19140625],
+         [0.0, 0.0, 0.375, 0.0390625]],
+        [0.0, 0.10380364916655199, -0.75, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -2553,17 +2565,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-second session's third general run (strategy degenerate, on a69db98;
-    # failing on its starting code too; not looked into): P0 == P1 at the origin, P2 and P3 on the
-    # z axis either side of it (a straight segment whose parameter turns back), the ray along z
-    # 0.104 off the axis, through the discs end-on. The exact solid is [0.656295, 0.760200]; the
-    # library reports a touch at 0.760200 alone (an interval of 0.10 missed).
-    "straight_folding_segment_end_on_ray_interval_missed": (
-        [[0.0, 0.0, 0.0, 0.06920243277770133],
-         [0.0, 0.0, 0.0, 0.047901709977770275],
-         [0.0, 0.0, -0.375, 0.19140625],
-         [0.0, 0.0, 0.375, 0.0390625]],
-        [0.0, 0.10380364916655199, -0.75, 0.0, 0.0, 0.0, 1.0, INF]),
     # found by the twenty-second session's twelfth near_fanned run (on 1620bba; failing on its
     # starting code too; not looked into): end 0 fanned to 6.7e-12; the exit is 2.721338 (a root
     # of z' 1.7e-12 of u from the end), where the exact exit is 2.643474 (0.078 late).
