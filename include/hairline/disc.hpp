@@ -767,19 +767,17 @@ inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t, bo
     return d > 0.0 && o == o && offset_in_disc(o, std::sqrt(d));
 }
 
-// The side of the discs' centres (+1: s above the centre, -1: below; 0 undecided) on which the
-// world's crossing of the discs leaves them, going from local t_in of the range, whose point the
-// world puts inside its disc, towards t_out: the offset at the last point found inside by halving
-// between them (at most kSlopeRootHalvings; the offsets wherever double-double places z''s sign).
-// Where the crossing runs across the centre on the way (the discs turning through the ray's
-// direction), that side is not the one t_in's offset lies on.
-inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
+// The world's rim between local t_in, whose point the world puts inside its disc, and t_out,
+// whose point it puts outside: the last point found inside by halving between them (at most
+// kSlopeRootHalvings; the offsets wherever double-double places z''s sign), and its offset. False
+// where t_in's point is not inside (nothing is bracketed).
+inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, double t_out, double& t_rim, double& off_rim) {
     auto offset_inside = [&](double t, double& off) {
         const double u = sr.u_of(t);
         return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0, &off);
     };
     double off_in = 0.0, off = 0.0;
-    if (!offset_inside(t_in, off_in) || offset_inside(t_out, off)) return 0;
+    if (!offset_inside(t_in, off_in)) return false;
     double a = t_in, b = t_out;
     for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
         const double m = 0.5 * (a + b);
@@ -787,6 +785,20 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
         if (offset_inside(m, off)) a = m, off_in = off;
         else b = m;
     }
+    t_rim = a, off_rim = off_in;
+    return true;
+}
+
+// The side of the discs' centres (+1: s above the centre, -1: below; 0 undecided) on which the
+// world's crossing of the discs leaves them, going from local t_in of the range, whose point the
+// world puts inside its disc, towards t_out, whose point it puts outside: the offset at the world's
+// rim between them (world_rim_between). Where the crossing runs across the centre on the way (the
+// discs turning through the ray's direction), that side is not the one t_in's offset lies on.
+inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
+    const double u_out = sr.u_of(t_out);
+    if (world_point_in_disc(sr, p, t_out, world_slope_sign(sr.l, u_out, u_out) != 0)) return 0;
+    double t_rim = 0.0, off_in = 0.0;
+    if (!world_rim_between(sr, p, t_in, t_out, t_rim, off_in)) return 0;
     return off_in > 0.0 ? 1 : (off_in < 0.0 ? -1 : 0);
 }
 
@@ -2271,6 +2283,27 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 if (!on_to_end && !on_rim && toward >= 0)
                                     if (const int ws = detail::world_exit_side(sr, p, t, toward == 0 ? 0.0 : 1.0); ws != 0) side = ws;
                                 s = on_to_end ? l.z(t) + off : l.z(t) + side * sq;
+                            } else if (off == off && off != 0.0 && inward != 0 && !split.found) {
+                                // The world puts the root's point outside its disc: the frame's
+                                // root is its rounding's (a re-solved stretch's x and y keep the
+                                // frame's), not the rim. Where the world has the ray's point
+                                // inside the disc at the piece's other end, the piece begins at
+                                // the world's rim between the two (world_rim_between), and its
+                                // point there is the candidate. (Not across a root of the world's
+                                // z' in the piece, split's: the offset runs through infinity
+                                // there, and the halving can land in the other part, whose rim it
+                                // is not; next to an end 1 fanned to 2e-10, a gap of 1.9e-4 was
+                                // covered.) (Next to an end 0 fanned to
+                                // 6.7e-12: a root of N 1.7e-12 of u from the end, where the world
+                                // has the point 1.56 r out and its rim lies at 8.9e-12, took the
+                                // chord's far end: an exit 0.078 late.)
+                                const double other = inward > 0 ? k.hi : k.lo;
+                                double t_rim = t, off_rim = off;
+                                if (detail::world_rim_between(sr, p, other, t, t_rim, off_rim)) {
+                                    t = t_rim;
+                                    const double sq_rim = std::sqrt(std::max(p.D(t), 0.0));
+                                    s = l.z(t) + std::clamp(off_rim, -sq_rim, sq_rim);
+                                }
                             }
                         } else if (off == off) {
                             if (!detail::offset_in_disc(off, sq)) {

@@ -2054,3 +2054,34 @@ TEST(DiscRimRoot, ARootOfNPlacedToItsNoiseKeepsItsCandidate) {
     for (Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {0.6562954303542675, 0.7601997737332751}, tol));
 }
+
+// test_exact.py's REGRESSIONS fanned_end_0_exit_late_at_a_root_of_the_slope: next to an end 0
+// fanned to 6.7e-12 the re-solved stretch's N has a root where the world puts the ray's point
+// outside its disc; the piece begins at the world's rim instead (world_rim_between), not at that
+// root's chord end (an exit 0.078 late).
+TEST(DiscFannedEnd, AFrameRimRootOffItsDiscTakesTheWorldsRim) {
+    const Segment s{{Vec3{0.8813884822413436, 0.0, 0.0}, Vec3{0.8813884822402177, -4.73473415711458e-12, 4.696847475485493e-12},
+                     Vec3{-0.2, -0.8410727748301641, 0.834342627922338}, Vec3{0.8916736090573769, 0.24278290047589723, 0.0}},
+                    {0.12720998840233022, 0.12720998840233022, 0.12720998840233022, 0.12720998840233022}};
+    const Ray ray{{-1.405014019004943, 1.2341346051032955, 0.6242005786568355}, {0.8392061350429466, -0.4703411740898095, -0.2729693075459204}};
+    const double tol = 1e-4 * 0.12720998840233022;
+    for (Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.6164027204425526, 2.643473931903953}, tol));
+}
+
+// test_exact.py's REGRESSIONS near_point_segment_shape_below_the_frames_digits: a segment shrunk to
+// 1e-12, whose shape the frame keeps to four digits; the frame's root of N where the first piece
+// ends is its rounding's, and the piece ends at the world's rim (world_rim_between): the exact
+// sliver of 6e-13, not an interval 1.1e-4 long. Then the chord of the cusp's ball at u = 1/3 (the
+// ball reading of its disc; the limit reading has no more).
+TEST(DiscShrunkSegment, AFrameRimRootOffItsDiscTakesTheWorldsRim) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 1e-12}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}}, {0.5, 0.125, 0.5, 0.25}};
+    const Ray ray{{0.07756315349925287, -1.5822670616214762, -1.2461600631247136}, {0.0, 0.7071067811865475, 0.7071067811865475}};
+    const double tol = 1e-4 * 0.125;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.7623364621586823, 1.7623364621592563, 1.793786505080322, 2.206213494920307}, tol));
+    // Open caps: the sliver is entered through end disc 0's face, which is no surface then.
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);
+    EXPECT_TRUE(crossings_near(open, {1.7623364621592563, 1.793786505080322, 2.206213494920307}, tol));
+    if (open.size() == 3) EXPECT_FALSE(open[0].entering);
+}

@@ -2475,6 +2475,35 @@ REGRESSIONS = {
          [0.0, 0.0, -0.375, 0.19140625],
          [0.0, 0.0, 0.375, 0.0390625]],
         [0.0, 0.10380364916655199, -0.75, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the twenty-second session's twelfth near_fanned run (on 1620bba; failing on its
+    # starting code too): end 0 fanned to 6.7e-12. In the stretch re-solved next to it the frame's
+    # N has a root 1.7e-12 of u from the end, where the world puts the ray's point 1.56 r outside
+    # disc u (the world's rim lies at 8.9e-12); its chord end had been the exit, 2.721338 against
+    # the exact 2.643474 (0.078 late). The piece now begins at the world's rim between that root
+    # and its other end (world_rim_between).
+    "fanned_end_0_exit_late_at_a_root_of_the_slope": (
+        [[0.8813884822413436, 0.0, 0.0, 0.12720998840233022],
+         [0.8813884822402177, -4.73473415711458e-12, 4.696847475485493e-12, 0.12720998840233022],
+         [-0.2, -0.8410727748301641, 0.834342627922338, 0.12720998840233022],
+         [0.8916736090573769, 0.24278290047589723, 0.0, 0.12720998840233022]],
+        [-1.405014019004943, 1.2341346051032955, 0.6242005786568355, 0.0, 0.8392061350429466, -0.4703411740898095, -0.2729693075459204, INF]),
+    # found by the near_fanned strategy in the fifteenth session's fifth run (disc, both caps;
+    # failing from the fourteenth session's code to the twenty-third's start): a segment shrunk to
+    # 1e-12 (P0 == P2 == P3, P1 = 1e-12 z) 1.7 from the ray's origin, the ray 45 degrees to its
+    # discs' planes. The exact solid is a sliver 6e-13 long at t = 1.7623364621587 (and, with the
+    # cusp's disc at u = 1/3 taken for its ball, that ball's chord); the first interval had run on
+    # to 1.7624484 (u = 0.226): the frame keeps the segment's shape (differences of 1e-12 within
+    # coordinates of 1.7) to four digits only, and its root of N there is its rounding's, where the
+    # world puts the ray's point outside the disc. Since the twenty-third session the piece ends at
+    # the world's rim between that root and its other end (world_rim_between), found for
+    # fanned_end_0_exit_late_at_a_root_of_the_slope. (x', y', z' with digits of their own through
+    # every restriction, LocalSegment::own, remain the general cure.)
+    "near_point_segment_shape_below_the_frames_digits": (
+        [[0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 1e-12, 0.125],
+         [0.0, 0.0, 0.0, 0.5],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.07756315349925287, -1.5822670616214762, -1.2461600631247136, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
 }
 
 
@@ -2482,25 +2511,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the near_fanned strategy in the fifteenth session's fifth run (disc, both caps;
-    # fails on the fourteenth session's code too, not fixed): a segment shrunk to 1e-12 (P0 == P2
-    # == P3, P1 = 1e-12 z) 1.7 from the ray's origin, the ray 45 degrees to its discs' planes. The
-    # exact solid is a sliver 6e-13 long at t = 1.7623364621587 (and, with the cusp's disc at u =
-    # 1/3 taken for its ball, that ball's chord); the library's first interval runs on to
-    # 1.7624484 (u = 0.226). The frame keeps the segment's shape (differences of 1e-12 within
-    # coordinates of 1.7) to four digits only, so W / z' is off by 1e-4 there; computing the
-    # control points from P0 (tried) moves the error to the entry instead, since the cubics store
-    # them as values about 1.7 all the same. The cure of near_fanned_end_stretch_keeps_its_
-    # derivatives_digits (x', y', z' with digits of their own) would do here too, but the whole
-    # segment's ranges are restricted many times before a solve, and LocalSegment::own is kept
-    # only by the stretch it was made for (restrict drops it): carrying it through every
-    # restriction is the open part.
-    "near_point_segment_shape_below_the_frames_digits": (
-        [[0.0, 0.0, 0.0, 0.5],
-         [0.0, 0.0, 1e-12, 0.125],
-         [0.0, 0.0, 0.0, 0.5],
-         [0.0, 0.0, 0.0, 0.25]],
-        [0.07756315349925287, -1.5822670616214762, -1.2461600631247136, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
     # found by the near_fanned strategy in the fifteenth session's sixth run (disc, both caps;
     # fails on the fourteenth session's code too): near_point_segment_parallel_within_ulps_reversed
     # shrunk a millionfold (P2 - P1 = (3e-13, -5e-13, 8e-13)), the same ray through P0 == P1 ==
@@ -2565,15 +2575,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-second session's twelfth near_fanned run (on 1620bba; failing on its
-    # starting code too; not looked into): end 0 fanned to 6.7e-12; the exit is 2.721338 (a root
-    # of z' 1.7e-12 of u from the end), where the exact exit is 2.643474 (0.078 late).
-    "fanned_end_0_exit_late_at_a_root_of_the_slope": (
-        [[0.8813884822413436, 0.0, 0.0, 0.12720998840233022],
-         [0.8813884822402177, -4.73473415711458e-12, 4.696847475485493e-12, 0.12720998840233022],
-         [-0.2, -0.8410727748301641, 0.834342627922338, 0.12720998840233022],
-         [0.8916736090573769, 0.24278290047589723, 0.0, 0.12720998840233022]],
-        [-1.405014019004943, 1.2341346051032955, 0.6242005786568355, 0.0, 0.8392061350429466, -0.4703411740898095, -0.2729693075459204, INF]),
 }
 
 
