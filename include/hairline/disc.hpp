@@ -2535,6 +2535,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const Bernstein<1> zpp = p.zp.derivative();  // linear: largest at an end of the sliver
                 const double zpp_max = std::max(std::fabs(zpp(t0 - 2.0 * need)), std::fabs(zpp(t0 + 2.0 * need)));
                 if (!(knobs::kInPlaneSliverMargin * need * zpp_max <= std::fabs(zp0))) continue;
+                // Inside a fanned end's sliver the discs are the fan's, whose part the wedge gives
+                // where it decides (as for a root of z' there, below). (An end 1 fanned to 2.6e-12,
+                // a root of W 1.5e-13 of u from it: the end ball's chord was taken where the ray, off
+                // both the end disc's plane and the plane normal to P2 - P1 on one side, meets no
+                // disc of the fan.)
+                if (const int fe = detail::sliver_end(sr, p, sr.u_of(t0)); fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
+                    const double te = fe == 0 ? 0.0 : 1.0;
+                    const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, p.D(te));
+                    if (fw.decided) {
+                        detail::push_wedge(fw, sr.u_of(te), fe, caps, out);
+                        continue;
+                    }
+                }
                 detail::add_chord(sr, p, t0, kInfinity, out);
             }
         }

@@ -2085,3 +2085,19 @@ TEST(DiscShrunkSegment, AFrameRimRootOffItsDiscTakesTheWorldsRim) {
     EXPECT_TRUE(crossings_near(open, {1.7623364621592563, 1.793786505080322, 2.206213494920307}, tol));
     if (open.size() == 3) EXPECT_FALSE(open[0].entering);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_1_local_in_plane_root_of_w_in_the_sliver_takes_the_wedge:
+// next to an end 1 fanned to 2.6e-12 the ray passes through end ball 1 off the end disc's plane and
+// off the plane normal to P2 - P1, on one side of both: no disc of the fan holds a point of it. A
+// root of W inside the fan's sliver is the wedge's to decide (empty), not the local in-plane rule's
+// (the end ball's chord had been reported).
+TEST(DiscFannedEnd, ARootOfWInsideTheSliverIsTheWedges) {
+    const Segment s{{Vec3{0.14258622787443875, -0.5164016012204108, 0.0}, Vec3{0.2908152642335413, -0.1, 0.3489208278531264},
+                     Vec3{2.5692192150699845e-12, 1.0, 0.0}, Vec3{0.0, 1.0, 0.0}},
+                    {0.26893544002883096, 0.1484516263714742, 0.20761745322242775, 0.12154403832363606}};
+    const Ray ray{{-3.2361232123038086e-07, 1.1159818930247638, -3.999999999999987}, {7.270474082452766e-08, 0.0, 0.9999999999999973}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+    }
+}

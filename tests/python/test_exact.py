@@ -2504,6 +2504,18 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.5],
          [0.0, 0.0, 0.0, 0.25]],
         [0.07756315349925287, -1.5822670616214762, -1.2461600631247136, 0.0, 0.0, 0.7071067811865475, 0.7071067811865475, INF]),
+    # found by the twenty-third session's first near_fanned run (on a2416dc; failing on its starting
+    # code too): an end 1 fanned to 2.6e-12 (P3 - P2 along -x), the ray nearly along z through end
+    # ball 1, off end disc 1's plane and off the plane normal to a = P2 - P1 on one side (T . (x - P)
+    # and a . (x - P) of one sign all along the chord): it meets no disc of the fan, and the exact
+    # solid is empty. A root of W 1.5e-13 of u from the end, inside the fan's sliver, had the local
+    # in-plane rule take the end ball's chord (3.963652, 4.036348); the fan's wedge decides there.
+    "fanned_end_1_local_in_plane_root_of_w_in_the_sliver_takes_the_wedge": (
+        [[0.14258622787443875, -0.5164016012204108, 0.0, 0.26893544002883096],
+         [0.2908152642335413, -0.1, 0.3489208278531264, 0.1484516263714742],
+         [2.5692192150699845e-12, 1.0, 0.0, 0.20761745322242775],
+         [0.0, 1.0, 0.0, 0.12154403832363606]],
+        [-3.2361232123038086e-07, 1.1159818930247638, -3.999999999999987, 0.0, 7.270474082452766e-08, 0.0, 0.9999999999999973, INF]),
 }
 
 
