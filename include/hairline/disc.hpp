@@ -695,6 +695,30 @@ inline double world_curvature_slope(const LocalSegment& l, int end) {
     return dot(l.ray->d, pp);
 }
 
+// The root of the world's z' nearest end `end`, as its offset v from that end into the segment (u
+// = v at end 0, 1 - v at end 1; negative: outside), NaN where z' has no real root: z' is a
+// quadratic in u whose Bernstein coefficients are d . (P_{i+1} - P_i) (control_slope, exact
+// differences, products in double-double); about the end it is c0 + c1 v + c2 v^2, and the root of
+// least magnitude is 2 c0 / (-c1 -+ sqrt(c1^2 - 4 c0 c2)) (the sign that adds, no cancellation).
+// Newton's step from the end, -c0 / c1, is its first order, which is far off where c1 (z'') nearly
+// vanishes with c0 (a nearly straight segment whose end tangent is 2e-9 long across the ray: the
+// step went to u = 0.5, where the root is at 4e-9, and the ball there had its chord taken).
+inline double world_slope_root_near_end(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    double mag = 0.0;
+    const exact::DD g0 = control_slope(*l.world, l.ray->d, 0, mag), g1 = control_slope(*l.world, l.ray->d, 1, mag),
+                    g2 = control_slope(*l.world, l.ray->d, 2, mag);
+    const exact::DD& ge = end == 0 ? g0 : g2;
+    const exact::DD two = exact::dd(2.0), c1dd = two * (g1 - ge), c2dd = g0 - two * g1 + g2;
+    // The discriminant in double-double: c2 can hold a part far below c0 c1's (a root 4e-9 from
+    // end 0 seen from end 1: c1^2 = 4 c0 c2 in double).
+    const exact::DD disc = c1dd * c1dd - exact::dd(4.0) * ge * c2dd;
+    const double c0 = ge.hi + ge.lo, c1 = c1dd.hi + c1dd.lo;
+    const double root = std::sqrt(disc.hi + disc.lo);  // NaN: no real root
+    const double q = c1 >= 0.0 ? -c1 - root : -c1 + root;
+    return q == 0.0 ? std::numeric_limits<double>::quiet_NaN() : 2.0 * c0 / q;
+}
+
 // Whether the discs next to end `end` turn against the ray's direction at all: the world's
 // d . p''(end) or d . p''' not 0 (false where the world segment is unknown). Both 0: a planar
 // segment and a ray normal to its plane, every disc containing the ray's direction.
@@ -2588,7 +2612,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             if (const detail::WorldSlope ws = detail::world_slope(l, te_root);
                 ws.resolved || (ws.dt.hi != 0.0 && detail::world_curvature_slope(l, end) != 0.0 &&
                                 detail::world_slope_sign(l, te_root, te_root) != 0)) {
-                const double du = ws.zp() / detail::world_curvature_slope(l, end);
+                // (du: u0's offset from the end in u, as Newton's step z' / z'' from it gives it to
+                // first order.)
+                const double v0 = detail::world_slope_root_near_end(l, end);
+                const double du = end == 0 ? -v0 : v0;
                 const double u0 = (end == 0 ? 0.0 : 1.0) - du;
                 if (!(u0 > 0.0 && u0 < 1.0)) {
                     // No root of z' on the segment (NaN too), or one inside it by less than u's

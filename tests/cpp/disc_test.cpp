@@ -2101,3 +2101,22 @@ TEST(DiscFannedEnd, ARootOfWInsideTheSliverIsTheWedges) {
         EXPECT_FALSE(disc::any_hit(s, ray, caps));
     }
 }
+
+// test_exact.py's REGRESSIONS end_on_straight_segment_slope_root_by_newton_step_far_off: the root
+// of the world's z' next to end 0 is where the quadratic z' vanishes (4e-9), not where Newton's
+// step from the end lands (u = 0.5, z'' vanishing with z' there), whose ball's chord end had been
+// the exit.
+TEST(DiscEndSlopeRoot, TheRootNearAnEndIsTheQuadraticsNotNewtonsStep) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 2.0203838189305387e-09, 0.0}, Vec3{0.0, 2.0203838189305387e-09, 0.0}, Vec3{0.0, 0.0, 0.5}},
+                    {0.125, 0.25, 0.25, 0.25}};
+    const Ray ray{{0.0, -4.040767637861077e-09, 1.5}, {-0.0, 4.040767637861077e-09, -1.0}};
+    const double tol = 1e-4 * 0.125;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.0, 1.6250000033882865}, tol));
+    // The helper itself: d . p' / 3 = 2.4e-17 (1 - 2u) - 1.5 u^2 vanishes at u = +-4.04e-9: the
+    // root inside is the nearest to either end (at v = 1 - 4.04e-9 from end 1; the other, at
+    // -4.04e-9, lies past end 0).
+    RayFrame f = make_frame(ray);
+    const LocalSegment l = to_local(s, ray, f);
+    EXPECT_NEAR(disc::detail::world_slope_root_near_end(l, 0), 4.0407676e-9, 1e-15);
+    EXPECT_NEAR(disc::detail::world_slope_root_near_end(l, 1), 1.0 - 4.0407676e-9, 1e-15);
+}

@@ -2516,6 +2516,20 @@ REGRESSIONS = {
          [2.5692192150699845e-12, 1.0, 0.0, 0.20761745322242775],
          [0.0, 1.0, 0.0, 0.12154403832363606]],
         [-3.2361232123038086e-07, 1.1159818930247638, -3.999999999999987, 0.0, 7.270474082452766e-08, 0.0, 0.9999999999999973, INF]),
+    # found by the twenty-third session's second general run (strategy end_on, on a2416dc; failing
+    # on its starting code too): P1 == P2 2e-9 off P0 along y, P3 = 0.5 z (a nearly straight
+    # segment whose end 0 tangent is along y), the ray nearly along -z through it. The exact solid is
+    # [1.0, 1.625] (the exit the end of ball 0's chord, swept by the discs that turn from y to z
+    # next to end 0); the exit had been 1.671875, the far end of ball 0.5's chord: the end rule
+    # placed the root of the world's z' near end 0 by Newton's step z' / z'' from the end, which went
+    # to u = 0.5 (z'' vanishes with z' there, and the root, at 4e-9, comes of the quadratic term),
+    # and took a chord there. The root is now the quadratic's own (world_slope_root_near_end).
+    "end_on_straight_segment_slope_root_by_newton_step_far_off": (
+        [[0.0, 0.0, 0.0, 0.125],
+         [0.0, 2.0203838189305387e-09, 0.0, 0.25],
+         [0.0, 2.0203838189305387e-09, 0.0, 0.25],
+         [0.0, 0.0, 0.5, 0.25]],
+        [0.0, -4.040767637861077e-09, 1.5, 0.0, -0.0, 4.040767637861077e-09, -1.0, INF]),
 }
 
 
@@ -2587,20 +2601,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-third session's second general run (strategy end_on, on a2416dc; failing
-    # on its starting code too; looked into briefly): P1 == P2 2e-9 off P0 along y, P3 = 0.5 z (a
-    # nearly straight segment whose end 0 tangent is along y), the ray nearly along -z through it.
-    # The exact solid is [1.0, 1.625] (the exit the end of ball 0's chord, swept by the discs that
-    # turn from y to z next to end 0); the library exits at 1.671875, the far end of ball 0.5's
-    # chord. W = y y' is ~1e-17 all along, so the frame takes the whole range for the in-plane case
-    # (the ray in every normal plane), where the discs are nearly normal to it: the world segment
-    # would say so (its z' resolved and of one sign past u ~ 1e-4).
-    "end_on_straight_segment_in_plane_rule_takes_a_middle_ball_chord": (
-        [[0.0, 0.0, 0.0, 0.125],
-         [0.0, 2.0203838189305387e-09, 0.0, 0.25],
-         [0.0, 2.0203838189305387e-09, 0.0, 0.25],
-         [0.0, 0.0, 0.5, 0.25]],
-        [0.0, -4.040767637861077e-09, 1.5, 0.0, -0.0, 4.040767637861077e-09, -1.0, INF]),
     # found by the twenty-third session's second near_fanned run (on 89e378b; failing on its
     # starting code too; not looked into): P1 1.8e-12 off P0 == P2 (end 0 fanned, P1 - P0 = (0,
     # 7.5e-13, 1.7e-12)), the ray along x at P0's y. The exact solid is [3.397086, 4.091163]; the library exits at
