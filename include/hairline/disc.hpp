@@ -2668,7 +2668,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // disc by rounding: the discs next to it fan through every orientation within a
             // sliver of u, as on both sides of an interior root, and the near-plane chord rule
             // below stands for them.
-            const bool fanned = detail::fanned_end(seg, end);
+            // Not where P2 - P1 is as short as the tangent (P0 == P2, say): the discs' normals are
+            // then T (1 - u)(1 - 3u) + u^2 (P3 - P2) near end 0, turning on through the curve's next
+            // order, not the fan's T + lambda a, and the one-sided sweep below holds them (an end 0
+            // fanned to 1.8e-12 with P0 == P2, the ray along x parallel to T and a = -T, 0.016 off
+            // the end disc's plane: no wedge decided it, and end disc 0's whole chord was taken,
+            // an exit 0.17 late).
+            const bool fanned = detail::fanned_end(seg, end) && detail::fan_sliver(seg, end) > 0.0;
             // A zero radius there makes the end's disc (or ball) the end point itself, whose touch
             // append_tip_touches decides exactly: no chord of it here, where the frame's chord is
             // a point wherever D rounds to 0 (a ray 2.6e-17 off a tip with P0 == P1 got a touch).

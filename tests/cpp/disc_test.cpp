@@ -2120,3 +2120,17 @@ TEST(DiscEndSlopeRoot, TheRootNearAnEndIsTheQuadraticsNotNewtonsStep) {
     EXPECT_NEAR(disc::detail::world_slope_root_near_end(l, 0), 4.0407676e-9, 1e-15);
     EXPECT_NEAR(disc::detail::world_slope_root_near_end(l, 1), 1.0 - 4.0407676e-9, 1e-15);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_0_ray_along_x_exit_late: an end 0 tangent of 1.8e-12 with
+// P0 == P2 (so P2 - P1 = -T): the discs' normals turn on through the curve's next order, not the
+// fan's T + lambda a, and the end takes the one-sided sweep, not end disc 0's whole chord (an
+// exit 0.17 late).
+TEST(DiscFannedEnd, AnEndWhoseNextSpanIsAsShortIsNoFan) {
+    const Segment s{{Vec3{-0.3494490423696405, -0.4932016417707511, 0.0}, Vec3{-0.3494490423696405, -0.49320164177000303, 1.6720930190902151e-12},
+                     Vec3{-0.3494490423696405, -0.4932016417707511, 0.0}, Vec3{5.960464477539063e-08, 0.55, 0.6553801842633922}},
+                    {0.43121443988469466, 0.28785600219925633, 0.05, 0.28785600219925633}};
+    const Ray ray{{-4.177404548793876, -0.4932016417707511, 0.017248577595387785}, {1.0, 0.0, 0.0}};
+    const double tol = 1e-4 * 0.28785600219925633;
+    for (Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.3970863720668287, 4.091162725647311}, tol));
+}

@@ -2530,6 +2530,19 @@ REGRESSIONS = {
          [0.0, 2.0203838189305387e-09, 0.0, 0.25],
          [0.0, 0.0, 0.5, 0.25]],
         [0.0, -4.040767637861077e-09, 1.5, 0.0, -0.0, 4.040767637861077e-09, -1.0, INF]),
+    # found by the twenty-third session's second near_fanned run (on 89e378b; failing on its
+    # starting code too): P1 1.8e-12 off P0 == P2 (end 0's tangent (0, 7.5e-13, 1.7e-12), so
+    # a = P2 - P1 = -T), the ray along x at P0's y, parallel to T and a, 0.016 off end disc 0's
+    # plane. The exact solid is [3.397086, 4.091163]; the exit had been 4.258825 (u = 0), 0.17 late:
+    # no wedge decided the fan (its T + lambda a picture needs a far longer than T) and end disc 0's
+    # whole chord stood for it. With a as short as T the discs' normals turn on through the curve's
+    # next order, and the end is not treated as fanned there: the one-sided sweep holds it.
+    "fanned_end_0_ray_along_x_exit_late": (
+        [[-0.3494490423696405, -0.4932016417707511, 0.0, 0.43121443988469466],
+         [-0.3494490423696405, -0.49320164177000303, 1.6720930190902151e-12, 0.28785600219925633],
+         [-0.3494490423696405, -0.4932016417707511, 0.0, 0.05],
+         [5.960464477539063e-08, 0.55, 0.6553801842633922, 0.28785600219925633]],
+        [-4.177404548793876, -0.4932016417707511, 0.017248577595387785, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -2601,16 +2614,16 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-third session's second near_fanned run (on 89e378b; failing on its
-    # starting code too; not looked into): P1 1.8e-12 off P0 == P2 (end 0 fanned, P1 - P0 = (0,
-    # 7.5e-13, 1.7e-12)), the ray along x at P0's y. The exact solid is [3.397086, 4.091163]; the library exits at
-    # 4.258825 (u = 0), 0.17 late.
-    "fanned_end_0_ray_along_x_exit_late": (
-        [[-0.3494490423696405, -0.4932016417707511, 0.0, 0.43121443988469466],
-         [-0.3494490423696405, -0.49320164177000303, 1.6720930190902151e-12, 0.28785600219925633],
-         [-0.3494490423696405, -0.4932016417707511, 0.0, 0.05],
-         [5.960464477539063e-08, 0.55, 0.6553801842633922, 0.28785600219925633]],
-        [-4.177404548793876, -0.4932016417707511, 0.017248577595387785, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-third session's third near_fanned run (on 1718540; failing on its
+    # starting code too; not looked into): P1 == P3 and P2 6e-12 from them (a segment that stalls
+    # at P3, end 1 fanned), the ray through the end ball. The exact solid is [1.794148, 2.061161]
+    # and [2.069606, 2.437544]; the library reports one interval, covering the gap of 0.0084.
+    "stalled_end_1_gap_covered": (
+        [[-0.8100588139084723, 0.46396711074437724, 0.0, 0.2754580641858401],
+         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401],
+         [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
+         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
+        [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
 }
 
 
