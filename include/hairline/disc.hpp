@@ -2166,7 +2166,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding, rim_end);
                 Boundary lo2 = lo, hi2 = hi;
                 bool off_disc = false;  // set where the world puts a candidate's point outside its disc
-                // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 // What D may lack of 0 at an isolated root of N from the root's placement alone: N
                 // = D z'^2 - W^2 is within its noise there, so D >= -(noise_N + |N|) / z'^2 where z'
                 // is clear of its rounding (kRimRootBallSlack caps it; elsewhere 0: such a root
@@ -2180,6 +2179,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const double r = l.r(t);
                     return slack <= knobs::kRimRootBallSlack * r * r ? slack : 0.0;
                 };
+                // seam: t is a piece's new end at a re-solved stretch's edge (see below).
                 auto consider = [&](double t, BoundaryKind kind, bool rim_root, int inward = 0, bool seam = false,
                                     double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {
                     // Above u0, or at it where u0 rounds to the bracket's upper end (a root of z'
@@ -2313,14 +2313,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 // frame's), not the rim. Where the world has the ray's point
                                 // inside the disc at the piece's other end, the piece begins at
                                 // the world's rim between the two (world_rim_between), and its
-                                // point there is the candidate. (Not across a root of the world's
-                                // z' in the piece, split's: the offset runs through infinity
-                                // there, and the halving can land in the other part, whose rim it
-                                // is not; next to an end 1 fanned to 2e-10, a gap of 1.9e-4 was
-                                // covered.) (Next to an end 0 fanned to
-                                // 6.7e-12: a root of N 1.7e-12 of u from the end, where the world
+                                // point there is the candidate. (Next to an end 0 fanned to
+                                // 6.7e-12, a root of N 1.7e-12 of u from the end, where the world
                                 // has the point 1.56 r out and its rim lies at 8.9e-12, took the
-                                // chord's far end: an exit 0.078 late.)
+                                // chord's far end: an exit 0.078 late.) Not across a root of the
+                                // world's z' in the piece (split's): the offset runs through
+                                // infinity there, and the halving can land in the other part,
+                                // whose rim it is not (next to an end 1 fanned to 2e-10, a gap of
+                                // 1.9e-4 was covered).
                                 const double other = inward > 0 ? k.hi : k.lo;
                                 double t_rim = t, off_rim = off;
                                 if (detail::world_rim_between(sr, p, other, t, t_rim, off_rim)) {
