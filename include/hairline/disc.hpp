@@ -818,7 +818,25 @@ inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, d
 // world puts inside its disc, towards t_out, whose point it puts outside: the offset at the world's
 // rim between them (world_rim_between). Where the crossing runs across the centre on the way (the
 // discs turning through the ray's direction), that side is not the one t_in's offset lies on.
+// Only as far as a root of the world's z' between them (placed signs of z' differing at t_in and
+// t_out: bracketed by halving, kSlopeRootHalvings): there the offset runs off to infinity, and
+// beyond it the discs bring the crossing back from the other side, where a halving over the whole
+// stretch can land (a rim root 2.1e-9 of u past a root of z' next to a near-fanned end 1, its
+// point 5e-6 of the half chord inside, had the far side: a gap of 2.1e-4 covered).
 inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
+    const double u_in = sr.u_of(t_in);
+    if (const int s_in = world_slope_sign(sr.l, u_in, u_in), s_out = world_slope_sign(sr.l, sr.u_of(t_out), sr.u_of(t_out));
+        s_in != 0 && s_out != 0 && s_in != s_out) {
+        double a = t_in, b = t_out;
+        for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+            const double m = 0.5 * (a + b);
+            if (m == a || m == b) break;
+            const int sm = world_slope_sign(sr.l, sr.u_of(m), sr.u_of(m));
+            if (sm == 0) break;
+            (sm == s_in ? a : b) = m;
+        }
+        t_out = a;  // the last point found on t_in's side of the root
+    }
     const double u_out = sr.u_of(t_out);
     if (world_point_in_disc(sr, p, t_out, world_slope_sign(sr.l, u_out, u_out) != 0)) return 0;
     double t_rim = 0.0, off_in = 0.0;

@@ -2134,3 +2134,17 @@ TEST(DiscFannedEnd, AnEndWhoseNextSpanIsAsShortIsNoFan) {
     for (Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.3970863720668287, 4.091162725647311}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_sweep_at_a_root_of_the_slope_covers_a_gap: a rim root
+// just past a root of the world's z' next to a near-fanned end 1 takes the side where the world's
+// crossing leaves the discs before that root (world_exit_side stops at it), not the far side the
+// discs beyond it bring the crossing back from (a gap of 2.1e-4 had been covered).
+TEST(DiscFannedEnd, TheExitSideSearchStopsAtARootOfZp) {
+    const Segment s{{Vec3{0.0, 0.8282044400542485, -0.05428449805912172}, Vec3{0.0, 0.8282044400542485, -0.05428449805912172},
+                     Vec3{-6.020581811630991e-08, -1.0000004343350049, 0.0}, Vec3{0.0, -1.0, 0.0}},
+                    {0.35372431994496734, 0.5, 0.07610760273778447, 0.3}};
+    const Ray ray{{-1.9712661154568007, -1.000001031697236, 0.33780237762396353}, {0.9856329887021331, 0.0, -0.16890118881198177}};
+    const double tol = 1e-4 * 0.3;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.7000023081760598, 2.0000076913940954, 2.000220894832724, 2.2999979610920818}, tol));
+}

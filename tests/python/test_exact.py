@@ -2543,6 +2543,20 @@ REGRESSIONS = {
          [-0.3494490423696405, -0.4932016417707511, 0.0, 0.05],
          [5.960464477539063e-08, 0.55, 0.6553801842633922, 0.28785600219925633]],
         [-4.177404548793876, -0.4932016417707511, 0.017248577595387785, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-third session's fourth near_fanned run (on 8076040; failing on its
+    # starting code too): end 1's tangent 6e-8 (P3 - P2), the ray 2e-6 off P3. The exact solid is
+    # [1.700002, 2.000008] (its exit end disc 1's face) and [2.000221, 2.299998]; the gap of 2.1e-4
+    # between them had been covered by a piece from end disc 1's crossing to the chord's far end:
+    # its rim root, 2.1e-9 of u past a root of z' 3.2e-6 of u before the end, its point 5e-6 of the
+    # half chord inside, took the side world_exit_side found by halving towards u = 0, across the
+    # root of z', where the discs bring the crossing back from the far side. The halving now stops
+    # at such a root.
+    "near_fanned_end_1_sweep_at_a_root_of_the_slope_covers_a_gap": (
+        [[0.0, 0.8282044400542485, -0.05428449805912172, 0.35372431994496734],
+         [0.0, 0.8282044400542485, -0.05428449805912172, 0.5],
+         [-6.020581811630991e-08, -1.0000004343350049, 0.0, 0.07610760273778447],
+         [0.0, -1.0, 0.0, 0.3]],
+        [-1.9712661154568007, -1.000001031697236, 0.33780237762396353, 0.0, 0.9856329887021331, 0.0, -0.16890118881198177, INF]),
 }
 
 
@@ -2624,19 +2638,6 @@ KNOWN_FAILURES = {
          [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
          [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
         [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
-    # found by the twenty-third session's fourth near_fanned run (on 8076040; failing on its
-    # starting code too; looked into briefly): end 1's tangent 6e-8 (P3 - P2), the ray 2e-6 off P3.
-    # The exact solid is [1.700002, 2.000008] (its exit end disc 1's face) and [2.000221, 2.299998];
-    # the library covers the gap of 2.1e-4 between them: the one-sided sweeps at a root of z' 3.2e-6
-    # of u before the end (where (p - o) . p' has a root of its own 3.2e-10 of u away, so W there is
-    # tiny) take the discs between the root and the end from end disc 1's crossing up to the chord's
-    # far end, where they run down to its near end.
-    "near_fanned_end_1_sweep_at_a_root_of_the_slope_covers_a_gap": (
-        [[0.0, 0.8282044400542485, -0.05428449805912172, 0.35372431994496734],
-         [0.0, 0.8282044400542485, -0.05428449805912172, 0.5],
-         [-6.020581811630991e-08, -1.0000004343350049, 0.0, 0.07610760273778447],
-         [0.0, -1.0, 0.0, 0.3]],
-        [-1.9712661154568007, -1.000001031697236, 0.33780237762396353, 0.0, 0.9856329887021331, 0.0, -0.16890118881198177, INF]),
 }
 
 
