@@ -2638,6 +2638,18 @@ KNOWN_FAILURES = {
          [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
          [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
         [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
+    # found by the twenty-third session's seventh near_fanned run (on 6c8147f; failing on its
+    # starting code too; not looked into): an end 1 fanned to 4e-11, the ray through P3 (at t =
+    # 2). The exact solid is [1.389136, 1.589881], [1.615704, 2.0] and [2.0, 2.201275] (the end
+    # ball's far half, swept by the fan's discs); the library stops at P3, missing the last 0.20.
+    # Of the kind of fanned_end_1_fan_sweep_below_the_resolve_width_entry_late: the ray through the
+    # end point, where the wedge's first-order picture (s_T = s_a) says nothing.
+    "fanned_end_1_ray_through_p3_far_half_missed": (
+        [[0.0, 0.0, -0.1586013912559021, 0.20127490766082345],
+         [0.0, 0.6, -0.5120180015993067, 0.20127490766082345],
+         [-0.22806104428245774, -0.15860139129101758, 0.09711149509496031, 0.20127490766082345],
+         [-0.22806104427918572, -0.1586013912559021, 0.09711149511524053, 0.20127490766082345]],
+        [1.0314699308312907, 0.5286933332642106, -1.2961607985818944, 0.0, -0.6297654875552382, -0.3436473622600564, 0.6966361468485675, INF]),
 }
 
 
