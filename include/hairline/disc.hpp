@@ -1362,6 +1362,20 @@ void push_wedge(const FanWedge& fw, double u, int end, Caps caps, IntervalList<C
     if (fw.has_other) out.push_back(end_interval(fw.other_lo, fw.other_hi, fw.other_lo_is_cap, fw.other_hi_is_cap, u, end, caps));
 }
 
+// Where local t0 of the range lies inside a fanned end's sliver (sliver_end; that end's radius not
+// 0) and the fan's wedge decides, the discs there are the fan's: pushes the wedge's part and
+// returns true, for a chord rule to stand aside. False otherwise (nothing pushed).
+template <int Cap>
+bool push_sliver_wedge(const SubRange& sr, const Polys& p, double t0, Caps caps, IntervalList<Cap>& out) {
+    const int fe = sliver_end(sr, p, sr.u_of(t0));
+    if (fe < 0 || sr.l.world->r[fe == 0 ? 0 : 3] == 0.0) return false;
+    const double te = fe == 0 ? 0.0 : 1.0;
+    const FanWedge fw = fanned_end_wedge(sr.l, fe, p.D(te));
+    if (!fw.decided) return false;
+    push_wedge(fw, sr.u_of(te), fe, caps, out);
+    return true;
+}
+
 // The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
 // chord (or to the chord of D = d_end where given: a ball about the end point that the swept discs
 // hold), the end's side a cap crossing (reported where that end is capped).
@@ -2582,14 +2596,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // a root of W 1.5e-13 of u from it: the end ball's chord was taken where the ray, off
                 // both the end disc's plane and the plane normal to P2 - P1 on one side, meets no
                 // disc of the fan.)
-                if (const int fe = detail::sliver_end(sr, p, sr.u_of(t0)); fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
-                    const double te = fe == 0 ? 0.0 : 1.0;
-                    const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, p.D(te));
-                    if (fw.decided) {
-                        detail::push_wedge(fw, sr.u_of(te), fe, caps, out);
-                        continue;
-                    }
-                }
+                if (detail::push_sliver_wedge(sr, p, t0, caps, out)) continue;
                 detail::add_chord(sr, p, t0, kInfinity, out);
             }
         }
@@ -2722,16 +2729,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // discs are the fan's too, whose part the wedge gives where it decides, as for a root
         // placed off the end above. (Tangent 1.3e-10 at end 0, the ray nearly along it and a
         // root at u = 1.2e-10: the end ball's whole chord covered a gap of 5e-3 r.)
-        if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
-            if (const int fe = detail::sliver_end(sr, p, sr.u_of(t0)); fe >= 0 && l.world->r[fe == 0 ? 0 : 3] != 0.0) {
-                const double te = fe == 0 ? 0.0 : 1.0;
-                const detail::FanWedge fw = detail::fanned_end_wedge(l, fe, p.D(te));
-                if (fw.decided) {
-                    detail::push_wedge(fw, sr.u_of(te), fe, caps, out);
-                    continue;
-                }
-            }
-        }
+        if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr && detail::push_sliver_wedge(sr, p, t0, caps, out))
+            continue;
         // A root of the frame's z' that the world segment does not have: z' in double-double at
         // u0 and at the ends of the root's uncertainty (the root tolerance, or noise_zp / |z''|),
         // resolved and of one sign, says the ray is nowhere parallel to the discs here, and no
