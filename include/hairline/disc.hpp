@@ -1658,12 +1658,13 @@ void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z,
 // the end disc's plane, r = 0.038: the discs of u in [0, 8e-9] carry its crossing across half the
 // chord, where N saw a point.)
 // Where the world's z' has opposite signs at the two ends, its root u0 lies inside: over the
-// stretch z' and W are affine in u (their next terms are below the drift), so s - z = W / z' is a
-// ratio of two affine functions, monotone on either side of its pole u0, where it runs off to
-// sign(W(u0) z') infinity: each side sweeps from its far disc's crossing to that end of the chord
-// (and where W(u0) is 0 the ray lies in disc u0's plane: its whole chord). (A near-fanned end,
-// tangent 6e-8, z' = 0 at u0 = 5.9e-15 inside the cluster [0, 1.9e-7]: the two sides leave a gap
-// of 0.16 r in the chord, which the piece running through the cluster from u = 0 had covered.)
+// stretch W is affine in u (its next terms are below the drift) and z' monotone on either side of
+// u0 (affine, or A - B (u - 1)^2 next to a stalled end), so s - z = W / z' is monotone on either
+// side of its pole u0, where it runs off to sign(W(u0) z') infinity: each side sweeps from its far
+// disc's crossing to that end of the chord (and where W(u0) is 0 the ray lies in disc u0's plane:
+// its whole chord). (A near-fanned end, tangent 6e-8, z' = 0 at u0 = 5.9e-15 inside the cluster
+// [0, 1.9e-7]: the two sides leave a gap of 0.16 r in the chord, which the piece running through
+// the cluster from u = 0 had covered.)
 // Returns whether the stretch's part was decided (then the pieces of N are cut at it).
 template <int Cap>
 bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
@@ -1685,7 +1686,14 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
         const double off_a = world_disc_offset(l, ua), off_b = world_disc_offset(l, ub);
         if (!(d > 0.0) || !(off_a == off_a) || !(off_b == off_b)) return false;  // NaN: unresolved
         const double sq = std::sqrt(d);
-        const double u0 = ua + (ub - ua) * (wa.zp() / (wa.zp() - wb.zp()));
+        // u0 bracketed by halving on z''s placed sign (bracket_slope_root), not interpolated
+        // between wa and wb: next to a stalled end z' is no affine function over the stretch (P1
+        // == P3, P2 6e-12 off: z' = A - B (1 - u)^2 with its root 4.7e-9 of u inside a stretch
+        // 6.2e-8 wide, where the interpolation put u0 at 3.5e-10; W's sign there was not placed,
+        // and disc u0's whole chord covered a gap of 0.0084 in the solid).
+        double a = ua, b = ub;
+        bracket_slope_root(l, wa.zp() > 0.0 ? 1 : -1, a, b);
+        const double u0 = 0.5 * (a + b);
         const int w0 = world_w_sign_at_slope_root(l, u0);
         if (w0 == 0) {
             const Boundary lo{z - sq, u0, BoundaryKind::rim}, hi{z + sq, u0, BoundaryKind::rim};

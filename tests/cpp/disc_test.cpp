@@ -2148,3 +2148,18 @@ TEST(DiscFannedEnd, TheExitSideSearchStopsAtARootOfZp) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                            {1.7000023081760598, 2.0000076913940954, 2.000220894832724, 2.2999979610920818}, tol));
 }
+
+// test_exact.py's REGRESSIONS stalled_end_1_gap_covered: P1 == P3 and P2 6e-12 off, so the world's
+// z' = A - B (1 - u)^2 next to end 1, its root 4.7e-9 of u inside a noise stretch of N 6.2e-8 wide.
+// add_stretch_sweep brackets that root (it had interpolated it as if z' were affine, at 3.5e-10,
+// found W's sign there unplaced, and taken disc u0's whole chord over a gap of 0.0084).
+TEST(DiscStalledEnd, TheStretchSweepBracketsARootOfZpThatIsNotAffine) {
+    const Segment s{{Vec3{-0.8100588139084723, 0.46396711074437724, 0.0}, Vec3{-0.21955934716484582, 0.9, -0.33784762804973123},
+                     Vec3{-0.21955934717031986, 0.8999999999940321, -0.33784762805446883},
+                     Vec3{-0.21955934716484582, 0.9, -0.33784762804973123}},
+                    {0.2754580641858401, 0.2754580641858401, 0.2754580641858401, 0.2754580641858401}};
+    const Ray ray{{-0.21955934102875269, 2.186780303120699, -1.9587933339165609}, {-3.924113768729907e-14, -0.621751370228979, 0.7832146791387322}};
+    const double tol = 1e-4 * 0.2754580641858401;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.79414782338491, 2.0611609433724905, 2.0696058964422948, 2.437544367147749}, tol));
+}

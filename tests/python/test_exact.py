@@ -2557,6 +2557,20 @@ REGRESSIONS = {
          [-6.020581811630991e-08, -1.0000004343350049, 0.0, 0.07610760273778447],
          [0.0, -1.0, 0.0, 0.3]],
         [-1.9712661154568007, -1.000001031697236, 0.33780237762396353, 0.0, 0.9856329887021331, 0.0, -0.16890118881198177, INF]),
+    # found by the twenty-third session's third near_fanned run (on 1718540; failing on its
+    # starting code too; KNOWN_FAILURES until the twenty-fourth session): P1 == P3 and P2 6e-12
+    # from them (a segment that stalls at P3, end 1 fanned), the ray through the end ball. The
+    # exact solid is [1.794148, 2.061161] and [2.069606, 2.437544]; the library reported one
+    # interval, covering the gap of 0.0084. The world's z' = A - B (1 - u)^2 there, its root 4.7e-9
+    # of u inside a noise stretch 6.2e-8 wide: add_stretch_sweep interpolated that root as if z'
+    # were affine (at 3.5e-10), found W's sign there unplaced and took disc u0's whole chord. The
+    # root is now bracketed by halving on z''s placed sign.
+    "stalled_end_1_gap_covered": (
+        [[-0.8100588139084723, 0.46396711074437724, 0.0, 0.2754580641858401],
+         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401],
+         [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
+         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
+        [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
 }
 
 
@@ -2628,16 +2642,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-third session's third near_fanned run (on 1718540; failing on its
-    # starting code too; not looked into): P1 == P3 and P2 6e-12 from them (a segment that stalls
-    # at P3, end 1 fanned), the ray through the end ball. The exact solid is [1.794148, 2.061161]
-    # and [2.069606, 2.437544]; the library reports one interval, covering the gap of 0.0084.
-    "stalled_end_1_gap_covered": (
-        [[-0.8100588139084723, 0.46396711074437724, 0.0, 0.2754580641858401],
-         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401],
-         [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
-         [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
-        [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
     # found by the twenty-third session's seventh near_fanned run (on 6c8147f; failing on its
     # starting code too; not looked into): an end 1 fanned to 4e-11, the ray through P3 (at t =
     # 2). The exact solid is [1.389136, 1.589881], [1.615704, 2.0] and [2.0, 2.201275] (the end
