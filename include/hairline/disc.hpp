@@ -576,7 +576,28 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         // (s_T's part: in double-double, 2^-96 of what double's division by e.T would leave.)
         const double t_part = (t_in_dd ? 0x1p-96 / (64.0 * DBL_EPSILON) : 1.0) * lt / std::fabs(eT);
         const double rounding = 64.0 * DBL_EPSILON * (std::fabs(z) + length(q) * (t_part + la / std::fabs(ea)));
-        if (!(std::fabs(sT - sa) > 1024.0 * (drift + rounding))) return w;  // negated: NaN decides nothing
+        const double close = 1024.0 * (drift + rounding);
+        if (!(std::fabs(sT - sa) > close)) {
+            // The ray through the line the fan's planes share (through P, normal to T and a), to
+            // first order: every plane of the fan holds the ray's point there, and the next order
+            // (the centres' drift, or the ray's offset from that line, over e.(T + lambda a)) runs
+            // the crossing from s_T off to infinity as the normals turn to the one normal to the
+            // ray (at lambda0 = -(e.T) / (e.a)), and back from the chord's other end to s_a beyond
+            // it: the whole chord but for what lies between s_T and s_a, which `close` bounds, so
+            // the chord where that is far below the 1e-4 r tolerance (kChordPlaneOffset r). (The
+            // ray through P3 of an end fanned to 4e-11, 2e-7 rad off its disc's plane: the fan
+            // sweeps the end ball's far half, 0.20, which was missed.) Only where lambda0 lies well
+            // inside the sliver (kFanPlaneAngle already keeps it within a twentieth of it): where
+            // the fan's normals stay off the ray's normal plane the discs hold only s_T, and the
+            // rest of the segment takes the ray's part.
+            const double r_end = seg.r[end == 0 ? 0 : 3];
+            const bool pole_in_fan = std::fabs(eT) <= knobs::kFanSliver * lt * std::fabs(ea) / la;  // lambda0 / 2 in its first half
+            if (!(close <= knobs::kChordPlaneOffset * r_end) || !pole_in_fan) return w;  // negated: NaN decides nothing
+            w.decided = true;
+            w.empty = false;
+            w.lo = z - sq, w.hi = z + sq;
+            return w;
+        }
         w.decided = true;
         // The piece that ends at s_a runs from the chord's end on s_a's side of s_T; the other
         // from s_T to the chord's far end.
@@ -2052,7 +2073,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // W's roots within its noise, over which W is as good as affine) holds none,
                     // and no chord. (A planar segment, the ray normal to its plane from 1.1e-16 off
                     // P3, 6e-17 off end disc 1's plane: disc 1's chord gave an exit at 0.25.)
-                    if (w_end != 0 && detail::world_w_sign(l, sr.u_of(end == 0 ? r.hi : r.lo)) == w_end) continue;
+                    // Where the part's other end is untilted too, W's one sign there and at the end
+                    // is not enough: the part need not be affine (next to an end 0 fanned to
+                    // 2.8e-11, with T and P2 - P1 opposed, p' vanishes 2.4e-10 of u inside, where
+                    // the discs turn about the ray, and W dips below 0 and back within the part:
+                    // the end ball's chord, the solid's only interval, was dropped). The world's W
+                    // must stay clear of 0 over it (world_w_clear_over), as inside the segment.
+                    const double uo = sr.u_of(end == 0 ? r.hi : r.lo);
+                    const detail::WorldSlope wo = detail::world_slope(l, uo);
+                    const bool untilted_part = wo.dt.hi == 0.0 && wo.dt.lo == 0.0;
+                    if (w_end != 0 && detail::world_w_sign(l, uo) == w_end &&
+                        (!untilted_part || detail::world_w_clear_over(l, sr.u_of(r.lo), sr.u_of(r.hi))))
+                        continue;
                 }
             }
             // Inside the segment the same: untilted over the part (the world's d.p' exactly 0 at

@@ -2163,3 +2163,44 @@ TEST(DiscStalledEnd, TheStretchSweepBracketsARootOfZpThatIsNotAffine) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                            {1.79414782338491, 2.0611609433724905, 2.0696058964422948, 2.437544367147749}, tol));
 }
+
+// test_exact.py's REGRESSIONS fanned_end_1_ray_through_p3_far_half_missed and
+// fanned_end_1_fan_sweep_below_the_resolve_width_entry_late: the ray through P3 of a fanned end 1
+// (s_T = s_a), with e.T e.a < 0: the fan's normals turn through the one normal to the ray within
+// the sliver, and the fan's discs sweep the end ball's whole chord, which the wedge now decides
+// (the far half, 0.20, had been missed; the near half's entry had come 0.0992 late).
+TEST(DiscFannedEnd, TheRayThroughTheEndPointMeetsTheWholeChordWhereTheFanTurnsThroughIt) {
+    {
+        const Segment s{{Vec3{0.0, 0.0, -0.1586013912559021}, Vec3{0.0, 0.6, -0.5120180015993067},
+                         Vec3{-0.22806104428245774, -0.15860139129101758, 0.09711149509496031},
+                         Vec3{-0.22806104427918572, -0.1586013912559021, 0.09711149511524053}},
+                        {0.20127490766082345, 0.20127490766082345, 0.20127490766082345, 0.20127490766082345}};
+        const Ray ray{{1.0314699308312907, 0.5286933332642106, -1.2961607985818944}, {-0.6297654875552382, -0.3436473622600564, 0.6966361468485675}};
+        const double tol = 1e-4 * 0.20127490766082345;
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                               {1.3891356289512946, 1.5898814675479018, 1.6157039699509343, 2.2012749076608236}, tol));
+    }
+    {
+        const Segment s{{Vec3{-0.18488607362406184, 0.09273770558959504, 0.0}, Vec3{0.0, 0.0, 0.0},
+                         Vec3{0.1, 9.996893775158885e-10, 0.08201201642534905}, Vec3{0.1, 1e-09, 0.08201201642534905}},
+                        {0.44136813828901744, 0.44136813828901744, 0.44136813828901744, 0.44136813828901744}};
+        const Ray ray{{-2.320746507426635, 1.000834548092636e-09, -0.5393294029997562}, {0.9686024963867713, -3.3392400377405253e-13, 0.24861456914934593}};
+        const double tol = 1e-4 * 0.44136813828901744;
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.057847501208994, 2.940583777787029}, tol));
+    }
+}
+
+// test_exact.py's REGRESSIONS fanned_end_0_opposed_to_its_next_span_cusp_in_the_fan: a planar
+// segment, the ray normal to its plane, end 0 fanned to 2.8e-11 with T opposed to P2 - P1, so p'
+// vanishes 2.4e-10 of u inside and the discs turn about the ray there: W, of one sign at both ends
+// of its noise cluster next to end 0, dips below 0 and back within it, and the end ball's chord is
+// the solid (it had been dropped: the ray missed).
+TEST(DiscFannedEnd, AnUntiltedClusterAtTheEndKeepsItsChordUnlessWStaysClear) {
+    const Segment s{{Vec3{0.0, -0.9012429006687133, 0.0}, Vec3{2.7520760656431065e-11, -0.9012429006687133, 0.0},
+                     Vec3{-0.05773885240096788, -0.9012429006687133, 0.0}, Vec3{-0.6362786862984109, 0.11061828085021044, 0.0}},
+                    {0.4788461408411933, 0.33834481619003004, 0.25161676306032754, 0.15833507854732956}};
+    const Ray ray{{-5.459131109772482e-09, -0.9542120375603238, -2.0}, {0.0, 0.0, 1.0}};
+    const double tol = 1e-4 * 0.4788461408411933;
+    for (Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.5240925541271435, 2.4759074458728567}, tol));
+}

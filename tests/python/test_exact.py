@@ -2571,6 +2571,45 @@ REGRESSIONS = {
          [-0.21955934717031986, 0.8999999999940321, -0.33784762805446883, 0.2754580641858401],
          [-0.21955934716484582, 0.9, -0.33784762804973123, 0.2754580641858401]],
         [-0.21955934102875269, 2.186780303120699, -1.9587933339165609, 0.0, -3.924113768729907e-14, -0.621751370228979, 0.7832146791387322, INF]),
+    # found by the twenty-second session's eighth near_fanned run (on 28a74c1; failing on its
+    # starting code too; KNOWN_FAILURES until the twenty-fourth session): P3 - P2 = 3.1e-13 along y
+    # (a fanned end 1), the ray through P3 3.3e-13 rad off end disc 1's plane. The fan's discs,
+    # within 4.3e-13 of u of the end, sweep the end ball's chord from P3 down to its near end
+    # (2.057848); the entry came out as end disc 0's crossing (2.157070), 0.0992 late. The fan's
+    # wedge (e.T e.a < 0) had declined because the ray passes through P3 (s_T = s_a); there the
+    # next order runs the crossing off to infinity on both sides of the one normal to the ray
+    # that the fan's normals turn through, and the wedge now takes the whole chord.
+    "fanned_end_1_fan_sweep_below_the_resolve_width_entry_late": (
+        [[-0.18488607362406184, 0.09273770558959504, 0.0, 0.44136813828901744],
+         [0.0, 0.0, 0.0, 0.44136813828901744],
+         [0.1, 9.996893775158885e-10, 0.08201201642534905, 0.44136813828901744],
+         [0.1, 1e-09, 0.08201201642534905, 0.44136813828901744]],
+        [-2.320746507426635, 1.000834548092636e-09, -0.5393294029997562, 0.0, 0.9686024963867713, -3.3392400377405253e-13, 0.24861456914934593, INF]),
+    # found by the twenty-third session's seventh near_fanned run (on 6c8147f; failing on its
+    # starting code too; KNOWN_FAILURES until the twenty-fourth session): an end 1 fanned to 4e-11,
+    # the ray through P3 (at t = 2). The exact solid is [1.389136, 1.589881], [1.615704, 2.0] and
+    # [2.0, 2.201275] (the end ball's far half, swept by the fan's discs); the library stopped at
+    # P3, missing the last 0.20. Fixed with the case above (the wedge's whole chord).
+    "fanned_end_1_ray_through_p3_far_half_missed": (
+        [[0.0, 0.0, -0.1586013912559021, 0.20127490766082345],
+         [0.0, 0.6, -0.5120180015993067, 0.20127490766082345],
+         [-0.22806104428245774, -0.15860139129101758, 0.09711149509496031, 0.20127490766082345],
+         [-0.22806104427918572, -0.1586013912559021, 0.09711149511524053, 0.20127490766082345]],
+        [1.0314699308312907, 0.5286933332642106, -1.2961607985818944, 0.0, -0.6297654875552382, -0.3436473622600564, 0.6966361468485675, INF]),
+    # found by the twenty-fourth session's first near_fanned run (on 19e9a0c; failing on its
+    # starting code too): a planar segment (z = 0), the ray along z, end 0 fanned to 2.8e-11 with
+    # T = P1 - P0 opposed to P2 - P1, so that p' vanishes 2.4e-10 of u inside the segment and the
+    # discs turn about the ray there. W's noise cluster [0, 2.8e-7] next to end 0 has W of one sign
+    # at both its ends, but W dips below 0 and back inside it (the ray in two discs' planes): the
+    # exact solid is the end ball's chord [1.524093, 2.475907], which the in-plane rule dropped (the
+    # ray missed). Where the part's other end is untilted too, the world's W must now stay clear of
+    # 0 over the whole part (world_w_clear_over).
+    "fanned_end_0_opposed_to_its_next_span_cusp_in_the_fan": (
+        [[0.0, -0.9012429006687133, 0.0, 0.4788461408411933],
+         [2.7520760656431065e-11, -0.9012429006687133, 0.0, 0.33834481619003004],
+         [-0.05773885240096788, -0.9012429006687133, 0.0, 0.25161676306032754],
+         [-0.6362786862984109, 0.11061828085021044, 0.0, 0.15833507854732956]],
+        [-5.459131109772482e-09, -0.9542120375603238, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -2592,22 +2631,6 @@ KNOWN_FAILURES = {
          [3e-13, -5e-13, 8e-13, 0.5],
          [0.0, 0.0, 0.0, 0.5]],
         [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
-    # found by the twenty-second session's eighth near_fanned run (on 28a74c1; failing on its
-    # starting code too; not fixed): P3 - P2 = 3.1e-13 along y (a fanned end 1), the ray through P3
-    # 3.3e-13 rad off end disc 1's plane. The fan's discs, within 4.3e-13 of u of the end, sweep
-    # the end ball's chord from P3 down to its near end (2.057848); the depth-1 re-solve of the
-    # cluster [1 - 9.4e-8, 1] saw a point there, its own cluster at the end (9.4e-14 of u, too
-    # narrow to re-solve) left to rules that added nothing, so the entry is end disc 0's crossing
-    # (2.157070), 0.0992 late. The fan's wedge (fanned_end_wedge: e.T e.a < 0, two pieces) declines
-    # because the ray passes through P3 (s_T = s_a, where its first-order picture says nothing):
-    # which half chords the fan covers is the next order's (the crossing about the root of e.n,
-    # (c - P).n / (e.n) with the centres' drift c - P), here both.
-    "fanned_end_1_fan_sweep_below_the_resolve_width_entry_late": (
-        [[-0.18488607362406184, 0.09273770558959504, 0.0, 0.44136813828901744],
-         [0.0, 0.0, 0.0, 0.44136813828901744],
-         [0.1, 9.996893775158885e-10, 0.08201201642534905, 0.44136813828901744],
-         [0.1, 1e-09, 0.08201201642534905, 0.44136813828901744]],
-        [-2.320746507426635, 1.000834548092636e-09, -0.5393294029997562, 0.0, 0.9686024963867713, -3.3392400377405253e-13, 0.24861456914934593, INF]),
     # found by the twenty-second session's second general run (strategy grazing, on 114036c;
     # failing on its starting code too; not fixed): P and Q = d . p' share an exact root at
     # u0 = 0.3619436586 (the ray lies in disc u0's plane), and the discs' crossings fold at W's
@@ -2642,18 +2665,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-third session's seventh near_fanned run (on 6c8147f; failing on its
-    # starting code too; not looked into): an end 1 fanned to 4e-11, the ray through P3 (at t =
-    # 2). The exact solid is [1.389136, 1.589881], [1.615704, 2.0] and [2.0, 2.201275] (the end
-    # ball's far half, swept by the fan's discs); the library stops at P3, missing the last 0.20.
-    # Of the kind of fanned_end_1_fan_sweep_below_the_resolve_width_entry_late: the ray through the
-    # end point, where the wedge's first-order picture (s_T = s_a) says nothing.
-    "fanned_end_1_ray_through_p3_far_half_missed": (
-        [[0.0, 0.0, -0.1586013912559021, 0.20127490766082345],
-         [0.0, 0.6, -0.5120180015993067, 0.20127490766082345],
-         [-0.22806104428245774, -0.15860139129101758, 0.09711149509496031, 0.20127490766082345],
-         [-0.22806104427918572, -0.1586013912559021, 0.09711149511524053, 0.20127490766082345]],
-        [1.0314699308312907, 0.5286933332642106, -1.2961607985818944, 0.0, -0.6297654875552382, -0.3436473622600564, 0.6966361468485675, INF]),
 }
 
 
