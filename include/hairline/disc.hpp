@@ -537,6 +537,28 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         return w;
     }
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
+    // The fan's last disc, at its sliver's edge u_s (fan_sliver), crosses the ray at s_a only to
+    // first order: its normal T + 2 v_s a is still 1/2000 rad off a's (and the curve's own turn adds
+    // to that), which moves the crossing off s_a by up to a twentieth of s_T - s_a (at
+    // kFanPlaneAngle), and the discs beyond the sliver need not carry it on to s_a: next to an end 1
+    // fanned to 2.2e-10, the ray 0.13 rad off the plane normal to a, the last disc crossed 1.35e-3
+    // short of s_a and the discs beyond folded back 1.1e-4 short of it (an exit 2.8 tol late). The
+    // pieces that end at s_a end at that disc's crossing instead, from the world segment
+    // (world_disc_offset there, plus its centre's drift along the ray); at s_a where that is not
+    // resolved or there is no sliver.
+    auto edge_crossing = [&](double sa) {
+        const double vs = fan_sliver(seg, end);
+        if (!(vs > 0.0)) return sa;
+        const double us = end == 0 ? vs : 1.0 - vs;
+        const double off = world_disc_offset(l, us, false);
+        if (!(off == off)) return sa;  // NaN: unresolved
+        const double v = 1.0 - us;
+        const double bern[4] = {v * v * v, 3.0 * us * v * v, 3.0 * us * us * v, us * us * us};
+        Vec3 drift_to{0.0, 0.0, 0.0};  // p(u_s) - P, from the control points' differences to P
+        for (int i = 0; i < 4; ++i) drift_to = drift_to + bern[i] * (seg.p[i] - P);
+        const double s_edge = z + dot(e, drift_to) + off;
+        return std::isfinite(s_edge) ? s_edge : sa;
+    };
     if (eT == 0.0 && ea != 0.0 && ea == ea) {
         // The ray parallel to the end disc's plane: (x - P).T is the same all along it, -(q.T),
         // whose sign the world segment gives in double-double (world_w_sign: with d.T = 0 the
@@ -551,8 +573,9 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         double lo = z - sq, hi = z + sq;
         if (qT != 0) {
             // (x - P).a = (s - sa)(e.a) must have the sign of q.T (the other of (x - P).T).
-            if ((qT > 0) == (ea > 0.0)) lo = std::max(lo, sa);
-            else hi = std::min(hi, sa);
+            const double s_edge = edge_crossing(sa);
+            if ((qT > 0) == (ea > 0.0)) lo = std::max(lo, s_edge);
+            else hi = std::min(hi, s_edge);
         }
         if (!(lo <= hi)) return w;
         w.empty = false;
@@ -602,7 +625,8 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         // The piece that ends at s_a runs from the chord's end on s_a's side of s_T; the other
         // from s_T to the chord's far end.
         const bool a_below = sa < sT;
-        const double lo = a_below ? z - sq : std::max(sa, z - sq), hi = a_below ? std::min(sa, z + sq) : z + sq;
+        const double s_edge = edge_crossing(sa);
+        const double lo = a_below ? z - sq : std::max(s_edge, z - sq), hi = a_below ? std::min(s_edge, z + sq) : z + sq;
         if (lo <= hi) w.empty = false, w.lo = lo, w.hi = hi;
         const double olo = a_below ? std::max(sT, z - sq) : z - sq, ohi = a_below ? z + sq : std::min(sT, z + sq);
         if (olo <= ohi) {
@@ -617,12 +641,13 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     const double sT = z + offset_T(), sa = z + plane_offset(q, e, a);
     if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
     w.decided = true;
-    const double lo = std::max(std::min(sT, sa), z - sq), hi = std::min(std::max(sT, sa), z + sq);
+    const double se = edge_crossing(sa);  // between s_T and s_a to first order
+    const double lo = std::max(std::min(sT, se), z - sq), hi = std::min(std::max(sT, se), z + sq);
     if (!(lo <= hi)) return w;
     w.empty = false;
     w.lo = lo, w.hi = hi;
-    w.lo_is_cap = sT <= sa && lo == sT;
-    w.hi_is_cap = sT > sa && hi == sT;
+    w.lo_is_cap = sT <= se && lo == sT;
+    w.hi_is_cap = sT > se && hi == sT;
     return w;
 }
 

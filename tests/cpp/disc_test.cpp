@@ -872,8 +872,11 @@ TEST(DiscFannedEnd, AFanThatTurnsThroughTheRayLeavesAGapInTheChord) {
     const Ray ray{{-0.5371106495481697, 1.1006229607229285, -1.5606941559676062}, {0.3, -0.5, 0.8}};
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                {1.7812782087025651, 1.7903688318272324, 2.0, 2.2187044413199266}, 1e-6));
-    // Open: the crossing at s_T is the end disc's face, not reported.
-    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.7812782087025651, 1.7903688318272324, 2.2187044413199266}, 1e-6));
+    // Open: the crossing at s_T is end disc 0's face, not reported; nor is the exit at s_a, which
+    // is end disc 1's face (P3 == P0, that disc's plane the one normal to a): the fan's discs and
+    // those beyond it reach only a fold 9.3e-8 short of it (the reference's pieces). (Until the
+    // wedge's piece ended at the sliver's last disc, it ended at s_a as a rim, and this asked for it.)
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.7812782087025651, 2.2187044413199266}, 1e-6));
 }
 
 // test_exact.py's REGRESSIONS fanned_end_gap_covered_by_stretch_piece, whole: the root of z' next to
@@ -2203,4 +2206,20 @@ TEST(DiscFannedEnd, AnUntiltedClusterAtTheEndKeepsItsChordUnlessWStaysClear) {
     const double tol = 1e-4 * 0.4788461408411933;
     for (Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.5240925541271435, 2.4759074458728567}, tol));
+}
+
+// test_exact.py's REGRESSIONS fanned_end_1_wedge_past_the_last_discs_crossing_exit_late: an end 1
+// fanned to 2.2e-10, the ray 0.13 rad off the plane normal to P2 - P1. The fan's discs reach s_a
+// (that plane's crossing) only to first order: the wedge's piece ends at the crossing of the
+// sliver's last disc (it had ended at s_a, past the fold where the discs beyond turn back: an exit
+// 2.8 tol late).
+TEST(DiscFannedEnd, TheWedgeEndsAtTheSliversLastDiscNotAtTheLimitPlane) {
+    const Segment s{{Vec3{-0.9397309083815784, -0.6, 1e-05}, Vec3{0.9026392488628496, -0.7614260607141436, 0.4487160578950353},
+                     Vec3{0.9026392488628784, -1.0000000000287228, 0.44871605767633077},
+                     Vec3{0.9026392488628496, -0.9999999999999999, 0.4487160578950353}},
+                    {0.396356097010537, 0.396356097010537, 0.396356097010537, 0.396356097010537}};
+    const Ray ray{{0.9021642631809441, -0.5250143180943944, 4.416061157354871}, {0.00013021433218992595, -0.13021433218992598, -0.9914858600789823}};
+    const double tol = 1e-4 * 0.396356097010537;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {3.6016988038603874, 3.6476101218497208, 3.995416595214227, 4.389133462406728}, tol));
 }

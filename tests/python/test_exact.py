@@ -2610,6 +2610,19 @@ REGRESSIONS = {
          [-0.05773885240096788, -0.9012429006687133, 0.0, 0.25161676306032754],
          [-0.6362786862984109, 0.11061828085021044, 0.0, 0.15833507854732956]],
         [-5.459131109772482e-09, -0.9542120375603238, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the twenty-fourth session's second near_fanned run (on 9e478a1; failing on its
+    # starting code too): an end 1 fanned to 2.2e-10 (P2 2.9e-11 and 2.2e-10 off P3), the ray
+    # 0.13 rad off the plane through P3 normal to a = P2 - P1. The exact exit is a fold 2.2e-5 of u
+    # before the end (3.647610); the library's was 3.647722 (2.8 tol late): the fan's wedge ended
+    # its piece at s_a, the crossing of the plane normal to a, which the fan's discs reach only to
+    # first order (the sliver's last disc crossed 1.35e-3 short of it, and the discs beyond folded
+    # back before reaching it). The wedge's pieces now end at the sliver's last disc's crossing.
+    "fanned_end_1_wedge_past_the_last_discs_crossing_exit_late": (
+        [[-0.9397309083815784, -0.6, 1e-05, 0.396356097010537],
+         [0.9026392488628496, -0.7614260607141436, 0.4487160578950353, 0.396356097010537],
+         [0.9026392488628784, -1.0000000000287228, 0.44871605767633077, 0.396356097010537],
+         [0.9026392488628496, -0.9999999999999999, 0.4487160578950353, 0.396356097010537]],
+        [0.9021642631809441, -0.5250143180943944, 4.416061157354871, 0.0, 0.00013021433218992595, -0.13021433218992598, -0.9914858600789823, INF]),
 }
 
 
