@@ -1998,6 +1998,27 @@ inline bool resolvable(const LocalSegment& q) {
 // Appends the unmerged intervals (local s) of the ray line inside the part of the solid over one
 // sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
 // Polynomials are in the sub-range's local t; boundaries carry the segment's u.
+namespace detail {
+// The end (0 or 1) of the segment that a root t0 of the range's W lies at, to twice the root
+// tolerance; -1 otherwise.
+inline int in_plane_root_end(const SubRange& sr, double t0) {
+    const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / (sr.b - sr.a);
+    return (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
+}
+// Whether the world segment gives W one resolved sign (world_w_sign) at end `end` of the segment,
+// at the far end of the uncertainty of the frame's root t0 of W next to it (the root tolerance, or
+// w_floor / |W'(t0)|) and midway, that uncertainty within kSweepModelWidth of u: then no root of W
+// lies there (W is as good as affine over so short a stretch) and the ray is in no disc's plane.
+inline bool world_w_clear_at_end(const SubRange& sr, const Polys& p, int end, double t0, double w_floor) {
+    const double width = sr.b - sr.a;
+    const double dt = std::max(2.0 * ::hairline::knobs::kRootTolerance / width, w_floor / std::fabs(p.W.derivative()(t0)));
+    if (!(dt * width <= knobs::kSweepModelWidth)) return false;  // negated: NaN (W' = 0) decides nothing
+    const double te = end == 0 ? 0.0 : 1.0, tf = end == 0 ? std::min(1.0, t0 + dt) : std::max(0.0, t0 - dt);
+    const int we = world_w_sign(sr.l, sr.u_of(te));
+    return we != 0 && world_w_sign(sr.l, sr.u_of(tf)) == we && world_w_sign(sr.l, sr.u_of(0.5 * (te + tf))) == we;
+}
+}  // namespace detail
+
 template <int Cap>
 void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0, bool try_fast = true) {
     const LocalSegment& l = sr.l;
@@ -2027,6 +2048,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         for (const RootSpan& r : wr) {
             if (!r.cluster) {
                 if (detail::in_plane_sliver_past_end(sr, p, r.lo)) continue;
+                // A root at an end of the segment that the world segment does not have: W in
+                // double-double of one sign, resolved, at the end, at the far end of the root's
+                // uncertainty (the root tolerance, or w_floor / |W'|, within kSweepModelWidth of
+                // u) and between, says the ray lies in none of those discs' planes. (A range
+                // 1.8e-6 wide next to an end 0 fanned to 6.6e-13, the ray parallel to every disc
+                // of the fan and 0.05 off end disc 0's plane: the restricted cubics had lost the
+                // end's tangent, W(0) came out 0, and the end ball's chord was invented.)
+                if (const int end = detail::in_plane_root_end(sr, r.lo); end >= 0 && detail::world_w_clear_at_end(sr, p, end, r.lo, w_floor))
+                    continue;
                 // At the segment's end itself with the slope placed but not resolved: the end's
                 // sweep (made below as well) stands for the chord where it can be made, the chord
                 // where it cannot, or where the discs' drift cut it short inside the chord (the

@@ -2223,3 +2223,18 @@ TEST(DiscFannedEnd, TheWedgeEndsAtTheSliversLastDiscNotAtTheLimitPlane) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                            {3.6016988038603874, 3.6476101218497208, 3.995416595214227, 4.389133462406728}, tol));
 }
+
+// test_exact.py's REGRESSIONS fanned_end_0_parallel_fan_in_plane_root_of_rounding_invented: end 0
+// fanned to 6.6e-13, the ray parallel to every disc of the fan and 0.05 off end disc 0's plane. A
+// narrow in-plane range next to the end lost the end's tangent to its restriction (W(0) = 0 in the
+// frame); the world's W, of one sign there, drops that root (the end ball's chord was invented).
+TEST(DiscFannedEnd, AnInPlaneRootAtTheEndThatTheWorldLacksIsDropped) {
+    const Segment s{{Vec3{0.0, -0.8187518171260693, 0.4942199862319454}, Vec3{0.0, -0.8187518171260693, 0.49421998623128127},
+                     Vec3{0.0, 0.0893271215905338, -0.5121991635189244}, Vec3{-0.08480794064673947, -0.8229186519040028, 0.0}},
+                    {0.18991157460190983, 0.18991157460190983, 0.18991157460190983, 0.18991157460190983}};
+    const Ray ray{{-2.214382640561663, -0.8976357547849736, 0.5444676190102191}, {1.0, 0.0, 0.0}};
+    for (Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+    }
+}

@@ -2623,6 +2623,20 @@ REGRESSIONS = {
          [0.9026392488628784, -1.0000000000287228, 0.44871605767633077, 0.396356097010537],
          [0.9026392488628496, -0.9999999999999999, 0.4487160578950353, 0.396356097010537]],
         [0.9021642631809441, -0.5250143180943944, 4.416061157354871, 0.0, 0.00013021433218992595, -0.13021433218992598, -0.9914858600789823, INF]),
+    # found by the twenty-fourth session's third near_fanned run (on 379ed1e; failing on its
+    # starting code too): end 0 fanned to 6.6e-13 along -z, the ray along x, parallel to every
+    # disc of the fan (d.T = d.a = 0) and 0.05 off end disc 0's plane, through the end ball. The
+    # exact solid is empty; the library reported the end ball's chord [2.049098, 2.379667]: a range
+    # 1.8e-6 wide next to the end, in-plane by its own measure, whose restricted cubics had lost
+    # the end's tangent (W(0) came out 0), took that root for the ray lying in disc 0's plane. A
+    # root of W at a segment end is now dropped where the world's W keeps one resolved sign over
+    # its uncertainty.
+    "fanned_end_0_parallel_fan_in_plane_root_of_rounding_invented": (
+        [[0.0, -0.8187518171260693, 0.4942199862319454, 0.18991157460190983],
+         [0.0, -0.8187518171260693, 0.49421998623128127, 0.18991157460190983],
+         [0.0, 0.0893271215905338, -0.5121991635189244, 0.18991157460190983],
+         [-0.08480794064673947, -0.8229186519040028, 0.0, 0.18991157460190983]],
+        [-2.214382640561663, -0.8976357547849736, 0.5444676190102191, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
