@@ -288,8 +288,13 @@ inline bool frame_point_in_disc(const LocalSegment& l, double x, double y, doubl
 // piece from the cluster at u = 0 had taken that side's chord end, 0.2 past the solid's exit.)
 // chord_end_past_pole gives that chord end (s_at, and a piece's cap end in range_intervals_clipped),
 // NaN where zp_beyond says no root of z' lies between.
-inline double chord_end_past_pole(const LocalSegment& l, const Polys& p, double u, double d, double zp_beyond) {
-    const double zp = p.zp(u), w = p.W(u);
+// w_pole: W's sign at that root of z' where the world segment places it
+// (world_w_sign_at_slope_root), 0 if not: W may change sign inside the cluster too, and W / z' runs
+// off on the side of W at the root, not of W at u. (P1 == P3 and P2 1.1e-5 off, the ray all but
+// parallel to end disc 1: z' and W both vanish within 1e-16 of u = 1, and the frame's W(1) took the
+// piece to the chord's far end, covering a gap of 43 tol.)
+inline double chord_end_past_pole(const LocalSegment& l, const Polys& p, double u, double d, double zp_beyond, int w_pole = 0) {
+    const double zp = p.zp(u), w = w_pole != 0 ? static_cast<double>(w_pole) : p.W(u);
     // Negated: a NaN zp_beyond (none) is no pole.
     if (!(w != 0.0 && std::fabs(zp) > p.noise_zp && std::fabs(zp_beyond) > p.noise_zp && (zp > 0.0) != (zp_beyond > 0.0)))
         return std::numeric_limits<double>::quiet_NaN();
@@ -297,12 +302,12 @@ inline double chord_end_past_pole(const LocalSegment& l, const Polys& p, double 
     return l.z(u) + ((w > 0.0) == (zp_beyond > 0.0) ? sq : -sq);
 }
 inline double s_at(const LocalSegment& l, const Polys& p, double u, double d, int inward = 0,
-                   double zp_beyond = std::numeric_limits<double>::quiet_NaN()) {  // d = D(u)
+                   double zp_beyond = std::numeric_limits<double>::quiet_NaN(), int w_pole = 0) {  // d = D(u)
     const double z = l.z(u), zp = p.zp(u), w = p.W(u);
     const double sq = d > 0.0 ? std::sqrt(d) : 0.0;
     const double off = w / zp;
     if (std::fabs(off) <= sq) return z + off;
-    if (const double past = chord_end_past_pole(l, p, u, d, zp_beyond); past == past) return past;
+    if (const double past = chord_end_past_pole(l, p, u, d, zp_beyond, w_pole); past == past) return past;
     // 0 / 0: the ray in disc u's plane and parallel to it, to the frame's digits (an end disc the
     // ray is exactly parallel to). The discs about u meet the ray about the limit W' / z''
     // (l'Hopital, from either side; the one-sided sweep's finite end in the limit W -> 0,
@@ -2346,10 +2351,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             return;
                         }
                     }
-                    double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond);
+                    // W's sign at a root of z' inside the cluster past t (z' of the other sign
+                    // beyond it), from the world segment.
+                    const int w_pole = (zp_beyond == zp_beyond && (p.zp(t) > 0.0) != (zp_beyond > 0.0))
+                                           ? detail::world_w_sign_at_slope_root(l, sr.u_of(t))
+                                           : 0;
+                    double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond, w_pole);
                     const bool cap_end = kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1;
                     const double past_pole =
-                        cap_end ? detail::chord_end_past_pole(l, p, t, d, zp_beyond) : std::numeric_limits<double>::quiet_NaN();
+                        cap_end ? detail::chord_end_past_pole(l, p, t, d, zp_beyond, w_pole) : std::numeric_limits<double>::quiet_NaN();
                     if (past_pole == past_pole) {
                         // The end disc's crossing lies on the far side of a root of z' in the
                         // cluster the piece begins with: not joined to the piece, whose start is

@@ -2238,3 +2238,18 @@ TEST(DiscFannedEnd, AnInPlaneRootAtTheEndThatTheWorldLacksIsDropped) {
         EXPECT_FALSE(disc::any_hit(s, ray, caps));
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_pole_side_from_w_at_the_root: z' and W vanish
+// within 1e-16 of u = 1 (end 1 tangent 1.1e-5, the ray all but parallel to end disc 1). A piece
+// ending with the noise cluster there runs off before the root of z' on the side of W at that root
+// (the world segment's), not of the frame's W(1), whose sign is the other: the chord's far end had
+// covered the gap of 0.001 between the two intervals.
+TEST(DiscNearFannedEnd, APieceEndingAtAPoleTakesTheSideOfWAtTheRoot) {
+    const Segment s{{Vec3{-0.9175438162911118, 0.0, 0.2360421315880299}, Vec3{-0.03328418035543712, 0.5076878790642767, 0.980095240933974},
+                     Vec3{-0.1827111132372139, 9.581706548675356e-06, -0.6128932717502104}, Vec3{-0.1827111132372139, 0.0, -0.6128874188066845}},
+                    {0.23134632329292948, 0.05644626574604504, 0.15, 0.05}};
+    const Ray ray{{-0.1022137471637543, -1.563301016361041, -3.1721281700626838}, {-0.030215787784624845, 0.5210470234447723, 0.8529929692136373}};
+    const double tol = 1e-4 * 0.05;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {2.9510420240369624, 3.0002651032402574, 3.001244427048256, 3.374917896132134}, tol));
+}

@@ -2637,6 +2637,20 @@ REGRESSIONS = {
          [0.0, 0.0893271215905338, -0.5121991635189244, 0.18991157460190983],
          [-0.08480794064673947, -0.8229186519040028, 0.0, 0.18991157460190983]],
         [-2.214382640561663, -0.8976357547849736, 0.5444676190102191, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-fourth session's sixth near_fanned run (on 21f7a5d; failing on its
+    # starting code too): P3 - P2 = 1.1e-5 (end 1 near-fanned), the ray all but parallel to end
+    # disc 1, z' and W both vanishing within 1e-16 of u = 1. The exact solid is [2.951042,
+    # 3.000265] (the discs past the root of z', out to end disc 1's face) and [3.001244, 3.374918];
+    # the library reported one interval, covering the gap of 0.001 (43 tol): a re-solved stretch's
+    # piece ending with the noise cluster at u = 1 took the chord end on the side of the frame's
+    # W(1) for where W / z' runs off before the root of z', but W changes sign in that cluster
+    # too. The side is now W's at the root, from the world segment (world_w_sign_at_slope_root).
+    "near_fanned_end_1_pole_side_from_w_at_the_root": (
+        [[-0.9175438162911118, 0.0, 0.2360421315880299, 0.23134632329292948],
+         [-0.03328418035543712, 0.5076878790642767, 0.980095240933974, 0.05644626574604504],
+         [-0.1827111132372139, 9.581706548675356e-06, -0.6128932717502104, 0.15],
+         [-0.1827111132372139, 0.0, -0.6128874188066845, 0.05]],
+        [-0.1022137471637543, -1.563301016361041, -3.1721281700626838, 0.0, -0.030215787784624845, 0.5210470234447723, 0.8529929692136373, INF]),
 }
 
 
