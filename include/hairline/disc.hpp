@@ -2012,8 +2012,9 @@ inline int in_plane_root_end(const SubRange& sr, double t0) {
 }
 // Whether the world segment gives W one resolved sign (world_w_sign) at end `end` of the segment,
 // at the far end of the uncertainty of the frame's root t0 of W next to it (the root tolerance, or
-// w_floor / |W'(t0)|) and midway, that uncertainty within kSweepModelWidth of u: then no root of W
-// lies there (W is as good as affine over so short a stretch) and the ray is in no disc's plane.
+// w_floor / |W'(t0)|) and midway, that uncertainty within kSweepModelWidth of u: W is taken as
+// affine over so short a stretch, so no root of it lies there and the ray is in no disc's plane (a
+// pair of roots closer than that, W touching 0 between the three points, is not told apart).
 inline bool world_w_clear_at_end(const SubRange& sr, const Polys& p, int end, double t0, double w_floor) {
     const double width = sr.b - sr.a;
     const double dt = std::max(2.0 * ::hairline::knobs::kRootTolerance / width, w_floor / std::fabs(p.W.derivative()(t0)));
@@ -2400,8 +2401,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // chord end, 0.19 r before the solid.) So for the side of a root of N
                         // there: the frame's W / z' took the wrong one (a re-solved stretch next to
                         // a nearly fanned end whose W, 1e-20, had the wrong sign: a gap of 0.44 r
-                        // covered).
-                        const double off = detail::world_disc_offset(l, sr.u_of(t));
+                        // covered). Wherever double-double places z''s sign there, not only where
+                        // it resolves it (world_disc_offset_placed): next to an end 1 tangent 6.7e-9,
+                        // the ray within rounding of P3 and all but parallel to end disc 1, a fold
+                        // candidate at u = 1 kept the frame's W / z', the chord's end, for the
+                        // world's crossing 0.75 r from P3 inside that disc (an exit 0.025 late).
+                        const double off = detail::world_disc_offset_placed(l, sr.u_of(t));
                         const double sq = std::sqrt(std::max(d, 0.0));
                         if (rim_root) {
                             // A root of N is a rim point, the chord end on the side of W / z'

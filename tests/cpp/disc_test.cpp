@@ -2253,3 +2253,16 @@ TEST(DiscNearFannedEnd, APieceEndingAtAPoleTakesTheSideOfWAtTheRoot) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
                                            {2.9510420240369624, 3.0002651032402574, 3.001244427048256, 3.374917896132134}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_ray_through_p3_fold_candidate_takes_the_placed_offset:
+// the ray within rounding of P3 and all but parallel to end disc 1 (end tangent 6.7e-9). A fold
+// candidate at u = 1, where the frame's W and z' are noise, takes the world's crossing of end disc 1
+// wherever double-double places z''s sign (it had kept the chord's end: an exit 0.025 late).
+TEST(DiscNearFannedEnd, AFoldCandidateAtTheEndTakesTheWorldsPlacedOffset) {
+    const Segment s{{Vec3{-0.8417199779103948, 0.0, 1e-05}, Vec3{-0.7118092392201802, 0.07047248869672917, 0.0},
+                     Vec3{5.923271675813369e-09, -3.118600628453405e-09, -0.6411340037195243}, Vec3{0.0, 0.0, -0.6411340037195243}},
+                    {0.09967041632663365, 0.09967041632663365, 0.09967041632663365, 0.09967041632663365}};
+    const Ray ray{{0.35885193561308, 0.6815805418091919, 1.251225213190623}, {-0.1756389593460486, -0.33359746790653505, -0.9262093096952684}};
+    const double tol = 1e-4 * 0.09967041632663365;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.927475093810251, 2.118070958850243}, tol));
+}

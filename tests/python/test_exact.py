@@ -2651,6 +2651,19 @@ REGRESSIONS = {
          [-0.1827111132372139, 9.581706548675356e-06, -0.6128932717502104, 0.15],
          [-0.1827111132372139, 0.0, -0.6128874188066845, 0.05]],
         [-0.1022137471637543, -1.563301016361041, -3.1721281700626838, 0.0, -0.030215787784624845, 0.5210470234447723, 0.8529929692136373, INF]),
+    # found by the twenty-fourth session's eighth near_fanned run (on f6a3c6f; failing on its
+    # starting code too): end 1 tangent 6.7e-9 (P3 - P2 = (-5.9e-9, 3.1e-9, 0)), the ray within
+    # 8e-18 of P3 and 7.7e-17 rad off parallel to end disc 1 (d . T = 5.2e-25), crossing that
+    # disc's plane 0.75 r from P3 (t = 2.118071, the exact exit, a cap). The library's exit was
+    # the end ball's chord end (2.142793, 0.025 late): a re-solved stretch's fold candidate at u = 1
+    # kept the frame's W / z' (both noise there) because world_slope did not resolve z' at the end,
+    # though double-double placed its sign. The world's offset is now taken wherever it is placed.
+    "near_fanned_end_1_ray_through_p3_fold_candidate_takes_the_placed_offset": (
+        [[-0.8417199779103948, 0.0, 1e-05, 0.09967041632663365],
+         [-0.7118092392201802, 0.07047248869672917, 0.0, 0.09967041632663365],
+         [5.923271675813369e-09, -3.118600628453405e-09, -0.6411340037195243, 0.09967041632663365],
+         [0.0, 0.0, -0.6411340037195243, 0.09967041632663365]],
+        [0.35885193561308, 0.6815805418091919, 1.251225213190623, 0.0, -0.1756389593460486, -0.33359746790653505, -0.9262093096952684, INF]),
 }
 
 
