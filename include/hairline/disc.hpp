@@ -770,6 +770,28 @@ inline double world_slope_root_near_end(const LocalSegment& l, int end) {
     return q == 0.0 ? std::numeric_limits<double>::quiet_NaN() : 2.0 * c0 / q;
 }
 
+inline int world_w_sign_at_slope_root(const LocalSegment& l, double u);  // below
+// Where the world's z' has a root inside end `end` of the segment by less than u's resolution there
+// (1 - u0 rounds to 1; gated as the end rule of range_intervals_clipped, which sweeps the discs
+// between that root and the end from the end disc's crossing towards sign(W(u0) z'(end))
+// infinity): the side (+1, -1) of the ball's chord that the discs before the root carry the ray's
+// point out to, z' of the other sign there; 0 where no such root is placed or W's sign at it is
+// not. A piece of N reaching that end ends there at that chord end, not at the frame's W / z', which
+// cannot see the root.
+inline int pole_inside_end_side(const LocalSegment& l, int end) {
+    if (l.world == nullptr || l.ray == nullptr) return 0;
+    const double te = end == 0 ? 0.0 : 1.0;
+    const WorldSlope ws = world_slope(l, te);
+    if (!(ws.resolved || (ws.dt.hi != 0.0 && world_curvature_slope(l, end) != 0.0 && world_slope_sign(l, te, te) != 0))) return 0;
+    const double v0 = world_slope_root_near_end(l, end);
+    const double du = end == 0 ? -v0 : v0;
+    const bool inside = end == 0 ? du < 0.0 : du > 0.0;  // false for NaN
+    if (!(inside && te - du == te)) return 0;
+    const int w0 = world_w_sign_at_slope_root(l, te);
+    if (w0 == 0) return 0;
+    return (w0 > 0) == (ws.zp() > 0.0) ? -1 : 1;
+}
+
 // Whether the discs next to end `end` turn against the ray's direction at all: the world's
 // d . p''(end) or d . p''' not 0 (false where the world segment is unknown). Both 0: a planar
 // segment and a ray normal to its plane, every disc containing the ray's direction.
@@ -2357,6 +2379,22 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const int w_pole = (zp_beyond == zp_beyond && (p.zp(t) > 0.0) != (zp_beyond > 0.0))
                                            ? detail::world_w_sign_at_slope_root(l, sr.u_of(t))
                                            : 0;
+                    // A piece reaching a segment end just past which (by less than u's resolution)
+                    // the world's z' has its root: the discs before that root carry the ray's point
+                    // out to a chord end (pole_inside_end_side), where the piece ends; the end
+                    // disc's crossing lies past the root, the end rule's sweep. (P0 == P3, end 1
+                    // tangent 2.7e-6, the ray parallel to end disc 1 to 1e-16 and 8e-5 from P3:
+                    // the piece ended at the frame's W / z' there, P3's own crossing, and the half
+                    // chord before it, 0.149, was missed.)
+                    if (const int pe = (t == 0.0 && sr.a == 0.0) ? 0 : ((t == 1.0 && sr.b == 1.0) ? 1 : -1);
+                        pe >= 0 && !rim_root && d > 0.0 && !split.found) {  // (split: the piece is cut at that root already)
+                        if (const int side = detail::pole_inside_end_side(l, pe); side != 0) {
+                            const double s_end = l.z(t) + side * std::sqrt(d);
+                            if (s_end < lo.s) lo = {s_end, sr.u_of(t), BoundaryKind::rim};
+                            if (s_end > hi.s) hi = {s_end, sr.u_of(t), BoundaryKind::rim};
+                            return;
+                        }
+                    }
                     double s = rim_root ? detail::s_at_rim(l, p, t, d, across, inward) : detail::s_at(l, p, t, d, inward, zp_beyond, w_pole);
                     const bool cap_end = kind == BoundaryKind::cap0 || kind == BoundaryKind::cap1;
                     const double past_pole =

@@ -2266,3 +2266,16 @@ TEST(DiscNearFannedEnd, AFoldCandidateAtTheEndTakesTheWorldsPlacedOffset) {
     const double tol = 1e-4 * 0.09967041632663365;
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.927475093810251, 2.118070958850243}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_pole_inside_the_end_half_chord_missed: the world's
+// z' has its root within 1e-16 inside end 1 (P0 == P3, end tangent 2.7e-6, the ray parallel to end
+// disc 1 and 8.2e-5 from P3). The piece reaching the end ends at the chord end that the discs
+// before that root run out to (it had ended at P3's own crossing: the half chord before it missed).
+TEST(DiscNearFannedEnd, APieceReachingAPoleInsideTheEndEndsAtItsChordEnd) {
+    const Segment s{{Vec3{0.0, 0.9658210792447197, 0.8783530990087973}, Vec3{0.25139362538452237, -0.7575044997677369, 0.14863039814839196},
+                     Vec3{-2.6680696579759504e-06, 0.9658210792447197, 0.8783530990790197}, Vec3{0.0, 0.9658210792447197, 0.8783530990087973}},
+                    {0.14863039814839196, 0.14863039814839196, 0.14863039814839196, 0.14863039814839196}};
+    const Ray ray{{8.248516771155648e-05, 0.9658210792447197, 4.0123420797915355}, {-2.6319546172235e-05, 0.0, -0.9999999996536407}};
+    const double tol = 1e-4 * 0.14863039814839196;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.985358583719832, 3.2951389618948843}, tol));
+}

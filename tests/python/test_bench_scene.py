@@ -55,6 +55,23 @@ def _num(cell):
     return float(cell)
 
 
+def _half_unit(cell):
+    """Half a unit of the cell's last printed decimal: what its rounding may have moved it by."""
+    decimals = len(cell.split(".")[1]) if "." in cell else 0
+    return 0.5 * 10.0 ** -decimals
+
+
+def _assert_ratio_of(ratio_cell, a_cell, b_cell):
+    """The printed ratio is a / b of the unrounded values: it lies within what the rounding of the
+    two printed cells allows (a relative test fails where b is printed with few digits: an Embree
+    rate of 0.003 Mrays/s is anything from 0.0025 to 0.0035), and its own rounding."""
+    a, b, r = _num(a_cell), _num(b_cell), _num(ratio_cell)
+    da, db, dr = _half_unit(a_cell), _half_unit(b_cell), _half_unit(ratio_cell)
+    lo = (a - da) / (b + db)
+    hi = (a + da) / (b - db) if b > db else float("inf")
+    assert lo - dr - 1e-12 <= r <= hi + dr + 1e-12, (ratio_cell, a_cell, b_cell)
+
+
 def test_table_parses(tiny_run):
     text, _ = tiny_run
     tables = bench_scene.parse_tables(text)
@@ -71,9 +88,9 @@ def test_table_parses(tiny_run):
         for q in ("first hit", "any hit", "all crossings"):
             for th in ("1 thread", "2 threads"):
                 cells = t[f"{rs}: {q} Mrays/s, {th}"]
-                hl, em, ratio = _num(cells[0]), _num(cells[1]), _num(cells[2])
+                hl, em = _num(cells[0]), _num(cells[1])
                 assert hl > 0 and em > 0
-                assert ratio == pytest.approx(hl / em, rel=0.02, abs=0.01)
+                _assert_ratio_of(cells[2], cells[0], cells[1])
         assert int(t[f"{rs}: rays hit"][0]) >= 0
 
 

@@ -2664,6 +2664,20 @@ REGRESSIONS = {
          [5.923271675813369e-09, -3.118600628453405e-09, -0.6411340037195243, 0.09967041632663365],
          [0.0, 0.0, -0.6411340037195243, 0.09967041632663365]],
         [0.35885193561308, 0.6815805418091919, 1.251225213190623, 0.0, -0.1756389593460486, -0.33359746790653505, -0.9262093096952684, INF]),
+    # found by the twenty-fourth session's tenth near_fanned run (on 3adaafa; failing on its
+    # starting code too): P0 == P3, end 1 tangent 2.7e-6, the ray parallel to end disc 1 to 1e-16
+    # and 8.2e-5 from P3, z' with its root within 1e-16 of u = 1. The exact solid is [2.985359,
+    # 3.295139] (its entry the end ball's near chord end, where the discs just before that root
+    # carry the ray's point) with [3.133989, 3.282619] inside it (the end sweep past the root);
+    # the library's entry was P3's own crossing, 3.133989 (0.149 late): the piece reaching the end
+    # ended at the frame's W / z', which cannot see the root. It now ends at the chord end on the
+    # side the discs before the root run out to (pole_inside_end_side).
+    "near_fanned_end_1_pole_inside_the_end_half_chord_missed": (
+        [[0.0, 0.9658210792447197, 0.8783530990087973, 0.14863039814839196],
+         [0.25139362538452237, -0.7575044997677369, 0.14863039814839196, 0.14863039814839196],
+         [-2.6680696579759504e-06, 0.9658210792447197, 0.8783530990790197, 0.14863039814839196],
+         [0.0, 0.9658210792447197, 0.8783530990087973, 0.14863039814839196]],
+        [8.248516771155648e-05, 0.9658210792447197, 4.0123420797915355, 0.0, -2.6319546172235e-05, 0.0, -0.9999999996536407, INF]),
 }
 
 
