@@ -781,12 +781,13 @@ inline int world_w_sign_at_slope_root(const LocalSegment& l, double u);  // belo
 inline int pole_inside_end_side(const LocalSegment& l, int end) {
     if (l.world == nullptr || l.ray == nullptr) return 0;
     const double te = end == 0 ? 0.0 : 1.0;
-    const WorldSlope ws = world_slope(l, te);
-    if (!(ws.resolved || (ws.dt.hi != 0.0 && world_curvature_slope(l, end) != 0.0 && world_slope_sign(l, te, te) != 0))) return 0;
+    // The root first (three control slopes, cheap): it almost never lies so close to the end.
     const double v0 = world_slope_root_near_end(l, end);
     const double du = end == 0 ? -v0 : v0;
     const bool inside = end == 0 ? du < 0.0 : du > 0.0;  // false for NaN
     if (!(inside && te - du == te)) return 0;
+    const WorldSlope ws = world_slope(l, te);
+    if (!(ws.resolved || (ws.dt.hi != 0.0 && world_curvature_slope(l, end) != 0.0 && world_slope_sign(l, te, te) != 0))) return 0;
     const int w0 = world_w_sign_at_slope_root(l, te);
     if (w0 == 0) return 0;
     return (w0 > 0) == (ws.zp() > 0.0) ? -1 : 1;
