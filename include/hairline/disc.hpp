@@ -887,6 +887,25 @@ inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, d
     return true;
 }
 
+// Narrows [a, b] (either order) about a root of the world's z', whose sign is sa at a and the
+// other at b, by halving (kSlopeRootHalvings) while world_slope_sign places the midpoint's sign.
+// a and b may be in a range's local t, which to_u maps to the segment's u (the halving is then in
+// t, as its caller's other searches are).
+template <class ToU>
+void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b, ToU to_u) {
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const double um = to_u(m);
+        const int sm = world_slope_sign(l, um, um);
+        if (sm == 0) break;
+        (sm == sa ? a : b) = m;
+    }
+}
+inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b) {
+    bracket_slope_root(l, sa, a, b, [](double u) { return u; });
+}
+
 // The side of the discs' centres (+1: s above the centre, -1: below; 0 undecided) on which the
 // world's crossing of the discs leaves them, going from local t_in of the range, whose point the
 // world puts inside its disc, towards t_out, whose point it puts outside: the offset at the world's
@@ -902,13 +921,7 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
     if (const int s_in = world_slope_sign(sr.l, u_in, u_in), s_out = world_slope_sign(sr.l, sr.u_of(t_out), sr.u_of(t_out));
         s_in != 0 && s_out != 0 && s_in != s_out) {
         double a = t_in, b = t_out;
-        for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-            const double m = 0.5 * (a + b);
-            if (m == a || m == b) break;
-            const int sm = world_slope_sign(sr.l, sr.u_of(m), sr.u_of(m));
-            if (sm == 0) break;
-            (sm == s_in ? a : b) = m;
-        }
+        bracket_slope_root(sr.l, s_in, a, b, [&](double t) { return sr.u_of(t); });
         t_out = a;  // the last point found on t_in's side of the root
     }
     const double u_out = sr.u_of(t_out);
@@ -1541,18 +1554,6 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
     return world_slope_sign(sr.l, u, u) != 0 ? end : -1;
 }
 
-// Narrows [a, b] (either order) about a root of the world's z', whose sign is sa at a and the
-// other at b, by halving (kSlopeRootHalvings) while world_slope_sign places the midpoint's sign.
-inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b) {
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
-        const int sm = world_slope_sign(l, m, m);
-        if (sm == 0) break;
-        (sm == sa ? a : b) = m;
-    }
-}
-
 // add_in_plane_end_sweep's sweep where the world's z' has opposite signs at the end (ue) and at
 // the far disc (uf, local tf), each placed by world_slope_sign: its root u0 lies between, and as in
 // add_stretch_sweep each side's discs carry the ray's point from their far disc's crossing off
@@ -2027,9 +2028,9 @@ inline bool resolvable(const LocalSegment& q) {
 // sub-range; ends that lie on an open cap are marked not reportable. Not clipped to [smin, smax].
 // Polynomials are in the sub-range's local t; boundaries carry the segment's u.
 namespace detail {
-// The end (0 or 1) of the segment that a root t0 of the range's W lies at, to twice the root
-// tolerance; -1 otherwise.
-inline int in_plane_root_end(const SubRange& sr, double t0) {
+// The end (0 or 1) of the segment that a root t0 (local t of the range) of W or z' lies at, to
+// twice the root tolerance; -1 otherwise.
+inline int root_end(const SubRange& sr, double t0) {
     const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / (sr.b - sr.a);
     return (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
 }
@@ -2084,7 +2085,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // 1.8e-6 wide next to an end 0 fanned to 6.6e-13, the ray parallel to every disc
                 // of the fan and 0.05 off end disc 0's plane: the restricted cubics had lost the
                 // end's tangent, W(0) came out 0, and the end ball's chord was invented.)
-                if (const int end = detail::in_plane_root_end(sr, r.lo); end >= 0 && detail::world_w_clear_at_end(sr, p, end, r.lo, w_floor))
+                if (const int end = detail::root_end(sr, r.lo); end >= 0 && detail::world_w_clear_at_end(sr, p, end, r.lo, w_floor))
                     continue;
                 // At the segment's end itself with the slope placed but not resolved: the end's
                 // sweep (made below as well) stands for the chord where it can be made, the chord
@@ -2359,7 +2360,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // stretch's discs are the fan's, whose candidates its own solve leaves to the
                     // wedge, and the piece runs on into it. (Its own s there lay 3.3e-13 short of
                     // the wedge's, the drift of the fan's centres from the end point: a gap.)
-                    int fe = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
+                    const int at_end = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
+                    int fe = at_end;
                     if (fe < 0 && seam) fe = detail::sliver_end(sr, p, sr.u_of(t));
                     if (fe >= 0 && fan_at[fe]) {
                         const detail::FanWedge& fw = fan_wedge[fe];  // D there is d
@@ -2387,9 +2389,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // tangent 2.7e-6, the ray parallel to end disc 1 to 1e-16 and 8e-5 from P3:
                     // the piece ended at the frame's W / z' there, P3's own crossing, and the half
                     // chord before it, 0.149, was missed.)
-                    if (const int pe = (t == 0.0 && sr.a == 0.0) ? 0 : ((t == 1.0 && sr.b == 1.0) ? 1 : -1);
-                        pe >= 0 && !rim_root && d > 0.0 && !split.found) {  // (split: the piece is cut at that root already)
-                        if (const int side = detail::pole_inside_end_side(l, pe); side != 0) {
+                    if (at_end >= 0 && !rim_root && d > 0.0 && !split.found) {  // (split: the piece is cut at that root already)
+                        if (const int side = detail::pole_inside_end_side(l, at_end); side != 0) {
                             const double s_end = l.z(t) + side * std::sqrt(d);
                             if (s_end < lo.s) lo = {s_end, sr.u_of(t), BoundaryKind::rim};
                             if (s_end > hi.s) hi = {s_end, sr.u_of(t), BoundaryKind::rim};
@@ -2768,7 +2769,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // (P0 == P1, P3 == P2) has no plane: its disc is the whole ball, which meets the ray in
         // the ball's chord, as where p' = 0 inside the segment.
         const double end_tol = 2.0 * ::hairline::knobs::kRootTolerance / width;
-        int end = (sr.a == 0.0 && t0 <= end_tol) ? 0 : (sr.b == 1.0 && t0 >= 1.0 - end_tol) ? 1 : -1;
+        int end = detail::root_end(sr, t0);  // to end_tol
         bool moved_off_end = false, off_fanned_end = false;
         if (end >= 0 && l.world != nullptr && l.ray != nullptr) {
             // The root taken for the end's may lie a hair inside (or outside) the segment: z' at
@@ -2799,14 +2800,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // from the world segment, z''s the end's); the discs beyond the root are the
                     // pieces of N. (A nearly fanned end 1, tangent 3e-8, the ray through P3 and
                     // 9.6e-10 rad off its disc, the root 1.8e-17 of u inside: the half chord
-                    // before P3, a whole radius, was missed.)
+                    // before P3, a whole radius, was missed.) pole_inside_end_side places such a
+                    // root (the same gate and the same u0) and gives the side the discs before it
+                    // run out to, where the pieces of N reaching the end end; those past it run to
+                    // the other side.
                     const double te = end == 0 ? 0.0 : 1.0;
-                    const bool inside = end == 0 ? du < 0.0 : du > 0.0;  // false for NaN
-                    if (inside && u0 == te && p.D(te) > 0.0) {
-                        const int w_sign = detail::world_w_sign_at_slope_root(l, te);
+                    if (p.D(te) > 0.0) {
+                        const int before = detail::pole_inside_end_side(l, end);
                         const double off = detail::end_disc_offset(l, end);
-                        if (w_sign != 0 && std::isfinite(off)) {
-                            const double s_far = (w_sign > 0) == (ws.zp() > 0.0) ? kInfinity : -kInfinity;
+                        if (before != 0 && std::isfinite(off)) {
+                            const double s_far = before > 0 ? -kInfinity : kInfinity;
                             detail::push_end_sweep(sr, p, end, l.z(te) + off, s_far, caps, out);
                         }
                     }
