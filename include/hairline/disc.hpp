@@ -139,6 +139,16 @@ inline constexpr double kStretchSweepDrift = 1e-6;
 // end ball by a linear estimate, then by at most this many halvings (the drift of a cubic is
 // linear in u this close to the end, so one or two do).
 inline constexpr int kSweepDriftHalvings = 8;
+// The end sweeps take the least and greatest crossing of their discs' planes with the ray from
+// the world segment (detail::world_crossing_extent), to within this fraction of the end's radius
+// (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
+// times about a fold of t(u) (each halving quarters t's variation about a simple fold: 48 reach
+// 2^-96 of it, far below any radius that the frame resolves).
+inline constexpr double kSweepExtentTolerance = 1e-7;
+inline constexpr int kSweepExtentDepth = 48;
+// ... visiting at most this many pieces (a simple fold needs about two per halving; t monotone
+// but for its rounding needs one).
+inline constexpr int kSweepExtentPieces = 8 * kSweepExtentDepth;
 // ... and where the world's z' changes sign between the end and the sweep's far disc, brackets its
 // root by at most this many halvings, each placing z''s sign at the midpoint (world_slope_sign):
 // they stop once that sign is no longer placed (the root within ~2^-96 of the slope's scale), which
@@ -1207,6 +1217,145 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
+// Where over [ua, ub] the ray's crossing with the discs' planes, t(u) = P / Q (SOLIDS.md: P = (p -
+// o).p', Q = d.p'), is least and greatest, for a sweep that takes the part of the ray those
+// discs' planes cross (the end sweeps): they assumed t monotone wherever Q keeps one sign, but
+// next to a near-fanned end P and Q both vanish about the end and P / Q folds (tangent 1.1e-5 at
+// end 0, the ray through P0 and 1e-10 rad off normal to a planar segment: t runs from 8614 at the
+// end down to a fold at u = 3.4e-6 and up again, the fold 0.054 r before the sweep's far end).
+// From the world segment in double-double: on a piece of [ua, ub], t' = (P'Q - PQ') / Q^2, and
+// the Bernstein coefficients of P'Q - PQ' (degree 6) all of one sign and clear of their rounding
+// make t monotone there, its extremes at the piece's ends; a piece that is not is halved (at most
+// kSweepExtentDepth times, kSweepExtentPieces pieces in all), or taken whole where its
+// coefficients bound t's variation over it (|P'Q - PQ'| / Q^2) within tol_t. ok false where Q's
+// sign is not placed on a piece or the halving runs out (the caller keeps the ends' values then).
+struct CrossingExtent {
+    bool ok = false;
+    double u_lo = 0.0, u_hi = 0.0;  // where t is least and greatest (to tol_t)
+};
+inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, double ua, double ub, double tol_t) {
+    using exact::DD;
+    CrossingExtent out;
+    if (!(ua < ub)) return out;
+    DD q[4][3];  // p - o's control points
+    double aq[4][3], at[3][3];  // their sizes, and p''s, for the bounds on the rounding
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) q[i][k] = exact::dd(w.p[i][k]) - exact::dd(ray.o[k]), aq[i][k] = std::fabs(q[i][k].hi);
+    const ReducedSlope T = reduced_slope(w, 0, 0);  // p' = 3 (P_i+1 - P_i), exact differences
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) at[j][k] = std::fabs(T.c[j][k].hi);
+    // A blossom's size: the same de Casteljau on the control points' sizes (weights >= 0).
+    auto size_blossom = [](const double (*c)[3], int n, const double* args, double* m) {
+        double v[4][3];
+        for (int i = 0; i <= n; ++i)
+            for (int k = 0; k < 3; ++k) v[i][k] = c[i][k];
+        for (int level = 0; level < n; ++level)
+            for (int i = 0; i < n - level; ++i)
+                for (int k = 0; k < 3; ++k) v[i][k] = (1.0 - args[level]) * v[i][k] + args[level] * v[i + 1][k];
+        for (int k = 0; k < 3; ++k) m[k] = v[0][k];
+    };
+    static constexpr double kBinom[7][7] = {{1},          {1, 1},          {1, 2, 1},           {1, 3, 3, 1},
+                                            {1, 4, 6, 4, 1}, {1, 5, 10, 10, 5, 1}, {1, 6, 15, 20, 15, 6, 1}};
+    bool first = true;
+    double t_lo = 0.0, t_hi = 0.0;
+    auto consider = [&](double u, double t) {
+        if (first || t < t_lo) t_lo = t, out.u_lo = u;
+        if (first || t > t_hi) t_hi = t, out.u_hi = u;
+        first = false;
+    };
+    struct Piece {
+        double a, b;
+        int depth;
+    };
+    Piece stack[2 * knobs::kSweepExtentDepth + 2];
+    int n = 0;
+    stack[n++] = {ua, ub, 0};
+    for (int visits = 0; n > 0; ++visits) {
+        if (visits >= knobs::kSweepExtentPieces) return CrossingExtent{};
+        const Piece pc = stack[--n];
+        DD Q3[4][3], T2[3][3];
+        double mQ3[4][3], mT2[3][3];
+        for (int i = 0; i <= 3; ++i) {
+            const double args[3] = {i >= 3 ? pc.b : pc.a, i >= 2 ? pc.b : pc.a, i >= 1 ? pc.b : pc.a};
+            dd_blossom(q, 3, args, Q3[i]);
+            size_blossom(aq, 3, args, mQ3[i]);
+        }
+        for (int j = 0; j <= 2; ++j) {
+            const double args[2] = {j >= 2 ? pc.b : pc.a, j >= 1 ? pc.b : pc.a};
+            dd_blossom(T.c, 2, args, T2[j]);
+            size_blossom(at, 2, args, mT2[j]);
+        }
+        // P (degree 5) and Q (degree 2) on the piece, in its own parameter, with the sizes of
+        // the terms each sums (m*): every value below is good to a few hundred 2^-106 of its size.
+        DD P[6], Qd[3];
+        double mP[6], mQ[3];
+        for (int l = 0; l <= 5; ++l) {
+            DD c;
+            double m = 0.0;
+            for (int i = std::max(0, l - 2); i <= std::min(3, l); ++i) {
+                const int j = l - i;
+                const double wgt = kBinom[3][i] * kBinom[2][j] / kBinom[5][l];
+                DD qt;
+                for (int k = 0; k < 3; ++k) qt = qt + Q3[i][k] * T2[j][k], m += wgt * mQ3[i][k] * mT2[j][k];
+                c = c + exact::dd(wgt) * qt;
+            }
+            P[l] = c, mP[l] = m;
+        }
+        for (int j = 0; j <= 2; ++j) {
+            DD c;
+            double m = 0.0;
+            for (int k = 0; k < 3; ++k) c = c + exact::dd(ray.d[k]) * T2[j][k], m += std::fabs(ray.d[k]) * mT2[j][k];
+            Qd[j] = c, mQ[j] = m;
+        }
+        double qv[3];
+        for (int j = 0; j <= 2; ++j) qv[j] = Qd[j].hi + Qd[j].lo;
+        const int sq = qv[0] > 0.0 ? 1 : -1;
+        double q_least = kInfinity;
+        for (int j = 0; j <= 2; ++j) {
+            const double err_q = 0x1p-94 * mQ[j];
+            if (!(sq * qv[j] > err_q)) return CrossingExtent{};  // Q's sign not placed (NaN too)
+            q_least = std::min(q_least, sq * qv[j] - err_q);
+        }
+        // F = P_t Q - P Q_t (degree 6), P_t = 5 (P_l+1 - P_l), Q_t = 2 (Q_j+1 - Q_j).
+        DD Pt[5], Qt[2];
+        double mPt[5], mQt[2];
+        for (int l = 0; l < 5; ++l) Pt[l] = exact::dd(5.0) * (P[l + 1] - P[l]), mPt[l] = 5.0 * (mP[l + 1] + mP[l]);
+        for (int j = 0; j < 2; ++j) Qt[j] = exact::dd(2.0) * (Qd[j + 1] - Qd[j]), mQt[j] = 2.0 * (mQ[j + 1] + mQ[j]);
+        int sf = 0;
+        bool monotone = true;
+        double f_most = 0.0;
+        for (int m = 0; m <= 6; ++m) {
+            DD c;
+            double mf = 0.0;
+            for (int i = std::max(0, m - 2); i <= std::min(4, m); ++i) {
+                const double wgt = kBinom[4][i] * kBinom[2][m - i] / kBinom[6][m];
+                c = c + exact::dd(wgt) * (Pt[i] * Qd[m - i]);
+                mf += wgt * mPt[i] * mQ[m - i];
+            }
+            for (int i = std::max(0, m - 1); i <= std::min(5, m); ++i) {
+                const double wgt = kBinom[5][i] * kBinom[1][m - i] / kBinom[6][m];
+                c = c - exact::dd(wgt) * (P[i] * Qt[m - i]);
+                mf += wgt * mP[i] * mQt[m - i];
+            }
+            const double v = c.hi + c.lo, err_f = 0x1p-92 * mf;
+            const int sv = v > err_f ? 1 : (v < -err_f ? -1 : 0);  // NaN: 0
+            if (sv == 0 || (sf != 0 && sv != sf)) monotone = false;
+            if (sv != 0) sf = sv;
+            f_most = std::max(f_most, std::fabs(v) + err_f);
+        }
+        consider(pc.a, (P[0].hi + P[0].lo) / qv[0]);
+        consider(pc.b, (P[5].hi + P[5].lo) / qv[2]);
+        // Negated: NaN goes on halving (and fails at the depth).
+        if (monotone || f_most / (q_least * q_least) <= tol_t) continue;
+        const double mid = 0.5 * (pc.a + pc.b);
+        if (pc.depth >= knobs::kSweepExtentDepth || !(mid > pc.a && mid < pc.b)) return CrossingExtent{};
+        stack[n++] = {mid, pc.b, pc.depth + 1};
+        stack[n++] = {pc.a, mid, pc.depth + 1};
+    }
+    out.ok = !first && t_lo == t_lo && t_hi == t_hi;
+    return out;
+}
+
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
 // end disc (the world's d.T is 0), off its plane (W's world sign there is not 0), with the discs
 // next to it tilted: where the one-sided sweep (add_sweep) stands for the discs next to the end
@@ -1416,9 +1565,10 @@ inline double world_drift(const Segment& w, double ua, double ub) {
 // hair, to a disc at u = -du or 1 + du, 0 < du <= kSweepModelWidth): no root of z' inside, so
 // neither the chord rules nor add_sweep see it, and N, tiny there, sinks into its noise (a ray
 // 2e-8 from P0, tilted 3e-9 from end disc 0's plane, r = 1e-3: half the chord was missed). Over
-// u in [0, L] (L = kSweepModelWidth) s = z + W / z' runs monotonically (z' has no root there)
-// from the end disc's crossing (end_disc_offset, exact) to its value at L, of which the end
-// disc's chord part is in the solid; beyond L the pieces of N resolve the rest.
+// u in [0, L] (L = kSweepModelWidth) s = z + W / z' runs (z' has no root there) from the end
+// disc's crossing (end_disc_offset, exact) to its value at L, through any fold between (from the
+// world segment: sweep_folds), of which the end disc's chord part is in the solid; beyond L the
+// pieces of N resolve the rest.
 // add_end_sweep's first test, on the frame's values: |z'| at end `end` of the segment and the
 // bound it must stay within for z' to vanish within kSweepModelWidth beyond that end (twice
 // kSweepModelWidth of |z''|, in the range's local t, plus the rounding).
@@ -1466,19 +1616,54 @@ bool push_sliver_wedge(const SubRange& sr, const Polys& p, double t0, Caps caps,
 // The sweep's interval: from the end disc's crossing s_end to s_far, clipped to the end ball's
 // chord (or to the chord of D = d_end where given: a ball about the end point that the swept discs
 // hold), the end's side a cap crossing (reported where that end is capped).
+// folds: the sweep's least and greatest crossings between its ends, where t(u) folds there
+// (sweep_folds), widening it.
+struct SweepFolds {
+    double s_lo = std::numeric_limits<double>::quiet_NaN(), u_lo = 0.0;
+    double s_hi = std::numeric_limits<double>::quiet_NaN(), u_hi = 0.0;
+};
 template <int Cap>
 void push_end_sweep(const SubRange& sr, const Polys& p, int end, double s_end, double s_far, Caps caps, IntervalList<Cap>& out,
-                    double d_end = std::numeric_limits<double>::quiet_NaN()) {
+                    double d_end = std::numeric_limits<double>::quiet_NaN(), const SweepFolds& folds = {}) {
     const double te = end == 0 ? 0.0 : 1.0;
     const double d0 = d_end == d_end ? d_end : p.D(te);
     if (!(d0 > 0.0)) return;  // negated: NaN adds nothing
     const double z0 = sr.l.z(te), sq = std::sqrt(d0);
     double lo = std::min(s_end, s_far), hi = std::max(s_end, s_far);
     bool lo_is_cap = s_end <= s_far, hi_is_cap = !lo_is_cap;
-    if (lo < z0 - sq) lo = z0 - sq, lo_is_cap = false;
-    if (hi > z0 + sq) hi = z0 + sq, hi_is_cap = false;
+    bool lo_fold = false, hi_fold = false;
+    if (folds.s_lo < lo) lo = folds.s_lo, lo_is_cap = false, lo_fold = true;  // false for NaN
+    if (folds.s_hi > hi) hi = folds.s_hi, hi_is_cap = false, hi_fold = true;
+    if (lo < z0 - sq) lo = z0 - sq, lo_is_cap = false, lo_fold = false;
+    if (hi > z0 + sq) hi = z0 + sq, hi_is_cap = false, hi_fold = false;
     if (!(lo <= hi)) return;
-    out.push_back(end_interval(lo, hi, lo_is_cap, hi_is_cap, sr.u_of(te), end, caps));
+    Interval iv = end_interval(lo, hi, lo_is_cap, hi_is_cap, sr.u_of(te), end, caps);
+    if (lo_fold) iv.lo = Boundary{lo, folds.u_lo, BoundaryKind::fold};
+    if (hi_fold) iv.hi = Boundary{hi, folds.u_hi, BoundaryKind::fold};
+    out.push_back(iv);
+}
+
+// The least and greatest crossings of a sweep from segment end ue to uf (inside the range) that
+// lie between them, in the range's local s, where the world segment places them there
+// (world_crossing_extent, to kSweepExtentTolerance of the segment's largest control radius);
+// NaN (none) where they are the sweep's ends or the extent is not found. sign_placed: as
+// world_disc_offset's.
+inline SweepFolds sweep_folds(const SubRange& sr, double ue, double uf, bool sign_placed) {
+    SweepFolds f;
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr) return f;
+    const Segment& w = *l.world;
+    const double rmax = std::max(std::max(w.r[0], w.r[1]), std::max(w.r[2], w.r[3]));
+    const double ua = std::min(ue, uf), ub = std::max(ue, uf);
+    const CrossingExtent ext = world_crossing_extent(w, *l.ray, ua, ub, knobs::kSweepExtentTolerance * rmax / length(l.ray->d));
+    if (!ext.ok) return f;
+    auto s_of = [&](double u) {
+        const double t = std::clamp((u - sr.a) / (sr.b - sr.a), 0.0, 1.0);
+        return l.z(t) + world_disc_offset(l, u, sign_placed);
+    };
+    if (ext.u_lo > ua && ext.u_lo < ub) f.s_lo = s_of(ext.u_lo), f.u_lo = ext.u_lo;
+    if (ext.u_hi > ua && ext.u_hi < ub) f.s_hi = s_of(ext.u_hi), f.u_hi = ext.u_hi;
+    return f;
 }
 
 template <int Cap>
@@ -1513,7 +1698,7 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     const Bernstein<3> radii = l.r.restrict(std::min(te, tl), std::max(te, tl));
     const double r_end = l.r(te), r_least = std::max(radii.min_coeff(), 0.0);
     const double d_end = r_least < r_end ? p.D(te) - (r_end - r_least) * (r_end + r_least) : p.D(te);
-    push_end_sweep(sr, p, end, s_end, s_far, caps, out, d_end);
+    push_end_sweep(sr, p, end, s_end, s_far, caps, out, d_end, sweep_folds(sr, sr.u_of(te), sr.u_of(tl), false));
 }
 
 // z' at local t0 of the range from the world segment, in the range's local t (as p.zp); NaN where
@@ -1566,7 +1751,8 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
 // chord, from P0 on; disc 0's whole chord was reported.) Returns false, adding nothing, where a
 // condition fails.
 template <int Cap>
-void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out);  // below
+void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out,
+                       const SweepFolds& folds = {});  // below
 template <int Cap>
 bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int end, double tf, bool cut, Caps caps,
                                         IntervalList<Cap>& out, bool* short_of_chord) {
@@ -1664,7 +1850,8 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
 // The same sweep in a range whose z' the frame cannot tell from 0 (range_intervals_clipped's
 // in-plane case, which otherwise looks only at W's roots), at an end of the segment: the world
 // segment still resolves z' at both ends of the range, of one sign (no root of z' between, so s =
-// z + W / z' runs monotonically from the end disc's crossing to the range's far end's). The ray
+// z + W / z' runs from the end disc's crossing to the range's far end's, through the folds between
+// that sweep_folds finds). The ray
 // within 1e-9 rad of end disc 0's plane, through its centre: the discs of u in [0, 6e-11] carry
 // its point across half the chord (W's root at the end itself, so the chord rule's two-sided
 // sliver does not fit), and the frame, whose z' over that range rounds to 0, saw only the entry.
@@ -1708,17 +1895,24 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
         const double d0 = p.D(te), sq = d0 > 0.0 ? std::sqrt(d0) : 0.0, s_far = l.z(tf) + off_f;
         *short_of_chord = std::fabs(s_far - l.z(te)) < sq;
     }
-    push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out);
+    push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out, std::numeric_limits<double>::quiet_NaN(),
+                   sweep_folds(sr, ue, uf, placed));
     return true;
 }
 
 // The ray's part between s_a (reached by disc u_a) and s_b (by disc u_b), in either order, inside
-// the chord z +- sq, as rim points (a clipped end keeps the u of the disc it was reached by).
+// the chord z +- sq, as rim points (a clipped end keeps the u of the disc it was reached by);
+// widened to the sweep's folds between them where given (sweep_folds).
 template <int Cap>
-void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out) {
+void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out,
+                       const SweepFolds& folds) {
     const bool a_lo = s_a <= s_b;
-    const Boundary lo{std::max(std::min(s_a, s_b), z - sq), a_lo ? u_a : u_b, BoundaryKind::rim};
-    const Boundary hi{std::min(std::max(s_a, s_b), z + sq), a_lo ? u_b : u_a, BoundaryKind::rim};
+    Boundary lo{std::min(s_a, s_b), a_lo ? u_a : u_b, BoundaryKind::rim};
+    Boundary hi{std::max(s_a, s_b), a_lo ? u_b : u_a, BoundaryKind::rim};
+    if (folds.s_lo < lo.s) lo = {folds.s_lo, folds.u_lo, BoundaryKind::fold};  // false for NaN
+    if (folds.s_hi > hi.s) hi = {folds.s_hi, folds.u_hi, BoundaryKind::fold};
+    if (lo.s < z - sq) lo.s = z - sq, lo.kind = BoundaryKind::rim;
+    if (hi.s > z + sq) hi.s = z + sq, hi.kind = BoundaryKind::rim;
     if (lo.s <= hi.s) out.push_back({lo, hi});
 }
 
@@ -1794,7 +1988,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     if (end >= 0) return add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
     const double off_a = world_disc_offset(l, ua, placed), off_b = world_disc_offset(l, ub, placed), d = p.D(t0);
     if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return false;  // NaN: unresolved
-    push_clipped_rims(l.z(t0) + off_a, ua, l.z(t1) + off_b, ub, l.z(t0), std::sqrt(d), out);
+    push_clipped_rims(l.z(t0) + off_a, ua, l.z(t1) + off_b, ub, l.z(t0), std::sqrt(d), out, sweep_folds(sr, ua, ub, placed));
     return true;
 }
 

@@ -2279,3 +2279,51 @@ TEST(DiscNearFannedEnd, APieceReachingAPoleInsideTheEndEndsAtItsChordEnd) {
     const double tol = 1e-4 * 0.14863039814839196;
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.985358583719832, 3.2951389618948843}, tol));
 }
+
+// The fold case below: a planar segment (x = 0), end 0 tangent 1.1e-5, the ray all but along -x
+// (1e-10 rad off) through P0.
+namespace {
+const Segment kPlanarNearFannedEnd0{{Vec3{0.0, 0.0, -0.9507106713119633}, Vec3{0.0, 1.080967052029878e-05, -0.9507130891283953},
+                                     Vec3{0.0, -0.1825948279947489, 0.0}, Vec3{0.0, 0.0, 0.24690835570339265}},
+                                    {0.47357924407465507, 0.47357924407465507, 0.47357924407465507, 0.47357924407465507}};
+const Ray kAllButNormalThroughP0{{3.5980346059794255, -3.428591768449839e-10, -0.9507106728448318},
+                                 {-1.0, 9.529068349570634e-11, 4.260294034809503e-10}};
+}  // namespace
+
+// world_crossing_extent on its own: t(u) = P / Q falls from 8614.6 at u = 0 to a fold at u =
+// 3.4191856e-6 (t = 3.98802411287, the reference's, tests/python) and rises again; over [0, 1.75e-5]
+// the least crossing is the fold's (to the tolerance asked), the greatest the end's. Where t is
+// monotone (beyond the fold) the extremes are the range's ends; where Q changes sign (the ray
+// parallel to a disc inside the range) there is no extent.
+TEST(DiscSweepExtent, FindsTheFoldOfTheCrossingsBetweenTheEnds) {
+    const Segment& s = kPlanarNearFannedEnd0;
+    const Ray& ray = kAllButNormalThroughP0;
+    const double tol_t = 1e-7 * 0.47357924407465507;
+    const disc::detail::CrossingExtent e = disc::detail::world_crossing_extent(s, ray, 0.0, 1.75e-5, tol_t);
+    ASSERT_TRUE(e.ok);
+    EXPECT_NEAR(e.u_lo, 3.4191856e-6, 2e-9);
+    EXPECT_EQ(e.u_hi, 0.0);
+    auto t_of = [&](double u) {
+        const Vec3 p = s.point(u), T = s.tangent(u);
+        return dot(p - ray.o, T) / dot(ray.d, T);
+    };
+    EXPECT_NEAR(t_of(e.u_lo), 3.98802411287, tol_t);  // (t_of in double: good to ~1e-8 here, Q ~ 1e-14)
+    const disc::detail::CrossingExtent m = disc::detail::world_crossing_extent(s, ray, 1e-5, 1e-4, tol_t);
+    ASSERT_TRUE(m.ok);
+    EXPECT_EQ(m.u_lo, 1e-5);
+    EXPECT_EQ(m.u_hi, 1e-4);
+    // Along y through the segment's plane: d.p' = p'_y changes sign where the curve turns in y.
+    const Ray across{{0.0, 5.0, -0.5}, {0.0, -1.0, 0.0}};
+    EXPECT_FALSE(disc::detail::world_crossing_extent(s, across, 0.0, 1.0, tol_t).ok);
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_planar_ray_across_fold_entry_late: the in-plane
+// range's end sweep from disc 0's crossing (8614.6) to its far disc's took t monotone between them,
+// as Q = d.p' keeps its sign there; P and Q both vanish about the end and P / Q folds at u = 3.4e-6:
+// the entry is that fold (it was the cluster's far edge, 0.0546 late).
+TEST(DiscNearFannedEnd, AnEndSweepTakesTheFoldOfItsCrossingsBetweenItsEnds) {
+    const double tol = 1e-4 * 0.47357924407465507;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(kPlanarNearFannedEnd0, kAllButNormalThroughP0, caps),
+                                               {3.98802411287, 4.07161385005}, tol));
+}

@@ -2678,6 +2678,20 @@ REGRESSIONS = {
          [-2.6680696579759504e-06, 0.9658210792447197, 0.8783530990790197, 0.14863039814839196],
          [0.0, 0.9658210792447197, 0.8783530990087973, 0.14863039814839196]],
         [8.248516771155648e-05, 0.9658210792447197, 4.0123420797915355, 0.0, -2.6319546172235e-05, 0.0, -0.9999999996536407, INF]),
+    # found by the twenty-fourth session's twelfth near_fanned run (on 545aaac; failing on its
+    # starting code too), fixed in the twenty-fifth: a planar segment (x = 0), end 0 tangent
+    # 1.1e-5, the ray all but along -x (1e-10 rad off) through P0. The exact solid is [3.988024,
+    # 4.071614], its entry a fold of s at u = 3.4e-6. The range is in-plane by the frame's measure
+    # (z' within 1e-9 of |x'|, |y'|), and its end sweep took the discs' crossings monotone from disc
+    # 0's (t = 8614.6) to its far disc's, as d.p' keeps its sign there; P and Q both vanish about
+    # the end and P / Q folds between: the entry was 4.042637 (0.0546 late). The end sweeps now
+    # take the extremes of P / Q between their ends from the world segment (world_crossing_extent).
+    "near_fanned_end_0_planar_ray_across_fold_entry_late": (
+        [[0.0, 0.0, -0.9507106713119633, 0.47357924407465507],
+         [0.0, 1.080967052029878e-05, -0.9507130891283953, 0.47357924407465507],
+         [0.0, -0.1825948279947489, 0.0, 0.47357924407465507],
+         [0.0, 0.0, 0.24690835570339265, 0.47357924407465507]],
+        [3.5980346059794255, -3.428591768449839e-10, -0.9507106728448318, 0.0, -1.0, 9.529068349570634e-11, 4.260294034809503e-10, INF]),
 }
 
 
@@ -2733,16 +2747,6 @@ KNOWN_FAILURES = {
          [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
          [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
         [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
-    # found by the twenty-fourth session's twelfth near_fanned run (on 545aaac; failing on its
-    # starting code too; not looked into): a planar segment (x = 0), end 0 tangent 1.1e-5, the ray
-    # all but along -x (1e-10 rad off) through the end ball. The exact solid is [3.988024, 4.071614],
-    # its entry a fold of s at u = 3.4e-6; the library's entry is 4.042637 (0.0546 late).
-    "near_fanned_end_0_planar_ray_across_fold_entry_late": (
-        [[0.0, 0.0, -0.9507106713119633, 0.47357924407465507],
-         [0.0, 1.080967052029878e-05, -0.9507130891283953, 0.47357924407465507],
-         [0.0, -0.1825948279947489, 0.0, 0.47357924407465507],
-         [0.0, 0.0, 0.24690835570339265, 0.47357924407465507]],
-        [3.5980346059794255, -3.428591768449839e-10, -0.9507106728448318, 0.0, -1.0, 9.529068349570634e-11, 4.260294034809503e-10, INF]),
 }
 
 
