@@ -139,6 +139,9 @@ inline constexpr double kStretchSweepDrift = 1e-6;
 // end ball by a linear estimate, then by at most this many halvings (the drift of a cubic is
 // linear in u this close to the end, so one or two do).
 inline constexpr int kSweepDriftHalvings = 8;
+// ... and lengthens it again by at most this many bisections between that and the first disc
+// beyond the allowance (the cut then within 2^-24 of the range's width of the furthest allowed).
+inline constexpr int kSweepDriftBisections = 24;
 // The end sweeps take the least and greatest crossing of their discs' planes with the ray from
 // the world segment (detail::world_crossing_extent), to within this fraction of the end's radius
 // (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
@@ -724,11 +727,12 @@ inline bool world_slope_in_plane(const LocalSegment& l, double u, const WorldSlo
 // offsets come from the world segment too. (A segment shrunk to 1e-6, P0 == P1 == P3, the ray
 // 4.4e-17 rad off its discs' planes: z' = 1.3e-22 at u = 1, of one sign there, where 8 ulps of
 // |d| |p'| are 5e-21.)
-inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
-    if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua <= ub && ub <= 1.0)) return 0;
-    double mag = 0.0;
+// d . (P_i+1 - P_i)'s quadratic (d . p' / 3) restricted to [ua, ub]: its Bernstein coefficients c
+// there in double-double, and the size of the control slopes' terms (mag) for their rounding.
+inline void slope_coefficients(const Segment& w, const Vec3& d, double ua, double ub, exact::DD (&c)[3], double& mag) {
+    mag = 0.0;
     exact::DD g[3];
-    for (int i = 0; i < 3; ++i) g[i] = control_slope(*l.world, l.ray->d, i, mag);
+    for (int i = 0; i < 3; ++i) g[i] = control_slope(w, d, i, mag);
     auto one_minus = [](double u) {
         double h, e;
         exact::two_sum(1.0, -u, h, e);
@@ -738,7 +742,13 @@ inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
     auto blossom = [&](const exact::DD& s, const exact::DD& s1, const exact::DD& t, const exact::DD& t1) {
         return s1 * t1 * g[0] + (s1 * t + s * t1) * g[1] + s * t * g[2];
     };
-    const exact::DD c[3] = {blossom(a, a1, a, a1), blossom(a, a1, b, b1), blossom(b, b1, b, b1)};
+    c[0] = blossom(a, a1, a, a1), c[1] = blossom(a, a1, b, b1), c[2] = blossom(b, b1, b, b1);
+}
+inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
+    if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua <= ub && ub <= 1.0)) return 0;
+    double mag = 0.0;
+    exact::DD c[3];
+    slope_coefficients(*l.world, l.ray->d, ua, ub, c, mag);
     const double err = 0x1p-96 * mag;
     int sign = 0;
     for (const exact::DD& v : c) {
@@ -1087,7 +1097,8 @@ inline ReducedSlope reduced_slope(const Segment& w, int k0, int k1) {
     }
     return R;
 }
-inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, double ub, int k0, int k1, int sign) {
+inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, double ub, int k0, int k1, int sign,
+                                  double margin = 0.0) {
     using exact::DD;
     const Vec3& d = ray.d;
     DD P[4][3];  // p - o's control points
@@ -1133,7 +1144,7 @@ inline bool world_numerator_clear(const Segment& w, const Ray& ray, double ua, d
             c = c + exact::dd(weight) * qm;
         }
         const double cl = (c.hi + c.lo) / kBinom[3 + m][l];
-        if (!(sign * cl > err)) return false;  // NaN: false
+        if (!(sign * cl > err + margin)) return false;  // NaN: false
     }
     return true;
 }
@@ -1354,6 +1365,34 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
     }
     out.ok = !first && t_lo == t_lo && t_hi == t_hi;
     return out;
+}
+
+// Whether every disc of the world segment over [ua, ub] has the ray cross its plane outside its
+// ball (so the ray meets none of them): the ray's offset from p(u) where it crosses disc u's
+// plane is W's numerator n = (q.T) |d|^2 - (q.d)(d.T) over (d.T) |d| (world_disc_offset), so
+// where n's Bernstein coefficients on [ua, ub] are all of one sign and clear of |d| max|d.T| sq
+// (d.T's bound from its own coefficients there, sq the half chord of the largest D over the
+// part, d_max) the offset is beyond sq everywhere, whatever sign d.T takes (a root of it runs the
+// crossing off to infinity). For a noise cluster of the frame's W that the world resolves: next
+// to an end 0 fanned to 1.2e-12, the ray 1.5e-7 rad off parallel to the discs there (z' has a root
+// inside the cluster) and 0.12 off their planes; the cluster was taken for the ray lying in those
+// planes (the balls' chords), an interval of 0.27 invented where the ray meets no disc.
+inline bool world_discs_miss_over(const LocalSegment& l, double ua, double ub, double d_max) {
+    if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua < ub && ub <= 1.0) || !(d_max >= 0.0)) return false;
+    const Segment& w = *l.world;
+    const exact::DDPoint ea = exact::dd_eval(w, ua, *l.ray);
+    const exact::DD na = plane_offset_numerator(ea, slope_of(ea).dt);
+    const double fa = na.hi + na.lo;
+    const int sign = fa > 0.0 ? 1 : (fa < 0.0 ? -1 : 0);
+    if (sign == 0) return false;  // NaN too
+    exact::DD c[3];
+    double mag = 0.0;
+    slope_coefficients(w, l.ray->d, ua, ub, c, mag);
+    double dt_most = 0.0;  // |d.T| <= 3 max |c_j| on the part, plus their rounding
+    for (const exact::DD& v : c) dt_most = std::max(dt_most, std::fabs(v.hi));
+    dt_most = 3.0 * (dt_most + 0x1p-96 * mag);
+    const double sq = std::sqrt(d_max) * (1.0 + knobs::kFoldWorldSlack);
+    return world_numerator_clear(w, *l.ray, ua, ub, 0, 0, sign, length(l.ray->d) * dt_most * sq);
 }
 
 // Whether the range reaches segment end `end` (0 or 1) where the ray is exactly parallel to the
@@ -1875,9 +1914,22 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     const double allowed = knobs::kStretchSweepDrift * w.radius(ue);
     auto drift = [&](double u) { return world_drift(w, ue, u); };
     if (const double d0 = drift(uf); !(d0 <= allowed)) {
+        const double u_over = uf;
         uf = ue + (uf - ue) * (0.5 * allowed / d0);  // the drift grows about linearly this close
         for (int k = 0; k < knobs::kSweepDriftHalvings && !(drift(uf) <= allowed); ++k) uf = ue + 0.5 * (uf - ue);
         if (!(drift(uf) <= allowed) || uf == ue) return false;  // negated: NaN too
+        // Then as far out as the drift allows (kSweepDriftBisections between the two): the linear
+        // estimate falls far short where the discs drift with a higher power of u - ue (radii
+        // r(1) - 0.25 (1 - u)^3 next to end 1: cut at 1e-6 of u, where the crossings had run 0.13
+        // of the way to the chord's end they reach at 7.7e-6, and the end ball's whole chord stood
+        // for the rest).
+        double bad = u_over;
+        for (int k = 0; k < knobs::kSweepDriftBisections; ++k) {
+            const double m = 0.5 * (uf + bad);
+            if (m == uf || m == bad) break;
+            if (drift(m) <= allowed) uf = m;
+            else bad = m;
+        }
         tf = std::clamp((uf - sr.a) / (sr.b - sr.a), 0.0, 1.0);
         cut = true;
     }
@@ -2370,6 +2422,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // both its ends), the ray meets a disc only at an exact root of W, and where the world's
             // W stays clear of 0 over the part (world_w_clear_over) it holds none.
             if (detail::world_w_clear_over(l, sr.u_of(r.lo), sr.u_of(r.hi))) continue;
+            // Tilted or not, where the world has the ray cross every disc's plane of the part
+            // outside its ball, it meets none of them (world_discs_miss_over).
+            if (detail::world_discs_miss_over(l, sr.u_of(r.lo), sr.u_of(r.hi), p.D.restrict(r.lo, r.hi).max_coeff())) continue;
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

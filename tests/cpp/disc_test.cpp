@@ -2327,3 +2327,46 @@ TEST(DiscNearFannedEnd, AnEndSweepTakesTheFoldOfItsCrossingsBetweenItsEnds) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(kPlanarNearFannedEnd0, kAllButNormalThroughP0, caps),
                                                {3.98802411287, 4.07161385005}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_point_segment_parallel_within_ulps_shrunk: P0 == P1 == P3 and
+// P2 1e-12 off, the ray through them tilted 4.4e-17 rad from the discs. The discs next to end 1
+// sweep the ray's crossing from P3 (t = 2) out to the chord's end (1.5) by 1 - u = 7.7e-6; their
+// radii drift as (1 - u)^3, and the sweep, cut by a linear estimate of the drift at 1e-6, stopped
+// short of it: the end ball's whole chord stood for the rest (an exit at 2.5). Exact: [1.5, 2.0],
+// or [1.5, 2.4907] with the cusp's disc at u = 2/3 taken for its ball, as here.
+TEST(DiscNearPoint, AnEndSweepRunsAsFarAsTheDriftAllows) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{3e-13, -5e-13, 8e-13}, Vec3{0.0, 0.0, 0.0}}, {0.25, 0.5, 0.5, 0.5}};
+    const Ray ray{{0.0, -1.695996608010176, -1.0599978800063599}, {0.0, 0.847998304005088, 0.5299989400031799}};
+    const double tol = 1e-4 * 0.5;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings all = disc::all_crossings(s, ray, caps);
+        ASSERT_EQ(all.size(), 2);
+        EXPECT_NEAR(all[0].t, 1.5, tol);
+        EXPECT_TRUE(all[0].entering);
+        EXPECT_FALSE(all[1].entering);
+        EXPECT_TRUE(std::fabs(all[1].t - 2.0) <= tol || std::fabs(all[1].t - 2.490740740740741) <= tol) << all[1].t;
+    }
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_in_plane_cluster_crossing_far_off_the_discs: end 0
+// fanned to 1.2e-12, the ray 1.5e-7 rad off parallel to the discs next to it and 0.12 off their
+// planes. A noise cluster of the frame's W there, where the world's z' changes sign and the discs
+// drift, was taken for the ray lying in those planes (the balls' chords: [2.368, 2.637]); the
+// world's crossings lie 2e8 radii out. world_discs_miss_over on its own too: true over the
+// cluster, false over a part whose discs the ray does cross (the same discs, a ray through P0
+// tilted across them).
+TEST(DiscNearFannedEnd, AnInPlaneClusterWhoseDiscsTheRayCrossesFarOutIsDropped) {
+    const Segment s{{Vec3{1e-05, 0.0, 0.0}, Vec3{1.0000001201402875e-05, 0.0, -2.539431291404497e-19}, Vec3{1e-05, 0.0, 0.0},
+                     Vec3{0.10800999725784544, 0.0, -2.283030721418571e-08}},
+                    {0.19944787551814908, 0.29588649435759146, 0.3989272993439558, 0.4072042234214675}};
+    const Ray ray{{-0.1172729542879487, 0.08891876989617148, -2.5024252193321823}, {2.1081440551750922e-07, -0.0, 0.9999999999999779}};
+    for (const Caps caps : {Caps::closed, Caps::open}) EXPECT_EQ(disc::all_crossings(s, ray, caps).size(), 0);
+    EXPECT_FALSE(disc::any_hit(s, ray));
+    RayFrame f = make_frame(ray);
+    const LocalSegment l = to_local(s, ray, f);
+    EXPECT_TRUE(disc::detail::world_discs_miss_over(l, 0.0, 4.5e-5, 0.0182));
+    const Ray through{{1e-05 - 1.0, 0.0, -0.3}, {1.0, 0.0, 0.3}};  // through P0 at t = 1, across disc 0's plane
+    RayFrame g = make_frame(through);
+    const LocalSegment m = to_local(s, through, g);
+    EXPECT_FALSE(disc::detail::world_discs_miss_over(m, 0.0, 4.5e-5, 0.0397));  // D = r(0)^2 there
+}

@@ -2692,6 +2692,34 @@ REGRESSIONS = {
          [0.0, -0.1825948279947489, 0.0, 0.47357924407465507],
          [0.0, 0.0, 0.24690835570339265, 0.47357924407465507]],
         [3.5980346059794255, -3.428591768449839e-10, -0.9507106728448318, 0.0, -1.0, 9.529068349570634e-11, 4.260294034809503e-10, INF]),
+    # found by the near_fanned strategy in the fifteenth session's sixth run (fails on the
+    # fourteenth session's code too), fixed in the twenty-fifth: near_point_segment_parallel_within_ulps_reversed
+    # shrunk a millionfold (P2 - P1 = (3e-13, -5e-13, 8e-13)), the same ray through P0 == P1 ==
+    # P3, tilted 4.4e-17 rad from the discs. The exact solid is [1.5, 2.0] (the cusp's disc at u =
+    # 2/3 taken for its ball: [1.5, 2.4907]); the library reported disc 1's whole chord [1.5, 2.5]:
+    # the end sweep was cut by the discs' drift at 1 - u = 1e-6 by a linear estimate (the radii
+    # drift as (1 - u)^3 there), its crossings short of the chord's end, and the end ball's chord
+    # stood for the rest. The cut now goes as far as the drift allows (kSweepDriftBisections).
+    "near_point_segment_parallel_within_ulps_shrunk": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.5],
+         [3e-13, -5e-13, 8e-13, 0.5],
+         [0.0, 0.0, 0.0, 0.5]],
+        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
+    # found by the twenty-fifth session's first near_fanned run (on 1b8b34c; failing on its
+    # starting code too): a planar segment (y = 0), end 0 fanned to 1.2e-12 (P2 == P0), the ray
+    # all but along z, 1.5e-7 rad off parallel to the discs next to the end (z' has a root at u ~
+    # 4.5e-5) and 0.12 off their planes: it meets no disc. The in-plane range's noise cluster of W
+    # over u in [0, 4.5e-5], where the world's z' changes sign and its discs drift (no sweep), was
+    # taken for the ray lying in those planes: the balls' chords, an interval [2.368, 2.637]
+    # invented. The world's offsets of the crossings bound clear of the chord now drop it
+    # (world_discs_miss_over).
+    "near_fanned_end_0_in_plane_cluster_crossing_far_off_the_discs": (
+        [[1e-05, 0.0, 0.0, 0.19944787551814908],
+         [1.0000001201402875e-05, 0.0, -2.539431291404497e-19, 0.29588649435759146],
+         [1e-05, 0.0, 0.0, 0.3989272993439558],
+         [0.10800999725784544, 0.0, -2.283030721418571e-08, 0.4072042234214675]],
+        [-0.1172729542879487, 0.08891876989617148, -2.5024252193321823, 0.0, 2.1081440551750922e-07, -0.0, 0.9999999999999779, INF]),
 }
 
 
@@ -2699,20 +2727,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the near_fanned strategy in the fifteenth session's sixth run (disc, both caps;
-    # fails on the fourteenth session's code too): near_point_segment_parallel_within_ulps_reversed
-    # shrunk a millionfold (P2 - P1 = (3e-13, -5e-13, 8e-13)), the same ray through P0 == P1 ==
-    # P3, tilted 4.4e-17 rad from the discs. The exact solid is [1.5, 2.0] (the cusp's disc at u =
-    # 2/3 taken for its ball: [1.5, 2.4907]); the library reports disc 1's whole chord [1.5, 2.5].
-    # The end sweep that fixed the larger case is cut short by the discs' drift (kStretchSweepDrift)
-    # at 1 - u = 1e-6, where their planes' crossings have reached only 1.935, and the discs beyond
-    # (still inside the chord) are solved by nothing in the in-plane case: the chord stands instead.
-    "near_point_segment_parallel_within_ulps_shrunk": (
-        [[0.0, 0.0, 0.0, 0.25],
-         [0.0, 0.0, 0.0, 0.5],
-         [3e-13, -5e-13, 8e-13, 0.5],
-         [0.0, 0.0, 0.0, 0.5]],
-        [0.0, -1.695996608010176, -1.0599978800063599, 0.0, 0.0, 0.847998304005088, 0.5299989400031799, INF]),
     # found by the twenty-second session's second general run (strategy grazing, on 114036c;
     # failing on its starting code too; not fixed): P and Q = d . p' share an exact root at
     # u0 = 0.3619436586 (the ray lies in disc u0's plane), and the discs' crossings fold at W's
