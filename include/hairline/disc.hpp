@@ -2465,7 +2465,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         OwnDerivatives own[12];             // ... a world stretch's derivatives (by stretch slot)
         if (depth < knobs::kMaxClusterResolves)
             for (const RootSpan& r : roots) {
-                if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) continue;
+                if (!(r.cluster && (r.hi - r.lo) * width >= knobs::kResolveClusterWidth)) {
+                    // A narrower noise cluster at a segment end is not solved again, and the piece
+                    // through it takes its candidate at the cluster's edge; but next to a fanned
+                    // end's pole the discs inside it may carry the ray's crossing a long way (end 0
+                    // fanned to 1.7e-5 with P2 == P0's x, the ray through the pole: t jumps from
+                    // end disc 0's 0 to 3.97 within 1e-13 of u, and creeps 3.2e-12 on to the
+                    // cluster's edge at 6.6e-13, a gap between the pieces on either side). Their
+                    // sweep (add_stretch_sweep, exact to kStretchSweepDrift) is added.
+                    if (r.cluster && ((r.lo == 0.0 && sr.a == 0.0) || (r.hi == 1.0 && sr.b == 1.0)) && l.world != nullptr &&
+                        l.ray != nullptr)
+                        detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    continue;
+                }
                 // A cluster at an end disc the ray is exactly parallel to (parallel_sweep_at) and
                 // within the one-sided sweep's model width there: the sweep (add_sweep) over the
                 // cluster's discs stands for them, and it is not solved again. Re-solved, the

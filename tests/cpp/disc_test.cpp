@@ -2370,3 +2370,20 @@ TEST(DiscNearFannedEnd, AnInPlaneClusterWhoseDiscsTheRayCrossesFarOutIsDropped) 
     const LocalSegment m = to_local(s, through, g);
     EXPECT_FALSE(disc::detail::world_discs_miss_over(m, 0.0, 4.5e-5, 0.0397));  // D = r(0)^2 there
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_ray_in_end_plane_gap_at_a_narrow_end_cluster: end 0
+// tangent 1.7e-5, the ray in end disc 0's plane. The discs next to the end cross the ray at t(u)
+// that jumps from 0 (disc 0) to 3.9715 within 1e-13 of u and creeps on by 3.2e-12 to u = 6.6e-13,
+// the edge of a narrow noise cluster of N at the end; nothing covered the discs between the local
+// in-plane sweep's reach (4.2e-13) and that edge, and the solid came out as two intervals 3.2e-12
+// apart. One interval now.
+TEST(DiscNearFannedEnd, ANarrowNoiseClusterAtTheEndAddsItsDiscsSweep) {
+    const Segment s{{Vec3{0.22030929435167423, 0.0, 0.8}, Vec3{0.22029244869621717, 0.0, 0.8},
+                     Vec3{-0.043502704343817866, -0.5908788350615145, -0.06057494445901246},
+                     Vec3{-0.9804287846189013, -0.49952242346952314, -0.27073175536367156}},
+                    {0.26522792357777053, 0.26522792357777053, 0.26522792357777053, 0.26522792357777053}};
+    const Ray ray{{0.22030929435167423, 1.491573341271344, 4.508785508477927}, {-1.137672026043301e-19, -0.40220754279288135, -0.9155485200252975}};
+    const double tol = 1e-4 * 0.26522792357777053;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.76215799396, 4.62051039932}, tol));
+}

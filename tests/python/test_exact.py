@@ -2720,6 +2720,20 @@ REGRESSIONS = {
          [1e-05, 0.0, 0.0, 0.3989272993439558],
          [0.10800999725784544, 0.0, -2.283030721418571e-08, 0.4072042234214675]],
         [-0.1172729542879487, 0.08891876989617148, -2.5024252193321823, 0.0, 2.1081440551750922e-07, -0.0, 0.9999999999999779, INF]),
+    # found by the twenty-fifth session's third near_fanned run (on 2938380; failing on its
+    # starting code too): end 0 tangent 1.7e-5 along -x, the ray in end disc 0's plane (its x is
+    # P0's, tilted 1.1e-19 rad). The discs next to the end pivot about the ray's point at t =
+    # 3.9715: their crossing jumps from disc 0's t = 0 to 3.9715 within 1e-13 of u and creeps on by
+    # 3.2e-12 up to 6.6e-13, the edge of a narrow noise cluster of N in the stretch solved again
+    # there. The local in-plane rule's sweep from the end reached 4.2e-13 and the piece beyond
+    # began at the cluster's edge: a gap of 3.2e-12 between them, reported as an exit and an
+    # entry. A narrow noise cluster at a segment end now adds its discs' sweep (add_stretch_sweep).
+    "near_fanned_end_0_ray_in_end_plane_gap_at_a_narrow_end_cluster": (
+        [[0.22030929435167423, 0.0, 0.8, 0.26522792357777053],
+         [0.22029244869621717, 0.0, 0.8, 0.26522792357777053],
+         [-0.043502704343817866, -0.5908788350615145, -0.06057494445901246, 0.26522792357777053],
+         [-0.9804287846189013, -0.49952242346952314, -0.27073175536367156, 0.26522792357777053]],
+        [0.22030929435167423, 1.491573341271344, 4.508785508477927, 0.0, -1.137672026043301e-19, -0.40220754279288135, -0.9155485200252975, INF]),
 }
 
 
