@@ -1478,6 +1478,15 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
         return 0.0;  // negated: NaN adds nothing
     w0 = w0_sign * std::fabs(w0);
     double L = std::min(sweep_reach(sr, p, t0, to_end), max_width);
+    // The model stands for discs about a root of z'; where the world segment places z''s sign over
+    // the discs it would stand for on both sides of t0 (world_slope_sign), z' has no root there and
+    // the frame's is its rounding: no sweep. (A curve stalling at P3, P1 == P3: the frame's z' fell
+    // into its noise 1.2e-7 of u before the end, where the world's root lies 2.1e-13 inside it, and
+    // the two sides' sweeps ran from P3's crossing out to both ends of the chord: 0.1 r invented.)
+    if (sr.l.world != nullptr && sr.l.ray != nullptr) {
+        const double ua = sr.u_of(std::max(0.0, t0 - L)), ub = sr.u_of(std::min(1.0, t0 + L));
+        if (world_slope_sign(sr.l, std::min(ua, ub), std::max(ua, ub)) != 0) return 0.0;
+    }
     if (!near_plane) {
         // Only as far as N cannot see: N ~ e^2 (W'^2 - z''^2 D) off t0, clear of kFastClearFloors
         // noise floors from e_r on; the model's error grows with e, and past 4 e_r the pieces of
@@ -1513,6 +1522,31 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
         }
         if (!(last == last)) return 0.0;  // negated: a NaN end adds nothing
     }
+    // The model's finite end is first order in e: where W bends within the sweep (next to a fanned
+    // end's pole W and z' are both small, and W'' e^2 / 2 outgrows W' e within a few e of the
+    // root), the discs' crossings fold back before the model's end. (End 1 fanned to 2e-12, the
+    // ray through P3 and parallel to disc u0 1.9e-6 of u before it: the model's end lay 6.9e-5
+    // before the fold at 9.4e-7 of u from u0, an entry 4.4 tol early across a gap.) Where the world
+    // segment gives the discs' crossings over the model's far part, from where the model puts
+    // them beyond the chord (4 (sq + |c|) off, e_far = |W0| / (4 |z''| (sq + |c|))) out to L, their
+    // extreme on the swept side (world_crossing_extent) is the finite end instead: nearer u0 the
+    // model's 1 / e term, exact in the limit, runs them out to infinity.
+    double u_fold = std::numeric_limits<double>::quiet_NaN();  // where the world's extreme is
+    if (zpp != 0.0 && sr.l.world != nullptr && sr.l.ray != nullptr) {
+        const double e_far = std::fabs(w0) / (4.0 * std::fabs(zpp) * (sq + std::fabs(wp / zpp)));
+        if (e_far > 0.0 && e_far < L) {  // false for NaN
+            const double ua = sr.u_of(t0 + side * e_far), ub = sr.u_of(t0 + side * L);
+            const Segment& w = *sr.l.world;
+            const double rmax = std::max(std::max(w.r[0], w.r[1]), std::max(w.r[2], w.r[3]));
+            const CrossingExtent ext = world_crossing_extent(w, *sr.l.ray, std::min(ua, ub), std::max(ua, ub),
+                                                             knobs::kSweepExtentTolerance * rmax / length(sr.l.ray->d));
+            if (ext.ok) {
+                const double ue = last_is_lo ? ext.u_lo : ext.u_hi, te = std::clamp((ue - sr.a) / (sr.b - sr.a), 0.0, 1.0);
+                const double off = world_disc_offset(sr.l, ue, world_slope_sign(sr.l, ue, ue) != 0);
+                if (std::isfinite(off)) last = sr.l.z(te) + off - z, u_fold = ue;
+            }
+        }
+    }
     // Cut at a cluster's far edge (max_width), the sweep's finite end reaches that edge disc's
     // crossing, where the piece beyond the cluster ends: the model drops the O(e) drift of W / z',
     // and the discs between them meet the ray at every s between (a thick segment, the cluster
@@ -1530,7 +1564,9 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     BoundaryKind last_kind = BoundaryKind::rim;
     // Where the last disc is the segment's end disc its crossing is taken from the world segment
     // instead (end_disc_offset): W there can be as small as the frame's rounding.
-    if (at_last_disc && L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
+    // (Not where the world's extreme lies inside the sweep: the discs fold back before the end.)
+    const bool fold_inside = u_fold == u_fold && u_fold != (side > 0 ? sr.b : sr.a);
+    if (at_last_disc && !fold_inside && L == to_end && (side > 0 ? sr.b == 1.0 : sr.a == 0.0)) {
         const double te = side > 0 ? 1.0 : 0.0;
         const double off = end_disc_offset(sr.l, side > 0 ? 1 : 0);
         if (off == off) {

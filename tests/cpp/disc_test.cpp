@@ -2387,3 +2387,33 @@ TEST(DiscNearFannedEnd, ANarrowNoiseClusterAtTheEndAddsItsDiscsSweep) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.76215799396, 4.62051039932}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_sweep_model_end_before_the_fold: end 1 fanned to
+// 2e-12, the ray through P3 and parallel to disc u0 = 1 - 1.9e-6. The one-sided sweep before u0
+// ends where the discs' crossings fold (2.0001249, 9.4e-7 of u before u0), not at the first-order
+// model's end (2.0000560, inside the gap between the two intervals).
+TEST(DiscNearFannedEnd, AOneSidedSweepEndsAtTheFoldOfItsCrossings) {
+    const Segment s{{Vec3{0.0, -0.008991442178326592, 0.0}, Vec3{0.8658838156904838, -0.0755782926059656, 0.0},
+                     Vec3{1.2735240983366797e-12, -0.2, 1.6863801000953287e-12}, Vec3{0.0, -0.2, 0.0}},
+                    {0.15329427033792303, 0.1042925610523017, 0.15499224895547614, 0.0670773623702208}};
+    const Ray ray{{0.0, -0.20000715619133894, 1.9999999999871971}, {0.0, 3.5780956694586137e-06, -0.9999999999935986}};
+    const double tol = 1e-4 * 0.15499224895547614;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.93292213824, 2.0, 2.00012485816, 2.06710719452}, tol));
+    // Open: end disc 1's face at 2.0 is no surface.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.93292213824, 2.00012485816, 2.06710719452}, tol));
+}
+
+// test_exact.py's REGRESSIONS stalled_end_1_sweeps_past_the_end_point: the curve stalls at P3 (P1 ==
+// P3, P2 1.1e-7 off), the ray through P3 (t = 4). The frame's z' has a root 1.2e-7 of u before the
+// end that the world's lacks (its root lies 2.1e-13 inside the end): no sweep at it (they had run
+// from P3's crossing out to the chord's ends, an interval invented past the exact exit).
+TEST(DiscStalledEnd, NoSweepAtARootOfTheFramesSlopeThatTheWorldPlacesAway) {
+    const Segment s{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
+                     Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
+                    {0.09911385001407474, 0.09911385001407474, 0.09911385001407474, 0.09911385001407474}};
+    const Ray ray{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
+    const double tol = 1e-4 * 0.09911385001407474;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.89993835014, 3.99999999809}, tol));
+}

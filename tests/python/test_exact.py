@@ -2734,6 +2734,34 @@ REGRESSIONS = {
          [-0.043502704343817866, -0.5908788350615145, -0.06057494445901246, 0.26522792357777053],
          [-0.9804287846189013, -0.49952242346952314, -0.27073175536367156, 0.26522792357777053]],
         [0.22030929435167423, 1.491573341271344, 4.508785508477927, 0.0, -1.137672026043301e-19, -0.40220754279288135, -0.9155485200252975, INF]),
+    # found by the twenty-first session's eighth near_fanned run (failing on its starting code
+    # too), fixed in the twenty-fifth: P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3
+    # from u ~ 0.77 on, its end tangent 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end
+    # disc 1's plane. The exact exit is P3 (3.999999998). The twenty-second session fixed a piece
+    # that reached past it; the sweeps at a root of the frame's z' at u = 1 - 1.2e-7, where the
+    # world's z' is 6.4e-15 and its root lies 2.1e-13 inside the end, still ran from P3's
+    # crossing out to the chord's ends, inventing (4.010529, 4.099114). add_sweep now makes no
+    # sweep where the world places z''s sign over the discs it would stand for on both sides.
+    "stalled_end_1_sweeps_past_the_end_point": (
+        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
+         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
+         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
+        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
+    # found by the twenty-fifth session's fifth near_fanned run (on 42f40d5; failing on its
+    # starting code too): end 1 fanned to 2e-12, the ray through P3 and parallel to disc u0 1.9e-6
+    # of u before it (the fan has turned to P2 - P1's normal plane there). The discs before u0
+    # cross the ray from the rim at 0.99988687 down to a fold at 0.99999716 (2.0001249) and out to
+    # infinity at u0; those after it from minus infinity up to P3 (2.0): a gap of 1.25e-4 between.
+    # The one-sided sweep's first-order model (W affine in u) put the first side's finite end at
+    # 2.0000560, 4.4 tol early; W bends within 1e-6 of u0 there. The sweep's finite end is now the
+    # world's extreme of the crossings over its far part (world_crossing_extent).
+    "near_fanned_end_1_sweep_model_end_before_the_fold": (
+        [[0.0, -0.008991442178326592, 0.0, 0.15329427033792303],
+         [0.8658838156904838, -0.0755782926059656, 0.0, 0.1042925610523017],
+         [1.2735240983366797e-12, -0.2, 1.6863801000953287e-12, 0.15499224895547614],
+         [0.0, -0.2, 0.0, 0.0670773623702208]],
+        [0.0, -0.20000715619133894, 1.9999999999871971, 0.0, 0.0, 3.5780956694586137e-06, -0.9999999999935986, INF]),
 }
 
 
@@ -2754,27 +2782,6 @@ KNOWN_FAILURES = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
-    # found by the twenty-first session's eighth near_fanned run (failing on its starting code too):
-    # P1 == P3 and P2 1.1e-7 from them (the segment stalls at P3 from u ~ 0.77 on, its end tangent
-    # 1.1e-7), the ray through P3 at t = 4 and 5e-10 rad off end disc 1's plane. The exact exit is
-    # P3 (3.999999998); a piece of a twice re-solved stretch (u from 1 - 1e-8 to 1 - 1.6e-10) and a
-    # sweep at a root of the frame's z' at u = 1 - 1.2e-7 reached past it to the end ball's chord
-    # end, 4.099114 (10 r late). The twenty-second session fixed the piece (its end at a noise
-    # cluster's edge takes the world's point, 0.017 r before P3, where the frame's W / z' was 0.46 r
-    # off); the sweep stays and invents (4.010529, 4.099114). The frame's z' falls into its noise
-    # 1.2e-7 of u before the end, where the world's is 6.4e-15; the world's root lies 2.1e-13
-    # inside the end, in a twice re-solved stretch, whose own solve finds nothing there. Tried:
-    # moving the frame's root to the world's (bracketed in double-double; the chord rule then took
-    # the whole chord there), and dropping a root of the frame's z' inside a stretch solved apart
-    # where the world's z' is of one sign within the root tolerance (it fixed this case, but next
-    # to another stall at P3 the dropped root's chord had been covering a fold the general solve
-    # missed by 4e-9: stalled_end_1_chord_at_a_root_of_the_slope_covers_a_missed_fold).
-    "stalled_end_1_sweeps_past_the_end_point": (
-        [[0.020441017294484665, 0.2783213397562563, 0.9818824600127538, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474],
-         [1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162, 0.09911385001407474],
-         [0.0, 0.0980195871751317, -0.1277898264646551, 0.09911385001407474]],
-        [-1.7047471007317556, 3.716560359716831, -0.12778982428778116, 0.0, 0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10, INF]),
 }
 
 
