@@ -143,8 +143,8 @@ inline constexpr int kSweepDriftHalvings = 8;
 // beyond the allowance (the cut then within 2^-24 of the range's width of the furthest allowed).
 inline constexpr int kSweepDriftBisections = 24;
 // The end sweeps take the least and greatest crossing of their discs' planes with the ray from
-// the world segment (detail::world_crossing_extent), to within this fraction of the end's radius
-// (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
+// the world segment (detail::world_crossing_extent), to within this fraction of the segment's
+// largest control radius (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
 // times about a fold of t(u) (each halving quarters t's variation about a simple fold: 48 reach
 // 2^-96 of it, far below any radius that the frame resolves).
 inline constexpr double kSweepExtentTolerance = 1e-7;
@@ -1267,6 +1267,11 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
     };
     static constexpr double kBinom[7][7] = {{1},          {1, 1},          {1, 2, 1},           {1, 3, 3, 1},
                                             {1, 4, 6, 4, 1}, {1, 5, 10, 10, 5, 1}, {1, 6, 15, 20, 15, 6, 1}};
+    // The products' weights C(n, i) C(m, j) / C(n + m, i + j) in double-double (0.3 is no double).
+    auto weight = [](double num, double den) {
+        const double hi = num / den;
+        return DD{hi, std::fma(-hi, den, num) / den};
+    };
     bool first = true;
     double t_lo = 0.0, t_hi = 0.0;
     auto consider = [&](double u, double t) {
@@ -1305,10 +1310,10 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
             double m = 0.0;
             for (int i = std::max(0, l - 2); i <= std::min(3, l); ++i) {
                 const int j = l - i;
-                const double wgt = kBinom[3][i] * kBinom[2][j] / kBinom[5][l];
+                const DD wgt = weight(kBinom[3][i] * kBinom[2][j], kBinom[5][l]);
                 DD qt;
-                for (int k = 0; k < 3; ++k) qt = qt + Q3[i][k] * T2[j][k], m += wgt * mQ3[i][k] * mT2[j][k];
-                c = c + exact::dd(wgt) * qt;
+                for (int k = 0; k < 3; ++k) qt = qt + Q3[i][k] * T2[j][k], m += wgt.hi * mQ3[i][k] * mT2[j][k];
+                c = c + wgt * qt;
             }
             P[l] = c, mP[l] = m;
         }
@@ -1339,14 +1344,14 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
             DD c;
             double mf = 0.0;
             for (int i = std::max(0, m - 2); i <= std::min(4, m); ++i) {
-                const double wgt = kBinom[4][i] * kBinom[2][m - i] / kBinom[6][m];
-                c = c + exact::dd(wgt) * (Pt[i] * Qd[m - i]);
-                mf += wgt * mPt[i] * mQ[m - i];
+                const DD wgt = weight(kBinom[4][i] * kBinom[2][m - i], kBinom[6][m]);
+                c = c + wgt * (Pt[i] * Qd[m - i]);
+                mf += wgt.hi * mPt[i] * mQ[m - i];
             }
             for (int i = std::max(0, m - 1); i <= std::min(5, m); ++i) {
-                const double wgt = kBinom[5][i] * kBinom[1][m - i] / kBinom[6][m];
-                c = c - exact::dd(wgt) * (P[i] * Qt[m - i]);
-                mf += wgt * mP[i] * mQt[m - i];
+                const DD wgt = weight(kBinom[5][i] * kBinom[1][m - i], kBinom[6][m]);
+                c = c - wgt * (P[i] * Qt[m - i]);
+                mf += wgt.hi * mP[i] * mQt[m - i];
             }
             const double v = c.hi + c.lo, err_f = 0x1p-92 * mf;
             const int sv = v > err_f ? 1 : (v < -err_f ? -1 : 0);  // NaN: 0
@@ -1365,6 +1370,12 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
     }
     out.ok = !first && t_lo == t_lo && t_hi == t_hi;
     return out;
+}
+// The sweeps' extent: to kSweepExtentTolerance of the segment's largest control radius (in t).
+inline CrossingExtent sweep_extent(const LocalSegment& l, double ua, double ub) {
+    if (l.world == nullptr || l.ray == nullptr) return {};
+    const Segment& w = *l.world;
+    return world_crossing_extent(w, *l.ray, ua, ub, knobs::kSweepExtentTolerance * w.max_radius() / length(l.ray->d));
 }
 
 // Whether every disc of the world segment over [ua, ub] has the ray cross its plane outside its
@@ -1483,10 +1494,10 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     // the frame's is its rounding: no sweep. (A curve stalling at P3, P1 == P3: the frame's z' fell
     // into its noise 1.2e-7 of u before the end, where the world's root lies 2.1e-13 inside it, and
     // the two sides' sweeps ran from P3's crossing out to both ends of the chord: 0.1 r invented.)
-    if (sr.l.world != nullptr && sr.l.ray != nullptr) {
-        const double ua = sr.u_of(std::max(0.0, t0 - L)), ub = sr.u_of(std::min(1.0, t0 + L));
-        if (world_slope_sign(sr.l, std::min(ua, ub), std::max(ua, ub)) != 0) return 0.0;
-    }
+    // (world_slope_sign is 0 where the world segment is unknown.)
+    if (const double ua = sr.u_of(std::max(0.0, t0 - L)), ub = sr.u_of(std::min(1.0, t0 + L));
+        world_slope_sign(sr.l, std::min(ua, ub), std::max(ua, ub)) != 0)
+        return 0.0;
     if (!near_plane) {
         // Only as far as N cannot see: N ~ e^2 (W'^2 - z''^2 D) off t0, clear of kFastClearFloors
         // noise floors from e_r on; the model's error grows with e, and past 4 e_r the pieces of
@@ -1536,10 +1547,7 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
         const double e_far = std::fabs(w0) / (4.0 * std::fabs(zpp) * (sq + std::fabs(wp / zpp)));
         if (e_far > 0.0 && e_far < L) {  // false for NaN
             const double ua = sr.u_of(t0 + side * e_far), ub = sr.u_of(t0 + side * L);
-            const Segment& w = *sr.l.world;
-            const double rmax = std::max(std::max(w.r[0], w.r[1]), std::max(w.r[2], w.r[3]));
-            const CrossingExtent ext = world_crossing_extent(w, *sr.l.ray, std::min(ua, ub), std::max(ua, ub),
-                                                             knobs::kSweepExtentTolerance * rmax / length(sr.l.ray->d));
+            const CrossingExtent ext = sweep_extent(sr.l, std::min(ua, ub), std::max(ua, ub));
             if (ext.ok) {
                 const double ue = last_is_lo ? ext.u_lo : ext.u_hi, te = std::clamp((ue - sr.a) / (sr.b - sr.a), 0.0, 1.0);
                 const double off = world_disc_offset(sr.l, ue, world_slope_sign(sr.l, ue, ue) != 0);
@@ -1727,10 +1735,8 @@ inline SweepFolds sweep_folds(const SubRange& sr, double ue, double uf, bool sig
     SweepFolds f;
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return f;
-    const Segment& w = *l.world;
-    const double rmax = std::max(std::max(w.r[0], w.r[1]), std::max(w.r[2], w.r[3]));
     const double ua = std::min(ue, uf), ub = std::max(ue, uf);
-    const CrossingExtent ext = world_crossing_extent(w, *l.ray, ua, ub, knobs::kSweepExtentTolerance * rmax / length(l.ray->d));
+    const CrossingExtent ext = sweep_extent(l, ua, ub);
     if (!ext.ok) return f;
     auto s_of = [&](double u) {
         const double t = std::clamp((u - sr.a) / (sr.b - sr.a), 0.0, 1.0);
