@@ -2347,7 +2347,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         append_tip_point(sr, p.D.max_coeff(), thin, exact::disc_margin, BoundaryKind::rim, out);
         return;
     }
-    if (depth == 0 && try_fast && detail::convex_piece(sr, p, caps, out)) return;
+    // Not on a plane-clipped range narrower than kUnclippedBelowWidth: its restricted cubics keep
+    // only a few digits of their derivatives, which N's noise floor does not count, and the fast
+    // path has no world check of its piece (a range 1.6e-12 wide at a zero-radius tip P3 that the
+    // ray passes 1e-16 off: N's convex trough made a touch, where the discs there cross the ray
+    // 12.6 radii out). The general solve checks its pieces on the world segment.
+    if (depth == 0 && try_fast && !(sr.b - sr.a < knobs::kUnclippedBelowWidth) && detail::convex_piece(sr, p, caps, out)) return;
     const double width = sr.b - sr.a;
 
     const double across = std::max(l.x.derivative().max_abs_coeff(), l.y.derivative().max_abs_coeff());

@@ -2417,3 +2417,18 @@ TEST(DiscStalledEnd, NoSweepAtARootOfTheFramesSlopeThatTheWorldPlacesAway) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.89993835014, 3.99999999809}, tol));
 }
+
+// test_exact.py's REGRESSIONS degenerate_tip_passed_1e_16_off_touch_invented_by_a_narrow_range: a
+// zero-radius tip at P3 that the ray passes 1e-16 off; the discs next to the tip cross the ray 12.6
+// radii out, so only the solid's interval away from the tip is met. A plane-clipped range 1.6e-12 of
+// u wide at the tip took the fast path and made a touch at t = 4.125 (P3).
+TEST(DiscTip, ANarrowClippedRangeAtATipTheRayPassesInventsNoTouch) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 1.0}, Vec3{0.0, 0.0, -0.375}, Vec3{0.0, -0.375, 0.09375}}, {0.25, 0.25, 0.25, 0.0}};
+    const Ray ray{{-1.0813861350851335, -2.943292070827192, -2.947648504926938}, {0.26215421456609295, 0.6226162595944708, 0.7373087284671365}};
+    const double tol = 1e-4 * 0.25;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {4.31688031378, 4.74966959191}, tol));
+    const auto h = disc::first_hit(s, ray);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 4.31688031378, tol);
+}

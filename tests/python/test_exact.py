@@ -2762,6 +2762,18 @@ REGRESSIONS = {
          [1.2735240983366797e-12, -0.2, 1.6863801000953287e-12, 0.15499224895547614],
          [0.0, -0.2, 0.0, 0.0670773623702208]],
         [0.0, -0.20000715619133894, 1.9999999999871971, 0.0, 0.0, 3.5780956694586137e-06, -0.9999999999935986, INF]),
+    # found by the twenty-fifth session's third general run (strategy degenerate, on 97bee04;
+    # failing on its starting code too): a zero-radius tip at P3 that the ray passes 1e-16 off
+    # (exactly, in rationals), the discs next to it crossing the ray 12.6 radii out. A plane-clipped
+    # range 1.6e-12 of u wide at the tip took the fast path, whose convex trough of N (its
+    # derivatives kept to four digits by the restriction) made a touch at t = 4.125. Ranges that
+    # narrow now skip the fast path: the general solve checks its pieces on the world segment.
+    "degenerate_tip_passed_1e_16_off_touch_invented_by_a_narrow_range": (
+        [[0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 1.0, 0.25],
+         [0.0, 0.0, -0.375, 0.25],
+         [0.0, -0.375, 0.09375, 0.0]],
+        [-1.0813861350851335, -2.943292070827192, -2.947648504926938, 0.0, 0.26215421456609295, 0.6226162595944708, 0.7373087284671365, INF]),
 }
 
 
