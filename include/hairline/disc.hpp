@@ -1383,8 +1383,8 @@ inline CrossingExtent sweep_extent(const LocalSegment& l, double ua, double ub) 
 // plane is W's numerator n = (q.T) |d|^2 - (q.d)(d.T) over (d.T) |d| (world_disc_offset), so
 // where n's Bernstein coefficients on [ua, ub] are all of one sign and clear of |d| max|d.T| sq
 // (d.T's bound from its own coefficients there, sq the half chord of the largest D over the
-// part, d_max) the offset is beyond sq everywhere, whatever sign d.T takes (a root of it runs the
-// crossing off to infinity). For a noise cluster of the frame's W that the world resolves: next
+// part, d_max, with the frame's rounding of it) the offset is beyond sq everywhere, whatever sign
+// d.T takes (a root of it runs the crossing off to infinity). For a noise cluster of the frame's W that the world resolves: next
 // to an end 0 fanned to 1.2e-12, the ray 1.5e-7 rad off parallel to the discs there (z' has a root
 // inside the cluster) and 0.12 off their planes; the cluster was taken for the ray lying in those
 // planes (the balls' chords), an interval of 0.27 invented where the ray meets no disc.
@@ -1402,7 +1402,11 @@ inline bool world_discs_miss_over(const LocalSegment& l, double ua, double ub, d
     double dt_most = 0.0;  // |d.T| <= 3 max |c_j| on the part, plus their rounding
     for (const exact::DD& v : c) dt_most = std::max(dt_most, std::fabs(v.hi));
     dt_most = 3.0 * (dt_most + 0x1p-96 * mag);
-    const double sq = std::sqrt(d_max) * (1.0 + knobs::kFoldWorldSlack);
+    // d_max is the frame's: x and y carry kFrameRoundingUlps of l.rounding each, so x^2 + y^2 up
+    // to 2 (|x| + |y|) that (and its square) less than the world's.
+    const double xy = ::hairline::knobs::kFrameRoundingUlps * l.rounding;
+    const double d_up = d_max + 2.0 * xy * (l.x.max_abs_coeff() + l.y.max_abs_coeff()) + 2.0 * xy * xy;
+    const double sq = std::sqrt(d_up) * (1.0 + knobs::kFoldWorldSlack);
     return world_numerator_clear(w, *l.ray, ua, ub, 0, 0, sign, length(l.ray->d) * dt_most * sq);
 }
 
