@@ -3124,6 +3124,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             const double s_far = before > 0 ? -kInfinity : kInfinity;
                             detail::push_end_sweep(sr, p, end, l.z(te) + off, s_far, caps, out);
                         }
+                        // At a fanned end the discs before the root are the fan's, within its
+                        // sliver, where N (their pieces) may see nothing at all: the fan's wedge
+                        // stands for them where it decides. (End 1 fanned to 1.1e-12, the ray
+                        // 1.2e-6 off end disc 1's plane and parallel to it, the root of z' 1.2e-18
+                        // of u inside the end: the fan's discs beyond it sweep the end ball's whole
+                        // chord, and no piece of N was found.)
+                        if (detail::fanned_end(*l.world, end) && l.world->r[end == 0 ? 0 : 3] != 0.0) {
+                            const detail::FanWedge fw = detail::fanned_end_wedge(l, end, p.D(te));
+                            if (fw.decided) detail::push_wedge(fw, sr.u_of(te), end, caps, out);
+                        }
                     }
                     continue;
                 }

@@ -2432,3 +2432,19 @@ TEST(DiscTip, ANarrowClippedRangeAtATipTheRayPassesInventsNoTouch) {
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 4.31688031378, tol);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_1_pole_inside_the_end_fan_sweeps_the_chord_missed: end 1
+// fanned to 1.1e-12, the ray parallel to end disc 1 to 2.7e-7 rad and 1.2e-6 off its plane, the
+// root of z' 1.2e-18 of u inside the end. The fan's discs before the root sweep the end ball's
+// whole chord; N saw no piece there, and the end rule had swept only the discs past the root.
+TEST(DiscFannedEnd, APoleInsideTheEndTakesTheFansWedgeForTheDiscsBeforeIt) {
+    const Segment s{{Vec3{-0.7720303918372093, 0.0, -0.32000503840711747}, Vec3{-0.44217866353413704, 0.0, 0.13861340580429382},
+                     Vec3{-0.6798990586036763, 0.12106127973893721, -0.73432068452342},
+                     Vec3{-0.6798990586026092, 0.12106127973893721, -0.73432068452342}},
+                    {0.4197923770425504, 0.08369117272384873, 0.49999999999999994, 0.3656753262923333}};
+    const Ray ray{{-0.6798995673865527, -2.6551680204121433, -0.965973140100064}, {-2.6661073599724735e-07, 0.9999999999999645, 0.0}};
+    const double tol = 1e-4 * 0.5;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.49328834503, 3.05917025527}, tol));
+    EXPECT_TRUE(disc::any_hit(s, ray));
+}

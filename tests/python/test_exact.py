@@ -2774,6 +2774,19 @@ REGRESSIONS = {
          [0.0, 0.0, -0.375, 0.25],
          [0.0, -0.375, 0.09375, 0.0]],
         [-1.0813861350851335, -2.943292070827192, -2.947648504926938, 0.0, 0.26215421456609295, 0.6226162595944708, 0.7373087284671365, INF]),
+    # found by the twenty-fifth session's thirteenth near_fanned run (on 72a757a; failing on its
+    # starting code too): end 1 fanned to 1.1e-12 (along x), the ray all but along y, parallel to
+    # end disc 1's plane to 2.7e-7 rad and 1.2e-6 off it, through the end ball. The root of z'
+    # lies 1.2e-18 of u inside the end, and the fan's discs before it (normals T + lambda a,
+    # lambda past the root's) sweep the end ball's whole chord [2.4933, 3.0592]; the range's N saw
+    # no piece, and the end rule swept only the discs past the root (crossing at t < -1.9): the
+    # whole interval was missed. The end rule now adds the fan's wedge there where it decides.
+    "fanned_end_1_pole_inside_the_end_fan_sweeps_the_chord_missed": (
+        [[-0.7720303918372093, 0.0, -0.32000503840711747, 0.4197923770425504],
+         [-0.44217866353413704, 0.0, 0.13861340580429382, 0.08369117272384873],
+         [-0.6798990586036763, 0.12106127973893721, -0.73432068452342, 0.49999999999999994],
+         [-0.6798990586026092, 0.12106127973893721, -0.73432068452342, 0.3656753262923333]],
+        [-0.6798995673865527, -2.6551680204121433, -0.965973140100064, 0.0, -2.6661073599724735e-07, 0.9999999999999645, 0.0, INF]),
 }
 
 
