@@ -1588,10 +1588,27 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     }
     double lo = last_is_lo ? last : -kInfinity, hi = last_is_lo ? kInfinity : last;
     Boundary blo{0.0, sr.u_of(t0), BoundaryKind::rim}, bhi{0.0, sr.u_of(t0), BoundaryKind::rim};
+    // The infinite side ends where the discs next to the root carry the crossing to their chord's
+    // end: to first order at e_c = |W0| / (|z''| (sq - |c|)) from t0, whose ball's chord (centre
+    // and D there) it is clipped to, not ball t0's: a segment tapering 0.5 -> 0.05 next to end 1,
+    // the ray grazing, the root 2e-5 of u from the end: ball t0's chord ran 3.9 tol past the rim
+    // of the discs that carry the crossing there. (e_c -> 0: ball t0's.)
+    double inf_end = sq;  // |the infinite side's end - z|, on its side
+    if (zpp != 0.0) {
+        const double c = std::fabs(wp / zpp), room = sq - c;
+        const double e_c = room > 0.0 ? std::min(std::fabs(w0) / (std::fabs(zpp) * room), L) : L;
+        const double tc = t0 + side * e_c, dc = p.D(tc);
+        if (e_c > 0.0 && dc > 0.0) {  // false for NaN
+            const double zc = sr.l.z(tc) - z, sqc = std::sqrt(dc);
+            inf_end = last_is_lo ? zc + sqc : sqc - zc;
+        }
+    }
     if (lo < -sq) lo = -sq;
     else if (last_is_lo) blo.kind = last_kind;
     if (hi > sq) hi = sq;
     else if (!last_is_lo) bhi.kind = last_kind;
+    if (last_is_lo) hi = std::min(hi, inf_end);
+    else lo = std::max(lo, -inf_end);
     if (!(lo <= hi)) return L;  // the swept part misses the chord
     blo.s = z + lo, bhi.s = z + hi;
     for (Boundary* b : {&blo, &bhi})

@@ -2448,3 +2448,18 @@ TEST(DiscFannedEnd, APoleInsideTheEndTakesTheFansWedgeForTheDiscsBeforeIt) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.49328834503, 3.05917025527}, tol));
     EXPECT_TRUE(disc::any_hit(s, ray));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_tapered_end_1_sweep_past_the_rim: the radius tapers 0.5
+// -> 0.05 into end 1 (tangent 1.3e-5), the ray enters through end disc 1 and grazes out at the rim
+// of disc 1 - 6e-7. The one-sided sweep at a root of z' 2e-5 of u before the end is clipped to the
+// chord of the discs that carry its crossing out (it was ball t0's, an exit 3.9 tol late).
+TEST(DiscNearFannedEnd, AOneSidedSweepEndsAtTheChordOfTheDiscsThatCarryItThere) {
+    const Segment s{{Vec3{0.0, 0.42182918853759177, 0.0}, Vec3{0.0, -0.07385464526150964, -0.8408450958958862},
+                     Vec3{0.4500372954628167, -0.333345555162964, 0.36054076118902495}, Vec3{0.4500372954628167, -0.3333333333333333, 0.3605402319875155}},
+                    {0.5, 0.3413760325295429, 0.5, 0.05}};
+    const Ray ray{{0.4604555295632582, 1.6669015094246045, 0.3224533055220828}, {0.0, -0.9990638842680593, 0.0432591626273315}};
+    const double tol = 1e-4 * 0.5;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.00001, 2.00645228502}, tol));
+    // Open: the entry is end disc 1's face, no surface.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.00645228502}, tol));
+}

@@ -2787,6 +2787,19 @@ REGRESSIONS = {
          [-0.6798990586036763, 0.12106127973893721, -0.73432068452342, 0.49999999999999994],
          [-0.6798990586026092, 0.12106127973893721, -0.73432068452342, 0.3656753262923333]],
         [-0.6798995673865527, -2.6551680204121433, -0.965973140100064, 0.0, -2.6661073599724735e-07, 0.9999999999999645, 0.0, INF]),
+    # found by the twenty-fifth session's fourteenth near_fanned run (on 8546d84; failing on its
+    # starting code too): end 1 tangent 1.3e-5, the radius tapering 0.5 -> 0.05 into it, the ray
+    # entering through end disc 1 (2.00001) and grazing out at the rim of disc 1 - 6e-7
+    # (2.0064523). A one-sided sweep at a root of z' 2e-5 of u before the end ran its infinite side
+    # out to ball t0's chord end (2.0066488, 3.9 tol late), where the discs that carry the
+    # crossing that far, nearer the end, are thinner: it is now clipped to the chord of the disc
+    # the model puts there.
+    "near_fanned_tapered_end_1_sweep_past_the_rim": (
+        [[0.0, 0.42182918853759177, 0.0, 0.5],
+         [0.0, -0.07385464526150964, -0.8408450958958862, 0.3413760325295429],
+         [0.4500372954628167, -0.333345555162964, 0.36054076118902495, 0.5],
+         [0.4500372954628167, -0.3333333333333333, 0.3605402319875155, 0.05]],
+        [0.4604555295632582, 1.6669015094246045, 0.3224533055220828, 0.0, 0.0, -0.9990638842680593, 0.0432591626273315, INF]),
 }
 
 
