@@ -157,6 +157,10 @@ inline constexpr int kSweepExtentPieces = 8 * kSweepExtentDepth;
 // they stop once that sign is no longer placed (the root within ~2^-96 of the slope's scale), which
 // any range inside [0, 1] reaches in well under 128.
 inline constexpr int kSlopeRootHalvings = 128;
+// world_exit_side looks for the nearest exit from its inside point in this many doubling steps,
+// from 2^-60 of its stretch (a rim within 1e-9 of u of a root of N is then found before any
+// root of z' beyond it).
+inline constexpr int kExitSearchSteps = 60;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -944,10 +948,30 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
         bracket_slope_root(sr.l, s_in, a, b, [&](double t) { return sr.u_of(t); });
         t_out = a;  // the last point found on t_in's side of the root
     }
-    const double u_out = sr.u_of(t_out);
-    if (world_point_in_disc(sr, p, t_out, world_slope_sign(sr.l, u_out, u_out) != 0)) return 0;
+    auto inside = [&](double t) {
+        const double u = sr.u_of(t);
+        return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0);
+    };
+    if (inside(t_out)) return 0;
+    // The nearest exit from t_in: out from it by doubling steps (kExitSearchSteps, from 2^-60 of
+    // the stretch) to the first point outside, then the halving between. The ends' placed signs of
+    // z' above miss a pair of its roots between them (z' < 0 at both, > 0 between), and a halving
+    // over the whole stretch can land on a rim beyond them (next to an end 0 of tangent 8.7e-7, a
+    // rim root 2e-6 of u past a root of z', where the crossing leaves the discs through the
+    // chord's far end: the halving landed on the rim before that root, on the near end's side, an
+    // exit 0.15 early). The crossing runs off to infinity before a root of z', outside every disc:
+    // the first point outside lies on t_in's side of it.
+    double t_last_in = t_in, t_first_out = t_out;
+    for (int k = 0; k < knobs::kExitSearchSteps; ++k) {
+        const double t = t_in + (t_out - t_in) * std::ldexp(1.0, k - knobs::kExitSearchSteps);
+        if (!inside(t)) {
+            t_first_out = t;
+            break;
+        }
+        t_last_in = t;
+    }
     double t_rim = 0.0, off_in = 0.0;
-    if (!world_rim_between(sr, p, t_in, t_out, t_rim, off_in)) return 0;
+    if (!world_rim_between(sr, p, t_last_in, t_first_out, t_rim, off_in)) return 0;
     return off_in > 0.0 ? 1 : (off_in < 0.0 ? -1 : 0);
 }
 

@@ -2463,3 +2463,17 @@ TEST(DiscNearFannedEnd, AOneSidedSweepEndsAtTheChordOfTheDiscsThatCarryItThere) 
     // Open: the entry is end disc 1's face, no surface.
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.00645228502}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_exit_side_past_a_pair_of_slope_roots: end 0 tangent
+// 8.7e-7; the exit is the rim of disc 2.6448e-4, 2e-6 of u past a root of z', through the chord's
+// far end. world_exit_side's halving towards u = 0, across two roots of z' that its ends' signs do
+// not show, had taken the near side (an exit 0.15 early).
+TEST(DiscNearFannedEnd, TheExitSideIsTheNearestExitsNotOnePastAPairOfSlopeRoots) {
+    const Segment s{{Vec3{-3.944021600473783e-05, 0.0, 0.0}, Vec3{-3.944021600473783e-05, -8.698112347847917e-07, 0.0}, Vec3{0.0, 0.0, 0.0},
+                     Vec3{-0.3, -0.10975301656432479, 0.02}},
+                    {0.15055054697127834, 0.20511140468280759, 0.1795020643787955, 0.23230039885550452}};
+    const Ray ray{{-2.450709439099709, -4.0946554067966445e-05, -0.0026154002524664773}, {0.999999999983852, 5.682960444262986e-06, 0.0}};
+    const double tol = 1e-4 * 0.23230039885550452;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.10905992544, 2.60124110448}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.60124110448}, tol));  // the entry is end disc 1's face
+}

@@ -2800,6 +2800,19 @@ REGRESSIONS = {
          [0.4500372954628167, -0.333345555162964, 0.36054076118902495, 0.5],
          [0.4500372954628167, -0.3333333333333333, 0.3605402319875155, 0.05]],
         [0.4604555295632582, 1.6669015094246045, 0.3224533055220828, 0.0, 0.0, -0.9990638842680593, 0.0432591626273315, INF]),
+    # found by the twenty-fifth session's nineteenth near_fanned run (on 8d3309c; failing on its
+    # starting code too): end 0 tangent 8.7e-7, the ray all but along x. The exact exit is the rim
+    # of disc u = 2.6448e-4 (2.6012411), 2e-6 of u past a root of z', where the crossing comes in
+    # from infinity through the chord's far end. The rim's side came from world_exit_side, whose
+    # halving from the rim root to u = 0 (z' < 0 at both, > 0 between: two roots it did not see)
+    # landed on the rim before the root of z', on the near side: an exit 0.15 early. It now
+    # steps out from the root to the first point outside before halving (kExitSearchSteps).
+    "near_fanned_end_0_exit_side_past_a_pair_of_slope_roots": (
+        [[-3.944021600473783e-05, 0.0, 0.0, 0.15055054697127834],
+         [-3.944021600473783e-05, -8.698112347847917e-07, 0.0, 0.20511140468280759],
+         [0.0, 0.0, 0.0, 0.1795020643787955],
+         [-0.3, -0.10975301656432479, 0.02, 0.23230039885550452]],
+        [-2.450709439099709, -4.0946554067966445e-05, -0.0026154002524664773, 0.0, 0.999999999983852, 5.682960444262986e-06, 0.0, INF]),
 }
 
 
