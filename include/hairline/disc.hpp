@@ -889,22 +889,25 @@ inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t, bo
     return d > 0.0 && o == o && offset_in_disc(o, std::sqrt(d));
 }
 
+// The same wherever double-double places z''s sign at t (world_slope_sign), not only where
+// world_slope resolves it.
+inline bool world_point_in_disc_placed(const SubRange& sr, const Polys& p, double t, double* off = nullptr) {
+    const double u = sr.u_of(t);
+    return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0, off);
+}
+
 // The world's rim between local t_in, whose point the world puts inside its disc, and t_out,
 // whose point it puts outside: the last point found inside by halving between them (at most
 // kSlopeRootHalvings; the offsets wherever double-double places z''s sign), and its offset. False
 // where t_in's point is not inside (nothing is bracketed).
 inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, double t_out, double& t_rim, double& off_rim) {
-    auto offset_inside = [&](double t, double& off) {
-        const double u = sr.u_of(t);
-        return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0, &off);
-    };
     double off_in = 0.0, off = 0.0;
-    if (!offset_inside(t_in, off_in)) return false;
+    if (!world_point_in_disc_placed(sr, p, t_in, &off_in)) return false;
     double a = t_in, b = t_out;
     for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
         const double m = 0.5 * (a + b);
         if (m == a || m == b) break;
-        if (offset_inside(m, off)) a = m, off_in = off;
+        if (world_point_in_disc_placed(sr, p, m, &off)) a = m, off_in = off;
         else b = m;
     }
     t_rim = a, off_rim = off_in;
@@ -948,10 +951,7 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
         bracket_slope_root(sr.l, s_in, a, b, [&](double t) { return sr.u_of(t); });
         t_out = a;  // the last point found on t_in's side of the root
     }
-    auto inside = [&](double t) {
-        const double u = sr.u_of(t);
-        return world_point_in_disc(sr, p, t, world_slope_sign(sr.l, u, u) != 0);
-    };
+    auto inside = [&](double t) { return world_point_in_disc_placed(sr, p, t); };
     if (inside(t_out)) return 0;
     // The nearest exit from t_in: out from it by doubling steps (kExitSearchSteps, from 2^-60 of
     // the stretch) to the first point outside, then the halving between. The ends' placed signs of
@@ -1578,7 +1578,7 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
             const CrossingExtent ext = sweep_extent(sr.l, std::min(ua, ub), std::max(ua, ub));
             if (ext.ok) {
                 const double ue = last_is_lo ? ext.u_lo : ext.u_hi, te = std::clamp((ue - sr.a) / (sr.b - sr.a), 0.0, 1.0);
-                const double off = world_disc_offset(sr.l, ue, world_slope_sign(sr.l, ue, ue) != 0);
+                const double off = world_disc_offset_placed(sr.l, ue);
                 if (std::isfinite(off)) last = sr.l.z(te) + off - z, u_fold = ue;
             }
         }

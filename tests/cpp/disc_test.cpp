@@ -1919,17 +1919,22 @@ TEST(DiscFannedEnd, ARimRootWhosePointIsOnTheRimKeepsItsOwnSide) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.7298855673022535, 1.999411401231062, 2.0, 2.2701172718840272}, tol));
 }
 
-// test_exact.py's KNOWN_FAILURES stalled_end_1_sweeps_past_the_end_point, the part that is fixed:
-// P1 == P3, P2 1.1e-7 off them, the ray through P3. The edge of a noise cluster of N in a twice
-// re-solved stretch, 1.6e-10 of u before end 1, takes the world's point (0.017 r before P3, inside
-// its disc), not the frame's W / z' there, 0.46 r off past P3: the first interval ends at P3. (The
-// sweep at the frame's root of z' 1.2e-7 of u before the end, which the world does not have there,
-// still adds a second interval: known.)
+// test_exact.py's REGRESSIONS stalled_end_1_sweeps_past_the_end_point (the twenty-second session's
+// part of it): P1 == P3, P2 1.1e-7 off them, the ray through P3.
+namespace {
+const Segment kStalledAtP3{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
+                            Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
+                           {0.09911385001407474, 0.09911385001407474, 0.09911385001407474, 0.09911385001407474}};
+const Ray kThroughP3{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
+}  // namespace
+
+// The edge of a noise cluster of N in a twice re-solved stretch, 1.6e-10 of u before end 1, takes
+// the world's point (0.017 r before P3, inside its disc), not the frame's W / z' there, 0.46 r off
+// past P3: the first interval ends at P3. (The second interval that the sweep at the frame's root
+// of z' added is gone since the twenty-fifth session: NoSweepAtARootOfTheFramesSlopeThatTheWorldPlacesAway.)
 TEST(DiscStalledEnd, AClusterEdgeInAReSolvedStretchTakesTheWorldsPoint) {
-    const Segment s{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
-                     Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
-                    {0.09911385001407474, 0.09911385001407474, 0.09911385001407474, 0.09911385001407474}};
-    const Ray ray{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
+    const Segment& s = kStalledAtP3;
+    const Ray& ray = kThroughP3;
     const double tol = 1e-4 * 0.09911385001407474;
     const Crossings c = disc::all_crossings(s, ray, Caps::closed);
     ASSERT_GE(c.size(), 2u);
@@ -2409,10 +2414,8 @@ TEST(DiscNearFannedEnd, AOneSidedSweepEndsAtTheFoldOfItsCrossings) {
 // end that the world's lacks (its root lies 2.1e-13 inside the end): no sweep at it (they had run
 // from P3's crossing out to the chord's ends, an interval invented past the exact exit).
 TEST(DiscStalledEnd, NoSweepAtARootOfTheFramesSlopeThatTheWorldPlacesAway) {
-    const Segment s{{Vec3{0.020441017294484665, 0.2783213397562563, 0.9818824600127538}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551},
-                     Vec3{1.4384343059269002e-16, 0.0980195871751317, -0.12778971381841162}, Vec3{0.0, 0.0980195871751317, -0.1277898264646551}},
-                    {0.09911385001407474, 0.09911385001407474, 0.09911385001407474, 0.09911385001407474}};
-    const Ray ray{{-1.7047471007317556, 3.716560359716831, -0.12778982428778116}, {0.4261867751829389, -0.9046351931354247, -5.442184836270967e-10}};
+    const Segment& s = kStalledAtP3;
+    const Ray& ray = kThroughP3;
     const double tol = 1e-4 * 0.09911385001407474;
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.89993835014, 3.99999999809}, tol));
