@@ -1539,17 +1539,21 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     // The finite end of the swept part: where the last disc of the sweep meets the ray, c + v_end
     // to first order (c = W' / z'', v_end = W0 / (z'' side L)); for a double root of z', the
     // extreme of f over (0, L].
-    double last;
+    double last, e_far;  // e_far: see the world's extent below
     bool last_is_lo, at_last_disc = true;
     if (zpp != 0.0) {
         const double v_end = w0 / (zpp * side * L);  // 0 in the limit W0 -> 0
         last = wp / zpp + v_end;
         last_is_lo = (w0_sign > 0) == (zpp * side > 0.0);  // v_end's sign, by signs (W0 may be 0)
+        e_far = std::fabs(w0) / (4.0 * std::fabs(zpp) * (sq + std::fabs(wp / zpp)));
     } else {
         const double a = 0.5 * zppp, w1 = side * wp, c2 = 0.5 * p.W.derivative().derivative()(t0) / a;
         auto f = [&](double e) { return (w0 + w1 * e) / (a * e * e) + c2; };
         last_is_lo = (w0_sign > 0) == (a > 0.0);  // f comes in from +inf: the swept part is [last, inf)
         last = f(L);
+        // |f - c2| >= |W0| / (2 |a| e^2) while |W1| e <= |W0| / 2: beyond 4 (sq + |c2|) up to e_far.
+        e_far = std::sqrt(std::fabs(w0) / (8.0 * std::fabs(a) * (sq + std::fabs(c2))));
+        if (w1 != 0.0) e_far = std::min(e_far, 0.5 * std::fabs(w0 / w1));
         const double es = -2.0 * w0 / w1;
         if (w0 == 0.0) {
             // The limit W0 -> 0: f turns at e* -> 0+ where side W' has the other sign than W0,
@@ -1569,10 +1573,12 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     // segment gives the discs' crossings over the model's far part, from where the model puts
     // them beyond the chord (4 (sq + |c|) off, e_far = |W0| / (4 |z''| (sq + |c|))) out to L, their
     // extreme on the swept side (world_crossing_extent) is the finite end instead: nearer u0 the
-    // model's 1 / e term, exact in the limit, runs them out to infinity.
+    // model's 1 / e term, exact in the limit, runs them out to infinity. The same for a double
+    // root, whose model f drops W's cubic term, O(e) in f (the ray exactly parallel to end disc 0
+    // of a near-fanned end, z' = a u^2 there: f rose to the model's end at 1e-4 of u where the
+    // discs' crossings fold back at 5.2e-5, an exit 186 tol late; e_far from f's 1 / e^2 term).
     double u_fold = std::numeric_limits<double>::quiet_NaN();  // where the world's extreme is
-    if (zpp != 0.0 && sr.l.world != nullptr && sr.l.ray != nullptr) {
-        const double e_far = std::fabs(w0) / (4.0 * std::fabs(zpp) * (sq + std::fabs(wp / zpp)));
+    if (sr.l.world != nullptr && sr.l.ray != nullptr) {
         if (e_far > 0.0 && e_far < L) {  // false for NaN
             const double ua = sr.u_of(t0 + side * e_far), ub = sr.u_of(t0 + side * L);
             const CrossingExtent ext = sweep_extent(sr.l, std::min(ua, ub), std::max(ua, ub));

@@ -2480,3 +2480,19 @@ TEST(DiscNearFannedEnd, TheExitSideIsTheNearestExitsNotOnePastAPairOfSlopeRoots)
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.10905992544, 2.60124110448}, tol));
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.60124110448}, tol));  // the entry is end disc 1's face
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_parallel_end_sweep_past_the_fold: end 0 tangent
+// 6e-9, z' = a u^2 exactly there (P0, P1, P2 on a line along y), the ray exactly parallel to end
+// disc 0 and 1.5e-8 off its plane. The discs' crossings fold back at u = 5.2e-5 (the exit); the
+// double root's one-sided sweep took its finite end from the model at 1e-4 of u (an exit 186 tol
+// late), and now from the world's extent over the model's far part.
+TEST(DiscNearFannedEnd, TheDoubleRootsSweepEndsAtTheFoldOfTheDiscsCrossings) {
+    const Segment s{{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, 0.9999999940328264, 0.0}, Vec3{0.0, -0.7886949096667726, 0.0},
+                     Vec3{0.8010735156117703, -0.9085300971190771, 0.19841009382145303}},
+                    {0.15991817700587066, 0.15991817700587066, 0.15991817700587066, 0.15991817700587066}};
+    const Ray ray{{2.331253611888136, 1.0000000145290477, -1.8881887080105424}, {-0.7770845372960453, 0.0, 0.6293962360035141}};
+    const double tol = 1e-4 * 0.15991817700587066;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.840081814, 2.99598540602}, tol));
+    EXPECT_TRUE(disc::any_hit(s, ray));
+}

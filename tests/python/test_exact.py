@@ -2813,6 +2813,21 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.1795020643787955],
          [-0.3, -0.10975301656432479, 0.02, 0.23230039885550452]],
         [-2.450709439099709, -4.0946554067966445e-05, -0.0026154002524664773, 0.0, 0.999999999983852, 5.682960444262986e-06, 0.0, INF]),
+    # found by the twenty-fifth session's twenty-second near_fanned run (on 294a71a; failing on
+    # its starting code too; KNOWN_FAILURES until the twenty-sixth session): end 0 tangent 6e-9
+    # along -y, the ray (along (-0.777, 0, 0.629), y within 1.5e-8 of P0's) exactly parallel to end
+    # disc 0, and z' = d . p' = a u^2 exactly (P0, P1, P2 on one line along y). The exact solid is
+    # [2.840082, 2.995985], its exit a fold of the discs' crossings at u = 5.2e-5. The end's
+    # one-sided sweep (parallel_sweep_at -> add_sweep, the double root's model) took its finite end
+    # from the model at 1e-4 of u, where the model's dropped cubic term of W had the crossings
+    # still rising: an exit at 2.998955, 186 tol late. Its finite end is now the world's extent
+    # (world_crossing_extent) over the model's far part, as for a simple root.
+    "near_fanned_end_0_parallel_end_sweep_past_the_fold": (
+        [[0.0, 1.0, 0.0, 0.15991817700587066],
+         [0.0, 0.9999999940328264, 0.0, 0.15991817700587066],
+         [0.0, -0.7886949096667726, 0.0, 0.15991817700587066],
+         [0.8010735156117703, -0.9085300971190771, 0.19841009382145303, 0.15991817700587066]],
+        [2.331253611888136, 1.0000000145290477, -1.8881887080105424, 0.0, -0.7770845372960453, 0.0, 0.6293962360035141, INF]),
 }
 
 
@@ -2833,19 +2848,6 @@ KNOWN_FAILURES = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
-    # found by the twenty-fifth session's twenty-second near_fanned run (on 294a71a, its final
-    # solver; failing on its starting code too; looked at for a few minutes only): end 0 tangent
-    # 6e-9 along -y, the ray (along (-0.777, 0, 0.629), y within 1.5e-8 of P0's) exactly parallel
-    # to end disc 0 (d . T = 0 exactly). The exact solid is [2.840082, 2.995985], its exit a fold
-    # at u = 5.2e-5; the library's exit is 2.998955 (186 tol late): the end's one-sided sweep
-    # (parallel_sweep_at -> add_sweep) runs its infinite side out to the end ball's chord end,
-    # which the discs' crossings, folding back at 5.2e-5, do not reach.
-    "near_fanned_end_0_parallel_end_sweep_past_the_fold": (
-        [[0.0, 1.0, 0.0, 0.15991817700587066],
-         [0.0, 0.9999999940328264, 0.0, 0.15991817700587066],
-         [0.0, -0.7886949096667726, 0.0, 0.15991817700587066],
-         [0.8010735156117703, -0.9085300971190771, 0.19841009382145303, 0.15991817700587066]],
-        [2.331253611888136, 1.0000000145290477, -1.8881887080105424, 0.0, -0.7770845372960453, 0.0, 0.6293962360035141, INF]),
 }
 
 
