@@ -763,6 +763,25 @@ inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
     return sign;
 }
 
+// Where the world's z' has one sign at ua and ub (ua < ub) but the other at its quadratic's
+// vertex between them, that vertex's u (two roots of z' inside, which the signs at the ends do not
+// show); NaN otherwise. The vertex from the Bernstein coefficients on [ua, ub] (in double-double,
+// rounded to a u between them; any point where z''s placed sign is the other will do).
+inline double world_slope_vertex_between(const LocalSegment& l, double ua, double ub, int s_ends) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (l.world == nullptr || l.ray == nullptr || !(0.0 <= ua && ua < ub && ub <= 1.0) || s_ends == 0) return nan;
+    double mag = 0.0;
+    exact::DD c[3];
+    slope_coefficients(*l.world, l.ray->d, ua, ub, c, mag);
+    // q(v) = c0 (1 - v)^2 + 2 c1 v (1 - v) + c2 v^2 turns where v = (c0 - c1) / (c0 - 2 c1 + c2).
+    const exact::DD num = c[0] - c[1], den = num - (c[1] - c[2]);
+    const double v = (num.hi + num.lo) / (den.hi + den.lo);
+    if (!(v > 0.0 && v < 1.0)) return nan;  // negated: NaN too
+    const double uv = ua + v * (ub - ua);
+    if (!(uv > ua && uv < ub) || world_slope_sign(l, uv, uv) != -s_ends) return nan;
+    return uv;
+}
+
 // d . p''(end) of the world segment at end 0 or 1 (per unit of world u squared).
 inline double world_curvature_slope(const LocalSegment& l, int end) {
     const Segment& w = *l.world;
@@ -1912,6 +1931,40 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
     return true;
 }
 
+// add_in_plane_end_sweep's sweep where the world's z' has one sign at the end (ue) and at the far
+// disc (uf) but the other at its vertex uv between them (world_slope_vertex_between): two roots,
+// one on either side of uv. The end's half [ue, uv] is add_in_plane_end_sweep_across_root's sweep;
+// in the far half each side of its root carries the ray's point from its own far disc's crossing
+// (disc uv's, disc uf's) off towards sign(W z') infinity, clipped to the end ball's chord (the
+// discs are that ball to the drift). (End 1 fanned to 2.6e-12, the ray along its disc's plane to
+// 8e-13 rad: z' = 0 at 4.6e-13 and 9e-12 of u before the end, both inside the sweep's 1.25e-11;
+// the sweep from disc 1's crossing to disc uf's, 1.4e-5 of the chord, left a gap of 0.031 in it.)
+// Returns false, adding nothing, where a condition fails.
+template <int Cap>
+bool add_in_plane_end_sweep_across_two_roots(const SubRange& sr, const Polys& p, int end, double tf, double uv, Caps caps,
+                                             IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    const double te = end == 0 ? 0.0 : 1.0, uf = sr.u_of(tf);
+    const double tv = std::clamp((uv - sr.a) / (sr.b - sr.a), 0.0, 1.0);
+    const int sv = world_slope_sign(l, uv, uv), sf = world_slope_sign(l, uf, uf);
+    if (sv == 0 || sf != -sv) return false;
+    double a = uv, b = uf;  // z' has sv's sign at a, sf's at b
+    bracket_slope_root(l, sv, a, b);
+    if (world_slope_sign(l, std::min(uv, a), std::max(uv, a)) != sv || world_slope_sign(l, std::min(b, uf), std::max(b, uf)) != sf)
+        return false;
+    const int w0 = world_w_sign(l, a);
+    if (w0 == 0 || world_w_sign(l, b) != w0) return false;
+    const double off_v = world_disc_offset(l, uv, true), off_f = world_disc_offset(l, uf, true), d0 = p.D(te);
+    if (!(off_v == off_v) || !(off_f == off_f) || !(d0 > 0.0)) return false;  // NaN: unresolved
+    // The end's half first: it adds nothing where it declines.
+    if (!add_in_plane_end_sweep_across_root(sr, p, end, tv, false, caps, out, nullptr)) return false;
+    const double z = l.z(te), sq = std::sqrt(d0);
+    const double far_v = (w0 > 0) == (sv > 0) ? kInfinity : -kInfinity;  // disc uv's side runs to sign(W z') inf
+    push_clipped_rims(l.z(tv) + off_v, uv, far_v, 0.5 * (a + b), z, sq, out);
+    push_clipped_rims(l.z(tf) + off_f, uf, -far_v, 0.5 * (a + b), z, sq, out);
+    return true;
+}
+
 // A root u0 of the world's z' inside a piece [t0, t1] of N (local t of the range) that the
 // frame's z' cannot show (its coefficients on the piece not clear of their rounding, zp_rounding
 // plus noise_zp): the world's z' placed (world_slope_sign) of opposite signs at the piece's two
@@ -2032,6 +2085,17 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     const bool placed = world_slope_sign(l, std::min(ue, uf), std::max(ue, uf)) != 0;
     if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)))
         return add_in_plane_end_sweep_across_root(sr, p, end, tf, cut, caps, out, short_of_chord);
+    // One sign at both, not placed between: two roots where the quadratic turns back between them.
+    if (const double uv = placed ? std::numeric_limits<double>::quiet_NaN()
+                                 : world_slope_vertex_between(l, std::min(ue, uf), std::max(ue, uf), we.zp() > 0.0 ? 1 : -1);
+        uv == uv) {
+        if (!add_in_plane_end_sweep_across_two_roots(sr, p, end, tf, uv, caps, out)) return false;
+        if (short_of_chord && cut) {  // as below: disc uf's crossing inside the end ball's chord
+            const double d0 = p.D(te), sq = d0 > 0.0 ? std::sqrt(d0) : 0.0;
+            *short_of_chord = std::fabs(l.z(tf) + world_disc_offset(l, uf, true) - l.z(te)) < sq;
+        }
+        return true;
+    }
     const double off_e = world_disc_offset(l, ue, placed), off_f = world_disc_offset(l, uf, placed);
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     if (short_of_chord && cut) {
@@ -2678,8 +2742,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         rim_end[0] = rim_end[0] || (r.hi == k.lo && k.lo > 0.0 && !(inner[ki] & 1));
                         rim_end[1] = rim_end[1] || (r.lo == k.hi && k.hi < 1.0 && !(inner[ki] & 2));
                     }
-                const detail::SlopeRoot split =
+                detail::SlopeRoot split =
                     fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding, rim_end);
+                // Nor where that root lies inside a decided fan's sliver, whose wedge stands for
+                // the discs on both sides of it (its two pieces, one from the end disc's face),
+                // merged into this piece at its end there (a re-solved stretch's seam in the sliver).
+                // (End 1 fanned to 7e-12, the root of z' 7.8e-13 of u before it: the part above the
+                // root took the wedge's first piece too, from the chord's start, and ran out to
+                // the chord's end, covering a gap of 0.032 between the two.)
+                if (const int se = split.found ? detail::sliver_end(sr, p, split.u) : -1; se >= 0 && fan_at[se] && fan_wedge[se].decided)
+                    split = detail::SlopeRoot{};
                 Boundary lo2 = lo, hi2 = hi;
                 bool off_disc = false;  // set where the world puts a candidate's point outside its disc
                 // What D may lack of 0 at an isolated root of N from the root's placement alone: N

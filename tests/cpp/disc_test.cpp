@@ -2496,3 +2496,35 @@ TEST(DiscNearFannedEnd, TheDoubleRootsSweepEndsAtTheFoldOfTheDiscsCrossings) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.840081814, 2.99598540602}, tol));
     EXPECT_TRUE(disc::any_hit(s, ray));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_split_at_a_slope_root_inside_the_fans_sliver: end
+// 1 fanned to 7e-12; the discs' crossings fold at u = 0.9999974 (the exit), leave the chord before
+// a root of z' 7.8e-13 of u before the end and come back in past it through end disc 1. A piece
+// ending at a seam inside the fan's sliver was split at that root, and its upper part took the
+// wedge's first piece as well: the gap of 0.032 between the two intervals was covered.
+TEST(DiscFannedEnd, NoSplitAtASlopeRootInsideTheSliverOfADecidedWedge) {
+    const Segment s{{Vec3{0.35283704636655355, -0.9033378004979862, 0.0}, Vec3{0.35283704636655355, -0.9033378004979862, 0.23099508673339275},
+                     Vec3{0.8125003778792079, -0.6462138025083852, 0.831398804822709}, Vec3{0.8125003778863262, -0.646213802509064, 0.831398804822709}},
+                    {0.19602844998932745, 0.5, 0.1777485216413735, 0.05}};
+    const Ray ray{{0.8125003778863262, -2.5718195919097435, 0.29057780367287755}, {0.0, 0.9598439147166781, 0.2805345956942966}};
+    const double tol = 1e-4 * 0.5;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.86725914288, 1.97438679207, 2.00616554408, 2.04533198145}, tol));
+    // Open: the second entry is end disc 1's face, no surface.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.86725914288, 1.97438679207, 2.04533198145}, tol));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_in_plane_end_sweep_across_two_slope_roots: end 1
+// fanned to 2.6e-12, the ray all but in end disc 1's plane, whose chord the solid holds whole. The
+// world's z' has one sign at the end and at the in-plane end sweep's far disc but the other
+// between (two roots): the sweep, taken as monotone between the two crossings, left a gap of 0.031.
+TEST(DiscFannedEnd, TheInPlaneEndSweepSeesTwoSlopeRootsBetweenItsEnds) {
+    const Segment s{{Vec3{-0.3856103215303167, -0.25826248532095775, -0.5141445277245403}, Vec3{0.0, 0.5792329047414482, 0.0},
+                     Vec3{0.749916740996365, 0.821693013972673, 0.0}, Vec3{0.7499167409938035, 0.821693013972673, 0.0}},
+                    {0.18193952899682303, 0.18193952899682303, 0.18193952899682303, 0.18193952899682303}};
+    const Ray ray{{0.749916740995488, 0.8216930139869838, -2.0}, {-8.42275479524341e-13, -7.1553808783044996e-12, 1.0}};
+    const double tol = 1e-4 * 0.18193952899682303;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.81805830836, 2.181939529}, tol));
+    EXPECT_TRUE(disc::any_hit(s, ray));
+}

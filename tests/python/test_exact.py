@@ -2828,6 +2828,34 @@ REGRESSIONS = {
          [0.0, -0.7886949096667726, 0.0, 0.15991817700587066],
          [0.8010735156117703, -0.9085300971190771, 0.19841009382145303, 0.15991817700587066]],
         [2.331253611888136, 1.0000000145290477, -1.8881887080105424, 0.0, -0.7770845372960453, 0.0, 0.6293962360035141, INF]),
+    # found by the twenty-sixth session's first near_fanned run (on a431e44; failing on its
+    # starting code too): end 1 fanned to 7e-12, the ray through P3's x. The discs' crossings fold
+    # at u = 0.9999974 (the exit 1.974387), then run out of the chord before a root of z' 7.8e-13
+    # of u before the end and come back in past it (the entry through end disc 1, 2.006166). A
+    # re-solved stretch's piece ending at a seam inside the fan's sliver was split at that root
+    # (slope_root_in_piece), and its part above the root took the fan's wedge's first piece too,
+    # from the chord's start, out to the chord's end: the gap of 0.032 covered. The split is no
+    # longer made at a root inside a decided fan's sliver, whose wedge stands for both sides.
+    "near_fanned_end_1_split_at_a_slope_root_inside_the_fans_sliver": (
+        [[0.35283704636655355, -0.9033378004979862, 0.0, 0.19602844998932745],
+         [0.35283704636655355, -0.9033378004979862, 0.23099508673339275, 0.5],
+         [0.8125003778792079, -0.6462138025083852, 0.831398804822709, 0.1777485216413735],
+         [0.8125003778863262, -0.646213802509064, 0.831398804822709, 0.05]],
+        [0.8125003778863262, -2.5718195919097435, 0.29057780367287755, 0.0, 0.0, 0.9598439147166781, 0.2805345956942966, INF]),
+    # found by the twenty-sixth session's second near_fanned run (on a431e44; failing on its
+    # starting code too): end 1 fanned to 2.6e-12, the ray along z within 1e-11 of P3 and 8e-13 rad
+    # off end disc 1's plane, which holds its chord [1.818, 2.182] whole. The world's z' (a
+    # quadratic) is > 0 at the end and at the in-plane end sweep's far disc, 1.25e-11 of u before
+    # it, but < 0 between (roots at 4.6e-13 and 9e-12 of u): the sweep, taken as monotone from disc
+    # 1's crossing to the far disc's (1.4e-5 of the chord), left a gap of 0.031 in the solid. The
+    # sweep now looks for the quadratic's vertex between (world_slope_vertex_between) and sweeps
+    # the two roots' sides (add_in_plane_end_sweep_across_two_roots).
+    "near_fanned_end_1_in_plane_end_sweep_across_two_slope_roots": (
+        [[-0.3856103215303167, -0.25826248532095775, -0.5141445277245403, 0.18193952899682303],
+         [0.0, 0.5792329047414482, 0.0, 0.18193952899682303],
+         [0.749916740996365, 0.821693013972673, 0.0, 0.18193952899682303],
+         [0.7499167409938035, 0.821693013972673, 0.0, 0.18193952899682303]],
+        [0.749916740995488, 0.8216930139869838, -2.0, 0.0, -8.42275479524341e-13, -7.1553808783044996e-12, 1.0, INF]),
 }
 
 
