@@ -2744,14 +2744,6 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     }
                 detail::SlopeRoot split =
                     fan_decides ? detail::SlopeRoot{} : detail::slope_root_in_piece(sr, p, k.lo, k.hi, zp_rounding, rim_end);
-                // Nor where that root lies inside a decided fan's sliver, whose wedge stands for
-                // the discs on both sides of it (its two pieces, one from the end disc's face),
-                // merged into this piece at its end there (a re-solved stretch's seam in the sliver).
-                // (End 1 fanned to 7e-12, the root of z' 7.8e-13 of u before it: the part above the
-                // root took the wedge's first piece too, from the chord's start, and ran out to
-                // the chord's end, covering a gap of 0.032 between the two.)
-                if (const int se = split.found ? detail::sliver_end(sr, p, split.u) : -1; se >= 0 && fan_at[se] && fan_wedge[se].decided)
-                    split = detail::SlopeRoot{};
                 Boundary lo2 = lo, hi2 = hi;
                 bool off_disc = false;  // set where the world puts a candidate's point outside its disc
                 // What D may lack of 0 at an isolated root of N from the root's placement alone: N
@@ -3021,6 +3013,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                                   fan_wedge[1].decided && detail::sliver_end(sr, p, sr.u_of(k.hi)) == 1);
                     if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi), inner_lo = r.hi;
                     if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo), inner_hi = r.lo;
+                }
+                // No split (above) at a root inside a decided fan's sliver where the piece's end on
+                // that side is a seam inside the sliver: consider() merges the fan's wedge into the
+                // piece there, and the wedge's two pieces (one from the end disc's face) stand for
+                // the discs on both sides of the root. (End 1 fanned to 7e-12, the root of z'
+                // 7.8e-13 of u before it: the part above the root took the wedge's first piece
+                // too, from the chord's start, out to the chord's end, covering a gap of 0.032.)
+                // A piece whose end there is a rim root keeps its split: no wedge joins it (end 0
+                // fanned to 9e-12, the root of z' 1.3e-11 of u after it, inside the sliver).
+                if (const int se = split.found ? detail::sliver_end(sr, p, split.u) : -1; se >= 0 && fan_at[se] && fan_wedge[se].decided) {
+                    const double tk = se == 0 ? k.lo : k.hi;
+                    const bool seam = se == 0 ? ((inner[ki] & 1) != 0 || fan_edge_lo) : ((inner[ki] & 2) != 0 || fan_edge_hi);
+                    if (seam && detail::sliver_end(sr, p, sr.u_of(tk)) == se) split = detail::SlopeRoot{};
                 }
                 // A piece that ends (or begins) with a noise cluster of N at an end of the segment,
                 // where the world puts that end's point outside its disc (the ray nearly parallel to

@@ -2528,3 +2528,20 @@ TEST(DiscFannedEnd, TheInPlaneEndSweepSeesTwoSlopeRootsBetweenItsEnds) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.81805830836, 2.181939529}, tol));
     EXPECT_TRUE(disc::any_hit(s, ray));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_split_at_a_slope_root_inside_the_sliver_kept_at_a_rim:
+// end 0 fanned to 9e-12, a root of z' 1.26e-11 of u after the end, inside the fan's sliver. The
+// re-solved stretch's piece that begins at a rim root there keeps its split at the root of z'
+// (no wedge joins it at that end): without it the piece covered the gap of 0.31 between the
+// discs' fold (1.979358) and end disc 0's crossing (2.286851).
+TEST(DiscFannedEnd, ASplitAtASlopeRootInsideTheSliverStaysWhereThePieceEndsAtARim) {
+    const Segment s{{Vec3{-0.6803131507140181, -0.5180724888959815, 0.0}, Vec3{-0.6803131507116946, -0.5180724889043798, -2.1200541111159737e-12},
+                     Vec3{0.27982400659555373, 0.0, -1.0}, Vec3{-0.24897327492837484, -1.0, 0.41827897753932564}},
+                    {0.4627375951230089, 0.36633045702878414, 0.4785081493593591, 0.28407311845790095}};
+    const Ray ray{{-1.9296114073625592, 1.189153540161949, -0.8459349496641106}, {0.5300138417768966, -0.7550848697981777, 0.38591730581403555}};
+    const double tol = 1e-4 * 0.4785081493593591;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {1.81824870647, 1.97935795201, 2.28685122056, 3.0263996791}, tol));
+    // Open: the second interval runs from end disc 0's face to end disc 1's.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.81824870647, 1.97935795201}, tol));
+}

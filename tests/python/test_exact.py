@@ -2856,6 +2856,19 @@ REGRESSIONS = {
          [0.749916740996365, 0.821693013972673, 0.0, 0.18193952899682303],
          [0.7499167409938035, 0.821693013972673, 0.0, 0.18193952899682303]],
         [0.749916740995488, 0.8216930139869838, -2.0, 0.0, -8.42275479524341e-13, -7.1553808783044996e-12, 1.0, INF]),
+    # found by the twenty-sixth session's fourth near_fanned run (on 66b67f5, whose rule against
+    # splitting a piece at a root of z' inside a decided fan's sliver broke it; passing on
+    # a431e44): end 0 fanned to 9e-12, the discs' crossings run from end disc 0's (2.286851) out of
+    # the chord (2.737) to a root of z' 1.26e-11 of u after the end, come back in from the other
+    # side (1.818249) and fold at u = 3.05e-6 (the exit 1.979358). A re-solved stretch's piece
+    # beginning at a rim root inside the sliver needs its split at that root (no wedge joins it
+    # there); without it the piece covered the gap of 0.31.
+    "near_fanned_end_0_split_at_a_slope_root_inside_the_sliver_kept_at_a_rim": (
+        [[-0.6803131507140181, -0.5180724888959815, 0.0, 0.4627375951230089],
+         [-0.6803131507116946, -0.5180724889043798, -2.1200541111159737e-12, 0.36633045702878414],
+         [0.27982400659555373, 0.0, -1.0, 0.4785081493593591],
+         [-0.24897327492837484, -1.0, 0.41827897753932564, 0.28407311845790095]],
+        [-1.9296114073625592, 1.189153540161949, -0.8459349496641106, 0.0, 0.5300138417768966, -0.7550848697981777, 0.38591730581403555, INF]),
 }
 
 
