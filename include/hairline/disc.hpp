@@ -964,10 +964,11 @@ inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double&
 // point 5e-6 of the half chord inside, had the far side: a gap of 2.1e-4 covered).
 inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
     const double u_in = sr.u_of(t_in);
-    if (const int s_in = world_slope_sign(sr.l, u_in, u_in), s_out = world_slope_sign(sr.l, sr.u_of(t_out), sr.u_of(t_out));
-        s_in != 0 && s_out != 0 && s_in != s_out) {
+    const auto to_u = [&](double t) { return sr.u_of(t); };
+    const int s_in = world_slope_sign(sr.l, u_in, u_in);
+    if (const int s_out = world_slope_sign(sr.l, sr.u_of(t_out), sr.u_of(t_out)); s_in != 0 && s_out != 0 && s_in != s_out) {
         double a = t_in, b = t_out;
-        bracket_slope_root(sr.l, s_in, a, b, [&](double t) { return sr.u_of(t); });
+        bracket_slope_root(sr.l, s_in, a, b, to_u);
         t_out = a;  // the last point found on t_in's side of the root
     }
     auto inside = [&](double t) { return world_point_in_disc_placed(sr, p, t); };
@@ -980,9 +981,21 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
     // chord's far end: the halving landed on the rim before that root, on the near end's side, an
     // exit 0.15 early). The crossing runs off to infinity before a root of z', outside every disc:
     // the first point outside lies on t_in's side of it.
+    // So does a step whose placed sign of z' is not t_in's (where t_out's is t_in's again: two
+    // roots between): the first point outside lies before the root the step passed, where the
+    // crossing runs off to infinity (P0 == P3, end 0 tangent 2.4e-10, a root of z' at u = 2/3 -
+    // 1e-13: the steps from a rim root 2.7e-9 of u past it passed over the discs' outside stretch
+    // about the root, 1.6e-10 wide, and the rim found on its other side, at the entry next to
+    // u = 0, had the chord's other end: a gap of 1.5e-6 invented between two of the pieces).
     double t_last_in = t_in, t_first_out = t_out;
     for (int k = 0; k < knobs::kExitSearchSteps; ++k) {
         const double t = t_in + (t_out - t_in) * std::ldexp(1.0, k - knobs::kExitSearchSteps);
+        if (const int st = s_in != 0 ? world_slope_sign(sr.l, sr.u_of(t), sr.u_of(t)) : 0; st != 0 && st != s_in) {
+            double a = t_last_in, b = t;
+            bracket_slope_root(sr.l, s_in, a, b, to_u);
+            t_first_out = a;
+            break;
+        }
         if (!inside(t)) {
             t_first_out = t;
             break;

@@ -2545,3 +2545,17 @@ TEST(DiscFannedEnd, ASplitAtASlopeRootInsideTheSliverStaysWhereThePieceEndsAtARi
     // Open: the second interval runs from end disc 0's face to end disc 1's.
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {1.81824870647, 1.97935795201}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_loop_exit_side_steps_past_a_slope_root: P0 == P3, end 0
+// tangent 2.4e-10, a root of z' at u = 2/3 - 1e-13. world_exit_side's steps out from a rim root
+// 2.7e-9 of u past it passed over the discs' outside stretch about the root and took the rim on
+// its far side: a gap of 1.5e-6 invented inside the solid. They now stop where z''s sign changes.
+TEST(DiscNearFannedEnd, TheExitSidesStepsStopAtARootOfTheSlope) {
+    const Segment s{{Vec3{-0.8775328203916399, 0.0, 0.0015231823298942349}, Vec3{-0.8775328201555943, -1.0792855186700277e-10, 0.0015231823298942349},
+                     Vec3{-0.6939573004801836, -1e-05, 0.0}, Vec3{-0.8775328203916399, 0.0, 0.0015231823298942349}},
+                    {0.21541410152791385, 0.1795476108603714, 0.1448064585114694, 0.37}};
+    const Ray ray{{-2.374278899851549, -3.3620585135495373, 0.0015231823298942349}, {0.41582974689050467, 0.9094424784454369, 0.0}};
+    const double tol = 1e-4 * 0.37;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.46774973342, 3.93260963296}, tol));
+}

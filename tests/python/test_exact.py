@@ -2869,6 +2869,21 @@ REGRESSIONS = {
          [0.27982400659555373, 0.0, -1.0, 0.4785081493593591],
          [-0.24897327492837484, -1.0, 0.41827897753932564, 0.28407311845790095]],
         [-1.9296114073625592, 1.189153540161949, -0.8459349496641106, 0.0, 0.5300138417768966, -0.7550848697981777, 0.38591730581403555, INF]),
+    # found by the twenty-sixth session's fifth near_fanned run (on bc62fca; failing on its
+    # starting code too): P0 == P3, end 0 tangent 2.4e-10, the ray in the plane z = P0's. A root of
+    # z' at u = 2/3 - 1e-13: the discs before it carry the ray's point out through the chord's
+    # start, those after it come in from its end (3.932610) and fold back over the rest. The
+    # piece after it begins at a frame root of N 2.7e-9 of u past the root (N's noise: the world
+    # puts that point inside its disc), whose side world_exit_side gave: its steps out passed over
+    # the discs' outside stretch about the root (1.6e-10 wide) and it found the rim on the far side,
+    # the chord's start. Between the fold (3.7956535) and the one-sided sweep's end (3.7956550) a
+    # gap of 1.5e-6 was invented. The steps now stop at a change of z''s placed sign.
+    "near_fanned_loop_exit_side_steps_past_a_slope_root": (
+        [[-0.8775328203916399, 0.0, 0.0015231823298942349, 0.21541410152791385],
+         [-0.8775328201555943, -1.0792855186700277e-10, 0.0015231823298942349, 0.1795476108603714],
+         [-0.6939573004801836, -1e-05, 0.0, 0.1448064585114694],
+         [-0.8775328203916399, 0.0, 0.0015231823298942349, 0.37]],
+        [-2.374278899851549, -3.3620585135495373, 0.0015231823298942349, 0.0, 0.41582974689050467, 0.9094424784454369, 0.0, INF]),
 }
 
 
