@@ -2845,7 +2845,19 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         s = past_pole;
                         kind = BoundaryKind::rim;
                     } else if (cap_end) {
-                        s = detail::s_at_end_disc(l, kind == BoundaryKind::cap0 ? 0 : 1, s);
+                        // The end disc's crossing, where the world puts it inside that disc: where
+                        // N's last coefficient is < 0 only by its noise (a cluster at the end), the
+                        // ray may cross the end disc's plane far out, and that point is no candidate
+                        // (off_disc: the cluster's inner edge stands for it, at_inner_edge). (End 1
+                        // fanned to 1.7e-12, the ray 1e-3 rad off parallel to its disc: the crossing
+                        // 148 off its centre, r = 0.36, was the piece's exit, 148 late.)
+                        const int e = kind == BoundaryKind::cap0 ? 0 : 1;
+                        const double off_e = detail::end_disc_offset(l, e);
+                        if (off_e == off_e && !detail::offset_in_disc(off_e, std::sqrt(std::max(d, 0.0)))) {
+                            off_disc = true;
+                            return;
+                        }
+                        s = detail::s_at_end_disc(l, e, s);
                     } else if ((seam || (!rim_root && ((t == 0.0 && sr.a > 0.0) || (t == 1.0 && sr.b < 1.0)))) &&
                                d > 0.0) {
                         // A piece running on into the next range: both ranges give s at this

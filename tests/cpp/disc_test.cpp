@@ -2559,3 +2559,17 @@ TEST(DiscNearFannedEnd, TheExitSidesStepsStopAtARootOfTheSlope) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.46774973342, 3.93260963296}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_cap_candidate_off_its_disc: end 1 fanned to
+// 1.7e-12, the ray 1e-3 rad off parallel to end disc 1, crossing its plane 148 from P3 (r = 0.36).
+// A piece reaching the end with N < 0 there only by its noise took that crossing as its exit
+// (151.98); a cap end is a candidate only where the world puts the crossing inside the end disc.
+TEST(DiscNearFannedEnd, AnEndDiscsCrossingOffItsDiscIsNoCandidate) {
+    const Segment s{{Vec3{-1e-05, 0.35223950855799635, 1.0}, Vec3{0.0, -0.00021880688311144467, 0.0}, Vec3{0.0, -0.2975215095413063, -0.600757238869553},
+                     Vec3{0.0, -0.2975215095401075, -0.600757238870797}},
+                    {0.3625755495997812, 0.3625755495997812, 0.3625755495997812, 0.3625755495997812}};
+    const Ray ray{{3.388085818586434, -0.300864361940111, -0.6039835762539899}, {-0.9999990598642433, 0.0009873559743008341, 0.000951524466108384}};
+    const double tol = 1e-4 * 0.3625755495997812;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.38899261016, 3.75066485378}, tol));
+}

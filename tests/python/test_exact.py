@@ -2884,6 +2884,18 @@ REGRESSIONS = {
          [-0.6939573004801836, -1e-05, 0.0, 0.1448064585114694],
          [-0.8775328203916399, 0.0, 0.0015231823298942349, 0.37]],
         [-2.374278899851549, -3.3620585135495373, 0.0015231823298942349, 0.0, 0.41582974689050467, 0.9094424784454369, 0.0, INF]),
+    # found by the twenty-sixth session's seventh near_fanned run (on 4041de9; failing on its
+    # starting code too): end 1 fanned to 1.7e-12, the ray 1e-3 rad off parallel to end disc 1,
+    # whose plane it crosses at t = 151.98, 148 from P3 (r = 0.36). A re-solved stretch's piece
+    # ran to the end with N's last coefficient < 0 by its noise (a cluster at the end), and took
+    # end disc 1's crossing as its exit: 151.98 for 3.750665. A cap end is now a candidate only
+    # where the world puts that crossing inside the end disc.
+    "near_fanned_end_1_cap_candidate_off_its_disc": (
+        [[-1e-05, 0.35223950855799635, 1.0, 0.3625755495997812],
+         [0.0, -0.00021880688311144467, 0.0, 0.3625755495997812],
+         [0.0, -0.2975215095413063, -0.600757238869553, 0.3625755495997812],
+         [0.0, -0.2975215095401075, -0.600757238870797, 0.3625755495997812]],
+        [3.388085818586434, -0.300864361940111, -0.6039835762539899, 0.0, -0.9999990598642433, 0.0009873559743008341, 0.000951524466108384, INF]),
 }
 
 
@@ -2892,12 +2904,14 @@ REGRESSIONS = {
 # REGRESSIONS.
 KNOWN_FAILURES = {
     # found by the twenty-second session's second general run (strategy grazing, on 114036c;
-    # failing on its starting code too; not fixed): P and Q = d . p' share an exact root at
-    # u0 = 0.3619436586 (the ray lies in disc u0's plane), and the discs' crossings fold at W's
-    # roots 1.2e-8 of u on either side of it, leaving a gap of 3.7e-9 (1e-4 tol) between the exact
-    # solid's two intervals at 1.000970; the shrunk solid has only the second, so every solid
-    # between shrunk and grown enters within [1.0009701, 1.0009795], and the library, which
-    # reports the two as one interval from 0.998645, reports no entry there.
+    # failing on its starting code too; not fixed): P = (p - o) . p' and Q = d . p' have roots
+    # 1.1e-17 of u apart at u0 = 0.3619436586 (no common factor: the ray lies all but in disc u0's
+    # plane), so t = P / Q sweeps the whole line but its asymptote P' / Q' = 1.00097 within ~1e-17
+    # of u0, and the discs' crossings fold at W's roots 1.2e-8 of u on either side of it, leaving
+    # a gap of 3.7e-9 (1e-4 tol) about that value between the exact solid's two intervals; the
+    # shrunk solid has only the second, so every solid between shrunk and grown enters within
+    # [1.0009701, 1.0009795], and the library, which reports the two as one interval from
+    # 0.998645 (the chord rule takes disc u0's whole chord), reports no entry there.
     "grazing_common_root_of_slope_and_offset_gap_of_1e_4_tol": (
         [[-0.34375, 1.0, -0.4375, 0.26436176718292126],
          [0.8, 0.0, 0.22202468093895722, 0.21748231734897844],
