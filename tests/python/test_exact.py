@@ -2884,7 +2884,7 @@ REGRESSIONS = {
          [-0.6939573004801836, -1e-05, 0.0, 0.1448064585114694],
          [-0.8775328203916399, 0.0, 0.0015231823298942349, 0.37]],
         [-2.374278899851549, -3.3620585135495373, 0.0015231823298942349, 0.0, 0.41582974689050467, 0.9094424784454369, 0.0, INF]),
-    # found by the twenty-sixth session's seventh near_fanned run (on 4041de9; failing on its
+    # found by the twenty-sixth session's ninth near_fanned run (on 4041de9; failing on its
     # starting code too): end 1 fanned to 1.7e-12, the ray 1e-3 rad off parallel to end disc 1,
     # whose plane it crosses at t = 151.98, 148 from P3 (r = 0.36). A re-solved stretch's piece
     # ran to the end with N's last coefficient < 0 by its noise (a cluster at the end), and took
