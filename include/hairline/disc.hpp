@@ -183,6 +183,11 @@ inline constexpr double kFastTroughTolerance = 1e-7;
 // must lie in disc u to this relative slack (the world offset is good to ~1e-30 of |P - o|; the
 // slack only keeps a candidate on the rim itself).
 inline constexpr double kFoldWorldSlack = 1e-9;
+// ... and, besides, to this much of |p(u) - o| absolute (offset_in_disc): the world offset's own
+// rounding (~1e-30 of it, above), with a factor 2^10 for a ray up to 1e-3 rad off the disc's plane
+// (the offset divides by d.T), so that a disc of zero radius the ray passes through holds its
+// point; far below any tolerance (1e-4 r).
+inline constexpr double kWorldOffsetFloor = 0x1p-90;
 // ... and so is a fold candidate (or a piece's end that is no root of N) whose W / z' the frame's
 // rounding may move by more than this fraction of its disc's radius (frame_offset_error; of the
 // radius, not of the half chord, which vanishes where the ray grazes the disc's rim: a ray along
@@ -435,9 +440,17 @@ inline double plane_offset(const Vec3& q, const Vec3& e, const Vec3& X) {
     return (dot(q, X) - dot(q, e) * zp) / zp;
 }
 // Whether a world disc offset `off` (world_disc_offset) puts the ray's point inside disc u, whose
-// ball's half chord is sq, within kFoldWorldSlack of the larger (NaN: not inside).
-inline bool offset_in_disc(double off, double sq) {
-    return std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off));
+// ball's half chord is sq, within kFoldWorldSlack of the larger, or within the offset's own
+// rounding, kWorldOffsetFloor of reach = |p(u) - o| (world_offset_reach), of it (NaN: not inside).
+// The floor is for a disc of no size: a zero-radius tip the ray passes through has sq = 0 and an
+// offset of its rounding, never 0 (a cone whose tip P0 the ray runs into from inside: the offset
+// -2.5e-33 put the tip off its disc, the piece ended at its other end, and the ray's last 1.4 of
+// the solid were missed).
+inline bool offset_in_disc(double off, double sq, double reach = 0.0) {
+    return std::fabs(off) <= sq + knobs::kFoldWorldSlack * std::max(sq, std::fabs(off)) + knobs::kWorldOffsetFloor * reach;
+}
+inline double world_offset_reach(const LocalSegment& l, double u) {
+    return l.world != nullptr && l.ray != nullptr ? length(l.world->point(u) - l.ray->o) : 0.0;
 }
 
 // Whether end `end` of the world segment is fanned: its tangent (P1 - P0 or P3 - P2) is not zero
@@ -905,7 +918,7 @@ inline bool world_point_in_disc(const SubRange& sr, const Polys& p, double t, bo
                                 double* off = nullptr) {
     const double d = p.D(t), o = world_disc_offset(sr.l, sr.u_of(t), sign_placed);
     if (off) *off = o;
-    return d > 0.0 && o == o && offset_in_disc(o, std::sqrt(d));
+    return d > 0.0 && o == o && offset_in_disc(o, std::sqrt(d), world_offset_reach(sr.l, sr.u_of(t)));
 }
 
 // The same wherever double-double places z''s sign at t (world_slope_sign), not only where
@@ -1630,7 +1643,7 @@ double add_sweep(const SubRange& sr, const Polys& p, double t0, int side, const 
     if (L == max_width) {
         const double te = t0 + side * L, de = p.D(te);
         const double off = world_disc_offset(sr.l, sr.u_of(te));
-        if (de > 0.0 && off == off && offset_in_disc(off, std::sqrt(de))) {
+        if (de > 0.0 && off == off && offset_in_disc(off, std::sqrt(de), world_offset_reach(sr.l, sr.u_of(te)))) {
             const double edge = sr.l.z(te) + off - z;
             last = last_is_lo ? std::min(last, edge) : std::max(last, edge);
         }
@@ -2727,7 +2740,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     const double tm = 0.5 * (k.lo + k.hi), dm = p.D(tm), sqm = std::sqrt(std::max(dm, 0.0));
                     if (detail::frame_offset_error(l, p, tm) > knobs::kFrameOffsetPrecision * std::max(l.r(tm), 0.0)) {
                         const double off = detail::world_disc_offset(l, sr.u_of(tm));
-                        if (off == off && !detail::offset_in_disc(off, sqm)) continue;
+                        if (off == off && !detail::offset_in_disc(off, sqm, detail::world_offset_reach(l, sr.u_of(tm)))) continue;
                     }
                 }
                 Boundary lo{kInfinity, sr.u_of(k.lo), BoundaryKind::rim}, hi{-kInfinity, sr.u_of(k.lo), BoundaryKind::rim};
@@ -2853,7 +2866,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         // 148 off its centre, r = 0.36, was the piece's exit, 148 late.)
                         const int e = kind == BoundaryKind::cap0 ? 0 : 1;
                         const double off_e = detail::end_disc_offset(l, e);
-                        if (off_e == off_e && !detail::offset_in_disc(off_e, std::sqrt(std::max(d, 0.0)))) {
+                        if (off_e == off_e && !detail::offset_in_disc(off_e, std::sqrt(std::max(d, 0.0)), detail::world_offset_reach(l, e))) {
                             off_disc = true;
                             return;
                         }
@@ -2960,7 +2973,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 }
                             }
                         } else if (off == off) {
-                            if (!detail::offset_in_disc(off, sq)) {
+                            if (!detail::offset_in_disc(off, sq, detail::world_offset_reach(l, sr.u_of(t)))) {
                                 off_disc = true;
                                 return;
                             }
@@ -2979,7 +2992,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double ut = sr.u_of(t);
                         const double off = detail::world_disc_offset_placed(l, ut);
                         const double sq = std::sqrt(d);
-                        if (off == off && detail::offset_in_disc(off, sq)) s = l.z(t) + std::clamp(off, -sq, sq);
+                        if (off == off && detail::offset_in_disc(off, sq, detail::world_offset_reach(l, ut))) s = l.z(t) + std::clamp(off, -sq, sq);
                     }
                     if (split.found && kind != BoundaryKind::cap0 && kind != BoundaryKind::cap1) {
                         // About a root of z' that the frame's z' cannot show, its W / z' says
@@ -2997,7 +3010,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double ut = sr.u_of(t);
                         const double off = detail::world_disc_offset_placed(l, ut);
                         const double sq = std::sqrt(std::max(d, 0.0));
-                        if (off == off && !rim_root && !detail::offset_in_disc(off, sq)) {
+                        if (off == off && !rim_root && !detail::offset_in_disc(off, sq, detail::world_offset_reach(l, ut))) {
                             off_disc = true;
                             return;
                         }
@@ -3139,7 +3152,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // and z' ~ 1e-16: a point 0.68 past the solid), and there is no witness.
             const double off = detail::world_disc_offset(l, sr.u_of(t));
             if (const double sq = std::sqrt(std::max(d, 0.0));
-                t == t0 && off == off && !detail::offset_in_disc(off, sq))
+                t == t0 && off == off && !detail::offset_in_disc(off, sq, detail::world_offset_reach(l, sr.u_of(t))))
                 return;
             const Boundary b{l.z(t) + (off == off ? off : w / zp), sr.u_of(t), BoundaryKind::rim};
             out.push_back({b, b});

@@ -2573,3 +2573,20 @@ TEST(DiscNearFannedEnd, AnEndDiscsCrossingOffItsDiscIsNoCandidate) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.38899261016, 3.75066485378}, tol));
 }
+
+// test_exact.py's REGRESSIONS tapered_cone_tip_the_ray_leaves_through: P1 == P2 == P3, a straight
+// cone from a zero-radius tip P0 to r = 0.25 at the stalled end; the ray starts inside and leaves
+// through the tip. The tip's world offset is its rounding (-2.5e-33) against a half chord of 0:
+// offset_in_disc counts it in (kWorldOffsetFloor), where the exit had been the end ball's chord end.
+TEST(DiscTip, ARayLeavingThroughAZeroRadiusTipExitsThere) {
+    const Segment s{{Vec3{0.0, 0.125, 0.75}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 0.0}}, {0.0, 0.25, 0.25, 0.25}};
+    const Ray ray{{0.0, 0.125, 0.0}, {0.0, 0.0, 0.37}};
+    const double tol = 1e-4 * 0.25;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, caps), {0.75 / 0.37}, tol));
+        const auto h = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, 0.75 / 0.37, tol);
+        EXPECT_FALSE(h->entering);
+    }
+}

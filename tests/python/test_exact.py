@@ -2896,6 +2896,19 @@ REGRESSIONS = {
          [0.0, -0.2975215095413063, -0.600757238869553, 0.3625755495997812],
          [0.0, -0.2975215095401075, -0.600757238870797, 0.3625755495997812]],
         [3.388085818586434, -0.300864361940111, -0.6039835762539899, 0.0, -0.9999990598642433, 0.0009873559743008341, 0.000951524466108384, INF]),
+    # found by the twenty-sixth session's first general run (strategy tapered, on 4041de9; failing
+    # on its starting code too): P1 == P2 == P3, so p = (1 - u)^3 P0 is a straight cone from a
+    # zero-radius tip at P0 to r = 0.25 at the stalled end P3; the ray starts inside and runs out
+    # through the tip (t = 2.027027). The piece's candidate at the tip had the world's offset
+    # -2.5e-33 (its rounding) against a half chord of 0 and was dropped as off its disc: the exit
+    # came at the end ball's chord end, 0.585. offset_in_disc now allows the offset's own rounding
+    # (kWorldOffsetFloor).
+    "tapered_cone_tip_the_ray_leaves_through": (
+        [[0.0, 0.125, 0.75, 0.0],
+         [0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25],
+         [0.0, 0.0, 0.0, 0.25]],
+        [0.0, 0.125, 0.0, 0.0, 0.0, 0.0, 0.37, INF]),
 }
 
 
