@@ -2966,10 +2966,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                                 // 1.9e-4 was covered).
                                 const double other = inward > 0 ? k.hi : k.lo;
                                 double t_rim = t, off_rim = off;
+                                // Its point there is the chord end on its offset's side: the
+                                // rim, where |offset| = sq, lies between the last point found inside
+                                // and the next outside, and next to a pole of W / z' the offset
+                                // jumps between adjacent doubles of u (end 1 tangent 1.9e-5, z' = 0
+                                // within 1e-20 of u = 1, the rim 48 ulps of u before it: from 0.989
+                                // to 1.009 of the half chord from one ulp to the next, and the last
+                                // inside point's offset put the entry 0.0056 late).
                                 if (detail::world_rim_between(sr, p, other, t, t_rim, off_rim)) {
                                     t = t_rim;
                                     const double sq_rim = std::sqrt(std::max(p.D(t), 0.0));
-                                    s = l.z(t) + std::clamp(off_rim, -sq_rim, sq_rim);
+                                    s = l.z(t) + std::copysign(sq_rim, off_rim);
                                 }
                             }
                         } else if (off == off) {

@@ -2590,3 +2590,18 @@ TEST(DiscTip, ARayLeavingThroughAZeroRadiusTipExitsThere) {
         EXPECT_FALSE(h->entering);
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_world_rim_between_adjacent_ulps: end 1 tangent
+// 1.9e-5, the ray through the centre curve next to the end and parallel to end disc 1 to 1e-20.
+// The entry is the chord's start, reached 5.4e-15 of u before the end, where the world's offset
+// jumps by 0.02 of the half chord per ulp of u: the world's rim between two points is taken as
+// the chord end on its side, not the last inside point's offset (an entry 0.0056 late).
+TEST(DiscNearFannedEnd, TheWorldsRimBetweenTwoPointsIsTheChordEndOnItsSide) {
+    const Segment s{{Vec3{0.46347163357045607, 0.44063219499488837, 0.0}, Vec3{0.0, -0.9897640012330484, 0.7918932835216941},
+                     Vec3{-0.10279073144567033, -0.4489571617942613, 0.0}, Vec3{-0.10278654527945963, -0.4489388779541298, 0.0}},
+                    {0.49999999999999994, 0.49999999999999994, 0.49999999999999994, 0.49999999999999994}};
+    const Ray ray{{-1.6697682604721884, -0.09017147146836912, -3.1830422348186853}, {0.4394306193293272, -0.1006095873378332, 0.8926244684813177}};
+    const double tol = 1e-4 * 0.5;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.06593656931, 4.46609593218}, tol));
+}

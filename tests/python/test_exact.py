@@ -2909,6 +2909,20 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.25],
          [0.0, 0.0, 0.0, 0.25]],
         [0.0, 0.125, 0.0, 0.0, 0.0, 0.0, 0.37, INF]),
+    # found by the twenty-sixth session's fourteenth near_fanned run (on 845895b; failing on its
+    # starting code too): end 1 tangent 1.9e-5, the ray through the centre curve next to the end
+    # (within 1e-9 r) and parallel to end disc 1 to 1e-20 (z' = 0 within 1e-20 of u = 1). The
+    # discs' crossings leave the centre for the chord's start 5.4e-15 of u before the end, where
+    # the solid's entry is (3.0659366); the frame's root there had the world's point outside,
+    # and the piece began at the world's rim between it and the piece's other end, whose offset
+    # (the last point found inside) is 0.989 of the half chord: the offset jumps by 0.02 of it
+    # from one ulp of u to the next, an entry 0.0056 late. It is now the chord end on that side.
+    "near_fanned_end_1_world_rim_between_adjacent_ulps": (
+        [[0.46347163357045607, 0.44063219499488837, 0.0, 0.49999999999999994],
+         [0.0, -0.9897640012330484, 0.7918932835216941, 0.49999999999999994],
+         [-0.10279073144567033, -0.4489571617942613, 0.0, 0.49999999999999994],
+         [-0.10278654527945963, -0.4489388779541298, 0.0, 0.49999999999999994]],
+        [-1.6697682604721884, -0.09017147146836912, -3.1830422348186853, 0.0, 0.4394306193293272, -0.1006095873378332, 0.8926244684813177, INF]),
 }
 
 
