@@ -3204,12 +3204,16 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // before the end discs' plane, where no disc lies.)
                 if (!(std::fabs(p.W.derivative()(t0)) > 10.0 * w_floor)) continue;  // negated: NaN adds nothing
                 const double need = detail::in_plane_sliver(p, t0, zp0);
-                // W's root is placed only to its noise (noise_W / |W'|): where the sliver and that
+                // W's root is placed only to its floor (w_floor / |W'|: noise_W, and in a narrow
+                // range what x and y inherit of the frame's rounding): where the sliver and that
                 // reach past an end of the segment, the root may be the end itself (a ray through
                 // P0, 4e-7 rad off end disc 0's plane: the frame put W's root at u = 1.3e-13), and
                 // only the discs on the segment's side exist, which sweep from the end disc's
-                // crossing (add_in_plane_end_sweep), not the whole chord.
-                const double slack = p.noise_W / std::fabs(p.W.derivative()(t0));
+                // crossing (add_in_plane_end_sweep), not the whole chord. (A cone's zero-radius tip
+                // P0, the ray in end disc 0's plane and 2.8e-17 off P0: in a range 1.6e-6 wide the
+                // root of W, at the end exactly, came at u = 3.8e-16, where the disc's radius has
+                // grown past the ray's distance, and its chord was a touch invented.)
+                const double slack = w_floor / std::fabs(p.W.derivative()(t0));
                 const bool past0 = sr.a == 0.0 && !(t0 - need - slack > 0.0);
                 const bool past1 = sr.b == 1.0 && !(t0 + need + slack < 1.0);
                 if (past0 != past1) {  // one end (both: a sliver of a range, left to the pieces)

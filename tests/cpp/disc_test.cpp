@@ -2605,3 +2605,19 @@ TEST(DiscNearFannedEnd, TheWorldsRimBetweenTwoPointsIsTheChordEndOnItsSide) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.06593656931, 4.46609593218}, tol));
 }
+
+// test_exact.py's REGRESSIONS degenerate_tip_in_plane_root_of_W_at_the_end: a zero-radius tip P0,
+// the ray in end disc 0's plane and 2.8e-17 off P0. The local in-plane rule placed W's root (at
+// the end exactly) at u = 3.8e-16, where the disc has grown past the ray, and invented a touch at
+// 0.875; the root's placement counts the range's floor with the frame's rounding (frame_w_floor).
+TEST(DiscTip, NoTouchAtAZeroRadiusTipTheRayPassesInItsPlane) {
+    const Segment s{{Vec3{0.0, 0.0, -0.3125}, Vec3{0.0, 0.0, -0.375}, Vec3{0.0, 0.5, 0.0}, Vec3{0.0, 0.875, 0.0}}, {0.0, 0.25, 0.25, 0.25}};
+    const Ray ray{{-0.525, -0.7000000000000001, -0.3125}, {0.6, 0.8, 0.0}};
+    const double tol = 1e-4 * 0.25;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {0.882866052698, 1.1610991599}, tol));
+        const auto h = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, 0.882866052698, tol);
+    }
+}

@@ -2923,6 +2923,19 @@ REGRESSIONS = {
          [-0.10279073144567033, -0.4489571617942613, 0.0, 0.49999999999999994],
          [-0.10278654527945963, -0.4489388779541298, 0.0, 0.49999999999999994]],
         [-1.6697682604721884, -0.09017147146836912, -3.1830422348186853, 0.0, 0.4394306193293272, -0.1006095873378332, 0.8926244684813177, INF]),
+    # found by the twenty-sixth session's third general run (strategy degenerate, on cfaffe3;
+    # failing on its starting code too): a zero-radius tip P0 (r ~ 0.75 u), the ray in end disc
+    # 0's plane and 2.8e-17 off P0 (0.7 and 0.8 are not doubles). The local in-plane rule, in a
+    # range 1.6e-6 of u wide, placed W's root (exactly at the end) at u = 3.8e-16, where the
+    # disc's radius has grown past the ray's distance, and took its chord: a touch at 0.875
+    # invented. The root's placement now counts the range's W floor with the frame's rounding
+    # (frame_w_floor), so that it reaches the end, whose in-plane sweep finds nothing.
+    "degenerate_tip_in_plane_root_of_W_at_the_end": (
+        [[0.0, 0.0, -0.3125, 0.0],
+         [0.0, 0.0, -0.375, 0.25],
+         [0.0, 0.5, 0.0, 0.25],
+         [0.0, 0.875, 0.0, 0.25]],
+        [-0.525, -0.7000000000000001, -0.3125, 0.0, 0.6, 0.8, 0.0, INF]),
 }
 
 
