@@ -2958,6 +2958,32 @@ KNOWN_FAILURES = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
+    # found by the twenty-sixth session's twenty-second near_fanned run (on c17c007, its final
+    # solver; failing on its starting code too; looked at for ten minutes): end 1 fanned to
+    # 1.2e-12, the ray along y, 3.5e-10 below P3's plane z = const and 0.059 off P3 in x. The exact
+    # solid is [2.120033, 2.424904], from end disc 1's face to the rim of a disc within 5e-11 of u
+    # of the end: the fan's wedge. N over the range is a noise cluster at the end (4.6e-7 of u,
+    # too narrow to be solved again, and its stretch sweep declines) and has no piece, so the
+    # wedge, asked only by pieces, is never pushed; and fanned_end_wedge does not decide here
+    # anyway (a pushed wedge changed nothing). The library reports a touch at the cap.
+    "near_fanned_end_1_fan_wedge_with_no_piece_of_N": (
+        [[0.0, 0.9051047292438299, -0.5, 0.4805713435818119],
+         [-0.32435545149917766, 0.0, 0.3297469297228244, 0.26447673135510236],
+         [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
+         [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
+        [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
+    # found by the twenty-sixth session's twenty-fourth near_fanned run (on c17c007; failing on
+    # its starting code too; not looked into): end 0 tangent 4.5e-12 along z, the ray along -x
+    # through P0's y and 1e-10 rad off end disc 0's plane (z' ~ 1e-21..1e-16 over the first 1e-6
+    # of u). The discs' crossings run monotonically from end disc 0's (2.430866) to the rim of
+    # disc 1.163e-6 (2.877264); the library reports [2.430866, 2.432853] and [2.433307, 2.434022]:
+    # a gap invented and the rest, 0.44, missed.
+    "near_fanned_end_0_in_plane_sweep_cut_short": (
+        [[0.0, -0.9999999999999999, -0.5618196630754254, 0.4463969583885316],
+         [0.0, -0.9999999999999999, -0.5618196630709006, 0.4463969583885316],
+         [0.0, 0.7, -0.2935190365971637, 0.4463969583885316],
+         [0.0, 0.9999999999999999, -0.4, 0.4463969583885316]],
+        [2.430866724329233, -0.9999999999999999, -0.5618196633194547, 0.0, -1.0, 0.0, 1.0038776849809251e-10, INF]),
 }
 
 
