@@ -2509,6 +2509,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         const double w_floor = detail::frame_w_floor(l, p);
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
+        // Besides W's roots: over a range so short that its discs are one ball to the drift, with
+        // z''s sign placed by the world, the discs' crossings sweep s = z + W / z' from the first
+        // disc's to the last's (add_stretch_sweep), which holds the ray's point wherever |W| <=
+        // |z'| sqrt D, W vanishing or not. (Next to an end 0 of tangent 4.5e-12, the ray 1e-10 rad
+        // off its disc's plane and within 1e-6 r of the centre curve at the end: |W| < |z'| sqrt D
+        // for 1.2e-6 of u, 0.44 of the chord, where W has no root past 1e-7.)
+        detail::add_stretch_sweep(sr, p, 0.0, 1.0, caps, out);
         for (const RootSpan& r : wr) {
             if (!r.cluster) {
                 if (detail::in_plane_sliver_past_end(sr, p, r.lo)) continue;

@@ -2621,3 +2621,18 @@ TEST(DiscTip, NoTouchAtAZeroRadiusTipTheRayPassesInItsPlane) {
         EXPECT_NEAR(h->t, 0.882866052698, tol);
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_in_plane_sweep_cut_short: end 0 tangent 4.5e-12,
+// the ray 1e-10 rad off its disc's plane and within 1e-6 r of the centre curve there. The discs'
+// crossings run from end disc 0's to the rim of disc 1.163e-6 with |W| < |z'| sqrt D and no root
+// of W past 1e-7: each short in-plane range adds its stretch sweep (0.44 of the chord was missed).
+TEST(DiscNearFannedEnd, AnInPlaneRangeSweepsItsDiscsWithoutARootOfW) {
+    const Segment s{{Vec3{0.0, -0.9999999999999999, -0.5618196630754254}, Vec3{0.0, -0.9999999999999999, -0.5618196630709006},
+                     Vec3{0.0, 0.7, -0.2935190365971637}, Vec3{0.0, 0.9999999999999999, -0.4}},
+                    {0.4463969583885316, 0.4463969583885316, 0.4463969583885316, 0.4463969583885316}};
+    const Ray ray{{2.430866724329233, -0.9999999999999999, -0.5618196633194547}, {-1.0, 0.0, 1.0038776849809251e-10}};
+    const double tol = 1e-4 * 0.4463969583885316;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.43086627893, 2.87726368272}, tol));
+    // Open: the entry is end disc 0's face.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.87726368272}, tol));
+}

@@ -2936,6 +2936,20 @@ REGRESSIONS = {
          [0.0, 0.5, 0.0, 0.25],
          [0.0, 0.875, 0.0, 0.25]],
         [-0.525, -0.7000000000000001, -0.3125, 0.0, 0.6, 0.8, 0.0, INF]),
+    # found by the twenty-sixth session's twenty-fourth near_fanned run (on c17c007; failing on
+    # its starting code too; KNOWN_FAILURES for an hour): end 0 tangent 4.5e-12 along z, the ray
+    # along -x through P0's y and 1e-10 rad off end disc 0's plane (z' ~ 1e-21..1e-16 over the
+    # first 1e-6 of u: the in-plane rule's ranges). The discs' crossings run monotonically from end
+    # disc 0's (2.430866) to the rim of disc 1.163e-6 (2.877264), with |W| < |z'| sqrt D and no
+    # root of W past 1e-7 of u; the in-plane rule, which looks only at W's roots, reported
+    # [2.430866, 2.432853] and [2.433307, 2.434022]. Each in-plane range short enough for its
+    # discs to be one ball now adds its stretch sweep (add_stretch_sweep).
+    "near_fanned_end_0_in_plane_sweep_cut_short": (
+        [[0.0, -0.9999999999999999, -0.5618196630754254, 0.4463969583885316],
+         [0.0, -0.9999999999999999, -0.5618196630709006, 0.4463969583885316],
+         [0.0, 0.7, -0.2935190365971637, 0.4463969583885316],
+         [0.0, 0.9999999999999999, -0.4, 0.4463969583885316]],
+        [2.430866724329233, -0.9999999999999999, -0.5618196633194547, 0.0, -1.0, 0.0, 1.0038776849809251e-10, INF]),
 }
 
 
@@ -2972,18 +2986,6 @@ KNOWN_FAILURES = {
          [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
          [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
         [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
-    # found by the twenty-sixth session's twenty-fourth near_fanned run (on c17c007; failing on
-    # its starting code too; not looked into): end 0 tangent 4.5e-12 along z, the ray along -x
-    # through P0's y and 1e-10 rad off end disc 0's plane (z' ~ 1e-21..1e-16 over the first 1e-6
-    # of u). The discs' crossings run monotonically from end disc 0's (2.430866) to the rim of
-    # disc 1.163e-6 (2.877264); the library reports [2.430866, 2.432853] and [2.433307, 2.434022]:
-    # a gap invented and the rest, 0.44, missed.
-    "near_fanned_end_0_in_plane_sweep_cut_short": (
-        [[0.0, -0.9999999999999999, -0.5618196630754254, 0.4463969583885316],
-         [0.0, -0.9999999999999999, -0.5618196630709006, 0.4463969583885316],
-         [0.0, 0.7, -0.2935190365971637, 0.4463969583885316],
-         [0.0, 0.9999999999999999, -0.4, 0.4463969583885316]],
-        [2.430866724329233, -0.9999999999999999, -0.5618196633194547, 0.0, -1.0, 0.0, 1.0038776849809251e-10, INF]),
 }
 
 
