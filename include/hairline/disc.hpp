@@ -3372,6 +3372,13 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     (point_end || !(p.D(te) > 0.0)) ? detail::FanWedge{} : detail::fanned_end_wedge(l, end, p.D(te));
                 if (fw.decided) {
                     detail::push_wedge(fw, sr.u_of(te), end, caps, out);
+                } else if (!point_end && detail::world_w_sign(l, te) != 0) {
+                    // Undecided with the ray off the end disc's plane (the world's W there not 0):
+                    // the discs on the segment's side carry its point in from infinity on one side
+                    // only, the one-sided sweep's, not the whole chord (end 0 fanned to 4.7e-12,
+                    // the ray parallel to end disc 0 and 1e-7 r off its plane, e.T = 0 exactly: the
+                    // chord covered a gap of 0.11).
+                    detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, tg, caps, out);
                 } else if (!point_end) {
                     detail::add_chord(sr, p, te, std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(te), 0.0) * length(tg)), out);
                 }

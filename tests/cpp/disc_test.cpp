@@ -2636,3 +2636,18 @@ TEST(DiscNearFannedEnd, AnInPlaneRangeSweepsItsDiscsWithoutARootOfW) {
     // Open: the entry is end disc 0's face.
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.87726368272}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_planar_end_0_gap_covered: end 0 fanned to 4.7e-12, the
+// ray exactly parallel to end disc 0 and 1e-7 r off its plane. The fan's wedge does not decide (e.T
+// = 0), and the end's chord rule took ball 0's whole chord over a gap of 0.11: with the ray off the
+// plane the one-sided sweep stands for the discs next to the end.
+TEST(DiscFannedEnd, AnUndecidedWedgeOffTheEndPlaneTakesTheOneSidedSweep) {
+    const Segment s{{Vec3{-6.103515625e-05, -0.3907397232263009, 0.0}, Vec3{-6.103515625e-05, -0.3907397232215899, 0.0},
+                     Vec3{0.0, 0.6816121509095461, 0.0}, Vec3{-0.17508260110905183, 0.0, 0.4879233825776723}},
+                    {0.2579022452618484, 0.2516475517581835, 0.12685381439656018, 0.1}};
+    const Ray ray{{-3.5419500638531236, -0.3907397490165254, 0.0}, {1.0, 0.0, 0.0}};
+    const double tol = 1e-4 * 0.2579022452618484;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
+                                               {3.28400190764, 3.43202587047, 3.54234219876, 3.79979127396}, tol));
+}

@@ -2950,6 +2950,19 @@ REGRESSIONS = {
          [0.0, 0.7, -0.2935190365971637, 0.4463969583885316],
          [0.0, 0.9999999999999999, -0.4, 0.4463969583885316]],
         [2.430866724329233, -0.9999999999999999, -0.5618196633194547, 0.0, -1.0, 0.0, 1.0038776849809251e-10, INF]),
+    # found by the twenty-sixth session's thirtieth near_fanned run (on 8d41f7f; failing on its
+    # starting code too; KNOWN_FAILURES for a few minutes): end 0 fanned to 4.7e-12 along y, the
+    # segment's first three points and the ray in the plane z = 0, the ray along x (exactly
+    # parallel to end disc 0) 2.6e-8 (1e-7 r) off its plane. The fan's wedge does not decide (e.T
+    # = 0), and the chord rule at the end took ball 0's whole chord, covering the gap [3.432026,
+    # 3.542342]: with the ray off the end disc's plane (the world's W there not 0) the end's
+    # one-sided sweep stands for the discs instead.
+    "near_fanned_planar_end_0_gap_covered": (
+        [[-6.103515625e-05, -0.3907397232263009, 0.0, 0.2579022452618484],
+         [-6.103515625e-05, -0.3907397232215899, 0.0, 0.2516475517581835],
+         [0.0, 0.6816121509095461, 0.0, 0.12685381439656018],
+         [-0.17508260110905183, 0.0, 0.4879233825776723, 0.1]],
+        [-3.5419500638531236, -0.3907397490165254, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
@@ -2986,9 +2999,9 @@ KNOWN_FAILURES = {
          [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
          [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
         [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
-    # The next four: found by the twenty-sixth session's last near_fanned runs (26th, 27th, 28th
-    # and 30th, on 8d41f7f, its final solver; each failing on its starting code too, with the same
-    # crossings; not looked into for lack of time).
+    # The next three: found by the twenty-sixth session's last near_fanned runs (26th, 27th and
+    # 28th, on 8d41f7f; each failing on its starting code too, with the same crossings, and on its
+    # final solver; not looked into for lack of time).
     # End 0 tangent 7.1e-13 (P0 == P2), the ray entering through end disc 1: the exit is the rim
     # of disc 1.72e-6 (2.033153), the library's that of disc 1.70e-6 (2.021204), 0.012 early.
     "near_fanned_end_0_exit_early_at_a_disc_before_the_rim": (
@@ -3014,14 +3027,6 @@ KNOWN_FAILURES = {
          [-1e-05, 0.40272274606871883, 1e-09, 0.4556850259515918],
          [-0.8839197563196999, -0.1416432086396815, -0.6997287240848622, 0.4556850259515918]],
         [0.5018521899163597, -0.1692929021736849, 3.1660138612516437, 0.0, -3.526612394121765e-06, -8.384851703570558e-06, -0.9999999999586286, INF]),
-    # End 0 tangent 4.7e-12 along y, the segment's first three points and the ray in the plane
-    # z = 0, the ray along x 2.6e-8 off P0's y: a gap [3.432026, 3.542342] (0.11) covered.
-    "near_fanned_planar_end_0_gap_covered": (
-        [[-6.103515625e-05, -0.3907397232263009, 0.0, 0.2579022452618484],
-         [-6.103515625e-05, -0.3907397232215899, 0.0, 0.2516475517581835],
-         [0.0, 0.6816121509095461, 0.0, 0.12685381439656018],
-         [-0.17508260110905183, 0.0, 0.4879233825776723, 0.1]],
-        [-3.5419500638531236, -0.3907397490165254, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
