@@ -1930,17 +1930,25 @@ inline int end_with_placed_slope(const SubRange& sr, double t0) {
 template <int Cap>
 void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z, double sq, IntervalList<Cap>& out,
                        const SweepFolds& folds = {});  // below
+// The root of the world's z' between ua and ub (either order) where its placed signs there are
+// opposite (sa at ua): bracketed by halving (bracket_slope_root) to [a, b], with z''s sign placed
+// throughout [ua, a] and [b, ub]. False where the signs or that placement fail.
+inline bool placed_slope_root_between(const LocalSegment& l, double ua, double ub, int& sa, double& a, double& b) {
+    sa = world_slope_sign(l, ua, ua);
+    const int sb = world_slope_sign(l, ub, ub);
+    if (sa == 0 || sb != -sa) return false;
+    a = ua, b = ub;
+    bracket_slope_root(l, sa, a, b);
+    return world_slope_sign(l, std::min(ua, a), std::max(ua, a)) == sa && world_slope_sign(l, std::min(b, ub), std::max(b, ub)) == sb;
+}
 template <int Cap>
 bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int end, double tf, bool cut, Caps caps,
                                         IntervalList<Cap>& out, bool* short_of_chord) {
     const LocalSegment& l = sr.l;
     const double te = end == 0 ? 0.0 : 1.0, ue = te, uf = sr.u_of(tf);
-    const int se = world_slope_sign(l, ue, ue), sf = world_slope_sign(l, uf, uf);
-    if (se == 0 || sf != -se) return false;
-    double a = ue, b = uf;  // z' has se's sign at a, sf's at b
-    bracket_slope_root(l, se, a, b);
-    if (world_slope_sign(l, std::min(ue, a), std::max(ue, a)) != se || world_slope_sign(l, std::min(b, uf), std::max(b, uf)) != sf)
-        return false;
+    int se = 0;
+    double a = 0.0, b = 0.0;  // z' has se's sign from the end to a, the other from b to uf
+    if (!placed_slope_root_between(l, ue, uf, se, a, b)) return false;
     // W(u0)'s sign, one at a and b; or b's where a is still the end itself, whose W is 0 (the ray
     // through the end point): u0 lies within an ulp of u of the end there, where W is linear.
     const int wb = world_w_sign(l, b);
@@ -1967,27 +1975,25 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
 // the sweep from disc 1's crossing to disc uf's, 1.4e-5 of the chord, left a gap of 0.031 in it.)
 // Returns false, adding nothing, where a condition fails.
 template <int Cap>
-bool add_in_plane_end_sweep_across_two_roots(const SubRange& sr, const Polys& p, int end, double tf, double uv, Caps caps,
-                                             IntervalList<Cap>& out) {
+bool add_in_plane_end_sweep_across_two_roots(const SubRange& sr, const Polys& p, int end, double tf, double uv, bool cut, Caps caps,
+                                             IntervalList<Cap>& out, bool* short_of_chord) {
     const LocalSegment& l = sr.l;
     const double te = end == 0 ? 0.0 : 1.0, uf = sr.u_of(tf);
     const double tv = std::clamp((uv - sr.a) / (sr.b - sr.a), 0.0, 1.0);
-    const int sv = world_slope_sign(l, uv, uv), sf = world_slope_sign(l, uf, uf);
-    if (sv == 0 || sf != -sv) return false;
-    double a = uv, b = uf;  // z' has sv's sign at a, sf's at b
-    bracket_slope_root(l, sv, a, b);
-    if (world_slope_sign(l, std::min(uv, a), std::max(uv, a)) != sv || world_slope_sign(l, std::min(b, uf), std::max(b, uf)) != sf)
-        return false;
+    int sv = 0;
+    double a = 0.0, b = 0.0;  // z' has sv's sign from uv to a, the other from b to uf
+    if (!placed_slope_root_between(l, uv, uf, sv, a, b)) return false;
     const int w0 = world_w_sign(l, a);
     if (w0 == 0 || world_w_sign(l, b) != w0) return false;
     const double off_v = world_disc_offset(l, uv, true), off_f = world_disc_offset(l, uf, true), d0 = p.D(te);
     if (!(off_v == off_v) || !(off_f == off_f) || !(d0 > 0.0)) return false;  // NaN: unresolved
     // The end's half first: it adds nothing where it declines.
     if (!add_in_plane_end_sweep_across_root(sr, p, end, tv, false, caps, out, nullptr)) return false;
-    const double z = l.z(te), sq = std::sqrt(d0);
+    const double z = l.z(te), sq = std::sqrt(d0), s_far = l.z(tf) + off_f;
     const double far_v = (w0 > 0) == (sv > 0) ? kInfinity : -kInfinity;  // disc uv's side runs to sign(W z') inf
     push_clipped_rims(l.z(tv) + off_v, uv, far_v, 0.5 * (a + b), z, sq, out);
-    push_clipped_rims(l.z(tf) + off_f, uf, -far_v, 0.5 * (a + b), z, sq, out);
+    push_clipped_rims(s_far, uf, -far_v, 0.5 * (a + b), z, sq, out);
+    if (short_of_chord && cut) *short_of_chord = std::fabs(s_far - z) < sq;  // as add_in_plane_end_sweep
     return true;
 }
 
@@ -2114,14 +2120,8 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     // One sign at both, not placed between: two roots where the quadratic turns back between them.
     if (const double uv = placed ? std::numeric_limits<double>::quiet_NaN()
                                  : world_slope_vertex_between(l, std::min(ue, uf), std::max(ue, uf), we.zp() > 0.0 ? 1 : -1);
-        uv == uv) {
-        if (!add_in_plane_end_sweep_across_two_roots(sr, p, end, tf, uv, caps, out)) return false;
-        if (short_of_chord && cut) {  // as below: disc uf's crossing inside the end ball's chord
-            const double d0 = p.D(te), sq = d0 > 0.0 ? std::sqrt(d0) : 0.0;
-            *short_of_chord = std::fabs(l.z(tf) + world_disc_offset(l, uf, true) - l.z(te)) < sq;
-        }
-        return true;
-    }
+        uv == uv)
+        return add_in_plane_end_sweep_across_two_roots(sr, p, end, tf, uv, cut, caps, out, short_of_chord);
     const double off_e = world_disc_offset(l, ue, placed), off_f = world_disc_offset(l, uf, placed);
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     if (short_of_chord && cut) {
