@@ -1959,8 +1959,8 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
     if (!(off_e == off_e) || !(off_f == off_f) || !(d0 > 0.0)) return false;  // NaN: unresolved
     const double z = l.z(te), sq = std::sqrt(d0), s_far = l.z(tf) + off_f;
     const double far_e = (w0 > 0) == (se > 0) ? kInfinity : -kInfinity;
-    push_end_sweep(sr, p, end, z + off_e, far_e, caps, out);
-    push_clipped_rims(s_far, uf, -far_e, 0.5 * (a + b), z, sq, out);
+    push_end_sweep(sr, p, end, z + off_e, far_e, caps, out, std::numeric_limits<double>::quiet_NaN(), sweep_folds(sr, ue, a, true));
+    push_clipped_rims(s_far, uf, -far_e, 0.5 * (a + b), z, sq, out, sweep_folds(sr, b, uf, true));
     if (short_of_chord && cut) *short_of_chord = std::fabs(s_far - z) < sq;  // as add_in_plane_end_sweep
     return true;
 }
@@ -1991,8 +1991,8 @@ bool add_in_plane_end_sweep_across_two_roots(const SubRange& sr, const Polys& p,
     if (!add_in_plane_end_sweep_across_root(sr, p, end, tv, false, caps, out, nullptr)) return false;
     const double z = l.z(te), sq = std::sqrt(d0), s_far = l.z(tf) + off_f;
     const double far_v = (w0 > 0) == (sv > 0) ? kInfinity : -kInfinity;  // disc uv's side runs to sign(W z') inf
-    push_clipped_rims(l.z(tv) + off_v, uv, far_v, 0.5 * (a + b), z, sq, out);
-    push_clipped_rims(s_far, uf, -far_v, 0.5 * (a + b), z, sq, out);
+    push_clipped_rims(l.z(tv) + off_v, uv, far_v, 0.5 * (a + b), z, sq, out, sweep_folds(sr, uv, a, true));
+    push_clipped_rims(s_far, uf, -far_v, 0.5 * (a + b), z, sq, out, sweep_folds(sr, b, uf, true));
     if (short_of_chord && cut) *short_of_chord = std::fabs(s_far - z) < sq;  // as add_in_plane_end_sweep
     return true;
 }
@@ -2655,7 +2655,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // cut at them, their new ends being interior points like the ends of the range (flagged
         // in `inner`, bit 0: lo, bit 1: hi).
         SmallVec<Span, 12> resolved;
-        SmallVec<SubRange, 12> stretches;  // the same, restricted (checked by resolvable, then solved)
+        SmallVec<SubRange, 12> stretches;  // the same, made again (world_stretch, or restricted), then solved
         SmallVec<double, 12> shifts;        // ... their s's offset from the range's (world_stretch)
         OwnDerivatives own[12];             // ... a world stretch's derivatives (by stretch slot)
         if (depth < knobs::kMaxClusterResolves)
@@ -2694,10 +2694,18 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         continue;
                     }
                 }
-                SubRange q{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
+                // The stretch from the world segment (world_stretch: its cubics and their own
+                // derivatives in double-double) wherever it is known, not only where the restricted
+                // cubics' derivatives fall below their rounding as a whole (resolvable): they may
+                // do so in part of the stretch only. (Next to an end 0 of tangent 7.1e-13, P0 ==
+                // P2, a cluster 6.7e-4 wide whose derivatives grow like u^2 from ~1e-16 of its
+                // coefficients at the discs that meet the ray to 2e-10 at its far end: N there
+                // came out positive at 1.4 times its floor where the discs hold the ray, and the
+                // exit was 0.012 early.)
                 double shift = 0.0;
-                if ((!detail::resolvable(q.l) || detail::tangent_within_rounding(q)) && l.world != nullptr && l.ray != nullptr)
-                    q = detail::world_stretch(sr, r.lo, r.hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr);
+                SubRange q = l.world != nullptr && l.ray != nullptr
+                                 ? detail::world_stretch(sr, r.lo, r.hi, shift, stretches.size() < 12 ? &own[stretches.size()] : nullptr)
+                                 : SubRange{restrict(l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.

@@ -2651,3 +2651,53 @@ TEST(DiscFannedEnd, AnUndecidedWedgeOffTheEndPlaneTakesTheOneSidedSweep) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
                                                {3.28400190764, 3.43202587047, 3.54234219876, 3.79979127396}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_sweep_across_root_folds_on_the_far_side: end 1
+// tangent 8e-8, the ray along z 2.6e-6 off P3's x. Beyond the root of z' at 1 - 5.5e-8 the
+// crossings fold (P and Q all but share that root): the in-plane end sweep's far side takes its
+// fold from the world segment, and the entry is the discs' rim, not disc 1 - 2.4e-7's crossing
+// (0.0038 late).
+TEST(DiscNearFannedEnd, TheSweepAcrossARootOfTheSlopeTakesItsFarSidesFold) {
+    const Segment s{{Vec3{0.0, -0.9576904004561992, 0.013802544535536088}, Vec3{-0.24420673819563965, 0.0, 0.0},
+                     Vec3{0.48603001933864287, 0.0, 0.0}, Vec3{0.48602993928436633, 0.0, 0.0}},
+                    {0.15, 0.23128497951702381, 0.05656608827704333, 0.36456665327043974}};
+    const Ray ray{{0.4860274347438971, -0.34463586582887157, -3.358198553389784}, {7.915725468162668e-07, 0.0, 0.9999999999996867}};
+    const double tol = 1e-4 * 0.36456665327043974;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.2393082153, 3.47708894688}, tol));
+        const auto h = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, 3.2393082153, tol);
+    }
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_cluster_solved_again_on_the_world_stretch: end 0
+// tangent 7.1e-13 (P0 == P2). N's cluster at the end is solved again on the world segment's
+// stretch: on the restricted cubics, whose derivatives next to the discs that meet the ray are
+// ~1e-16 of their coefficients, N was positive where those discs hold the ray (exit 0.012 early).
+TEST(DiscNearFannedEnd, AClusterIsSolvedAgainOnTheWorldSegmentsStretch) {
+    const Segment s{{Vec3{0.0, -0.3064365236596486, 0.0}, Vec3{-7.116238069319e-13, -0.3064365236603861, 0.0},
+                     Vec3{0.0, -0.3064365236596486, 0.0}, Vec3{0.2538620992655003, 0.010983452422377527, -0.00995509924811988}},
+                    {0.1960744473000266, 0.1550184050161262, 0.11007783716600762, 0.30747563967225294}};
+    const Ray ray{{1.5136204189099853, 0.6090097434736916, -0.9530253480167095}, {-0.7021861221854423, -0.4456275822933309, 0.5552933528411551}};
+    const double tol = 1e-4 * 0.30747563967225294;
+    // Closed: in through end disc 1's face, out by the rim of disc 1.72e-6. Open: the face is not
+    // reported.
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.59581437158, 2.03315345168}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.03315345168}, tol));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_gap_placed_by_the_world_stretch: end 0 tangent
+// 1.2e-8, the ray all but along -z through P0's neighbourhood. The gap between the two intervals
+// is [2.930752, 2.935269]; solved again on the restricted cubics, N's cluster at the end put it at
+// [2.935271, 2.945412].
+TEST(DiscNearFannedEnd, TheWorldStretchPlacesTheGapNextToTheEnd) {
+    const Segment s{{Vec3{0.5018418383546259, -0.16931751398250827, 0.0}, Vec3{0.5018418272660127, -0.16931754034672614, 0.0},
+                     Vec3{-1e-05, 0.40272274606871883, 1e-09}, Vec3{-0.8839197563196999, -0.1416432086396815, -0.6997287240848622}},
+                    {0.4556850259515918, 0.4556850259515918, 0.4556850259515918, 0.4556850259515918}};
+    const Ray ray{{0.5018521899163597, -0.1692929021736849, 3.1660138612516437}, {-3.526612394121765e-06, -8.384851703570558e-06, -0.9999999999586286}};
+    const double tol = 1e-4 * 0.4556850259515918;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
+                                               {2.71032883542, 2.93075210059, 2.93526930432, 3.62189595057}, tol));
+}

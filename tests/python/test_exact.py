@@ -2963,6 +2963,46 @@ REGRESSIONS = {
          [0.0, 0.6816121509095461, 0.0, 0.12685381439656018],
          [-0.17508260110905183, 0.0, 0.4879233825776723, 0.1]],
         [-3.5419500638531236, -0.3907397490165254, 0.0, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-sixth session's thirty-second near_fanned run (on cffb5ac; failing on
+    # its starting code too; KNOWN_FAILURES until the twenty-seventh session): end 1 tangent 8e-8
+    # along -x, the ray along z 2.6e-6 off P3's x. z' = 0 at 1 - 5.5e-8, where P and Q have all but
+    # a common root, so the crossings beyond that pole are no Moebius curve: they run down from
+    # +inf to a fold at 1 - 1e-7 (outside the discs, 3.2268) and back. The in-plane end sweep across
+    # the root took its far side as monotone from disc 1 - 2.4e-7's crossing (3.2536) and missed
+    # the discs' part down to the rim (3.239308). Each side of the root now takes its folds from
+    # the world segment (sweep_folds).
+    "near_fanned_end_1_sweep_across_root_folds_on_the_far_side": (
+        [[0.0, -0.9576904004561992, 0.013802544535536088, 0.15],
+         [-0.24420673819563965, 0.0, 0.0, 0.23128497951702381],
+         [0.48603001933864287, 0.0, 0.0, 0.05656608827704333],
+         [0.48602993928436633, 0.0, 0.0, 0.36456665327043974]],
+        [0.4860274347438971, -0.34463586582887157, -3.358198553389784, 0.0, 7.915725468162668e-07, 0.0, 0.9999999999996867, INF]),
+    # found by the twenty-sixth session's 26th near_fanned run (on 8d41f7f; failing on its starting
+    # code too; KNOWN_FAILURES until the twenty-seventh session): end 0 tangent 7.1e-13 (P0 ==
+    # P2), the ray entering through end disc 1 and leaving by the rim of disc 1.72e-6 (2.033153).
+    # N's cluster at the end, 6.7e-4 of u wide, was solved again on its restricted cubics, whose
+    # derivatives grow like u^2 from ~1e-16 of their coefficients at the discs that meet the ray
+    # to 2e-10 at its far end, so the stretch passed as resolvable: N came out positive at 1.4
+    # times its floor where the discs hold the ray, and the exit was disc 1.70e-6's crossing,
+    # 0.012 early. A cluster is now always solved again on the world segment's stretch.
+    "near_fanned_end_0_cluster_solved_again_on_the_world_stretch": (
+        [[0.0, -0.3064365236596486, 0.0, 0.1960744473000266],
+         [-7.116238069319e-13, -0.3064365236603861, 0.0, 0.1550184050161262],
+         [0.0, -0.3064365236596486, 0.0, 0.11007783716600762],
+         [0.2538620992655003, 0.010983452422377527, -0.00995509924811988, 0.30747563967225294]],
+        [1.5136204189099853, 0.6090097434736916, -0.9530253480167095, 0.0, -0.7021861221854423, -0.4456275822933309, 0.5552933528411551, INF]),
+    # found by the twenty-sixth session's 28th near_fanned run (on 8d41f7f; failing on its starting
+    # code too; KNOWN_FAILURES until the twenty-seventh session): end 0 tangent 1.2e-8, the ray all
+    # but along -z through P0's neighbourhood. The exact gap [2.930752, 2.935269] between two
+    # intervals; the library's [2.935271, 2.945412] was in the wrong place (its exit end disc 0's
+    # plane crossing), from N's cluster at the end solved again on the restricted cubics: fixed
+    # with near_fanned_end_0_cluster_solved_again_on_the_world_stretch.
+    "near_fanned_end_0_gap_placed_by_the_world_stretch": (
+        [[0.5018418383546259, -0.16931751398250827, 0.0, 0.4556850259515918],
+         [0.5018418272660127, -0.16931754034672614, 0.0, 0.4556850259515918],
+         [-1e-05, 0.40272274606871883, 1e-09, 0.4556850259515918],
+         [-0.8839197563196999, -0.1416432086396815, -0.6997287240848622, 0.4556850259515918]],
+        [0.5018521899163597, -0.1692929021736849, 3.1660138612516437, 0.0, -3.526612394121765e-06, -8.384851703570558e-06, -0.9999999999586286, INF]),
 }
 
 
@@ -2999,17 +3039,8 @@ KNOWN_FAILURES = {
          [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
          [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
         [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
-    # The next three: found by the twenty-sixth session's last near_fanned runs (26th, 27th and
-    # 28th, on 8d41f7f; each failing on its starting code too, with the same crossings, and on its
-    # final solver; not looked into for lack of time).
-    # End 0 tangent 7.1e-13 (P0 == P2), the ray entering through end disc 1: the exit is the rim
-    # of disc 1.72e-6 (2.033153), the library's that of disc 1.70e-6 (2.021204), 0.012 early.
-    "near_fanned_end_0_exit_early_at_a_disc_before_the_rim": (
-        [[0.0, -0.3064365236596486, 0.0, 0.1960744473000266],
-         [-7.116238069319e-13, -0.3064365236603861, 0.0, 0.1550184050161262],
-         [0.0, -0.3064365236596486, 0.0, 0.11007783716600762],
-         [0.2538620992655003, 0.010983452422377527, -0.00995509924811988, 0.30747563967225294]],
-        [1.5136204189099853, 0.6090097434736916, -0.9530253480167095, 0.0, -0.7021861221854423, -0.4456275822933309, 0.5552933528411551, INF]),
+    # found by the twenty-sixth session's 27th near_fanned run (on 8d41f7f; failing on its starting
+    # code too, with the same crossings, and on its final solver; not looked into).
     # A loop, P0 == P3, end 1 tangent 1.6e-9: the exit is the rim of a disc next to end 1
     # (2.407659); the library exits at end disc 0's plane crossing (2.297788), 0.11 early.
     "near_fanned_loop_exit_at_the_other_end_discs_plane": (
@@ -3018,25 +3049,6 @@ KNOWN_FAILURES = {
          [7.188108869454957e-10, -1.381998653411663e-09, 1.0832744833175809e-10, 0.35098368848297185],
          [0.0, 0.0, 0.0, 0.10987111992591946]],
         [-0.49158193788569277, -0.4283907505306699, -2.203328844767251, 0.0, 0.2139370341801282, 0.18643615555305795, 0.9588912896198436, INF]),
-    # End 0 tangent 1.2e-8, the ray all but along -z through P0's neighbourhood: the exact gap
-    # [2.930752, 2.935269] between two intervals; the library's gap [2.935271, 2.945412] is in
-    # the wrong place (its exit is end disc 0's plane crossing).
-    "near_fanned_end_0_gap_misplaced": (
-        [[0.5018418383546259, -0.16931751398250827, 0.0, 0.4556850259515918],
-         [0.5018418272660127, -0.16931754034672614, 0.0, 0.4556850259515918],
-         [-1e-05, 0.40272274606871883, 1e-09, 0.4556850259515918],
-         [-0.8839197563196999, -0.1416432086396815, -0.6997287240848622, 0.4556850259515918]],
-        [0.5018521899163597, -0.1692929021736849, 3.1660138612516437, 0.0, -3.526612394121765e-06, -8.384851703570558e-06, -0.9999999999586286, INF]),
-    # found by the twenty-sixth session's thirty-second near_fanned run (on cffb5ac, its final
-    # solver; failing on its starting code too, there as a touch and a gap; not looked into): end 1
-    # tangent 8e-8 along -x, the ray along z 2.6e-6 off P3's x: the entry is the rim of disc
-    # 1 - 8e-8 (3.239308), the library's 3.243065 (0.0038 late).
-    "near_fanned_end_1_entry_late_at_the_rim": (
-        [[0.0, -0.9576904004561992, 0.013802544535536088, 0.15],
-         [-0.24420673819563965, 0.0, 0.0, 0.23128497951702381],
-         [0.48603001933864287, 0.0, 0.0, 0.05656608827704333],
-         [0.48602993928436633, 0.0, 0.0, 0.36456665327043974]],
-        [0.4860274347438971, -0.34463586582887157, -3.358198553389784, 0.0, 7.915725468162668e-07, 0.0, 0.9999999999996867, INF]),
 }
 
 
