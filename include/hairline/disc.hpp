@@ -1865,7 +1865,13 @@ void add_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, Inter
     const double zp_l = p.zp(tl);
     const double off = end_disc_offset(l, end);
     if (!(off == off) || zp_l == 0.0) return;
-    const double s_end = l.z(te) + off, s_far = l.z(tl) + p.W(tl) / zp_l;
+    // The far disc's crossing from the world segment too where it places it (world_disc_offset),
+    // the frame's W / z' otherwise: over a range that is itself the sweep's width the frame's z'
+    // there is the restriction's rounding. (Next to a near-fanned end 0, tangent 3e-6, in a range
+    // 6.3e-9 wide: the frame put disc 6.3e-9's crossing 0.14 before the end disc's, where the
+    // world has the discs' crossings run on from it the other way, and 0.14 was invented.)
+    const double off_l = world_disc_offset(l, sr.u_of(tl));
+    const double s_end = l.z(te) + off, s_far = l.z(tl) + (off_l == off_l ? off_l : p.W(tl) / zp_l);
     // The swept points lie in their discs' planes; a disc holds its point where it lies within the
     // disc's radius, so the chord they fill is that of the least radius over [end, tl] (the
     // restricted cubic's least coefficient), not the end disc's. (A tapering end, r' = -0.47 r
@@ -2709,7 +2715,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.
-                    if (detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out)) {
+                    bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    // At a segment end, where the stretch's discs drift too far for one sweep of
+                    // them all: the end's sweep as far as they stay the end ball
+                    // (add_in_plane_end_sweep cuts it there), deciding the stretch where its far
+                    // crossing has left the chord by then. (End 1 fanned to 1.2e-12, the ray 6e-14
+                    // rad off the fan's planes: a cluster 4.6e-7 wide whose radii drift 1.1e-6 r,
+                    // the fan's discs carrying the ray's point from end disc 1's face to the rim
+                    // within 2e-13 of u; a touch at the face was all that was found.)
+                    if (!swept) {
+                        const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+                        bool short_of_chord = false;
+                        swept = end >= 0 && detail::add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? r.hi : r.lo, &short_of_chord) &&
+                                !short_of_chord;
+                    }
+                    if (swept) {
                         resolved.push_back({r.lo, r.hi});
                         stretches.push_back(q);
                         shifts.push_back(std::numeric_limits<double>::quiet_NaN());
@@ -3311,6 +3331,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         if (before != 0 && std::isfinite(off)) {
                             const double s_far = before > 0 ? -kInfinity : kInfinity;
                             detail::push_end_sweep(sr, p, end, l.z(te) + off, s_far, caps, out);
+                        } else if (before == 0) {
+                            // No pole inside: the discs next to the end carry the ray's point from
+                            // the end disc's crossing inwards, monotone (z''s sign placed), and
+                            // where the end disc is the ray's plane to within u's resolution N's
+                            // pieces see none of them: their sweep (add_in_plane_end_sweep, as far
+                            // as they stay the end ball to kStretchSweepDrift) stands for them.
+                            // (A loop P0 == P3, end 1 tangent 1.6e-9 of the span, the ray through
+                            // P3 and 1e-16 rad off end disc 1's plane, z' = 0 3.8e-25 of u past
+                            // the end: the discs within 1e-24 of the end carry the point from P3
+                            // to the rim, and the exit was P3, 0.11 early.)
+                            detail::add_in_plane_end_sweep(sr, p, end, caps, out);
                         }
                         // At a fanned end the discs before the root are the fan's, within its
                         // sliver, where N (their pieces) may see nothing at all: the fan's wedge

@@ -2701,3 +2701,51 @@ TEST(DiscNearFannedEnd, TheWorldStretchPlacesTheGapNextToTheEnd) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
                                                {2.71032883542, 2.93075210059, 2.93526930432, 3.62189595057}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_loop_end_1_sweep_below_the_resolution_of_u: a loop
+// (P0 == P3), end 1 tangent 1.6e-9, the ray through P3 and 1e-16 rad off end disc 1's plane, z' =
+// 0 just past the end. The discs within ~1e-24 of u of the end carry the ray's point from P3 out
+// to the rim; no double u lies among them, and the exit was P3 (0.11 early) until the end's
+// discs took their sweep.
+TEST(DiscNearFannedEnd, TheDiscsBetweenTheEndAndItsNeighbourDoubleAreSwept) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{-0.7681156867077799, 0.28055644546965364, -0.08752790521710696},
+                     Vec3{7.188108869454957e-10, -1.381998653411663e-09, 1.0832744833175809e-10}, Vec3{0.0, 0.0, 0.0}},
+                    {0.17870094376589457, 0.08654984425868589, 0.35098368848297185, 0.10987111992591946}};
+    const Ray ray{{-0.49158193788569277, -0.4283907505306699, -2.203328844767251}, {0.2139370341801282, 0.18643615555305795, 0.9588912896198436}};
+    const double tol = 1e-4 * 0.35098368848297185;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.10596261299, 2.40765906379}, tol));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_end_sweep_far_crossing_from_the_world: end 0
+// tangent 3e-6, the ray 6e-5 rad off end disc 0's plane, z' = 0 just before the end. In a
+// candidate range 6.3e-9 wide the one-sided end sweep took its far disc's crossing from the
+// frame's W / z' (0.14 before the end disc's, the wrong way): it is the world segment's now.
+TEST(DiscNearFannedEnd, TheEndSweepsFarCrossingIsTheWorldSegments) {
+    const Segment s{{Vec3{0.0, -0.18418988221962374, 0.04}, Vec3{0.0, -0.18418685127189666, 0.04}, Vec3{0.0, 0.0, 0.0},
+                     Vec3{0.0, 0.2974079427927145, 0.0}},
+                    {0.2876002139081886, 0.2876002139081886, 0.2876002139081886, 0.2876002139081886}};
+    const Ray ray{{-3.6105809415155248, -0.18442255443210537, 0.12553458776137882}, {0.9999999980173131, 6.297121483596616e-05, 1.0803172449681854e-11}};
+    const double tol = 1e-4 * 0.2876002139081886;
+    // Closed: in through end disc 0's face. Open: the face is not reported.
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.69489794802, 3.88516739678}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.88516739678}, tol));
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 3.69489794802, tol);
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_unresolved_cluster_takes_the_end_sweep: end 1
+// fanned to 1.2e-12, the ray 6e-14 rad off the fan's planes. N's cluster at the end cannot be
+// resolved and drifts too far for one sweep; the end's sweep, cut where its discs stop being the
+// end ball, carries the ray's point from end disc 1's face to the rim (a touch at the face before).
+TEST(DiscFannedEnd, AnUnresolvedClusterAtTheEndTakesTheEndsSweep) {
+    const Segment s{{Vec3{0.0, 0.9051047292438299, -0.5}, Vec3{-0.32435545149917766, 0.0, 0.3297469297228244},
+                     Vec3{0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09}, Vec3{0.6031315320027089, 0.0, 3.450980629562602e-09}},
+                    {0.4805713435818119, 0.26447673135510236, 0.07291721734724467, 0.4289445470955613}};
+    const Ray ray{{0.661869041785486, -1.999999999987746, 3.215150009001206e-09}, {0.0, 1.0, 0.0}};
+    const double tol = 1e-4 * 0.4805713435818119;
+    // Closed: in through end disc 1's face. Open: the face is not reported.
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.120033, 2.424904}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.424904}, tol));
+}

@@ -3003,6 +3003,47 @@ REGRESSIONS = {
          [-1e-05, 0.40272274606871883, 1e-09, 0.4556850259515918],
          [-0.8839197563196999, -0.1416432086396815, -0.6997287240848622, 0.4556850259515918]],
         [0.5018521899163597, -0.1692929021736849, 3.1660138612516437, 0.0, -3.526612394121765e-06, -8.384851703570558e-06, -0.9999999999586286, INF]),
+    # found by the twenty-sixth session's 27th near_fanned run (on 8d41f7f; failing on its starting
+    # code too; KNOWN_FAILURES until the twenty-seventh session): a loop, P0 == P3, end 1 tangent
+    # 1.6e-9 (1.9e-9 of the span: not fanned by kFannedEndTangent), the ray through P3 within
+    # 1e-16 and 1e-16 rad off end disc 1's plane; z' = 0 3.8e-25 of u past the end. The discs
+    # within ~1e-24 of u of the end, between two doubles, carry the ray's point from P3 (2.297788)
+    # out to the rim (2.407659); N's pieces see none of them and the library exited at P3, 0.11
+    # early. With no pole inside, the end's discs now take their sweep (add_in_plane_end_sweep).
+    "near_fanned_loop_end_1_sweep_below_the_resolution_of_u": (
+        [[0.0, 0.0, 0.0, 0.17870094376589457],
+         [-0.7681156867077799, 0.28055644546965364, -0.08752790521710696, 0.08654984425868589],
+         [7.188108869454957e-10, -1.381998653411663e-09, 1.0832744833175809e-10, 0.35098368848297185],
+         [0.0, 0.0, 0.0, 0.10987111992591946]],
+        [-0.49158193788569277, -0.4283907505306699, -2.203328844767251, 0.0, 0.2139370341801282, 0.18643615555305795, 0.9588912896198436, INF]),
+    # found by the twenty-seventh session's first near_fanned run (on ff80f7e; failing on the
+    # twenty-sixth session's final solver too): end 0 tangent 3e-6 along y, the ray along x 6e-5
+    # rad off end disc 0's plane, its crossing 0.42 r from P0; z' = 0 8e-6 of u before the end.
+    # The exact interval runs from end disc 0's face (3.694898) to the rim of disc 5.3e-9; in a
+    # candidate range 6.3e-9 wide the end's one-sided sweep (add_end_sweep) took its far disc's
+    # crossing from the frame's W / z', 0.14 before the end disc's where the world has the discs'
+    # crossings run on from it the other way, and entered at 3.550588. The far crossing is now the
+    # world's.
+    "near_fanned_end_0_end_sweep_far_crossing_from_the_world": (
+        [[0.0, -0.18418988221962374, 0.04, 0.2876002139081886],
+         [0.0, -0.18418685127189666, 0.04, 0.2876002139081886],
+         [0.0, 0.0, 0.0, 0.2876002139081886],
+         [0.0, 0.2974079427927145, 0.0, 0.2876002139081886]],
+        [-3.6105809415155248, -0.18442255443210537, 0.12553458776137882, 0.0, 0.9999999980173131, 6.297121483596616e-05, 1.0803172449681854e-11, INF]),
+    # found by the twenty-sixth session's twenty-second near_fanned run (on c17c007; failing on its
+    # starting code too; KNOWN_FAILURES until the twenty-seventh session): end 1 fanned to 1.2e-12,
+    # the ray along y, 3.5e-10 below P3's plane z = const and 0.059 off P3 in x, 6e-14 rad off the
+    # fan's planes. The exact solid is [2.120033 cap1, 2.424904]: the fan's discs carry the ray's
+    # point from end disc 1's face to the rim within 2e-13 of u. N over the range is a noise
+    # cluster at the end, 4.6e-7 of u, not resolvable, whose discs' radii drift 1.1e-6 r, so its
+    # stretch sweep declined, and the library reported a touch at the face. Such a cluster at a
+    # segment end now takes the end's sweep as far as its discs stay the end ball.
+    "near_fanned_end_1_unresolved_cluster_takes_the_end_sweep": (
+        [[0.0, 0.9051047292438299, -0.5, 0.4805713435818119],
+         [-0.32435545149917766, 0.0, 0.3297469297228244, 0.26447673135510236],
+         [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
+         [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
+        [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
 }
 
 
@@ -3025,30 +3066,6 @@ KNOWN_FAILURES = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
-    # found by the twenty-sixth session's twenty-second near_fanned run (on c17c007, its final
-    # solver; failing on its starting code too; looked at for ten minutes): end 1 fanned to
-    # 1.2e-12, the ray along y, 3.5e-10 below P3's plane z = const and 0.059 off P3 in x. The exact
-    # solid is [2.120033, 2.424904], from end disc 1's face to the rim of a disc within 5e-11 of u
-    # of the end: the fan's wedge. N over the range is a noise cluster at the end (4.6e-7 of u,
-    # too narrow to be solved again, and its stretch sweep declines) and has no piece, so the
-    # wedge, asked only by pieces, is never pushed; and fanned_end_wedge does not decide here
-    # anyway (a pushed wedge changed nothing). The library reports a touch at the cap.
-    "near_fanned_end_1_fan_wedge_with_no_piece_of_N": (
-        [[0.0, 0.9051047292438299, -0.5, 0.4805713435818119],
-         [-0.32435545149917766, 0.0, 0.3297469297228244, 0.26447673135510236],
-         [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
-         [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
-        [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
-    # found by the twenty-sixth session's 27th near_fanned run (on 8d41f7f; failing on its starting
-    # code too, with the same crossings, and on its final solver; not looked into).
-    # A loop, P0 == P3, end 1 tangent 1.6e-9: the exit is the rim of a disc next to end 1
-    # (2.407659); the library exits at end disc 0's plane crossing (2.297788), 0.11 early.
-    "near_fanned_loop_exit_at_the_other_end_discs_plane": (
-        [[0.0, 0.0, 0.0, 0.17870094376589457],
-         [-0.7681156867077799, 0.28055644546965364, -0.08752790521710696, 0.08654984425868589],
-         [7.188108869454957e-10, -1.381998653411663e-09, 1.0832744833175809e-10, 0.35098368848297185],
-         [0.0, 0.0, 0.0, 0.10987111992591946]],
-        [-0.49158193788569277, -0.4283907505306699, -2.203328844767251, 0.0, 0.2139370341801282, 0.18643615555305795, 0.9588912896198436, INF]),
 }
 
 
