@@ -168,11 +168,6 @@ inline constexpr int kExitSearchSteps = 60;
 // (a ray within 1e-11 of the normal planes next to a fanned end: its "W" changes sign at random).
 inline constexpr double kResolveMinSlopeRatio = 32.0;
 inline constexpr double kResolveMinSideRatio = 1024.0;
-// A re-solved stretch where p' comes within this many l.rounding of 0 (tangent_within_rounding) is
-// taken from the world segment: the frame's control values carry a few l.rounding each
-// (kFrameRoundingUlps), and p' = 3 (P_i+1 - P_i) in Bernstein form takes twice that times 3; 64
-// covers it with room. Wider only sends more stretches to the (exact, slower) world segment.
-inline constexpr double kCuspRoundingUlps = 64.0;
 // The fast path (detail::convex_piece) decides only where N's values are this many noise floors
 // clear of 0 (at the range's ends, at its trough and in the lower bound of its trough), as the
 // round solid's does (round::knobs::kFastClearFloors, which says why 1024).
@@ -2427,23 +2422,6 @@ inline SubRange world_stretch(const SubRange& sr, double ta, double tb, double& 
     out.l.ray = l.ray;
     shift = l.z(ta);
     return out;
-}
-
-// Whether p' may come within the frame's rounding of 0 somewhere on the stretch q: each of x', y',
-// z' (in u) has Bernstein coefficients within kCuspRoundingUlps of l.rounding of 0, or of both
-// signs. There (a near-cusp) the frame's rounding of the control values, which reaches p' through
-// their differences, can outweigh p' itself and turn the discs about the fold the wrong way, however
-// well the restricted cubics resolve their own derivatives: the stretch is taken from the world
-// segment (world_stretch). (A planar cubic cusp rounded by a rotation, |p'(1/2)| ~ 1e-16 against
-// a frame rounding of 8e-16: the re-solved stretch's entry came 6.5e-4 r early.)
-inline bool tangent_within_rounding(const SubRange& q) {
-    const double w = q.b - q.a;
-    const double reach = knobs::kCuspRoundingUlps * q.l.rounding * w;  // in the stretch's local t
-    auto near_zero = [&](const Bernstein<3>& f) {
-        const Bernstein<2> d = f.derivative();
-        return d.min_coeff() <= reach && d.max_coeff() >= -reach;  // false for NaN
-    };
-    return q.l.rounding > 0.0 && near_zero(q.l.x) && near_zero(q.l.y) && near_zero(q.l.z);
 }
 
 // Whether a stretch's restricted cubics tell its derivatives from their rounding (see

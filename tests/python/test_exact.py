@@ -3059,7 +3059,11 @@ KNOWN_FAILURES = {
     # a gap of 3.7e-9 (1e-4 tol) about that value between the exact solid's two intervals; the
     # shrunk solid has only the second, so every solid between shrunk and grown enters within
     # [1.0009701, 1.0009795], and the library, which reports the two as one interval from
-    # 0.998645 (the chord rule takes disc u0's whole chord), reports no entry there.
+    # 0.998645 (the chord rule takes disc u0's whole chord), reports no entry there. (Tried in the
+    # twenty-seventh session: the cluster of N about u0 is swept on either side of the root, which
+    # leaves the gap, and disc u0's chord is taken at both depths over it; skipping the chord rule
+    # at roots of z' inside stretches solved again or swept reports the gap, but loses the ball's
+    # chord at interior cusps, symmetric_thick_* among the FIXED cases: reverted.)
     "grazing_common_root_of_slope_and_offset_gap_of_1e_4_tol": (
         [[-0.34375, 1.0, -0.4375, 0.26436176718292126],
          [0.8, 0.0, 0.22202468093895722, 0.21748231734897844],
