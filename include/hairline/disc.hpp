@@ -2172,7 +2172,8 @@ void push_clipped_rims(double s_a, double u_a, double s_b, double u_b, double z,
 // the cluster from u = 0 had covered.)
 // Returns whether the stretch's part was decided (then the pieces of N are cut at it).
 template <int Cap>
-bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
+bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out,
+                       Span* swept_root = nullptr) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
@@ -2209,16 +2210,20 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
         const double s_a = l.z(t0) + off_a, s_b = l.z(t1) + off_b;
         const double far_a = (w0 > 0) == (wa.zp() > 0.0) ? kInfinity : -kInfinity;
         const double far_b = (w0 > 0) == (wb.zp() > 0.0) ? kInfinity : -kInfinity;
-        auto side = [&](double s_near, double far, double u, bool at_end) {
+        // Each side with its folds from the world segment (sweep_folds): where P and Q all but
+        // share the root, a side's crossings are no Moebius curve and fold back before the pole.
+        auto side = [&](double s_near, double far, double u, double u_root, bool at_end) {
+            const SweepFolds folds = sweep_folds(sr, u, u_root, true);
             if (at_end) {
-                push_end_sweep(sr, p, end, s_near, far, caps, out);
+                push_end_sweep(sr, p, end, s_near, far, caps, out, std::numeric_limits<double>::quiet_NaN(), folds);
                 return;
             }
             // The chord's end is reached by the discs next to u0, the near end by disc u.
-            push_clipped_rims(s_near, u, far, u0, z, sq, out);
+            push_clipped_rims(s_near, u, far, u0, z, sq, out, folds);
         };
-        side(s_a, far_a, ua, end == 0);
-        side(s_b, far_b, ub, end == 1);
+        side(s_a, far_a, ua, a, end == 0);
+        side(s_b, far_b, ub, b, end == 1);
+        if (swept_root) *swept_root = {std::min(a, b), std::max(a, b)};
         return true;
     }
     if (end >= 0) return add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? t1 : t0);
@@ -2462,8 +2467,14 @@ inline bool world_w_clear_at_end(const SubRange& sr, const Polys& p, int end, do
 }
 }  // namespace detail
 
+// swept_roots: where a caller solving this range as a stretch of its own keeps the roots of z'
+// that a two-sided stretch sweep decided (their world u brackets, add_stretch_sweep), in this
+// solve or the stretches it solves again in turn: the chord rule leaves those roots to the sweep.
 template <int Cap>
-void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0, bool try_fast = true) {
+void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& out, int depth = 0, bool try_fast = true,
+                             SmallVec<Span, 8>* swept_roots = nullptr) {
+    SmallVec<Span, 8> own_swept_roots;
+    SmallVec<Span, 8>& decided_roots = swept_roots != nullptr ? *swept_roots : own_swept_roots;
     const LocalSegment& l = sr.l;
     const Polys p = make_polys(l);
     const bool thin = below_rounding(l);  // every disc thinner than the frame's rounding
@@ -2693,7 +2704,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 if (!detail::resolvable(q.l)) {
                     // Swept: the pieces are cut at the stretch (no solve of it; shift NaN), whose
                     // part the sweep is.
-                    bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
+                    Span root_bracket{-1.0, -1.0};  // (none)
+                    bool swept = detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out, &root_bracket);
+                    if (swept && root_bracket.lo >= 0.0 && !decided_roots.full()) decided_roots.push_back(root_bracket);
                     // At a segment end, where the stretch's discs drift too far for one sweep of
                     // them all: the end's sweep as far as they stay the end ball
                     // (add_in_plane_end_sweep cuts it there), deciding the stretch where its far
@@ -3152,7 +3165,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         for (int i = 0; i < stretches.size(); ++i) {
             if (!(shifts[i] == shifts[i])) continue;  // swept, not solved
             const int from = out.size();
-            range_intervals_clipped(stretches[i], caps, out, depth + 1);
+            range_intervals_clipped(stretches[i], caps, out, depth + 1, true, &decided_roots);
             for (int j = from; j < out.size(); ++j) out[j].lo.s += shifts[i], out[j].hi.s += shifts[i];
         }
         // Clusters of N's roots that no piece covers and that were not solved again (see
@@ -3260,6 +3273,20 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     const double w_tol0 = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
     for (const RootSpan& r : zr) {
         double t0 = 0.5 * (r.lo + r.hi);
+        // A root a two-sided stretch sweep decided (here or in a stretch solved again): its sides,
+        // with their folds, are the discs about it, and disc u0's chord would cover what they
+        // leave out. (P's and Q's roots 1.1e-17 of u apart, the ray all but in disc u0's plane and
+        // its crossings 1e-5 r inside the rims there: the sides fold back 1.2e-8 of u either side
+        // of u0 and leave a gap of 3.7e-9 about t = P' / Q', which the chord, taken at both
+        // depths, covered.) The root's span in u, widened by the root tolerance, against the
+        // sweep's bracket of the world's root.
+        {
+            const double ulo = sr.u_of(r.lo) - 2.0 * ::hairline::knobs::kRootTolerance,
+                         uhi = sr.u_of(r.hi) + 2.0 * ::hairline::knobs::kRootTolerance;
+            bool decided = false;
+            for (const Span& k : decided_roots) decided = decided || (k.lo <= uhi && k.hi >= ulo);
+            if (decided) continue;
+        }
         const Vec3 tg = l.tangent(t0);
         // At an end of the segment itself (z' = 0 there to the root tolerance) the chord is decided
         // exactly: the ray lies in the end disc's plane or it does not (the discs on the one side

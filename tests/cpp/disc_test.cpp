@@ -2091,7 +2091,9 @@ TEST(DiscShrunkSegment, AFrameRimRootOffItsDiscTakesTheWorldsRim) {
     // Open caps: the sliver is entered through end disc 0's face, which is no surface then.
     const Crossings open = disc::all_crossings(s, ray, Caps::open);
     EXPECT_TRUE(crossings_near(open, {1.7623364621592563, 1.793786505080322, 2.206213494920307}, tol));
-    if (open.size() == 3) EXPECT_FALSE(open[0].entering);
+    if (open.size() == 3) {
+        EXPECT_FALSE(open[0].entering);
+    }
 }
 
 // test_exact.py's REGRESSIONS fanned_end_1_local_in_plane_root_of_w_in_the_sliver_takes_the_wedge:
@@ -2748,4 +2750,27 @@ TEST(DiscFannedEnd, AnUnresolvedClusterAtTheEndTakesTheEndsSweep) {
     // Closed: in through end disc 1's face. Open: the face is not reported.
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.120033, 2.424904}, tol));
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.424904}, tol));
+}
+
+// test_exact.py's REGRESSIONS grazing_common_root_of_slope_and_offset_sides_keep_the_gap: P's and
+// Q's roots 1.1e-17 of u apart, the ray all but in disc u0's plane and 1e-5 r inside the rims
+// there. The discs' crossings fold back on either side of u0 and leave a gap of 3.7e-9 about P' /
+// Q'; the two-sided stretch sweep keeps it, and the chord rule leaves that root to the sweep
+// (disc u0's chord had covered the gap).
+TEST(DiscNearPlane, AGapBetweenTheFoldsAboutANearCommonRootIsKept) {
+    const Segment s{{Vec3{-0.34375, 1.0, -0.4375}, Vec3{0.8, 0.0, 0.22202468093895722}, Vec3{-0.34375, 1.0, -0.4375},
+                     Vec3{0.0, -0.0625, 1.0}},
+                    {0.26436176718292126, 0.21748231734897844, 0.1366502548189509, 0.16005396060202617}};
+    const Ray ray{{1.1940903299609191, 0.4535310963122835, 0.00975333456379852}, {-0.973380212053934, 0.22874999923157657, 0.014296874951973532}};
+    const double tol = 1e-4 * 0.26436176718292126;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);
+        EXPECT_TRUE(alternating_crossings_near(c, {0.998645240213, 1.00097011758, 1.0009701213, 1.17355226012}, tol));
+        // The gap's two ends in order, the exit first: every solid between the shrunk and the
+        // grown one enters within [1.0009701, 1.0009795].
+        ASSERT_EQ(c.size(), 4u);
+        EXPECT_LE(c[1].t, c[2].t);
+        EXPECT_GE(c[2].t, 1.0009701);
+        EXPECT_LE(c[2].t, 1.0009795);
+    }
 }

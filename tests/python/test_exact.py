@@ -3044,32 +3044,30 @@ REGRESSIONS = {
          [0.6031315320025826, 6.17712345989462e-14, 3.4497918298915864e-09, 0.07291721734724467],
          [0.6031315320027089, 0.0, 3.450980629562602e-09, 0.4289445470955613]],
         [0.661869041785486, -1.999999999987746, 3.215150009001206e-09, 0.0, 0.0, 1.0, 0.0, INF]),
-}
-
-
-# Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
-# not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
-# REGRESSIONS.
-KNOWN_FAILURES = {
     # found by the twenty-second session's second general run (strategy grazing, on 114036c;
-    # failing on its starting code too; not fixed): P = (p - o) . p' and Q = d . p' have roots
-    # 1.1e-17 of u apart at u0 = 0.3619436586 (no common factor: the ray lies all but in disc u0's
-    # plane), so t = P / Q sweeps the whole line but its asymptote P' / Q' = 1.00097 within ~1e-17
-    # of u0, and the discs' crossings fold at W's roots 1.2e-8 of u on either side of it, leaving
-    # a gap of 3.7e-9 (1e-4 tol) about that value between the exact solid's two intervals; the
+    # failing on its starting code too; KNOWN_FAILURES until the twenty-seventh session): P = (p -
+    # o) . p' and Q = d . p' have roots 1.1e-17 of u apart at u0 = 0.3619436586 (no common factor:
+    # the ray lies all but in disc u0's plane), its crossings 1e-5 r inside the rims there. The
+    # discs' crossings fold back 1.2e-8 of u on either side of u0 and leave a gap of 3.7e-9 (1e-4
+    # tol) about the asymptote P' / Q' = 1.00097 between the exact solid's two intervals; the
     # shrunk solid has only the second, so every solid between shrunk and grown enters within
-    # [1.0009701, 1.0009795], and the library, which reports the two as one interval from
-    # 0.998645 (the chord rule takes disc u0's whole chord), reports no entry there. (Tried in the
-    # twenty-seventh session: the cluster of N about u0 is swept on either side of the root, which
-    # leaves the gap, and disc u0's chord is taken at both depths over it; skipping the chord rule
-    # at roots of z' inside stretches solved again or swept reports the gap, but loses the ball's
-    # chord at interior cusps, symmetric_thick_* among the FIXED cases: reverted.)
-    "grazing_common_root_of_slope_and_offset_gap_of_1e_4_tol": (
+    # [1.0009701, 1.0009795]. The cluster of N about u0 is swept on either side of the root,
+    # which leaves the gap; disc u0's chord, taken by the chord rule at both depths, covered it.
+    # The chord rule now leaves a root that a two-sided stretch sweep decided to the sweep (whose
+    # sides take their folds from the world segment).
+    "grazing_common_root_of_slope_and_offset_sides_keep_the_gap": (
         [[-0.34375, 1.0, -0.4375, 0.26436176718292126],
          [0.8, 0.0, 0.22202468093895722, 0.21748231734897844],
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
+}
+
+
+# Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
+# not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
+# REGRESSIONS. None since the twenty-seventh session (pytest reports the empty set as skipped).
+KNOWN_FAILURES = {
 }
 
 
