@@ -547,7 +547,7 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
     if (!(std::fabs(ea) >= knobs::kFanPlaneAngle * length(a))) {
         double mag = 0.0;
         const exact::DD dT = control_slope(seg, l.ray->d, end == 0 ? 0 : 2, mag), da = control_slope(seg, l.ray->d, 1, mag);
-        if (!(dT.hi == 0.0 && dT.lo == 0.0 && da.hi == 0.0 && da.lo == 0.0)) return w;
+        const bool untilted = dT.hi == 0.0 && dT.lo == 0.0 && da.hi == 0.0 && da.lo == 0.0;
         exact::DD qT, qa;
         double mq = 0.0;
         const int i = end == 0 ? 0 : 2;
@@ -561,9 +561,37 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         const double drift = 3.0 * knobs::kFanSliver * knobs::kFanSliver * lt * lt / la;
         const double vT = qT.hi + qT.lo, va = qa.hi + qa.lo;
         const double clear = 1024.0 * drift + 0x1p-90 * mq;  // the drift, and the sums' rounding
-        if (std::fabs(vT) > clear * lt && std::fabs(va) > clear * la && (vT > 0.0) == (va > 0.0)) {
-            w.decided = true;  // empty: no disc of the fan holds a point of the ray
+        if (untilted) {
+            if (std::fabs(vT) > clear * lt && std::fabs(va) > clear * la && (vT > 0.0) == (va > 0.0)) {
+                w.decided = true;  // empty: no disc of the fan holds a point of the ray
+            }
+            return w;
         }
+        // Tilted from both planes by so little that over the end ball's chord (x - P) . T and (x -
+        // P) . a keep the signs of their values at the chord's middle (x - P = t_c e - q, t_c = q . e,
+        // moving by |d . X| / |d| per unit of the chord): the chord is in the fan's wedge whole
+        // (opposite signs: the discs turning from T to a hold every point of it, at lambda = -(x - P)
+        // . T / (x - P) . a, within the sliver) or not at all (one sign). (A straight segment folding
+        // back on itself, P0 == P3, end 1 fanned to 6e-13 with T antiparallel to a up to rounding,
+        // the ray across the line to 1e-16 rad, 0.02 beyond P3's plane: the fan turns through a
+        // half turn there and holds the end ball's whole chord, which no piece of N found.)
+        const double dl = length(l.ray->d);
+        const double eT_u = (dT.hi + dT.lo) / dl, ea_u = (da.hi + da.lo) / dl;  // e . (P_i+1 - P_i)
+        const double tc = dot(q, e), sq = std::sqrt(d);
+        const double mT = -vT + tc * eT_u, ma = -va + tc * ea_u;  // (x - P) . T, . a at the chord's middle
+        const double reach_T = std::fabs(eT_u) * sq + clear * lt, reach_a = std::fabs(ea_u) * sq + clear * la;
+        if (!(std::fabs(mT) > reach_T && std::fabs(ma) > reach_a)) return w;  // negated: NaN decides nothing
+        w.decided = true;
+        if ((mT > 0.0) == (ma > 0.0)) return w;  // empty
+        // lambda within the sliver (fan_sliver's 2 v_s), with room for the chord's motion.
+        const double vs = fan_sliver(seg, end);
+        if (!(std::fabs(mT) + reach_T <= 2.0 * vs * (std::fabs(ma) - reach_a))) {
+            w.decided = false;
+            return w;
+        }
+        const double z = l.z(end == 0 ? 0.0 : 1.0);
+        w.empty = false;
+        w.lo = z - sq, w.hi = z + sq;
         return w;
     }
     const double z = l.z(end == 0 ? 0.0 : 1.0), sq = std::sqrt(d);
@@ -1944,7 +1972,7 @@ inline bool placed_slope_root_between(const LocalSegment& l, double ua, double u
 }
 template <int Cap>
 bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int end, double tf, bool cut, Caps caps,
-                                        IntervalList<Cap>& out, bool* short_of_chord) {
+                                        IntervalList<Cap>& out, bool* short_of_chord, Span* swept_root = nullptr) {
     const LocalSegment& l = sr.l;
     const double te = end == 0 ? 0.0 : 1.0, ue = te, uf = sr.u_of(tf);
     int se = 0;
@@ -1963,6 +1991,7 @@ bool add_in_plane_end_sweep_across_root(const SubRange& sr, const Polys& p, int 
     push_end_sweep(sr, p, end, z + off_e, far_e, caps, out, std::numeric_limits<double>::quiet_NaN(), sweep_folds(sr, ue, a, true));
     push_clipped_rims(s_far, uf, -far_e, 0.5 * (a + b), z, sq, out, sweep_folds(sr, b, uf, true));
     if (short_of_chord && cut) *short_of_chord = std::fabs(s_far - z) < sq;  // as add_in_plane_end_sweep
+    if (swept_root) *swept_root = {std::min(a, b), std::max(a, b)};
     return true;
 }
 
@@ -2010,7 +2039,8 @@ bool add_in_plane_end_sweep_across_two_roots(const SubRange& sr, const Polys& p,
 struct SlopeRoot {
     bool found = false;
     double u = 0.0, z = 0.0, sq = 0.0;
-    double b = 0.0;  // the end of the root's bracket on the piece's upper side
+    double a = 0.0;  // the end of the root's bracket on the piece's lower side
+    double b = 0.0;  // ... and on its upper side
     int far = 0;
 };
 inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double t0, double t1, double zp_rounding,
@@ -2058,6 +2088,7 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
     if (!(d > 0.0)) return out;  // the ray misses ball u0 (NaN too): left as it was
     out.found = true;
     out.u = u0;
+    out.a = a;
     out.b = b;
     out.z = l.z(tm);
     out.sq = std::sqrt(d);
@@ -2075,8 +2106,10 @@ inline SlopeRoot slope_root_in_piece(const SubRange& sr, const Polys& p, double 
 // sliver does not fit), and the frame, whose z' over that range rounds to 0, saw only the entry.
 // tf: the local t of the sweep's far end (the range's other end unless given).
 template <int Cap>
+// swept_root, where given, gets the world u bracket of the root of z' that the sweep ran across
+// (add_in_plane_end_sweep_across_root's; untouched otherwise).
 bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
-                            double tf = -1.0, bool* short_of_chord = nullptr) {
+                            double tf = -1.0, bool* short_of_chord = nullptr, Span* swept_root = nullptr) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
     const double te = end == 0 ? 0.0 : 1.0;
@@ -2117,7 +2150,7 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     // (however small) placed throughout by the world segment's coefficients (world_slope_sign).
     const bool placed = world_slope_sign(l, std::min(ue, uf), std::max(ue, uf)) != 0;
     if (!placed && (!we.resolved || !wf.resolved || (we.zp() > 0.0) != (wf.zp() > 0.0)))
-        return add_in_plane_end_sweep_across_root(sr, p, end, tf, cut, caps, out, short_of_chord);
+        return add_in_plane_end_sweep_across_root(sr, p, end, tf, cut, caps, out, short_of_chord, swept_root);
     // One sign at both, not placed between: two roots where the quadratic turns back between them.
     if (const double uv = placed ? std::numeric_limits<double>::quiet_NaN()
                                  : world_slope_vertex_between(l, std::min(ue, uf), std::max(ue, uf), we.zp() > 0.0 ? 1 : -1);
@@ -2641,6 +2674,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         }
     }
 
+    SmallVec<Span, 12> solved_stretches;  // the clusters of N solved again or swept below (local t)
     if (p.N.min_coeff() <= 0.0) {
         RootList<24> roots;
         find_roots(p.N, 0.0, 1.0, p.noise_N, knobs::kPieceClusterWidth / width, roots);
@@ -2731,6 +2765,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 stretches.push_back(q);
                 shifts.push_back(shift);
             }
+        for (const Span& k : resolved) solved_stretches.push_back(k);
         std::uint8_t inner[24] = {};
         if (!resolved.empty() && !cut_spans(pieces, resolved, inner)) {
             // more parts than slots (never seen): no re-solve, the pieces as found
@@ -3136,6 +3171,22 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         }
                     }
                 }
+                // About the root the split cuts at, the frame's z' is its rounding and S is noise:
+                // each part's extreme crossings also from the world segment (sweep_extent, between
+                // the part's end and the root's bracket), candidates like the folds. (Next to a
+                // near-fanned end 0, the ray through P0 and z' = 0 1e-18 of u after it: the discs
+                // above the root carry the ray's point up to P0 by 1e-9 of u, where the crossings
+                // peak flat, and the part was a touch at its rim: 0.019 of the solid missed.)
+                if (split.found) {
+                    auto extremes = [&](double ua, double ub) {
+                        const detail::CrossingExtent ce = detail::sweep_extent(l, ua, ub);
+                        if (!ce.ok) return;
+                        for (const double u : {ce.u_lo, ce.u_hi})
+                            if (u > ua && u < ub) consider(std::clamp((u - sr.a) / width, k.lo, k.hi), BoundaryKind::fold, false);
+                    };
+                    extremes(sr.u_of(k.lo), split.a);
+                    extremes(split.b, sr.u_of(k.hi));
+                }
                 auto push_piece = [&](Boundary plo, Boundary phi) {
                     if (!(plo.s <= phi.s)) return;  // no candidate survived: not a piece of the solid
                     plo.reportable = !(plo.kind == BoundaryKind::cap0 && !has_cap(caps, 0)) &&
@@ -3162,6 +3213,23 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 push_piece(lo, hi);
             }
         }
+        // A fanned end that no piece of N reaches (its sliver a noise cluster of N, say) where
+        // the wedge decides a part of the ray: that part, which only a piece's end
+        // candidate asks for otherwise. Only where the end ball meets the ray, as for the sliver
+        // rules (a wedge of a ball the ray misses is its chord's single point). (The straight
+        // segment folding back with its end 1 fanned antiparallel, the ray across the line to
+        // 1e-16 rad: the fan's half turn holds the end ball's whole chord, 0.92 of the ray, and no
+        // piece was found.)
+        if (l.world != nullptr && l.ray != nullptr)
+            for (int e = 0; e < 2; ++e) {
+                const double te = e == 0 ? 0.0 : 1.0;
+                if (!(e == 0 ? sr.a == 0.0 : sr.b == 1.0) || !detail::fanned_end(*l.world, e) || !(p.D(te) > 0.0)) continue;
+                bool reached = false;
+                for (const Span& k : pieces) reached = reached || (e == 0 ? k.lo == 0.0 : k.hi == 1.0);
+                if (reached) continue;
+                const detail::FanWedge fw = detail::fanned_end_wedge(l, e, p.D(te));
+                if (fw.decided && !fw.empty) detail::push_wedge(fw, sr.u_of(te), e, caps, out);
+            }
         for (int i = 0; i < stretches.size(); ++i) {
             if (!(shifts[i] == shifts[i])) continue;  // swept, not solved
             const int from = out.size();
@@ -3244,8 +3312,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 const bool past1 = sr.b == 1.0 && !(t0 + need + slack < 1.0);
                 if (past0 != past1) {  // one end (both: a sliver of a range, left to the pieces)
                     const double reach = 2.0 * need + slack;
-                    detail::add_in_plane_end_sweep(sr, p, past0 ? 0 : 1, caps, out,
-                                                   past0 ? std::min(1.0, t0 + reach) : std::max(0.0, t0 - reach));
+                    Span root_bracket{-1.0, -1.0};  // (none)
+                    if (detail::add_in_plane_end_sweep(sr, p, past0 ? 0 : 1, caps, out,
+                                                       past0 ? std::min(1.0, t0 + reach) : std::max(0.0, t0 - reach), nullptr, &root_bracket) &&
+                        root_bracket.lo >= 0.0 && !decided_roots.full())
+                        decided_roots.push_back(root_bracket);  // (the chord rule leaves it to the sweep)
                     continue;
                 }
                 if (!(t0 - need >= 0.0 && t0 + need <= 1.0)) continue;  // false for NaN too
@@ -3273,18 +3344,25 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
     const double w_tol0 = p.noise_W + 2.0 * ::hairline::knobs::kRootTolerance * p.W.derivative().max_abs_coeff();
     for (const RootSpan& r : zr) {
         double t0 = 0.5 * (r.lo + r.hi);
-        // A root a two-sided stretch sweep decided (here or in a stretch solved again): its sides,
-        // with their folds, are the discs about it, and disc u0's chord would cover what they
-        // leave out. (P's and Q's roots 1.1e-17 of u apart, the ray all but in disc u0's plane and
-        // its crossings 1e-5 r inside the rims there: the sides fold back 1.2e-8 of u either side
-        // of u0 and leave a gap of 3.7e-9 about t = P' / Q', which the chord, taken at both
-        // depths, covered.) The root's span in u, widened by the root tolerance, against the
-        // sweep's bracket of the world's root.
+        // A root a two-sided sweep decided (a stretch's, or an in-plane end sweep's across the
+        // root, here or in a stretch solved again): its sides, with their folds, are the discs
+        // about it, and disc u0's chord would cover what they leave out. (P's and Q's roots 1.1e-17
+        // of u apart, the ray all but in disc u0's plane and its crossings 1e-5 r inside the rims
+        // there: the sides fold back 1.2e-8 of u either side of u0 and leave a gap of 3.7e-9 about
+        // t = P' / Q', which the chord, taken at both depths, covered.) The root's span in u,
+        // widened by the root tolerance, against the sweep's bracket of the world's root; or the
+        // root inside a stretch solved again that holds such a bracket, where the frame's root
+        // may lie far from the world's (z' ~ 1e-14 of |p'| next to a near-fanned end 0, P0 == P2:
+        // the frame's root 1.5e-5 of u off the swept one, whose chord covered a gap of 0.049).
         {
             const double ulo = sr.u_of(r.lo) - 2.0 * ::hairline::knobs::kRootTolerance,
                          uhi = sr.u_of(r.hi) + 2.0 * ::hairline::knobs::kRootTolerance;
             bool decided = false;
-            for (const Span& k : decided_roots) decided = decided || (k.lo <= uhi && k.hi >= ulo);
+            for (const Span& k : decided_roots) {
+                decided = decided || (k.lo <= uhi && k.hi >= ulo);
+                for (const Span& st : solved_stretches)
+                    decided = decided || (t0 > st.lo && t0 < st.hi && k.lo >= sr.u_of(st.lo) && k.hi <= sr.u_of(st.hi));
+            }
             if (decided) continue;
         }
         const Vec3 tg = l.tangent(t0);

@@ -2774,3 +2774,53 @@ TEST(DiscNearPlane, AGapBetweenTheFoldsAboutANearCommonRootIsKept) {
         EXPECT_LE(c[2].t, 1.0009795);
     }
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_split_parts_take_the_worlds_extremes: end 0
+// tangent 3.4e-8, the ray through P0, z' = 0 just after the end. Above the root the discs carry
+// the ray's point from the rim of disc 0.135 up to P0, peaking flat where the frame's S is noise:
+// the split piece's parts take their extreme crossings from the world segment (the upper part had
+// been a touch at its rim).
+TEST(DiscNearFannedEnd, TheSplitPiecesPartsTakeTheWorldsExtremes) {
+    const Segment s{{Vec3{0.0, -0.3999854614174624, -0.3583338397486918}, Vec3{-2.4703543710831665e-08, -0.39998545978763483, -0.35833381621028015},
+                     Vec3{0.0, 0.49918580192885753, 0.00680415611911811}, Vec3{-0.3999854614174624, 0.026389223004471107, 0.38112031870402263}},
+                    {0.05, 0.05, 0.05, 0.05}};
+    const Ray ray{{1.5350930328726906, 0.852984002053058, 1.165987945189161}, {-0.6140372131490762, -0.5011877853882082, -0.6097287139751412}};
+    const double tol = 1e-4 * 0.05;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
+                                               {2.430841734948522, 2.4999999999999964, 2.5000020547710577, 2.55}, tol));
+}
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_chord_rule_leaves_a_swept_root_to_the_stretch:
+// P0 == P2, end 0 tangent 7.8e-8, the ray all but along -z next to P0, a root of z' at u =
+// 1.094e-3. The stretch solved again about the end sweeps both sides of that root; the range's own
+// chord rule, its frame root 1.5e-5 of u off, leaves the root to it (disc u0's chord had covered
+// the gap [3.672067, 3.720817]).
+TEST(DiscNearFannedEnd, TheChordRuleLeavesARootSweptInAStretchToIt) {
+    const Segment s{{Vec3{-0.44409783692648375, 0.3652030713594401, 0.0}, Vec3{-0.44409788345426027, 0.3652031337247528, 0.0},
+                     Vec3{-0.44409783692648375, 0.3652030713594401, 0.0}, Vec3{-0.5672816743554233, 0.19259372093462823, 0.0}},
+                    {0.366866561141914, 0.366866561141914, 0.366866561141914, 0.366866561141914}};
+    const Ray ray{{-0.4440976411689841, 0.36520280896827073, 3.720817197158746}, {-5.261142626974835e-08, 7.051976902771213e-08, -0.9999999999999962}};
+    const double tol = 1e-4 * 0.366866561141914;
+    // Closed: the second interval entered through end disc 0's face, which open caps do not report.
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {3.353950636016846, 3.672067190220319, 3.720817197405788, 4.087683758300674}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.353950636016846, 3.672067190220319, 4.087683758300674}, tol));
+}
+
+// test_exact.py's REGRESSIONS fanned_end_1_antiparallel_fan_holds_the_whole_chord: a straight
+// segment folding back on itself, end 1 fanned with T antiparallel to P2 - P1, the ray across the
+// line to 1e-16 rad just beyond P3's plane. The fan's half turn holds the end ball's whole chord
+// (fanned_end_wedge decides it for a ray tilted from both planes by that little), pushed though no
+// piece of N reaches the end: the library had reported nothing.
+TEST(DiscFannedEnd, AnAntiparallelFanHoldsTheEndBallsWholeChord) {
+    const Segment s{{Vec3{0.3421149530626899, -0.9030340504016365, -0.8559083871851096}, Vec3{0.0, 0.0, 0.0},
+                     Vec3{0.3421149530629292, -0.9030340504022681, -0.8559083871857084}, Vec3{0.3421149530626899, -0.9030340504016365, -0.8559083871851096}},
+                    {0.4590516660908377, 0.4590516660908377, 0.4590516660908377, 0.4590516660908377}};
+    const Ray ray{{0.040547106638817776, -2.5787996532687862, 0.7614426353977064}, {0.12849109594907182, 0.707422390821929, -0.6950133806090301}};
+    const double tol = 1e-4 * 0.4590516660908377;
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.889718844567846, 2.8068881437605326}, tol));
+        EXPECT_TRUE(disc::any_hit(s, ray, caps));
+    }
+}

@@ -3061,6 +3061,46 @@ REGRESSIONS = {
          [-0.34375, 1.0, -0.4375, 0.1366502548189509],
          [0.0, -0.0625, 1.0, 0.16005396060202617]],
         [1.1940903299609191, 0.4535310963122835, 0.00975333456379852, 0.0, -0.973380212053934, 0.22874999923157657, 0.014296874951973532, INF]),
+    # found by the twenty-seventh session's 25th near_fanned run (on dfc3831; failing on the
+    # twenty-sixth session's final solver too): end 0 tangent 3.4e-8, r = 0.05 throughout, the ray
+    # through P0 (at t = 2.5); z' = 0 1e-18 of u after the end. The piece of N from the end to the
+    # rim of disc 0.135 is split at that root; above it the discs carry the ray's point from the
+    # rim (2.430842) up to P0 by 1e-9 of u, where the crossings peak flat, but the frame's S there
+    # is noise and the part was a touch at its rim: [2.430842, 2.45] of the solid missed. Each
+    # part of a split piece now takes its extreme crossings from the world segment too.
+    "near_fanned_end_0_split_parts_take_the_worlds_extremes": (
+        [[0.0, -0.3999854614174624, -0.3583338397486918, 0.05],
+         [-2.4703543710831665e-08, -0.39998545978763483, -0.35833381621028015, 0.05],
+         [0.0, 0.49918580192885753, 0.00680415611911811, 0.05],
+         [-0.3999854614174624, 0.026389223004471107, 0.38112031870402263, 0.05]],
+        [1.5350930328726906, 0.852984002053058, 1.165987945189161, 0.0, -0.6140372131490762, -0.5011877853882082, -0.6097287139751412, INF]),
+    # found by the twenty-seventh session's 28th near_fanned run (on dfc3831; failing on the
+    # twenty-sixth session's final solver too): P0 == P2, end 0 tangent 7.8e-8, the ray all but
+    # along -z within 2.6e-7 of P0; z' = 0 at u = 1.094e-3. The exact solid is [3.353951, 3.672067]
+    # and [3.720817 cap0, 4.087684]; the solve of N's cluster at the end swept the two sides of
+    # that root (the local in-plane rule's end sweep across it), but the range's own chord rule,
+    # whose frame root lay 1.5e-5 of u off the world's, took disc u0's whole chord over the gap of
+    # 0.049 between them. The chord rule leaves a root to a two-sided sweep of a stretch solved
+    # again that holds it.
+    "near_fanned_end_0_chord_rule_leaves_a_swept_root_to_the_stretch": (
+        [[-0.44409783692648375, 0.3652030713594401, 0.0, 0.366866561141914],
+         [-0.44409788345426027, 0.3652031337247528, 0.0, 0.366866561141914],
+         [-0.44409783692648375, 0.3652030713594401, 0.0, 0.366866561141914],
+         [-0.5672816743554233, 0.19259372093462823, 0.0, 0.366866561141914]],
+        [-0.4440976411689841, 0.36520280896827073, 3.720817197158746, 0.0, -5.261142626974835e-08, 7.051976902771213e-08, -0.9999999999999962, INF]),
+    # found by the twenty-seventh session's 31st near_fanned run (on dfc3831; failing on the
+    # twenty-sixth session's final solver too): a straight segment folding back on itself (P1 = 0,
+    # P0 == P3, P2 6e-13 from P0), end 1 fanned with T antiparallel to P2 - P1 up to rounding, the
+    # ray across the line to 1e-16 rad and 0.02 beyond P3's plane. The fan turns through a half turn
+    # there and holds the end ball's whole chord [1.889719, 2.806888]; the library reported
+    # nothing (a complete miss): fanned_end_wedge decided only a ray exactly parallel to both
+    # planes, and a decided wedge was pushed only through a piece of N, of which there was none.
+    "fanned_end_1_antiparallel_fan_holds_the_whole_chord": (
+        [[0.3421149530626899, -0.9030340504016365, -0.8559083871851096, 0.4590516660908377],
+         [0.0, 0.0, 0.0, 0.4590516660908377],
+         [0.3421149530629292, -0.9030340504022681, -0.8559083871857084, 0.4590516660908377],
+         [0.3421149530626899, -0.9030340504016365, -0.8559083871851096, 0.4590516660908377]],
+        [0.040547106638817776, -2.5787996532687862, 0.7614426353977064, 0.0, 0.12849109594907182, 0.707422390821929, -0.6950133806090301, INF]),
 }
 
 
