@@ -3106,8 +3106,55 @@ REGRESSIONS = {
 
 # Failures still open, found by exploring the strategies (with CI set the examples are fixed and do
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
-# REGRESSIONS. None since the twenty-seventh session (pytest reports the empty set as skipped).
+# REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-seventh session's 37th near_fanned run (on d39d7ea, its final solver;
+    # failing on the twenty-sixth session's final solver too, with the same crossings; looked at for
+    # a few minutes): P0 == P3, P2 1.7e-6 off them (end 1 tangent 5.6e-6 of the span), so the
+    # curve turns back at u = 1/3 with |p'| ~ 1e-5 |p''| there; r' = 0.21. The ray along z through
+    # x = P0.x exits at the rim of a disc next to the turn (3.2386772); the library's exit is the
+    # near-cusp's ball chord at the frame's root of z' (u = 0.333334, 3.2386055), 1.6 tol early:
+    # the discs about the turn reach past ball u0 by their radii's motion, and no piece of N
+    # carried the exit on.
+    "near_cusp_exit_early_at_the_ball_of_the_turn": (
+        [[-8.57881978928371e-05, 0.0, 0.0, 0.1864524518234777],
+         [0.0, -0.31328429239752953, -0.027744363310408415, 0.25136523802553995],
+         [-8.57881978928371e-05, -1.7396251728461104e-06, 0.0, 0.43785815559722857],
+         [-8.57881978928371e-05, 0.0, 0.0, 0.05]],
+        [-8.57881978928371e-05, -0.0508457034142771, -3.0000000000000284, 0.0, 0.0, -5.612339856156896e-13, 1.0, INF]),
+    # found by the twenty-seventh session's 45th near_fanned run (on d39d7ea; failing on the
+    # twenty-sixth session's final solver too, with the same crossings; not looked into): P0 ==
+    # P3, P2 4.5e-7 off them, so the curve turns back at u = 1/3 as in the case above. The exact
+    # solid is one interval [3.301160, 4.104091]; the library's has a gap of 6e-8 at 3.775708
+    # between the near-cusp's ball chord and the piece of N beyond it.
+    "near_cusp_gap_between_the_ball_chord_and_the_piece": (
+        [[0.0, 0.0, 0.6054417812497723, 0.3835220109387916],
+         [-0.6, 1e-05, 0.0, 0.3835220109387916],
+         [0.0, -4.4767942730967226e-07, 0.6054417812497723, 0.3835220109387916],
+         [0.0, 0.0, 0.6054417812497723, 0.3835220109387916]],
+        [-3.931523595648171, 0.0, 0.6363329241806264, 0.0, 0.9946556618779415, 0.0, -0.1032478294888277, INF]),
+    # found by the twenty-seventh session's 42nd near_fanned run (on d39d7ea; failing on the
+    # twenty-sixth session's final solver too, with the same crossings; not looked into): end 0
+    # tangent 7.5e-6 along x, the ray along y 9e-10 rad off end disc 0's plane, through P0 to
+    # 2.6e-10. The exact solid is the half chord from P0 (2.857372) to the rim (2.907372); the
+    # library reports end ball 0's whole chord from 2.807372, 0.05 early.
+    "near_fanned_end_0_whole_chord_for_the_half_next_to_p0": (
+        [[0.3595189543117032, 0.0, 0.40534282561223045, 0.05],
+         [0.3595264714457325, 0.0, 0.405342825687963, 0.12062519089442963],
+         [0.9925895196380021, 0.0, 1e-05, 0.25892357234650504],
+         [0.9925895196380021, 0.0, 1e-05, 0.43503054246014083]],
+        [0.35951895174307574, -2.8573718609251175, 0.4053428256122046, 0.0, 8.989475581817596e-10, 1.0, 9.056589258665618e-15, INF]),
+    # found by the twenty-seventh session's third general run (strategy tapered, on d39d7ea;
+    # failing on the twenty-sixth session's final solver too; not looked into): a zero-radius tip
+    # P0 == P2, r = 0.25 u^3, the ray in the curve's plane 1e-4 off the tip, crossing the centre
+    # curve at u = 3.3e-5 where r = 9e-15: the exact solid's first interval is that disc's chord,
+    # 1.8e-14 long at t = 3.0 + 2.8e-14, which the library misses (its first hit is 3.431284).
+    "tapered_tip_disc_of_9e_15_crossed_in_its_plane": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.0, 0.0],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.0, 1.0, 0.25]],
+        [0.0, 0.0001, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
