@@ -3134,10 +3134,13 @@ KNOWN_FAILURES = {
          [0.0, 0.0, 0.6054417812497723, 0.3835220109387916]],
         [-3.931523595648171, 0.0, 0.6363329241806264, 0.0, 0.9946556618779415, 0.0, -0.1032478294888277, INF]),
     # found by the twenty-seventh session's 42nd near_fanned run (on d39d7ea; failing on the
-    # twenty-sixth session's final solver too, with the same crossings; not looked into): end 0
-    # tangent 7.5e-6 along x, the ray along y 9e-10 rad off end disc 0's plane, through P0 to
-    # 2.6e-10. The exact solid is the half chord from P0 (2.857372) to the rim (2.907372); the
-    # library reports end ball 0's whole chord from 2.807372, 0.05 early.
+    # twenty-sixth session's final solver too, with the same crossings): end 0 tangent 7.5e-6
+    # along x, the ray along y 9e-10 rad off end disc 0's plane, through P0 to 2.6e-10. The exact
+    # solid is the half chord from P0 (2.857372) to the rim (2.907372); the library reports end
+    # ball 0's whole chord from 2.807372, 0.05 early: the in-plane range's W cluster at the end
+    # (4e-7 of u) takes the balls' chords where its stretch sweep declines (r' = 0.21: the drift).
+    # (Tried: a chain of halved sweeps over the cluster carries the point only to 2.867865, the
+    # discs beyond it carry it on to the rim and the range has no rule for them: reverted.)
     "near_fanned_end_0_whole_chord_for_the_half_next_to_p0": (
         [[0.3595189543117032, 0.0, 0.40534282561223045, 0.05],
          [0.3595264714457325, 0.0, 0.405342825687963, 0.12062519089442963],
