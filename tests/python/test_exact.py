@@ -3112,10 +3112,11 @@ KNOWN_FAILURES = {
     # failing on the twenty-sixth session's final solver too, with the same crossings; looked at for
     # a few minutes): P0 == P3, P2 1.7e-6 off them (end 1 tangent 5.6e-6 of the span), so the
     # curve turns back at u = 1/3 with |p'| ~ 1e-5 |p''| there; r' = 0.21. The ray along z through
-    # x = P0.x exits at the rim of a disc next to the turn (3.2386772); the library's exit is the
-    # near-cusp's ball chord at the frame's root of z' (u = 0.333334, 3.2386055), 1.6 tol early:
-    # the discs about the turn reach past ball u0 by their radii's motion, and no piece of N
-    # carried the exit on.
+    # x = P0.x exits at the rim of disc 0.3333340728 (3.2386772), the end of a piece of N 5e-7 of
+    # u wide next to the root of z' at 0.33333334, where the crossing moves by 2e7 per unit of u;
+    # the library's exit is that piece's end at the frame's root of N (0.3333340729, 3.2386055),
+    # 1.6 tol early: placed to ~4e-12 of u, the root is not good enough there (a root refined on
+    # the world segment's N, as the witnesses' margins are, would be).
     "near_cusp_exit_early_at_the_ball_of_the_turn": (
         [[-8.57881978928371e-05, 0.0, 0.0, 0.1864524518234777],
          [0.0, -0.31328429239752953, -0.027744363310408415, 0.25136523802553995],
