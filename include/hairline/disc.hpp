@@ -39,6 +39,11 @@ inline constexpr double kPlaneClipSlope = 0.25;
 // its chord end is then within 1e-6 sq of the point, far inside the 1e-4 r tolerance. The noise
 // roots that need the search have had their points 1.2e-2 and 0.13 of sq inside the rim.
 inline constexpr double kRimPointPrecision = 1e-6;
+// A root of N whose point both the frame's W / z' and the world's offset put inside its disc (by
+// more than kRimPointPrecision) is the frame's rounding of the rim: the world's rim is looked for
+// within this much of u past it. The frame's roots next to a near-cusp were 4.2e-11 of u off; the
+// window is wide enough for far worse and narrow enough that the search stays within the piece.
+inline constexpr double kRimRefineWidth = 0x1p-26;
 // A ray parallel to a normal plane (z' = 0 at u0) and this close to it, relative to r(u0), is taken
 // to lie in it: the discs next to u0 sweep the chord to within far less than the 1e-4 r tolerance,
 // while N there is too small to resolve those narrow pieces from rounding.
@@ -998,7 +1003,7 @@ inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double&
 // beyond it the discs bring the crossing back from the other side, where a halving over the whole
 // stretch can land (a rim root 2.1e-9 of u past a root of z' next to a near-fanned end 1, its
 // point 5e-6 of the half chord inside, had the far side: a gap of 2.1e-4 covered).
-inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out) {
+inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, double t_out, double* t_rim_out = nullptr) {
     const double u_in = sr.u_of(t_in);
     const auto to_u = [&](double t) { return sr.u_of(t); };
     const int s_in = world_slope_sign(sr.l, u_in, u_in);
@@ -1040,6 +1045,7 @@ inline int world_exit_side(const SubRange& sr, const Polys& p, double t_in, doub
     }
     double t_rim = 0.0, off_in = 0.0;
     if (!world_rim_between(sr, p, t_last_in, t_first_out, t_rim, off_in)) return 0;
+    if (t_rim_out) *t_rim_out = t_rim;
     return off_in > 0.0 ? 1 : (off_in < 0.0 ? -1 : 0);
 }
 
@@ -3061,6 +3067,30 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double off = detail::world_disc_offset_placed(l, ut);
                         const double sq = std::sqrt(d);
                         if (off == off && detail::offset_in_disc(off, sq, detail::world_offset_reach(l, ut))) s = l.z(t) + std::clamp(off, -sq, sq);
+                    } else if (rim_root && kind == BoundaryKind::rim && inward != 0 && d > 0.0 && l.world != nullptr && !split.found &&
+                               std::fabs(s - l.z(t)) < (1.0 - knobs::kRimPointPrecision) * std::sqrt(d)) {
+                        // A root of N whose point the frame's own W / z' puts inside its disc
+                        // (s_at's formula, not the chord end): the root is placed only to the
+                        // frame's rounding of W, and where the discs turn fast (next to a near-cusp)
+                        // the crossing sweeps across the disc within that error. Where the world
+                        // puts the point inside its disc too, the rim lies on past it, away from the
+                        // piece's inside: the world's rim within kRimRefineWidth of u there
+                        // (world_exit_side's search) is the piece's end. (P0 == P3, the curve turning
+                        // back at u = 1/3 with |p'| ~ 1e-5 |p''|: the frame's root 4.2e-11 of u off
+                        // the world's, where the crossing moves 1.7e6 per unit of u, put the exit
+                        // 1.6 tol early.) Every point the search passes is the world's crossing
+                        // inside its disc, a point of the solid: the piece only grows by it.
+                        const double sq = std::sqrt(d);
+                        const double off = detail::world_disc_offset_placed(l, sr.u_of(t));
+                        if (off == off && std::fabs(off) < (1.0 - knobs::kRimPointPrecision) * sq) {
+                            const double reach = knobs::kRimRefineWidth / (sr.b - sr.a);
+                            const double t_end = inward > 0 ? std::max(0.0, t - reach) : std::min(1.0, t + reach);
+                            double t_rim = t;
+                            if (const int ws = detail::world_exit_side(sr, p, t, t_end, &t_rim); ws != 0) {
+                                t = t_rim;
+                                s = l.z(t) + ws * std::sqrt(std::max(p.D(t), 0.0));
+                            }
+                        }
                     }
                     if (split.found && kind != BoundaryKind::cap0 && kind != BoundaryKind::cap1) {
                         // About a root of z' that the frame's z' cannot show, its W / z' says

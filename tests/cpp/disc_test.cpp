@@ -2824,3 +2824,17 @@ TEST(DiscFannedEnd, AnAntiparallelFanHoldsTheEndBallsWholeChord) {
         EXPECT_TRUE(disc::any_hit(s, ray, caps));
     }
 }
+
+// test_exact.py's REGRESSIONS near_cusp_exit_early_at_the_ball_of_the_turn: P0 == P3, P2 1.7e-6
+// off them, so the curve turns back at u = 1/3 with |p'| ~ 1e-5 |p''|. The ray leaves through
+// the rim of disc 0.33333407283817, where the crossing moves 1.7e6 per unit of u; the frame's root
+// of N, 4.2e-11 of u past it, had put the exit 1.6 tol early (the world's rim past it is the end).
+TEST(DiscNearCusp, ARimRootInsideItsDiscEndsAtTheWorldsRim) {
+    const Segment s{{Vec3{-8.57881978928371e-05, 0.0, 0.0}, Vec3{0.0, -0.31328429239752953, -0.027744363310408415},
+                     Vec3{-8.57881978928371e-05, -1.7396251728461104e-06, 0.0}, Vec3{-8.57881978928371e-05, 0.0, 0.0}},
+                    {0.1864524518234777, 0.25136523802553995, 0.43785815559722857, 0.05}};
+    const Ray ray{{-8.57881978928371e-05, -0.0508457034142771, -3.0000000000000284}, {0.0, -5.612339856156896e-13, 1.0}};
+    const double tol = 1e-4 * 0.266;  // r(1/3)
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.7181427067127221, 3.238677171740474}, tol));
+}

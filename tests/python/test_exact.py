@@ -3101,6 +3101,20 @@ REGRESSIONS = {
          [0.3421149530629292, -0.9030340504022681, -0.8559083871857084, 0.4590516660908377],
          [0.3421149530626899, -0.9030340504016365, -0.8559083871851096, 0.4590516660908377]],
         [0.040547106638817776, -2.5787996532687862, 0.7614426353977064, 0.0, 0.12849109594907182, 0.707422390821929, -0.6950133806090301, INF]),
+    # found by the twenty-seventh session's 37th near_fanned run (on d39d7ea; failing on the
+    # twenty-sixth session's final solver too; KNOWN_FAILURES until the twenty-eighth session):
+    # P0 == P3, P2 1.7e-6 off them (end 1 tangent 5.6e-6 of the span), so the curve turns back at
+    # u = 1/3 with |p'| ~ 1e-5 |p''| there; r' = 0.21. The ray along z through x = P0.x exits at
+    # the rim of disc 0.33333407283817 (3.2386772), where the crossing moves 1.7e6 per unit of u;
+    # the frame's root of N lay 4.2e-11 of u past it, its point inside the disc by the frame's W /
+    # z' and the world's alike, and s_at's disc point there was the exit, 1.6 tol early. Now the
+    # world's rim within kRimRefineWidth past such a root is the piece's end.
+    "near_cusp_exit_early_at_the_ball_of_the_turn": (
+        [[-8.57881978928371e-05, 0.0, 0.0, 0.1864524518234777],
+         [0.0, -0.31328429239752953, -0.027744363310408415, 0.25136523802553995],
+         [-8.57881978928371e-05, -1.7396251728461104e-06, 0.0, 0.43785815559722857],
+         [-8.57881978928371e-05, 0.0, 0.0, 0.05]],
+        [-8.57881978928371e-05, -0.0508457034142771, -3.0000000000000284, 0.0, 0.0, -5.612339856156896e-13, 1.0, INF]),
 }
 
 
@@ -3108,26 +3122,12 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-seventh session's 37th near_fanned run (on d39d7ea, its final solver;
-    # failing on the twenty-sixth session's final solver too, with the same crossings; looked at for
-    # a few minutes): P0 == P3, P2 1.7e-6 off them (end 1 tangent 5.6e-6 of the span), so the
-    # curve turns back at u = 1/3 with |p'| ~ 1e-5 |p''| there; r' = 0.21. The ray along z through
-    # x = P0.x exits at the rim of disc 0.3333340728 (3.2386772), the end of a piece of N 5e-7 of
-    # u wide next to the root of z' at 0.33333334, where the crossing moves by 2e7 per unit of u;
-    # the library's exit is that piece's end at the frame's root of N (0.3333340729, 3.2386055),
-    # 1.6 tol early: placed to ~4e-12 of u, the root is not good enough there (a root refined on
-    # the world segment's N, as the witnesses' margins are, would be).
-    "near_cusp_exit_early_at_the_ball_of_the_turn": (
-        [[-8.57881978928371e-05, 0.0, 0.0, 0.1864524518234777],
-         [0.0, -0.31328429239752953, -0.027744363310408415, 0.25136523802553995],
-         [-8.57881978928371e-05, -1.7396251728461104e-06, 0.0, 0.43785815559722857],
-         [-8.57881978928371e-05, 0.0, 0.0, 0.05]],
-        [-8.57881978928371e-05, -0.0508457034142771, -3.0000000000000284, 0.0, 0.0, -5.612339856156896e-13, 1.0, INF]),
     # found by the twenty-seventh session's 45th near_fanned run (on d39d7ea; failing on the
     # twenty-sixth session's final solver too, with the same crossings; not looked into): P0 ==
-    # P3, P2 4.5e-7 off them, so the curve turns back at u = 1/3 as in the case above. The exact
-    # solid is one interval [3.301160, 4.104091]; the library's has a gap of 6e-8 at 3.775708
-    # between the near-cusp's ball chord and the piece of N beyond it.
+    # P3, P2 4.5e-7 off them, so the curve turns back at u = 1/3 as in REGRESSIONS'
+    # near_cusp_exit_early_at_the_ball_of_the_turn. The exact solid is one interval [3.301160,
+    # 4.104091]; the library's has a gap of 6e-8 at 3.775708 between the near-cusp's ball chord
+    # and the piece of N beyond it.
     "near_cusp_gap_between_the_ball_chord_and_the_piece": (
         [[0.0, 0.0, 0.6054417812497723, 0.3835220109387916],
          [-0.6, 1e-05, 0.0, 0.3835220109387916],
