@@ -3068,18 +3068,22 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         const double sq = std::sqrt(d);
                         if (off == off && detail::offset_in_disc(off, sq, detail::world_offset_reach(l, ut))) s = l.z(t) + std::clamp(off, -sq, sq);
                     } else if (rim_root && kind == BoundaryKind::rim && inward != 0 && d > 0.0 && l.world != nullptr && !split.found &&
-                               std::fabs(s - l.z(t)) < (1.0 - knobs::kRimPointPrecision) * std::sqrt(d)) {
-                        // A root of N whose point the frame's own W / z' puts inside its disc
-                        // (s_at's formula, not the chord end): the root is placed only to the
-                        // frame's rounding of W, and where the discs turn fast (next to a near-cusp)
+                               std::fabs(p.W(t) / p.zp(t)) < (1.0 - knobs::kRimPointPrecision) * std::sqrt(d)) {  // false for NaN
+                        // A root of N whose point the frame's own W / z' puts inside its disc (by
+                        // more than kRimPointPrecision): the root is placed only to the frame's
+                        // rounding of W and z', and where the discs turn fast (next to a near-cusp)
                         // the crossing sweeps across the disc within that error. Where the world
                         // puts the point inside its disc too, the rim lies on past it, away from the
                         // piece's inside: the world's rim within kRimRefineWidth of u there
-                        // (world_exit_side's search) is the piece's end. (P0 == P3, the curve turning
-                        // back at u = 1/3 with |p'| ~ 1e-5 |p''|: the frame's root 4.2e-11 of u off
-                        // the world's, where the crossing moves 1.7e6 per unit of u, put the exit
-                        // 1.6 tol early.) Every point the search passes is the world's crossing
-                        // inside its disc, a point of the solid: the piece only grows by it.
+                        // (world_exit_side's search) is the piece's end, whichever form s took above
+                        // (s_at's disc point or s_at_rim's chord end). Every point the search passes
+                        // is the world's crossing inside its disc, a point of the solid: the piece
+                        // only grows by it. (P0 == P3, the curve turning back at u = 1/3 with |p'| ~
+                        // 1e-5 |p''|: a frame's root 4.2e-11 of u off the world's, where the crossing
+                        // moves 1.7e6 per unit of u, put the exit 1.6 tol early; P2 4.5e-7 off P0 ==
+                        // P3, a frame's root 5.9e-9 of u past the turn, the world's rim 1.3e-12 of u
+                        // past the turn: the chord end there, the ball's far one, left a gap of 6e-8
+                        // between the turn's one-sided sweep and the piece.)
                         const double sq = std::sqrt(d);
                         const double off = detail::world_disc_offset_placed(l, sr.u_of(t));
                         if (off == off && std::fabs(off) < (1.0 - knobs::kRimPointPrecision) * sq) {

@@ -2838,3 +2838,17 @@ TEST(DiscNearCusp, ARimRootInsideItsDiscEndsAtTheWorldsRim) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.7181427067127221, 3.238677171740474}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_cusp_gap_between_the_ball_chord_and_the_piece: P0 == P3, P2
+// 4.5e-7 off them, the curve turning back at u = 1/3. The solid is one interval, the piece of N
+// from the rim 1.3e-12 of u past the turn; the frame's root 5.9e-9 past it took the ball's far
+// chord end, and a gap of 6e-8 opened between the turn's one-sided sweep and the piece.
+TEST(DiscNearCusp, ARimRootDeepInItsDiscTakesTheWorldsRimNotTheChordEnd) {
+    const Segment s{{Vec3{0.0, 0.0, 0.6054417812497723}, Vec3{-0.6, 1e-05, 0.0}, Vec3{0.0, -4.4767942730967226e-07, 0.6054417812497723},
+                     Vec3{0.0, 0.0, 0.6054417812497723}},
+                    {0.3835220109387916, 0.3835220109387916, 0.3835220109387916, 0.3835220109387916}};
+    const Ray ray{{-3.931523595648171, 0.0, 0.6363329241806264}, {0.9946556618779415, 0.0, -0.1032478294888277}};
+    const double tol = 1e-4 * 0.3835220109387916;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.3011603714247459, 4.1040909026532312}, tol));
+}

@@ -3115,6 +3115,20 @@ REGRESSIONS = {
          [-8.57881978928371e-05, -1.7396251728461104e-06, 0.0, 0.43785815559722857],
          [-8.57881978928371e-05, 0.0, 0.0, 0.05]],
         [-8.57881978928371e-05, -0.0508457034142771, -3.0000000000000284, 0.0, 0.0, -5.612339856156896e-13, 1.0, INF]),
+    # found by the twenty-seventh session's 45th near_fanned run (on d39d7ea; failing on the
+    # twenty-sixth session's final solver too; KNOWN_FAILURES until the twenty-eighth session): P0
+    # == P3, P2 4.5e-7 off them, so the curve turns back at u = 1/3 as in
+    # near_cusp_exit_early_at_the_ball_of_the_turn. The exact solid is one interval [3.301160,
+    # 4.104091], the piece of N from the rim 1.3e-12 of u past the turn; the frame put that root
+    # 5.9e-9 past it, where the world has the point 0.26 of the half chord from its disc's
+    # centre, and its chord end (the ball's far one) left a gap of 6e-8 at 3.775708 between the
+    # turn's one-sided sweep and the piece. Now the world's rim past such a root is the piece's end.
+    "near_cusp_gap_between_the_ball_chord_and_the_piece": (
+        [[0.0, 0.0, 0.6054417812497723, 0.3835220109387916],
+         [-0.6, 1e-05, 0.0, 0.3835220109387916],
+         [0.0, -4.4767942730967226e-07, 0.6054417812497723, 0.3835220109387916],
+         [0.0, 0.0, 0.6054417812497723, 0.3835220109387916]],
+        [-3.931523595648171, 0.0, 0.6363329241806264, 0.0, 0.9946556618779415, 0.0, -0.1032478294888277, INF]),
 }
 
 
@@ -3122,18 +3136,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-seventh session's 45th near_fanned run (on d39d7ea; failing on the
-    # twenty-sixth session's final solver too, with the same crossings; not looked into): P0 ==
-    # P3, P2 4.5e-7 off them, so the curve turns back at u = 1/3 as in REGRESSIONS'
-    # near_cusp_exit_early_at_the_ball_of_the_turn. The exact solid is one interval [3.301160,
-    # 4.104091]; the library's has a gap of 6e-8 at 3.775708 between the near-cusp's ball chord
-    # and the piece of N beyond it.
-    "near_cusp_gap_between_the_ball_chord_and_the_piece": (
-        [[0.0, 0.0, 0.6054417812497723, 0.3835220109387916],
-         [-0.6, 1e-05, 0.0, 0.3835220109387916],
-         [0.0, -4.4767942730967226e-07, 0.6054417812497723, 0.3835220109387916],
-         [0.0, 0.0, 0.6054417812497723, 0.3835220109387916]],
-        [-3.931523595648171, 0.0, 0.6363329241806264, 0.0, 0.9946556618779415, 0.0, -0.1032478294888277, INF]),
     # found by the twenty-seventh session's 42nd near_fanned run (on d39d7ea; failing on the
     # twenty-sixth session's final solver too, with the same crossings): end 0 tangent 7.5e-6
     # along x, the ray along y 9e-10 rad off end disc 0's plane, through P0 to 2.6e-10. The exact
