@@ -166,6 +166,10 @@ inline constexpr int kSlopeRootHalvings = 128;
 // from 2^-60 of its stretch (a rim within 1e-9 of u of a root of N is then found before any
 // root of z' beyond it).
 inline constexpr int kExitSearchSteps = 60;
+// untilted_part_chord confines the roots of W in a cluster part to [a - e, b + e] about the root
+// it halved to, e doubling from b - a at most this many times (from one ulp of u to 2^80 of it:
+// any cluster part, which the frame's noise keeps far below that).
+inline constexpr int kUntiltedRootSteps = 80;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -1324,6 +1328,79 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     // Bernstein coefficients on the part, q . M with M = R |d|^2 - d (d . R) (degree 3 + that of
     // R), all of its sign and clear of their rounding.
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
+}
+
+// Whether the ray's direction lies in every disc's plane of the world segment: d . (P_i+1 - P_i)
+// within its double-double rounding of 0 for i = 0, 1, 2 (control_slope, as
+// discs_tilted_next_to_end's test), so that d . p'(u) = 0 for every u (a planar segment, the ray
+// normal to its plane). The ray then meets disc u only in its plane, at a root of W.
+inline bool world_untilted(const LocalSegment& l) {
+    if (l.world == nullptr || l.ray == nullptr) return false;
+    for (int i = 0; i < 3; ++i) {
+        double mag = 0.0;
+        const exact::DD v = control_slope(*l.world, l.ray->d, i, mag);
+        if (!(std::fabs(v.hi) <= 0x1p-104 * mag)) return false;  // NaN: tilted
+    }
+    return true;
+}
+
+// For a part [t_lo, t_hi] of an untilted segment (world_untilted) that is a cluster of the frame's
+// W (its noise): the disc the ray meets there, if any. The world's W has opposite signs at the
+// part's ends (world_w_sign); halving places its root between two doubles a < b, and the world's
+// W clear of 0 with those signs on [ua, c1] and [c2, ub] (world_numerator_clear: its Bernstein
+// coefficients, for c1 = a - e, c2 = b + e, e doubling from b - a, kUntiltedRootSteps times at
+// most) leaves every root of W in the part within [c1, c2]. The ray meets the discs there only
+// in their planes, in their balls' chords: where the world's ball margin has one sign at c1, at
+// the root and at c2, that sign decides, and the root's ball chord is the part's (from the
+// frame's z and D there). Returns false where this cannot decide (the caller then takes the
+// balls' chords over the part, as before): W's signs at the ends not opposite, the roots not
+// confined, the margins of both signs, an end of the segment where p' vanishes (its disc's plane
+// is the limit's). (A zero-radius tip P0, r ~ 0.7 u, the ray normal to the segment's plane 1.7e-14
+// from P0, 178 from the origin: the frame's W was noise over [0, 1.4e-14], and the balls' chords
+// there held a touch at u = 5.9e-15, where the ray lies in no disc's plane; at W's root, u =
+// 5.6e-15, it passes 0.2 % of r outside the disc.)
+template <int Cap>
+bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr) return false;
+    const Segment& w = *l.world;
+    const double ua = sr.u_of(t_lo), ub = sr.u_of(t_hi);
+    if ((ua == 0.0 && w.p[1] == w.p[0]) || (ub == 1.0 && w.p[3] == w.p[2]) || !(ua < ub)) return false;
+    const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
+    if (sa == 0 || sb == 0 || sa == sb) return false;
+    double a = ua, b = ub;
+    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const int sm = world_w_sign(l, m);
+        if (sm == 0) {
+            a = b = m;
+            break;
+        }
+        (sm == sa ? a : b) = m;
+    }
+    double e = std::max(b - a, std::max(std::fabs(a), std::fabs(b)) * DBL_EPSILON);
+    double c1 = a, c2 = b;
+    bool confined = false;
+    for (int k = 0; k < knobs::kUntiltedRootSteps; ++k, e *= 2.0) {
+        c1 = a - e, c2 = b + e;
+        if (!(c1 > ua && c2 < ub)) break;
+        if (world_numerator_clear(w, *l.ray, ua, c1, 0, 0, sa) && world_numerator_clear(w, *l.ray, c2, ub, 0, 0, sb)) {
+            confined = true;
+            break;
+        }
+    }
+    if (!confined) return false;
+    const double u0 = 0.5 * (a + b);
+    const bool m1 = exact::dd_nonnegative(exact::ball_margin(w, c1, *l.ray)), m0 = exact::dd_nonnegative(exact::ball_margin(w, u0, *l.ray)),
+               m2 = exact::dd_nonnegative(exact::ball_margin(w, c2, *l.ray));
+    if (m1 != m0 || m0 != m2) return false;
+    if (m0) {
+        const double t0 = std::clamp((u0 - sr.a) / (sr.b - sr.a), t_lo, t_hi);
+        const double z = l.z(t0), sq = std::sqrt(std::max(p.D(t0), 0.0));
+        out.push_back({{z - sq, u0, BoundaryKind::rim}, {z + sq, u0, BoundaryKind::rim}});
+    }
+    return true;
 }
 
 // Where over [ua, ub] the ray's crossing with the discs' planes, t(u) = P / Q (SOLIDS.md: P = (p -
@@ -2654,6 +2731,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // Tilted or not, where the world has the ray cross every disc's plane of the part
             // outside its ball, it meets none of them (world_discs_miss_over).
             if (detail::world_discs_miss_over(l, sr.u_of(r.lo), sr.u_of(r.hi), p.D.restrict(r.lo, r.hi).max_coeff())) continue;
+            // Untilted throughout, the ray meets a disc only at an exact root of W: where the
+            // world confines the part's roots to a sliver about one, that root's ball decides
+            // (untilted_part_chord), not the balls' chords over the whole part.
+            if (detail::world_untilted(l) && detail::untilted_part_chord(sr, p, r.lo, r.hi, out)) continue;
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

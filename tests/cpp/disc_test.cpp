@@ -9,6 +9,7 @@
 #include <tuple>
 #include <iomanip>
 
+#include "hairline/round.hpp"
 #include "hairline/sampling.hpp"
 #include "random_cases.hpp"
 
@@ -2851,4 +2852,22 @@ TEST(DiscNearCusp, ARimRootDeepInItsDiscTakesTheWorldsRimNotTheChordEnd) {
     const double tol = 1e-4 * 0.3835220109387916;
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.3011603714247459, 4.1040909026532312}, tol));
+}
+
+// test_exact.py's REGRESSIONS untilted_tip_ray_normal_to_the_plane_outside_the_disc_at_ws_root: a
+// zero-radius tip, the curve in the plane x = 52.06 far from the origin, the ray along x 1.7e-14
+// from P0. Parallel to every disc, it meets one only at W's root (u = 5.6e-15), 0.2 % of r outside
+// it: no hit, where the balls' chords over the frame's cluster of W had a touch at u = 5.9e-15.
+TEST(DiscUntilted, ATipsClusterOfWIsDecidedByTheBallAtTheWorldsRoot) {
+    const Segment s{{Vec3{52.058222117702634, 14.637787957644854, 177.9120280418168}, Vec3{52.058222117702634, 15.637787957644854, 178.1424967918168},
+                     Vec3{52.058222117702634, 14.637787957644854, 177.9120280418168}, Vec3{52.058222117702634, 15.637787957644854, 177.9120280418168}},
+                    {0.0, 0.23599549457641897, 0.22684143764408907, 0.23261904874741635}};
+    const Ray ray{{50.05822211770264, 14.637787957644871, 177.9120280418168}, {1.0, 0.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+        EXPECT_FALSE(disc::first_hit(s, ray, caps).has_value());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+    }
+    // The round solid has its touch there (ball u = 5.9e-15 holds the ray's point).
+    EXPECT_FALSE(round::all_crossings(s, ray).empty());
 }

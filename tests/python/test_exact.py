@@ -3129,6 +3129,20 @@ REGRESSIONS = {
          [0.0, -4.4767942730967226e-07, 0.6054417812497723, 0.3835220109387916],
          [0.0, 0.0, 0.6054417812497723, 0.3835220109387916]],
         [-3.931523595648171, 0.0, 0.6363329241806264, 0.0, 0.9946556618779415, 0.0, -0.1032478294888277, INF]),
+    # found by scripts/variations.py tip 9 (case 128) in the twenty-eighth session (failing on the
+    # twenty-seventh's final solver too): a zero-radius tip P0 (r ~ 0.7 u), P0 == P2, the curve in
+    # the plane x = 52.06, 178 from the origin, the ray along x (normal to that plane, so parallel
+    # to every disc) 1.7e-14 from P0. It meets a disc only in its plane, at W's root u = 5.6e-15,
+    # where it passes 0.2 % of r outside it: the disc solid is missed (the round one has a touch at
+    # u = 5.9e-15). The frame's W was noise over [0, 1.4e-14], and the balls' chords over that
+    # cluster held the touch: invented. Now the world confines W's roots there and decides by the
+    # root's ball (untilted_part_chord).
+    "untilted_tip_ray_normal_to_the_plane_outside_the_disc_at_ws_root": (
+        [[52.058222117702634, 14.637787957644854, 177.9120280418168, 0.0],
+         [52.058222117702634, 15.637787957644854, 178.1424967918168, 0.23599549457641897],
+         [52.058222117702634, 14.637787957644854, 177.9120280418168, 0.22684143764408907],
+         [52.058222117702634, 15.637787957644854, 177.9120280418168, 0.23261904874741635]],
+        [50.05822211770264, 14.637787957644871, 177.9120280418168, 0.0, 1.0, 0.0, 0.0, INF]),
 }
 
 
