@@ -75,6 +75,10 @@ inline constexpr double kWitnessRadiusUlps = 16.0;
 // balls next to a zero-radius tip at P3 can be all that meets the line. Any wider reach only
 // searches more of the segment (a witness is a point proven inside wherever it is found).
 inline constexpr double kTipGapUlps = 8.0;
+// curve_through_line halves its bracket of the centre curve's crossing with the line at most this
+// many times: down to neighbouring doubles from any bracket inside [0, 1] (doubles next to u ~ 1e-5
+// are 2^-69 of it apart, and a bracket's sign is no longer placed well before 2^-128).
+inline constexpr int kLineCrossingHalvings = 128;
 // tip_crossing is tried where the ray's line passes a zero-radius tip within this many
 // coordinate_rounding (~2e-10 for unit coordinates): there the balls next to a tip with r ~ u^2
 // can be far below the frame's rounding (r(u0) ~ u0^2 ~ 1e-20 at that distance) and the solvers
@@ -861,6 +865,55 @@ inline bool below_rounding(const LocalSegment& l) {
     return l.world != nullptr && l.ray != nullptr && l.rmax >= 0.0 && l.rmax <= band_floor(l);
 }
 
+// Where the centre curve runs through the ray's line inside [ua, ub], both lying in one coordinate
+// plane exactly: two components of (p(u) - o) x d vanish identically (each term has an exact 0
+// factor: d's component, or p - o's where all four control points share the origin's coordinate),
+// and the third, in double-double, changes sign between ua and ub clear of its rounding, so it is
+// 0 at some u* between, where p(u*) lies on the line. Halving on that sign (kLineCrossingHalvings)
+// narrows u* to two neighbouring doubles, and where r is positive at both (by more than r' can
+// take off between them) ball u* and disc u* hold p(u*), their centre: returns their midpoint, NaN
+// where this does not hold. It witnesses what no double u can: next to a tip with r = 0.25 u^3,
+// the ray 1e-4 from it in the curve's plane crosses the centre curve at u* = 3.3e-5, r = 9e-15, and
+// tilted 1e-9 rad from the discs' planes it meets disc u only for |u - u*| < 3e-24, 2e-4 ulps of u*.
+inline double curve_through_line(const Segment& seg, const Ray& ray, double ua, double ub) {
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    if (!(ua < ub)) return kNone;
+    bool flat[3];
+    for (int k = 0; k < 3; ++k)
+        flat[k] = seg.p[0][k] == ray.o[k] && seg.p[1][k] == ray.o[k] && seg.p[2][k] == ray.o[k] && seg.p[3][k] == ray.o[k];
+    int zero_axes = 0, axis = -1;
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        if ((flat[a] || ray.d[b] == 0.0) && (flat[b] || ray.d[a] == 0.0)) ++zero_axes;
+        else axis = k;
+    }
+    if (zero_axes != 2) return kNone;
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    double mag = std::fabs(ray.o[a]) + std::fabs(ray.o[b]);
+    for (int i = 0; i < 4; ++i) mag += std::fabs(seg.p[i][a]) + std::fabs(seg.p[i][b]);
+    const double err = 0x1p-96 * mag * (std::fabs(ray.d[a]) + std::fabs(ray.d[b]));
+    const auto sign_at = [&](double u) {
+        const exact::DDPoint e = exact::dd_eval(seg, u, ray);
+        const exact::DD v = e.w[a] * exact::dd(ray.d[b]) - e.w[b] * exact::dd(ray.d[a]);
+        const double x = v.hi + v.lo;
+        return x > err ? 1 : (x < -err ? -1 : 0);  // NaN: 0
+    };
+    const int sa = sign_at(ua), sb = sign_at(ub);
+    if (sa == 0 || sb == 0 || sa == sb) return kNone;
+    double lo = ua, hi = ub;
+    for (int k = 0; k < knobs::kLineCrossingHalvings; ++k) {
+        const double m = 0.5 * (lo + hi);
+        if (m == lo || m == hi) break;
+        const int sm = sign_at(m);
+        if (sm == 0) break;  // within the rounding of 0: u* is on either side of m, in [lo, hi] still
+        (sm == sa ? lo : hi) = m;
+    }
+    double slope = 0.0;  // |r'| <= 3 max |R_i+1 - R_i|
+    for (int i = 0; i < 3; ++i) slope = std::max(slope, 3.0 * std::fabs(seg.r[i + 1] - seg.r[i]));
+    const double r_least = std::min(seg.radius(lo), seg.radius(hi)) - slope * (hi - lo);
+    return r_least > 0.0 ? 0.5 * (lo + hi) : kNone;  // false for NaN
+}
+
 // The touch below the frame's rounding next to a zero-radius tip: a range that reaches an end of
 // the segment with radius 0, where every ball misses the line by D's coefficients (dmax, their
 // largest, is < 0) but by less than the frame's error in D (x and y are off by a few
@@ -879,7 +932,8 @@ double tip_witness(const SubRange& sr, double dmax, Margin&& margin) {
     const double reach = std::max(l.x.max_abs_coeff(), l.y.max_abs_coeff()) + std::max(l.rmax, 0.0);
     const double err = 2.0 * knobs::kWitnessRadiusUlps * coordinate_rounding(seg, ray) * reach;
     if (!(dmax >= -err)) return std::numeric_limits<double>::quiet_NaN();  // negated: NaN too
-    const double u = world_witness(seg, ray, sr.a, sr.b, margin);
+    double u = world_witness(seg, ray, sr.a, sr.b, margin);
+    if (!(u == u)) u = curve_through_line(seg, ray, sr.a, sr.b);  // no double u holds a point of the line
     if (!(u == u)) return u;  // NaN: no witness
     const double w = sr.b - sr.a;
     return w > 0.0 ? std::clamp((u - sr.a) / w, 0.0, 1.0) : 0.0;

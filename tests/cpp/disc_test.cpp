@@ -2871,3 +2871,26 @@ TEST(DiscUntilted, ATipsClusterOfWIsDecidedByTheBallAtTheWorldsRoot) {
     // The round solid has its touch there (ball u = 5.9e-15 holds the ray's point).
     EXPECT_FALSE(round::all_crossings(s, ray).empty());
 }
+
+// test_exact.py's REGRESSIONS tapered_tip_disc_of_9e_15_crossed_in_its_plane: a tip with r =
+// 0.25 u^3, the ray 1e-4 from it in the curve's plane, crossing the centre curve at u = 3.3e-5
+// where r = 9e-15. Tilted 1e-9 rad from the discs' planes it meets disc u only within 3e-24 of
+// that u, below the doubles' spacing: the curve's crossing of the line is the witness (a touch
+// at t = 3 within the tolerance, before the interval from 3.431284).
+TEST(DiscTip, ACurveCrossingTheLineInItsPlaneWitnessesADiscBelowTheSpacingOfU) {
+    const Segment s{{Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 1.0, 0.0}, Vec3{0.0, 0.0, 0.0}, Vec3{0.0, 0.0, 1.0}}, {0.0, 0.0, 0.0, 0.25}};
+    const Ray ray{{0.0, 0.0001, -3.0}, {0.0, 0.0, 1.0}};
+    const double tol = 1e-4 * 0.25;
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.000000000000028, 3.000000000000046, 3.431284267310882, 4.0}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.000000000000028, 3.000000000000046, 3.431284267310882}, tol));
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const auto h = disc::first_hit(s, ray, caps);
+        ASSERT_TRUE(h.has_value());
+        EXPECT_NEAR(h->t, 3.0, tol);
+        EXPECT_TRUE(disc::any_hit(s, ray, caps));
+    }
+    // any_hit over a stretch that ends before the second interval: the touch alone.
+    Ray near = ray;
+    near.tmax = 3.2;
+    EXPECT_TRUE(disc::any_hit(s, near, Caps::closed));
+}

@@ -3143,6 +3143,20 @@ REGRESSIONS = {
          [52.058222117702634, 14.637787957644854, 177.9120280418168, 0.22684143764408907],
          [52.058222117702634, 15.637787957644854, 177.9120280418168, 0.23261904874741635]],
         [50.05822211770264, 14.637787957644871, 177.9120280418168, 0.0, 1.0, 0.0, 0.0, INF]),
+    # found by the twenty-seventh session's third general run (strategy tapered, on d39d7ea;
+    # failing on the twenty-sixth session's final solver too; KNOWN_FAILURES until the
+    # twenty-eighth session): a zero-radius tip P0 == P2, r = 0.25 u^3, the ray in the curve's
+    # plane 1e-4 off the tip, crossing the centre curve at u* = 3.3e-5 where r = 9e-15: the exact
+    # solid's first interval is that disc's chord, 1.8e-14 long at t = 3.0 + 2.8e-14. Tilted 1e-9
+    # rad from the discs' planes, the ray meets disc u only for |u - u*| < 3e-24, below u's
+    # spacing there: no double u witnessed it, and it was missed. Now the curve's crossing of the
+    # line, coplanar exactly, is the witness (curve_through_line).
+    "tapered_tip_disc_of_9e_15_crossed_in_its_plane": (
+        [[0.0, 0.0, 0.0, 0.0],
+         [0.0, 1.0, 0.0, 0.0],
+         [0.0, 0.0, 0.0, 0.0],
+         [0.0, 0.0, 1.0, 0.25]],
+        [0.0, 0.0001, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -3164,17 +3178,6 @@ KNOWN_FAILURES = {
          [0.9925895196380021, 0.0, 1e-05, 0.25892357234650504],
          [0.9925895196380021, 0.0, 1e-05, 0.43503054246014083]],
         [0.35951895174307574, -2.8573718609251175, 0.4053428256122046, 0.0, 8.989475581817596e-10, 1.0, 9.056589258665618e-15, INF]),
-    # found by the twenty-seventh session's third general run (strategy tapered, on d39d7ea;
-    # failing on the twenty-sixth session's final solver too; not looked into): a zero-radius tip
-    # P0 == P2, r = 0.25 u^3, the ray in the curve's plane 1e-4 off the tip, crossing the centre
-    # curve at u = 3.3e-5 where r = 9e-15: the exact solid's first interval is that disc's chord,
-    # 1.8e-14 long at t = 3.0 + 2.8e-14, which the library misses (its first hit is 3.431284).
-    "tapered_tip_disc_of_9e_15_crossed_in_its_plane": (
-        [[0.0, 0.0, 0.0, 0.0],
-         [0.0, 1.0, 0.0, 0.0],
-         [0.0, 0.0, 0.0, 0.0],
-         [0.0, 0.0, 1.0, 0.25]],
-        [0.0, 0.0001, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
