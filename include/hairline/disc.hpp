@@ -147,6 +147,10 @@ inline constexpr int kSweepDriftHalvings = 8;
 // ... and lengthens it again by at most this many bisections between that and the first disc
 // beyond the allowance (the cut then within 2^-24 of the range's width of the furthest allowed).
 inline constexpr int kSweepDriftBisections = 24;
+// add_in_plane_end_chain carries the in-plane end sweep on past its drift cut by at most this many
+// stretch sweeps, each kStretchSweepDrift of the radius: 0.2 r of drift in all (a radius growing
+// like r' = 0.21 from 0.05 takes 7 to the rim of disc 1.7e-6 next to a near-fanned end).
+inline constexpr int kSweepChainSteps = 64;
 // The end sweeps take the least and greatest crossing of their discs' planes with the ray from
 // the world segment (detail::world_crossing_extent), to within this fraction of the segment's
 // largest control radius (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
@@ -2192,7 +2196,7 @@ template <int Cap>
 // swept_root, where given, gets the world u bracket of the root of z' that the sweep ran across
 // (add_in_plane_end_sweep_across_root's; untouched otherwise).
 bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out,
-                            double tf = -1.0, bool* short_of_chord = nullptr, Span* swept_root = nullptr) {
+                            double tf = -1.0, bool* short_of_chord = nullptr, Span* swept_root = nullptr, double* t_far = nullptr) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr || !(end == 0 ? sr.a == 0.0 : sr.b == 1.0)) return false;
     const double te = end == 0 ? 0.0 : 1.0;
@@ -2243,9 +2247,10 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
     if (!(off_e == off_e) || !(off_f == off_f)) return false;  // NaN: unresolved
     if (short_of_chord && cut) {
         // Cut short with its far crossing still inside the end ball's chord: the discs beyond the
-        // cut carry it on (short_of_chord tells the caller).
+        // cut carry it on (short_of_chord tells the caller; t_far, where the cut is).
         const double d0 = p.D(te), sq = d0 > 0.0 ? std::sqrt(d0) : 0.0, s_far = l.z(tf) + off_f;
         *short_of_chord = std::fabs(s_far - l.z(te)) < sq;
+        if (t_far) *t_far = tf;
     }
     push_end_sweep(sr, p, end, l.z(te) + off_e, l.z(tf) + off_f, caps, out, std::numeric_limits<double>::quiet_NaN(),
                    sweep_folds(sr, ue, uf, placed));
@@ -2347,6 +2352,55 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     if (!(off_a == off_a) || !(off_b == off_b) || !(d > 0.0)) return false;  // NaN: unresolved
     push_clipped_rims(l.z(t0) + off_a, ua, l.z(t1) + off_b, ub, l.z(t0), std::sqrt(d), out, sweep_folds(sr, ua, ub, placed));
     return true;
+}
+
+// The in-plane end sweep (add_in_plane_end_sweep) carried on past its drift cut, in an in-plane
+// range, where no piece of N stands for the discs beyond: stretch sweeps (add_stretch_sweep) one
+// after another, each as long as its discs stay its first ball to kStretchSweepDrift, until the
+// ray's crossing leaves that ball's chord (the discs' part of the ray ends there) within at most
+// kSweepChainSteps of them and inside the range. Returns whether the chain ended so (its sweeps
+// then stand for the discs from the end to there); false otherwise, the sweeps it made added
+// (points of the solid to the drift, as every sweep's). (End 0 tangent 7.5e-6, r' = 0.21, the ray
+// 9e-10 rad off end disc 0's plane through P0: the discs of u in [0, 1.7e-6] carry its point from
+// P0 to the rim, 0.05 along it; the end sweep, cut at 2.4e-7 by the radii's drift, reached
+// 2.8679 of the 2.9074, and the cluster of W there took the end ball's whole chord from 2.8074.)
+template <int Cap>
+bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
+    const LocalSegment& l = sr.l;
+    if (l.world == nullptr || l.ray == nullptr) return false;
+    bool short_of_chord = false;
+    double t = -1.0;
+    if (!add_in_plane_end_sweep(sr, p, end, caps, out, -1.0, &short_of_chord, nullptr, &t)) return false;
+    if (!short_of_chord) return true;  // the end sweep reached the chord's end, or the range's
+    if (!(t > 0.0 && t < 1.0)) return false;
+    const Segment& w = *l.world;
+    const double t_lim = end == 0 ? 1.0 : 0.0;
+    for (int k = 0; k < knobs::kSweepChainSteps; ++k) {
+        // The next stretch: from t as far towards t_lim as the drift from ball t allows.
+        const double u0 = sr.u_of(t), allowed = knobs::kStretchSweepDrift * w.radius(u0);
+        double good = t, bad = t_lim;
+        if (world_drift(w, u0, sr.u_of(t_lim)) <= allowed) {
+            good = t_lim;
+        } else {
+            for (int j = 0; j < knobs::kSweepDriftBisections + 40; ++j) {
+                const double m = 0.5 * (good + bad);
+                if (m == good || m == bad) break;
+                if (world_drift(w, u0, sr.u_of(m)) <= allowed) good = m;
+                else bad = m;
+            }
+        }
+        if (good == t) return false;
+        const double ta = std::min(t, good), tb = std::max(t, good);
+        if (!add_stretch_sweep(sr, p, ta, tb, caps, out)) return false;
+        // Where the crossing at the stretch's far disc lies outside ball t's chord, the discs' part
+        // of the ray has ended inside the stretch (clipped there); else it goes on.
+        const double d = p.D(t), off = world_disc_offset(l, sr.u_of(good), world_slope_sign(l, sr.u_of(good), sr.u_of(good)) != 0);
+        if (!(d > 0.0) || !(off == off)) return false;
+        if (std::fabs(l.z(good) + off - l.z(t)) >= std::sqrt(d)) return true;
+        if (good == t_lim) return false;  // on into the next range, which this does not see
+        t = good;
+    }
+    return false;
 }
 
 // The usual range in one go: z' clear of 0 throughout (kUnclippedSlopeMargin: s = z + W / z' is
@@ -2735,6 +2789,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // world confines the part's roots to a sliver about one, that root's ball decides
             // (untilted_part_chord), not the balls' chords over the whole part.
             if (detail::world_untilted(l) && detail::untilted_part_chord(sr, p, r.lo, r.hi, out)) continue;
+            // At a segment end whose disc the ray crosses (tilted, however little), the discs of
+            // the part sweep from the end disc's crossing, and on past the part where its end sweep
+            // was cut short (add_in_plane_end_chain), not the balls' whole chords.
+            if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+                end >= 0 && detail::add_in_plane_end_chain(sr, p, end, caps, out))
+                continue;
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

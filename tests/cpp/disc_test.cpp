@@ -2894,3 +2894,20 @@ TEST(DiscTip, ACurveCrossingTheLineInItsPlaneWitnessesADiscBelowTheSpacingOfU) {
     near.tmax = 3.2;
     EXPECT_TRUE(disc::any_hit(s, near, Caps::closed));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_whole_chord_for_the_half_next_to_p0: end 0 tangent
+// 7.5e-6, r' = 0.21, the ray 9e-10 rad off end disc 0's plane through P0 (an in-plane range). The
+// discs of u in [0, 1.7e-6] carry its point from P0 to the rim: the end sweep, cut by the radii's
+// drift at 2.4e-7, goes on in stretch sweeps (the cluster of W had taken the end ball's whole chord).
+TEST(DiscNearFannedEnd, TheInPlaneEndSweepGoesOnPastItsDriftCut) {
+    const Segment s{{Vec3{0.3595189543117032, 0.0, 0.40534282561223045}, Vec3{0.3595264714457325, 0.0, 0.405342825687963},
+                     Vec3{0.9925895196380021, 0.0, 1e-05}, Vec3{0.9925895196380021, 0.0, 1e-05}},
+                    {0.05, 0.12062519089442963, 0.25892357234650504, 0.43503054246014083}};
+    const Ray ray{{0.35951895174307574, -2.8573718609251175, 0.4053428256122046}, {8.989475581817596e-10, 1.0, 9.056589258665618e-15}};
+    const double tol = 1e-4 * 0.43503054246014083;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.857371883382436, 2.9073722255174976}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.9073722255174976}, tol));
+    const auto h = disc::first_hit(s, ray, Caps::closed);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->t, 2.857371883382436, tol);
+}

@@ -3157,6 +3157,21 @@ REGRESSIONS = {
          [0.0, 0.0, 0.0, 0.0],
          [0.0, 0.0, 1.0, 0.25]],
         [0.0, 0.0001, -3.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the twenty-seventh session's 42nd near_fanned run (on d39d7ea; failing on the
+    # twenty-sixth session's final solver too; KNOWN_FAILURES until the twenty-eighth session):
+    # end 0 tangent 7.5e-6 along x, the ray along y 9e-10 rad off end disc 0's plane (nearly
+    # normal to the segment's plane y = 0: an in-plane range), through P0 to 2.6e-10. The exact
+    # solid is the half chord from P0 (2.857372) to the rim of disc 1.7e-6 (2.907372); the library
+    # reported end ball 0's whole chord from 2.807372, 0.05 early: the in-plane range's W cluster at
+    # the end (4e-7 of u) took the balls' chords where its end sweep was cut short by the radii's
+    # drift (r' = 0.21) at 2.4e-7. Now the sweep goes on past the cut in stretch sweeps until the
+    # crossing leaves the chord (add_in_plane_end_chain).
+    "near_fanned_end_0_whole_chord_for_the_half_next_to_p0": (
+        [[0.3595189543117032, 0.0, 0.40534282561223045, 0.05],
+         [0.3595264714457325, 0.0, 0.405342825687963, 0.12062519089442963],
+         [0.9925895196380021, 0.0, 1e-05, 0.25892357234650504],
+         [0.9925895196380021, 0.0, 1e-05, 0.43503054246014083]],
+        [0.35951895174307574, -2.8573718609251175, 0.4053428256122046, 0.0, 8.989475581817596e-10, 1.0, 9.056589258665618e-15, INF]),
 }
 
 
@@ -3164,20 +3179,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-seventh session's 42nd near_fanned run (on d39d7ea; failing on the
-    # twenty-sixth session's final solver too, with the same crossings): end 0 tangent 7.5e-6
-    # along x, the ray along y 9e-10 rad off end disc 0's plane, through P0 to 2.6e-10. The exact
-    # solid is the half chord from P0 (2.857372) to the rim (2.907372); the library reports end
-    # ball 0's whole chord from 2.807372, 0.05 early: the in-plane range's W cluster at the end
-    # (4e-7 of u) takes the balls' chords where its stretch sweep declines (r' = 0.21: the drift).
-    # (Tried: a chain of halved sweeps over the cluster carries the point only to 2.867865, the
-    # discs beyond it carry it on to the rim and the range has no rule for them: reverted.)
-    "near_fanned_end_0_whole_chord_for_the_half_next_to_p0": (
-        [[0.3595189543117032, 0.0, 0.40534282561223045, 0.05],
-         [0.3595264714457325, 0.0, 0.405342825687963, 0.12062519089442963],
-         [0.9925895196380021, 0.0, 1e-05, 0.25892357234650504],
-         [0.9925895196380021, 0.0, 1e-05, 0.43503054246014083]],
-        [0.35951895174307574, -2.8573718609251175, 0.4053428256122046, 0.0, 8.989475581817596e-10, 1.0, 9.056589258665618e-15, INF]),
 }
 
 
