@@ -630,7 +630,13 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         const double s_edge = z + dot(e, drift_to) + off;
         return std::isfinite(s_edge) ? s_edge : sa;
     };
-    if (eT == 0.0 && ea != 0.0 && ea == ea) {
+    // Only where the fan turns to a's plane within its sliver (fan_sliver: a at least 1 /
+    // kFannedEndTangent times T), as for the two pieces below: with a shorter a the discs turn on
+    // over far more of u, their centres move off P meanwhile, and s_a bounds nothing. (End 0 of
+    // tangent 1.2e-9 against |a| = 0.032, fanned by the span |P3 - P0| but with no sliver, the ray
+    // exactly parallel to end disc 0's plane 0.12 off it: the wedge from s_a took an entry 3.5e-4
+    // early, where the discs turn through the ray's point at u = 3.6e-5.)
+    if (eT == 0.0 && ea != 0.0 && ea == ea && fan_sliver(seg, end) > 0.0) {
         // The ray parallel to the end disc's plane: (x - P).T is the same all along it, -(q.T),
         // whose sign the world segment gives in double-double (world_w_sign: with d.T = 0 the
         // offset's numerator is (q.T)(d.d)). 0: the ray lies in the end disc's plane and that disc

@@ -2911,3 +2911,18 @@ TEST(DiscNearFannedEnd, TheInPlaneEndSweepGoesOnPastItsDriftCut) {
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 2.857371883382436, tol);
 }
+
+// test_exact.py's REGRESSIONS fanned_end_0_parallel_wedge_without_a_sliver: end 0 tangent 1.2e-9
+// against |P2 - P1| = 0.032 (fanned by the span, with no sliver), the ray exactly parallel to end
+// disc 0's plane 0.12 off it. The parallel ray's wedge took the chord from s_a (an entry 8 tol
+// early); without a sliver it does not decide, and the discs' own piece enters at u = 3.6e-5.
+TEST(DiscFannedEnd, TheParallelRaysWedgeNeedsASliver) {
+    const Segment s{{Vec3{0.0, 0.011490801092769898, 0.0}, Vec3{-1.2096310031503294e-09, 0.011490801092769898, 0.0}, Vec3{0.0, 0.0, 0.03},
+                     Vec3{-0.9348558713067345, 0.9467404168412386, -0.829571255167179}},
+                    {0.15, 0.43263907790607053, 0.3238330362798945, 0.05591563293518205}};
+    const Ray ray{{0.1189252279019214, 2.0115008010927697, 0.0}, {0.0, -1.0, 0.0}};
+    const double tol = 1e-4 * 0.43263907790607053;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
+                                               {1.6857484567903993, 1.8571043523535626, 2.0003585385665406, 2.106319591603314}, tol));
+}

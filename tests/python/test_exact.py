@@ -3172,6 +3172,20 @@ REGRESSIONS = {
          [0.9925895196380021, 0.0, 1e-05, 0.25892357234650504],
          [0.9925895196380021, 0.0, 1e-05, 0.43503054246014083]],
         [0.35951895174307574, -2.8573718609251175, 0.4053428256122046, 0.0, 8.989475581817596e-10, 1.0, 9.056589258665618e-15, INF]),
+    # found by the twenty-eighth session's second near_fanned run (on 0a7ce49; failing on the
+    # twenty-seventh session's final solver too): end 0 tangent 1.2e-9 along x against |P2 - P1| =
+    # 0.032 (fanned by the span |P3 - P0| = 1.56, but with no sliver: |T| / |a| = 3.8e-8 is over
+    # kFannedEndTangent), the ray along -y exactly parallel to end disc 0's plane, 0.12 off it. The
+    # wedge for a ray parallel to the end disc took the chord from s_a, the crossing of the plane
+    # through P0 normal to a, for the fan's part: an entry at 2.0000100, where the discs turn
+    # through the ray's point only at u = 3.6e-5 (2.0003585, 8 tol later). Now that wedge needs the
+    # sliver, as the two-piece wedge does.
+    "fanned_end_0_parallel_wedge_without_a_sliver": (
+        [[0.0, 0.011490801092769898, 0.0, 0.15],
+         [-1.2096310031503294e-09, 0.011490801092769898, 0.0, 0.43263907790607053],
+         [0.0, 0.0, 0.03, 0.3238330362798945],
+         [-0.9348558713067345, 0.9467404168412386, -0.829571255167179, 0.05591563293518205]],
+        [0.1189252279019214, 2.0115008010927697, 0.0, 0.0, 0.0, -1.0, 0.0, INF]),
 }
 
 
