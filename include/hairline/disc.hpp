@@ -714,7 +714,8 @@ inline FanWedge fanned_end_wedge(const LocalSegment& l, int end, double d) {
         }
         return w;
     }
-    if (!(eT * ea > 0.0)) return w;  // negated: NaN decides nothing
+    // (And here too only with a sliver, as above.)
+    if (!(eT * ea > 0.0) || !(fan_sliver(seg, end) > 0.0)) return w;  // negated: NaN decides nothing
     const double sT = z + offset_T(), sa = z + plane_offset(q, e, a);
     if (!std::isfinite(sT) || !std::isfinite(sa)) return w;
     w.decided = true;

@@ -2838,6 +2838,8 @@ TEST(DiscNearCusp, ARimRootInsideItsDiscEndsAtTheWorldsRim) {
     const double tol = 1e-4 * 0.266;  // r(1/3)
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {2.7181427067127221, 3.238677171740474}, tol));
+    // The search past the frame's root reaches the world's rim, 4.2e-11 of u away.
+    EXPECT_GT(disc::knobs::kRimRefineWidth, 4.2e-11);
 }
 
 // test_exact.py's REGRESSIONS near_cusp_gap_between_the_ball_chord_and_the_piece: P0 == P3, P2
@@ -2907,6 +2909,9 @@ TEST(DiscNearFannedEnd, TheInPlaneEndSweepGoesOnPastItsDriftCut) {
     const double tol = 1e-4 * 0.43503054246014083;
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.857371883382436, 2.9073722255174976}, tol));
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {2.9073722255174976}, tol));
+    // The chain's seven stretches (the radii's drift of 3.6e-7 to the rim in steps of 5e-8) fit
+    // its allowance.
+    EXPECT_GE(disc::knobs::kSweepChainSteps * disc::knobs::kStretchSweepDrift * 0.05, 3.6e-7);
     const auto h = disc::first_hit(s, ray, Caps::closed);
     ASSERT_TRUE(h.has_value());
     EXPECT_NEAR(h->t, 2.857371883382436, tol);
@@ -2916,7 +2921,7 @@ TEST(DiscNearFannedEnd, TheInPlaneEndSweepGoesOnPastItsDriftCut) {
 // against |P2 - P1| = 0.032 (fanned by the span, with no sliver), the ray exactly parallel to end
 // disc 0's plane 0.12 off it. The parallel ray's wedge took the chord from s_a (an entry 8 tol
 // early); without a sliver it does not decide, and the discs' own piece enters at u = 3.6e-5.
-TEST(DiscFannedEnd, TheParallelRaysWedgeNeedsASliver) {
+TEST(DiscFannedEnd, AWedgeWithoutASliverDecidesNothing) {
     const Segment s{{Vec3{0.0, 0.011490801092769898, 0.0}, Vec3{-1.2096310031503294e-09, 0.011490801092769898, 0.0}, Vec3{0.0, 0.0, 0.03},
                      Vec3{-0.9348558713067345, 0.9467404168412386, -0.829571255167179}},
                     {0.15, 0.43263907790607053, 0.3238330362798945, 0.05591563293518205}};
@@ -2925,4 +2930,10 @@ TEST(DiscFannedEnd, TheParallelRaysWedgeNeedsASliver) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps),
                                                {1.6857484567903993, 1.8571043523535626, 2.0003585385665406, 2.106319591603314}, tol));
+    // REGRESSIONS fanned_end_0_one_signed_wedge_without_a_sliver: tilted 1e-3 rad off end disc 0's
+    // plane, e.T and e.a of one sign, the one-signed wedge [s_T, s_a] needs the sliver too.
+    const Ray tilted{{0.1189252279019214, 2.0115008010927697, 0.0}, {-1e-3, -1.0, 0.0}};
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, tilted, caps),
+                                               {1.6845122176327048, 1.8592216512700115, 2.0003526760647734, 2.1089335503607964}, tol));
 }

@@ -3186,6 +3186,17 @@ REGRESSIONS = {
          [0.0, 0.0, 0.03, 0.3238330362798945],
          [-0.9348558713067345, 0.9467404168412386, -0.829571255167179, 0.05591563293518205]],
         [0.1189252279019214, 2.0115008010927697, 0.0, 0.0, 0.0, -1.0, 0.0, INF]),
+    # made by the twenty-eighth session from fanned_end_0_parallel_wedge_without_a_sliver, the ray
+    # tilted 1e-3 rad off end disc 0's plane (so e.T and e.a have one sign); failing on the
+    # starting code too (as did 7 more of 32 such tilts and offsets): the one-signed wedge took
+    # [s_T, s_a] for a fan with no sliver, an entry at 2.0000100 where the discs reach the ray's
+    # point at 2.0003527. That wedge needs the sliver too now.
+    "fanned_end_0_one_signed_wedge_without_a_sliver": (
+        [[0.0, 0.011490801092769898, 0.0, 0.15],
+         [-1.2096310031503294e-09, 0.011490801092769898, 0.0, 0.43263907790607053],
+         [0.0, 0.0, 0.03, 0.3238330362798945],
+         [-0.9348558713067345, 0.9467404168412386, -0.829571255167179, 0.05591563293518205]],
+        [0.1189252279019214, 2.0115008010927697, 0.0, 0.0, -1e-3, -1.0, 0.0, INF]),
 }
 
 
