@@ -7,7 +7,7 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel, fold
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel, fold, sliverless
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -108,6 +108,23 @@ def fanned(rng):
     return seg, ray[0:3], ray[4:7]
 
 
+def sliverless(rng):
+    """An end fanned by the span |P3 - P0| but with no sliver (|T| from 1e-9 to 1e-7 of |P2 -
+    P1|), the ray passing end ball 0 parallel or nearly parallel to end disc 0's plane, offset
+    across it, with the curve's far control point moved (the twenty-eighth session's
+    fanned_end_0_parallel_wedge_without_a_sliver and its tilted twin)."""
+    seg = np.array([[0.0, 0.011490801092769898, 0.0, 0.15],
+                    [-1.2096310031503294e-09, 0.011490801092769898, 0.0, 0.43263907790607053],
+                    [0.0, 0.0, 0.03, 0.3238330362798945],
+                    [-0.9348558713067345, 0.9467404168412386, -0.829571255167179, 0.05591563293518205]])
+    seg[1][0] = -(10 ** rng.uniform(-9, -7)) * np.linalg.norm(seg[2][:3] - seg[1][:3])
+    seg[3][:3] = seg[3][:3] + rng.normal(size=3) * rng.choice([0.0, 0.1, 0.5])
+    tilt = rng.choice([0.0, 0.0, 1.0]) * rng.choice([-1, 1]) * 10 ** rng.uniform(-8, -1)
+    d = np.array([-tilt, -1.0, rng.choice([0.0, rng.normal() * 1e-3])])
+    o = np.array([rng.uniform(-0.14, 0.14), 2.0115008010927697, rng.normal() * 0.02])
+    return rotate_and_shift(rng, seg, o, d, 0.3, [0, 1])
+
+
 def untilted(rng):
     """A planar segment (y = 0) and a ray normal to its plane, so parallel to every disc, from next
     to an end point, 0 to 1e-12 off it on either side of the end disc's plane, some tilted by
@@ -182,7 +199,7 @@ def fold(rng):
 
 
 FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80),
-            "parallel": (parallel, 100), "fold": (fold, 100)}
+            "parallel": (parallel, 100), "fold": (fold, 100), "sliverless": (sliverless, 100)}
 
 
 def main(argv):
