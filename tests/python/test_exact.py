@@ -3209,8 +3209,11 @@ KNOWN_FAILURES = {
     # minutes): P0 == P2, end 0 tangent 2.2e-7, the ray along -z 1.7e-10 rad off end disc 0's
     # plane, 5.7e-10 from P0. The exact solid is one interval [3.069147, 3.772901]: the piece of
     # u in [1.86e-9, 1] reaches up to its fold at u = 1.04e-3 (3.43956813154), past the start of
-    # the piece next to the end (end disc 0's crossing, 3.43956813031). The library's pieces of
-    # that stretch reach only 3.43956812998 (at u = 4.04e-4): a gap of 3.4e-10 reported.
+    # the piece next to the end (end disc 0's crossing, 3.43956813031). The library solves that
+    # piece in parts split at u = 1.39e-7 and 4.04e-4; the part [4.04e-4, 1] takes its greatest
+    # crossing at its end u = 4.04e-4 (3.43956812998, the world's value there), missing the fold
+    # at 1.04e-3 inside it: a gap of 3.4e-10 reported. (Why that part's fold is lost, its roots of
+    # S within their noise or not found, was not looked into.)
     "near_fanned_fold_of_the_long_piece_short_of_the_end_piece": (
         [[0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
          [-2.1807404039757224e-07, -0.16919228597052383, -0.6852015722794045, 0.3333333333333333],
