@@ -158,6 +158,11 @@ inline constexpr int kSweepChainSteps = 64;
 // 2^-96 of it, far below any radius that the frame resolves).
 inline constexpr double kSweepExtentTolerance = 1e-7;
 inline constexpr int kSweepExtentDepth = 48;
+// A cluster of S's roots (its noise) inside a piece also takes the world's extreme crossings
+// over it as fold candidates, to this fraction of the largest control radius (in t): the gaps
+// such a fold closes can be far below the sweeps' kSweepExtentTolerance (3.4e-10 next to a
+// near-fanned end), and the extent's halving stops at kSweepExtentDepth either way.
+inline constexpr double kFoldClusterExtentTolerance = 1e-12;
 // ... visiting at most this many pieces (a simple fold needs about two per halving; t monotone
 // but for its rounding needs one).
 inline constexpr int kSweepExtentPieces = 8 * kSweepExtentDepth;
@@ -3350,6 +3355,21 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         if (r.cluster) {
                             consider(0.5 * (r.lo + r.hi), BoundaryKind::fold, false);
                             consider(r.hi, BoundaryKind::fold, false);
+                            // A cluster of S (its noise) holds a fold that neither its ends nor its
+                            // middle need be: the world's extreme crossings over it
+                            // (world_crossing_extent, to kFoldClusterExtentTolerance), candidates
+                            // like the folds. (Next to an end 0 of tangent 2.2e-7, P0 == P2, the ray
+                            // 1.7e-10 rad off end disc 0's plane: S's cluster [4.0e-4, 5.5e-3] held
+                            // the fold at 1.04e-3, 1.6e-9 past its end's crossing, and a gap of
+                            // 3.4e-10 was reported between that piece and the end's.)
+                            if (l.world != nullptr && l.ray != nullptr) {
+                                const double ua = sr.u_of(r.lo), ub = sr.u_of(r.hi);
+                                const detail::CrossingExtent ce = detail::world_crossing_extent(
+                                    *l.world, *l.ray, ua, ub, knobs::kFoldClusterExtentTolerance * l.world->max_radius() / length(l.ray->d));
+                                if (ce.ok)
+                                    for (const double u : {ce.u_lo, ce.u_hi})
+                                        if (u > ua && u < ub) consider(std::clamp((u - sr.a) / width, k.lo, k.hi), BoundaryKind::fold, false);
+                            }
                         }
                     }
                 }

@@ -2937,3 +2937,19 @@ TEST(DiscFannedEnd, AWedgeWithoutASliverDecidesNothing) {
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, tilted, caps),
                                                {1.6845122176327048, 1.8592216512700115, 2.0003526760647734, 2.1089335503607964}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_fold_of_the_long_piece_short_of_the_end_piece: P0 == P2,
+// end 0 tangent 2.2e-7, the ray 1.7e-10 rad off end disc 0's plane. S's roots in the long piece are
+// one noise cluster [4.0e-4, 5.5e-3] holding the fold at 1.04e-3; its ends and middle fell 1.6e-9
+// short of it, and a gap of 3.4e-10 opened between that piece and the end's. The world's extreme
+// crossings over the cluster close it: one interval.
+TEST(DiscNearFannedEnd, ACurvesFoldInsideANoiseClusterOfSIsTheWorlds) {
+    const Segment s{{Vec3{0.0, -0.16919228824474764, -0.6852015722794045}, Vec3{-2.1807404039757224e-07, -0.16919228597052383, -0.6852015722794045},
+                     Vec3{0.0, -0.16919228824474764, -0.6852015722794045}, Vec3{0.0, 0.0, -0.5753366198028446}},
+                    {0.3333333333333333, 0.3333333333333333, 0.3333333333333333, 0.3333333333333333}};
+    const Ray ray{{0.0, -0.169192288818009, 2.7543665609351944}, {0.0, 1.6666666666666666e-10, -1.0}};
+    const double tol = 1e-4 * 0.3333333333333333;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.0691466541419286, 3.7729014665479323}, tol));
+    // Open caps: the entry is end disc 1's face.
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.7729014665479323}, tol));
+}

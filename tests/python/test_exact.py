@@ -3197,6 +3197,21 @@ REGRESSIONS = {
          [0.0, 0.0, 0.03, 0.3238330362798945],
          [-0.9348558713067345, 0.9467404168412386, -0.829571255167179, 0.05591563293518205]],
         [0.1189252279019214, 2.0115008010927697, 0.0, 0.0, -1e-3, -1.0, 0.0, INF]),
+    # found by the twenty-eighth session's twentieth near_fanned run (on 4f30680; failing on the
+    # twenty-seventh session's final solver too; KNOWN_FAILURES for an hour): P0 == P2, end 0
+    # tangent 2.2e-7, the ray along -z 1.7e-10 rad off end disc 0's plane, 5.7e-10 from P0. The
+    # exact solid is one interval [3.069147, 3.772901]: the piece of u in [1.86e-9, 1] reaches up
+    # to its fold at u = 1.04e-3 (3.43956813154), past the start of the piece next to the end (end
+    # disc 0's crossing, 3.43956813031). S's roots there were one noise cluster [4.0e-4, 5.5e-3],
+    # whose ends and middle stood for the fold: the part's greatest crossing fell 1.6e-9 short, a
+    # gap of 3.4e-10 reported. Now the world's extreme crossings over such a cluster are fold
+    # candidates too (kFoldClusterExtentTolerance).
+    "near_fanned_fold_of_the_long_piece_short_of_the_end_piece": (
+        [[0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
+         [-2.1807404039757224e-07, -0.16919228597052383, -0.6852015722794045, 0.3333333333333333],
+         [0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
+         [0.0, 0.0, -0.5753366198028446, 0.3333333333333333]],
+        [0.0, -0.169192288818009, 2.7543665609351944, 0.0, 0.0, 1.6666666666666666e-10, -1.0, INF]),
 }
 
 
@@ -3204,22 +3219,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-eighth session's twentieth near_fanned run (on 4f30680; failing on the
-    # twenty-seventh session's final solver too, with the same crossings; looked at for a few
-    # minutes): P0 == P2, end 0 tangent 2.2e-7, the ray along -z 1.7e-10 rad off end disc 0's
-    # plane, 5.7e-10 from P0. The exact solid is one interval [3.069147, 3.772901]: the piece of
-    # u in [1.86e-9, 1] reaches up to its fold at u = 1.04e-3 (3.43956813154), past the start of
-    # the piece next to the end (end disc 0's crossing, 3.43956813031). The library solves that
-    # piece in parts split at u = 1.39e-7 and 4.04e-4; the part [4.04e-4, 1] takes its greatest
-    # crossing at its end u = 4.04e-4 (3.43956812998, the world's value there), missing the fold
-    # at 1.04e-3 inside it: a gap of 3.4e-10 reported. (Why that part's fold is lost, its roots of
-    # S within their noise or not found, was not looked into.)
-    "near_fanned_fold_of_the_long_piece_short_of_the_end_piece": (
-        [[0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
-         [-2.1807404039757224e-07, -0.16919228597052383, -0.6852015722794045, 0.3333333333333333],
-         [0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
-         [0.0, 0.0, -0.5753366198028446, 0.3333333333333333]],
-        [0.0, -0.169192288818009, 2.7543665609351944, 0.0, 0.0, 1.6666666666666666e-10, -1.0, INF]),
 }
 
 
