@@ -151,6 +151,9 @@ inline constexpr int kSweepDriftBisections = 24;
 // stretch sweeps, each kStretchSweepDrift of the radius: 0.2 r of drift in all (a radius growing
 // like r' = 0.21 from 0.05 takes 7 to the rim of disc 1.7e-6 next to a near-fanned end).
 inline constexpr int kSweepChainSteps = 64;
+// ... each cut where the drift reaches its allowance by at most this many bisections between the
+// stretch's first disc and the range's far end (to 2^-64 of the range: the cut's own doubles).
+inline constexpr int kSweepChainBisections = 64;
 // The end sweeps take the least and greatest crossing of their discs' planes with the ray from
 // the world segment (detail::world_crossing_extent), to within this fraction of the segment's
 // largest control radius (1e-3 of the 1e-4 r a crossing is judged by), halving the sweep's u-range at most this many
@@ -2394,7 +2397,7 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
         if (world_drift(w, u0, sr.u_of(t_lim)) <= allowed) {
             good = t_lim;
         } else {
-            for (int j = 0; j < knobs::kSweepDriftBisections + 40; ++j) {
+            for (int j = 0; j < knobs::kSweepChainBisections; ++j) {
                 const double m = 0.5 * (good + bad);
                 if (m == good || m == bad) break;
                 if (world_drift(w, u0, sr.u_of(m)) <= allowed) good = m;
