@@ -1349,6 +1349,12 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
+// The end of the segment (0 or 1) that the stretch [t0, t1] of the range reaches (end 0 first), -1
+// where it reaches neither.
+inline int segment_end_of(const SubRange& sr, double t0, double t1) {
+    return (t0 == 0.0 && sr.a == 0.0) ? 0 : ((t1 == 1.0 && sr.b == 1.0) ? 1 : -1);
+}
+
 // Whether the ray's direction lies in every disc's plane of the world segment: d . (P_i+1 - P_i)
 // within its double-double rounding of 0 for i = 0, 1, 2 (control_slope, as
 // discs_tilted_next_to_end's test), so that d . p'(u) = 0 for every u (a planar segment, the ray
@@ -1566,10 +1572,11 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
     return out;
 }
 // The sweeps' extent: to kSweepExtentTolerance of the segment's largest control radius (in t).
-inline CrossingExtent sweep_extent(const LocalSegment& l, double ua, double ub) {
+// tolerance: the fraction of that radius wanted (kFoldClusterExtentTolerance for a cluster of S).
+inline CrossingExtent sweep_extent(const LocalSegment& l, double ua, double ub, double tolerance = knobs::kSweepExtentTolerance) {
     if (l.world == nullptr || l.ray == nullptr) return {};
     const Segment& w = *l.world;
-    return world_crossing_extent(w, *l.ray, ua, ub, knobs::kSweepExtentTolerance * w.max_radius() / length(l.ray->d));
+    return world_crossing_extent(w, *l.ray, ua, ub, tolerance * w.max_radius() / length(l.ray->d));
 }
 
 // Whether every disc of the world segment over [ua, ub] has the ray cross its plane outside its
@@ -2317,7 +2324,7 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     const double drift = world_drift(w, ua, ub);
     // Negated: NaN adds nothing.
     if (!(drift <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub)))) return false;
-    const int end = (t0 == 0.0 && sr.a == 0.0) ? 0 : (t1 == 1.0 && sr.b == 1.0) ? 1 : -1;
+    const int end = segment_end_of(sr, t0, t1);
     const WorldSlope wa = world_slope(l, ua), wb = world_slope(l, ub);
     // z''s sign placed over the whole stretch (world_slope_sign) will do for the one-sided case, as
     // for add_in_plane_end_sweep: the offsets come from the world segment too.
@@ -2409,7 +2416,7 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
         if (!add_stretch_sweep(sr, p, ta, tb, caps, out)) return false;
         // Where the crossing at the stretch's far disc lies outside ball t's chord, the discs' part
         // of the ray has ended inside the stretch (clipped there); else it goes on.
-        const double d = p.D(t), off = world_disc_offset(l, sr.u_of(good), world_slope_sign(l, sr.u_of(good), sr.u_of(good)) != 0);
+        const double d = p.D(t), off = world_disc_offset_placed(l, sr.u_of(good));
         if (!(d > 0.0) || !(off == off)) return false;
         if (std::fabs(l.z(good) + off - l.z(t)) >= std::sqrt(d)) return true;
         if (good == t_lim) return false;  // on into the next range, which this does not see
@@ -2759,7 +2766,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // ball's chord gave an exit where the solid is missed.) Only where they are tilted: the
             // world's d.p'' or d.p''' not 0 (a planar segment and a ray normal to its plane: every
             // disc contains the ray's direction, and the balls' chords at W's roots stand).
-            if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1); end >= 0) {
+            if (const int end = detail::segment_end_of(sr, r.lo, r.hi); end >= 0) {
                 const double te = end == 0 ? 0.0 : 1.0;
                 const detail::WorldSlope we = detail::world_slope(l, te);
                 if (we.dt.hi == 0.0 && we.dt.lo == 0.0) {
@@ -2807,7 +2814,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // At a segment end whose disc the ray crosses (tilted, however little), the discs of
             // the part sweep from the end disc's crossing, and on past the part where its end sweep
             // was cut short (add_in_plane_end_chain), not the balls' whole chords.
-            if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+            if (const int end = detail::segment_end_of(sr, r.lo, r.hi);
                 end >= 0 && detail::add_in_plane_end_chain(sr, p, end, caps, out))
                 continue;
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
@@ -2874,7 +2881,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // they run to -inf). The sweep ends at the cluster's far edge, where the piece
                 // beyond takes over (the sweep's model width, 1e-4 of u, put its first-order end
                 // 1e-7 past that piece's: a gap). A wider cluster is solved again whole.
-                if (const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+                if (const int end = detail::segment_end_of(sr, r.lo, r.hi);
                     end >= 0 && parallel_at[end]) {
                     const double te = end == 0 ? 0.0 : 1.0;
                     const double L = detail::add_sweep(sr, p, te, end == 0 ? +1 : -1, l.tangent(te), caps, out, r.hi - r.lo);
@@ -2911,7 +2918,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // the fan's discs carrying the ray's point from end disc 1's face to the rim
                     // within 2e-13 of u; a touch at the face was all that was found.)
                     if (!swept) {
-                        const int end = (r.lo == 0.0 && sr.a == 0.0) ? 0 : ((r.hi == 1.0 && sr.b == 1.0) ? 1 : -1);
+                        const int end = detail::segment_end_of(sr, r.lo, r.hi);
                         bool short_of_chord = false;
                         swept = end >= 0 && detail::add_in_plane_end_sweep(sr, p, end, caps, out, end == 0 ? r.hi : r.lo, &short_of_chord) &&
                                 !short_of_chord;
@@ -3349,6 +3356,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // and S had placed no fold between the two roots.)
                 for (const RootSpan& r : roots)
                     if (!r.cluster && r.lo > k.lo && r.lo < k.hi) consider(r.lo, BoundaryKind::rim, true);
+                // The world's extreme crossings over [ua, ub] (sweep_extent, to `tolerance`) as
+                // candidates like the folds, where they lie inside it.
+                auto world_extremes = [&](double ua, double ub, double tolerance) {
+                    const detail::CrossingExtent ce = detail::sweep_extent(l, ua, ub, tolerance);
+                    if (!ce.ok) return;
+                    for (const double u : {ce.u_lo, ce.u_hi})
+                        if (u > ua && u < ub) consider(std::clamp((u - sr.a) / width, k.lo, k.hi), BoundaryKind::fold, false);
+                };
                 if (k.hi > k.lo) {
                     RootList<16> ext;
                     find_roots(S.restrict(k.lo, k.hi), k.lo, k.hi, noise_S, knobs::kExtremumClusterWidth / width, ext,
@@ -3360,19 +3375,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                             consider(r.hi, BoundaryKind::fold, false);
                             // A cluster of S (its noise) holds a fold that neither its ends nor its
                             // middle need be: the world's extreme crossings over it
-                            // (world_crossing_extent, to kFoldClusterExtentTolerance), candidates
-                            // like the folds. (Next to an end 0 of tangent 2.2e-7, P0 == P2, the ray
+                            // (world_extremes, to kFoldClusterExtentTolerance), candidates like
+                            // the folds. (Next to an end 0 of tangent 2.2e-7, P0 == P2, the ray
                             // 1.7e-10 rad off end disc 0's plane: S's cluster [4.0e-4, 5.5e-3] held
                             // the fold at 1.04e-3, 1.6e-9 past its end's crossing, and a gap of
                             // 3.4e-10 was reported between that piece and the end's.)
-                            if (l.world != nullptr && l.ray != nullptr) {
-                                const double ua = sr.u_of(r.lo), ub = sr.u_of(r.hi);
-                                const detail::CrossingExtent ce = detail::world_crossing_extent(
-                                    *l.world, *l.ray, ua, ub, knobs::kFoldClusterExtentTolerance * l.world->max_radius() / length(l.ray->d));
-                                if (ce.ok)
-                                    for (const double u : {ce.u_lo, ce.u_hi})
-                                        if (u > ua && u < ub) consider(std::clamp((u - sr.a) / width, k.lo, k.hi), BoundaryKind::fold, false);
-                            }
+                            world_extremes(sr.u_of(r.lo), sr.u_of(r.hi), knobs::kFoldClusterExtentTolerance);
                         }
                     }
                 }
@@ -3383,14 +3391,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // above the root carry the ray's point up to P0 by 1e-9 of u, where the crossings
                 // peak flat, and the part was a touch at its rim: 0.019 of the solid missed.)
                 if (split.found) {
-                    auto extremes = [&](double ua, double ub) {
-                        const detail::CrossingExtent ce = detail::sweep_extent(l, ua, ub);
-                        if (!ce.ok) return;
-                        for (const double u : {ce.u_lo, ce.u_hi})
-                            if (u > ua && u < ub) consider(std::clamp((u - sr.a) / width, k.lo, k.hi), BoundaryKind::fold, false);
-                    };
-                    extremes(sr.u_of(k.lo), split.a);
-                    extremes(split.b, sr.u_of(k.hi));
+                    world_extremes(sr.u_of(k.lo), split.a, knobs::kSweepExtentTolerance);
+                    world_extremes(split.b, sr.u_of(k.hi), knobs::kSweepExtentTolerance);
                 }
                 auto push_piece = [&](Boundary plo, Boundary phi) {
                     if (!(plo.s <= phi.s)) return;  // no candidate survived: not a piece of the solid
