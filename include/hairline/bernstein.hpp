@@ -496,6 +496,24 @@ std::pair<double, double> refine_bracketed_pair(FnA&& fa, BracketedNewton a, dou
     return {a.x, b.x};
 }
 
+// Narrows [a, b] (either order) about a sign change of a function whose sign is only known where
+// an exact or double-double evaluation places it: sign_at(x) returns +1 or -1, or 0 where the
+// value lies within its rounding of 0. sa is the sign at a (the other sign is at b). Halves at
+// most `halvings` times, keeping the sign at each end, and stops where the midpoint rounds onto
+// an end or its sign is not placed. Returns that undecided midpoint (the crossing lies on
+// either side of it, still inside [a, b]), or NaN where every midpoint's sign was placed.
+template <class SignAt>
+double halve_on_sign(double& a, double& b, int sa, int halvings, SignAt&& sign_at) {
+    for (int k = 0; k < halvings; ++k) {
+        const double m = 0.5 * (a + b);
+        if (m == a || m == b) break;
+        const int sm = sign_at(m);
+        if (sm == 0) return m;
+        (sm == sa ? a : b) = m;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 namespace detail {
 
 // The single root of f in (0, 1) (local coordinates) given the sign sa of f just inside 0.

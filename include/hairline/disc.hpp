@@ -987,12 +987,11 @@ inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, d
     double off_in = 0.0, off = 0.0;
     if (!world_point_in_disc_placed(sr, p, t_in, &off_in)) return false;
     double a = t_in, b = t_out;
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
-        if (world_point_in_disc_placed(sr, p, m, &off)) a = m, off_in = off;
-        else b = m;
-    }
+    halve_on_sign(a, b, 1, knobs::kSlopeRootHalvings, [&](double m) {
+        if (!world_point_in_disc_placed(sr, p, m, &off)) return -1;
+        off_in = off;
+        return 1;
+    });
     t_rim = a, off_rim = off_in;
     return true;
 }
@@ -1003,14 +1002,10 @@ inline bool world_rim_between(const SubRange& sr, const Polys& p, double t_in, d
 // t, as its caller's other searches are).
 template <class ToU>
 void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b, ToU to_u) {
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
+    halve_on_sign(a, b, sa, knobs::kSlopeRootHalvings, [&](double m) {
         const double um = to_u(m);
-        const int sm = world_slope_sign(l, um, um);
-        if (sm == 0) break;
-        (sm == sa ? a : b) = m;
-    }
+        return world_slope_sign(l, um, um);
+    });
 }
 inline void bracket_slope_root(const LocalSegment& l, int sa, double& a, double& b) {
     bracket_slope_root(l, sa, a, b, [](double u) { return u; });
@@ -1394,16 +1389,9 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
     if (sa == 0 || sb == 0 || sa == sb) return false;
     double a = ua, b = ub;
-    for (int k = 0; k < knobs::kSlopeRootHalvings; ++k) {
-        const double m = 0.5 * (a + b);
-        if (m == a || m == b) break;
-        const int sm = world_w_sign(l, m);
-        if (sm == 0) {
-            a = b = m;
-            break;
-        }
-        (sm == sa ? a : b) = m;
-    }
+    // A midpoint whose W is within its rounding of 0 is taken for the root itself.
+    if (const double m = halve_on_sign(a, b, sa, knobs::kSlopeRootHalvings, [&](double u) { return world_w_sign(l, u); }); m == m)
+        a = b = m;
     double e = std::max(b - a, std::max(std::fabs(a), std::fabs(b)) * DBL_EPSILON);
     double c1 = a, c2 = b;
     bool confined = false;

@@ -901,13 +901,7 @@ inline double curve_through_line(const Segment& seg, const Ray& ray, double ua, 
     const int sa = sign_at(ua), sb = sign_at(ub);
     if (sa == 0 || sb == 0 || sa == sb) return kNone;
     double lo = ua, hi = ub;
-    for (int k = 0; k < knobs::kLineCrossingHalvings; ++k) {
-        const double m = 0.5 * (lo + hi);
-        if (m == lo || m == hi) break;
-        const int sm = sign_at(m);
-        if (sm == 0) break;  // within the rounding of 0: u* is on either side of m, in [lo, hi] still
-        (sm == sa ? lo : hi) = m;
-    }
+    halve_on_sign(lo, hi, sa, knobs::kLineCrossingHalvings, sign_at);  // an undecided midpoint: u* in [lo, hi] still
     double slope = 0.0;  // |r'| <= 3 max |R_i+1 - R_i|
     for (int i = 0; i < 3; ++i) slope = std::max(slope, 3.0 * std::fabs(seg.r[i + 1] - seg.r[i]));
     const double r_least = std::min(seg.radius(lo), seg.radius(hi)) - slope * (hi - lo);

@@ -286,6 +286,39 @@ TEST(RefineBracketed, PairsGiveTheSameAnswersAsSingleCalls) {
     EXPECT_NEAR(refine_bracketed(wrong, 0.0, 1.0, -1, 0.9, -1.0), 0.3, 1e-12);  // bisection to the cap
 }
 
+// halve_on_sign keeps the crossing between a and b (either order, either sign at a), narrows it to
+// neighbouring doubles when every sign is placed, stops at the first undecided midpoint (returned,
+// the bracket as it was before it) and within its halving count.
+TEST(HalveOnSign, NarrowsToNeighbouringDoublesAndStopsWhereTheSignIsUnplaced) {
+    const double root = 1.0 / 3.0;
+    auto sign = [&](double x) { return x < root ? -1 : 1; };  // the crossing just below the double root
+    for (const int sa : {-1, 1}) {
+        double a = sa < 0 ? 0.0 : 1.0, b = sa < 0 ? 1.0 : 0.0;
+        const double m = halve_on_sign(a, b, sa, 200, sign);  // sa = +1: a = 1, where the sign is +1
+        EXPECT_FALSE(m == m);  // every sign placed
+        const double lo = std::min(a, b), hi = std::max(a, b);
+        EXPECT_LT(lo, root);
+        EXPECT_EQ(hi, root);
+        EXPECT_EQ(std::nextafter(lo, 1.0), hi);
+    }
+    // A band of undecided signs about the root: stops at its first midpoint inside it.
+    auto fuzzy = [&](double x) { return std::fabs(x - root) < 1e-3 ? 0 : (x < root ? -1 : 1); };
+    double a = 0.0, b = 1.0;
+    const double m = halve_on_sign(a, b, -1, 200, fuzzy);
+    EXPECT_LT(std::fabs(m - root), 1e-3);
+    EXPECT_EQ(m, 0.5 * (a + b));
+    EXPECT_LT(a, root);
+    EXPECT_GT(b, root);
+    // The halving count bounds the work: 3 halvings leave a bracket of 1/8.
+    a = 0.0, b = 1.0;
+    int calls = 0;
+    halve_on_sign(a, b, -1, 3, [&](double x) { ++calls; return sign(x); });
+    EXPECT_EQ(calls, 3);
+    EXPECT_EQ(b - a, 0.125);
+    EXPECT_LT(a, root);
+    EXPECT_GT(b, root);
+}
+
 // SmallVec keeps every element past its inline room (a dropped interval would be a missed hit),
 // through copies, moves and a push of one of its own elements at the moment it spills.
 TEST(SmallVec, SpillsToTheHeapAndKeepsEverything) {
