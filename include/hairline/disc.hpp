@@ -2233,12 +2233,7 @@ bool add_in_plane_end_sweep(const SubRange& sr, const Polys& p, int end, Caps ca
         // of the way to the chord's end they reach at 7.7e-6, and the end ball's whole chord stood
         // for the rest).
         double bad = u_over;
-        for (int k = 0; k < knobs::kSweepDriftBisections; ++k) {
-            const double m = 0.5 * (uf + bad);
-            if (m == uf || m == bad) break;
-            if (drift(m) <= allowed) uf = m;
-            else bad = m;
-        }
+        halve_on_sign(uf, bad, 1, knobs::kSweepDriftBisections, [&](double u) { return drift(u) <= allowed ? 1 : -1; });
         tf = std::clamp((uf - sr.a) / (sr.b - sr.a), 0.0, 1.0);
         cut = true;
     }
@@ -2391,13 +2386,9 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
         double good = t, bad = t_lim;
         if (world_drift(w, u0, sr.u_of(t_lim)) <= allowed) {
             good = t_lim;
-        } else {
-            for (int j = 0; j < knobs::kSweepChainBisections; ++j) {
-                const double m = 0.5 * (good + bad);
-                if (m == good || m == bad) break;
-                if (world_drift(w, u0, sr.u_of(m)) <= allowed) good = m;
-                else bad = m;
-            }
+        } else {  // as add_in_plane_end_sweep's cut, in t
+            halve_on_sign(good, bad, 1, knobs::kSweepChainBisections,
+                          [&](double m) { return world_drift(w, u0, sr.u_of(m)) <= allowed ? 1 : -1; });
         }
         if (good == t) return false;
         const double ta = std::min(t, good), tb = std::max(t, good);
