@@ -98,8 +98,13 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
     const Bernstein<10> E = 4.0 * (zp2 * pk.D) - Dp * Dp;
     const double w = k.hi - k.lo;
     auto to_range = [&](double t) { return k.lo + w * t; };
+    // E's own rounding, from the magnitudes of its two products (length^4, as E is). The candidates
+    // are judged on the computed D, so D's own floor has no place here; added in, its length^2
+    // swamped E wherever the coordinates are small (a segment scaled by 2^-43, r ~ 2e-14: E's
+    // floor above its coefficients, one cluster of E's roots for the whole piece, and the entry
+    // 0.006 late).
     const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
-                           (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff() + pk.noise_D);
+                           (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff());
 
     // The usual piece: D = 0 at both ends, rising at the first and falling at the last. There
     // lo' runs from -inf to +inf and hi' from +inf to -inf, so each has a root; if E (whose roots

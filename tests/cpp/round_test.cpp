@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "hairline/disc.hpp"
 #include "random_cases.hpp"
@@ -239,4 +240,55 @@ TEST(RoundNoiseFloor, ARayAlongATipsTangentWithinRoundingMeetsNoBallThere) {
     ASSERT_EQ(all.size(), 2u);
     EXPECT_NEAR(all[0].t, 0.7526664150048602, 1e-9);
     EXPECT_NEAR(all[1].t, 0.8705788285232581, 1e-9);
+}
+
+// Scaling a segment and its ray's origin and range by a power of two is exact, and so is every
+// answer's scaling: the solvers' floors and tolerances are relative to the coordinates' size, so
+// the crossings come out scaled, bit for bit, and u, v, the normal and the kinds unchanged. (E's
+// floor in round.hpp once took D's, of a lower power of length: below a scale of about 2^-42
+// the first entry of test_exact.py's round_extremum_floor_of_a_tiny_segment, the case below at
+// k = 0, came 0.03 r late.)
+TEST(ScaleEquivariance, APowerOfTwoScaleScalesEveryCrossingExactly) {
+    std::vector<test::Case> cases;
+    cases.push_back({{{Vec3{-1.0510282308295231, 0.9485629015370505, 0.0}, Vec3{-1.0510282308295231, -1.2514370984629495, 0.0},
+                       Vec3{0.9489717691704769, -1.2514370984629495, 0.0}, Vec3{0.9489717691704769, 0.9485629015370505, 0.0}},
+                      {0.11853023402421614, 0.2327271472884258, 0.16189400644166357, 0.15}},
+                     Ray{{-1.9957061786321597, 0.0, -0.1311367556004906}, {2.9935443002267386, 0.0, 0.19670414987998647}}});
+    std::mt19937_64 g(29);
+    for (int i = 0; i < 60; ++i) cases.push_back(test::random_case(g, i % 3 == 0 ? 0.5 : (i % 3 == 1 ? 1.0 - 1e-5 : 1.05)));
+    const auto scaled = [](const test::Case& c, int k) {
+        test::Case s = c;
+        for (Vec3& p : s.seg.p) p = {std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
+        for (double& r : s.seg.r) r = std::ldexp(r, k);
+        s.ray.o = {std::ldexp(c.ray.o.x, k), std::ldexp(c.ray.o.y, k), std::ldexp(c.ray.o.z, k)};
+        s.ray.tmin = std::ldexp(c.ray.tmin, k);
+        s.ray.tmax = std::ldexp(c.ray.tmax, k);
+        return s;
+    };
+    const auto same = [](const Crossings& a, const Crossings& b, int k) {
+        if (a.size() != b.size()) return false;
+        for (int i = 0; i < a.size(); ++i)
+            if (!(std::ldexp(a[i].t, k) == b[i].t && a[i].u == b[i].u && a[i].v == b[i].v && a[i].entering == b[i].entering &&
+                  a[i].normal.x == b[i].normal.x && a[i].normal.y == b[i].normal.y && a[i].normal.z == b[i].normal.z))
+                return false;
+        return true;
+    };
+    int hits = 0;
+    for (const test::Case& c : cases) {
+        const Crossings round0 = round::all_crossings(c.seg, c.ray), disc0 = disc::all_crossings(c.seg, c.ray);
+        hits += !round0.empty();
+        for (const int k : {-60, -43, -20, -1, 1, 20, 43, 60}) {
+            const test::Case s = scaled(c, k);
+            EXPECT_TRUE(same(round0, round::all_crossings(s.seg, s.ray), k)) << "round, k = " << k;
+            EXPECT_TRUE(same(disc0, disc::all_crossings(s.seg, s.ray), k)) << "disc, k = " << k;
+            EXPECT_EQ(round::any_hit(c.seg, c.ray), round::any_hit(s.seg, s.ray));
+            EXPECT_EQ(disc::any_hit(c.seg, c.ray), disc::any_hit(s.seg, s.ray));
+            const auto f0 = round::first_hit(c.seg, c.ray), f1 = round::first_hit(s.seg, s.ray);
+            ASSERT_EQ(f0.has_value(), f1.has_value());
+            if (f0) {
+                EXPECT_EQ(std::ldexp(f0->t, k), f1->t);
+            }
+        }
+    }
+    EXPECT_GT(hits, 30);  // the cases hit as built (rho < 1 hits, 1.05 mostly misses)
 }

@@ -62,6 +62,7 @@ import mpmath
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
 
 import reference as R
 import strategies as S
@@ -351,6 +352,48 @@ def test_library_matches_reference(name):
     def check(case):
         seg, ray = case
         assert_passes(seg, ray)
+
+    check()
+
+
+def _scaled_by_power_of_two(seg, ray, k):
+    """seg and ray with every length (points, radii, the origin, tmin, tmax) times 2^k: exact."""
+    s = np.ldexp(np.asarray(seg, float), k)
+    r = np.asarray(ray, float).copy()
+    r[[0, 1, 2, 3, 7]] = np.ldexp(r[[0, 1, 2, 3, 7]], k)  # d kept: t scales by 2^k too
+    return s, r
+
+
+@pytest.mark.parametrize("name", list(S.STRATEGIES))
+def test_scaling_by_a_power_of_two_scales_every_answer(name):
+    """A metamorphic check that needs no reference: scaling a case by 2^k is exact, and the
+    solvers' floors and tolerances are relative to the coordinates' size, so every crossing's t
+    must come out times 2^k, bit for bit, with u, v, the normal and entering unchanged, and the
+    any-hit answer the same, for each solid, from 2^-64 to 2^64. (Far beyond, about 2^+-120 for
+    unit-sized cases, the degree-10 polynomials in the coordinates overflow or underflow.)"""
+    @settings(**dict(SETTINGS, max_examples=3 * EXAMPLES))
+    @given(S.STRATEGIES[name], st.integers(-64, 64))
+    def check(case, k):
+        seg, ray = case
+        seg0, ray0 = np.asarray(seg, float)[None], np.asarray(ray, float)[None]
+        seg1, ray1 = _scaled_by_power_of_two(seg0[0], ray0[0], k)
+        seg1, ray1 = seg1[None], ray1[None]
+        for solid, caps in MODES:
+            kw = dict(solid=solid, caps=caps)
+            a, b = (hairline.intersect_pairs(s_, r_, query="all", **kw) for s_, r_ in ((seg0, ray0), (seg1, ray1)))
+            where = f"{solid}/{caps}, k = {k}\n" + literal(seg, ray)
+            np.testing.assert_array_equal(np.asarray(b.offsets), np.asarray(a.offsets), err_msg=where)
+            np.testing.assert_array_equal(np.asarray(b.t), np.ldexp(np.asarray(a.t), k), err_msg=where)
+            for field in ("u", "v", "normal", "entering"):
+                np.testing.assert_array_equal(np.asarray(getattr(b, field)), np.asarray(getattr(a, field)),
+                                              err_msg=f"{field}: {where}")
+            fa, fb = (hairline.intersect_pairs(s_, r_, query="first", **kw) for s_, r_ in ((seg0, ray0), (seg1, ray1)))
+            np.testing.assert_array_equal(np.asarray(fb.t), np.ldexp(np.asarray(fa.t), k), err_msg=where)
+            for field in ("u", "v", "normal", "entering"):
+                np.testing.assert_array_equal(np.asarray(getattr(fb, field)), np.asarray(getattr(fa, field)),
+                                              err_msg=f"first {field}: {where}")
+            assert (bool(hairline.intersect_pairs(seg0, ray0, query="any", **kw)[0])
+                    == bool(hairline.intersect_pairs(seg1, ray1, query="any", **kw)[0])), where
 
     check()
 
@@ -3212,6 +3255,18 @@ REGRESSIONS = {
          [0.0, -0.16919228824474764, -0.6852015722794045, 0.3333333333333333],
          [0.0, 0.0, -0.5753366198028446, 0.3333333333333333]],
         [0.0, -0.169192288818009, 2.7543665609351944, 0.0, 0.0, 1.6666666666666666e-10, -1.0, INF]),
+    # found by the twenty-ninth session's scale test (test_scaling_by_a_power_of_two_scales_every_
+    # answer; failing since the second session): a u_shaped case scaled by 2^-51, r ~ 1e-16. The
+    # round solid's E = 4 z'^2 D - D'^2 took D's noise floor (length^2) into its own (length^4):
+    # at this scale the floor was above E's coefficients, E's roots one cluster over the piece,
+    # sampled at three points, and the first entry came 2.2e-18 (0.03 r) late: 1.4305e-16 for
+    # 1.4088e-16. Every scale below about 2^-42 failed so. E's floor is its own rounding now.
+    "round_extremum_floor_of_a_tiny_segment": (
+        [[-4.667502965591921e-16, 4.212465494366715e-16, 0.0, 5.2637997971157154e-17],
+         [-4.667502965591921e-16, -5.557497122334662e-16, 0.0, 1.0335161494997616e-16],
+         [4.214281231409331e-16, -5.557497122334662e-16, 0.0, 7.189538140013932e-17],
+         [4.214281231409331e-16, 4.212465494366715e-16, 0.0, 6.661338147750939e-17]],
+        [-8.862715799616437e-16, 0.0, -5.823641817692264e-17, 0.0, 2.9935443002267386, 0.0, 0.19670414987998647, INF]),
 }
 
 
