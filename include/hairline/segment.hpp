@@ -14,6 +14,18 @@ namespace hairline {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+namespace knobs {
+// The largest magnitude of a control point coordinate, control radius or ray origin coordinate
+// that check_segment and check_ray accept. The solvers' polynomials are products of up to eight
+// lengths (their noise floors and Newton steps, of those products), which overflow long before
+// the doubles do: the tests' cases scaled by powers of two came out wrong from coordinates of
+// 2.6e47 (2^157) on. 2^100 (1.3e30) leaves a factor 2^57 below that, is far beyond any scene in
+// any unit, and lies within float's range, which the scenes' boxes use. (At the other end a
+// case whose extent, max |P_i - o| and r_i, is below about 1e-30 is not rejected, since no one
+// input decides it, but the same products underflow there: from 4e-37 on in those tests.)
+inline constexpr double kMaxMagnitude = 0x1p100;
+}  // namespace knobs
+
 // One cubic Bezier segment of a hair: centre p(u) = sum B_i^3(u) p[i], RADIUS (not diameter)
 // r(u) = sum B_i^3(u) r[i], u in [0, 1]. A control radius may be negative as long as r(u) >= 0
 // on [0, 1] (conversions from other bases can produce that); see check_segment.
@@ -77,6 +89,9 @@ enum class InputError : std::uint8_t {
     nonfinite_origin,  // the ray origin is NaN or infinite
     bad_direction,     // the direction is NaN, infinite or zero
     bad_range,         // tmin is NaN or infinite, tmax is NaN or -inf, or tmin > tmax
+    huge_point,        // a control point coordinate beyond knobs::kMaxMagnitude
+    huge_radius,       // a control radius beyond knobs::kMaxMagnitude
+    huge_origin,       // a ray origin coordinate beyond knobs::kMaxMagnitude
 };
 
 inline const char* describe(InputError e) {
@@ -88,6 +103,9 @@ inline const char* describe(InputError e) {
         case InputError::nonfinite_origin: return "the ray origin is NaN or infinite";
         case InputError::bad_direction: return "the ray direction is zero, NaN or infinite";
         case InputError::bad_range: return "tmin must be finite and tmin <= tmax (tmax may be +inf)";
+        case InputError::huge_point: return "a control point coordinate exceeds 2^100 (1.3e30) in magnitude";
+        case InputError::huge_radius: return "a control radius exceeds 2^100 (1.3e30)";
+        case InputError::huge_origin: return "a ray origin coordinate exceeds 2^100 (1.3e30) in magnitude";
     }
     return "unknown";
 }
@@ -121,12 +139,19 @@ inline InputError check_segment(const Segment& s) {
         if (!isfinite(p)) return InputError::nonfinite_point;
     for (double r : s.r)
         if (!std::isfinite(r)) return InputError::nonfinite_radius;
+    for (const Vec3& p : s.p)
+        if (std::fabs(p.x) > knobs::kMaxMagnitude || std::fabs(p.y) > knobs::kMaxMagnitude || std::fabs(p.z) > knobs::kMaxMagnitude)
+            return InputError::huge_point;
+    for (double r : s.r)
+        if (std::fabs(r) > knobs::kMaxMagnitude) return InputError::huge_radius;
     if (min_radius(s.r) < 0.0) return InputError::negative_radius;
     return InputError::none;
 }
 
 inline InputError check_ray(const Ray& r) {
     if (!isfinite(r.o)) return InputError::nonfinite_origin;
+    if (std::fabs(r.o.x) > knobs::kMaxMagnitude || std::fabs(r.o.y) > knobs::kMaxMagnitude || std::fabs(r.o.z) > knobs::kMaxMagnitude)
+        return InputError::huge_origin;
     if (!isfinite(r.d) || (r.d.x == 0.0 && r.d.y == 0.0 && r.d.z == 0.0)) return InputError::bad_direction;
     // Negated comparisons reject NaN as well.
     if (!std::isfinite(r.tmin) || !(r.tmax >= r.tmin)) return InputError::bad_range;

@@ -260,6 +260,18 @@ TEST(Validation, CheckSegment) {
     s = straight(0.1);
     s.r[0] = kNaN;
     EXPECT_EQ(check_segment(s), InputError::nonfinite_radius);
+    // Magnitudes up to knobs::kMaxMagnitude (2^100) are taken, beyond it refused.
+    s = straight(0.1);
+    s.p[1].x = -knobs::kMaxMagnitude;
+    s.r[2] = knobs::kMaxMagnitude;
+    EXPECT_EQ(check_segment(s), InputError::none);
+    s.p[1].x = -std::nextafter(knobs::kMaxMagnitude, kInf);
+    EXPECT_EQ(check_segment(s), InputError::huge_point);
+    s = straight(0.1);
+    s.r = {0.1, 1e31, 1e31, 0.1};
+    EXPECT_EQ(check_segment(s), InputError::huge_radius);
+    s.r = {0.1, -1e31, -1e31, 0.1};  // huge, whatever its sign
+    EXPECT_EQ(check_segment(s), InputError::huge_radius);
 }
 
 TEST(Validation, CheckRay) {
@@ -277,6 +289,13 @@ TEST(Validation, CheckRay) {
     r = good;
     r.o.z = kInf;
     EXPECT_EQ(check_ray(r), InputError::nonfinite_origin);
+    r = good;
+    r.o.y = 2e30;
+    EXPECT_EQ(check_ray(r), InputError::huge_origin);
+    r = good;
+    r.o.y = -knobs::kMaxMagnitude;
+    r.d = {1e300, 0, 0};  // any finite non-zero direction: t is in its units
+    EXPECT_EQ(check_ray(r), InputError::none);
     r = good;
     r.d = {0, 0, 0};
     EXPECT_EQ(check_ray(r), InputError::bad_direction);

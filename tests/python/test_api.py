@@ -190,12 +190,17 @@ def bad_curve(kind):
         s[3, 3] = np.nan
     elif kind == "negative_middle":
         s[:, 3] = (0.1, -0.5, -0.5, 0.1)  # positive ends, r(1/2) < 0
+    elif kind == "huge_point":
+        s[1, 2] = -2e30  # beyond 2^100, where the solvers' products would overflow
+    elif kind == "huge_radius":
+        s[2, 3] = 1e31
     return s
 
 
 @pytest.mark.parametrize("kind,words", [
     ("nan_point", "control point"), ("inf_point", "control point"), ("inf_radius", "radius"),
-    ("nan_radius", "radius"), ("negative_middle", "negative"),
+    ("nan_radius", "radius"), ("negative_middle", "negative"), ("huge_point", "control point coordinate exceeds 2^100"),
+    ("huge_radius", "radius exceeds 2^100"),
 ])
 @pytest.mark.parametrize("call", ["first", "any", "all", "sampling", "check"])
 def test_bad_curve_rows_name_the_row(kind, words, call):
@@ -239,13 +244,15 @@ def bad_ray(kind):
         r[7] = np.nan
     elif kind == "inf_tmin":
         r[3] = -np.inf
+    elif kind == "huge_origin":
+        r[1] = 5e30
     return r
 
 
 @pytest.mark.parametrize("kind,words", [
     ("zero_direction", "direction"), ("nan_direction", "direction"), ("inf_direction", "direction"),
     ("nan_origin", "origin"), ("inf_origin", "origin"), ("tmin_gt_tmax", "tmin"), ("nan_tmin", "tmin"),
-    ("nan_tmax", "tmax"), ("inf_tmin", "tmin"),
+    ("nan_tmax", "tmax"), ("inf_tmin", "tmin"), ("huge_origin", "origin coordinate exceeds 2^100"),
 ])
 @pytest.mark.parametrize("call", ["first", "any", "all", "sampling", "check"])
 def test_bad_ray_rows_name_the_row(kind, words, call):
