@@ -398,6 +398,41 @@ def test_scaling_by_a_power_of_two_scales_every_answer(name):
     check()
 
 
+@pytest.mark.parametrize("name", list(S.STRATEGIES))
+def test_a_mirror_image_has_the_mirrored_answers(name):
+    """Another metamorphic check: negating one coordinate of every point, the origin and the
+    direction is exact, and the ray frame is built from the chord and the direction alike in
+    the mirror, so t, u and entering must come out the same, bit for bit, and each normal
+    mirrored, for each solid and query. (v is left out: its zero, where -d meets the normal
+    plane, turns by pi when the ray runs along the tangent, as it may end-on.)"""
+    @settings(**dict(SETTINGS, max_examples=3 * EXAMPLES))
+    @given(S.STRATEGIES[name], st.integers(0, 2))
+    def check(case, axis):
+        seg, ray = case
+        seg0, ray0 = np.asarray(seg, float)[None], np.asarray(ray, float)[None]
+        seg1, ray1 = seg0.copy(), ray0.copy()
+        seg1[0, :, axis] *= -1.0
+        ray1[0, axis] *= -1.0
+        ray1[0, 4 + axis] *= -1.0
+        for solid, caps in MODES:
+            kw = dict(solid=solid, caps=caps)
+            where = f"{solid}/{caps}, axis {axis}\n" + literal(seg, ray)
+            for query in ("all", "first"):
+                a, b = (hairline.intersect_pairs(s_, r_, query=query, **kw) for s_, r_ in ((seg0, ray0), (seg1, ray1)))
+                if query == "all":
+                    np.testing.assert_array_equal(np.asarray(b.offsets), np.asarray(a.offsets), err_msg=where)
+                for field in ("t", "u", "entering"):
+                    np.testing.assert_array_equal(np.asarray(getattr(b, field)), np.asarray(getattr(a, field)),
+                                                  err_msg=f"{query} {field}: {where}")
+                mirrored = np.asarray(b.normal).copy()
+                mirrored[:, axis] *= -1.0
+                np.testing.assert_array_equal(mirrored, np.asarray(a.normal), err_msg=f"{query} normal: {where}")
+            assert (bool(hairline.intersect_pairs(seg0, ray0, query="any", **kw)[0])
+                    == bool(hairline.intersect_pairs(seg1, ray1, query="any", **kw)[0])), where
+
+    check()
+
+
 # ---------------------------------------------------------------------------
 # Fixed cases (edge cases that random search finds rarely).
 # ---------------------------------------------------------------------------
