@@ -356,39 +356,43 @@ def test_library_matches_reference(name):
     check()
 
 
-def _scaled_by_power_of_two(seg, ray, k):
-    """seg and ray with every length (points, radii, the origin, tmin, tmax) times 2^k: exact."""
+def _scaled_by_power_of_two(seg, ray, k, j):
+    """seg and ray with every length (points, radii, the origin) times 2^k and the direction
+    times 2^j, tmin and tmax times 2^(k - j), as t's then are: exact."""
     s = np.ldexp(np.asarray(seg, float), k)
     r = np.asarray(ray, float).copy()
-    r[[0, 1, 2, 3, 7]] = np.ldexp(r[[0, 1, 2, 3, 7]], k)  # d kept: t scales by 2^k too
+    r[[0, 1, 2]] = np.ldexp(r[[0, 1, 2]], k)
+    r[[4, 5, 6]] = np.ldexp(r[[4, 5, 6]], j)
+    r[[3, 7]] = np.ldexp(r[[3, 7]], k - j)
     return s, r
 
 
 @pytest.mark.parametrize("name", list(S.STRATEGIES))
 def test_scaling_by_a_power_of_two_scales_every_answer(name):
-    """A metamorphic check that needs no reference: scaling a case by 2^k is exact, and the
-    solvers' floors and tolerances are relative to the coordinates' size, so every crossing's t
-    must come out times 2^k, bit for bit, with u, v, the normal and entering unchanged, and the
-    any-hit answer the same, for each solid, from 2^-64 to 2^64. (Far beyond, about 2^+-120 for
-    unit-sized cases, the degree-10 polynomials in the coordinates overflow or underflow.)"""
+    """A metamorphic check that needs no reference: scaling a case's lengths by 2^k (and its
+    direction by 2^j) is exact, and the solvers' floors and tolerances are relative to the
+    coordinates' size (the direction is normalised exactly), so every crossing's t must come out
+    times 2^(k - j), bit for bit, with u, v, the normal and entering unchanged, and the any-hit
+    answer the same, for each solid, for lengths from 2^-64 to 2^64 times. (Far beyond, about
+    2^+-120 for unit-sized cases, the solvers' products of lengths overflow or underflow.)"""
     @settings(**dict(SETTINGS, max_examples=3 * EXAMPLES))
-    @given(S.STRATEGIES[name], st.integers(-64, 64))
-    def check(case, k):
+    @given(S.STRATEGIES[name], st.integers(-64, 64), st.integers(-64, 64))
+    def check(case, k, j):
         seg, ray = case
         seg0, ray0 = np.asarray(seg, float)[None], np.asarray(ray, float)[None]
-        seg1, ray1 = _scaled_by_power_of_two(seg0[0], ray0[0], k)
+        seg1, ray1 = _scaled_by_power_of_two(seg0[0], ray0[0], k, j)
         seg1, ray1 = seg1[None], ray1[None]
         for solid, caps in MODES:
             kw = dict(solid=solid, caps=caps)
             a, b = (hairline.intersect_pairs(s_, r_, query="all", **kw) for s_, r_ in ((seg0, ray0), (seg1, ray1)))
-            where = f"{solid}/{caps}, k = {k}\n" + literal(seg, ray)
+            where = f"{solid}/{caps}, k = {k}, j = {j}\n" + literal(seg, ray)
             np.testing.assert_array_equal(np.asarray(b.offsets), np.asarray(a.offsets), err_msg=where)
-            np.testing.assert_array_equal(np.asarray(b.t), np.ldexp(np.asarray(a.t), k), err_msg=where)
+            np.testing.assert_array_equal(np.asarray(b.t), np.ldexp(np.asarray(a.t), k - j), err_msg=where)
             for field in ("u", "v", "normal", "entering"):
                 np.testing.assert_array_equal(np.asarray(getattr(b, field)), np.asarray(getattr(a, field)),
                                               err_msg=f"{field}: {where}")
             fa, fb = (hairline.intersect_pairs(s_, r_, query="first", **kw) for s_, r_ in ((seg0, ray0), (seg1, ray1)))
-            np.testing.assert_array_equal(np.asarray(fb.t), np.ldexp(np.asarray(fa.t), k), err_msg=where)
+            np.testing.assert_array_equal(np.asarray(fb.t), np.ldexp(np.asarray(fa.t), k - j), err_msg=where)
             for field in ("u", "v", "normal", "entering"):
                 np.testing.assert_array_equal(np.asarray(getattr(fb, field)), np.asarray(getattr(fa, field)),
                                               err_msg=f"first {field}: {where}")
