@@ -386,6 +386,30 @@ def test_results_do_not_depend_on_threads(random_scene_data):
         assert np.array_equal(sc2.intersect(rays).t, ref.t)
 
 
+@pytest.mark.parametrize("k", [-40, -9, 7, 40])
+def test_a_scene_scaled_by_a_power_of_two_gives_the_scaled_hits(random_scene_data, k):
+    # Scaling points, radii, origins and ranges by 2^k is exact, and so must be every answer of the
+    # scene's (the strands' conversion, the float boxes and the walk as well as the solvers): the
+    # same hits bit for bit, t times 2^k (test_exact.py checks the solvers alone on every strategy).
+    pts, rad, off = random_scene_data
+    for solid, caps in CONFIGS:
+        sc = hairline.Scene.from_strands(pts, rad, off, "catmull_rom", solid=solid, caps=caps)
+        big = hairline.Scene.from_strands(np.ldexp(pts, k), np.ldexp(rad, k), off, "catmull_rom", solid=solid, caps=caps)
+        rays = ray_mix(np.random.default_rng(9), sc, 2000)
+        scaled = rays.copy()
+        scaled[:, [0, 1, 2, 3, 7]] = np.ldexp(scaled[:, [0, 1, 2, 3, 7]], k)
+        h, hk = sc.intersect(rays), big.intersect(scaled)
+        assert 200 < np.isfinite(h.t).sum()
+        assert np.array_equal(np.ldexp(h.t, k), hk.t), (solid, caps)
+        for f in ("u", "v", "normal", "segment", "strand", "entering"):
+            assert np.array_equal(getattr(h, f), getattr(hk, f), equal_nan=f in ("u", "v", "normal")), (solid, caps, f)
+        assert np.array_equal(sc.occluded(rays), big.occluded(scaled))
+        a, b = sc.intersect_all(rays[::4]), big.intersect_all(scaled[::4])
+        assert np.array_equal(np.ldexp(a.t, k), b.t)
+        for f in ("offsets", "segment", "entering", "normal"):
+            assert np.array_equal(getattr(a, f), getattr(b, f)), f
+
+
 def _same(a, b):
     """Tuples of arrays (what the compiled cores return), equal bit for bit, NaN where NaN."""
     a = a if isinstance(a, tuple) else (a,)
