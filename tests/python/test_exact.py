@@ -3313,6 +3313,16 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-ninth session's second near_fanned run (on 9831b87): end 1 fanned to
+    # 3.2e-9 (P3 - P2 along z), the ray along +y 2e-13 rad off end disc 1's plane, crossing it
+    # 4e-4 before its centre. The exact solid has a gap [3.6500765, 3.6503061] (6.6 tol wide)
+    # there; the library reports one interval [3.3050, 3.9956] (open caps: the re-entry missing).
+    "near_fanned_end_1_gap_next_to_the_end_discs_centre": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645237063809186, 0.3453274119382427]],
+        [0.0, -3.6503057710794313, 0.6645237063801818, 0.0, 0.0, 1.0, 2.0187385456071554e-13, INF]),
 }
 
 
