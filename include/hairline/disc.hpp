@@ -3747,15 +3747,37 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // z' 4.8e-23 of u inside it, the world's W there 1.2e-26: the discs between the root and
         // the end leave a gap of 1.4e-4 in the chord, which the half length's measure hid).
         detail::RootW rw{0.0, kInfinity};  // none unless the world segment is known
+        double t_sides = t0;  // where the sides' discs are measured from: the world's root where placed below
         if (l.world != nullptr && l.ray != nullptr) {
             rw = detail::world_w_at_slope_root(l, sr.u_of(t0));
+            // Where u0 lies too far from the world's root for world_w_at_slope_root's one step to
+            // place W there, the world's root itself, bracketed by halving on the world's z' sign
+            // between the ends of u0's uncertainty (as one_sign's) where those signs differ. (Next
+            // to a near-fanned end 1, tangent 3.2e-9, the ray along the fan's axis 2e-13 rad off
+            // end disc 1's plane: a range 5e-4 wide put z''s root 3.4e-9 of u before the world's,
+            // 4e-11 before the end; the frame's W there was its rounding, the discs were taken to
+            // sweep both sides, and the chord covered the gap of 6.6 tol between the end disc's
+            // crossing and the other side's fold.) The sides are measured from that root then.
+            if (!(std::fabs(rw.v) > rw.err)) {
+                const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
+                double ua = sr.u_of(std::max(0.0, t0 - dt)), ub = sr.u_of(std::min(1.0, t0 + dt));
+                const int sa = detail::world_slope_sign(l, ua, ua), sb = detail::world_slope_sign(l, ub, ub);
+                if (sa != 0 && sb != 0 && sa != sb) {
+                    detail::bracket_slope_root(l, sa, ua, ub);
+                    const double u_root = 0.5 * (ua + ub);
+                    if (const detail::RootW at_root = detail::world_w_at_slope_root(l, u_root); std::fabs(at_root.v) > at_root.err) {
+                        rw = at_root;
+                        t_sides = std::clamp((u_root - sr.a) / width, 0.0, 1.0);
+                    }
+                }
+            }
             if (std::fabs(rw.v) > rw.err) {  // false for NaN
                 const double w_local = std::fabs(rw.v) / dot(l.ray->d, l.ray->d) * width;  // the frame's W at u0
                 const double need_world = w_local / (std::fabs(p.zp.derivative()(t0)) * knobs::kChordSweepGap * std::max(l.r(t0), 0.0));
                 if (need_world > need || !(need == need)) need = need_world;
             }
         }
-        const bool both_sides = t0 - need >= 0.0 && t0 + need <= 1.0;  // false for NaN
+        const bool both_sides = t_sides - need >= 0.0 && t_sides + need <= 1.0;  // false for NaN
         const double w_tol =
             both_sides ? std::max(w_tol0, knobs::kChordPlaneOffset * std::max(l.r(t0), 0.0) * length(tg)) : w_tol0;
         // One-sided, the chord needs the ray in disc u0's plane, which the frame's W(u0) within

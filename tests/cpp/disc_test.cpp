@@ -2953,3 +2953,22 @@ TEST(DiscNearFannedEnd, ACurvesFoldInsideANoiseClusterOfSIsTheWorlds) {
     // Open caps: the entry is end disc 1's face.
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.7729014665479323}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_1_gap_next_to_the_end_discs_centre: end 1 fanned to
+// 3.2e-9, the ray along the fan's axis 2e-13 rad off end disc 1's plane, parallel to disc u0 at
+// 4.3e-11 of u before the end. The discs after u0 reach end disc 1's crossing, those before it
+// fold back 2.3e-4 past it: a gap. A range whose frame put u0 3.4e-9 of u off the world's took
+// both sides for sweeping the chord; measured from the world's root, one side is too short, and
+// disc u0's chord is no part of the solid. (Open caps: the exit through end disc 1 is no crossing.)
+TEST(DiscNearFannedEnd, TheChordRuleMeasuresTheSidesFromTheWorldsRoot) {
+    const Segment s{{Vec3{-0.5220351618004883, 0.357116642787181, 0.0}, Vec3{0.7335001342411904, 0.0, -0.4620614877872383},
+                     Vec3{0.0, 0.0, 0.6645237031825246}, Vec3{0.0, 0.0, 0.6645237063809186}},
+                    {0.17970010457283347, 0.058891504540964104, 0.11639759986744706, 0.3453274119382427}};
+    const Ray ray{{0.0, -3.6503057710794313, 0.6645237063801818}, {0.0, 1.0, 2.0187385456071554e-13}};
+    const double tol = 1e-4 * 0.3453274119382427;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed),
+                                           {3.304978359170822, 3.6500765443208993, 3.650306102871569, 3.9956331829880205}, tol));
+    const Crossings open = disc::all_crossings(s, ray, Caps::open);
+    EXPECT_TRUE(crossings_near(open, {3.304978359170822, 3.650306102871569, 3.9956331829880205}, tol));
+    EXPECT_TRUE(open.size() == 3 && open[0].entering && open[1].entering && !open[2].entering);
+}

@@ -3306,6 +3306,21 @@ REGRESSIONS = {
          [4.214281231409331e-16, -5.557497122334662e-16, 0.0, 7.189538140013932e-17],
          [4.214281231409331e-16, 4.212465494366715e-16, 0.0, 6.661338147750939e-17]],
         [-8.862715799616437e-16, 0.0, -5.823641817692264e-17, 0.0, 2.9935443002267386, 0.0, 0.19670414987998647, INF]),
+    # found by the twenty-ninth session's second near_fanned run (on 9831b87; failing on the
+    # session's starting code too): end 1 fanned to 3.2e-9 (P3 - P2 along z), the ray along +y
+    # 2e-13 rad off end disc 1's plane, crossing it 4e-4 before its centre. The exact solid has a
+    # gap [3.6500765, 3.6503061] (6.6 tol) between end disc 1's crossing and the fold of the
+    # discs before the root of z' (4.3e-11 of u before the end); the library reported one
+    # interval [3.3050, 3.9956]. A range 5e-4 wide put the frame's root of z' 3.4e-9 of u before
+    # the world's, where the world's W could not be placed in one step: the chord rule took both
+    # sides as sweeping the chord and added it. It now brackets the world's root (halving on the
+    # world's z' sign), places W there and measures the sides from it.
+    "near_fanned_end_1_gap_next_to_the_end_discs_centre": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645237063809186, 0.3453274119382427]],
+        [0.0, -3.6503057710794313, 0.6645237063801818, 0.0, 0.0, 1.0, 2.0187385456071554e-13, INF]),
 }
 
 
@@ -3313,16 +3328,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-ninth session's second near_fanned run (on 9831b87): end 1 fanned to
-    # 3.2e-9 (P3 - P2 along z), the ray along +y 2e-13 rad off end disc 1's plane, crossing it
-    # 4e-4 before its centre. The exact solid has a gap [3.6500765, 3.6503061] (6.6 tol wide)
-    # there; the library reports one interval [3.3050, 3.9956] (open caps: the re-entry missing).
-    "near_fanned_end_1_gap_next_to_the_end_discs_centre": (
-        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
-         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
-         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
-         [0.0, 0.0, 0.6645237063809186, 0.3453274119382427]],
-        [0.0, -3.6503057710794313, 0.6645237063801818, 0.0, 0.0, 1.0, 2.0187385456071554e-13, INF]),
 }
 
 
