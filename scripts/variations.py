@@ -7,7 +7,7 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, untilted, parallel, fold, sliverless
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, fan_axis, untilted, parallel, fold, sliverless
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -125,6 +125,24 @@ def sliverless(rng):
     return rotate_and_shift(rng, seg, o, d, 0.3, [0, 1])
 
 
+def fan_axis(rng):
+    """A nearly fanned end 1 (P3 - P2 from 1e-10 to 1e-7 along z) whose discs turn about the y
+    axis, and a ray along that axis (+y), 1e-15 .. 1e-9 rad off end disc 1's plane, crossing it
+    within a fraction of the radius of its centre; the body's control points moved (the
+    twenty-ninth session's near_fanned_end_1_gap_next_to_the_end_discs_centre)."""
+    seg = np.array([[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+                    [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+                    [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+                    [0.0, 0.0, 0.6645237063809186, 0.3453274119382427]])
+    seg[:2, :3] += rng.normal(size=(2, 3)) * rng.choice([0.0, 0.05, 0.3])
+    seg[3][2] = seg[2][2] + rng.choice([-1, 1]) * 10 ** rng.uniform(-10, -7)
+    tilt = rng.choice([-1, 1]) * 10 ** rng.uniform(-15, -9)
+    d = np.array([0.0, 1.0, tilt])
+    cross = rng.uniform(-0.3, 0.3) * seg[3][3]  # y of the end plane's crossing, from P3
+    o = np.array([rng.choice([0.0, rng.normal() * 1e-3]), -3.65, seg[3][2] - tilt * (3.65 + cross)])
+    return rotate_and_shift(rng, seg, o, d, 0.3, [0, 1])
+
+
 def untilted(rng):
     """A planar segment (y = 0) and a ray normal to its plane, so parallel to every disc, from next
     to an end point, 0 to 1e-12 off it on either side of the end disc's plane, some tilted by
@@ -198,7 +216,7 @@ def fold(rng):
     return rotate_and_shift(rng, np.concatenate([P, r[:, None]], 1), o, d, 0.4, [0, 0, 1, 30])
 
 
-FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "untilted": (untilted, 80),
+FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "fan_axis": (fan_axis, 100), "untilted": (untilted, 80),
             "parallel": (parallel, 100), "fold": (fold, 100), "sliverless": (sliverless, 100)}
 
 

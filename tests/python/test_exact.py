@@ -3328,6 +3328,19 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-ninth session's fan_axis variations (seed 7, case 49; failing on the
+    # session's starting code too): end 1 fanned to 2e-10 (P3 - P2 along -z; the fan's discs turn
+    # about the y axis through P3 by 147 degrees, through the plane x = P3.x about u = 1 - 8.7e-11),
+    # the ray along +y in that plane (x exactly P3's), 1e-11 rad off end disc 1's plane. The exact
+    # entry is the rim of disc 1 - 1.74e-10 at 3.6278113; the library's first entry is a fold at
+    # 1 - 1.0e-9, 3.6439274 (0.016 late, 470 tol): the fan's discs between u0 and the end reach
+    # further along the ray than any candidate the pieces of N or the wedge give.
+    "fan_axis_in_plane_of_a_fan_disc_entry_late": (
+        [[-0.14813300505624488, -0.5542168550585856, -0.9127678975553941, 0.17970010457283347],
+         [1.1074022909854337, -0.9113334978457667, -1.3748293853426325, 0.058891504540964104],
+         [0.3739021567442434, -0.9113334978457667, -0.2482441943728695, 0.11639759986744706],
+         [0.3739021567442434, -0.9113334978457667, -0.24824419456910152, 0.3453274119382427]],
+        [0.3739021567442434, -4.561333497845767, -0.24824419460800473, 0.0, 0.0, 1.0, 1.0385897740137593e-11, INF]),
 }
 
 
