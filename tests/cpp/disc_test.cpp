@@ -2971,4 +2971,12 @@ TEST(DiscNearFannedEnd, TheChordRuleMeasuresTheSidesFromTheWorldsRoot) {
     const Crossings open = disc::all_crossings(s, ray, Caps::open);
     EXPECT_TRUE(crossings_near(open, {3.304978359170822, 3.650306102871569, 3.9956331829880205}, tol));
     EXPECT_TRUE(open.size() == 3 && open[0].entering && open[1].entering && !open[2].entering);
+    // REGRESSIONS near_fanned_end_0_chord_of_a_root_off_the_worlds: P0 == P2, end 0 fanned to
+    // 1.65e-12, the ray in the plane y = P0.y: disc u0's chord had made the entry 0.31 early.
+    const Segment s0{{Vec3{0.0, -0.9999999999999999, 0.0}, Vec3{-1.6540428879409118e-12, -0.9999999999999999, -1.6540428879409118e-12},
+                      Vec3{0.0, -0.9999999999999999, 0.0}, Vec3{0.5278195894658748, 0.0, 0.0}},
+                     {0.31038150720134267, 0.31038150720134267, 0.31038150720134267, 0.31038150720134267}};
+    const Ray ray0{{-2.4630041474707927, -0.9999999999999999, 2.463004147470792}, {0.7071067811865477, 0.0, -0.7071067811865475}};
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s0, ray0, caps), {3.483213869534377, 3.812022839019486}, 1e-4 * 0.31038150720134267));
 }

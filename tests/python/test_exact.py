@@ -3321,6 +3321,16 @@ REGRESSIONS = {
          [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
          [0.0, 0.0, 0.6645237063809186, 0.3453274119382427]],
         [0.0, -3.6503057710794313, 0.6645237063801818, 0.0, 0.0, 1.0, 2.0187385456071554e-13, INF]),
+    # found by the twenty-ninth session's third near_fanned run (on 9831b87; failing on the
+    # session's starting code too), fixed by the same change: P0 == P2, end 0 fanned to 1.65e-12,
+    # the ray in the plane y = P0.y at 45 degrees: the library's entry was 0.31 early (3.1728 for
+    # 3.4832), disc u0's chord next to the fan, where the frame's root of z' lay off the world's.
+    "near_fanned_end_0_chord_of_a_root_off_the_worlds": (
+        [[0.0, -0.9999999999999999, 0.0, 0.31038150720134267],
+         [-1.6540428879409118e-12, -0.9999999999999999, -1.6540428879409118e-12, 0.31038150720134267],
+         [0.0, -0.9999999999999999, 0.0, 0.31038150720134267],
+         [0.5278195894658748, 0.0, 0.0, 0.31038150720134267]],
+        [-2.4630041474707927, -0.9999999999999999, 2.463004147470792, 0.0, 0.7071067811865477, 0.0, -0.7071067811865475, INF]),
 }
 
 
