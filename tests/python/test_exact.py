@@ -3342,9 +3342,12 @@ KNOWN_FAILURES = {
     # session's starting code too): end 1 fanned to 2e-10 (P3 - P2 along -z; the fan's discs turn
     # about the y axis through P3 by 147 degrees, through the plane x = P3.x about u = 1 - 8.7e-11),
     # the ray along +y in that plane (x exactly P3's), 1e-11 rad off end disc 1's plane. The exact
-    # entry is the rim of disc 1 - 1.74e-10 at 3.6278113; the library's first entry is a fold at
-    # 1 - 1.0e-9, 3.6439274 (0.016 late, 470 tol): the fan's discs between u0 and the end reach
-    # further along the ray than any candidate the pieces of N or the wedge give.
+    # entry is a fold of the discs at 1 - 1.74e-10, 3.6278113; the library's first entry is a fold
+    # at 1 - 1.0e-9, 3.6439274 (0.016 late, 470 tol). The ray lies within ~2e-20 of that fan
+    # disc's plane (the disc's centre moves off P3 by ~3 (1 - u)^2 |a|), so the fan's wedge (discs
+    # about P3 itself) holds the whole chord [3.305, 3.996] and the true extent is decided by those
+    # 1e-20 offsets, below the frame's rounding: the frame finds no root of z' there, and the world's
+    # crossing extent over the sliver (sweep_extent) is not placed (tried: no change).
     "fan_axis_in_plane_of_a_fan_disc_entry_late": (
         [[-0.14813300505624488, -0.5542168550585856, -0.9127678975553941, 0.17970010457283347],
          [1.1074022909854337, -0.9113334978457667, -1.3748293853426325, 0.058891504540964104],
