@@ -3700,6 +3700,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // root at u = 1.2e-10: the end ball's whole chord covered a gap of 5e-3 r.)
         if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr && detail::push_sliver_wedge(sr, p, t0, caps, out))
             continue;
+        // u0's uncertainty in t (u0 placed for good now): the root tolerance, or z''s noise over
+        // its slope there.
+        const double root_dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
         // A root of the frame's z' that the world segment does not have: z' in double-double at
         // u0 and at the ends of the root's uncertainty (the root tolerance, or noise_zp / |z''|),
         // resolved and of one sign, says the ray is nowhere parallel to the discs here, and no
@@ -3710,11 +3713,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr) {
             // The two ends first: a genuine root (the usual case) has them of opposite signs, and
             // u0 itself is not evaluated.
-            const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
             auto one_sign = [&] {
-                const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - dt)));
+                const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - root_dt)));
                 if (!wa.resolved) return false;
-                const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + dt)));
+                const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + root_dt)));
                 if (!wb.resolved || (wa.zp() > 0.0) != (wb.zp() > 0.0)) return false;
                 const detail::WorldSlope wm = detail::world_slope(l, sr.u_of(t0));
                 return wm.resolved && (wm.zp() > 0.0) == (wa.zp() > 0.0);
@@ -3759,8 +3761,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // sweep both sides, and the chord covered the gap of 6.6 tol between the end disc's
             // crossing and the other side's fold.) The sides are measured from that root then.
             if (!(std::fabs(rw.v) > rw.err)) {
-                const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
-                double ua = sr.u_of(std::max(0.0, t0 - dt)), ub = sr.u_of(std::min(1.0, t0 + dt));
+                double ua = sr.u_of(std::max(0.0, t0 - root_dt)), ub = sr.u_of(std::min(1.0, t0 + root_dt));
                 const int sa = detail::world_slope_sign(l, ua, ua), sb = detail::world_slope_sign(l, ub, ub);
                 if (sa != 0 && sb != 0 && sa != sb) {
                     detail::bracket_slope_root(l, sa, ua, ub);
@@ -3797,10 +3798,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // tolerance of 1.2e-17, took the ball's whole chord, an exit 0.0092 late.)
         bool in_plane = true;
         if (!both_sides && l.world != nullptr && l.ray != nullptr) {
-            const double dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
-            if (dt * width <= knobs::kSweepModelWidth) {
-                const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - dt)));
-                in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + dt))) != wa;
+            if (root_dt * width <= knobs::kSweepModelWidth) {
+                const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - root_dt)));
+                in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + root_dt))) != wa;
             }
             if (std::fabs(rw.v) > rw.err) in_plane = false;  // false for NaN
         }

@@ -100,9 +100,9 @@ void extremum_candidates(const LocalSegment& l, const Polys& p, const Span& k, b
     auto to_range = [&](double t) { return k.lo + w * t; };
     // E's own rounding, from the magnitudes of its two products (length^4, as E is). The candidates
     // are judged on the computed D, so D's own floor has no place here; added in, its length^2
-    // swamped E wherever the coordinates are small (a segment scaled by 2^-43, r ~ 2e-14: E's
-    // floor above its coefficients, one cluster of E's roots for the whole piece, and the entry
-    // 0.006 late).
+    // swamped E wherever the coordinates are small (test_exact.py's round_extremum_floor_of_a_tiny_
+    // segment, a case scaled by 2^-51, r ~ 1e-16: E's floor above its coefficients, one cluster of
+    // E's roots for the whole piece, and the entry 0.03 r late).
     const double noise_E = ::hairline::knobs::kNoiseUlps * DBL_EPSILON *
                            (4.0 * zp2.max_abs_coeff() * pk.D.max_abs_coeff() + Dp.max_abs_coeff() * Dp.max_abs_coeff());
 
