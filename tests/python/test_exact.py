@@ -61,7 +61,7 @@ import os
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, assume, given, settings
 from hypothesis import strategies as st
 
 import reference as R
@@ -373,14 +373,16 @@ def test_scaling_by_a_power_of_two_scales_every_answer(name):
     direction by 2^j) is exact, and the solvers' floors and tolerances are relative to the
     coordinates' size (the direction is normalised exactly), so every crossing's t must come out
     times 2^(k - j), bit for bit, with u, v, the normal and entering unchanged, and the any-hit
-    answer the same, for each solid, for lengths from 2^-64 to 2^64 times. (Far beyond, about
-    2^+-120 for unit-sized cases, the solvers' products of lengths overflow or underflow.)"""
+    answer the same, for each solid, for lengths from 2^-100 times up to the 2^100 that
+    validation accepts. (Beyond about 2^+-120 for unit-sized cases the solvers' products of
+    lengths overflow or underflow, hence that limit.)"""
     @settings(**dict(SETTINGS, max_examples=3 * EXAMPLES))
-    @given(S.STRATEGIES[name], st.integers(-64, 64), st.integers(-64, 64))
+    @given(S.STRATEGIES[name], st.integers(-100, 100), st.integers(-64, 64))
     def check(case, k, j):
         seg, ray = case
         seg0, ray0 = np.asarray(seg, float)[None], np.asarray(ray, float)[None]
         seg1, ray1 = _scaled_by_power_of_two(seg0[0], ray0[0], k, j)
+        assume(max(np.abs(seg1).max(), np.abs(ray1[:3]).max()) <= 2.0 ** 100)  # else refused
         seg1, ray1 = seg1[None], ray1[None]
         for solid, caps in MODES:
             kw = dict(solid=solid, caps=caps)
