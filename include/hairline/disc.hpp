@@ -174,6 +174,12 @@ inline constexpr int kSweepExtentPieces = 8 * kSweepExtentDepth;
 // they stop once that sign is no longer placed (the root within ~2^-96 of the slope's scale), which
 // any range inside [0, 1] reaches in well under 128.
 inline constexpr int kSlopeRootHalvings = 128;
+// world_slope_sign_over halves a window at most this deep (2^12 pieces at most, each a few dozen
+// double-double products) to place the world's z' of one sign on every piece: a quadratic whose
+// Bernstein hull on the whole window straddles 0 (its slope large against its value at one end)
+// is placed once the pieces there are a few times shorter than |z' / z''| at that end, which a
+// window of the root tolerance reaches within a handful of levels.
+inline constexpr int kSlopeSignDepth = 12;
 // world_exit_side looks for the nearest exit from its inside point in this many doubling steps,
 // from 2^-60 of its stretch (a rim within 1e-9 of u of a root of N is then found before any
 // root of z' beyond it).
@@ -823,6 +829,34 @@ inline int world_slope_sign(const LocalSegment& l, double ua, double ub) {
         const int sv = v.hi > err ? 1 : (v.hi < -err ? -1 : 0);  // NaN: 0
         if (sv == 0 || (sign != 0 && sv != sign)) return 0;
         sign = sv;
+    }
+    return sign;
+}
+
+// world_slope_sign over [ua, ub] with the window halved where its coefficients do not place one
+// sign (down to kSlopeSignDepth levels): the sign every piece places, or 0 where some piece places
+// none or two pieces differ.
+inline int world_slope_sign_over(const LocalSegment& l, double ua, double ub) {
+    if (!(0.0 <= ua && ua <= ub && ub <= 1.0)) return 0;
+    struct Piece {
+        double a, b;
+        int depth;
+    };
+    Piece stack[knobs::kSlopeSignDepth + 2];
+    int top = 0, sign = 0;
+    stack[top++] = {ua, ub, 0};
+    while (top > 0) {
+        const Piece q = stack[--top];
+        const int s = world_slope_sign(l, q.a, q.b);
+        if (s != 0) {
+            if (sign != 0 && s != sign) return 0;
+            sign = s;
+            continue;
+        }
+        const double m = 0.5 * (q.a + q.b);
+        if (q.depth >= knobs::kSlopeSignDepth || m == q.a || m == q.b) return 0;
+        stack[top++] = {m, q.b, q.depth + 1};  // depth-first: at most one pending piece per level
+        stack[top++] = {q.a, m, q.depth + 1};
     }
     return sign;
 }
@@ -3714,6 +3748,14 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // The two ends first: a genuine root (the usual case) has them of opposite signs, and
             // u0 itself is not evaluated.
             auto one_sign = [&] {
+                // Or the world's coefficients of z' over the window (double-double Bernstein form,
+                // on halves where the whole does not place it) of one sign: no root there, however
+                // small z' gets. (A near-fanned end 1, tangent 5.3e-10, the ray 1.2e-15 rad off end
+                // disc 1's plane: the world's z' at the end, -1.9e-24, is not resolved on its own,
+                // but is negative from u0's window to the end; the frame's root there took disc
+                // u0's chord, 0.32 of the ray outside the solid.)
+                if (detail::world_slope_sign_over(l, sr.u_of(std::max(0.0, t0 - root_dt)), sr.u_of(std::min(1.0, t0 + root_dt))) != 0)
+                    return true;
                 const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - root_dt)));
                 if (!wa.resolved) return false;
                 const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + root_dt)));

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
-#include <tuple>
 #include <iomanip>
+#include <tuple>
 
 #include "hairline/round.hpp"
 #include "hairline/sampling.hpp"
@@ -2979,4 +2979,32 @@ TEST(DiscNearFannedEnd, TheChordRuleMeasuresTheSidesFromTheWorldsRoot) {
     const Ray ray0{{-2.4630041474707927, -0.9999999999999999, 2.463004147470792}, {0.7071067811865477, 0.0, -0.7071067811865475}};
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s0, ray0, caps), {3.483213869534377, 3.812022839019486}, 1e-4 * 0.31038150720134267));
+}
+
+// test_exact.py's REGRESSIONS fan_axis_frame_root_of_z_where_the_worlds_has_none(_halved): end 1
+// fanned to 5.3e-10 (4.8e-9 the other way), the ray along the fan's axis 1e-15 rad off end disc
+// 1's plane. The world's z' has no root near the end, but the frame's had one, whose one-sided
+// chord stood for the solid; the world's coefficients of z' over the root's window, halved where
+// the whole does not place them (the second), leave no root there. And world_slope_sign_over on
+// its own: z' < 0 over [1 - 3e-8, 1], placed by halving.
+TEST(DiscNearFannedEnd, AFrameRootOfZpWhereTheWorldsHasNoneTakesNoChord) {
+    const double tol = 1e-4 * 0.3453274119382427;
+    for (const auto& [p3z, oz, tilt, entry] :
+         {std::tuple{0.6645237037101791, 0.6645237037101835, -1.2254600092008133e-15, 3.623857217010912},
+          std::tuple{0.6645236984138948, 0.6645236984138911, 1.0232665301963798e-15, 3.5804317576574034}}) {
+        const Segment s{{Vec3{-0.5220351618004883, 0.357116642787181, 0.0}, Vec3{0.7335001342411904, 0.0, -0.4620614877872383},
+                         Vec3{0.0, 0.0, 0.6645237031825246}, Vec3{0.0, 0.0, p3z}},
+                        {0.17970010457283347, 0.058891504540964104, 0.11639759986744706, 0.3453274119382427}};
+        const Ray ray{{0.0, -3.65, oz}, {0.0, 1.0, tilt}};
+        // The entry is through end disc 1's face: open caps report only the exit.
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {entry, 3.98755216}, tol));
+        EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.98755216}, tol));
+        LocalSegment l;
+        RayFrame f = make_frame(ray);
+        to_local(s, ray, f, l);
+        EXPECT_EQ(disc::detail::world_slope_sign_over(l, 1.0 - 3e-8, 1.0), -1);
+        if (tilt > 0.0) {
+            EXPECT_EQ(disc::detail::world_slope_sign(l, 1.0 - 3e-8, 1.0), 0);  // the whole window's hull straddles 0
+        }
+    }
 }

@@ -3333,6 +3333,26 @@ REGRESSIONS = {
          [0.0, -0.9999999999999999, 0.0, 0.31038150720134267],
          [0.5278195894658748, 0.0, 0.0, 0.31038150720134267]],
         [-2.4630041474707927, -0.9999999999999999, 2.463004147470792, 0.0, 0.7071067811865477, 0.0, -0.7071067811865475, INF]),
+    # found by the twenty-ninth session's fan_axis variations (seeds 12 and 13, cases 20 and 2;
+    # failing on the session's starting code too): end 1 fanned to 5.3e-10 (4.8e-9 the other way),
+    # the ray along the fan's axis through x = P3.x, 1.2e-15 (1.0e-15) rad off end disc 1's plane.
+    # The world's z' is negative all the way to the end (-1.9e-24 there), but the frame's z' had a
+    # root 3.4e-9 of u before it, whose one-sided chord [3.3047, 3.9953] stood for the solid
+    # [3.6239, 3.9876] ([3.5804, 3.9876]). z' placed of one sign over the root's window by the
+    # world's coefficients (halving the window where the whole does not place it: the second
+    # case's quadratic straddles 0 in its Bernstein hull over the whole) leaves no root there.
+    "fan_axis_frame_root_of_z_where_the_worlds_has_none": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645237037101791, 0.3453274119382427]],
+        [0.0, -3.65, 0.6645237037101835, 0.0, 0.0, 1.0, -1.2254600092008133e-15, INF]),
+    "fan_axis_frame_root_of_z_where_the_worlds_has_none_halved": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645236984138948, 0.3453274119382427]],
+        [0.0, -3.65, 0.6645236984138911, 0.0, 0.0, 1.0, 1.0232665301963798e-15, INF]),
 }
 
 
