@@ -3470,8 +3470,12 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // offset keeps the digits that a tiny z' magnifies W's rounding by (a cluster at an end
             // where z' ~ 1e-15: the frame put the point 2.5e-7 before the solid, 3 tol). Where the
             // world puts it outside disc u, a decision of the frame's (t == t0) was noise (W = 0
-            // and z' ~ 1e-16: a point 0.68 past the solid), and there is no witness.
-            const double off = detail::world_disc_offset(l, sr.u_of(t));
+            // and z' ~ 1e-16: a point 0.68 past the solid), and there is no witness. The world's
+            // offset wherever double-double places z''s sign (world_disc_offset_placed): at an end
+            // 1 of tangent 2e-8, the ray 1.2e-15 rad off its disc's plane, z' there (1e-15 of |d|
+            // |p'|) is not resolved in world_slope's measure, and the frame's W / z' had put the
+            // point 5e-3 before the solid (a touch invented).
+            const double off = detail::world_disc_offset_placed(l, sr.u_of(t));
             if (const double sq = std::sqrt(std::max(d, 0.0));
                 t == t0 && off == off && !detail::offset_in_disc(off, sq, detail::world_offset_reach(l, sr.u_of(t))))
                 return;

@@ -3008,3 +3008,17 @@ TEST(DiscNearFannedEnd, AFrameRootOfZpWhereTheWorldsHasNoneTakesNoChord) {
         }
     }
 }
+
+// test_exact.py's REGRESSIONS fan_axis_cluster_witness_where_z_is_placed_not_resolved: end 1 of
+// tangent 2e-8, the ray 1.2e-15 rad off its disc's plane. A cluster of N at the end, which no piece
+// covers, witnessed a point 5e-3 before the solid from the frame's W / z'; the world's offset,
+// placed by double-double, puts it at the entry. One interval, no touch before it.
+TEST(DiscNearFannedEnd, AClusterWitnessTakesTheWorldsOffsetWherePlaced) {
+    const Segment s{{Vec3{-0.5220351618004883, 0.357116642787181, 0.0}, Vec3{0.7335001342411904, 0.0, -0.4620614877872383},
+                     Vec3{0.0, 0.0, 0.6645237031825246}, Vec3{0.0, 0.0, 0.6645236827891994}},
+                    {0.17970010457283347, 0.058891504540964104, 0.11639759986744706, 0.3453274119382427}};
+    const Ray ray{{-0.00013567145987961255, -3.65, 0.6645236827891949}, {0.0, 1.0, 1.2313856187090726e-15}};
+    const double tol = 1e-4 * 0.3453274119382427;
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.6064186807348384, 3.995327385287092}, tol));
+    EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.995327385287092}, tol));  // the entry is end disc 1's face
+}

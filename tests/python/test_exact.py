@@ -3353,6 +3353,18 @@ REGRESSIONS = {
          [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
          [0.0, 0.0, 0.6645236984138948, 0.3453274119382427]],
         [0.0, -3.65, 0.6645236984138911, 0.0, 0.0, 1.0, 1.0232665301963798e-15, INF]),
+    # found by the twenty-ninth session's fan_axis variations (seed 10, case 57; failing on the
+    # session's starting code too): end 1 of tangent 2e-8, the ray 1.4e-4 off the fan's axis and
+    # 1.2e-15 rad off end disc 1's plane. A cluster of N at the end that no piece covers took its
+    # witness point from the frame's W / z' (z' ~ 1e-15 of |d| |p'|, which world_slope does not
+    # resolve), 5e-3 before the solid: a touch at 3.60124 invented before the entry 3.60642. The
+    # witness takes the world's offset wherever double-double places z''s sign now.
+    "fan_axis_cluster_witness_where_z_is_placed_not_resolved": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645236827891994, 0.3453274119382427]],
+        [-0.00013567145987961255, -3.65, 0.6645236827891949, 0.0, 0.0, 1.0, 1.2313856187090726e-15, INF]),
 }
 
 
