@@ -1460,8 +1460,9 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
 // the Bernstein coefficients of P'Q - PQ' (degree 6) all of one sign and clear of their rounding
 // make t monotone there, its extremes at the piece's ends; a piece that is not is halved (at most
 // kSweepExtentDepth times, kSweepExtentPieces pieces in all), or taken whole where its
-// coefficients bound t's variation over it (|P'Q - PQ'| / Q^2) within tol_t. ok false where Q's
-// sign is not placed on a piece or the halving runs out (the caller keeps the ends' values then).
+// coefficients bound t's variation over it (|P'Q - PQ'| / Q^2) within tol_t; a piece on which Q's
+// sign is not placed is halved too. ok false where the halving runs out (about a root of Q, say:
+// the caller keeps the ends' values then).
 struct CrossingExtent {
     bool ok = false;
     double u_lo = 0.0, u_hi = 0.0;  // where t is least and greatest (to tol_t)
@@ -1549,10 +1550,22 @@ inline CrossingExtent world_crossing_extent(const Segment& w, const Ray& ray, do
         for (int j = 0; j <= 2; ++j) qv[j] = Qd[j].hi + Qd[j].lo;
         const int sq = qv[0] > 0.0 ? 1 : -1;
         double q_least = kInfinity;
+        bool q_placed = true;
         for (int j = 0; j <= 2; ++j) {
             const double err_q = 0x1p-94 * mQ[j];
-            if (!(sq * qv[j] > err_q)) return CrossingExtent{};  // Q's sign not placed (NaN too)
+            if (!(sq * qv[j] > err_q)) q_placed = false;  // NaN too
             q_least = std::min(q_least, sq * qv[j] - err_q);
+        }
+        // Q's sign not placed by the piece's coefficients: halved, as where t is not yet bounded
+        // (a Q of one sign whose hull straddles 0 over the piece, its slope large against its
+        // value at one end, is placed on shorter pieces; about a root of Q the halving runs out,
+        // and so does the extent). (Next to an end 1 fanned to 2e-10, Q ~ -2e-21 at the end.)
+        if (!q_placed) {
+            const double mid = 0.5 * (pc.a + pc.b);
+            if (pc.depth >= knobs::kSweepExtentDepth || !(mid > pc.a && mid < pc.b)) return CrossingExtent{};
+            stack[n++] = {mid, pc.b, pc.depth + 1};
+            stack[n++] = {pc.a, mid, pc.depth + 1};
+            continue;
         }
         // F = P_t Q - P Q_t (degree 6), P_t = 5 (P_l+1 - P_l), Q_t = 2 (Q_j+1 - Q_j).
         DD Pt[5], Qt[2];
@@ -3397,6 +3410,23 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                         }
                     }
                 }
+                // A piece that reaches a fanned end: within the fan's sliver its discs turn through
+                // the angle between T and a about the end point, and where the ray lies all but in
+                // one fan disc's plane its crossings there turn on the discs' offsets from the end
+                // point (~3 (1 - u)^2 |a|, 1e-20), below the frame's digits; the world's extreme
+                // crossings over the piece's part of the sliver are candidates like the folds.
+                // (End 1 fanned to 2e-10, the ray in the plane x = P3.x of the fan's disc at
+                // 1 - 8.7e-11, 1e-11 rad off end disc 1's plane: the discs carry the crossing
+                // down to 3.6278 at 1 - 1.7e-10, and the least candidate was a fold of the frame's
+                // S at 1 - 1e-9, 3.6439, an entry 470 tol late.)
+                if (l.world != nullptr && l.ray != nullptr)
+                    for (int e = 0; e < 2; ++e) {
+                        if (!(e == 0 ? k.lo == 0.0 && sr.a == 0.0 : k.hi == 1.0 && sr.b == 1.0)) continue;
+                        const double sliver = detail::fan_sliver(*l.world, e);
+                        if (!(sliver > 0.0)) continue;
+                        if (e == 0) world_extremes(0.0, std::min(sr.u_of(k.hi), sliver), knobs::kSweepExtentTolerance);
+                        else world_extremes(std::max(sr.u_of(k.lo), 1.0 - sliver), 1.0, knobs::kSweepExtentTolerance);
+                    }
                 // About the root the split cuts at, the frame's z' is its rounding and S is noise:
                 // each part's extreme crossings also from the world segment (sweep_extent, between
                 // the part's end and the root's bracket), candidates like the folds. (Next to a

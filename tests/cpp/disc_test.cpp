@@ -3022,3 +3022,23 @@ TEST(DiscNearFannedEnd, AClusterWitnessTakesTheWorldsOffsetWherePlaced) {
     EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {3.6064186807348384, 3.995327385287092}, tol));
     EXPECT_TRUE(crossings_near(disc::all_crossings(s, ray, Caps::open), {3.995327385287092}, tol));  // the entry is end disc 1's face
 }
+
+// test_exact.py's REGRESSIONS fan_axis_in_plane_of_a_fan_disc_entry_late(_2): end 1 fanned to
+// 2e-10 (1e-10), the ray in the plane x = P3.x of one of the fan's discs. The discs carry the
+// crossing down to a fold at 1 - 1.7e-10 (1 - 9.3e-11), which only the world's crossing extent
+// over the sliver finds (its halving going on where Q's sign is not placed on a piece).
+TEST(DiscNearFannedEnd, ARayInAFanDiscsPlaneTakesTheWorldsFoldOverTheSliver) {
+    const Segment s{{Vec3{-0.14813300505624488, -0.5542168550585856, -0.9127678975553941}, Vec3{1.1074022909854337, -0.9113334978457667, -1.3748293853426325},
+                     Vec3{0.3739021567442434, -0.9113334978457667, -0.2482441943728695}, Vec3{0.3739021567442434, -0.9113334978457667, -0.24824419456910152}},
+                    {0.17970010457283347, 0.058891504540964104, 0.11639759986744706, 0.3453274119382427}};
+    const Ray ray{{0.3739021567442434, -4.561333497845767, -0.24824419460800473}, {0.0, 1.0, 1.0385897740137593e-11}};
+    const double tol = 1e-4 * 0.3453274119382427;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {3.6278112506363684, 3.9875521653285295}, tol));
+    const Segment s2{{Vec3{-0.5220351618004883, 0.357116642787181, 0.0}, Vec3{0.7335001342411904, 0.0, -0.4620614877872383},
+                      Vec3{0.0, 0.0, 0.6645237031825246}, Vec3{0.0, 0.0, 0.6645237030779848}},
+                     {0.17970010457283347, 0.058891504540964104, 0.11639759986744706, 0.3453274119382427}};
+    const Ray ray2{{0.0, -3.65, 0.6645237030754854}, {0.0, 1.0, 6.692833354492923e-13}};
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s2, ray2, caps), {3.6480323477515242, 3.9875521653573391}, tol));
+}

@@ -3365,6 +3365,34 @@ REGRESSIONS = {
          [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
          [0.0, 0.0, 0.6645236827891994, 0.3453274119382427]],
         [-0.00013567145987961255, -3.65, 0.6645236827891949, 0.0, 0.0, 1.0, 1.2313856187090726e-15, INF]),
+    # found by the twenty-ninth session's fan_axis variations (seed 7, case 49; failing on the
+    # session's starting code too; KNOWN_FAILURES for an hour): end 1 fanned to 2e-10 (P3 - P2
+    # along -z; the fan's discs turn about the y axis through P3 by 147 degrees, through the plane
+    # x = P3.x about u = 1 - 8.7e-11), the ray along +y in that plane (x exactly P3's), 1e-11 rad
+    # off end disc 1's plane. The exact entry is a fold of the discs at 1 - 1.74e-10, 3.6278113; the
+    # library's first entry was a fold at 1 - 1.0e-9, 3.6439274 (0.016 late, 470 tol). The ray lies within ~2e-20 of that fan
+    # disc's plane (the disc's centre moves off P3 by ~3 (1 - u)^2 |a|), so the fan's wedge (discs
+    # about P3 itself) holds the whole chord [3.305, 3.996] and the true extent is decided by those
+    # 1e-20 offsets, below the frame's rounding. A piece reaching a fanned end now takes the
+    # world's extreme crossings over its part of the sliver as candidates (sweep_extent), whose
+    # halving goes on where Q's sign is not placed on a piece (Q ~ -2e-21 at the end) instead of
+    # giving up there.
+    "fan_axis_in_plane_of_a_fan_disc_entry_late": (
+        [[-0.14813300505624488, -0.5542168550585856, -0.9127678975553941, 0.17970010457283347],
+         [1.1074022909854337, -0.9113334978457667, -1.3748293853426325, 0.058891504540964104],
+         [0.3739021567442434, -0.9113334978457667, -0.2482441943728695, 0.11639759986744706],
+         [0.3739021567442434, -0.9113334978457667, -0.24824419456910152, 0.3453274119382427]],
+        [0.3739021567442434, -4.561333497845767, -0.24824419460800473, 0.0, 0.0, 1.0, 1.0385897740137593e-11, INF]),
+    # the same cause and fix, found by the fan_axis variations (seed 14, case 71; failing on the
+    # session's starting code too): end 1 of tangent 1e-10, the ray in the plane x = P3.x,
+    # 6.7e-13 rad off end disc 1's plane. The exact entry is a fold at 1 - 9.3e-11, 3.6480323; the
+    # library's was 3.6485059 (13 tol late).
+    "fan_axis_in_plane_of_a_fan_disc_entry_late_2": (
+        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
+         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645237030779848, 0.3453274119382427]],
+        [0.0, -3.65, 0.6645237030754854, 0.0, 0.0, 1.0, 6.692833354492923e-13, INF]),
 }
 
 
@@ -3372,32 +3400,6 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-ninth session's fan_axis variations (seed 7, case 49; failing on the
-    # session's starting code too): end 1 fanned to 2e-10 (P3 - P2 along -z; the fan's discs turn
-    # about the y axis through P3 by 147 degrees, through the plane x = P3.x about u = 1 - 8.7e-11),
-    # the ray along +y in that plane (x exactly P3's), 1e-11 rad off end disc 1's plane. The exact
-    # entry is a fold of the discs at 1 - 1.74e-10, 3.6278113; the library's first entry is a fold
-    # at 1 - 1.0e-9, 3.6439274 (0.016 late, 470 tol). The ray lies within ~2e-20 of that fan
-    # disc's plane (the disc's centre moves off P3 by ~3 (1 - u)^2 |a|), so the fan's wedge (discs
-    # about P3 itself) holds the whole chord [3.305, 3.996] and the true extent is decided by those
-    # 1e-20 offsets, below the frame's rounding: the frame finds no root of z' there, and the world's
-    # crossing extent over the sliver (sweep_extent) is not placed (tried: no change).
-    "fan_axis_in_plane_of_a_fan_disc_entry_late": (
-        [[-0.14813300505624488, -0.5542168550585856, -0.9127678975553941, 0.17970010457283347],
-         [1.1074022909854337, -0.9113334978457667, -1.3748293853426325, 0.058891504540964104],
-         [0.3739021567442434, -0.9113334978457667, -0.2482441943728695, 0.11639759986744706],
-         [0.3739021567442434, -0.9113334978457667, -0.24824419456910152, 0.3453274119382427]],
-        [0.3739021567442434, -4.561333497845767, -0.24824419460800473, 0.0, 0.0, 1.0, 1.0385897740137593e-11, INF]),
-    # the same cause, found by the fan_axis variations (seed 14, case 71; failing on the session's
-    # starting code too): end 1 of tangent 1e-10, the ray in the plane x = P3.x, 6.7e-13 rad off end
-    # disc 1's plane. The exact entry is a fold at 1 - 9.3e-11, 3.6480323; the library's, 3.6485059
-    # (13 tol late).
-    "fan_axis_in_plane_of_a_fan_disc_entry_late_2": (
-        [[-0.5220351618004883, 0.357116642787181, 0.0, 0.17970010457283347],
-         [0.7335001342411904, 0.0, -0.4620614877872383, 0.058891504540964104],
-         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
-         [0.0, 0.0, 0.6645237030779848, 0.3453274119382427]],
-        [0.0, -3.65, 0.6645237030754854, 0.0, 0.0, 1.0, 6.692833354492923e-13, INF]),
 }
 
 
