@@ -3400,6 +3400,20 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-ninth session's fan_axis variations (seed 17, case 95; failing on the
+    # session's starting code too): end 1 of tangent 1.1e-8, the ray 1.1e-4 off the fan's axis and
+    # 6.9e-11 rad off end disc 1's plane. The exact solid has a gap [3.6927139, 3.6944534] (50 tol)
+    # between end disc 1's crossing and the fold of the discs at 1 - 5.9e-4; the library reports one
+    # interval. A stretch about the end took [1 - 2.8e-5, 1] for one piece of N, from the end
+    # disc's crossing (3.69271) to the rim at 1 - 2.8e-5 (3.69544): the discs there cannot reach
+    # the gap but by a pole of s or a part outside their discs, which the stretch's N (its noise)
+    # does not show.
+    "fan_axis_gap_between_the_end_discs_crossing_and_a_fold": (
+        [[-0.48985032990725735, 0.32377223929826354, -0.054591066284942515, 0.17970010457283347],
+         [0.827357922350778, 0.0019404792003799326, -0.5085710595538666, 0.058891504540964104],
+         [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
+         [0.0, 0.0, 0.6645237137945259, 0.3453274119382427]],
+        [-0.00010681598934289225, -3.65, 0.6645237135405897, 0.0, 0.0, 1.0, 6.876682404104937e-11, INF]),
 }
 
 
