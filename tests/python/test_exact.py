@@ -3400,6 +3400,20 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-ninth session's last near_fanned run (on its code of cd0fa6a; failing on
+    # the session's starting code too): P3 == P1 and P2 within 3e-13 of them, so the segment runs
+    # straight from P0 to P1 and stalls there (p'(1) ~ 1e-12 |P1 - P0|); the ray is normal to the
+    # line to 9e-17 (d . (P1 - P0) = 2.7e-17) and passes next to P1, so it is parallel to all the
+    # body's discs and crosses the end's turning ones: the exact disc solid is [2.4361911,
+    # 2.9604331], the discs about u = 1 - 1e-6. The library reports a miss (the frame's z' on the
+    # ranges next to the end shows no root).
+    "near_fanned_stalled_end_parallel_ray_missed": (
+        [[0.0, 0.0, 0.0, 0.2207749496654664],
+         [-0.038821879592763286, 0.29579618906703087, 0.05330710709213515, 0.1914308120310509],
+         [-0.03882187959280211, 0.2957961890673267, 0.05330710709218846, 0.4521955524582698],
+         [-0.038821879592763286, 0.29579618906703087, 0.05330710709213515, 0.2621204116845961]],
+        [-2.694744728065952, 0.016822471218476964, -0.332873508268962, 0.0, 0.9842894472184771, 0.10339005364987441,
+         0.1431250533646051, INF]),
     # found by the twenty-ninth session's fan_axis variations (seed 17, case 95; failing on the
     # session's starting code too): end 1 of tangent 1.1e-8, the ray 1.1e-4 off the fan's axis and
     # 6.9e-11 rad off end disc 1's plane. The exact solid has a gap [3.6927139, 3.6944534] (50 tol)
