@@ -3400,6 +3400,17 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the twenty-ninth session's second-to-last near_fanned run (on its code of cd0fa6a;
+    # failing on the session's starting code too): P0 == P2, end 0 fanned to 9.3e-12, the ray along
+    # z through P0 itself, normal to the segment's plane (z = 0). The exact disc solid is end ball
+    # 0's chord [1.95, 2.05] (r0 = 0.05); the library reports [1.9495774, 2.0504226], 4.2e-4 (15
+    # tol) wider at both ends.
+    "near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide": (
+        [[0.5198334646136353, 0.0, 0.0, 0.05],
+         [0.519833464681461, -9.25795763955628e-12, 0.0, 0.17273930039269358],
+         [0.5198334646136353, 0.0, 0.0, 0.27409432058713495],
+         [-0.4686290102462779, -0.601812742542203, 0.0, 0.09596141803667463]],
+        [0.5198334646136353, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
     # found by the twenty-ninth session's last near_fanned run (on its code of cd0fa6a; failing on
     # the session's starting code too): P3 == P1 and P2 within 3e-13 of them, so the segment runs
     # straight from P0 to P1 and stalls there (p'(1) ~ 1e-12 |P1 - P0|); the ray is normal to the
