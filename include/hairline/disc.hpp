@@ -1378,10 +1378,14 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
+// Whether the stretch [t0, t1] of the range reaches end `end` (0 or 1) of the segment.
+inline bool reaches_end(const SubRange& sr, double t0, double t1, int end) {
+    return end == 0 ? t0 == 0.0 && sr.a == 0.0 : t1 == 1.0 && sr.b == 1.0;
+}
 // The end of the segment (0 or 1) that the stretch [t0, t1] of the range reaches (end 0 first), -1
 // where it reaches neither.
 inline int segment_end_of(const SubRange& sr, double t0, double t1) {
-    return (t0 == 0.0 && sr.a == 0.0) ? 0 : ((t1 == 1.0 && sr.b == 1.0) ? 1 : -1);
+    return reaches_end(sr, t0, t1, 0) ? 0 : (reaches_end(sr, t0, t1, 1) ? 1 : -1);
 }
 
 // Whether the ray's direction lies in every disc's plane of the world segment: d . (P_i+1 - P_i)
@@ -2892,7 +2896,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // end disc 0's 0 to 3.97 within 1e-13 of u, and creeps 3.2e-12 on to the
                     // cluster's edge at 6.6e-13, a gap between the pieces on either side). Their
                     // sweep (add_stretch_sweep, exact to kStretchSweepDrift) is added.
-                    if (r.cluster && ((r.lo == 0.0 && sr.a == 0.0) || (r.hi == 1.0 && sr.b == 1.0)) && l.world != nullptr &&
+                    if (r.cluster && detail::segment_end_of(sr, r.lo, r.hi) >= 0 && l.world != nullptr &&
                         l.ray != nullptr)
                         detail::add_stretch_sweep(sr, p, r.lo, r.hi, caps, out);
                     continue;
@@ -3065,7 +3069,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // stretch's discs are the fan's, whose candidates its own solve leaves to the
                     // wedge, and the piece runs on into it. (Its own s there lay 3.3e-13 short of
                     // the wedge's, the drift of the fan's centres from the end point: a gap.)
-                    const int at_end = (t == 0.0 && sr.a == 0.0) ? 0 : (t == 1.0 && sr.b == 1.0) ? 1 : -1;
+                    const int at_end = detail::segment_end_of(sr, t, t);
                     int fe = at_end;
                     if (fe < 0 && seam) fe = detail::sliver_end(sr, p, sr.u_of(t));
                     if (fe >= 0 && fan_at[fe]) {
@@ -3312,8 +3316,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 };
                 // A piece that reaches an end of the segment with N < 0 there crosses the end disc.
                 auto end_kind = [&](double t) {
-                    if (t == 0.0 && sr.a == 0.0 && p.N.c[0] < 0.0) return BoundaryKind::cap0;
-                    if (t == 1.0 && sr.b == 1.0 && p.N.c[10] < 0.0) return BoundaryKind::cap1;
+                    if (detail::reaches_end(sr, t, t, 0) && p.N.c[0] < 0.0) return BoundaryKind::cap0;
+                    if (detail::reaches_end(sr, t, t, 1) && p.N.c[10] < 0.0) return BoundaryKind::cap1;
                     return BoundaryKind::rim;
                 };
                 // Piece ends inside the range are roots of N (or edges of a cluster where N ~ 0):
@@ -3336,9 +3340,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 for (const RootSpan& r : roots) {
                     edge_lo = edge_lo || (r.cluster && r.hi == k.lo);
                     edge_hi = edge_hi || (r.cluster && r.lo == k.hi);
-                    fan_edge_lo = fan_edge_lo || (r.cluster && r.hi == k.lo && r.lo == 0.0 && sr.a == 0.0 && fan_at[0] &&
+                    fan_edge_lo = fan_edge_lo || (r.cluster && r.hi == k.lo && detail::reaches_end(sr, r.lo, r.hi, 0) && fan_at[0] &&
                                                   fan_wedge[0].decided && detail::sliver_end(sr, p, sr.u_of(k.lo)) == 0);
-                    fan_edge_hi = fan_edge_hi || (r.cluster && r.lo == k.hi && r.hi == 1.0 && sr.b == 1.0 && fan_at[1] &&
+                    fan_edge_hi = fan_edge_hi || (r.cluster && r.lo == k.hi && detail::reaches_end(sr, r.lo, r.hi, 1) && fan_at[1] &&
                                                   fan_wedge[1].decided && detail::sliver_end(sr, p, sr.u_of(k.hi)) == 1);
                     if (r.cluster && r.lo == k.lo && r.hi < k.hi) beyond_lo = p.zp(r.hi), inner_lo = r.hi;
                     if (r.cluster && r.hi == k.hi && r.lo > k.lo) beyond_hi = p.zp(r.lo), inner_hi = r.lo;
@@ -3370,11 +3374,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 off_disc = false;
                 consider(k.lo, end_kind(k.lo), k.lo > 0.0 && k.lo < 1.0 && !(inner[ki] & 1) && !edge_lo, +1,
                          (inner[ki] & 1) != 0 || fan_edge_lo, beyond_lo);
-                if (off_disc && k.lo == 0.0 && sr.a == 0.0 && inner_lo == inner_lo) at_inner_edge(inner_lo);
+                if (off_disc && detail::reaches_end(sr, k.lo, k.hi, 0) && inner_lo == inner_lo) at_inner_edge(inner_lo);
                 off_disc = false;
                 consider(k.hi, end_kind(k.hi), k.hi > 0.0 && k.hi < 1.0 && !(inner[ki] & 2) && !edge_hi, -1,
                          (inner[ki] & 2) != 0 || fan_edge_hi, beyond_hi);
-                if (off_disc && k.hi == 1.0 && sr.b == 1.0 && inner_hi == inner_hi) at_inner_edge(inner_hi);
+                if (off_disc && detail::reaches_end(sr, k.lo, k.hi, 1) && inner_hi == inner_hi) at_inner_edge(inner_hi);
                 // A root of N inside the piece (N between it and the next one is within noise of
                 // 0, so nonnegative_spans kept the piece whole) is a rim point on the piece's path:
                 // a point of the solid, and maybe its extreme. (A ray grazing the rims of discs
@@ -3421,7 +3425,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // S at 1 - 1e-9, 3.6439, an entry 470 tol late.)
                 if (l.world != nullptr && l.ray != nullptr)
                     for (int e = 0; e < 2; ++e) {
-                        if (!(e == 0 ? k.lo == 0.0 && sr.a == 0.0 : k.hi == 1.0 && sr.b == 1.0)) continue;
+                        if (!detail::reaches_end(sr, k.lo, k.hi, e)) continue;
                         const double sliver = detail::fan_sliver(*l.world, e);
                         if (!(sliver > 0.0)) continue;
                         if (e == 0) world_extremes(0.0, std::min(sr.u_of(k.hi), sliver), knobs::kSweepExtentTolerance);
@@ -3769,8 +3773,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         if (end < 0 && !moved_off_end && l.world != nullptr && l.ray != nullptr && detail::push_sliver_wedge(sr, p, t0, caps, out))
             continue;
         // u0's uncertainty in t (u0 placed for good now): the root tolerance, or z''s noise over
-        // its slope there.
+        // its slope there; and that window about u0 in u.
         const double root_dt = std::max(end_tol, p.noise_zp / std::fabs(p.zp.derivative()(t0)));  // NaN: end_tol
+        const double u_win_lo = sr.u_of(std::max(0.0, t0 - root_dt)), u_win_hi = sr.u_of(std::min(1.0, t0 + root_dt));
         // A root of the frame's z' that the world segment does not have: z' in double-double at
         // u0 and at the ends of the root's uncertainty (the root tolerance, or noise_zp / |z''|),
         // resolved and of one sign, says the ray is nowhere parallel to the discs here, and no
@@ -3788,11 +3793,11 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                 // disc 1's plane: the world's z' at the end, -1.9e-24, is not resolved on its own,
                 // but is negative from u0's window to the end; the frame's root there took disc
                 // u0's chord, 0.32 of the ray outside the solid.)
-                if (detail::world_slope_sign_over(l, sr.u_of(std::max(0.0, t0 - root_dt)), sr.u_of(std::min(1.0, t0 + root_dt))) != 0)
+                if (detail::world_slope_sign_over(l, u_win_lo, u_win_hi) != 0)
                     return true;
-                const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(std::max(0.0, t0 - root_dt)));
+                const detail::WorldSlope wa = detail::world_slope(l, u_win_lo);
                 if (!wa.resolved) return false;
-                const detail::WorldSlope wb = detail::world_slope(l, sr.u_of(std::min(1.0, t0 + root_dt)));
+                const detail::WorldSlope wb = detail::world_slope(l, u_win_hi);
                 if (!wb.resolved || (wa.zp() > 0.0) != (wb.zp() > 0.0)) return false;
                 const detail::WorldSlope wm = detail::world_slope(l, sr.u_of(t0));
                 return wm.resolved && (wm.zp() > 0.0) == (wa.zp() > 0.0);
@@ -3837,7 +3842,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // sweep both sides, and the chord covered the gap of 6.6 tol between the end disc's
             // crossing and the other side's fold.) The sides are measured from that root then.
             if (!(std::fabs(rw.v) > rw.err)) {
-                double ua = sr.u_of(std::max(0.0, t0 - root_dt)), ub = sr.u_of(std::min(1.0, t0 + root_dt));
+                double ua = u_win_lo, ub = u_win_hi;
                 const int sa = detail::world_slope_sign(l, ua, ua), sb = detail::world_slope_sign(l, ub, ub);
                 if (sa != 0 && sb != 0 && sa != sb) {
                     detail::bracket_slope_root(l, sa, ua, ub);
@@ -3875,8 +3880,8 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         bool in_plane = true;
         if (!both_sides && l.world != nullptr && l.ray != nullptr) {
             if (root_dt * width <= knobs::kSweepModelWidth) {
-                const int wa = detail::world_w_sign(l, sr.u_of(std::max(0.0, t0 - root_dt)));
-                in_plane = wa == 0 || detail::world_w_sign(l, sr.u_of(std::min(1.0, t0 + root_dt))) != wa;
+                const int wa = detail::world_w_sign(l, u_win_lo);
+                in_plane = wa == 0 || detail::world_w_sign(l, u_win_hi) != wa;
             }
             if (std::fabs(rw.v) > rw.err) in_plane = false;  // false for NaN
         }
