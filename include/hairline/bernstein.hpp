@@ -207,6 +207,27 @@ struct Bernstein {
 
     // The same polynomial re-expressed on the sub-interval [a, b] of the current interval.
     HAIRLINE_ALWAYS_INLINE Bernstein restrict(double a, double b) const {
+        if constexpr (N == 3) {
+            // Cubics (the segment's x, y, z, r, restricted together wherever a u-range is cut) by
+            // the blossom instead of two de Casteljau passes: the part on [a, b] has the control
+            // values P(a,a,a), P(a,a,b), P(a,b,b), P(b,b,b), each a fixed combination of c with
+            // weights from a and b alone, which the compiler shares between the four cubics (no
+            // division, no chain of twelve dependent steps: a fifth of a solve). Taken as c0 plus
+            // differences for the first two and c3 plus differences for the last two, so that an
+            // end at 0 or 1 keeps its control value bit for bit and a constant stays constant, as
+            // de Casteljau's did; the weights are nonnegative for 0 <= a <= b <= 1 and sum to 1, so
+            // the error is a few ulps of the largest |c_i - c_0| (or c_3), no more than before.
+            if (a == 0.0 && b == 1.0) return *this;  // exactly, as before
+            const double A = 1.0 - a, B = 1.0 - b;
+            const double d1 = c[1] - c[0], d2 = c[2] - c[0], d3 = c[3] - c[0];
+            const double e0 = c[0] - c[3], e1 = c[1] - c[3], e2 = c[2] - c[3];
+            Bernstein out;
+            out.c[0] = c[0] + (3.0 * a * A * A) * d1 + (3.0 * a * a * A) * d2 + (a * a * a) * d3;
+            out.c[1] = c[0] + (2.0 * a * A * B + A * A * b) * d1 + (a * a * B + 2.0 * a * A * b) * d2 + (a * a * b) * d3;
+            out.c[2] = c[3] + (A * B * B) * e0 + (a * B * B + 2.0 * A * b * B) * e1 + (2.0 * a * b * B + A * b * b) * e2;
+            out.c[3] = c[3] + (B * B * B) * e0 + (3.0 * b * B * B) * e1 + (3.0 * b * b * B) * e2;
+            return out;
+        }
         Bernstein out = *this;
         if (a > 0.0) out.keep_right(a);
         if (b < 1.0) out.keep_left(a > 0.0 ? (b - a) / (1.0 - a) : b);

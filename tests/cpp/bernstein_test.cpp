@@ -106,6 +106,35 @@ TEST(Bernstein, SplitAndRestrictReparametrise) {
     }
 }
 
+// Cubics restrict by the blossom (not de Casteljau): the same polynomial, ends at 0 and 1 kept bit
+// for bit, constants kept constant, and errors of a few ulps against two de Casteljau passes.
+TEST(Bernstein, CubicRestrictionByTheBlossom) {
+    std::mt19937_64 g(7);
+    std::uniform_real_distribution<double> coeff(-1000.0, 1000.0), at(0.0, 1.0);
+    double worst = 0.0;
+    for (int it = 0; it < 20000; ++it) {
+        Bernstein<3> p;
+        for (double& c : p.c) c = coeff(g);
+        double a = at(g), b = at(g);
+        if (a > b) std::swap(a, b);
+        if (it % 5 == 0) a = 0.0;
+        if (it % 7 == 0) b = 1.0;
+        Bernstein<3> ref = p;  // two one-sided de Casteljau passes
+        if (a > 0.0) ref.keep_right(a);
+        if (b < 1.0) ref.keep_left(a > 0.0 ? (b - a) / (1.0 - a) : b);
+        const Bernstein<3> m = p.restrict(a, b);
+        for (int i = 0; i < 4; ++i) worst = std::max(worst, std::fabs(m.c[i] - ref.c[i]) / p.max_abs_coeff());
+        if (a == 0.0) ASSERT_EQ(m.c[0], p.c[0]);
+        if (b == 1.0) ASSERT_EQ(m.c[3], p.c[3]);
+        if (a == 0.0 && b == 1.0)
+            for (int i = 0; i < 4; ++i) ASSERT_EQ(m.c[i], p.c[i]);
+    }
+    EXPECT_LT(worst, 16.0 * DBL_EPSILON);
+    const Bernstein<3> k{{0.3, 0.3, 0.3, 0.3}};
+    const Bernstein<3> kr = k.restrict(0.123, 0.77);
+    for (double c : kr.c) EXPECT_EQ(c, 0.3);
+}
+
 TEST(Bernstein, SignVariations) {
     EXPECT_EQ((Bernstein<4>{{1, -1, 0, -2, 3}}.sign_variations()), 2);
     EXPECT_EQ((Bernstein<3>{{0, 0, 1, 2}}.sign_variations()), 0);
