@@ -52,9 +52,17 @@ inline constexpr double kResolveFloorGain = 16.0;
 // de Casteljau passes of three levels), so D on the stretch carries twice that times the
 // stretch's own magnitudes: 64 covers it.
 inline constexpr double kRestrictionUlps = 64.0;
-// Newton on D' places D's peak only to bound it (D <= D(t*) + |D'(t*)| on a concave range): 1e-7
-// of the range is a tight enough bound and a step or two sooner than full precision.
-inline constexpr double kFastPeakTolerance = 1e-7;
+// Newton on D' places D's peak only to bound it (D <= D(t*) + |D'(t*)| on a concave range): a
+// last step of 1e-4 of the range leaves an error of about its square, so |D'(t*)| is ~1e-8 of
+// D'' and the bound that much above the peak (a near miss 1e-3 r off the surface has a peak of
+// -2e-3 r^2, D'' ~ -10 r^2), and it is a step sooner than 1e-7 (bench mix: 3.05 -> 2.3 steps).
+inline constexpr double kFastPeakTolerance = 1e-4;
+// The fast path's stationary points of lo and hi (in the range's own t): a last Newton step of
+// 1e-5 leaves an error of about its square (1e-10), which costs its square again in s (lo and hi
+// are stationary there), far below any rounding, and puts u within 1e-10 of the range's width
+// for the hit's u, normal and v (a normal error of ~1e-10 L / r). A step sooner than
+// ::hairline::knobs::kExtremumTolerance (1e-9; bench mix: 3.9 -> 2.9 steps for a first hit).
+inline constexpr double kFastExtremumTolerance = 1e-5;
 }  // namespace knobs
 
 using Intervals = IntervalList<12>;
@@ -185,8 +193,10 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
     if (Dp.c[5] >= 0.0) {
         tp = 1.0;
     } else if (Dp.c[0] > 0.0) {
-        tp = refine_bracketed([&](double t) { return std::pair{Dp(t), Dpp(t)}; }, 0.0, 1.0, 1, 0.5,
-                              knobs::kFastPeakTolerance);
+        // Started where D''s chord crosses 0: D' is nearly linear wherever D is nearly a parabola
+        // (the usual piece), so a step or two converges.
+        tp = refine_bracketed([&](double t) { return std::pair{Dp(t), Dpp(t)}; }, 0.0, 1.0, 1,
+                              Dp.c[0] / (Dp.c[0] - Dp.c[5]), knobs::kFastPeakTolerance);
     }
     const double dm = D(tp), dpm = Dp(tp);
     const double bound = dm + std::fabs(dpm) * std::max(tp, 1.0 - tp);
@@ -217,7 +227,7 @@ bool concave_piece(const SubRange& sr, const Polys& p, bool need_hi, IntervalLis
         };
     };
     auto start = [&](double side) { return BracketedNewton(0.0, 1.0, side < 0 ? -1 : 1, tp + side * half * x_model); };
-    const double tol = ::hairline::knobs::kExtremumTolerance;
+    const double tol = knobs::kFastExtremumTolerance;
     // The two roots in one loop where both are wanted (the same answers as one at a time).
     const auto [t_lo, t_hi] = need_hi ? refine_bracketed_pair(newton(-1.0), start(-1.0), tol, newton(1.0), start(1.0), tol)
                                       : std::pair{refine_bracketed(newton(-1.0), 0.0, 1.0, -1, start(-1.0).x, tol), 0.0};
