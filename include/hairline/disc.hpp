@@ -199,8 +199,11 @@ inline constexpr double kResolveMinSideRatio = 1024.0;
 // clear of 0 (at the range's ends, at its trough and in the lower bound of its trough), as the
 // round solid's does (round::knobs::kFastClearFloors, which says why 1024).
 inline constexpr double kFastClearFloors = 1024.0;
-// Newton on N' places N's trough only to bound it (N >= N(t*) - |N'(t*)| on a convex range).
-inline constexpr double kFastTroughTolerance = 1e-7;
+// Newton on N' places N's trough only to bound it (N >= N(t*) - |N'(t*)| on a convex range) and to
+// split the range between N's two roots (any point where N < 0 does): a last step of 1e-4 leaves
+// an error of about its square, so the bound is ~1e-8 N'' below the trough, as the round solid's
+// peak (round::knobs::kFastPeakTolerance); a step sooner than 1e-7.
+inline constexpr double kFastTroughTolerance = 1e-4;
 // A fold candidate whose z' is below its rounding is checked on the world segment: its ray point
 // must lie in disc u to this relative slack (the world offset is good to ~1e-30 of |P - o|; the
 // slack only keeps a candidate on the rim itself).
@@ -2506,8 +2509,9 @@ bool convex_piece(const SubRange& sr, const Polys& p, Caps caps, IntervalList<Ca
         if (Np.c[9] <= 0.0) {
             tm = 1.0;
         } else if (Np.c[0] < 0.0) {
-            tm = refine_bracketed([&](double t) { return std::pair{Np(t), Npp(t)}; }, 0.0, 1.0, -1, 0.5,
-                                  knobs::kFastTroughTolerance);
+            // Started where N''s chord crosses 0 (N' is nearly linear where N is nearly a parabola).
+            tm = refine_bracketed([&](double t) { return std::pair{Np(t), Npp(t)}; }, 0.0, 1.0, -1,
+                                  Np.c[0] / (Np.c[0] - Np.c[9]), knobs::kFastTroughTolerance);
         }
         nm = N(tm);
         const double bound = nm - std::fabs(Np(tm)) * std::max(tm, 1.0 - tm);
