@@ -7,7 +7,8 @@ passed before: run a family on the code before and after a change and compare th
 indices (same seed, same cases). It is a development tool, not a test (a set of 100-150 cases
 takes one to three minutes); the fixed cases themselves are test_exact.py's REGRESSIONS.
 
-    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, fan_axis, untilted, parallel, fold, sliverless
+    python3 scripts/variations.py FAMILY SEED [N]       FAMILY: tip, cusp, fanned, fan_axis, untilted, parallel, fold, sliverless,
+                                                       through_fanned_end
     PYTHONPATH=/path/to/other/build python3 scripts/variations.py cusp 1   (another build)
 
 Prints each failing case (segment and ray literals, ready for REGRESSIONS or KNOWN_FAILURES)
@@ -216,8 +217,31 @@ def fold(rng):
     return rotate_and_shift(rng, np.concatenate([P, r[:, None]], 1), o, d, 0.4, [0, 0, 1, 30])
 
 
+def through_fanned_end(rng):
+    """A planar segment (z = 0) with end 0 fanned or nearly (P1 within 1e-13 .. 1e-6 of P0, P2 on P0
+    or off it) and a ray normal to the plane through P0 itself or 1e-17 .. 1e-12 off it, so that
+    the ray lies in end disc 0's plane, or nearly, and every disc contains its direction
+    (test_exact's near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide)."""
+    P0 = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0])
+    a = rng.normal(size=3) * 10 ** rng.uniform(-13, -6)
+    a[2] = 0.0
+    P2 = P0.copy() if rng.random() < 0.5 else P0 + np.append(rng.normal(size=2) * rng.choice([1e-12, 0.1, 0.5]), 0.0)
+    P3 = P0 + np.append(rng.normal(size=2), 0.0)
+    P = np.array([P0, P0 + a, P2, P3])
+    r = np.exp(rng.uniform(np.log(0.03), np.log(0.3), 4))
+    off = np.append(rng.normal(size=2) * rng.choice([0.0, 0.0, 1e-17, 1e-15, 1e-12]), 0.0)
+    d = np.array([0, 0, 1.0])
+    if rng.random() < 0.3:
+        d = d + np.append(rng.normal(size=2) * rng.choice([1e-17, 1e-12]), 0.0)
+    if rng.random() < 0.5:  # the same at end 1
+        P = P[::-1].copy()
+        r = r[::-1].copy()
+    return np.concatenate([P, r[:, None]], 1), P0 + off - rng.choice([2.0, 0.0, 0.01]) * d, d
+
+
 FAMILIES = {"tip": (tip, 150), "cusp": (cusp, 100), "fanned": (fanned, 150), "fan_axis": (fan_axis, 100), "untilted": (untilted, 80),
-            "parallel": (parallel, 100), "fold": (fold, 100), "sliverless": (sliverless, 100)}
+            "parallel": (parallel, 100), "fold": (fold, 100), "sliverless": (sliverless, 100),
+            "through_fanned_end": (through_fanned_end, 100)}
 
 
 def main(argv):

@@ -188,6 +188,11 @@ inline constexpr int kExitSearchSteps = 60;
 // it halved to, e doubling from b - a at most this many times (from one ulp of u to 2^80 of it:
 // any cluster part, which the frame's noise keeps far below that).
 inline constexpr int kUntiltedRootSteps = 80;
+// ... and next to an end where the world's W vanishes, halves a piece whose ends have W's one sign
+// (but where W is not clear of 0) at most this many times, for roots that come in pairs: 6 gives
+// 64 parts of a piece, each with its own W-clear test (double-double, a few microseconds), and
+// only rays through an end's centre within the rounding come here.
+inline constexpr int kUntiltedEndHalvings = 6;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -1428,6 +1433,61 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     const double ua = sr.u_of(t_lo), ub = sr.u_of(t_hi);
     if ((ua == 0.0 && w.p[1] == w.p[0]) || (ub == 1.0 && w.p[3] == w.p[2]) || !(ua < ub)) return false;
     const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
+    // A part from an end of the segment where the world's W is within its rounding of 0 (the ray
+    // through the end's centre, in its disc's plane, or within the rounding of it). Its roots are
+    // confined to [0, c] (or [c, 1]) by the world's W clear of 0 with the far end's sign beyond c,
+    // c moving out from the end by doubling; then [0, c] is walked back towards the end in halves
+    // (pieces half as far from the end each), W's roots on each found as on any part: none where W
+    // is clear, a part's chord where the ends' signs differ, and where they agree without W being
+    // clear the piece halved (kUntiltedEndHalvings deep) for roots in pairs. A piece that cannot be
+    // decided, and what is left next to the end once W is too small for its sign to be placed,
+    // take the balls' chords over them (a superset of their discs'). (P0 == P2, end 0 fanned to
+    // 9e-12, the ray through P0 normal to the segment's plane: the end ball's chord is the solid's,
+    // and the balls' chords over the whole part, out to u = 1.2e-3, were 15 tol wider; fanned to
+    // 3.6e-8, W has two roots at 2.7e-4 and 4.4e-4, whose discs are 6 tol wider than the end's.)
+    if (const bool at0 = ua == 0.0 && sa == 0 && sb != 0, at1 = ub == 1.0 && sb == 0 && sa != 0; at0 || at1) {
+        auto at = [&](double e) { return at0 ? ua + e : ub - e; };  // u at distance e from the end
+        auto inside = [&](double u) { return u > ua && u < ub; };
+        auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
+        auto balls = [&](double u0, double u1) {  // the balls' chords over [u0, u1]
+            const double t0 = t_of(u0), t1 = t_of(u1);
+            round::range_intervals(SubRange{restrict(l, t0, t1), sr.u_of(t0), sr.u_of(t1)}, out);
+        };
+        const double width = ub - ua;
+        double e = width * std::ldexp(1.0, -knobs::kUntiltedRootSteps);
+        bool confined = false;
+        for (int k = 0; k < knobs::kUntiltedRootSteps && !confined; ++k, e *= 2.0) {
+            const double c = at(e);
+            confined = inside(c) && (at0 ? world_numerator_clear(w, *l.ray, c, ub, 0, 0, sb) : world_numerator_clear(w, *l.ray, ua, c, 0, 0, sa));
+        }
+        if (!confined) return false;
+        e *= 0.5;  // undo the loop's last doubling: at(e) is c
+        // W's roots on [u0, u1] (u0 < u1, W's signs s0, s1 there, both placed): true where solved.
+        auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, int depth) -> bool {
+            if (s0 == s1 && world_numerator_clear(w, *l.ray, u0, u1, 0, 0, s0)) return true;
+            if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out);
+            const double m = 0.5 * (u0 + u1);
+            const int sm = world_w_sign(l, m);
+            if (depth >= knobs::kUntiltedEndHalvings || sm == 0 || !(m > u0 && m < u1)) return false;
+            const int from = out.size();
+            if (self(self, u0, m, s0, sm, depth + 1) && self(self, m, u1, sm, s1, depth + 1)) return true;
+            out.truncate(from);
+            return false;
+        };
+        int s = at0 ? sb : sa;  // W's sign at at(e)
+        for (int k = 0; k < knobs::kUntiltedRootSteps; ++k) {
+            const double e_lo = 0.5 * e;
+            if (!inside(at(e_lo))) break;
+            const int s_lo = world_w_sign(l, at(e_lo));
+            if (s_lo == 0) break;  // W too small for its sign: the rest is the end's
+            const double u0 = std::min(at(e_lo), at(e)), u1 = std::max(at(e_lo), at(e));
+            if (!(at0 ? roots(roots, u0, u1, s_lo, s, 0) : roots(roots, u0, u1, s, s_lo, 0))) balls(u0, u1);
+            s = s_lo;
+            e = e_lo;
+        }
+        balls(std::min(at(e), at(0.0)), std::max(at(e), at(0.0)));
+        return true;
+    }
     if (sa == 0 || sb == 0 || sa == sb) return false;
     double a = ua, b = ub;
     // A midpoint whose W is within its rounding of 0 is taken for the root itself.

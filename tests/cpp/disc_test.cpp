@@ -3042,3 +3042,29 @@ TEST(DiscNearFannedEnd, ARayInAFanDiscsPlaneTakesTheWorldsFoldOverTheSliver) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s2, ray2, caps), {3.6480323477515242, 3.9875521653573391}, tol));
 }
+
+// test_exact.py's REGRESSIONS near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide: P0 ==
+// P2, end 0 fanned to 9e-12, the ray through P0 normal to the segment's plane. The world's W is 0
+// at the end (the ray lies in end disc 0's plane): W's roots confined next to the end, the end
+// ball's chord is the solid's; the balls' chords over the part (to u = 1.2e-3) were 15 tol wider.
+// And through_fanned_end_0_two_roots_of_w_next_to_the_end: fanned to 3.6e-8, the ray from P0, W's
+// two roots at u = 2.7e-4 and 4.4e-4 hold discs 6 tol wider than the end's (one piece of the walk
+// back to the end holds both, and is halved).
+TEST(DiscNearFannedEnd, AnUntiltedPartTakesTheEndAsWsRootWhereWVanishesThere) {
+    const Segment s{{Vec3{0.5198334646136353, 0.0, 0.0}, Vec3{0.519833464681461, -9.25795763955628e-12, 0.0},
+                     Vec3{0.5198334646136353, 0.0, 0.0}, Vec3{-0.4686290102462779, -0.601812742542203, 0.0}},
+                    {0.05, 0.17273930039269358, 0.27409432058713495, 0.09596141803667463}};
+    const Ray ray{{0.5198334646136353, 0.0, -2.0}, {0.0, 0.0, 1.0}};
+    const double tol = 1e-4 * 0.27409432058713495;
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, caps), {1.95, 2.05}, tol));
+    const Segment s2{{Vec3{-0.4648363705589389, 0.8784396628659144, 0.0}, Vec3{-0.4648363512315376, 0.87843963238086, 0.0},
+                      Vec3{-0.4648363705589389, 0.8784396628659144, 0.0}, Vec3{-0.5893729173655764, 1.4216398100473522, 0.0}},
+                     {0.10646326975468354, 0.21073800709572543, 0.03643508328850937, 0.05641282312434854}};
+    const Ray ray2{{-0.4648363705589389, 0.8784396628659144, 0.0}, {0.0, 0.0, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s2, ray2, caps);  // from inside: the exit alone
+        EXPECT_TRUE(crossings_near(c, {0.10659222554420415}, 1e-4 * 0.21073800709572543));
+        if (c.size() == 1) EXPECT_FALSE(c[0].entering);
+    }
+}

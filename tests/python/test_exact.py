@@ -3393,6 +3393,30 @@ REGRESSIONS = {
          [0.0, 0.0, 0.6645237031825246, 0.11639759986744706],
          [0.0, 0.0, 0.6645237030779848, 0.3453274119382427]],
         [0.0, -3.65, 0.6645237030754854, 0.0, 0.0, 1.0, 6.692833354492923e-13, INF]),
+    # found by the twenty-ninth session's second-to-last near_fanned run (KNOWN until the thirtieth
+    # session): P0 == P2, end 0 fanned to 9.3e-12, the ray along z through P0 itself, normal to the
+    # segment's plane (z = 0). The exact disc solid is end ball 0's chord [1.95, 2.05] (r0 = 0.05);
+    # the library reported [1.9495774, 2.0504226], 4.2e-4 (15 tol) wider at both ends: the world's
+    # W is 0 at the end, so untilted_part_chord declined and the balls' chords over the part (to u =
+    # 1.2e-3) stood. The end is now W's root taken, the others confined next to it.
+    "near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide": (
+        [[0.5198334646136353, 0.0, 0.0, 0.05],
+         [0.519833464681461, -9.25795763955628e-12, 0.0, 0.17273930039269358],
+         [0.5198334646136353, 0.0, 0.0, 0.27409432058713495],
+         [-0.4686290102462779, -0.601812742542203, 0.0, 0.09596141803667463]],
+        [0.5198334646136353, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 31;
+    # failing on the session's starting code too): P0 == P2, end 0 fanned to 3.6e-8, the ray from
+    # P0 itself along z, normal to the segment's plane. The world's W is 0 at the end and has two
+    # more roots, at u = 2.7e-4 and 4.4e-4, whose discs are wider than the end's: the exact exit is
+    # 0.10659223 (6 tol past end disc 0's rim). The walk back towards the end halves the piece that
+    # holds both (same sign at its ends) and takes each root's chord.
+    "through_fanned_end_0_two_roots_of_w_next_to_the_end": (
+        [[-0.4648363705589389, 0.8784396628659144, 0.0, 0.10646326975468354],
+         [-0.4648363512315376, 0.87843963238086, 0.0, 0.21073800709572543],
+         [-0.4648363705589389, 0.8784396628659144, 0.0, 0.03643508328850937],
+         [-0.5893729173655764, 1.4216398100473522, 0.0, 0.05641282312434854]],
+        [-0.4648363705589389, 0.8784396628659144, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -3400,17 +3424,29 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
-    # found by the twenty-ninth session's second-to-last near_fanned run (on its code of cd0fa6a;
-    # failing on the session's starting code too): P0 == P2, end 0 fanned to 9.3e-12, the ray along
-    # z through P0 itself, normal to the segment's plane (z = 0). The exact disc solid is end ball
-    # 0's chord [1.95, 2.05] (r0 = 0.05); the library reports [1.9495774, 2.0504226], 4.2e-4 (15
-    # tol) wider at both ends.
-    "near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide": (
-        [[0.5198334646136353, 0.0, 0.0, 0.05],
-         [0.519833464681461, -9.25795763955628e-12, 0.0, 0.17273930039269358],
-         [0.5198334646136353, 0.0, 0.0, 0.27409432058713495],
-         [-0.4686290102462779, -0.601812742542203, 0.0, 0.09596141803667463]],
-        [0.5198334646136353, 0.0, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 5; failing
+    # on the session's starting code too, not analysed further): a planar segment (z = 0) whose end
+    # 1 is fanned (P2 3.1e-9 from P3), the ray exactly along z from 9e-16 off P3, 0.01 below the
+    # plane. Every disc contains the ray's direction and none its line (the world's W has no root
+    # next to the end): the exact disc solid is empty. The library reports an exit at 0.2674, end
+    # ball 1's chord's, as if the ray started inside.
+    "through_fanned_end_1_ray_next_to_p3_invented_exit": (
+        [[1.017984415197573, 0.37634812981286103, 0.0, 0.19393137873359853],
+         [0.3648227892182645, -0.1612001138116132, 0.0, 0.16986298760112958],
+         [0.31552146029937034, -0.14355950417870866, 0.0, 0.03035988488602652],
+         [0.31552146007702886, -0.14355950722103739, 0.0, 0.2573597624491166]],
+        [0.31552146007702914, -0.14355950722103825, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the same family (seed 7, case 12; failing on the starting code too, not analysed
+    # further): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment stalls at P1 and turns there),
+    # the ray 1.6e-18 rad off the plane's normal and 1.2e-12 from P3: the exact disc solid is a
+    # short interval about t = 0.0630 (near the rim of the discs next to the end, which the ray
+    # crosses at a grazing angle); the library reports a miss.
+    "through_fanned_end_1_stalled_tilted_ray_missed": (
+        [[-0.7790524505507518, -1.6543087805387757, 0.0, 0.03619534454256121],
+         [-0.08697990007628269, 0.3144878265392668, 0.0, 0.08600960493841812],
+         [-0.08697989685350353, 0.31448782618381277, 0.0, 0.06411705082334497],
+         [-0.08697990007626122, 0.31448782654146723, 0.0, 0.053031125734572346]],
+        [-0.0869799000762141, 0.31448782654029467, -0.01, 0.0, 1.576266233984648e-18, 4.799924156205696e-19, 1.0, INF]),
     # found by the twenty-ninth session's last near_fanned run (on its code of cd0fa6a; failing on
     # the session's starting code too): P3 == P1 and P2 within 3e-13 of them, so the segment runs
     # straight from P0 to P1 and stalls there (p'(1) ~ 1e-12 |P1 - P0|); the ray is normal to the
