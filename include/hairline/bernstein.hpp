@@ -208,16 +208,25 @@ struct Bernstein {
     // The same polynomial re-expressed on the sub-interval [a, b] of the current interval.
     HAIRLINE_ALWAYS_INLINE Bernstein restrict(double a, double b) const {
         if constexpr (N == 3) {
-            // Cubics (the segment's x, y, z, r, restricted together wherever a u-range is cut) by
-            // the blossom instead of two de Casteljau passes: the part on [a, b] has the control
-            // values P(a,a,a), P(a,a,b), P(a,b,b), P(b,b,b), each a fixed combination of c with
-            // weights from a and b alone, which the compiler shares between the four cubics (no
-            // division, no chain of twelve dependent steps: a fifth of a solve). Taken as c0 plus
-            // differences for the first two and c3 plus differences for the last two, so that an
-            // end at 0 or 1 keeps its control value bit for bit and a constant stays constant, as
-            // de Casteljau's did; the weights are nonnegative for 0 <= a <= b <= 1 and sum to 1, so
-            // the error is a few ulps of the largest |c_i - c_0| (or c_3), no more than before.
-            if (a == 0.0 && b == 1.0) return *this;  // exactly, as before
+            // Cubics cut on both sides (the segment's x, y, z, r, restricted together wherever a
+            // u-range is clipped) by the blossom instead of two de Casteljau passes: the part on
+            // [a, b] has the control values P(a,a,a), P(a,a,b), P(a,b,b), P(b,b,b), each a fixed
+            // combination of c with weights from a and b alone, which the compiler shares between
+            // the four cubics (no division, no chain of twelve dependent steps: a fifth of a
+            // solve). Taken as c0 plus differences for the first two and c3 plus differences for
+            // the last two, so that a constant stays constant, as de Casteljau's did; the weights
+            // are nonnegative for 0 <= a <= b <= 1 and sum to 1, so the error is a few ulps of the
+            // largest |c_i - c_0| (or c_3), no more than before. A cut on one side (the halvings of
+            // candidate_ranges, ranges from a segment's end) stays one de Casteljau pass: cheaper
+            // still, and exact where the control values and the cut are dyadic, which keeps a
+            // zero tangent at a cusp on the cut a zero tangent (the cusp variations' rules test
+            // P2 == P3 of the part).
+            if (!(a > 0.0 && b < 1.0)) {
+                Bernstein out = *this;
+                if (a > 0.0) out.keep_right(a);
+                if (b < 1.0) out.keep_left(b);
+                return out;
+            }
             const double A = 1.0 - a, B = 1.0 - b;
             const double d1 = c[1] - c[0], d2 = c[2] - c[0], d3 = c[3] - c[0];
             const double e0 = c[0] - c[3], e1 = c[1] - c[3], e2 = c[2] - c[3];

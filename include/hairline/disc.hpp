@@ -188,11 +188,11 @@ inline constexpr int kExitSearchSteps = 60;
 // it halved to, e doubling from b - a at most this many times (from one ulp of u to 2^80 of it:
 // any cluster part, which the frame's noise keeps far below that).
 inline constexpr int kUntiltedRootSteps = 80;
-// ... and next to an end where the world's W vanishes, halves a piece whose ends have W's one sign
-// (but where W is not clear of 0) at most this many times, for roots that come in pairs: 6 gives
-// 64 parts of a piece, each with its own W-clear test (double-double, a few microseconds), and
-// only rays through an end's centre within the rounding come here.
-inline constexpr int kUntiltedEndHalvings = 6;
+// ... and halves a part (or a piece of one next to an end where W vanishes) whose ends have W's
+// one sign, but where W is not clear of 0, at most this many times, for roots that come in pairs:
+// 6 gives 64 parts at most, each with its own W-clear test (double-double, a few microseconds), and
+// only untilted parts that the cheaper rules leave come here.
+inline constexpr int kUntiltedHalvings = 6;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -1419,27 +1419,52 @@ inline bool world_untilted(const LocalSegment& l) {
 // in their planes, in their balls' chords: where the world's ball margin has one sign at c1, at
 // the root and at c2, that sign decides, and the root's ball chord is the part's (from the
 // frame's z and D there). Returns false where this cannot decide (the caller then takes the
-// balls' chords over the part, as before): W's signs at the ends not opposite, the roots not
-// confined, the margins of both signs, an end of the segment where p' vanishes (its disc's plane
-// is the limit's). (A zero-radius tip P0, r ~ 0.7 u, the ray normal to the segment's plane 1.7e-14
-// from P0, 178 from the origin: the frame's W was noise over [0, 1.4e-14], and the balls' chords
+// balls' chords over the part, as before): W's sign unplaced at an end (but at an end of the
+// segment), the roots not confined, the margins of both signs, an end of the segment where p'
+// vanishes (its disc's plane is the limit's), one sign at both ends and W not clear between
+// where halving the part does not decide. (A zero-radius tip P0, r ~ 0.7 u, the ray normal to
+// the segment's plane 1.7e-14 from P0, 178 from the origin: the frame's W was noise over [0, 1.4e-14], and the balls' chords
 // there held a touch at u = 5.9e-15, where the ray lies in no disc's plane; at W's root, u =
 // 5.6e-15, it passes 0.2 % of r outside the disc.)
+// Parts whose ends have W's one sign, and parts from an end of the segment where W vanishes, are
+// solved below by halving into such parts; depth counts the nesting (kUntiltedHalvings at most).
 template <int Cap>
-bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out) {
+bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out, int depth = 0) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
     const double ua = sr.u_of(t_lo), ub = sr.u_of(t_hi);
     if ((ua == 0.0 && w.p[1] == w.p[0]) || (ub == 1.0 && w.p[3] == w.p[2]) || !(ua < ub)) return false;
     const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
+    auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
+    // W's roots on [u0, u1] (u0 < u1 inside the part, W's signs s0, s1 there, both placed): none
+    // where the world's W is clear of 0, a part's chord (below) where s0 and s1 differ, and where
+    // they agree without W being clear, the halves' roots (halving kUntiltedHalvings deep, for
+    // roots in pairs). True where solved; false, appending nothing, where not.
+    auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, int level) -> bool {
+        if (s0 == s1 && world_numerator_clear(w, *l.ray, u0, u1, 0, 0, s0)) return true;
+        if (level >= knobs::kUntiltedHalvings) return false;
+        if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, level + 1);
+        const double m = 0.5 * (u0 + u1);
+        const int sm = world_w_sign(l, m);
+        if (sm == 0 || !(m > u0 && m < u1)) return false;
+        const int from = out.size();
+        if (self(self, u0, m, s0, sm, level + 1) && self(self, m, u1, sm, s1, level + 1)) return true;
+        out.truncate(from);
+        return false;
+    };
+    // W of one sign at both ends but not clear of 0 between: roots in pairs, or none. (P0 == P2,
+    // end 0 fanned to 5.5e-7, the ray 1.4e-15 off P0 normal to the segment's plane: W's root next to
+    // P0 lies before u = 0, and the solid is the disc of its pair about u = 7.5e-4, 6 tol inside
+    // end ball 0's chord, which stood for the part.)
+    if (sa != 0 && sa == sb) return roots(roots, ua, ub, sa, sb, depth);
     // A part from an end of the segment where the world's W is within its rounding of 0 (the ray
     // through the end's centre, in its disc's plane, or within the rounding of it). Its roots are
     // confined to [0, c] (or [c, 1]) by the world's W clear of 0 with the far end's sign beyond c,
     // c moving out from the end by doubling; then [0, c] is walked back towards the end in halves
     // (pieces half as far from the end each), W's roots on each found as on any part: none where W
     // is clear, a part's chord where the ends' signs differ, and where they agree without W being
-    // clear the piece halved (kUntiltedEndHalvings deep) for roots in pairs. A piece that cannot be
+    // clear the piece halved for roots in pairs (roots, above). A piece that cannot be
     // decided, and what is left next to the end once W is too small for its sign to be placed,
     // take the balls' chords over them (a superset of their discs'). (P0 == P2, end 0 fanned to
     // 9e-12, the ray through P0 normal to the segment's plane: the end ball's chord is the solid's,
@@ -1448,7 +1473,6 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     if (const bool at0 = ua == 0.0 && sa == 0 && sb != 0, at1 = ub == 1.0 && sb == 0 && sa != 0; at0 || at1) {
         auto at = [&](double e) { return at0 ? ua + e : ub - e; };  // u at distance e from the end
         auto inside = [&](double u) { return u > ua && u < ub; };
-        auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
         auto balls = [&](double u0, double u1) {  // the balls' chords over [u0, u1]
             const double t0 = t_of(u0), t1 = t_of(u1);
             round::range_intervals(SubRange{restrict(l, t0, t1), sr.u_of(t0), sr.u_of(t1)}, out);
@@ -1462,18 +1486,6 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
         }
         if (!confined) return false;
         e *= 0.5;  // undo the loop's last doubling: at(e) is c
-        // W's roots on [u0, u1] (u0 < u1, W's signs s0, s1 there, both placed): true where solved.
-        auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, int depth) -> bool {
-            if (s0 == s1 && world_numerator_clear(w, *l.ray, u0, u1, 0, 0, s0)) return true;
-            if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out);
-            const double m = 0.5 * (u0 + u1);
-            const int sm = world_w_sign(l, m);
-            if (depth >= knobs::kUntiltedEndHalvings || sm == 0 || !(m > u0 && m < u1)) return false;
-            const int from = out.size();
-            if (self(self, u0, m, s0, sm, depth + 1) && self(self, m, u1, sm, s1, depth + 1)) return true;
-            out.truncate(from);
-            return false;
-        };
         int s = at0 ? sb : sa;  // W's sign at at(e)
         for (int k = 0; k < knobs::kUntiltedRootSteps; ++k) {
             const double e_lo = 0.5 * e;
@@ -1481,7 +1493,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
             const int s_lo = world_w_sign(l, at(e_lo));
             if (s_lo == 0) break;  // W too small for its sign: the rest is the end's
             const double u0 = std::min(at(e_lo), at(e)), u1 = std::max(at(e_lo), at(e));
-            if (!(at0 ? roots(roots, u0, u1, s_lo, s, 0) : roots(roots, u0, u1, s, s_lo, 0))) balls(u0, u1);
+            if (!(at0 ? roots(roots, u0, u1, s_lo, s, depth) : roots(roots, u0, u1, s, s_lo, depth))) balls(u0, u1);
             s = s_lo;
             e = e_lo;
         }

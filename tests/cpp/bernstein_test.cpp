@@ -106,8 +106,9 @@ TEST(Bernstein, SplitAndRestrictReparametrise) {
     }
 }
 
-// Cubics restrict by the blossom (not de Casteljau): the same polynomial, ends at 0 and 1 kept bit
-// for bit, constants kept constant, and errors of a few ulps against two de Casteljau passes.
+// Cubics cut on both sides restrict by the blossom (not de Casteljau): the same polynomial, ends at 0
+// and 1 kept bit for bit, constants kept constant, and errors of a few ulps against two de
+// Casteljau passes; a cut on one side is de Casteljau's pass itself, bit for bit.
 TEST(Bernstein, CubicRestrictionByTheBlossom) {
     std::mt19937_64 g(7);
     std::uniform_real_distribution<double> coeff(-1000.0, 1000.0), at(0.0, 1.0);
@@ -126,8 +127,8 @@ TEST(Bernstein, CubicRestrictionByTheBlossom) {
         for (int i = 0; i < 4; ++i) worst = std::max(worst, std::fabs(m.c[i] - ref.c[i]) / p.max_abs_coeff());
         if (a == 0.0) ASSERT_EQ(m.c[0], p.c[0]);
         if (b == 1.0) ASSERT_EQ(m.c[3], p.c[3]);
-        if (a == 0.0 && b == 1.0)
-            for (int i = 0; i < 4; ++i) ASSERT_EQ(m.c[i], p.c[i]);
+        if (a == 0.0 || b == 1.0)
+            for (int i = 0; i < 4; ++i) ASSERT_EQ(m.c[i], ref.c[i]);
     }
     EXPECT_LT(worst, 16.0 * DBL_EPSILON);
     const Bernstein<3> k{{0.3, 0.3, 0.3, 0.3}};

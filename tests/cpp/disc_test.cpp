@@ -3068,3 +3068,19 @@ TEST(DiscNearFannedEnd, AnUntiltedPartTakesTheEndAsWsRootWhereWVanishesThere) {
         if (c.size() == 1) EXPECT_FALSE(c[0].entering);
     }
 }
+
+// test_exact.py's REGRESSIONS through_fanned_end_0_pair_of_roots_of_w_one_sign_at_the_ends: P0 ==
+// P2, end 0 fanned to 5.5e-7, the ray 1.4e-15 off P0 normal to the plane. W has one sign at both
+// ends of the part next to the end and a pair of roots inside; the disc at u = 7.5e-4 is the
+// solid's, 6 tol inside end ball 0's chord.
+TEST(DiscNearFannedEnd, AnUntiltedPartWithOneSignOfWAtItsEndsIsHalvedForRootsInPairs) {
+    const Segment s{{Vec3{0.8045816636510172, -0.2816761457931656, 0.0}, Vec3{0.804581294999449, -0.2816757324864315, 0.0},
+                     Vec3{0.8045816636510172, -0.2816761457931656, 0.0}, Vec3{1.5753506407759676, -0.915527636987865, 0.0}},
+                    {0.18749589609335734, 0.129492037829835, 0.2225554585618066, 0.0635857782511229}};
+    const Ray ray{{0.8045816636510186, -0.28167614579316563, 0.0}, {0.0, 0.0, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);  // from inside: the exit alone
+        EXPECT_TRUE(crossings_near(c, {0.1873651326640138}, 1e-4 * 0.2225554585618066));
+        if (c.size() == 1) EXPECT_FALSE(c[0].entering);
+    }
+}

@@ -3417,6 +3417,17 @@ REGRESSIONS = {
          [-0.4648363705589389, 0.8784396628659144, 0.0, 0.03643508328850937],
          [-0.5893729173655764, 1.4216398100473522, 0.0, 0.05641282312434854]],
         [-0.4648363705589389, 0.8784396628659144, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 7, case 64; failing on the starting code too): P0 == P2, end 0 fanned to
+    # 5.5e-7, the ray 1.4e-15 off P0 along z, from the plane. W has one sign at both ends of the part
+    # next to the end (its root next to P0 lies before u = 0) and a pair of roots inside, whose disc
+    # about u = 7.5e-4 is the solid's: exit 0.18736513, 6 tol inside end ball 0's chord, which stood
+    # for the part. Such a part is halved for roots in pairs now.
+    "through_fanned_end_0_pair_of_roots_of_w_one_sign_at_the_ends": (
+        [[0.8045816636510172, -0.2816761457931656, 0.0, 0.18749589609335734],
+         [0.804581294999449, -0.2816757324864315, 0.0, 0.129492037829835],
+         [0.8045816636510172, -0.2816761457931656, 0.0, 0.2225554585618066],
+         [1.5753506407759676, -0.915527636987865, 0.0, 0.0635857782511229]],
+        [0.8045816636510186, -0.28167614579316563, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -3424,6 +3435,18 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the thirtieth session's degenerate run (1000 examples; failing on the session's
+    # starting code too, not analysed further): a zero-radius tip at P0 (r1 = r2 = r3 = 0.163), the
+    # ray (|d| = 1000) through P0 to the rounding. The exact disc solid is the single point t =
+    # 0.0021025806 (the discs next to the tip, of radius ~1e-17, meet the line); the library
+    # reports a miss (disc, both caps; the round solid passes).
+    "degenerate_ray_through_a_zero_radius_tip_missed": (
+        [[-0.5263150538023277, 0.4917530145197324, -0.1429888081002575, 0.0],
+         [-0.5961720863493335, 0.4917530145197324, 0.1, 0.16349328939890567],
+         [0.28061921887447716, 0.7523819206218638, 0.0, 0.16349328939890567],
+         [0.7691267388102037, 0.7675528531877531, 0.0, 0.16349328939890567]],
+        [-1.386043799736373, -0.7845995777909702, 1.2897134318527108, 0.0, 408.89217153350137, 607.0409830781373,
+         -681.4018175218982, INF]),
     # found by the thirtieth session's variation family through_fanned_end (seed 7, case 5; failing
     # on the session's starting code too, not analysed further): a planar segment (z = 0) whose end
     # 1 is fanned (P2 3.1e-9 from P3), the ray exactly along z from 9e-16 off P3, 0.01 below the
