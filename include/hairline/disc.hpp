@@ -1423,11 +1423,12 @@ inline bool world_untilted(const LocalSegment& l) {
 // segment), the roots not confined, the margins of both signs, an end of the segment where p'
 // vanishes (its disc's plane is the limit's), one sign at both ends and W not clear between
 // where halving the part does not decide. (A zero-radius tip P0, r ~ 0.7 u, the ray normal to
-// the segment's plane 1.7e-14 from P0, 178 from the origin: the frame's W was noise over [0, 1.4e-14], and the balls' chords
-// there held a touch at u = 5.9e-15, where the ray lies in no disc's plane; at W's root, u =
-// 5.6e-15, it passes 0.2 % of r outside the disc.)
+// the segment's plane 1.7e-14 from P0, 178 from the origin: the frame's W was noise over [0,
+// 1.4e-14], and the balls' chords there held a touch at u = 5.9e-15, where the ray lies in no
+// disc's plane; at W's root, u = 5.6e-15, it passes 0.2 % of r outside the disc.)
 // Parts whose ends have W's one sign, and parts from an end of the segment where W vanishes, are
-// solved below by halving into such parts; depth counts the nesting (kUntiltedHalvings at most).
+// solved below by halving into parts with a sign change; depth counts the nesting of those
+// halvings and calls (kUntiltedHalvings at most).
 template <int Cap>
 bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out, int depth = 0) {
     const LocalSegment& l = sr.l;
