@@ -193,6 +193,11 @@ inline constexpr int kUntiltedRootSteps = 80;
 // 6 gives 64 parts at most, each with its own W-clear test (double-double, a few microseconds), and
 // only untilted parts that the cheaper rules leave come here.
 inline constexpr int kUntiltedHalvings = 6;
+// ... and a piece that reaches an end of the segment this many times (down to 2^-40 of it): next
+// to an end where the world's W is ~1e-23 its power-basis terms balance within 1e-7 of u (a ray
+// 9e-16 off a fanned end's centre; world_w_clear_next_to_end), and each halving there costs two
+// clear tests, the end piece's and its inner half's.
+inline constexpr int kUntiltedEndHalvings = 40;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -1386,6 +1391,74 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
+// Whether the world's W numerator, (p - o) . (p' |d|^2 - d (d . p')), has the sign `sign` on the
+// whole of [0, e] (end 0) or [1 - e, 1] (end 1), from its power basis about that end in
+// double-double: W = w0 + w1 v + ... + w5 v^5 (v the distance in u from the end), each w_k from
+// exact differences of the control points and the ray's origin, so that it is resolved to its own
+// size (2^-96 of its terms' magnitudes), not to the unrestricted control points' as the Bernstein
+// coefficients of world_numerator_clear are: next to an end where W is ~1e-23 (the ray 1e-15 off
+// the end's centre, the end's tangent 1e-8) those are all noise. Clear where the least of the
+// quadratic part over the interval (sign * (w0 + w1 v + w2 v^2): an end, or its vertex) exceeds
+// what the higher terms of the other sign can take off, |w_k| e^k, and every term's error.
+inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int end, double e, int sign) {
+    using exact::DD;
+    if (!(e > 0.0)) return false;
+    const Segment w = end == 0 ? seg : seg.reversed();
+    const int s = end == 0 ? sign : -sign;  // reversed, p' and so W change sign
+    DD X[4][3];  // p(v) - o = X0 + X1 v + X2 v^2 + X3 v^3
+    for (int k = 0; k < 3; ++k) {
+        const DD d10 = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]), d21 = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]),
+                 d32 = exact::dd(w.p[3][k]) - exact::dd(w.p[2][k]);  // exact
+        X[0][k] = exact::dd(w.p[0][k]) - exact::dd(ray.o[k]);        // exact
+        X[1][k] = exact::dd(3.0) * d10;
+        X[2][k] = exact::dd(3.0) * (d21 - d10);
+        X[3][k] = d32 - exact::dd(2.0) * d21 + d10;
+    }
+    DD dd2;
+    for (int k = 0; k < 3; ++k) dd2 = dd2 + exact::dd(ray.d[k]) * exact::dd(ray.d[k]);
+    DD G[3][3];  // p'(v) |d|^2 - d (d . p'(v)) = G0 + G1 v + G2 v^2, from p' = X1 + 2 X2 v + 3 X3 v^2
+    double gmag[3] = {};
+    for (int j = 0; j < 3; ++j) {
+        DD C[3], dC;
+        for (int k = 0; k < 3; ++k) {
+            C[k] = exact::dd(double(j + 1)) * X[j + 1][k];
+            dC = dC + exact::dd(ray.d[k]) * C[k];
+        }
+        for (int k = 0; k < 3; ++k) {
+            G[j][k] = C[k] * dd2 - exact::dd(ray.d[k]) * dC;
+            gmag[j] = std::max(gmag[j], 2.0 * std::fabs(C[k].hi) * dd2.hi + std::fabs(G[j][k].hi));
+        }
+    }
+    double wv[6], err[6];  // s * w_k, and what each may be off by
+    for (int k = 0; k <= 5; ++k) {
+        DD wk;
+        double mag = 0.0;
+        for (int i = std::max(0, k - 2); i <= std::min(3, k); ++i)
+            for (int c = 0; c < 3; ++c) {
+                wk = wk + X[i][c] * G[k - i][c];
+                mag += std::fabs(X[i][c].hi) * gmag[k - i];
+            }
+        wv[k] = s * (wk.hi + wk.lo);
+        err[k] = 0x1p-96 * mag;
+    }
+    if (!(wv[0] - err[0] > 0.0)) return false;  // W's sign at the end itself (NaN: not clear)
+    // s W >= min over [0, e] of the quadratic part s (w0 + w1 v + w2 v^2) (at 0, at e, or at its
+    // vertex), less what the higher terms of the other sign and every term's error take off.
+    auto quad = [&](double v) { return wv[0] + v * (wv[1] + v * wv[2]); };
+    double least = std::min(quad(0.0), quad(e));
+    if (wv[2] > 0.0) {
+        const double vx = -wv[1] / (2.0 * wv[2]);
+        if (vx > 0.0 && vx < e) least = std::min(least, quad(vx));
+    }
+    const double rounding = 8.0 * DBL_EPSILON * (std::fabs(wv[0]) + e * (std::fabs(wv[1]) + e * std::fabs(wv[2])));
+    double off = err[0] + rounding, ek = 1.0;
+    for (int k = 1; k <= 5; ++k) {
+        ek *= e;
+        off += (k >= 3 ? std::max(0.0, err[k] - wv[k]) : err[k]) * ek;
+    }
+    return least - (1.0 + 0x1p-50) * off > 0.0;  // false for NaN
+}
+
 // Whether the stretch [t0, t1] of the range reaches end `end` (0 or 1) of the segment.
 inline bool reaches_end(const SubRange& sr, double t0, double t1, int end) {
     return end == 0 ? t0 == 0.0 && sr.a == 0.0 : t1 == 1.0 && sr.b == 1.0;
@@ -1438,13 +1511,23 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     if ((ua == 0.0 && w.p[1] == w.p[0]) || (ub == 1.0 && w.p[3] == w.p[2]) || !(ua < ub)) return false;
     const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
     auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
+    // W of sign s throughout [u0, u1]: its Bernstein coefficients there, or next to an end of the
+    // segment its power basis about that end (world_w_clear_next_to_end: resolved where W is as
+    // small as its rounding there). 1 - u0 rounded up, so that [1 - e, 1] holds [u0, 1].
+    auto clear = [&](double u0, double u1, int sign) {
+        return world_numerator_clear(w, *l.ray, u0, u1, 0, 0, sign) ||
+               (u0 == 0.0 && world_w_clear_next_to_end(w, *l.ray, 0, u1, sign)) ||
+               (u1 == 1.0 && world_w_clear_next_to_end(w, *l.ray, 1, std::nextafter(1.0 - u0, 2.0), sign));
+    };
     // W's roots on [u0, u1] (u0 < u1 inside the part, W's signs s0, s1 there, both placed): none
     // where the world's W is clear of 0, a part's chord (below) where s0 and s1 differ, and where
     // they agree without W being clear, the halves' roots (halving kUntiltedHalvings deep, for
     // roots in pairs). True where solved; false, appending nothing, where not.
     auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, int level) -> bool {
-        if (s0 == s1 && world_numerator_clear(w, *l.ray, u0, u1, 0, 0, s0)) return true;
-        if (level >= knobs::kUntiltedHalvings) return false;
+        if (s0 == s1 && clear(u0, u1, s0)) return true;
+        // A piece next to an end of the segment goes on halving towards it (its other half is
+        // an inner piece, cleared or not by its own test), where W's terms balance ever closer.
+        if (level >= ((u0 == 0.0 || u1 == 1.0) ? knobs::kUntiltedEndHalvings : knobs::kUntiltedHalvings)) return false;
         if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, level + 1);
         const double m = 0.5 * (u0 + u1);
         const int sm = world_w_sign(l, m);
@@ -1483,7 +1566,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
         bool confined = false;
         for (int k = 0; k < knobs::kUntiltedRootSteps && !confined; ++k, e *= 2.0) {
             const double c = at(e);
-            confined = inside(c) && (at0 ? world_numerator_clear(w, *l.ray, c, ub, 0, 0, sb) : world_numerator_clear(w, *l.ray, ua, c, 0, 0, sa));
+            confined = inside(c) && (at0 ? clear(c, ub, sb) : clear(ua, c, sa));
         }
         if (!confined) return false;
         e *= 0.5;  // undo the loop's last doubling: at(e) is c
@@ -1512,7 +1595,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     for (int k = 0; k < knobs::kUntiltedRootSteps; ++k, e *= 2.0) {
         c1 = a - e, c2 = b + e;
         if (!(c1 > ua && c2 < ub)) break;
-        if (world_numerator_clear(w, *l.ray, ua, c1, 0, 0, sa) && world_numerator_clear(w, *l.ray, c2, ub, 0, 0, sb)) {
+        if (clear(ua, c1, sa) && clear(c2, ub, sb)) {
             confined = true;
             break;
         }

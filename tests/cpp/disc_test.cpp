@@ -3084,3 +3084,21 @@ TEST(DiscNearFannedEnd, AnUntiltedPartWithOneSignOfWAtItsEndsIsHalvedForRootsInP
         if (c.size() == 1) EXPECT_FALSE(c[0].entering);
     }
 }
+
+// test_exact.py's REGRESSIONS through_fanned_end_1_ray_next_to_p3_invented_exit: end 1 fanned to
+// 3.1e-9, the ray along the plane's normal 9e-16 off P3, from inside end ball 1. W (-7.7e-24 at the
+// end) keeps its sign next to the end, which only its power basis about the end resolves: no disc
+// meets the line, and the disc solid is empty (end ball 1's chord was reported).
+TEST(DiscNearFannedEnd, WsPowerBasisAboutAnEndClearsItWhereItsBernsteinCoefficientsCannot) {
+    const Segment s{{Vec3{1.017984415197573, 0.37634812981286103, 0.0}, Vec3{0.3648227892182645, -0.1612001138116132, 0.0},
+                     Vec3{0.31552146029937034, -0.14355950417870866, 0.0}, Vec3{0.31552146007702886, -0.14355950722103739, 0.0}},
+                    {0.19393137873359853, 0.16986298760112958, 0.03035988488602652, 0.2573597624491166}};
+    const Ray ray{{0.31552146007702914, -0.14355950722103825, -0.01}, {0.0, 0.0, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        EXPECT_TRUE(disc::all_crossings(s, ray, caps).empty());
+        EXPECT_FALSE(disc::any_hit(s, ray, caps));
+    }
+    // The test alone: W's sign at end 1 is placed (negative) and holds over 1e-8 of u there.
+    EXPECT_TRUE(disc::detail::world_w_clear_next_to_end(s, ray, 1, 1e-8, -1));
+    EXPECT_FALSE(disc::detail::world_w_clear_next_to_end(s, ray, 1, 1e-8, 1));
+}

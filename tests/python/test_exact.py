@@ -3428,6 +3428,20 @@ REGRESSIONS = {
          [0.8045816636510172, -0.2816761457931656, 0.0, 0.2225554585618066],
          [1.5753506407759676, -0.915527636987865, 0.0, 0.0635857782511229]],
         [0.8045816636510186, -0.28167614579316563, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 5; failing
+    # on the session's starting code too; KNOWN for an hour): a planar segment (z = 0) whose end 1
+    # is fanned (P2 3.1e-9 from P3), the ray exactly along z from 9e-16 off P3, 0.01 below the
+    # plane. Every disc contains the ray's direction and none its line (the world's W, -7.7e-24 at
+    # the end, has no root next to it): the exact disc solid is empty. The library reported an exit
+    # at 0.2674, end ball 1's chord's: W's Bernstein coefficients could not clear the pieces next to
+    # the end (their rounding is the unrestricted control points'), and the balls' chords stood.
+    # W's power basis about the end (world_w_clear_next_to_end), halved towards it, clears them.
+    "through_fanned_end_1_ray_next_to_p3_invented_exit": (
+        [[1.017984415197573, 0.37634812981286103, 0.0, 0.19393137873359853],
+         [0.3648227892182645, -0.1612001138116132, 0.0, 0.16986298760112958],
+         [0.31552146029937034, -0.14355950417870866, 0.0, 0.03035988488602652],
+         [0.31552146007702886, -0.14355950722103739, 0.0, 0.2573597624491166]],
+        [0.31552146007702914, -0.14355950722103825, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
 }
 
 
@@ -3447,18 +3461,6 @@ KNOWN_FAILURES = {
          [0.7691267388102037, 0.7675528531877531, 0.0, 0.16349328939890567]],
         [-1.386043799736373, -0.7845995777909702, 1.2897134318527108, 0.0, 408.89217153350137, 607.0409830781373,
          -681.4018175218982, INF]),
-    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 5; failing
-    # on the session's starting code too, not analysed further): a planar segment (z = 0) whose end
-    # 1 is fanned (P2 3.1e-9 from P3), the ray exactly along z from 9e-16 off P3, 0.01 below the
-    # plane. Every disc contains the ray's direction and none its line (the world's W has no root
-    # next to the end): the exact disc solid is empty. The library reports an exit at 0.2674, end
-    # ball 1's chord's, as if the ray started inside.
-    "through_fanned_end_1_ray_next_to_p3_invented_exit": (
-        [[1.017984415197573, 0.37634812981286103, 0.0, 0.19393137873359853],
-         [0.3648227892182645, -0.1612001138116132, 0.0, 0.16986298760112958],
-         [0.31552146029937034, -0.14355950417870866, 0.0, 0.03035988488602652],
-         [0.31552146007702886, -0.14355950722103739, 0.0, 0.2573597624491166]],
-        [0.31552146007702914, -0.14355950722103825, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
     # found by the same family (seed 7, case 12; failing on the starting code too, not analysed
     # further): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment stalls at P1 and turns there),
     # the ray 1.6e-18 rad off the plane's normal and 1.2e-12 from P3: the exact disc solid is a
