@@ -219,9 +219,11 @@ def fold(rng):
 
 def through_fanned_end(rng):
     """A planar segment (z = 0) with end 0 fanned or nearly (P1 within 1e-13 .. 1e-6 of P0, P2 on P0
-    or off it) and a ray normal to the plane through P0 itself or 1e-17 .. 1e-12 off it, so that
-    the ray lies in end disc 0's plane, or nearly, and every disc contains its direction
-    (test_exact's near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide)."""
+    or 1e-12 .. 0.5 off it; half of the cases reversed, the fan at end 1) and a ray normal to the
+    plane (or 1e-17 .. 1e-12 rad off it) through the fanned end's centre itself or 1e-17 .. 1e-12
+    off it, from 2 before the plane, from the plane or from 0.01 before it: the ray lies in that
+    end disc's plane, or nearly, and every disc contains its direction (test_exact's
+    near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide)."""
     P0 = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0])
     a = rng.normal(size=3) * 10 ** rng.uniform(-13, -6)
     a[2] = 0.0

@@ -3398,7 +3398,8 @@ REGRESSIONS = {
     # segment's plane (z = 0). The exact disc solid is end ball 0's chord [1.95, 2.05] (r0 = 0.05);
     # the library reported [1.9495774, 2.0504226], 4.2e-4 (15 tol) wider at both ends: the world's
     # W is 0 at the end, so untilted_part_chord declined and the balls' chords over the part (to u =
-    # 1.2e-3) stood. The end is now W's root taken, the others confined next to it.
+    # 1.2e-3) stood. W's roots are now confined next to the end and walked back towards it; the
+    # balls' chords stand only for the last 2.8e-7 of u (the exit 1.0e-7 past 2.05, 0.004 tol).
     "near_fanned_end_0_ray_through_p0_normal_to_the_plane_too_wide": (
         [[0.5198334646136353, 0.0, 0.0, 0.05],
          [0.519833464681461, -9.25795763955628e-12, 0.0, 0.17273930039269358],
@@ -3461,8 +3462,8 @@ KNOWN_FAILURES = {
          [0.7691267388102037, 0.7675528531877531, 0.0, 0.16349328939890567]],
         [-1.386043799736373, -0.7845995777909702, 1.2897134318527108, 0.0, 408.89217153350137, 607.0409830781373,
          -681.4018175218982, INF]),
-    # found by the same family (seed 7, case 12; failing on the starting code too, not analysed
-    # further): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment stalls at P1 and turns there),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 12;
+    # failing on the starting code too, not analysed further): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment stalls at P1 and turns there),
     # the ray 1.6e-18 rad off the plane's normal and 1.2e-12 from P3: the exact disc solid is a
     # short interval about t = 0.0630 (near the rim of the discs next to the end, which the ray
     # crosses at a grazing angle); the library reports a miss.
