@@ -217,25 +217,21 @@ struct Bernstein {
             // the last two, so that a constant stays constant, as de Casteljau's did; the weights
             // are nonnegative for 0 <= a <= b <= 1 and sum to 1, so the error is a few ulps of the
             // largest |c_i - c_0| (or c_3), no more than before. A cut on one side (the halvings of
-            // candidate_ranges, ranges from a segment's end) stays one de Casteljau pass: cheaper
-            // still, and exact where the control values and the cut are dyadic, which keeps a
-            // zero tangent at a cusp on the cut a zero tangent (the cusp variations' rules test
-            // P2 == P3 of the part).
-            if (!(a > 0.0 && b < 1.0)) {
-                Bernstein out = *this;
-                if (a > 0.0) out.keep_right(a);
-                if (b < 1.0) out.keep_left(b);
+            // candidate_ranges, ranges from a segment's end) stays one de Casteljau pass, below:
+            // cheaper still, and exact where the control values and the cut are dyadic, which
+            // keeps a zero tangent at a cusp on the cut a zero tangent (the cusp variations' rules
+            // test P2 == P3 of the part).
+            if (a > 0.0 && b < 1.0) {
+                const double A = 1.0 - a, B = 1.0 - b;
+                const double d1 = c[1] - c[0], d2 = c[2] - c[0], d3 = c[3] - c[0];
+                const double e0 = c[0] - c[3], e1 = c[1] - c[3], e2 = c[2] - c[3];
+                Bernstein out;
+                out.c[0] = c[0] + (3.0 * a * A * A) * d1 + (3.0 * a * a * A) * d2 + (a * a * a) * d3;
+                out.c[1] = c[0] + (2.0 * a * A * B + A * A * b) * d1 + (a * a * B + 2.0 * a * A * b) * d2 + (a * a * b) * d3;
+                out.c[2] = c[3] + (A * B * B) * e0 + (a * B * B + 2.0 * A * b * B) * e1 + (2.0 * a * b * B + A * b * b) * e2;
+                out.c[3] = c[3] + (B * B * B) * e0 + (3.0 * b * B * B) * e1 + (3.0 * b * b * B) * e2;
                 return out;
             }
-            const double A = 1.0 - a, B = 1.0 - b;
-            const double d1 = c[1] - c[0], d2 = c[2] - c[0], d3 = c[3] - c[0];
-            const double e0 = c[0] - c[3], e1 = c[1] - c[3], e2 = c[2] - c[3];
-            Bernstein out;
-            out.c[0] = c[0] + (3.0 * a * A * A) * d1 + (3.0 * a * a * A) * d2 + (a * a * a) * d3;
-            out.c[1] = c[0] + (2.0 * a * A * B + A * A * b) * d1 + (a * a * B + 2.0 * a * A * b) * d2 + (a * a * b) * d3;
-            out.c[2] = c[3] + (A * B * B) * e0 + (a * B * B + 2.0 * A * b * B) * e1 + (2.0 * a * b * B + A * b * b) * e2;
-            out.c[3] = c[3] + (B * B * B) * e0 + (3.0 * b * B * B) * e1 + (3.0 * b * b * B) * e2;
-            return out;
         }
         Bernstein out = *this;
         if (a > 0.0) out.keep_right(a);
