@@ -1391,20 +1391,26 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
     return world_numerator_clear(w, *l.ray, ua, ub, k0, k1, sign);
 }
 
-// Whether the world's W numerator, (p - o) . (p' |d|^2 - d (d . p')), has the sign `sign` on the
-// whole of [0, e] (end 0) or [1 - e, 1] (end 1), from its power basis about that end in
-// double-double: W = w0 + w1 v + ... + w5 v^5 (v the distance in u from the end), each w_k from
-// exact differences of the control points and the ray's origin, so that it is resolved to its own
-// size (2^-96 of its terms' magnitudes), not to the unrestricted control points' as the Bernstein
-// coefficients of world_numerator_clear are: next to an end where W is ~1e-23 (the ray 1e-15 off
-// the end's centre, the end's tangent 1e-8) those are all noise. Clear where the least of the
-// quadratic part over the interval (sign * (w0 + w1 v + w2 v^2): an end, or its vertex) exceeds
-// what the higher terms of the other sign can take off, |w_k| e^k, and every term's error.
-inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int end, double e, int sign) {
+// The world's W numerator, (p - o) . (p' |d|^2 - d (d . p')), in its power basis about end `end`
+// of the segment in double-double: W = w0 + w1 v + ... + w5 v^5 (v the distance in u from the
+// end), each w_k from exact differences of the control points and the ray's origin, so that it is
+// resolved to its own size (2^-96 of its terms' magnitudes, err), not to the unrestricted control
+// points' as the Bernstein coefficients of world_numerator_clear are: next to an end where W is
+// ~1e-23 (the ray 1e-15 off the end's centre, the end's tangent 1e-8) those are all noise.
+// clear(e, sign): whether W has that sign on the whole of [0, e] (end 0) or [1 - e, 1] (end 1):
+// where the least of the quadratic part over the interval (sign * (w0 + w1 v + w2 v^2): an end, or
+// its vertex) exceeds what the higher terms of the other sign can take off, |w_k| e^k, and every
+// term's error. Built once per end, tested for as many e as a halving needs.
+struct WAboutEnd {
+    double w[6], err[6];  // about the end, in the reversed segment's u for end 1 (W's sign flipped)
+    int flip = 1;         // 1 at end 0, -1 at end 1
+    bool clear(double e, int sign) const;
+};
+inline WAboutEnd world_w_about_end(const Segment& seg, const Ray& ray, int end) {
     using exact::DD;
-    if (!(e > 0.0)) return false;
+    WAboutEnd out;
     const Segment w = end == 0 ? seg : seg.reversed();
-    const int s = end == 0 ? sign : -sign;  // reversed, p' and so W change sign
+    out.flip = end == 0 ? 1 : -1;  // reversed, p' and so W change sign
     DD X[4][3];  // p(v) - o = X0 + X1 v + X2 v^2 + X3 v^3
     for (int k = 0; k < 3; ++k) {
         const DD d10 = exact::dd(w.p[1][k]) - exact::dd(w.p[0][k]), d21 = exact::dd(w.p[2][k]) - exact::dd(w.p[1][k]),
@@ -1429,7 +1435,6 @@ inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int en
             gmag[j] = std::max(gmag[j], 2.0 * std::fabs(C[k].hi) * dd2.hi + std::fabs(G[j][k].hi));
         }
     }
-    double wv[6], err[6];  // s * w_k, and what each may be off by
     for (int k = 0; k <= 5; ++k) {
         DD wk;
         double mag = 0.0;
@@ -1438,9 +1443,16 @@ inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int en
                 wk = wk + X[i][c] * G[k - i][c];
                 mag += std::fabs(X[i][c].hi) * gmag[k - i];
             }
-        wv[k] = s * (wk.hi + wk.lo);
-        err[k] = 0x1p-96 * mag;
+        out.w[k] = wk.hi + wk.lo;
+        out.err[k] = 0x1p-96 * mag;
     }
+    return out;
+}
+inline bool WAboutEnd::clear(double e, int sign) const {
+    if (!(e > 0.0)) return false;
+    const int s = flip * sign;
+    double wv[6];  // s * w_k
+    for (int k = 0; k <= 5; ++k) wv[k] = s * w[k];
     if (!(wv[0] - err[0] > 0.0)) return false;  // W's sign at the end itself (NaN: not clear)
     // s W >= min over [0, e] of the quadratic part s (w0 + w1 v + w2 v^2) (at 0, at e, or at its
     // vertex), less what the higher terms of the other sign and every term's error take off.
@@ -1457,6 +1469,10 @@ inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int en
         off += (k >= 3 ? std::max(0.0, err[k] - wv[k]) : err[k]) * ek;
     }
     return least - (1.0 + 0x1p-50) * off > 0.0;  // false for NaN
+}
+// world_w_about_end(seg, ray, end).clear(e, sign), for one test.
+inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int end, double e, int sign) {
+    return world_w_about_end(seg, ray, end).clear(e, sign);
 }
 
 // Whether the stretch [t0, t1] of the range reaches end `end` (0 or 1) of the segment.
@@ -1512,12 +1528,17 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     const int sa = world_w_sign(l, ua), sb = world_w_sign(l, ub);
     auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
     // W of sign s throughout [u0, u1]: its Bernstein coefficients there, or next to an end of the
-    // segment its power basis about that end (world_w_clear_next_to_end: resolved where W is as
-    // small as its rounding there). 1 - u0 rounded up, so that [1 - e, 1] holds [u0, 1].
+    // segment its power basis about that end (WAboutEnd: resolved where W is as small as its
+    // rounding there; built at the first piece that reaches the end). 1 - u0 rounded up, so that
+    // [1 - e, 1] holds [u0, 1].
+    std::optional<WAboutEnd> about[2];
+    auto about_end = [&](int end) -> const WAboutEnd& {
+        if (!about[end]) about[end] = world_w_about_end(w, *l.ray, end);
+        return *about[end];
+    };
     auto clear = [&](double u0, double u1, int sign) {
-        return world_numerator_clear(w, *l.ray, u0, u1, 0, 0, sign) ||
-               (u0 == 0.0 && world_w_clear_next_to_end(w, *l.ray, 0, u1, sign)) ||
-               (u1 == 1.0 && world_w_clear_next_to_end(w, *l.ray, 1, std::nextafter(1.0 - u0, 2.0), sign));
+        return world_numerator_clear(w, *l.ray, u0, u1, 0, 0, sign) || (u0 == 0.0 && about_end(0).clear(u1, sign)) ||
+               (u1 == 1.0 && about_end(1).clear(std::nextafter(1.0 - u0, 2.0), sign));
     };
     // W's roots on [u0, u1] (u0 < u1 inside the part, W's signs s0, s1 there, both placed): none
     // where the world's W is clear of 0, a part's chord (below) where s0 and s1 differ, and where
