@@ -198,6 +198,12 @@ inline constexpr int kUntiltedHalvings = 6;
 // 9e-16 off a fanned end's centre; world_w_clear_next_to_end), and each halving there costs two
 // clear tests, the end piece's and its inner half's.
 inline constexpr int kUntiltedEndHalvings = 40;
+// A ray within this much (relative, per control difference of the world segment) of normal to a
+// planar segment is solved as an untilted one (untilted_part_chord) where the frame sees its
+// discs' planes as containing it, with the world's W cleared by the margin the tilt allows
+// (untilted_margin): 2^-50 (9e-16 rad) leaves the frame's own rounding of z' (~1e-16 of |p'|) far
+// above it, so that only rays the frame cannot tell from untilted come here.
+inline constexpr double kNearlyUntiltedSlope = 0x1p-50;
 // ... and only where the restricted cubics still tell z' (and x', y') from their rounding: their
 // derivatives are differences of control points about 8 ulps of the largest coordinate apart at
 // worst, and a stretch whose largest |z'| is below this many times that (or |x'|, |y'| below
@@ -1397,14 +1403,16 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
 // resolved to its own size (2^-96 of its terms' magnitudes, err), not to the unrestricted control
 // points' as the Bernstein coefficients of world_numerator_clear are: next to an end where W is
 // ~1e-23 (the ray 1e-15 off the end's centre, the end's tangent 1e-8) those are all noise.
-// clear(e, sign): whether W has that sign on the whole of [0, e] (end 0) or [1 - e, 1] (end 1):
-// where the least of the quadratic part over the interval (sign * (w0 + w1 v + w2 v^2): an end, or
-// its vertex) exceeds what the higher terms of the other sign can take off, |w_k| e^k, and every
-// term's error. Built once per end, tested for as many e as a halving needs.
+// clear(e0, e1, sign): whether W has that sign on the whole of v in [e0, e1] (u = v at end 0, u =
+// 1 - v at end 1): where the least of the quadratic part over the interval (sign * (w0 + w1 v +
+// w2 v^2): an end, or its vertex) exceeds what the higher terms of the other sign can take off,
+// |w_k| e1^k, and every term's error. Built once per end, tested for as many pieces as a halving
+// needs (pieces reaching the end, e0 = 0, and the inner halves it leaves next to them).
 struct WAboutEnd {
     double w[6], err[6];  // about the end, in the reversed segment's u for end 1 (W's sign flipped)
     int flip = 1;         // 1 at end 0, -1 at end 1
-    bool clear(double e, int sign) const;
+    bool clear(double e0, double e1, int sign, double margin = 0.0) const;  // sign * W > margin there
+    bool clear(double e, int sign) const { return clear(0.0, e, sign); }
 };
 inline WAboutEnd world_w_about_end(const Segment& seg, const Ray& ray, int end) {
     using exact::DD;
@@ -1448,27 +1456,33 @@ inline WAboutEnd world_w_about_end(const Segment& seg, const Ray& ray, int end) 
     }
     return out;
 }
-inline bool WAboutEnd::clear(double e, int sign) const {
-    if (!(e > 0.0)) return false;
+inline bool WAboutEnd::clear(double e0, double e1, int sign, double margin) const {
+    if (!(e0 >= 0.0 && e1 > e0)) return false;
     const int s = flip * sign;
     double wv[6];  // s * w_k
     for (int k = 0; k <= 5; ++k) wv[k] = s * w[k];
-    if (!(wv[0] - err[0] > 0.0)) return false;  // W's sign at the end itself (NaN: not clear)
-    // s W >= min over [0, e] of the quadratic part s (w0 + w1 v + w2 v^2) (at 0, at e, or at its
-    // vertex), less what the higher terms of the other sign and every term's error take off.
-    auto quad = [&](double v) { return wv[0] + v * (wv[1] + v * wv[2]); };
-    double least = std::min(quad(0.0), quad(e));
-    if (wv[2] > 0.0) {
-        const double vx = -wv[1] / (2.0 * wv[2]);
-        if (vx > 0.0 && vx < e) least = std::min(least, quad(vx));
+    if (e0 == 0.0 && !(wv[0] - err[0] > margin)) return false;  // W's sign at the end itself (NaN: not clear)
+    // s W(v) >= q(v) = (w0 - err0) + (w1 - err1) v + c v^2 on [e0, e1] (w_k here s w_k), where c
+    // takes from w2 its error and what each higher term of the other sign (or within its error
+    // of 0) can take off: |w_k| v^k <= |w_k| e1^(k-2) v^2. So W clears where q's least over [e0,
+    // e1] (at e0, at e1, or at its vertex) beats the rounding of q itself. (Bounding each term by
+    // its size at e1 instead held back a piece [7e-7, 1e-5] of u next to end 1 whose W rises from
+    // 9e-28 at e0: the cubic's 2e-12 e1^3 was 2e-27.)
+    const double a = wv[0] - err[0], b = wv[1] - err[1];
+    double c = wv[2] - err[2], size = std::fabs(wv[2]) + err[2], ek = 1.0;
+    for (int k = 3; k <= 5; ++k) {
+        ek *= e1;  // e1^(k-2)
+        c -= std::max(0.0, err[k] - wv[k]) * ek;
+        size += (std::fabs(wv[k]) + err[k]) * ek;
     }
-    const double rounding = 8.0 * DBL_EPSILON * (std::fabs(wv[0]) + e * (std::fabs(wv[1]) + e * std::fabs(wv[2])));
-    double off = err[0] + rounding, ek = 1.0;
-    for (int k = 1; k <= 5; ++k) {
-        ek *= e;
-        off += (k >= 3 ? std::max(0.0, err[k] - wv[k]) : err[k]) * ek;
+    auto q = [&](double v) { return a + v * (b + v * c); };
+    double least = std::min(q(e0), q(e1));
+    if (c > 0.0) {
+        const double vx = -b / (2.0 * c);
+        if (vx > e0 && vx < e1) least = std::min(least, q(vx));
     }
-    return least - (1.0 + 0x1p-50) * off > 0.0;  // false for NaN
+    const double rounding = 16.0 * DBL_EPSILON * (std::fabs(wv[0]) + err[0] + e1 * (std::fabs(wv[1]) + err[1] + e1 * size));
+    return least - (1.0 + 0x1p-50) * rounding > margin;  // false for NaN
 }
 // world_w_about_end(seg, ray, end).clear(e, sign), for one test.
 inline bool world_w_clear_next_to_end(const Segment& seg, const Ray& ray, int end, double e, int sign) {
@@ -1499,6 +1513,53 @@ inline bool world_untilted(const LocalSegment& l) {
     return true;
 }
 
+// Whether the ray is within knobs::kNearlyUntiltedSlope of normal to every control difference of
+// the world segment (world_untilted's test, with that slack, relative to |d| |P_i+1 - P_i|): it
+// crosses disc u's plane then at
+// t(u) = (p - o).p' / d.p', far from the disc but next to a root of W (see untilted_margin).
+inline bool world_nearly_untilted(const LocalSegment& l) {
+    if (l.world == nullptr || l.ray == nullptr) return false;
+    const Segment& w = *l.world;
+    const double nd = length(l.ray->d);
+    for (int i = 0; i < 3; ++i) {
+        double mag = 0.0;
+        const exact::DD v = control_slope(w, l.ray->d, i, mag);
+        if (!(std::fabs(v.hi) <= knobs::kNearlyUntiltedSlope * nd * length(w.p[i + 1] - w.p[i]))) return false;  // NaN: tilted
+    }
+    return true;
+}
+// By how much the world's W numerator N = (p - o) . (p' |d|^2 - d (d . p')) must clear 0 on [u0,
+// u1] for the discs there to miss the ray: the ray meets disc u's plane at t* with t* - t_c = N /
+// (|d|^2 d.p') (t_c the foot of p(u) on the ray), inside the ball's chord (half-length h / |d|,
+// h <= r) only where |N| <= |d| h |d.p'|. So |N| > |d| max r_i max |d.p'| clears it, with |d.p'|
+// on [u0, u1] bounded by the Bernstein coefficients there of the quadratic whose control values
+// are |3 d.(P_i+1 - P_i)| (control_slope, with their rounding): next to a fanned end d.p' is as
+// small as the end's tangent, and so is the margin. 0 for an untilted ray (world_untilted).
+// Across a piece [c1, c2] whose ends both clear with opposite signs, W(u, t) changes sign for
+// every t in all its balls' chords, so the ray's points there lie in its discs: the part's solid
+// is the chord at its root to within the chords' change over the piece, as it is exactly at the
+// root of an untilted ray.
+struct UntiltedMargin {
+    double q[3] = {0.0, 0.0, 0.0};  // |3 d.(P_i+1 - P_i)| rounded up; all 0 where untilted
+    double scale = 0.0;             // |d| max r_i, rounded up; 0 where untilted
+    double over(double u0, double u1) const {
+        auto blossom = [&](double x, double y) { return (1.0 - x) * (1.0 - y) * q[0] + ((1.0 - x) * y + x * (1.0 - y)) * q[1] + x * y * q[2]; };
+        return (1.0 + 0x1p-40) * scale * std::max({blossom(u0, u0), blossom(u0, u1), blossom(u1, u1)});
+    }
+};
+inline UntiltedMargin untilted_margin(const LocalSegment& l) {
+    UntiltedMargin m;
+    if (l.world == nullptr || l.ray == nullptr || world_untilted(l)) return m;
+    const Segment& w = *l.world;
+    for (int i = 0; i < 3; ++i) {
+        double mag = 0.0;
+        const exact::DD v = control_slope(w, l.ray->d, i, mag);
+        m.q[i] = (1.0 + 0x1p-50) * 3.0 * (std::fabs(v.hi) + std::fabs(v.lo) + 0x1p-100 * mag);
+    }
+    m.scale = (1.0 + 0x1p-50) * length(l.ray->d) * std::max({w.r[0], w.r[1], w.r[2], w.r[3]});
+    return m;
+}
+
 // For a part [t_lo, t_hi] of an untilted segment (world_untilted) that is a cluster of the frame's
 // W (its noise): the disc the ray meets there, if any. The world's W has opposite signs at the
 // part's ends (world_w_sign); halving places its root between two doubles a < b, and the world's
@@ -1517,9 +1578,16 @@ inline bool world_untilted(const LocalSegment& l) {
 // disc's plane; at W's root, u = 5.6e-15, it passes 0.2 % of r outside the disc.)
 // Parts whose ends have W's one sign, and parts from an end of the segment where W vanishes, are
 // solved below by halving into parts with a sign change; depth counts the nesting of those
-// halvings and calls (kUntiltedHalvings at most).
+// halvings and calls (UntiltedDepth).
+// How deep untilted_part_chord's halvings have gone: those of pieces that reach an end of the
+// segment (knobs::kUntiltedEndHalvings at most) and those of pieces inside it (kUntiltedHalvings,
+// counted afresh for the inner half of each end piece halved: the walk towards an end leaves one
+// such half per step, and each has its roots, up to the pairs a halving separates, of its own).
+struct UntiltedDepth {
+    int end = 0, inner = 0;
+};
 template <int Cap>
-bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out, int depth = 0) {
+bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out, UntiltedDepth depth = {}) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
@@ -1529,32 +1597,48 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     auto t_of = [&](double u) { return std::clamp((u - sr.a) / (sr.b - sr.a), t_lo, t_hi); };
     // W of sign s throughout [u0, u1]: its Bernstein coefficients there, or next to an end of the
     // segment its power basis about that end (WAboutEnd: resolved where W is as small as its
-    // rounding there; built at the first piece that reaches the end). 1 - u0 rounded up, so that
-    // [1 - e, 1] holds [u0, 1].
+    // rounding there; built at the first piece that asks).
     std::optional<WAboutEnd> about[2];
     auto about_end = [&](int end) -> const WAboutEnd& {
         if (!about[end]) about[end] = world_w_about_end(w, *l.ray, end);
         return *about[end];
     };
+    // Inside the segment, a piece in the half next to an end is tried by the power basis about
+    // that end too: the inner halves a walk towards the end leaves lie where W is as small.
+    // Nearly untilted, W must clear 0 by what the tilt allows (untilted_margin).
+    const UntiltedMargin tilt = untilted_margin(l);
     auto clear = [&](double u0, double u1, int sign) {
-        return world_numerator_clear(w, *l.ray, u0, u1, 0, 0, sign) || (u0 == 0.0 && about_end(0).clear(u1, sign)) ||
-               (u1 == 1.0 && about_end(1).clear(std::nextafter(1.0 - u0, 2.0), sign));
+        const double margin = tilt.over(u0, u1);
+        if (world_numerator_clear(w, *l.ray, u0, u1, 0, 0, sign, margin)) return true;
+        if ((u0 == 0.0 || u1 <= 0.5) && about_end(0).clear(u0, u1, sign, margin)) return true;
+        // 1 - u1 exact (u1 = 1 or u1 >= u0 >= 0.5), 1 - u0 rounded up
+        return (u1 == 1.0 || u0 >= 0.5) && about_end(1).clear(1.0 - u1, std::nextafter(1.0 - u0, 2.0), sign, margin);
+    };
+    // The depth of [u0, u1]'s halves, or false where [u0, u1] may not be halved again. A piece next
+    // to an end of the segment goes on halving towards it (its other half is an inner piece,
+    // cleared or not by its own test), where W's terms balance ever closer.
+    auto deeper = [&](double u0, double u1, UntiltedDepth d) -> std::optional<UntiltedDepth> {
+        if (u0 == 0.0 || u1 == 1.0) {
+            if (d.end >= knobs::kUntiltedEndHalvings) return std::nullopt;
+            return UntiltedDepth{d.end + 1, 0};
+        }
+        if (d.inner >= knobs::kUntiltedHalvings) return std::nullopt;
+        return UntiltedDepth{d.end, d.inner + 1};
     };
     // W's roots on [u0, u1] (u0 < u1 inside the part, W's signs s0, s1 there, both placed): none
     // where the world's W is clear of 0, a part's chord (below) where s0 and s1 differ, and where
     // they agree without W being clear, the halves' roots (halving kUntiltedHalvings deep, for
     // roots in pairs). True where solved; false, appending nothing, where not.
-    auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, int level) -> bool {
+    auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, UntiltedDepth d) -> bool {
         if (s0 == s1 && clear(u0, u1, s0)) return true;
-        // A piece next to an end of the segment goes on halving towards it (its other half is
-        // an inner piece, cleared or not by its own test), where W's terms balance ever closer.
-        if (level >= ((u0 == 0.0 || u1 == 1.0) ? knobs::kUntiltedEndHalvings : knobs::kUntiltedHalvings)) return false;
-        if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, level + 1);
+        const std::optional<UntiltedDepth> next = deeper(u0, u1, d);
+        if (!next) return false;
+        if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, *next);
         const double m = 0.5 * (u0 + u1);
         const int sm = world_w_sign(l, m);
         if (sm == 0 || !(m > u0 && m < u1)) return false;
         const int from = out.size();
-        if (self(self, u0, m, s0, sm, level + 1) && self(self, m, u1, sm, s1, level + 1)) return true;
+        if (self(self, u0, m, s0, sm, *next) && self(self, m, u1, sm, s1, *next)) return true;
         out.truncate(from);
         return false;
     };
@@ -1576,6 +1660,12 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     // and the balls' chords over the whole part, out to u = 1.2e-3, were 15 tol wider; fanned to
     // 3.6e-8, W has two roots at 2.7e-4 and 4.4e-4, whose discs are 6 tol wider than the end's.)
     if (const bool at0 = ua == 0.0 && sa == 0 && sb != 0, at1 = ub == 1.0 && sb == 0 && sa != 0; at0 || at1) {
+        // Not for a nearly untilted ray: its end disc's plane holds only one point of the ray (the
+        // discs next to the end sweep one side of the end ball's chord at most), so the balls'
+        // chords next to the end would invent the other side (a ray from P3 itself in the plane,
+        // 6.9e-18 rad off its normal: the exact solid ends at the origin, the end ball's chord
+        // gave an exit at r3). The general rules take such a part.
+        if (tilt.scale > 0.0) return false;
         auto at = [&](double e) { return at0 ? ua + e : ub - e; };  // u at distance e from the end
         auto inside = [&](double u) { return u > ua && u < ub; };
         auto balls = [&](double u0, double u1) {  // the balls' chords over [u0, u1]
@@ -1589,7 +1679,23 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
             const double c = at(e);
             confined = inside(c) && (at0 ? clear(c, ub, sb) : clear(ua, c, sa));
         }
-        if (!confined) return false;
+        if (!confined) {
+            // Roots of W farther in besides the end's: the part halved, the half at the end solved
+            // as this part, the other as any piece (roots). (A planar segment with P1 == P3, the
+            // ray through P3 normal to the plane: W's roots at u = 1 - 1.5e-3, 1 - 9.7e-4 and 1
+            // itself, and no c past the first two with W clear beyond; the balls' chords over the
+            // part had the exit 2.4 tol late.)
+            const std::optional<UntiltedDepth> next = deeper(ua, ub, depth);
+            const double m = 0.5 * (ua + ub);
+            const int sm = world_w_sign(l, m);
+            if (!next || sm == 0 || !(m > ua && m < ub)) return false;
+            const int from = out.size();
+            if (at0 ? untilted_part_chord(sr, p, t_of(ua), t_of(m), out, *next) && roots(roots, m, ub, sm, sb, *next)
+                    : roots(roots, ua, m, sa, sm, *next) && untilted_part_chord(sr, p, t_of(m), t_of(ub), out, *next))
+                return true;
+            out.truncate(from);
+            return false;
+        }
         e *= 0.5;  // undo the loop's last doubling: at(e) is c
         int s = at0 ? sb : sa;  // W's sign at at(e)
         for (int k = 0; k < knobs::kUntiltedRootSteps; ++k) {
@@ -1621,7 +1727,20 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
             break;
         }
     }
-    if (!confined) return false;
+    if (!confined) {
+        // More roots than the one halving placed (an odd count: the ends' signs differ): the part
+        // halved, each half's roots found as any part's (roots, above). (P0 == P2, end 0 fanned to
+        // 8.5e-8, the ray normal to the plane 4.6e-13 off P0: W has roots at u = 7.4e-6, 2.8e-4 and
+        // 4.7e-4, and the balls' chords over the part, out to 1.1e-3, were 10 tol too long.)
+        const std::optional<UntiltedDepth> next = deeper(ua, ub, depth);
+        const double m = 0.5 * (ua + ub);
+        const int sm = world_w_sign(l, m);
+        if (!next || sm == 0 || !(m > ua && m < ub)) return false;
+        const int from = out.size();
+        if (roots(roots, ua, m, sa, sm, *next) && roots(roots, m, ub, sm, sb, *next)) return true;
+        out.truncate(from);
+        return false;
+    }
     const double u0 = 0.5 * (a + b);
     const bool m1 = exact::dd_nonnegative(exact::ball_margin(w, c1, *l.ray)), m0 = exact::dd_nonnegative(exact::ball_margin(w, u0, *l.ray)),
                m2 = exact::dd_nonnegative(exact::ball_margin(w, c2, *l.ray));
@@ -2945,6 +3064,15 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // both ends of the part): then W is only within the frame's noise there, and the part
             // is the sweep of its discs' planes (add_stretch_sweep; a ray through P0, 4e-7 rad off
             // end disc 0's plane, had the end ball's whole chord).
+            // Nearly untilted (within kNearlyUntiltedSlope of normal to a planar segment), the ray
+            // crosses its discs' planes far from them but next to W's roots, where it passes
+            // through their chords as an untilted ray would (untilted_margin): the roots' chords.
+            // (A planar segment, end 0 fanned to 2.7e-11, the ray 2.7e-17 rad off normal to it,
+            // 8e-13 off P0, from 0.01 below: the stretch sweep was not made, and the part, which
+            // holds the chord of the disc at W's root u = 6.7e-5, the solid's only interval, was
+            // dropped.)
+            if (!detail::world_untilted(l) && detail::world_nearly_untilted(l) && detail::untilted_part_chord(sr, p, r.lo, r.hi, out))
+                continue;
             {
                 const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(r.lo)), wb = detail::world_slope(l, sr.u_of(r.hi));
                 // Of opposite signs there, z' has a root inside the part, on either side of which

@@ -3065,7 +3065,9 @@ TEST(DiscNearFannedEnd, AnUntiltedPartTakesTheEndAsWsRootWhereWVanishesThere) {
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings c = disc::all_crossings(s2, ray2, caps);  // from inside: the exit alone
         EXPECT_TRUE(crossings_near(c, {0.10659222554420415}, 1e-4 * 0.21073800709572543));
-        if (c.size() == 1) EXPECT_FALSE(c[0].entering);
+        if (c.size() == 1) {
+            EXPECT_FALSE(c[0].entering);
+        }
     }
 }
 
@@ -3081,7 +3083,9 @@ TEST(DiscNearFannedEnd, AnUntiltedPartWithOneSignOfWAtItsEndsIsHalvedForRootsInP
     for (const Caps caps : {Caps::closed, Caps::open}) {
         const Crossings c = disc::all_crossings(s, ray, caps);  // from inside: the exit alone
         EXPECT_TRUE(crossings_near(c, {0.1873651326640138}, 1e-4 * 0.2225554585618066));
-        if (c.size() == 1) EXPECT_FALSE(c[0].entering);
+        if (c.size() == 1) {
+            EXPECT_FALSE(c[0].entering);
+        }
     }
 }
 
@@ -3101,4 +3105,87 @@ TEST(DiscNearFannedEnd, WsPowerBasisAboutAnEndClearsItWhereItsBernsteinCoefficie
     // The test alone: W's sign at end 1 is placed (negative) and holds over 1e-8 of u there.
     EXPECT_TRUE(disc::detail::world_w_clear_next_to_end(s, ray, 1, 1e-8, -1));
     EXPECT_FALSE(disc::detail::world_w_clear_next_to_end(s, ray, 1, 1e-8, 1));
+}
+
+// test_exact.py's REGRESSIONS through_fanned_end_0_three_roots_of_w_in_a_part (end 0 fanned to
+// 8.5e-8, the ray normal to the plane 2e-12 off P0: three roots of W in the part next to the end,
+// so the one a halving places is not confined, and the part is halved), _1_three_roots_of_w_walked_
+// to_the_end (the walk towards end 1 halves a dozen times; the inner halves it leaves get halvings
+// of their own), _0_ray_from_before_the_plane_two_roots_of_w and _1_root_of_w_next_to_the_end_
+// inner_halves_cleared (inner halves next to end 1 cleared by W's power basis about the end).
+TEST(DiscNearFannedEnd, AnUntiltedPartIsHalvedUntilEachRootOfWIsConfined) {
+    // One crossing: from inside, the exit; two: in, then out.
+    auto check = [](const Segment& s, const Ray& ray, std::initializer_list<double> want) {
+        const double tol = 1e-4 * std::max({s.r[0], s.r[1], s.r[2], s.r[3]});
+        for (const Caps caps : {Caps::closed, Caps::open}) {
+            const Crossings x = disc::all_crossings(s, ray, caps);
+            EXPECT_TRUE(crossings_near(x, want, tol));
+            if (static_cast<std::size_t>(x.size()) == want.size()) {
+                EXPECT_EQ(x[0].entering, want.size() == 2);
+            }
+        }
+    };
+    check({{Vec3{-0.6897394561243104, 0.028932675390492824, 0.0}, Vec3{-0.6897394138176872, 0.02893260219270608, 0.0},
+            Vec3{-0.6897394561243104, 0.028932675390492824, 0.0}, Vec3{-1.0668139065254072, 1.0581119080883414, 0.0}},
+           {0.13206955804005072, 0.2677220054951145, 0.08139778608798355, 0.07802067230491339}},
+          {{-0.6897394561238466, 0.028932675388593763, 0.0}, {0.0, 0.0, 1.0}}, {0.13226034476588164});
+    check({{Vec3{0.184187703001313, -0.19747125076363203, 0.0}, Vec3{0.02398120397252316, 0.520371793724187, 0.0},
+            Vec3{0.023981203920253696, 0.5203717938554304, 0.0}, Vec3{0.02398120397327186, 0.5203717937246761, 0.0}},
+           {0.07677445652701942, 0.06534541311558988, 0.2681966087610402, 0.11594392140975014}},
+          {{0.023981203973271838, 0.5203717937246761, -0.01}, {0.0, 0.0, 1.0}}, {0.12595472320114914});
+    check({{Vec3{0.8475696905432577, -0.8676749538290927, 0.0}, Vec3{0.8475696905468394, -0.8676749538411868, 0.0},
+            Vec3{0.8475696905432577, -0.8676749538290927, 0.0}, Vec3{1.4462388149254872, -0.327431534085563, 0.0}},
+           {0.05864727001584837, 0.09238108306914568, 0.21311961258935846, 0.05586688403476126}},
+          {{0.8475696905432587, -0.8676749538290912, -2.0}, {0.0, 0.0, 1.0}}, {1.9413513946422887, 2.0586486053577113});
+    const Segment s{{Vec3{-0.8983952409363366, 0.7852186508447525, 0.0}, Vec3{0.1006064250211911, 0.18155119042093215, 0.0},
+                     Vec3{0.10060642502142442, 0.18155119042103904, 0.0}, Vec3{0.1006064250211911, 0.18155119042093215, 0.0}},
+                    {0.1609898719549218, 0.21466785416851797, 0.221953777163623, 0.13252490247604387}};
+    const Ray ray{{0.1006064250211929, 0.1815511904209326, 0.0}, {0.0, 0.0, 1.0}};
+    check(s, ray, {0.13252505086156097});
+    // The test alone, over [e0, e1] away from the end: W's root next to end 1 of the last case lies
+    // 5.5e-7 from it (the reference's), so W keeps one sign on each side and not across it.
+    const disc::detail::WAboutEnd w = disc::detail::world_w_about_end(s, ray, 1);
+    const int near = w.clear(0.0, 4e-7, 1) ? 1 : (w.clear(0.0, 4e-7, -1) ? -1 : 0);
+    EXPECT_NE(near, 0);
+    EXPECT_TRUE(w.clear(7e-7, 1e-5, -near));
+    EXPECT_FALSE(w.clear(7e-7, 1e-5, near));
+    EXPECT_FALSE(w.clear(4e-7, 7e-7, 1));
+    EXPECT_FALSE(w.clear(4e-7, 7e-7, -1));
+}
+
+// test_exact.py's REGRESSIONS through_fanned_end_0_nearly_untilted_ray_missed and _1_nearly_
+// untilted_ray_from_the_plane_missed (the ray 2.7e-17 and 3.9e-18 rad off normal to a planar
+// segment: it crosses its discs' planes far from them but next to W's roots, whose chords are the
+// solid's, once W is cleared by the margin the tilt allows), _1_nearly_untilted_ray_from_p3_one_
+// side (from P3 itself in the plane: the solid ends at the origin, no exit at r3) and _1_ray_
+// through_p3_roots_of_w_farther_in (untilted, W's roots at end 1 and farther in: the part halved).
+TEST(DiscNearFannedEnd, ANearlyUntiltedRayMeetsTheChordsAtWsRoots) {
+    auto exits = [](const Segment& s, const Ray& ray, std::initializer_list<double> want) {
+        const double tol = 1e-4 * std::max({s.r[0], s.r[1], s.r[2], s.r[3]});
+        for (const Caps caps : {Caps::closed, Caps::open}) {
+            const Crossings x = disc::all_crossings(s, ray, caps);
+            // past the tolerance about the origin (the last case's solid ends there)
+            Crossings past;
+            for (const Hit& h : x)
+                if (h.t > tol) past.push_back(h);
+            EXPECT_TRUE(crossings_near(past, want, tol));
+            for (const Hit& h : past) EXPECT_FALSE(h.entering);
+        }
+    };
+    exits({{Vec3{-0.2927762563899008, 0.964186236536396, 0.0}, Vec3{-0.29277625638956156, 0.9641862365093349, 0.0},
+            Vec3{-0.29277625638982113, 0.9641862365343938, 0.0}, Vec3{0.04969923695165146, -0.5461704167494819, 0.0}},
+           {0.13768190076657633, 0.0966030465675536, 0.0439055096013708, 0.04132756027168357}},
+          {{-0.2927762563904406, 0.9641862365357835, -0.01}, {1.8455337106233177e-17, 1.9804950628846047e-17, 1.0}}, {0.1476736004549653});
+    exits({{Vec3{-1.1305799147399844, 0.2504055751411895, 0.0}, Vec3{-0.0526559738632324, 0.53582140235703, 0.0},
+            Vec3{-0.05265597385966171, 0.5358214023497928, 0.0}, Vec3{-0.0526559738632324, 0.53582140235703, 0.0}},
+           {0.08362089816657024, 0.1970385443439358, 0.16216136626217154, 0.034184512432350773}},
+          {{-0.05265597386363406, 0.5358214023561598, 0.0}, {-3.936567119009843e-18, -3.0903252586298e-19, 1.0}}, {0.034215948052944166});
+    exits({{Vec3{0.5265473747253698, 0.3723855290919714, 0.0}, Vec3{0.6280468096680207, -0.43272382457794806, 0.0},
+            Vec3{0.7247125314087446, -0.41412019499542696, 0.0}, Vec3{0.7247125314108958, -0.41412019500424857, 0.0}},
+           {0.05699078227551122, 0.16140926811456285, 0.048068426194167964, 0.155139236861973}},
+          {{0.7247125314108958, -0.41412019500424857, 0.0}, {4.931774968607472e-18, -4.754457164460954e-18, 1.0}}, {});
+    exits({{Vec3{0.2672411396388668, -1.1330090828338142, 0.0}, Vec3{0.10339994730576607, 0.5383434037362658, 0.0},
+            Vec3{0.1033993716473561, 0.5383447001947481, 0.0}, Vec3{0.10339994730576607, 0.5383434037362658, 0.0}},
+           {0.1096258882748435, 0.03646524614517302, 0.16142474537627252, 0.10009678408946364}},
+          {{0.10339994730576607, 0.5383434037362658, 0.0}, {0.0, 0.0, 1.0}}, {0.10037173678344674});
 }

@@ -3443,6 +3443,104 @@ REGRESSIONS = {
          [0.31552146029937034, -0.14355950417870866, 0.0, 0.03035988488602652],
          [0.31552146007702886, -0.14355950722103739, 0.0, 0.2573597624491166]],
         [0.31552146007702914, -0.14355950722103825, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 20; failing
+    # on the thirty-first session's starting code too): P0 == P2, end 0 fanned to 8.5e-8, the ray
+    # along z from the plane 2.0e-12 off P0. The world's W has three roots in the part next to the
+    # end (u = 7.4e-6, 2.8e-4, 4.7e-4) and opposite signs at its ends: the one root a halving placed
+    # could not be confined, and the balls' chords over the part (to u = 1.1e-3) stood, the exit
+    # 10 tol late. Such a part is halved now, each half's roots found on their own.
+    "through_fanned_end_0_three_roots_of_w_in_a_part": (
+        [[-0.6897394561243104, 0.028932675390492824, 0.0, 0.13206955804005072],
+         [-0.6897394138176872, 0.02893260219270608, 0.0, 0.2677220054951145],
+         [-0.6897394561243104, 0.028932675390492824, 0.0, 0.08139778608798355],
+         [-1.0668139065254072, 1.0581119080883414, 0.0, 0.07802067230491339]],
+        [-0.6897394561238466, 0.028932675388593763, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 7, case 57; failing on the starting code too): end 1 fanned (P1 and P3
+    # 8.9e-13 apart, P2 1.4e-10 off), the ray along z 2.1e-17 off P3, from 0.01 below the plane. W's roots
+    # lie at u = 1 - 2.4e-5, 1 - 1.4e-5 and 1 - 1.8e-8: the walk towards the end halves the end piece
+    # a dozen times, and each inner half it leaves gets a budget of halvings of its own
+    # (UntiltedDepth), not what is left of the walk's.
+    "through_fanned_end_1_three_roots_of_w_walked_to_the_end": (
+        [[0.184187703001313, -0.19747125076363203, 0.0, 0.07677445652701942],
+         [0.02398120397252316, 0.520371793724187, 0.0, 0.06534541311558988],
+         [0.023981203920253696, 0.5203717938554304, 0.0, 0.2681966087610402],
+         [0.02398120397327186, 0.5203717937246761, 0.0, 0.11594392140975014]],
+        [0.023981203973271838, 0.5203717937246761, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 7, case 95; failing on the starting code too): P0 == P2, end 0 fanned to
+    # 1.3e-11, the ray along z 1.8e-15 off P0, from 2 before the plane. W's roots at u = 3.3e-6 and
+    # 1.3e-5 hold the solid's discs: entry 1.94135139, 6 tol after end ball 0's chord's.
+    "through_fanned_end_0_ray_from_before_the_plane_two_roots_of_w": (
+        [[0.8475696905432577, -0.8676749538290927, 0.0, 0.05864727001584837],
+         [0.8475696905468394, -0.8676749538411868, 0.0, 0.09238108306914568],
+         [0.8475696905432577, -0.8676749538290927, 0.0, 0.21311961258935846],
+         [1.4462388149254872, -0.327431534085563, 0.0, 0.05586688403476126]],
+        [0.8475696905432587, -0.8676749538290912, -2.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 8, case 47; failing on the starting code too): end 1 fanned (P1 == P3,
+    # P2 2.6e-13 off), the ray along z 1.8e-15 off P3, from the plane. W's one root
+    # next to the end, at u = 1 - 5.5e-7, is walked to, but the inner halves the walk leaves there
+    # (W ~1e-27) are cleared only by W's power basis about the end (WAboutEnd, over [e0, e1] now).
+    "through_fanned_end_1_root_of_w_next_to_the_end_inner_halves_cleared": (
+        [[-0.8983952409363366, 0.7852186508447525, 0.0, 0.1609898719549218],
+         [0.1006064250211911, 0.18155119042093215, 0.0, 0.21466785416851797],
+         [0.10060642502142442, 0.18155119042103904, 0.0, 0.221953777163623],
+         [0.1006064250211911, 0.18155119042093215, 0.0, 0.13252490247604387]],
+        [0.1006064250211929, 0.1815511904209326, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 12;
+    # KNOWN until the thirty-first session): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment
+    # stalls at P1 and turns there), the ray 1.6e-18 rad off the plane's normal and 1.2e-12 from
+    # P3: the exact disc solid is a short interval about t = 0.0630 (the chord of the disc at W's
+    # root next to the end, which the ray crosses at a grazing angle); the library reported a miss.
+    # The ray is nearly untilted (world_nearly_untilted): its discs' planes cross it far from them
+    # but next to W's roots, whose chords are the solid's (untilted_margin).
+    "through_fanned_end_1_stalled_tilted_ray_missed": (
+        [[-0.7790524505507518, -1.6543087805387757, 0.0, 0.03619534454256121],
+         [-0.08697990007628269, 0.3144878265392668, 0.0, 0.08600960493841812],
+         [-0.08697989685350353, 0.31448782618381277, 0.0, 0.06411705082334497],
+         [-0.08697990007626122, 0.31448782654146723, 0.0, 0.053031125734572346]],
+        [-0.0869799000762141, 0.31448782654029467, -0.01, 0.0, 1.576266233984648e-18, 4.799924156205696e-19, 1.0, INF]),
+    # made from the thirtieth session's variation family through_fanned_end (seed 7, case 21, with
+    # the ray's 4.6e-18 rad of tilt taken out; failing on the thirty-first session's starting code
+    # too): P1 == P3, P2 1.4e-6 off, the ray through P3 normal to the plane, from it. W vanishes at
+    # end 1 and has roots at u = 1 - 1.5e-3 and 1 - 9.7e-4 besides, so no c confines the end's
+    # roots; the balls' chords over the part had the exit 2.4 tol late. The part is halved now.
+    "through_fanned_end_1_ray_through_p3_roots_of_w_farther_in": (
+        [[0.2672411396388668, -1.1330090828338142, 0.0, 0.1096258882748435],
+         [0.10339994730576607, 0.5383434037362658, 0.0, 0.03646524614517302],
+         [0.1033993716473561, 0.5383447001947481, 0.0, 0.16142474537627252],
+         [0.10339994730576607, 0.5383434037362658, 0.0, 0.10009678408946364]],
+        [0.10339994730576607, 0.5383434037362658, 0.0, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 7, case 37; failing on the starting code too): end 0 fanned to 2.7e-11
+    # (P2 2e-12 off P0), the ray 2.7e-17 rad off normal to the plane, 8e-13 off P0, from 0.01 below
+    # it. The ray crosses each disc's plane far from the disc but next to W's root at u = 6.7e-5,
+    # where it passes through that disc's chord: exit 0.14767360, which the library missed (no
+    # stretch sweep, and the part dropped). Nearly untilted rays take the untilted rule now, W
+    # cleared by the margin the tilt allows (world_nearly_untilted, untilted_margin).
+    "through_fanned_end_0_nearly_untilted_ray_missed": (
+        [[-0.2927762563899008, 0.964186236536396, 0.0, 0.13768190076657633],
+         [-0.29277625638956156, 0.9641862365093349, 0.0, 0.0966030465675536],
+         [-0.29277625638982113, 0.9641862365343938, 0.0, 0.0439055096013708],
+         [0.04969923695165146, -0.5461704167494819, 0.0, 0.04132756027168357]],
+        [-0.2927762563904406, 0.9641862365357835, -0.01, 0.0, 1.8455337106233177e-17, 1.9804950628846047e-17, 1.0, INF]),
+    # the same family (seed 7, case 25; failing on the starting code too): P1 == P3, P2 8e-12 off, the
+    # ray 3.9e-18 rad off normal to the plane, from it 9.6e-13 off P3: W's root at u = 1 - 8.2e-5
+    # holds the solid (exit 0.03421595), missed before.
+    "through_fanned_end_1_nearly_untilted_ray_from_the_plane_missed": (
+        [[-1.1305799147399844, 0.2504055751411895, 0.0, 0.08362089816657024],
+         [-0.0526559738632324, 0.53582140235703, 0.0, 0.1970385443439358],
+         [-0.05265597385966171, 0.5358214023497928, 0.0, 0.16216136626217154],
+         [-0.0526559738632324, 0.53582140235703, 0.0, 0.034184512432350773]],
+        [-0.05265597386363406, 0.5358214023561598, 0.0, 0.0, -3.936567119009843e-18, -3.0903252586298e-19, 1.0, INF]),
+    # the same family (seed 7, case 32; passing on the starting code, failing on the first version of
+    # the nearly untilted rule): the ray from P3 itself in the plane, 6.9e-18 rad off its normal.
+    # End disc 1's plane holds one point of the ray, the discs next to the end sweep one side of
+    # its ball's chord, and the exact solid ends at the origin: the balls' chords next to the end,
+    # which an untilted ray takes there, gave an exit at r3. Such a part is left to the general rules.
+    "through_fanned_end_1_nearly_untilted_ray_from_p3_one_side": (
+        [[0.5265473747253698, 0.3723855290919714, 0.0, 0.05699078227551122],
+         [0.6280468096680207, -0.43272382457794806, 0.0, 0.16140926811456285],
+         [0.7247125314087446, -0.41412019499542696, 0.0, 0.048068426194167964],
+         [0.7247125314108958, -0.41412019500424857, 0.0, 0.155139236861973]],
+        [0.7247125314108958, -0.41412019500424857, 0.0, 0.0, 4.931774968607472e-18, -4.754457164460954e-18, 1.0, INF]),
 }
 
 
@@ -3462,17 +3560,6 @@ KNOWN_FAILURES = {
          [0.7691267388102037, 0.7675528531877531, 0.0, 0.16349328939890567]],
         [-1.386043799736373, -0.7845995777909702, 1.2897134318527108, 0.0, 408.89217153350137, 607.0409830781373,
          -681.4018175218982, INF]),
-    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 12;
-    # failing on the starting code too, not analysed further): P3 within 4e-16 of P1 and P2 3.2e-9 off (the segment stalls at P1 and turns there),
-    # the ray 1.6e-18 rad off the plane's normal and 1.2e-12 from P3: the exact disc solid is a
-    # short interval about t = 0.0630 (near the rim of the discs next to the end, which the ray
-    # crosses at a grazing angle); the library reports a miss.
-    "through_fanned_end_1_stalled_tilted_ray_missed": (
-        [[-0.7790524505507518, -1.6543087805387757, 0.0, 0.03619534454256121],
-         [-0.08697990007628269, 0.3144878265392668, 0.0, 0.08600960493841812],
-         [-0.08697989685350353, 0.31448782618381277, 0.0, 0.06411705082334497],
-         [-0.08697990007626122, 0.31448782654146723, 0.0, 0.053031125734572346]],
-        [-0.0869799000762141, 0.31448782654029467, -0.01, 0.0, 1.576266233984648e-18, 4.799924156205696e-19, 1.0, INF]),
     # found by the twenty-ninth session's last near_fanned run (on its code of cd0fa6a; failing on
     # the session's starting code too): P3 == P1 and P2 within 3e-13 of them, so the segment runs
     # straight from P0 to P1 and stalls there (p'(1) ~ 1e-12 |P1 - P0|); the ray is normal to the
