@@ -148,9 +148,13 @@ inline constexpr int kSweepDriftHalvings = 8;
 // beyond the allowance (the cut then within 2^-24 of the range's width of the furthest allowed).
 inline constexpr int kSweepDriftBisections = 24;
 // add_in_plane_end_chain carries the in-plane end sweep on past its drift cut by at most this many
-// stretch sweeps, each kStretchSweepDrift of the radius: 0.2 r of drift in all (a radius growing
-// like r' = 0.21 from 0.05 takes 7 to the rim of disc 1.7e-6 next to a near-fanned end).
-inline constexpr int kSweepChainSteps = 64;
+// stretch sweeps, each as long as its discs drift kStretchSweepDrift of the radius (a radius
+// growing like r' = 0.21 from 0.05 takes 7 to the rim of disc 1.7e-6 next to a near-fanned end;
+// one of 0.28 changing at r' = -0.37, with the ray's crossing reaching the rim 6e-5 of u from an
+// end 0 fanned to 4.2e-11, 80; 64 had stopped it short, and the end ball's whole chord stood).
+// Each step is a stretch sweep (a few world evaluations), and only in-plane ranges at a fanned end
+// come here.
+inline constexpr int kSweepChainSteps = 512;
 // ... each cut where the drift reaches its allowance by at most this many bisections between the
 // stretch's first disc and the range's far end (to 2^-64 of the range: the cut's own doubles).
 inline constexpr int kSweepChainBisections = 64;
@@ -2709,12 +2713,31 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
     return true;
 }
 
+// How far from t towards t_lim (local t of the range) one stretch sweep reaches: as far as its
+// discs drift kStretchSweepDrift of the radius, measured as add_stretch_sweep measures it (from
+// the stretch's lower end in u, against the smaller radius: the drift is read from one ball, and
+// measured from ball t instead, a stretch cut at the bisection's limit failed the sweep's own test
+// next to a fanned end 1, the chain stopped after the end sweep's 0.009 of the chord, and the end
+// ball's whole chord stood). t itself where not even a bisection's step fits.
+inline double stretch_reach(const SubRange& sr, double t, double t_lim) {
+    const Segment& w = *sr.l.world;
+    auto fits = [&](double m) {
+        const double ua = sr.u_of(std::min(t, m)), ub = sr.u_of(std::max(t, m));
+        return world_drift(w, ua, ub) <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub));
+    };
+    if (fits(t_lim)) return t_lim;
+    double good = t, bad = t_lim;  // as add_in_plane_end_sweep's cut, in t
+    halve_on_sign(good, bad, 1, knobs::kSweepChainBisections, [&](double m) { return fits(m) ? 1 : -1; });
+    return good;
+}
+
 // The in-plane end sweep (add_in_plane_end_sweep) carried on past its drift cut, in an in-plane
 // range, where no piece of N stands for the discs beyond: stretch sweeps (add_stretch_sweep) one
 // after another, each as long as its discs stay its first ball to kStretchSweepDrift, until the
 // ray's crossing leaves that ball's chord (the discs' part of the ray ends there) within at most
-// kSweepChainSteps of them and inside the range. Returns whether the chain ended so (its sweeps
-// then stand for the discs from the end to there); false otherwise, the sweeps it made added
+// kSweepChainSteps of them and inside the range. Returns whether the chain ended so, or at the
+// range's far end (its sweeps then stand for the discs from the end to there); false otherwise,
+// the sweeps it made added
 // (points of the solid to the drift, as every sweep's). (End 0 tangent 7.5e-6, r' = 0.21, the ray
 // 9e-10 rad off end disc 0's plane through P0: the discs of u in [0, 1.7e-6] carry its point from
 // P0 to the rim, 0.05 along it; the end sweep, cut at 2.4e-7 by the radii's drift, reached
@@ -2728,18 +2751,9 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
     if (!add_in_plane_end_sweep(sr, p, end, caps, out, -1.0, &short_of_chord, nullptr, &t)) return false;
     if (!short_of_chord) return true;  // the end sweep reached the chord's end, or the range's
     if (!(t > 0.0 && t < 1.0)) return false;
-    const Segment& w = *l.world;
     const double t_lim = end == 0 ? 1.0 : 0.0;
     for (int k = 0; k < knobs::kSweepChainSteps; ++k) {
-        // The next stretch: from t as far towards t_lim as the drift from ball t allows.
-        const double u0 = sr.u_of(t), allowed = knobs::kStretchSweepDrift * w.radius(u0);
-        double good = t, bad = t_lim;
-        if (world_drift(w, u0, sr.u_of(t_lim)) <= allowed) {
-            good = t_lim;
-        } else {  // as add_in_plane_end_sweep's cut, in t
-            halve_on_sign(good, bad, 1, knobs::kSweepChainBisections,
-                          [&](double m) { return world_drift(w, u0, sr.u_of(m)) <= allowed ? 1 : -1; });
-        }
+        const double good = stretch_reach(sr, t, t_lim);  // the next stretch: [t, good]
         if (good == t) return false;
         const double ta = std::min(t, good), tb = std::max(t, good);
         if (!add_stretch_sweep(sr, p, ta, tb, caps, out)) return false;
@@ -2748,7 +2762,12 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
         const double d = p.D(t), off = world_disc_offset_placed(l, sr.u_of(good));
         if (!(d > 0.0) || !(off == off)) return false;
         if (std::fabs(l.z(good) + off - l.z(t)) >= std::sqrt(d)) return true;
-        if (good == t_lim) return false;  // on into the next range, which this does not see
+        // At the range's far end, still inside the chord: the sweeps stand for every disc of
+        // the range (those beyond are the next range's, solved there). (A planar segment, end 0
+        // fanned to 9.4e-14 with P2 == P0, the ray from P0 itself in the plane, 9.5e-13 rad off
+        // its normal: the chain ran the range, 3e-5 of u, and the balls' chords over its cluster
+        // of W gave an exit at r0, where the discs sweep the other side of the chord only.)
+        if (good == t_lim) return true;
         t = good;
     }
     return false;

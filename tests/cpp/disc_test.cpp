@@ -3189,3 +3189,43 @@ TEST(DiscNearFannedEnd, ANearlyUntiltedRayMeetsTheChordsAtWsRoots) {
            {0.1096258882748435, 0.03646524614517302, 0.16142474537627252, 0.10009678408946364}},
           {{0.10339994730576607, 0.5383434037362658, 0.0}, {0.0, 0.0, 1.0}}, {0.10037173678344674});
 }
+
+// test_exact.py's REGRESSIONS through_fanned_end_1_end_chain_stopped_by_the_drifts_direction,
+// _0_end_chain_past_64_stretches and _0_end_chain_runs_the_range: rays 8e-13..2e-12 rad off normal
+// to a planar segment through a fanned end's centre, whose discs next to the end sweep one side of
+// the end ball's chord; the in-plane end chain of stretch sweeps carries the sweep to the rim (or
+// through the range), where the end ball's whole chord stood before.
+TEST(DiscNearFannedEnd, TheEndChainSweepsOneSideOfTheEndBallsChord) {
+    auto past = [](const Crossings& x, double tol) {
+        Crossings out;
+        for (const Hit& h : x)
+            if (h.t > tol) out.push_back(h);
+        return out;
+    };
+    {  // from P3 itself, in the plane: nothing past the origin
+        const Segment s{{Vec3{1.7874472526842486, -0.24391416123065815, 0.0}, Vec3{0.7321526552181339, -0.19493816607492387, 0.0},
+                         Vec3{0.7321526553111054, -0.19493816605972614, 0.0}, Vec3{0.7321526552181339, -0.19493816607492387, 0.0}},
+                        {0.05721436212539355, 0.062212862525286856, 0.23646640324017104, 0.2218063037423192}};
+        const Ray ray{{0.7321526552181339, -0.19493816607492387, 0.0}, {-5.216751757019829e-13, -2.1338839008450733e-12, 1.0}};
+        const double tol = 1e-4 * 0.23646640324017104;
+        for (const Caps caps : {Caps::closed, Caps::open}) EXPECT_TRUE(past(disc::all_crossings(s, ray, caps), tol).empty());
+    }
+    {  // from P0 itself, in the plane: nothing past the origin
+        const Segment s{{Vec3{0.826709723062091, 0.6040731559945676, 0.0}, Vec3{0.8267097230620838, 0.604073155994474, 0.0},
+                         Vec3{0.826709723062091, 0.6040731559945676, 0.0}, Vec3{0.675266074890799, 0.6262947131890471, 0.0}},
+                        {0.05317298337295013, 0.04619815047311462, 0.11070750751424764, 0.03281762104321564}};
+        const Ray ray{{0.826709723062091, 0.6040731559945676, 0.0}, {5.41883841603518e-13, 7.814430538854051e-13, 1.0}};
+        const double tol = 1e-4 * 0.11070750751424764;
+        for (const Caps caps : {Caps::closed, Caps::open}) EXPECT_TRUE(past(disc::all_crossings(s, ray, caps), tol).empty());
+    }
+    {  // from 2 before the plane: in at end disc 0 (a cap), out at the rim 6e-5 of u on
+        const Segment s{{Vec3{0.8003380279188383, 0.7872628530001817, 0.0}, Vec3{0.8003380278770809, 0.7872628529970258, 0.0},
+                         Vec3{0.8003380279186909, 0.7872628529993266, 0.0}, Vec3{0.2526021531052989, 1.014237616341635, 0.0}},
+                        {0.2785102742550411, 0.155994724295007, 0.21883494973835985, 0.2083643221947193}};
+        const Ray ray{{0.8003380279191866, 0.7872628529985316, -2.0}, {-1.7413191507326233e-13, 8.250507793943487e-13, 1.0}};
+        const double tol = 1e-4 * 0.2785102742550411;
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {2.0001019911468227, 2.2784884399851495}, tol));
+        const Crossings open = disc::all_crossings(s, ray, Caps::open);  // the cap's entry is not reported
+        EXPECT_TRUE(crossings_near(open, {2.2784884399851495}, tol));
+    }
+}

@@ -3541,6 +3541,40 @@ REGRESSIONS = {
          [0.7247125314087446, -0.41412019499542696, 0.0, 0.048068426194167964],
          [0.7247125314108958, -0.41412019500424857, 0.0, 0.155139236861973]],
         [0.7247125314108958, -0.41412019500424857, 0.0, 0.0, 4.931774968607472e-18, -4.754457164460954e-18, 1.0, INF]),
+    # found by the thirtieth session's variation family through_fanned_end (seed 7, case 46; failing
+    # on the thirty-first session's starting code too): P1 == P3, P2 9.4e-11 off, the ray from P3
+    # itself in the plane, 2.2e-12 rad off its normal. The discs next to end 1 sweep one side of
+    # the end ball's chord (the exact solid ends at the origin); the end chain's first stretch,
+    # cut where the drift from its near ball reached the allowance, failed the stretch sweep's own
+    # test (the drift read from its far ball), the chain stopped at 0.009 of the chord, and the
+    # balls' chords gave an exit at r3. The chain measures the drift as the sweep does now.
+    "through_fanned_end_1_end_chain_stopped_by_the_drifts_direction": (
+        [[1.7874472526842486, -0.24391416123065815, 0.0, 0.05721436212539355],
+         [0.7321526552181339, -0.19493816607492387, 0.0, 0.062212862525286856],
+         [0.7321526553111054, -0.19493816605972614, 0.0, 0.23646640324017104],
+         [0.7321526552181339, -0.19493816607492387, 0.0, 0.2218063037423192]],
+        [0.7321526552181339, -0.19493816607492387, 0.0, 0.0, -5.216751757019829e-13, -2.1338839008450733e-12, 1.0, INF]),
+    # the same family (seed 7, case 60; failing on the starting code too): end 0 fanned to 4.2e-11,
+    # P2 8.7e-13 off P0, the ray 8.4e-13 rad off normal to the plane through P0, from 2 before it.
+    # The radius falls at r' = -0.37 from 0.28, so the end chain's stretches are 7.6e-7 of u each,
+    # and the crossing reaches the rim 6e-5 from the end: 80 of them, past kSweepChainSteps' 64 then,
+    # and the end ball's whole chord gave an entry at 1.7215 for the discs' 2.0001.
+    "through_fanned_end_0_end_chain_past_64_stretches": (
+        [[0.8003380279188383, 0.7872628530001817, 0.0, 0.2785102742550411],
+         [0.8003380278770809, 0.7872628529970258, 0.0, 0.155994724295007],
+         [0.8003380279186909, 0.7872628529993266, 0.0, 0.21883494973835985],
+         [0.2526021531052989, 1.014237616341635, 0.0, 0.2083643221947193]],
+        [0.8003380279191866, 0.7872628529985316, -2.0, 0.0, -1.7413191507326233e-13, 8.250507793943487e-13, 1.0, INF]),
+    # the same family (seed 7, case 9; failing on the starting code too): end 0 fanned to 9.4e-14, P2
+    # == P0, the ray from P0 itself in the plane, 9.5e-13 rad off its normal: the exact solid ends
+    # at the origin. The end chain ran the whole range (3e-5 of u) inside the chord, which it took
+    # for a failure, and the balls' chords over W's cluster there gave an exit at r0.
+    "through_fanned_end_0_end_chain_runs_the_range": (
+        [[0.826709723062091, 0.6040731559945676, 0.0, 0.05317298337295013],
+         [0.8267097230620838, 0.604073155994474, 0.0, 0.04619815047311462],
+         [0.826709723062091, 0.6040731559945676, 0.0, 0.11070750751424764],
+         [0.675266074890799, 0.6262947131890471, 0.0, 0.03281762104321564]],
+        [0.826709723062091, 0.6040731559945676, 0.0, 0.0, 5.41883841603518e-13, 7.814430538854051e-13, 1.0, INF]),
 }
 
 
