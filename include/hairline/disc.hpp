@@ -1467,17 +1467,20 @@ inline bool WAboutEnd::clear(double e0, double e1, int sign, double margin) cons
     for (int k = 0; k <= 5; ++k) wv[k] = s * w[k];
     if (e0 == 0.0 && !(wv[0] - err[0] > margin)) return false;  // W's sign at the end itself (NaN: not clear)
     // s W(v) >= q(v) = (w0 - err0) + (w1 - err1) v + c v^2 on [e0, e1] (w_k here s w_k), where c
-    // takes from w2 its error and what each higher term of the other sign (or within its error
-    // of 0) can take off: |w_k| v^k <= |w_k| e1^(k-2) v^2. So W clears where q's least over [e0,
-    // e1] (at e0, at e1, or at its vertex) beats the rounding of q itself. (Bounding each term by
-    // its size at e1 instead held back a piece [7e-7, 1e-5] of u next to end 1 whose W rises from
-    // 9e-28 at e0: the cubic's 2e-12 e1^3 was 2e-27.)
+    // is w2 less its error, plus what each higher term gives at least, less its error, as a
+    // multiple of v^2: (w_k - err_k) v^k >= (w_k - err_k) e^(k-2) v^2 with e = e0 where that is
+    // positive and e1 where not. So W clears where q's least over [e0, e1] (at e0, at e1, or at
+    // its vertex) beats the rounding of q itself. (Bounding each term by its size at e1 instead
+    // held back a piece [7e-7, 1e-5] of u next to end 1 whose W rises from 9e-28 at e0: the
+    // cubic's 2e-12 e1^3 was 2e-27; and dropping the terms of W's own sign, one [1.8e-6, 3.2e-6]
+    // next to end 0 where the quintic's 5.2 v^5 outweighs the quadratic's -2.2e-17 v^2.)
     const double a = wv[0] - err[0], b = wv[1] - err[1];
-    double c = wv[2] - err[2], size = std::fabs(wv[2]) + err[2], ek = 1.0;
+    double c = wv[2] - err[2], size = std::fabs(wv[2]) + err[2], ek0 = 1.0, ek1 = 1.0;
     for (int k = 3; k <= 5; ++k) {
-        ek *= e1;  // e1^(k-2)
-        c -= std::max(0.0, err[k] - wv[k]) * ek;
-        size += (std::fabs(wv[k]) + err[k]) * ek;
+        ek0 *= e0, ek1 *= e1;  // e0^(k-2), e1^(k-2)
+        const double net = wv[k] - err[k];
+        c += net * (net > 0.0 ? ek0 : ek1);
+        size += (std::fabs(wv[k]) + err[k]) * ek1;
     }
     auto q = [&](double v) { return a + v * (b + v * c); };
     double least = std::min(q(e0), q(e1));

@@ -3229,3 +3229,36 @@ TEST(DiscNearFannedEnd, TheEndChainSweepsOneSideOfTheEndBallsChord) {
         EXPECT_TRUE(crossings_near(open, {2.2784884399851495}, tol));
     }
 }
+
+// test_exact.py's REGRESSIONS through_fanned_end_0_root_of_w_where_the_quintic_outweighs (untilted:
+// W's root next to end 0 at u = 1.6e-6, where its quintic overtakes its quadratic; W's power basis
+// about the end clears the pieces beyond only counting the terms of W's own sign) and _0_nearly_
+// untilted_ray_through_p0_missed (the ray 1e-17 rad off normal, through P0 from 2 before).
+TEST(DiscNearFannedEnd, WsPowerBasisCountsTheTermsOfItsOwnSign) {
+    const Segment s{{Vec3{-0.8020859467066839, 0.025960329599808096, 0.0}, Vec3{-0.8020859467067407, 0.02596032959989832, 0.0},
+                     Vec3{-0.8020859467061395, 0.025960329601554314, 0.0}, Vec3{-1.9190905492889367, 0.7322507122243186, 0.0}},
+                    {0.10412731751524641, 0.20853399973531378, 0.2505099589604425, 0.03975064713679987}};
+    const Ray ray{{-0.8020859467066839, 0.025960329599808107, -0.01}, {0.0, 0.0, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open}) {
+        const Crossings c = disc::all_crossings(s, ray, caps);  // from inside: the exit alone
+        EXPECT_TRUE(crossings_near(c, {0.11412781269136087}, 1e-4 * 0.2505099589604425));
+        if (c.size() == 1) {
+            EXPECT_FALSE(c[0].entering);
+        }
+    }
+    // The test alone: one sign short of the root (u = 1.58e-6), the other beyond it, neither across.
+    const disc::detail::WAboutEnd w = disc::detail::world_w_about_end(s, ray, 0);
+    const int near = w.clear(0.0, 1.5e-6, 1) ? 1 : (w.clear(0.0, 1.5e-6, -1) ? -1 : 0);
+    EXPECT_NE(near, 0);
+    EXPECT_TRUE(w.clear(1.7e-6, 3.2e-6, -near));
+    EXPECT_FALSE(w.clear(1.5e-6, 1.7e-6, 1));
+    EXPECT_FALSE(w.clear(1.5e-6, 1.7e-6, -1));
+
+    const Segment s2{{Vec3{0.2726222501131432, 0.4551966681099826, 0.0}, Vec3{0.27262225011298047, 0.4551966681101032, 0.0},
+                      Vec3{0.2726222501130252, 0.45519666811174553, 0.0}, Vec3{-0.16685225484970206, -0.06903771740750542, 0.0}},
+                     {0.20503304453499632, 0.04630395900649372, 0.03552441549521462, 0.055997967167932795}};
+    const Ray ray2{{0.2726222501131432, 0.4551966681099826, -2.0}, {-1.0049659359876279e-17, -2.0926385426595386e-18, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s2, ray2, caps), {1.7949682804267832, 2.2050316263698515},
+                                               1e-4 * 0.20503304453499632));
+}

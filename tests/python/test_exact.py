@@ -3575,6 +3575,27 @@ REGRESSIONS = {
          [0.826709723062091, 0.6040731559945676, 0.0, 0.11070750751424764],
          [0.675266074890799, 0.6262947131890471, 0.0, 0.03281762104321564]],
         [0.826709723062091, 0.6040731559945676, 0.0, 0.0, 5.41883841603518e-13, 7.814430538854051e-13, 1.0, INF]),
+    # the same family (seed 9, case 84; failing on the starting code too): end 0 fanned to 1.1e-13,
+    # P2 1.8e-12 off P0, the ray along z 1e-17 off P0, from 0.01 below the plane. W's one root next
+    # to the end, at u = 1.6e-6, is where its quintic term (5.2 v^5) overtakes the quadratic's
+    # (-2.2e-17 v^2): W's power basis about the end could not clear the pieces beyond it while it
+    # dropped the terms of W's own sign, and the balls' chords over the part gave the exit 14 tol
+    # late. Those terms count now, at their least over the piece.
+    "through_fanned_end_0_root_of_w_where_the_quintic_outweighs": (
+        [[-0.8020859467066839, 0.025960329599808096, 0.0, 0.10412731751524641],
+         [-0.8020859467067407, 0.02596032959989832, 0.0, 0.20853399973531378],
+         [-0.8020859467061395, 0.025960329601554314, 0.0, 0.2505099589604425],
+         [-1.9190905492889367, 0.7322507122243186, 0.0, 0.03975064713679987]],
+        [-0.8020859467066839, 0.025960329599808107, -0.01, 0.0, 0.0, 0.0, 1.0, INF]),
+    # the same family (seed 8, case 33; failing on the starting code too): end 0 fanned to 2e-13, P2
+    # 1.8e-12 off P0, the ray through P0 1e-17 rad off normal to the plane, from 2 before it: the
+    # chord of the disc at W's root u = 2.9e-6 (entry 1.79496830), missed before.
+    "through_fanned_end_0_nearly_untilted_ray_through_p0_missed": (
+        [[0.2726222501131432, 0.4551966681099826, 0.0, 0.20503304453499632],
+         [0.27262225011298047, 0.4551966681101032, 0.0, 0.04630395900649372],
+         [0.2726222501130252, 0.45519666811174553, 0.0, 0.03552441549521462],
+         [-0.16685225484970206, -0.06903771740750542, 0.0, 0.055997967167932795]],
+        [0.2726222501131432, 0.4551966681099826, -2.0, 0.0, -1.0049659359876279e-17, -2.0926385426595386e-18, 1.0, INF]),
 }
 
 
