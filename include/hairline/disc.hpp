@@ -2717,16 +2717,19 @@ bool add_stretch_sweep(const SubRange& sr, const Polys& p, double t0, double t1,
 }
 
 // How far from t towards t_lim (local t of the range) one stretch sweep reaches: as far as its
-// discs drift kStretchSweepDrift of the radius, measured as add_stretch_sweep measures it (from
-// the stretch's lower end in u, against the smaller radius: the drift is read from one ball, and
-// measured from ball t instead, a stretch cut at the bisection's limit failed the sweep's own test
-// next to a fanned end 1, the chain stopped after the end sweep's 0.009 of the chord, and the end
-// ball's whole chord stood). t itself where not even a bisection's step fits.
+// discs drift kStretchSweepDrift of the radius, read from either end of the stretch against the
+// smaller radius, so that add_stretch_sweep (which reads it from the lower end in u) and, at an
+// end of the segment, add_in_plane_end_sweep (from that end) take the stretch whole. (Read from
+// ball t alone, a stretch cut at the bisection's limit failed the sweep's own test next to a
+// fanned end 1, the chain stopped after the end sweep's 0.009 of the chord, and the end ball's
+// whole chord stood; and one reaching end 1 from below was cut short inside the end sweep, a gap
+// of 0.13 in the solid.) t itself where not even a bisection's step fits.
 inline double stretch_reach(const SubRange& sr, double t, double t_lim) {
     const Segment& w = *sr.l.world;
     auto fits = [&](double m) {
         const double ua = sr.u_of(std::min(t, m)), ub = sr.u_of(std::max(t, m));
-        return world_drift(w, ua, ub) <= knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub));
+        const double allowed = knobs::kStretchSweepDrift * std::min(w.radius(ua), w.radius(ub));
+        return world_drift(w, ua, ub) <= allowed && world_drift(w, ub, ua) <= allowed;
     };
     if (fits(t_lim)) return t_lim;
     double good = t, bad = t_lim;  // as add_in_plane_end_sweep's cut, in t
@@ -2746,15 +2749,18 @@ inline double stretch_reach(const SubRange& sr, double t, double t_lim) {
 // P0 to the rim, 0.05 along it; the end sweep, cut at 2.4e-7 by the radii's drift, reached
 // 2.8679 of the 2.9074, and the cluster of W there took the end ball's whole chord from 2.8074.)
 template <int Cap>
-bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out) {
+bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps caps, IntervalList<Cap>& out, double* t_end = nullptr) {
     const LocalSegment& l = sr.l;
     if (l.world == nullptr || l.ray == nullptr) return false;
     bool short_of_chord = false;
     double t = -1.0;
     if (!add_in_plane_end_sweep(sr, p, end, caps, out, -1.0, &short_of_chord, nullptr, &t)) return false;
-    if (!short_of_chord) return true;  // the end sweep reached the chord's end, or the range's
-    if (!(t > 0.0 && t < 1.0)) return false;
     const double t_lim = end == 0 ? 1.0 : 0.0;
+    if (!short_of_chord) {  // the end sweep reached the chord's end (at its cut), or the range's
+        if (t_end) *t_end = t > 0.0 && t < 1.0 ? t : t_lim;
+        return true;
+    }
+    if (!(t > 0.0 && t < 1.0)) return false;
     for (int k = 0; k < knobs::kSweepChainSteps; ++k) {
         const double good = stretch_reach(sr, t, t_lim);  // the next stretch: [t, good]
         if (good == t) return false;
@@ -2764,15 +2770,49 @@ bool add_in_plane_end_chain(const SubRange& sr, const Polys& p, int end, Caps ca
         // of the ray has ended inside the stretch (clipped there); else it goes on.
         const double d = p.D(t), off = world_disc_offset_placed(l, sr.u_of(good));
         if (!(d > 0.0) || !(off == off)) return false;
-        if (std::fabs(l.z(good) + off - l.z(t)) >= std::sqrt(d)) return true;
+        if (std::fabs(l.z(good) + off - l.z(t)) >= std::sqrt(d)) {
+            if (t_end) *t_end = good;
+            return true;
+        }
         // At the range's far end, still inside the chord: the sweeps stand for every disc of
         // the range (those beyond are the next range's, solved there). (A planar segment, end 0
         // fanned to 9.4e-14 with P2 == P0, the ray from P0 itself in the plane, 9.5e-13 rad off
         // its normal: the chain ran the range, 3e-5 of u, and the balls' chords over its cluster
         // of W gave an exit at r0, where the discs sweep the other side of the chord only.)
-        if (good == t_lim) return true;
+        if (good == t_lim) {
+            if (t_end) *t_end = t_lim;
+            return true;
+        }
         t = good;
     }
+    return false;
+}
+
+// Stretch sweeps (add_stretch_sweep) one after another over [t0, t1] (local t of an in-plane
+// range whose discs the world segment still tilts from the ray), each as long as the drift allows
+// (stretch_reach), at most kSweepChainSteps; they decide every disc there, between W's roots as
+// at them. True where every one was made (then they stand for those discs); false otherwise,
+// appending nothing (and at once where the drift over [t0, t1] needs more steps than that). (A
+// planar segment, end 0 fanned to 8.5e-13, the ray 1.5e-12 rad off its normal 3e-12 off P0, from
+// 2 before: t = W / z' is finite over the fan, the ray's crossings sweep through the chord between
+// W's clusters as well, and the balls' chords over the clusters gave an entry 0.13 before the
+// discs' 1.99996.)
+template <int Cap>
+bool add_stretch_chain(const SubRange& sr, const Polys& p, double t0, double t1, Caps caps, IntervalList<Cap>& out) {
+    if (sr.l.world == nullptr || sr.l.ray == nullptr || !(t0 < t1)) return false;
+    const Segment& w = *sr.l.world;
+    const double u0 = sr.u_of(t0), u1 = sr.u_of(t1);
+    if (!(world_drift(w, u0, u1) <= knobs::kSweepChainSteps * knobs::kStretchSweepDrift * std::min(w.radius(u0), w.radius(u1))))
+        return false;  // negated: NaN too
+    const int from = out.size();
+    double t = t0;
+    for (int k = 0; k < knobs::kSweepChainSteps; ++k) {
+        const double good = stretch_reach(sr, t, t1);
+        if (good == t || !add_stretch_sweep(sr, p, t, good, caps, out)) break;
+        if (good == t1) return true;
+        t = good;
+    }
+    out.truncate(from);
     return false;
 }
 
@@ -3045,6 +3085,10 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // there is all that places the chord. (P0 == P2 == P3, P1 - P0 = 1e-6 z, the ray through
         // P0 in end disc 0's plane: W(0) came out 5e-22 of rounding against a floor of 2.6e-26,
         // and disc 0's chord, the solid's widest, was not found.)
+        // Unless the world tilts the discs from the ray over the whole range, stretch by stretch:
+        // then their crossings sweep (add_stretch_chain). Not for a nearly untilted ray, whose
+        // crossings lie far off but next to W's roots (the untilted rule below takes those).
+        if (!detail::world_nearly_untilted(l) && detail::add_stretch_chain(sr, p, 0.0, 1.0, caps, out)) return;
         const double w_floor = detail::frame_w_floor(l, p);
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
@@ -3175,9 +3219,22 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // At a segment end whose disc the ray crosses (tilted, however little), the discs of
             // the part sweep from the end disc's crossing, and on past the part where its end sweep
             // was cut short (add_in_plane_end_chain), not the balls' whole chords.
-            if (const int end = detail::segment_end_of(sr, r.lo, r.hi);
-                end >= 0 && detail::add_in_plane_end_chain(sr, p, end, caps, out))
+            // The chain stands for the discs from the end to where it ended (t_end); the part's
+            // discs beyond, where it ended inside the part, are solved on their own: more roots of W
+            // there carry the ray's crossing back into the chord (P1 == P3 and P2 1.1e-8 off, the ray
+            // 1.8e-12 rad off normal to the planar segment: the chain left the chord 2e-6 of u from
+            // the end, and W's roots at 1 - 1.9e-4, 1 - 9.7e-5 and 1 - 2.4e-5 hold the solid's exit).
+            if (double t_end = -1.0; detail::segment_end_of(sr, r.lo, r.hi) >= 0 &&
+                                     detail::add_in_plane_end_chain(sr, p, detail::segment_end_of(sr, r.lo, r.hi), caps, out, &t_end)) {
+                const bool at0 = detail::segment_end_of(sr, r.lo, r.hi) == 0;
+                const double lo = at0 ? std::max(r.lo, t_end) : r.lo, hi = at0 ? r.hi : std::min(r.hi, t_end);
+                // (by stretch sweeps, or for an untilted or nearly untilted ray W's roots' chords,
+                // or else the balls' chords over them)
+                if (lo < hi && !detail::add_stretch_chain(sr, p, lo, hi, caps, out) &&
+                    !((detail::world_untilted(l) || detail::world_nearly_untilted(l)) && detail::untilted_part_chord(sr, p, lo, hi, out)))
+                    round::range_intervals(SubRange{restrict(sr.l, lo, hi), sr.u_of(lo), sr.u_of(hi)}, out);
                 continue;
+            }
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
         }

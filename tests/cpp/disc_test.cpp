@@ -3188,6 +3188,13 @@ TEST(DiscNearFannedEnd, ANearlyUntiltedRayMeetsTheChordsAtWsRoots) {
             Vec3{0.1033993716473561, 0.5383447001947481, 0.0}, Vec3{0.10339994730576607, 0.5383434037362658, 0.0}},
            {0.1096258882748435, 0.03646524614517302, 0.16142474537627252, 0.10009678408946364}},
           {{0.10339994730576607, 0.5383434037362658, 0.0}, {0.0, 0.0, 1.0}}, {0.10037173678344674});
+    // _1_end_chain_then_roots_of_w_farther_in: the end chain leaves the chord next to end 1, W's
+    // roots farther in the part carry the ray back through their discs.
+    exits({{Vec3{0.2789929073669887, 0.9824415733228036, 0.0}, Vec3{-0.6477161840928511, -0.08009266601258203, 0.0},
+            Vec3{-0.6477161864283266, -0.08009267201473545, 0.0}, Vec3{-0.6477161840928511, -0.08009266601258203, 0.0}},
+           {0.05731963466141175, 0.09343882087646552, 0.06962648505073804, 0.07766784300465752}},
+          {{-0.6477161840928511, -0.08009266601258203, -0.01}, {-1.1348326696708736e-17, 2.0280348109104997e-17, 1.0}},
+          {0.08766609768383181});
 }
 
 // test_exact.py's REGRESSIONS through_fanned_end_1_end_chain_stopped_by_the_drifts_direction,
@@ -3261,4 +3268,24 @@ TEST(DiscNearFannedEnd, WsPowerBasisCountsTheTermsOfItsOwnSign) {
     for (const Caps caps : {Caps::closed, Caps::open})
         EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s2, ray2, caps), {1.7949682804267832, 2.2050316263698515},
                                                1e-4 * 0.20503304453499632));
+}
+
+// test_exact.py's REGRESSIONS through_fanned_end_0_in_plane_ranges_swept_stretch_by_stretch and
+// _1_in_plane_range_entry_missed: rays 1.5e-12..1.9e-12 rad off normal to a planar segment next to
+// a fanned end, whose ranges the frame sees as in-plane while the world tilts their discs from the
+// ray: the ranges are swept stretch by stretch (add_stretch_chain).
+TEST(DiscNearFannedEnd, AnInPlaneRangeTheWorldTiltsIsSweptStretchByStretch) {
+    const Segment s{{Vec3{0.02251089674226825, 0.008209005982792839, 0.0}, Vec3{0.022510896743044958, 0.008209005982450236, 0.0},
+                     Vec3{0.02251089674226825, 0.008209005982792839, 0.0}, Vec3{-0.16603897275371773, 1.1973061945343244, 0.0}},
+                    {0.12614610629470197, 0.16104653404871383, 0.11302633284671991, 0.048660681961625644}};
+    const Ray ray{{0.02251089674040616, 0.008209005980408688, -2.0}, {9.310524308870369e-13, 1.192074192621773e-12, 1.0}};
+    EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s, ray, Caps::closed), {1.9999622303706184, 2.126151094408658},
+                                           1e-4 * 0.16104653404871383));
+    const Segment s2{{Vec3{-0.5236093094901649, 0.93136401453503, 0.0}, Vec3{0.4384442416409069, 0.28073645645899337, 0.0},
+                      Vec3{0.4384442416410471, 0.2807364564595584, 0.0}, Vec3{0.4384442416409069, 0.28073645645899337, 0.0}},
+                     {0.12458885012372765, 0.1469203868453731, 0.10055748779650768, 0.08305772479326569}};
+    const Ray ray2{{0.4384442416404199, 0.2807364564580598, 0.0}, {-1.6466565757931356e-12, 9.447460750281186e-13, 1.0}};
+    for (const Caps caps : {Caps::closed, Caps::open})
+        EXPECT_TRUE(alternating_crossings_near(disc::all_crossings(s2, ray2, caps), {0.06604588864593157, 0.08305939134499402},
+                                               1e-4 * 0.1469203868453731));
 }

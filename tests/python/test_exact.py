@@ -3596,6 +3596,38 @@ REGRESSIONS = {
          [0.2726222501130252, 0.45519666811174553, 0.0, 0.03552441549521462],
          [-0.16685225484970206, -0.06903771740750542, 0.0, 0.055997967167932795]],
         [0.2726222501131432, 0.4551966681099826, -2.0, 0.0, -1.0049659359876279e-17, -2.0926385426595386e-18, 1.0, INF]),
+    # the same family (seed 7, case 47; failing on the starting code too): end 0 fanned to 8.5e-13,
+    # P2 == P0, the ray 1.5e-12 rad off normal to the plane 3e-12 off P0, from 2 before it. The frame
+    # sees the ranges next to the end as in-plane (z' in its noise), but the world tilts their discs
+    # from the ray: t = W / z' is finite over the fan, the crossings sweep the chord between W's
+    # clusters as well, and the balls' chords over the clusters gave an entry at 1.8739 for the
+    # discs' 1.99996. Such a range is swept stretch by stretch now (add_stretch_chain).
+    "through_fanned_end_0_in_plane_ranges_swept_stretch_by_stretch": (
+        [[0.02251089674226825, 0.008209005982792839, 0.0, 0.12614610629470197],
+         [0.022510896743044958, 0.008209005982450236, 0.0, 0.16104653404871383],
+         [0.02251089674226825, 0.008209005982792839, 0.0, 0.11302633284671991],
+         [-0.16603897275371773, 1.1973061945343244, 0.0, 0.048660681961625644]],
+        [0.02251089674040616, 0.008209005980408688, -2.0, 0.0, 9.310524308870369e-13, 1.192074192621773e-12, 1.0, INF]),
+    # the same family (seed 9, case 20; failing on the starting code too): P1 == P3, P2 5.8e-13 off,
+    # the ray 1.9e-12 rad off normal to the plane 1.1e-12 off P3, from the plane: the solid is
+    # [0.06604589, 0.08305939] (the origin outside it); the library had an exit alone at 0.0831.
+    "through_fanned_end_1_in_plane_range_entry_missed": (
+        [[-0.5236093094901649, 0.93136401453503, 0.0, 0.12458885012372765],
+         [0.4384442416409069, 0.28073645645899337, 0.0, 0.1469203868453731],
+         [0.4384442416410471, 0.2807364564595584, 0.0, 0.10055748779650768],
+         [0.4384442416409069, 0.28073645645899337, 0.0, 0.08305772479326569]],
+        [0.4384442416404199, 0.2807364564580598, 0.0, 0.0, -1.6466565757931356e-12, 9.447460750281186e-13, 1.0, INF]),
+    # the same family (seed 7, case 63; failing on the starting code too): P1 == P3, P2 6.4e-9 off,
+    # the ray through P3 2.3e-17 rad off normal to the plane, from 0.01 below it. The end chain's
+    # sweeps leave end ball 1's chord next to the end, but W's roots at u = 1 - 1.1e-4 and 1 -
+    # 7.2e-5 farther in the part carry the ray back through their discs (exit 0.08766610), which
+    # the chain's end had dropped; the part beyond the chain is solved on its own now.
+    "through_fanned_end_1_end_chain_then_roots_of_w_farther_in": (
+        [[0.2789929073669887, 0.9824415733228036, 0.0, 0.05731963466141175],
+         [-0.6477161840928511, -0.08009266601258203, 0.0, 0.09343882087646552],
+         [-0.6477161864283266, -0.08009267201473545, 0.0, 0.06962648505073804],
+         [-0.6477161840928511, -0.08009266601258203, 0.0, 0.07766784300465752]],
+        [-0.6477161840928511, -0.08009266601258203, -0.01, 0.0, -1.1348326696708736e-17, 2.0280348109104997e-17, 1.0, INF]),
 }
 
 
