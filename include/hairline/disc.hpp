@@ -1408,10 +1408,10 @@ inline bool world_w_clear_over(const LocalSegment& l, double ua, double ub) {
 // points' as the Bernstein coefficients of world_numerator_clear are: next to an end where W is
 // ~1e-23 (the ray 1e-15 off the end's centre, the end's tangent 1e-8) those are all noise.
 // clear(e0, e1, sign): whether W has that sign on the whole of v in [e0, e1] (u = v at end 0, u =
-// 1 - v at end 1): where the least of the quadratic part over the interval (sign * (w0 + w1 v +
-// w2 v^2): an end, or its vertex) exceeds what the higher terms of the other sign can take off,
-// |w_k| e1^k, and every term's error. Built once per end, tested for as many pieces as a halving
-// needs (pieces reaching the end, e0 = 0, and the inner halves it leaves next to them).
+// 1 - v at end 1), by a quadratic lower bound of sign * W there (each higher term and every error
+// folded into its v^2 coefficient at their least over the interval; see clear) staying above 0
+// (or a margin). Built once per end, tested for as many pieces as a halving needs (pieces
+// reaching the end, e0 = 0, and the inner halves it leaves next to them).
 struct WAboutEnd {
     double w[6], err[6];  // about the end, in the reversed segment's u for end 1 (W's sign flipped)
     int flip = 1;         // 1 at end 0, -1 at end 1
@@ -1522,8 +1522,8 @@ inline bool world_untilted(const LocalSegment& l) {
 
 // Whether the ray is within knobs::kNearlyUntiltedSlope of normal to every control difference of
 // the world segment (world_untilted's test, with that slack, relative to |d| |P_i+1 - P_i|): it
-// crosses disc u's plane then at
-// t(u) = (p - o).p' / d.p', far from the disc but next to a root of W (see untilted_margin).
+// crosses disc u's plane then at t(u) = (p - o).p' / d.p', far from the disc but next to a root
+// of W (see untilted_margin).
 inline bool world_nearly_untilted(const LocalSegment& l) {
     if (l.world == nullptr || l.ray == nullptr) return false;
     const Segment& w = *l.world;
@@ -1567,6 +1567,14 @@ inline UntiltedMargin untilted_margin(const LocalSegment& l) {
     return m;
 }
 
+// How deep untilted_part_chord's halvings have gone: those of pieces that reach an end of the
+// segment (knobs::kUntiltedEndHalvings at most) and those of pieces inside it (kUntiltedHalvings,
+// counted afresh for the inner half of each end piece halved: the walk towards an end leaves one
+// such half per step, and each has its roots, up to the pairs a halving separates, of its own).
+struct UntiltedDepth {
+    int end = 0, inner = 0;
+};
+
 // For a part [t_lo, t_hi] of an untilted segment (world_untilted) that is a cluster of the frame's
 // W (its noise): the disc the ray meets there, if any. The world's W has opposite signs at the
 // part's ends (world_w_sign); halving places its root between two doubles a < b, and the world's
@@ -1585,14 +1593,9 @@ inline UntiltedMargin untilted_margin(const LocalSegment& l) {
 // disc's plane; at W's root, u = 5.6e-15, it passes 0.2 % of r outside the disc.)
 // Parts whose ends have W's one sign, and parts from an end of the segment where W vanishes, are
 // solved below by halving into parts with a sign change; depth counts the nesting of those
-// halvings and calls (UntiltedDepth).
-// How deep untilted_part_chord's halvings have gone: those of pieces that reach an end of the
-// segment (knobs::kUntiltedEndHalvings at most) and those of pieces inside it (kUntiltedHalvings,
-// counted afresh for the inner half of each end piece halved: the walk towards an end leaves one
-// such half per step, and each has its roots, up to the pairs a halving separates, of its own).
-struct UntiltedDepth {
-    int end = 0, inner = 0;
-};
+// halvings and calls (UntiltedDepth). A nearly untilted ray (world_nearly_untilted) takes the same
+// rule, W cleared by the margin its tilt allows (untilted_margin), but for a part from an end
+// where W vanishes.
 template <int Cap>
 bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double t_hi, IntervalList<Cap>& out, UntiltedDepth depth = {}) {
     const LocalSegment& l = sr.l;
@@ -1737,7 +1740,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     if (!confined) {
         // More roots than the one halving placed (an odd count: the ends' signs differ): the part
         // halved, each half's roots found as any part's (roots, above). (P0 == P2, end 0 fanned to
-        // 8.5e-8, the ray normal to the plane 4.6e-13 off P0: W has roots at u = 7.4e-6, 2.8e-4 and
+        // 8.5e-8, the ray normal to the plane 2e-12 off P0: W has roots at u = 7.4e-6, 2.8e-4 and
         // 4.7e-4, and the balls' chords over the part, out to 1.1e-3, were 10 tol too long.)
         const std::optional<UntiltedDepth> next = deeper(ua, ub, depth);
         const double m = 0.5 * (ua + ub);
@@ -2742,9 +2745,8 @@ inline double stretch_reach(const SubRange& sr, double t, double t_lim) {
 // after another, each as long as its discs stay its first ball to kStretchSweepDrift, until the
 // ray's crossing leaves that ball's chord (the discs' part of the ray ends there) within at most
 // kSweepChainSteps of them and inside the range. Returns whether the chain ended so, or at the
-// range's far end (its sweeps then stand for the discs from the end to there); false otherwise,
-// the sweeps it made added
-// (points of the solid to the drift, as every sweep's). (End 0 tangent 7.5e-6, r' = 0.21, the ray
+// range's far end (its sweeps then stand for the discs from the end to there, t_end); false
+// otherwise, the sweeps it made added (points of the solid to the drift, as every sweep's). (End 0 tangent 7.5e-6, r' = 0.21, the ray
 // 9e-10 rad off end disc 0's plane through P0: the discs of u in [0, 1.7e-6] carry its point from
 // P0 to the rim, 0.05 along it; the end sweep, cut at 2.4e-7 by the radii's drift, reached
 // 2.8679 of the 2.9074, and the cluster of W there took the end ball's whole chord from 2.8074.)

@@ -3635,6 +3635,22 @@ REGRESSIONS = {
 # not reach them). xfail without strict: an XPASS means it is fixed, and the case moves to
 # REGRESSIONS.
 KNOWN_FAILURES = {
+    # found by the thirty-first session's general run (grazing, 1000 examples; failing on the
+    # session's starting code too): P1 == P2, every radius 0.277, the ray exactly in the plane of
+    # disc u = 1/2 (d.p'(1/2) and (o - p(1/2)).p'(1/2) both round to 0; the world's double-double
+    # places W at that root of z' clear of 0 by a hair) and grazing its rim. The exact disc solid
+    # enters at 3.50899 (disc 1/2's neighbours sweep the chord there); the library enters at 3.51594,
+    # 250 tol late. The root of z' lies on the seam of two candidate ranges, [0.30, 1/2] and [1/2, 1]:
+    # the first drops it (the world's z' of one sign over its window, which ends at the seam), the
+    # second has discs on one side of it only, so neither the chord nor the two-sided sweep is
+    # taken. A solve of a stretch about the seam, both sides at once, is the likely fix.
+    "grazing_ray_in_the_plane_of_disc_one_half_at_the_range_seam_late": (
+        [[-0.16436179965786013, 1.0, 0.5539759755082669, 0.27705089897060164],
+         [-0.3965328108703646, -0.8659698040905885, 0.27705089897060164, 0.27705089897060164],
+         [-0.3965328108703646, -0.8659698040905885, 0.27705089897060164, 0.27705089897060164],
+         [0.14996371634012706, -0.007797228345955309, -0.23251519240818141, 0.27705089897060164]],
+        [-3.2376405277722524, -2.216084955085042, 1.2399566937023452, 0.0, 0.7900819650893902, 0.5108468200120818,
+         -0.33883036304916864, INF]),
     # found by the thirtieth session's degenerate run (1000 examples; failing on the session's
     # starting code too, not analysed further): a zero-radius tip at P0 (r1 = r2 = r3 = 0.163), the
     # ray (|d| = 1000) through P0 to the rounding. The exact disc solid is the single point t =
