@@ -3226,16 +3226,17 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // there carry the ray's crossing back into the chord (P1 == P3 and P2 1.1e-8 off, the ray
             // 1.8e-12 rad off normal to the planar segment: the chain left the chord 2e-6 of u from
             // the end, and W's roots at 1 - 1.9e-4, 1 - 9.7e-5 and 1 - 2.4e-5 hold the solid's exit).
-            if (double t_end = -1.0; detail::segment_end_of(sr, r.lo, r.hi) >= 0 &&
-                                     detail::add_in_plane_end_chain(sr, p, detail::segment_end_of(sr, r.lo, r.hi), caps, out, &t_end)) {
-                const bool at0 = detail::segment_end_of(sr, r.lo, r.hi) == 0;
-                const double lo = at0 ? std::max(r.lo, t_end) : r.lo, hi = at0 ? r.hi : std::min(r.hi, t_end);
-                // (by stretch sweeps, or for an untilted or nearly untilted ray W's roots' chords,
-                // or else the balls' chords over them)
-                if (lo < hi && !detail::add_stretch_chain(sr, p, lo, hi, caps, out) &&
-                    !((detail::world_untilted(l) || detail::world_nearly_untilted(l)) && detail::untilted_part_chord(sr, p, lo, hi, out)))
-                    round::range_intervals(SubRange{restrict(sr.l, lo, hi), sr.u_of(lo), sr.u_of(hi)}, out);
-                continue;
+            if (const int end = detail::segment_end_of(sr, r.lo, r.hi); end >= 0) {
+                double t_end = -1.0;
+                if (detail::add_in_plane_end_chain(sr, p, end, caps, out, &t_end)) {
+                    const double lo = end == 0 ? std::max(r.lo, t_end) : r.lo, hi = end == 0 ? r.hi : std::min(r.hi, t_end);
+                    // By stretch sweeps, or for an untilted or nearly untilted ray (the latter's
+                    // test holds both) W's roots' chords, or else the balls' chords over them.
+                    if (lo < hi && !detail::add_stretch_chain(sr, p, lo, hi, caps, out) &&
+                        !(detail::world_nearly_untilted(l) && detail::untilted_part_chord(sr, p, lo, hi, out)))
+                        round::range_intervals(SubRange{restrict(sr.l, lo, hi), sr.u_of(lo), sr.u_of(hi)}, out);
+                    continue;
+                }
             }
             const SubRange part{restrict(sr.l, r.lo, r.hi), sr.u_of(r.lo), sr.u_of(r.hi)};
             round::range_intervals(part, out);
