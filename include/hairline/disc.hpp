@@ -1639,24 +1639,34 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
     // where the world's W is clear of 0, a part's chord (below) where s0 and s1 differ, and where
     // they agree without W being clear, the halves' roots (halving kUntiltedHalvings deep, for
     // roots in pairs). True where solved; false, appending nothing, where not.
-    auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, UntiltedDepth d) -> bool {
-        if (s0 == s1 && clear(u0, u1, s0)) return true;
+    // [u0, u1] (W's signs s0, s1 at its ends) halved at its midpoint, W's sign placed there, each
+    // half solved by solve(lo, hi, s_lo, s_hi, depth); false, appending nothing, where it may not
+    // be halved again (deeper) or a half is not solved.
+    auto halve = [&](double u0, double u1, int s0, int s1, UntiltedDepth d, auto&& solve) -> bool {
         const std::optional<UntiltedDepth> next = deeper(u0, u1, d);
         if (!next) return false;
-        if (s0 != s1) return untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, *next);
         const double m = 0.5 * (u0 + u1);
         const int sm = world_w_sign(l, m);
         if (sm == 0 || !(m > u0 && m < u1)) return false;
         const int from = out.size();
-        if (self(self, u0, m, s0, sm, *next) && self(self, m, u1, sm, s1, *next)) return true;
+        if (solve(u0, m, s0, sm, *next) && solve(m, u1, sm, s1, *next)) return true;
         out.truncate(from);
         return false;
     };
+    auto roots = [&](auto&& self, double u0, double u1, int s0, int s1, UntiltedDepth d) -> bool {
+        if (s0 == s1 && clear(u0, u1, s0)) return true;
+        if (s0 != s1) {
+            const std::optional<UntiltedDepth> next = deeper(u0, u1, d);
+            return next && untilted_part_chord(sr, p, t_of(u0), t_of(u1), out, *next);
+        }
+        return halve(u0, u1, s0, s1, d, [&](double a, double b, int sa_, int sb_, UntiltedDepth n) { return self(self, a, b, sa_, sb_, n); });
+    };
+    auto pieces = [&](double a, double b, int sa_, int sb_, UntiltedDepth n) { return roots(roots, a, b, sa_, sb_, n); };
     // W of one sign at both ends but not clear of 0 between: roots in pairs, or none. (P0 == P2,
     // end 0 fanned to 5.5e-7, the ray 1.4e-15 off P0 normal to the segment's plane: W's root next to
     // P0 lies before u = 0, and the solid is the disc of its pair about u = 7.5e-4, 6 tol inside
     // end ball 0's chord, which stood for the part.)
-    if (sa != 0 && sa == sb) return roots(roots, ua, ub, sa, sb, depth);
+    if (sa != 0 && sa == sb) return pieces(ua, ub, sa, sb, depth);
     // A part from an end of the segment where the world's W is within its rounding of 0 (the ray
     // through the end's centre, in its disc's plane, or within the rounding of it). Its roots are
     // confined to [0, c] (or [c, 1]) by the world's W clear of 0 with the far end's sign beyond c,
@@ -1695,16 +1705,9 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
             // ray through P3 normal to the plane: W's roots at u = 1 - 1.5e-3, 1 - 9.7e-4 and 1
             // itself, and no c past the first two with W clear beyond; the balls' chords over the
             // part had the exit 2.4 tol late.)
-            const std::optional<UntiltedDepth> next = deeper(ua, ub, depth);
-            const double m = 0.5 * (ua + ub);
-            const int sm = world_w_sign(l, m);
-            if (!next || sm == 0 || !(m > ua && m < ub)) return false;
-            const int from = out.size();
-            if (at0 ? untilted_part_chord(sr, p, t_of(ua), t_of(m), out, *next) && roots(roots, m, ub, sm, sb, *next)
-                    : roots(roots, ua, m, sa, sm, *next) && untilted_part_chord(sr, p, t_of(m), t_of(ub), out, *next))
-                return true;
-            out.truncate(from);
-            return false;
+            return halve(ua, ub, sa, sb, depth, [&](double a, double b, int sa_, int sb_, UntiltedDepth n) {
+                return (at0 ? a == ua : b == ub) ? untilted_part_chord(sr, p, t_of(a), t_of(b), out, n) : pieces(a, b, sa_, sb_, n);
+            });
         }
         e *= 0.5;  // undo the loop's last doubling: at(e) is c
         int s = at0 ? sb : sa;  // W's sign at at(e)
@@ -1714,7 +1717,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
             const int s_lo = world_w_sign(l, at(e_lo));
             if (s_lo == 0) break;  // W too small for its sign: the rest is the end's
             const double u0 = std::min(at(e_lo), at(e)), u1 = std::max(at(e_lo), at(e));
-            if (!(at0 ? roots(roots, u0, u1, s_lo, s, depth) : roots(roots, u0, u1, s, s_lo, depth))) balls(u0, u1);
+            if (!(at0 ? pieces(u0, u1, s_lo, s, depth) : pieces(u0, u1, s, s_lo, depth))) balls(u0, u1);
             s = s_lo;
             e = e_lo;
         }
@@ -1742,14 +1745,7 @@ bool untilted_part_chord(const SubRange& sr, const Polys& p, double t_lo, double
         // halved, each half's roots found as any part's (roots, above). (P0 == P2, end 0 fanned to
         // 8.5e-8, the ray normal to the plane 2e-12 off P0: W has roots at u = 7.4e-6, 2.8e-4 and
         // 4.7e-4, and the balls' chords over the part, out to 1.1e-3, were 10 tol too long.)
-        const std::optional<UntiltedDepth> next = deeper(ua, ub, depth);
-        const double m = 0.5 * (ua + ub);
-        const int sm = world_w_sign(l, m);
-        if (!next || sm == 0 || !(m > ua && m < ub)) return false;
-        const int from = out.size();
-        if (roots(roots, ua, m, sa, sm, *next) && roots(roots, m, ub, sm, sb, *next)) return true;
-        out.truncate(from);
-        return false;
+        return halve(ua, ub, sa, sb, depth, pieces);
     }
     const double u0 = 0.5 * (a + b);
     const bool m1 = exact::dd_nonnegative(exact::ball_margin(w, c1, *l.ray)), m0 = exact::dd_nonnegative(exact::ball_margin(w, u0, *l.ray)),
@@ -3090,7 +3086,9 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
         // Unless the world tilts the discs from the ray over the whole range, stretch by stretch:
         // then their crossings sweep (add_stretch_chain). Not for a nearly untilted ray, whose
         // crossings lie far off but next to W's roots (the untilted rule below takes those).
-        if (!detail::world_nearly_untilted(l) && detail::add_stretch_chain(sr, p, 0.0, 1.0, caps, out)) return;
+        // (Both tests once per range: the parts below ask them again.)
+        const bool untilted = detail::world_untilted(l), nearly_untilted = detail::world_nearly_untilted(l);
+        if (!nearly_untilted && detail::add_stretch_chain(sr, p, 0.0, 1.0, caps, out)) return;
         const double w_floor = detail::frame_w_floor(l, p);
         RootList<8> wr;
         find_roots(p.W, 0.0, 1.0, w_floor, knobs::kPieceClusterWidth / width, wr);
@@ -3139,7 +3137,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // 8e-13 off P0, from 0.01 below: the stretch sweep was not made, and the part, which
             // holds the chord of the disc at W's root u = 6.7e-5, the solid's only interval, was
             // dropped.)
-            if (!detail::world_untilted(l) && detail::world_nearly_untilted(l) && detail::untilted_part_chord(sr, p, r.lo, r.hi, out))
+            if (!untilted && nearly_untilted && detail::untilted_part_chord(sr, p, r.lo, r.hi, out))
                 continue;
             {
                 const detail::WorldSlope wa = detail::world_slope(l, sr.u_of(r.lo)), wb = detail::world_slope(l, sr.u_of(r.hi));
@@ -3217,7 +3215,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
             // Untilted throughout, the ray meets a disc only at an exact root of W: where the
             // world confines the part's roots to a sliver about one, that root's ball decides
             // (untilted_part_chord), not the balls' chords over the whole part.
-            if (detail::world_untilted(l) && detail::untilted_part_chord(sr, p, r.lo, r.hi, out)) continue;
+            if (untilted && detail::untilted_part_chord(sr, p, r.lo, r.hi, out)) continue;
             // At a segment end whose disc the ray crosses (tilted, however little), the discs of
             // the part sweep from the end disc's crossing, and on past the part where its end sweep
             // was cut short (add_in_plane_end_chain), not the balls' whole chords.
@@ -3233,7 +3231,7 @@ void range_intervals_clipped(const SubRange& sr, Caps caps, IntervalList<Cap>& o
                     // By stretch sweeps, or for an untilted or nearly untilted ray (the latter's
                     // test holds both) W's roots' chords, or else the balls' chords over them.
                     if (lo < hi && !detail::add_stretch_chain(sr, p, lo, hi, caps, out) &&
-                        !(detail::world_nearly_untilted(l) && detail::untilted_part_chord(sr, p, lo, hi, out)))
+                        !(nearly_untilted && detail::untilted_part_chord(sr, p, lo, hi, out)))
                         round::range_intervals(SubRange{restrict(sr.l, lo, hi), sr.u_of(lo), sr.u_of(hi)}, out);
                     continue;
                 }
